@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.22)
+project(catsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "build type" FORCE)
+endif()
+
+option(CATSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CATSIM_BUILD_TESTS "build the tests and benchmarks" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CATSIM_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/plugins)
+set(CATSIM_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/catsim/plugins)
+# installed programs find libcatsim_core next door; plugins find nothing of ours (they need no library)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CATSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(iceoryx_hoofs CONFIG REQUIRED)
+find_package(iceoryx_posh CONFIG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(Bullet REQUIRED)
+
+include(cmake/CatsimPlugin.cmake)
+
+add_subdirectory(sdk)
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(tools)
+if(CATSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# the SDK package: find_package(catsim) -> catsim::sdk, catsim_add_plugin()
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/catsimConfig.cmake.in ${PROJECT_BINARY_DIR}/catsimConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/catsimConfig.cmake ${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake
+              cmake/CatsimPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/catsim/configs)
+install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/catsim/data)

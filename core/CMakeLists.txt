@@ -1,0 +1,20 @@
+# the microkernel: knows no plugin by name
+add_library(catsim_core SHARED
+  config/yaml_doc.cpp
+  config/manifest.cpp
+  config/scenario.cpp
+  config/msg_yaml.cpp
+  bus/bus.cpp
+  plugin/loader.cpp
+  host/host.cpp)
+target_include_directories(catsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catsim_core
+  PUBLIC catsim::sdk yaml-cpp
+  PRIVATE iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
+          Boost::filesystem ${CMAKE_DL_LIBS})
+set_target_properties(catsim_core PROPERTIES OUTPUT_NAME catsim_core)
+install(TARGETS catsim_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+add_executable(catsim-host host/main.cpp)
+target_link_libraries(catsim-host PRIVATE catsim_core)
+install(TARGETS catsim-host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,279 @@
+#include "bus.hpp"
+
+#include "../config/error.hpp"
+
+#include <iceoryx_hoofs/log/logmanager.hpp>
+#include <iceoryx_hoofs/posix_wrapper/posix_access_rights.hpp>
+#include <iceoryx_posh/iceoryx_posh_config.hpp>
+#include <iceoryx_posh/internal/roudi/roudi.hpp>
+#include <iceoryx_posh/mepoo/chunk_header.hpp>
+#include <iceoryx_posh/popo/untyped_publisher.hpp>
+#include <iceoryx_posh/popo/untyped_subscriber.hpp>
+#include <iceoryx_posh/roudi/iceoryx_roudi_components.hpp>
+#include <iceoryx_posh/runtime/posh_runtime.hpp>
+#include <iceoryx_posh/runtime/posh_runtime_single_process.hpp>
+#include <iceoryx_posh/runtime/service_discovery.hpp>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <map>
+
+namespace catsim::core {
+
+namespace {
+constexpr const char* kEvent = "catsim";
+constexpr size_t kIdCapacity = 100;  // iox::capro::IdString_t
+
+iox::capro::IdString_t id(const std::string& s) { return iox::capro::IdString_t(iox::cxx::TruncateToCapacity, s); }
+}  // namespace
+
+void quietIceoryx() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  auto level = iox::log::LogLevel::kError;
+  if (const char* e = std::getenv("CATSIM_IOX_LOG")) {
+    std::string v = e;
+    if (v == "warn") level = iox::log::LogLevel::kWarn;
+    else if (v == "info") level = iox::log::LogLevel::kInfo;
+    else if (v == "debug") level = iox::log::LogLevel::kDebug;
+    else if (v == "off") level = iox::log::LogLevel::kOff;
+  }
+  iox::log::LogManager::GetLogManager().SetDefaultLogLevel(level, iox::log::LogLevelOutput::kHideLogLevel);
+}
+
+std::string toServiceName(const std::string& topic, const std::string& type, ServiceName& out) {
+  for (const std::string* s : {&topic, &type}) {
+    if (s->empty()) return "is empty";
+    if (s->size() > kIdCapacity)
+      return "'" + *s + "' is " + std::to_string(s->size()) + " characters; iceoryx holds at most " +
+             std::to_string(kIdCapacity);
+    if (s->find(',') != std::string::npos) return "'" + *s + "' contains ',' (iceoryx's separator)";
+    for (unsigned char c : *s)
+      if (c < 0x21 || c > 0x7e) return "'" + *s + "' contains a space or control character";
+  }
+  out = {topic, type, kEvent};
+  return "";
+}
+
+PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
+  // chunk payload classes are powers of two; each class gets the chunks its
+  // channels can hold at once, plus room for tools that attach
+  std::map<uint32_t, uint64_t> classes;
+  for (auto& c : channels) {
+    uint64_t need = uint64_t{c.max_size} + 64;  // user header and alignment
+    uint32_t cls = 256;
+    while (cls < need) cls *= 2;
+    uint32_t tools = cls <= 65536 ? 16 : 4;
+    classes[cls] += c.history + c.queued + 8 /* loans per publisher */ + tools;
+  }
+  if (classes.empty() || classes.begin()->first > 1024) classes[1024] += 0;
+  PoolPlan p;
+  for (auto& [size, count] : classes) {
+    uint64_t n = count + (size <= 65536 ? 32 : 4);  // tools publishing (catsim-topic pub)
+    p.pools.emplace_back(size, static_cast<uint32_t>(n));
+    p.bytes += uint64_t{size} * n;
+  }
+  return p;
+}
+
+const char* brokerLockFile() { return "/tmp/iox-unique-roudi.lock"; }
+
+bool brokerRunning() {
+  int fd = ::open(brokerLockFile(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  if (!held) ::flock(fd, LOCK_UN);
+  ::close(fd);
+  return held;
+}
+
+struct Bus::Impl {
+  std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
+  std::unique_ptr<iox::roudi::RouDi> roudi;
+  std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> single;
+  bool embedded{false};
+  ~Impl() {
+    // ports are gone by now; the runtime goes before the broker, the broker before its memory
+    single.reset();
+    roudi.reset();
+    components.reset();
+  }
+};
+
+struct Bus::Pub::Impl {
+  iox::popo::UntypedPublisher pub;
+  explicit Impl(const iox::capro::ServiceDescription& d, const iox::popo::PublisherOptions& o) : pub(d, o) {}
+};
+
+struct Bus::Sub::Impl {
+  iox::popo::UntypedSubscriber sub;
+  explicit Impl(const iox::capro::ServiceDescription& d, const iox::popo::SubscriberOptions& o) : sub(d, o) {}
+};
+
+Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Bus::~Bus() = default;
+bool Bus::isEmbedded() const { return impl_->embedded; }
+
+namespace {
+class StdoutMute {
+ public:
+  explicit StdoutMute(bool on) {
+    if (!on) return;
+    std::fflush(stdout);
+    saved_ = ::dup(STDOUT_FILENO);
+    int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDOUT_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~StdoutMute() {
+    if (saved_ < 0) return;
+    std::fflush(stdout);
+    std::cout.flush();
+    ::dup2(saved_, STDOUT_FILENO);
+    ::close(saved_);
+  }
+  StdoutMute(const StdoutMute&) = delete;
+  StdoutMute& operator=(const StdoutMute&) = delete;
+
+ private:
+  int saved_{-1};
+};
+}  // namespace
+
+static void checkRuntimeName(const std::string& name) {
+  if (name.empty() || name.size() > 100 || name.find('/') != std::string::npos)
+    throw UserError("invalid iceoryx runtime name '" + name + "'");
+}
+
+std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runtime_name) {
+  checkRuntimeName(runtime_name);
+  quietIceoryx();
+  if (brokerRunning())
+    throw UserError(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
+                    " is locked; stop it, or attach to it with --roudi external");
+  if (plan.pools.size() > kMaxMemPools)
+    throw UserError("the scenario needs " + std::to_string(plan.pools.size()) + " memory pools; iceoryx allows " +
+                    std::to_string(kMaxMemPools));
+  iox::RouDiConfig_t config;
+  iox::mepoo::MePooConfig mempools;
+  for (auto& [size, count] : plan.pools) mempools.addMemPool({size, count});
+  auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
+  config.m_sharedMemorySegments.push_back({group, group, mempools});
+  auto impl = std::make_unique<Impl>();
+  impl->embedded = true;
+  // the broker prints its start-up chatter on stdout; the host's stdout is for
+  // results, so it is muted until the broker has registered this process
+  StdoutMute mute(std::getenv("CATSIM_IOX_LOG") == nullptr);
+  impl->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
+  impl->roudi = std::make_unique<iox::roudi::RouDi>(
+      impl->components->rouDiMemoryManager, impl->components->portManager,
+      iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::ON, false});
+  impl->single = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(
+      iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
+  return std::unique_ptr<Bus>(new Bus(std::move(impl)));
+}
+
+std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
+  checkRuntimeName(runtime_name);
+  quietIceoryx();
+  if (!brokerRunning())
+    throw UserError(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
+                    "); start one, e.g. build/bin/catsim-host configs/default.yaml");
+  iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
+  return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
+}
+
+std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history) {
+  ServiceName n;
+  std::string bad = toServiceName(topic, type, n);
+  if (!bad.empty()) throw UserError("channel " + topic + ": " + bad);
+  iox::popo::PublisherOptions o;
+  o.historyCapacity = std::min<uint64_t>(history, 16);
+  o.subscriberTooSlowPolicy = iox::popo::ConsumerTooSlowPolicy::DISCARD_OLDEST_DATA;
+  auto p = std::unique_ptr<Pub>(new Pub());
+  p->impl_ = std::make_unique<Pub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);
+  return p;
+}
+
+std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::string& type, uint32_t queue,
+                                         uint32_t history_request) {
+  ServiceName n;
+  std::string bad = toServiceName(topic, type, n);
+  if (!bad.empty()) throw UserError("channel " + topic + ": " + bad);
+  iox::popo::SubscriberOptions o;
+  o.queueCapacity = std::clamp<uint64_t>(queue, 1, 256);
+  o.historyRequest = std::min<uint64_t>(history_request, 16);
+  o.queueFullPolicy = iox::popo::QueueFullPolicy::DISCARD_OLDEST_DATA;
+  auto s = std::unique_ptr<Sub>(new Sub());
+  s->impl_ = std::make_unique<Sub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);
+  return s;
+}
+
+std::vector<Bus::Offered> Bus::discover() {
+  std::vector<Offered> out;
+  iox::runtime::ServiceDiscovery sd;
+  sd.findService(iox::cxx::nullopt, iox::cxx::nullopt, id(kEvent),
+                 [&](const iox::capro::ServiceDescription& d) {
+                   std::string topic = d.getServiceIDString().c_str();
+                   if (!topic.empty() && topic[0] == '/') out.push_back({topic, d.getInstanceIDString().c_str()});
+                 },
+                 iox::popo::MessagingPattern::PUB_SUB);
+  std::sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic < b.topic; });
+  out.erase(std::unique(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic == b.topic && a.type == b.type; }),
+            out.end());
+  return out;
+}
+
+Bus::Pub::~Pub() = default;
+
+void* Bus::Pub::loan(uint32_t size, std::string& err) {
+  auto r = impl_->pub.loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
+  if (r.has_error()) {
+    err = "no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)";
+    return nullptr;
+  }
+  return r.value();
+}
+
+void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
+  auto* meta = static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->userHeader());
+  *meta = ChunkMeta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
+  impl_->pub.publish(payload);
+}
+
+void Bus::Pub::discard(void* payload) { impl_->pub.release(payload); }
+bool Bus::Pub::hasSubscribers() const { return impl_->pub.hasSubscribers(); }
+
+Bus::Sub::~Sub() = default;
+
+bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
+  auto r = impl_->sub.take();
+  if (r.has_error()) return false;
+  *payload = r.value();
+  const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(*payload);
+  const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
+  if (h->userHeaderSize() >= sizeof(ChunkMeta) && m->magic == ChunkMeta::kMagic) {
+    *meta = *m;
+  } else {
+    // a chunk from a non-catsim publisher: no sim time known
+    *meta = ChunkMeta{-1, 0, h->userPayloadSize(), 0};
+  }
+  return true;
+}
+
+void Bus::Sub::release(const void* payload) { impl_->sub.release(payload); }
+bool Bus::Sub::connected() const { return impl_->sub.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED; }
+bool Bus::Sub::requestSettled() const {
+  auto s = impl_->sub.getSubscriptionState();
+  return s == iox::SubscribeState::SUBSCRIBED || s == iox::SubscribeState::WAIT_FOR_OFFER;
+}
+
+}  // namespace catsim::core

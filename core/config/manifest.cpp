@@ -1,0 +1,298 @@
+#include "manifest.hpp"
+
+#include <catsim/msg/codec.hpp>
+#include <catsim/msg/types.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace catsim::core {
+
+const char* paramTypeName(ParamType t) {
+  switch (t) {
+    case ParamType::kBool: return "bool";
+    case ParamType::kInt: return "int";
+    case ParamType::kDouble: return "double";
+    case ParamType::kString: return "string";
+  }
+  return "?";
+}
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::kPreStep: return "pre_step";
+    case Phase::kStep: return "step";
+    case Phase::kPostStep: return "post_step";
+  }
+  return "?";
+}
+
+const ParamSpec* Manifest::param(const std::string& n) const {
+  for (auto& p : params)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
+ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
+  ParamValue v;
+  v.type = spec.type;
+  v.s = n.scalarText();
+  switch (spec.type) {
+    case ParamType::kBool: {
+      auto b = parseBool(v.s);
+      if (!b) n.fail("expected bool (true or false), got '" + v.s + "'");
+      v.b = *b;
+      break;
+    }
+    case ParamType::kInt: {
+      auto i = parseInt(v.s);
+      if (!i) n.fail("expected int, got '" + v.s + "'");
+      v.i = *i;
+      v.d = static_cast<double>(*i);
+      break;
+    }
+    case ParamType::kDouble: {
+      auto d = parseDouble(v.s);
+      if (!d) n.fail("expected double, got '" + v.s + "'");
+      v.d = *d;
+      break;
+    }
+    case ParamType::kString: break;
+  }
+  if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble) {
+    auto text = [](double x) { return msg::formatDouble(x); };
+    if ((spec.min && v.d < *spec.min) || (spec.max && v.d > *spec.max))
+      n.fail("value " + v.s + " is out of range [" + (spec.min ? text(*spec.min) : "-inf") + ", " +
+             (spec.max ? text(*spec.max) : "inf") + "]" + (spec.unit.empty() ? "" : " " + spec.unit));
+  }
+  if (!spec.choices.empty()) {
+    bool ok = false;
+    std::string all;
+    for (auto& c : spec.choices) {
+      ok |= c == v.s;
+      all += (all.empty() ? "" : ", ") + c;
+    }
+    if (!ok) n.fail("'" + v.s + "' is not one of: " + all);
+  }
+  return v;
+}
+
+static int parsePriority(const Node& n) {
+  std::string s = n.scalarText();
+  if (s == "first") return kPriorityFirst;
+  if (s == "early") return kPriorityEarly;
+  if (s == "normal") return kPriorityNormal;
+  if (s == "late") return kPriorityLate;
+  if (s == "last") return kPriorityLast;
+  auto i = parseInt(s);
+  if (!i) n.fail("expected an integer or one of first, early, normal, late, last; got '" + s + "'");
+  return static_cast<int>(*i);
+}
+
+static std::vector<TopicSpec> parseTopics(const Node& list) {
+  std::vector<TopicSpec> out;
+  if (!list.node) return out;
+  list.expectList();
+  for (size_t i = 0; i < list.node.size(); ++i) {
+    Node t = list.at(i);
+    t.expectMap({"topic", "type", "max_size", "queue", "history", "doc"});
+    TopicSpec s;
+    s.name = t["topic"].str();
+    s.type = t["type"].str();
+    s.info = msg::findType(s.type);
+    if (!s.info) t["type"].fail("unknown message type '" + s.type + "'");
+    if (t.has("max_size")) {
+      int64_t m = t["max_size"].integer();
+      if (m < s.info->size || m > (int64_t{1} << 30))
+        t["max_size"].fail("must be between the type's fixed size (" + std::to_string(s.info->size) +
+                           " bytes) and 1 GiB");
+      s.max_size = static_cast<uint32_t>(m);
+    } else if (s.info->isVariable()) {
+      t.fail("type " + s.type + " has variable arrays: declare its max_size in bytes");
+    } else {
+      s.max_size = s.info->size;
+    }
+    if (t.has("queue")) {
+      int64_t q = t["queue"].integer();
+      if (q < 1 || q > 256) t["queue"].fail("must be between 1 and 256 (iceoryx's queue capacity)");
+      s.queue = static_cast<uint32_t>(q);
+    }
+    if (t.has("history")) {
+      int64_t h = t["history"].integer();
+      if (h < 0 || h > 16) t["history"].fail("must be between 0 and 16 (iceoryx's history capacity)");
+      s.history = static_cast<uint32_t>(h);
+    }
+    if (t.has("doc")) s.doc = t["doc"].str();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+Manifest loadManifest(const fs::path& file) {
+  Node root = loadYamlFile(file.string());
+  root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "publishes",
+                  "subscribes"});
+  Manifest m;
+  m.file = file;
+  m.name = root["name"].str();
+  m.kind = root["kind"].str();
+  static const std::set<std::string> kKinds{"physics", "sensor", "injector", "controller", "recorder", "bridge"};
+  if (!kKinds.count(m.kind))
+    root["kind"].fail("unknown kind '" + m.kind + "' (physics, sensor, injector, controller, recorder, bridge)");
+  m.library = root["library"].str();
+  std::string ph = root["phase"].str();
+  if (ph == "pre_step") m.phase = Phase::kPreStep;
+  else if (ph == "step") m.phase = Phase::kStep;
+  else if (ph == "post_step") m.phase = Phase::kPostStep;
+  else root["phase"].fail("unknown phase '" + ph + "' (pre_step, step, post_step)");
+  if (root.has("priority")) m.priority = parsePriority(root["priority"]);
+  if (root.has("doc")) m.doc = root["doc"].str();
+  if (root.has("params")) {
+    Node ps = root["params"];
+    if (!ps.node.IsMap()) ps.fail("expected a map of parameter name to its declaration");
+    for (auto it = ps.node.begin(); it != ps.node.end(); ++it) {
+      std::string pname = it->first.as<std::string>();
+      Node p{it->second, ps.file, ps.join(pname)};
+      p.expectMap({"type", "default", "unit", "range", "choices", "doc"});
+      ParamSpec s;
+      s.name = pname;
+      std::string ty = p["type"].str();
+      if (ty == "bool") s.type = ParamType::kBool;
+      else if (ty == "int") s.type = ParamType::kInt;
+      else if (ty == "double") s.type = ParamType::kDouble;
+      else if (ty == "string") s.type = ParamType::kString;
+      else p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
+      if (p.has("unit")) s.unit = p["unit"].str();
+      if (p.has("doc")) s.doc = p["doc"].str();
+      if (p.has("range")) {
+        Node r = p["range"];
+        if (!r.node.IsSequence() || r.node.size() != 2) r.fail("expected [min, max]");
+        s.min = r.at(0).num();
+        s.max = r.at(1).num();
+      }
+      if (p.has("choices")) {
+        Node c = p["choices"];
+        c.expectList();
+        for (size_t i = 0; i < c.node.size(); ++i) s.choices.push_back(c.at(i).str());
+      }
+      if (p.has("default")) s.default_value = parseParamValue(s, p["default"]);
+      m.params.push_back(std::move(s));
+    }
+  }
+  if (root.has("rate_param")) {
+    m.rate_param = root["rate_param"].str();
+    const ParamSpec* rp = m.param(m.rate_param);
+    if (!rp || rp->type != ParamType::kDouble)
+      root["rate_param"].fail("names '" + m.rate_param + "', which is not a declared double parameter");
+  }
+  m.publishes = parseTopics(root["publishes"]);
+  m.subscribes = parseTopics(root["subscribes"]);
+  m.library_path = file.parent_path() / ("lib" + m.library + ".so");
+  return m;
+}
+
+std::string describeManifest(const Manifest& m) {
+  std::ostringstream o;
+  o << m.name << " (" << m.kind << " plugin, phase " << phaseName(m.phase) << ", priority " << m.priority << ")\n";
+  if (!m.doc.empty()) o << "  " << m.doc << "\n";
+  o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
+  if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
+  o << "\nparameters:\n";
+  if (m.params.empty()) o << "  (none)\n";
+  for (auto& p : m.params) {
+    o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
+    if (p.default_value) o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
+    else o << " REQUIRED";
+    if (!p.unit.empty()) o << " [" << p.unit << "]";
+    if (p.min || p.max)
+      o << " range [" << (p.min ? msg::formatDouble(*p.min) : "-inf") << ", "
+        << (p.max ? msg::formatDouble(*p.max) : "inf") << "]";
+    if (!p.choices.empty()) {
+      o << " one of {";
+      for (size_t i = 0; i < p.choices.size(); ++i) o << (i ? ", " : "") << p.choices[i];
+      o << "}";
+    }
+    o << "\n";
+    if (!p.doc.empty()) o << "      " << p.doc << "\n";
+  }
+  auto topics = [&](const char* title, const std::vector<TopicSpec>& ts) {
+    o << "\n" << title << ":\n";
+    if (ts.empty()) o << "  (none)\n";
+    for (auto& t : ts) {
+      o << "  " << t.name << " [" << t.type << "] max " << t.max_size << " B";
+      if (t.history) o << ", history " << t.history;
+      o << "\n";
+      if (!t.doc.empty()) o << "      " << t.doc << "\n";
+    }
+  };
+  topics("publishes", m.publishes);
+  topics("subscribes", m.subscribes);
+  return o.str();
+}
+
+static fs::path selfDir() {
+  std::error_code ec;
+  fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path(".") : p.parent_path();
+}
+
+std::vector<fs::path> pluginSearchPath() {
+  std::vector<fs::path> out;
+  if (const char* env = std::getenv("CATSIM_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string part;
+    while (std::getline(ss, part, ':'))
+      if (!part.empty()) out.emplace_back(part);
+  }
+  fs::path self = selfDir();
+  out.push_back(self.parent_path() / "plugins");                    // build tree: build/bin -> build/plugins
+  out.push_back(self.parent_path() / "lib" / "catsim" / "plugins");  // install: bin -> lib/catsim/plugins
+  return out;
+}
+
+std::map<std::string, fs::path> listPlugins() {
+  std::map<std::string, fs::path> out;
+  for (auto& dir : pluginSearchPath()) {
+    std::error_code ec;
+    for (auto& e : fs::directory_iterator(dir, ec)) {
+      fs::path mf = e.path() / "manifest.yaml";
+      if (fs::exists(mf, ec)) out.emplace(e.path().filename().string(), mf);
+    }
+  }
+  return out;
+}
+
+Manifest findPlugin(const std::string& name, const std::string& asked_where) {
+  fs::path file;
+  if (!name.empty() && name[0] == '/') {
+    file = fs::is_directory(name) ? fs::path(name) / "manifest.yaml" : fs::path(name);
+    if (!fs::exists(file)) throw UserError(asked_where + "no plugin manifest at " + file.string());
+  } else {
+    std::string searched;
+    for (auto& dir : pluginSearchPath()) {
+      fs::path mf = dir / name / "manifest.yaml";
+      if (fs::exists(mf)) {
+        file = mf;
+        break;
+      }
+      searched += (searched.empty() ? "" : ":") + dir.string();
+    }
+    if (file.empty()) {
+      std::string known;
+      for (auto& [n, f] : listPlugins()) known += (known.empty() ? "" : ", ") + n;
+      throw UserError(asked_where + "unknown plugin '" + name + "' (searched " + searched +
+                      "; found: " + (known.empty() ? "none" : known) + ")");
+    }
+  }
+  Manifest m = loadManifest(file);
+  if (name[0] != '/' && m.name != name)
+    throw UserError(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
+  return m;
+}
+
+}  // namespace catsim::core

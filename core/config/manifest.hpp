@@ -1,0 +1,82 @@
+// A plugin's manifest: what it is, what it takes, what it publishes.
+#pragma once
+
+#include "yaml_doc.hpp"
+
+#include <catsim/msg/core.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace catsim::core {
+
+enum class ParamType { kBool, kInt, kDouble, kString };
+const char* paramTypeName(ParamType t);
+
+/// a typed parameter value
+struct ParamValue {
+  ParamType type{ParamType::kString};
+  bool b{false};
+  int64_t i{0};
+  double d{0};
+  std::string s;  // always the text form, for every type
+};
+
+struct ParamSpec {
+  std::string name;
+  ParamType type{ParamType::kDouble};
+  std::optional<ParamValue> default_value;  // absent: required
+  std::optional<double> min, max;
+  std::vector<std::string> choices;
+  std::string unit, doc;
+};
+
+enum class Phase { kPreStep = 0, kStep = 1, kPostStep = 2 };
+const char* phaseName(Phase p);
+
+/// named priorities (lower runs first within a phase)
+inline constexpr int kPriorityFirst = -1000, kPriorityEarly = -100, kPriorityNormal = 0, kPriorityLate = 100,
+                     kPriorityLast = 1000;
+
+struct TopicSpec {
+  std::string name;  // as declared: "~/vel", "/clock"
+  std::string type;  // ROS type name
+  const msg::TypeInfo* info{nullptr};
+  uint32_t max_size{0};  // bytes of one message in its chunk
+  uint32_t queue{16};    // subscriber queue depth
+  uint32_t history{0};   // publisher history kept for late joiners
+  std::string doc;
+};
+
+struct Manifest {
+  std::string name, kind, library, doc;
+  Phase phase{Phase::kPreStep};
+  int priority{kPriorityNormal};
+  std::string rate_param;  // a parameter holding the rate in Hz, or ""
+  std::vector<ParamSpec> params;
+  std::vector<TopicSpec> publishes, subscribes;
+  std::filesystem::path file;  // manifest.yaml
+  std::filesystem::path library_path;
+
+  [[nodiscard]] const ParamSpec* param(const std::string& n) const;
+};
+
+/// reads and checks a manifest file
+Manifest loadManifest(const std::filesystem::path& file);
+/// reads a scalar as a parameter of `spec`, checking type, range and choices
+ParamValue parseParamValue(const ParamSpec& spec, const Node& n);
+/// the manifest as a user reads it (for --describe)
+std::string describeManifest(const Manifest& m);
+
+/// where plugins are searched: CATSIM_PLUGIN_PATH, then next to the running host
+std::vector<std::filesystem::path> pluginSearchPath();
+/// finds a plugin's manifest by name or absolute path; throws UserError listing the search path
+Manifest findPlugin(const std::string& name_or_path, const std::string& asked_where);
+/// every plugin on the search path (name -> manifest file), first match wins
+std::map<std::string, std::filesystem::path> listPlugins();
+
+}  // namespace catsim::core

@@ -1,0 +1,368 @@
+#include "scenario.hpp"
+
+#include <catsim/msg/types.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <set>
+
+namespace fs = std::filesystem;
+
+namespace catsim::core {
+
+/// longest channel name iceoryx holds without truncating (IdString_t capacity)
+inline constexpr size_t kMaxTopicLength = 100;
+
+std::string checkTopicName(const std::string& n) {
+  if (n.empty() || n[0] != '/') return "topic names start with '/'";
+  if (n.size() > kMaxTopicLength)
+    return "is " + std::to_string(n.size()) + " characters long; channels hold at most " +
+           std::to_string(kMaxTopicLength);
+  if (n.size() > 1 && n.back() == '/') return "ends with '/'";
+  bool seg_start = true;
+  for (size_t i = 0; i < n.size(); ++i) {
+    char c = n[i];
+    if (c == '/') {
+      if (seg_start && i != 0) return "has an empty segment ('//')";
+      seg_start = true;
+      continue;
+    }
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+    if (!ok) return std::string("has the character '") + c + "' (allowed: A-Z a-z 0-9 _ /)";
+    if (seg_start && c >= '0' && c <= '9') return "has a segment starting with a digit";
+    seg_start = false;
+  }
+  return "";
+}
+
+std::string checkRobotName(const std::string& n) {
+  if (n.empty()) return "is empty";
+  std::string r = checkTopicName("/" + n);
+  if (!r.empty()) return r;
+  if (n.find('/') != std::string::npos) return "has a '/' (a robot name is one segment)";
+  return "";
+}
+
+std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where) {
+  if (declared.rfind("~/", 0) == 0 || (declared[0] != '/')) {
+    std::string rest = declared.rfind("~/", 0) == 0 ? declared.substr(2) : declared;
+    if (robot.empty())
+      throw UserError(where + "topic '" + declared + "' is relative to the robot, but the instance has no robot:");
+    return "/" + robot + "/" + rest;
+  }
+  return declared;
+}
+
+bool parseOverride(const std::string& arg, std::map<std::string, std::string>& out) {
+  auto p = arg.find(":=");
+  if (p == std::string::npos || p == 0) return false;
+  out[arg.substr(0, p)] = arg.substr(p + 2);
+  return true;
+}
+
+namespace {
+
+struct Loader {
+  Scenario sc;
+  size_t order = 0;
+  std::set<std::string> robots_seen;
+
+  // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
+  void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args,
+                  const std::string& dir) {
+    if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir);
+    } else if (n.IsSequence()) {
+      for (size_t i = 0; i < n.size(); ++i) substitute(n[i], ctx, args, dir);
+    } else if (n.IsScalar()) {
+      std::string s = n.Scalar();
+      if (s.find("$(") == std::string::npos) return;
+      std::string out;
+      size_t i = 0;
+      while (i < s.size()) {
+        size_t a = s.find("$(", i);
+        if (a == std::string::npos) {
+          out += s.substr(i);
+          break;
+        }
+        out += s.substr(i, a - i);
+        size_t b = s.find(')', a);
+        Node here{n, ctx.file, ""};
+        if (b == std::string::npos) here.fail("unclosed '$(' in '" + s + "'");
+        std::string expr = s.substr(a + 2, b - a - 2);
+        std::string verb = expr.substr(0, expr.find(' '));
+        std::string rest = expr.size() > verb.size() ? expr.substr(verb.size() + 1) : "";
+        if (verb == "arg") {
+          auto it = args.find(rest);
+          if (it == args.end()) {
+            std::string known;
+            for (auto& [k, v] : args) known += (known.empty() ? "" : ", ") + k;
+            here.fail("$(arg " + rest + "): no such arg (declared: " + (known.empty() ? "none" : known) + ")");
+          }
+          out += it->second;
+        } else if (verb == "env" || verb == "optenv") {
+          std::string var = rest.substr(0, rest.find(' '));
+          const char* v = std::getenv(var.c_str());
+          if (v) out += v;
+          else if (verb == "optenv") out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
+          else here.fail("$(env " + var + "): environment variable is not set");
+        } else if (verb == "dirname") {
+          out += dir;
+        } else {
+          here.fail("unknown substitution $(" + verb + " ...) (known: arg, env, optenv, dirname)");
+        }
+        i = b + 1;
+      }
+      n = out;
+    }
+  }
+
+  // false when the entry has an `if:` that is false or an `unless:` that is true
+  static bool enabled(const Node& e) {
+    if (e.has("if") && !e["if"].boolean()) return false;
+    if (e.has("unless") && e["unless"].boolean()) return false;
+    return true;
+  }
+
+  void load(const std::string& file, const std::map<std::string, std::string>& given, bool root, int depth) {
+    if (depth > 16) throw UserError(file + ": include: includes nest more than 16 deep (a cycle?)");
+    Node doc = loadYamlFile(file);
+    if (doc.node.IsNull()) doc.fail("the scenario is empty");
+    doc.expectMap({"doc", "args", "step", "duration", "seed", "clock_rate", "include", "vehicles", "plugins"});
+    std::string dir = fs::absolute(fs::path(file)).parent_path().string();
+
+    // args: declared defaults, then what the includer or command line gives
+    std::map<std::string, std::string> args;
+    if (doc.has("args")) {
+      Node a = doc["args"];
+      if (!a.node.IsMap()) a.fail("expected a map of arg name to default");
+      substitute(a.node, a, {}, dir);
+      for (auto it = a.node.begin(); it != a.node.end(); ++it) {
+        std::string k = it->first.as<std::string>();
+        Node v{it->second, file, a.join(k)};
+        if (v.node.IsMap()) {
+          v.expectMap({"default", "doc"});
+          args[k] = v.has("default") ? v["default"].scalarText() : "";
+        } else {
+          args[k] = v.node.IsNull() ? "" : v.scalarText();
+        }
+      }
+    }
+    for (auto& [k, v] : given) {
+      if (!args.count(k)) {
+        std::string known;
+        for (auto& [ak, av] : args) known += (known.empty() ? "" : ", ") + ak;
+        throw UserError(file + ": args: " + (root ? "command line sets" : "include sets") + " arg '" + k +
+                        "', which the scenario does not declare (declared: " + (known.empty() ? "none" : known) + ")");
+      }
+      args[k] = v;
+    }
+    for (const char* key : {"step", "duration", "seed", "clock_rate", "include", "vehicles", "plugins"})
+      if (doc.has(key)) substitute(doc.node[key], doc, args, dir);
+    if (root) sc.args = args;
+
+    auto settable = [&](const char* key) {
+      if (!doc.has(key)) return false;
+      if (!root) doc[key].fail(std::string("only the top scenario sets ") + key);
+      return true;
+    };
+    if (settable("step")) {
+      double s = doc["step"].num();
+      if (!(s >= 1e-6 && s <= 1.0)) doc["step"].fail("physics step must be between 1e-6 and 1 s");
+      sc.step_ns = std::llround(s * 1e9);
+    }
+    if (settable("duration")) {
+      double d = doc["duration"].num();
+      if (!(d > 0 && std::isfinite(d))) doc["duration"].fail("must be a positive number of seconds");
+      sc.duration = d;
+    }
+    if (settable("seed")) {
+      int64_t s = doc["seed"].integer();
+      if (s < 0) doc["seed"].fail("must be non-negative");
+      sc.seed = static_cast<uint64_t>(s);
+    }
+    if (settable("clock_rate")) {
+      double r = doc["clock_rate"].num();
+      if (!(r >= 0 && std::isfinite(r))) doc["clock_rate"].fail("must be a rate in Hz (0: every tick)");
+      sc.clock_rate = r;
+    }
+
+    if (doc.has("include")) {
+      Node inc = doc["include"];
+      inc.expectList();
+      for (size_t i = 0; i < inc.node.size(); ++i) {
+        Node e = inc.at(i);
+        e.expectMap({"file", "args", "if", "unless"});
+        if (!enabled(e)) continue;
+        fs::path f = e["file"].str();
+        if (f.is_relative()) f = fs::path(dir) / f;
+        if (!fs::exists(f)) e["file"].fail("no such scenario file: " + f.string());
+        std::map<std::string, std::string> iargs;
+        if (e.has("args")) {
+          Node a = e["args"];
+          if (!a.node.IsMap()) a.fail("expected a map of arg name to value");
+          for (auto it = a.node.begin(); it != a.node.end(); ++it)
+            iargs[it->first.as<std::string>()] = Node{it->second, file, a.join(it->first.as<std::string>())}.scalarText();
+        }
+        try {
+          load(f.string(), iargs, false, depth + 1);
+        } catch (const UserError& err) {
+          throw UserError(std::string(err.what()) + " (included from " + file + ":" + std::to_string(e.line()) + ")");
+        }
+      }
+    }
+
+    if (doc.has("vehicles")) {
+      Node vs = doc["vehicles"];
+      vs.expectList();
+      for (size_t i = 0; i < vs.node.size(); ++i) {
+        Node v = vs.at(i);
+        if (!v.node.IsMap()) v.fail("expected a map with at least robot:");
+        if (!enabled(v)) continue;
+        if (!v.has("robot")) v.fail("a vehicle needs robot: (its unique name)");
+        std::string r = v["robot"].str();
+        std::string bad = checkRobotName(r);
+        if (!bad.empty()) v["robot"].fail("robot name '" + r + "' " + bad);
+        std::string origin = file + ":" + std::to_string(v.line());
+        for (auto& prev : sc.vehicles)
+          if (prev.robot == r) v["robot"].fail("duplicate robot name '" + r + "' (first used at " + prev.origin + ")");
+        sc.vehicles.push_back({r, v, origin});
+      }
+    }
+
+    if (doc.has("plugins")) {
+      Node ps = doc["plugins"];
+      ps.expectList();
+      for (size_t i = 0; i < ps.node.size(); ++i) {
+        Node e = ps.at(i);
+        e.expectMap({"plugin", "name", "robot", "priority", "params", "remap", "if", "unless"});
+        if (!enabled(e)) continue;
+        instance(e, file);
+      }
+    }
+  }
+
+  void instance(const Node& e, const std::string& file) {
+    std::string origin = file + ":" + std::to_string(e.line());
+    std::string pname = e["plugin"].str();
+    InstanceSpec inst;
+    inst.origin = origin;
+    inst.order = order++;
+    inst.manifest = findPlugin(pname, where(file, e["plugin"].line(), e["plugin"].column(), e["plugin"].path, ""));
+    const Manifest& m = inst.manifest;
+    if (e.has("robot")) {
+      inst.robot = e["robot"].str();
+      std::string bad = checkRobotName(inst.robot);
+      if (!bad.empty()) e["robot"].fail("robot name '" + inst.robot + "' " + bad);
+    }
+    // a scenario may reorder an instance within its phase (lower runs first)
+    if (e.has("priority")) {
+      auto pr = parseInt(e["priority"].scalarText());
+      if (!pr) e["priority"].fail("expected an integer priority, got '" + e["priority"].scalarText() + "'");
+      inst.manifest.priority = static_cast<int>(*pr);
+    }
+    inst.name = e.has("name") ? e["name"].str() : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
+    for (auto& other : sc.instances)
+      if (other.name == inst.name)
+        e.fail("two plugin instances are named '" + inst.name + "' (the other at " + other.origin +
+               "); give one a name:");
+
+    // parameters: every given one declared and valid, every required one given
+    Node given = e["params"];
+    if (given.node && !given.node.IsNull() && !given.node.IsMap()) given.fail("expected a map of parameters");
+    if (given.node && given.node.IsMap()) {
+      for (auto it = given.node.begin(); it != given.node.end(); ++it) {
+        std::string k = it->first.as<std::string>();
+        Node v{it->second, file, given.join(k)};
+        const ParamSpec* spec = m.param(k);
+        if (!spec) {
+          std::string known;
+          for (auto& p : m.params) known += (known.empty() ? "" : ", ") + p.name;
+          v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + (known.empty() ? "none" : known) + ")");
+        }
+        inst.params[k] = parseParamValue(*spec, v);
+      }
+    }
+    for (auto& p : m.params) {
+      if (inst.params.count(p.name)) continue;
+      if (!p.default_value)
+        e.fail("plugin " + m.name + " requires parameter '" + p.name + "' (" + paramTypeName(p.type) +
+               (p.unit.empty() ? "" : ", " + p.unit) + ")");
+      inst.params[p.name] = *p.default_value;
+    }
+    if (!m.rate_param.empty()) {
+      double hz = inst.params[m.rate_param].d;
+      if (!(hz > 0) || !std::isfinite(hz)) given.fail(m.rate_param + " must be a positive rate in Hz");
+      inst.rate = Rate{std::llround(hz * 1e6), 1000000};
+      if (inst.rate.num == 0) given.fail(m.rate_param + " is below 1e-6 Hz");
+    }
+
+    // topics: expand ~, apply remaps, check names
+    std::map<std::string, std::string> remap;
+    if (e.has("remap")) {
+      Node r = e["remap"];
+      if (!r.node.IsMap()) r.fail("expected a map of declared topic to new name");
+      for (auto it = r.node.begin(); it != r.node.end(); ++it) {
+        std::string from = it->first.as<std::string>();
+        Node to{it->second, file, r.join(from)};
+        bool known = false;
+        for (auto* list : {&m.publishes, &m.subscribes})
+          for (auto& t : *list) known |= t.name == from;
+        if (!known) to.fail("plugin " + m.name + " declares no topic '" + from + "'");
+        remap[from] = to.str();
+      }
+    }
+    auto resolveAll = [&](const std::vector<TopicSpec>& specs, std::vector<ResolvedTopic>& out) {
+      for (auto& t : specs) {
+        std::string declared = remap.count(t.name) ? remap[t.name] : t.name;
+        std::string name = resolveTopic(declared, sc.instances.back().robot, origin + ": " + e.path + ": ");
+        std::string bad = checkTopicName(name);
+        if (!bad.empty()) {
+          Node at = remap.count(t.name) ? e["remap"][t.name] : e;
+          at.fail("topic '" + name + "' " + bad);
+        }
+        out.push_back({t.name, name, &t});
+      }
+    };
+    sc.instances.push_back(std::move(inst));
+    InstanceSpec& placed = sc.instances.back();
+    resolveAll(placed.manifest.publishes, placed.publishes);
+    resolveAll(placed.manifest.subscribes, placed.subscribes);
+  }
+};
+
+// every topic has one type across all instances and the host's own channels
+void checkTopicTypes(const Scenario& sc) {
+  struct Seen {
+    std::string type, who;
+  };
+  std::map<std::string, Seen> seen{{"/clock", {"rosgraph_msgs/Clock", "the host"}},
+                                   {"/catsim/graph", {"std_msgs/String", "the host"}}};
+  for (auto& inst : sc.instances) {
+    for (auto& t : inst.publishes)
+      if (t.name == "/clock" || t.name == "/catsim/graph")
+        throw UserError(inst.origin + ": plugins: " + inst.name + " publishes " + t.name +
+                        ", which the host publishes itself");
+    for (auto* list : {&inst.publishes, &inst.subscribes})
+      for (auto& t : *list) {
+        auto [it, fresh] = seen.emplace(t.name, Seen{t.spec->type, inst.name + " (" + inst.origin + ")"});
+        if (!fresh && it->second.type != t.spec->type)
+          throw UserError(inst.origin + ": plugins: topic " + t.name + " is " + t.spec->type + " for " + inst.name +
+                          " but " + it->second.type + " for " + it->second.who);
+      }
+  }
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
+  Loader l;
+  l.sc.file = file;
+  l.load(file, opt.overrides, true, 0);
+  checkTopicTypes(l.sc);
+  return std::move(l.sc);
+}
+
+}  // namespace catsim::core

@@ -1,0 +1,74 @@
+// Scenarios: the launch files of catsim. Resolution (args, includes, if:) and
+// validation against every manifest happen here, before any library loads.
+#pragma once
+
+#include "manifest.hpp"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace catsim::core {
+
+/// a topic of one instance after `~` expansion and remapping
+struct ResolvedTopic {
+  std::string declared;  // as the manifest wrote it
+  std::string name;      // the channel name
+  const TopicSpec* spec{nullptr};
+};
+
+/// a rate as an exact fraction num/den Hz (den a power of ten)
+struct Rate {
+  int64_t num{0};
+  int64_t den{1};
+  [[nodiscard]] bool everyTick() const { return num == 0; }
+};
+
+struct InstanceSpec {
+  std::string name;
+  Manifest manifest;
+  std::string robot;
+  std::map<std::string, ParamValue> params;  // every declared parameter
+  std::vector<ResolvedTopic> publishes, subscribes;
+  Rate rate;
+  std::string origin;  // "file:line" of its scenario entry
+  size_t order{0};     // position in the scenario
+};
+
+struct VehicleSpec {
+  std::string robot;
+  Node node;  // every spawn field, for the physics plugin
+  std::string origin;
+};
+
+struct Scenario {
+  std::string file;
+  int64_t step_ns{1000000};
+  double clock_rate{0};  // Hz of /clock; 0: every tick
+  uint64_t seed{0};
+  std::optional<double> duration;  // s
+  std::vector<InstanceSpec> instances;
+  std::vector<VehicleSpec> vehicles;
+  std::map<std::string, std::string> args;  // the root's resolved args
+};
+
+struct ScenarioOptions {
+  std::map<std::string, std::string> overrides;  // name:=value from the command line
+};
+
+/// loads, resolves and validates a scenario: UserError (file:line:col) on any problem
+Scenario loadScenario(const std::string& file, const ScenarioOptions& opt);
+
+/// parses "ns:=value" arguments; returns false when `arg` is not of that form
+bool parseOverride(const std::string& arg, std::map<std::string, std::string>& out);
+
+/// checks a ROS-style topic name ("/a/b_c"); returns "" or the reason it is refused
+std::string checkTopicName(const std::string& name);
+/// checks a robot name (one ROS name segment); "" or the reason
+std::string checkRobotName(const std::string& name);
+/// "~/x" -> "/<robot>/x"; throws UserError (with `where`) when it cannot
+std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where);
+
+}  // namespace catsim::core

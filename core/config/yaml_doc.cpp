@@ -1,0 +1,112 @@
+#include "yaml_doc.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace catsim::core {
+
+std::string where(const std::string& file, int line, int col, const std::string& field, const std::string& msg) {
+  std::string s = file;
+  if (line > 0) s += ":" + std::to_string(line);
+  if (line > 0 && col > 0) s += ":" + std::to_string(col);
+  if (!s.empty()) s += ": ";
+  if (!field.empty()) s += field + ": ";
+  return s + msg;
+}
+
+void Node::fail(const std::string& msg) const {
+  // a missing node has no mark of its own: yaml-cpp reports -1
+  int l = node.IsDefined() ? line() : 0, c = node.IsDefined() ? column() : 0;
+  throw UserError(where(file, l, c, path, msg));
+}
+
+void Node::expectMap(const std::set<std::string>& allowed) const {
+  if (!node.IsMap()) fail("expected a map");
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    std::string k = it->first.as<std::string>();
+    if (!allowed.count(k)) {
+      std::string known;
+      for (auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      Node{it->first, file, join(k)}.fail("unknown key '" + k + "' (known: " + known + ")");
+    }
+  }
+}
+
+void Node::expectList() const {
+  if (!node.IsSequence()) fail("expected a list");
+}
+
+std::string Node::scalarText() const {
+  if (!node.IsDefined() || node.IsNull()) fail("missing value");
+  if (!node.IsScalar()) fail("expected a single value, got a " + std::string(node.IsMap() ? "map" : "list"));
+  return node.Scalar();
+}
+
+std::string Node::str() const { return scalarText(); }
+
+double Node::num() const {
+  auto v = parseDouble(scalarText());
+  if (!v) fail("expected a number, got '" + node.Scalar() + "'");
+  return *v;
+}
+
+int64_t Node::integer() const {
+  auto v = parseInt(scalarText());
+  if (!v) fail("expected an integer, got '" + node.Scalar() + "'");
+  return *v;
+}
+
+bool Node::boolean() const {
+  auto v = parseBool(scalarText());
+  if (!v) fail("expected true or false, got '" + node.Scalar() + "'");
+  return *v;
+}
+
+static Node parse(const std::string& text, const std::string& origin) {
+  try {
+    return Node{YAML::Load(text), origin, ""};
+  } catch (const YAML::ParserException& e) {
+    throw UserError(where(origin, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg));
+  }
+}
+
+Node loadYamlFile(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw UserError(file + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), file);
+}
+
+Node loadYamlText(const std::string& text, const std::string& origin) { return parse(text, origin); }
+
+std::optional<bool> parseBool(const std::string& s) {
+  if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on" || s == "1") return true;
+  if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off" || s == "0") return false;
+  return std::nullopt;
+}
+
+std::optional<double> parseDouble(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  if (s == ".inf" || s == "inf") return HUGE_VAL;
+  if (s == "-.inf" || s == "-inf") return -HUGE_VAL;
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno == ERANGE || std::isnan(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<int64_t> parseInt(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  long long v = std::strtoll(s.c_str(), &end, 10);
+  if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
+  return v;
+}
+
+}  // namespace catsim::core

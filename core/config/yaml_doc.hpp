@@ -1,0 +1,50 @@
+// YAML access that remembers where every value came from.
+#pragma once
+
+#include "error.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+
+namespace catsim::core {
+
+/// A YAML node plus the file and field path it was read from, so any error
+/// about it names file:line:col and the field.
+struct Node {
+  YAML::Node node;
+  std::string file;
+  std::string path;  // e.g. "plugins[2].params.constVel"
+
+  [[nodiscard]] bool has(const std::string& key) const { return node.IsMap() && node[key]; }
+  [[nodiscard]] Node operator[](const std::string& key) const { return {node[key], file, join(key)}; }
+  [[nodiscard]] Node at(size_t i) const { return {node[i], file, path + "[" + std::to_string(i) + "]"}; }
+  [[nodiscard]] std::string join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
+
+  [[noreturn]] void fail(const std::string& msg) const;
+  /// fails unless the node is a map whose keys are all in `allowed`
+  void expectMap(const std::set<std::string>& allowed) const;
+  void expectList() const;
+  [[nodiscard]] std::string str() const;
+  [[nodiscard]] double num() const;
+  [[nodiscard]] int64_t integer() const;
+  [[nodiscard]] bool boolean() const;
+  [[nodiscard]] std::string scalarText() const;  // raw text of a scalar, no type check
+  [[nodiscard]] int line() const { return node.Mark().line + 1; }
+  [[nodiscard]] int column() const { return node.Mark().column + 1; }
+};
+
+/// parses `file`; a syntax error becomes a UserError naming file:line:col
+Node loadYamlFile(const std::string& file);
+/// parses text (for tools and tests); `origin` names it in errors
+Node loadYamlText(const std::string& text, const std::string& origin);
+
+/// parses text as a bool the way YAML 1.1 users expect (true/false/yes/no/on/off/1/0)
+std::optional<bool> parseBool(const std::string& s);
+std::optional<double> parseDouble(const std::string& s);
+std::optional<int64_t> parseInt(const std::string& s);
+
+}  // namespace catsim::core

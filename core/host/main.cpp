@@ -1,0 +1,137 @@
+// catsim-host: runs a scenario.
+#include "host.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <unistd.h>
+
+using namespace catsim::core;
+
+namespace {
+
+const char* kUsage =
+    "usage: catsim-host SCENARIO [name:=value ...] [options]\n"
+    "       catsim-host --describe PLUGIN | --plugins | --help\n"
+    "\n"
+    "Runs a scenario: loads its plugins, connects them through shared-memory\n"
+    "channels and steps them in lock step on simulation time.\n"
+    "\n"
+    "options:\n"
+    "  name:=value        set a scenario arg (like roslaunch)\n"
+    "  --duration S       simulated seconds to run (default: the scenario's, else until Ctrl-C)\n"
+    "  --rtf max|X        pace: as fast as possible, or X times real time\n"
+    "                     (default: max with a duration, 1 without)\n"
+    "  --seed N           seed for every plugin's random numbers (default: the scenario's, else 0)\n"
+    "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
+    "  --quiet            no progress line, no plugin info messages\n"
+    "  --roudi embedded|external\n"
+    "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
+    "  --describe PLUGIN  print a plugin's manifest: parameters, topics\n"
+    "  --plugins          list the plugins on the search path\n"
+    "\n"
+    "plugins are searched in $CATSIM_PLUGIN_PATH (':'-separated), then next to this program\n";
+
+void onSignal(int sig) {
+  if (Host::stop_signal.exchange(sig) != 0) {
+    // a second signal: the user insists
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
+
+int usageError(const std::string& msg) {
+  std::fprintf(stderr, "catsim-host: %s\n(see catsim-host --help)\n", msg.c_str());
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  HostOptions opt;
+  std::string scenario_file;
+  ScenarioOptions sopt;
+  bool rtf_given = false;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      std::string a = argv[i];
+      auto value = [&](const char* what) -> std::string {
+        if (i + 1 >= argc) throw UserError(a + " needs " + what);
+        return argv[++i];
+      };
+      if (a == "--help" || a == "-h") {
+        std::fputs(kUsage, stdout);
+        return 0;
+      } else if (a == "--describe") {
+        std::string name = value("a plugin name");
+        std::fputs(describeManifest(findPlugin(name, "--describe: ")).c_str(), stdout);
+        return 0;
+      } else if (a == "--plugins") {
+        for (auto& [name, file] : listPlugins()) std::printf("%-24s %s\n", name.c_str(), file.string().c_str());
+        return 0;
+      } else if (a == "--duration") {
+        auto d = parseDouble(value("seconds"));
+        if (!d || !(*d > 0)) throw UserError("--duration needs a positive number of seconds");
+        opt.duration = *d;
+      } else if (a == "--rtf") {
+        std::string v = value("max or a factor");
+        rtf_given = true;
+        if (v != "max") {
+          auto r = parseDouble(v);
+          if (!r || !(*r > 0)) throw UserError("--rtf needs 'max' or a positive factor, got '" + v + "'");
+          opt.rtf = *r;
+        }
+      } else if (a == "--seed") {
+        auto s = parseInt(value("an integer"));
+        if (!s || *s < 0) throw UserError("--seed needs a non-negative integer");
+        opt.seed = static_cast<uint64_t>(*s);
+      } else if (a == "--stats") {
+        opt.stats = true;
+      } else if (a == "--quiet" || a == "-q") {
+        opt.quiet = true;
+      } else if (a == "--roudi") {
+        std::string v = value("embedded or external");
+        if (v != "embedded" && v != "external") throw UserError("--roudi takes embedded or external, got '" + v + "'");
+        opt.external_broker = v == "external";
+      } else if (a.rfind("--", 0) == 0) {
+        return usageError("unknown option " + a);
+      } else if (parseOverride(a, sopt.overrides)) {
+      } else if (scenario_file.empty()) {
+        scenario_file = a;
+      } else {
+        return usageError("unexpected argument '" + a + "' (args are name:=value)");
+      }
+    }
+  } catch (const UserError& e) {
+    return usageError(e.what());
+  }
+  if (scenario_file.empty()) return usageError("no scenario given");
+
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  try {
+    Scenario sc = loadScenario(scenario_file, sopt);
+    if (opt.duration) sc.duration = opt.duration;
+    if (!rtf_given && !sc.duration) opt.rtf = 1.0;  // an open-ended run tracks the wall clock
+    opt.progress = !opt.quiet && sc.duration && ::isatty(STDERR_FILENO);
+    Host host(std::move(sc), opt);
+    host.setup();
+    StopReason why = host.run();
+    if (opt.stats) std::fputs(host.statsReport().c_str(), stdout);
+    host.shutdown();
+    std::fflush(stdout);
+    if (why == StopReason::kPluginError || !host.failure().empty()) {
+      std::fprintf(stderr, "catsim-host: error: %s\n", host.failure().c_str());
+      return 1;
+    }
+    return 0;
+  } catch (const UserError& e) {
+    std::fprintf(stderr, "catsim-host: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "catsim-host: error: %s\n", e.what());
+    return 1;
+  }
+}

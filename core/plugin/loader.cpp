@@ -1,0 +1,66 @@
+#include "loader.hpp"
+
+#include <boost/dll/shared_library.hpp>
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <map>
+
+namespace catsim::core {
+
+struct LoadedPlugin::Library {
+  boost::dll::shared_library lib;
+};
+
+static std::string version(uint32_t v) { return std::to_string(v >> 16) + "." + std::to_string(v & 0xffff); }
+
+LoadedPlugin loadPlugin(const Manifest& m) {
+  const std::string where = m.file.string() + ": library: ";
+  const std::string path = m.library_path.string();
+  if (!std::filesystem::exists(m.library_path))
+    throw UserError(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
+  // one mapping per library file, shared by all instances
+  static std::map<std::string, std::weak_ptr<LoadedPlugin::Library>> cache;
+  std::shared_ptr<LoadedPlugin::Library> lib = cache[path].lock();
+  if (!lib) {
+    lib = std::make_shared<LoadedPlugin::Library>();
+    boost::system::error_code ec;
+    lib->lib.load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
+    if (ec) {
+      const char* detail = ::dlerror();
+      throw UserError(where + "plugin " + m.name + ": cannot load " + path + ": " +
+                      (detail ? std::string(detail) : ec.message()));
+    }
+    cache[path] = lib;
+  }
+  if (!lib->lib.has(CATSIM_PLUGIN_ENTRY_SYMBOL))
+    throw UserError(where + "plugin " + m.name + ": " + path + " does not export " + CATSIM_PLUGIN_ENTRY_SYMBOL +
+                    " (register the class with CATSIM_PLUGIN)");
+  auto& entry = lib->lib.get<const catsim_plugin_api_t*()>(CATSIM_PLUGIN_ENTRY_SYMBOL);
+  const catsim_plugin_api_t* api = entry();
+  if (!api) throw UserError(where + "plugin " + m.name + ": " + CATSIM_PLUGIN_ENTRY_SYMBOL + " returned no table");
+  if ((api->api_version >> 16) != CATSIM_API_VERSION_MAJOR)
+    throw UserError(where + "plugin " + m.name + " was built for catsim plugin API " + version(api->api_version) +
+                    " but this host speaks " + version(CATSIM_API_VERSION) + "; rebuild the plugin against this SDK");
+  if (api->struct_size < offsetof(catsim_plugin_api_t, destroy) + sizeof(api->destroy))
+    throw UserError(where + "plugin " + m.name + ": entry table is too small (" + std::to_string(api->struct_size) +
+                    " bytes); rebuild the plugin");
+  // report every missing piece at once
+  std::string missing;
+  auto need = [&](bool ok, const char* what) {
+    if (!ok) missing += (missing.empty() ? "" : ", ") + std::string(what);
+  };
+  need(api->create && api->destroy && api->configure && api->reset && api->shutdown, "lifecycle functions");
+  uint32_t phase_bit = m.phase == Phase::kPreStep ? CATSIM_HOOK_PRE_STEP
+                       : m.phase == Phase::kStep  ? CATSIM_HOOK_STEP
+                                                  : CATSIM_HOOK_POST_STEP;
+  catsim_step_fn fn = m.phase == Phase::kPreStep ? api->pre_step : m.phase == Phase::kStep ? api->step : api->post_step;
+  need((api->hooks & phase_bit) && fn, m.phase == Phase::kPreStep ? "preStep" : m.phase == Phase::kStep ? "step" : "postStep");
+  if (!missing.empty())
+    throw UserError(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") +
+                    ") lacks " + missing + ", which its manifest's phase " + phaseName(m.phase) + " needs");
+  return LoadedPlugin{lib, api};
+}
+
+}  // namespace catsim::core

@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME stepvel SOURCES src/stepvel.cpp)

@@ -1,0 +1,105 @@
+/* catsim plugin ABI: the only contract between the host and a plugin library.
+ *
+ * A plugin exports one C symbol, `catsim_plugin_entry`, returning a table that
+ * starts with struct_size and api_version. The host refuses a different major
+ * version and ignores fields beyond struct_size, so fields are only ever
+ * appended. The host hands each plugin instance a catsim_host_api_t with the
+ * same rule. Every call returns 0 on success; on failure a plugin writes a
+ * one-line reason into `err` (at most errlen bytes including the NUL).
+ * C++ authors never touch this: see catsim/plugin.hpp. */
+#ifndef CATSIM_ABI_H
+#define CATSIM_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define CATSIM_API_VERSION_MAJOR 1
+#define CATSIM_API_VERSION_MINOR 0
+#define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
+#define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
+
+/* what a hook receives each time it runs */
+typedef struct catsim_step_info_t {
+  int64_t sim_time_ns; /* simulation time reached after this tick */
+  int64_t dt_ns;       /* simulation time since this instance last ran */
+  uint64_t iteration;  /* host tick counter, 1 for the first tick */
+  uint8_t paused;      /* non-zero while the simulation is paused */
+} catsim_step_info_t;
+
+/* what travels with every received message */
+typedef struct catsim_msg_info_t {
+  int64_t sim_time_ns; /* simulation time at which it was published */
+  uint64_t seq;        /* per-publisher sequence number, from 0 */
+  uint32_t size;       /* bytes of the chunk that are in use */
+} catsim_msg_info_t;
+
+typedef enum catsim_param_type_t {
+  CATSIM_PARAM_BOOL = 0,   /* out: uint8_t */
+  CATSIM_PARAM_INT = 1,    /* out: int64_t */
+  CATSIM_PARAM_DOUBLE = 2, /* out: double */
+  CATSIM_PARAM_STRING = 3  /* out: const char* (host-owned, valid for the instance's life) */
+} catsim_param_type_t;
+
+typedef enum catsim_log_level_t { CATSIM_LOG_DEBUG = 0, CATSIM_LOG_INFO = 1, CATSIM_LOG_WARN = 2, CATSIM_LOG_ERROR = 3 } catsim_log_level_t;
+
+/* services the host offers a plugin instance; `ctx` identifies the instance */
+typedef struct catsim_host_api_t {
+  uint32_t struct_size;
+  uint32_t api_version;
+  void (*log)(void* ctx, int level, const char* text);
+  /* 0: found and of that type; 1: not declared; 2: declared with another type */
+  int (*param)(void* ctx, const char* name, int type, void* out);
+  const char* (*robot)(void* ctx);         /* "" when the instance has no robot */
+  const char* (*instance_name)(void* ctx);
+  uint64_t (*seed)(void* ctx);             /* per instance, derived from the run's seed */
+  /* channels: NULL with a reason in err when refused (undeclared topic, type mismatch) */
+  void* (*advertise)(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t errlen);
+  void* (*subscribe)(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t errlen);
+  void* (*loan)(void* pub, size_t size, char* err, size_t errlen);
+  int (*publish)(void* pub, void* payload, size_t used);
+  void (*discard)(void* pub, void* payload);
+  /* 1: a message was taken; 0: none waiting */
+  int (*take)(void* sub, const void** payload, catsim_msg_info_t* info);
+  void (*release)(void* sub, const void* payload);
+  void (*request_stop)(void* ctx, const char* reason);
+  /* the resolved name of a topic as the instance wrote it ("~/vel" -> "/ego/vel") */
+  const char* (*resolve)(void* ctx, const char* topic);
+} catsim_host_api_t;
+
+enum {
+  CATSIM_HOOK_CONFIGURE = 1u << 0,
+  CATSIM_HOOK_PRE_STEP = 1u << 1,
+  CATSIM_HOOK_STEP = 1u << 2,
+  CATSIM_HOOK_POST_STEP = 1u << 3,
+  CATSIM_HOOK_RESET = 1u << 4,
+  CATSIM_HOOK_SHUTDOWN = 1u << 5
+};
+
+typedef int (*catsim_step_fn)(void* self, const catsim_step_info_t* info, char* err, size_t errlen);
+
+/* what a plugin library exports */
+typedef struct catsim_plugin_api_t {
+  uint32_t struct_size;
+  uint32_t api_version;
+  const char* class_name; /* the C++ class registered, for messages */
+  uint32_t hooks;         /* CATSIM_HOOK_* bits the plugin implements */
+  void* (*create)(const catsim_host_api_t* host, void* ctx, char* err, size_t errlen);
+  int (*configure)(void* self, char* err, size_t errlen);
+  catsim_step_fn pre_step;
+  catsim_step_fn step;
+  catsim_step_fn post_step;
+  int (*reset)(void* self, char* err, size_t errlen);
+  int (*shutdown)(void* self, char* err, size_t errlen);
+  void (*destroy)(void* self);
+} catsim_plugin_api_t;
+
+typedef const catsim_plugin_api_t* (*catsim_plugin_entry_fn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

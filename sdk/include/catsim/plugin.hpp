@@ -1,0 +1,79 @@
+// The one header a plugin author includes.
+//
+//   #include <catsim/plugin.hpp>
+//   class Hello {
+//    public:
+//     void configure(catsim::sdk::Context& ctx) { pub_ = ctx.advertise<catsim::msg::std_msgs::Float64>("~/hello"); }
+//     void preStep(const catsim::sdk::StepInfo& info) { pub_.publish({info.simTime()}); }
+//    private:
+//     catsim::sdk::Publisher<catsim::msg::std_msgs::Float64> pub_;
+//   };
+//   CATSIM_PLUGIN(Hello)
+//
+// Hooks are optional member functions, detected at compile time:
+//   configure(Context&), preStep(const StepInfo&), step(const StepInfo&),
+//   postStep(const StepInfo&), reset(), shutdown().
+// The manifest names the phase the instance runs in; the host refuses a
+// manifest whose phase the class does not implement.
+#pragma once
+
+#include <catsim/abi.h>
+#include <catsim/channel.hpp>
+#include <catsim/error.hpp>
+#include <catsim/msg/types.hpp>
+#include <catsim/params.hpp>
+#include <catsim/register.hpp>
+#include <catsim/step_info.hpp>
+
+#include <string>
+
+namespace catsim::sdk {
+
+/// What an instance can ask of the host: its parameters, robot, channels, log.
+class Context {
+ public:
+  Context(const catsim_host_api_t* host, void* ctx) : host_(host), ctx_(ctx), params_(host, ctx) {}
+
+  /// parameters, validated against the manifest
+  [[nodiscard]] const Params& params() const { return params_; }
+  /// the robot (namespace) this instance serves; "" when it has none
+  [[nodiscard]] std::string robot() const { return host_->robot(ctx_); }
+  /// the instance name from the scenario
+  [[nodiscard]] std::string name() const { return host_->instance_name(ctx_); }
+  /// a seed for this instance's random numbers (derived from the run's --seed)
+  [[nodiscard]] uint64_t seed() const { return host_->seed(ctx_); }
+  /// the full name of a topic ("~/vel" -> "/ego/vel", after remapping)
+  [[nodiscard]] std::string resolve(const std::string& topic) const { return host_->resolve(ctx_, topic.c_str()); }
+
+  /// a publisher on a topic the manifest declares under `publishes`
+  template <msg::Message T>
+  Publisher<T> advertise(const std::string& topic) {
+    char err[512] = {0};
+    const auto& ti = msg::Traits<T>::info();
+    void* h = host_->advertise(ctx_, topic.c_str(), ti.name, ti.md5, err, sizeof err);
+    if (!h) throw Error(err);
+    return Publisher<T>(host_, h);
+  }
+  /// a subscriber on a topic the manifest declares under `subscribes`
+  template <msg::Message T>
+  Subscriber<T> subscribe(const std::string& topic) {
+    char err[512] = {0};
+    const auto& ti = msg::Traits<T>::info();
+    void* h = host_->subscribe(ctx_, topic.c_str(), ti.name, ti.md5, err, sizeof err);
+    if (!h) throw Error(err);
+    return Subscriber<T>(host_, h);
+  }
+
+  void logInfo(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_INFO, s.c_str()); }
+  void logWarn(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_WARN, s.c_str()); }
+  void logError(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_ERROR, s.c_str()); }
+  /// asks the host to end the run cleanly after this tick
+  void requestStop(const std::string& reason) const { host_->request_stop(ctx_, reason.c_str()); }
+
+ private:
+  const catsim_host_api_t* host_;
+  void* ctx_;
+  Params params_;
+};
+
+}  // namespace catsim::sdk
