@@ -128,23 +128,31 @@ class StdoutMute {
   explicit StdoutMute(bool on) {
     if (!on) return;
     std::fflush(stdout);
-    saved_ = ::dup(STDOUT_FILENO);
+    std::fflush(stderr);
     int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (saved_ >= 0 && null >= 0) ::dup2(null, STDOUT_FILENO);
-    if (null >= 0) ::close(null);
+    if (null < 0) return;
+    for (int i = 0; i < 2; ++i) {
+      saved_[i] = ::dup(i + 1);
+      if (saved_[i] >= 0) ::dup2(null, i + 1);
+    }
+    ::close(null);
   }
   ~StdoutMute() {
-    if (saved_ < 0) return;
-    std::fflush(stdout);
     std::cout.flush();
-    ::dup2(saved_, STDOUT_FILENO);
-    ::close(saved_);
+    std::cerr.flush();
+    std::fflush(stdout);
+    std::fflush(stderr);
+    for (int i = 0; i < 2; ++i)
+      if (saved_[i] >= 0) {
+        ::dup2(saved_[i], i + 1);
+        ::close(saved_[i]);
+      }
   }
   StdoutMute(const StdoutMute&) = delete;
   StdoutMute& operator=(const StdoutMute&) = delete;
 
  private:
-  int saved_{-1};
+  int saved_[2]{-1, -1};
 };
 }  // namespace
 
@@ -169,8 +177,8 @@ std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runt
   config.m_sharedMemorySegments.push_back({group, group, mempools});
   auto impl = std::make_unique<Impl>();
   impl->embedded = true;
-  // the broker prints its start-up chatter on stdout; the host's stdout is for
-  // results, so it is muted until the broker has registered this process
+  // the broker prints its start-up chatter on stdout and stderr; it is muted
+  // until the broker has registered this process (CATSIM_IOX_LOG=info shows it)
   StdoutMute mute(std::getenv("CATSIM_IOX_LOG") == nullptr);
   impl->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
   impl->roudi = std::make_unique<iox::roudi::RouDi>(

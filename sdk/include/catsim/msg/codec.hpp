@@ -209,6 +209,46 @@ inline bool decodeStruct(const TypeInfo& t, Reader& r, char* dst, Arena& a) {
 }
 }  // namespace detail
 
+namespace detail {
+inline bool validStruct(const TypeInfo& t, const char* base, const char* begin, const char* end, int depth);
+inline bool validValue(const Field& f, const char* p, const char* begin, const char* end, int depth) {
+  if (f.kind == Kind::kStruct) return validStruct(*f.nested(), p, begin, end, depth + 1);
+  if (f.kind == Kind::kVarString) {
+    auto* v = reinterpret_cast<const VarString*>(p);
+    if (v->size_ == 0) return true;
+    const char* e = p + v->offset_;
+    return e >= begin && e <= end && static_cast<size_t>(end - e) >= v->size_;
+  }
+  return true;
+}
+inline bool validStruct(const TypeInfo& t, const char* base, const char* begin, const char* end, int depth) {
+  if (depth > 16 || base < begin || static_cast<size_t>(end - base) < t.size) return false;
+  for (const Field& f : t.fields) {
+    const char* p = base + f.offset;
+    uint32_t n = f.fixed_count ? f.fixed_count : 1;
+    const char* e = p;
+    if (f.var_array) {
+      auto* arr = reinterpret_cast<const Array<char>*>(p);
+      n = arr->size();
+      if (n == 0) continue;
+      e = p + arr->offset_;
+      if (e < begin || e > end || static_cast<size_t>(end - e) / f.elem_size < n) return false;
+    }
+    if (f.kind == Kind::kStruct || f.kind == Kind::kVarString)
+      for (uint32_t i = 0; i < n; ++i)
+        if (!validValue(f, e + size_t{i} * f.elem_size, begin, end, depth)) return false;
+  }
+  return true;
+}
+}  // namespace detail
+
+/// true when every array of a received chunk of `size` bytes lies inside it
+/// (check this before decoding a chunk from a publisher you do not trust)
+inline bool validateLayout(const TypeInfo& t, const void* msg, size_t size) {
+  const char* b = static_cast<const char*>(msg);
+  return detail::validStruct(t, b, b, b + size, 0);
+}
+
 /// appends the ROS 1 serialisation of `msg` to `out`
 inline void serialize(const TypeInfo& t, const void* msg, std::string& out) {
   detail::serializeStruct(t, static_cast<const char*>(msg), out);
