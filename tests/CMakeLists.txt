@@ -1,1 +1,48 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
 add_subdirectory(plugins)
+
+add_library(catsim_test_main OBJECT support/catch_main.cpp)
+target_link_libraries(catsim_test_main PUBLIC Catch2::Catch2)
+
+set(test_defs
+  CATSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  CATSIM_TEST_PLUGIN_DIR="${CATSIM_TEST_PLUGIN_DIR}"
+  CATSIM_PLUGIN_DIR="${CATSIM_PLUGIN_BUILD_DIR}"
+  CATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# unit tests: no broker, run in parallel
+add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_codec.cpp)
+target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core)
+target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})
+add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe)
+catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
+
+# everything that runs a broker shares one lock: iceoryx allows one per machine
+add_executable(catsim_integration_tests integration/test_host.cpp integration/test_bad_input.cpp
+                                        tools/test_catsim_topic.cpp)
+target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main)
+target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
+target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
+add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim_stepvel)
+catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
+
+add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp)
+target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing)
+add_dependencies(catsim_plugin_tests catsim_stepvel)
+catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 120)
+
+# the message types against Debian's ROS 1 message packages
+add_executable(catsim_msg_samples sdk/msg_samples.cpp)
+target_link_libraries(catsim_msg_samples PRIVATE catsim::sdk)
+add_test(NAME "sdk: message types match ROS 1 (python3-*-msgs)"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_ros_msgs.py $<TARGET_FILE:catsim_msg_samples>)
+
+# install, build the SDK example out of tree, run it in the installed host
+add_test(NAME "sdk: example plugin builds out of tree and runs in the installed host"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties("sdk: example plugin builds out of tree and runs in the installed host"
+                     PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
+
+add_subdirectory(bench)

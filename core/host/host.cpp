@@ -309,7 +309,8 @@ void Host::checkLimits() {
                     " for the broker and tools");
   std::vector<ChannelDemand> list;
   for (auto& [k, v] : demand) list.push_back(v);
-  PoolPlan plan = planPools(list);
+  plan_ = planPools(list);
+  const PoolPlan& plan = plan_;
   if (plan.pools.size() > kMaxMemPools)
     throw UserError(at + "the scenario's channels need " + std::to_string(plan.pools.size()) +
                     " memory pools; iceoryx allows " + std::to_string(kMaxMemPools));
@@ -324,19 +325,22 @@ void Host::checkLimits() {
                         " MiB of shared memory but /dev/shm has " + std::to_string(free_bytes >> 20) +
                         " MiB free (lower max_size or queue depths, or grow /dev/shm)");
     }
-    bus_ = Bus::embedded(plan, opt_.runtime_name);
-  } else {
-    bus_ = Bus::attach(opt_.runtime_name);
   }
+}
+
+void Host::startBus() {
+  bus_ = opt_.external_broker ? Bus::attach(opt_.runtime_name) : Bus::embedded(plan_, opt_.runtime_name);
 }
 
 void Host::setup() {
   if (set_up_) return;
   set_up_ = true;
-  // every library loads and checks out before any instance is created
+  // the whole scenario is checked before any library loads, and every library
+  // before the broker starts or any instance is created
+  checkLimits();
   std::vector<LoadedPlugin> loaded;
   for (auto& spec : sc_.instances) loaded.push_back(loadPlugin(spec.manifest));
-  checkLimits();
+  startBus();
   clock_pub_ = bus_->advertise("/clock", "rosgraph_msgs/Clock", 1);
   graph_pub_ = bus_->advertise("/catsim/graph", "std_msgs/String", 1);
 
@@ -507,8 +511,32 @@ void Host::printProgress(bool final_line) {
   std::fflush(stderr);
 }
 
+std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
+  setup();
+  auto in = std::make_unique<Instance>();
+  in->host = this;
+  in->spec.name = "fixture";
+  for (auto& other : instances_) {
+    if (in->spec.robot.empty()) in->spec.robot = other->spec.robot;
+    for (auto& t : other->spec.subscribes) in->spec.publishes.push_back(t);
+    for (auto& t : other->spec.publishes) in->spec.subscribes.push_back(t);
+  }
+  in->spec.subscribes.push_back({"/clock", "/clock", nullptr});
+  static const TopicSpec kClock{"/clock", "rosgraph_msgs/Clock", &msg::Traits<msg::rosgraph_msgs::Clock>::info(),
+                                sizeof(msg::rosgraph_msgs::Clock), 16, 0, ""};
+  in->spec.subscribes.back().spec = &kClock;
+  void* ctx = in.get();
+  mirrors_.push_back(std::move(in));
+  connections_pending_ = true;
+  return {HostApi::table(), ctx};
+}
+
 StopReason Host::run(std::optional<uint64_t> max_ticks) {
   setup();
+  if (connections_pending_) {
+    waitForConnections();
+    connections_pending_ = false;
+  }
   const int64_t dt = sc_.step_ns;
   const int64_t end_ns = sc_.duration ? std::llround(*sc_.duration * 1e9) : INT64_MAX;
   run_started_ = last_progress_ = std::chrono::steady_clock::now();
@@ -584,6 +612,7 @@ void Host::shutdown() {
     }
   pubs_.clear();
   subs_.clear();
+  mirrors_.clear();
   clock_pub_.reset();
   graph_pub_.reset();
   instances_.clear();  // libraries unmap here, after every object they made is gone

@@ -57,6 +57,11 @@ class Host {
   /// seconds from HostOptions::started to the end of the first tick
   [[nodiscard]] double startToFirstTick() const { return first_tick_s_; }
 
+  /// an unscheduled instance mirroring every instance's topics (it may publish
+  /// what they subscribe and subscribe what they publish), for the test fixture;
+  /// call after setup(); returns the host API table and the context to pass it
+  std::pair<const catsim_host_api_t*, void*> addMirrorInstance();
+
   /// set from a signal handler: the run stops after the current tick
   static std::atomic<int> stop_signal;
 
@@ -66,6 +71,7 @@ class Host {
 
  private:
   void checkLimits();
+  void startBus();
   void waitForConnections();
   void publishClock();
   void publishGraph();
@@ -74,8 +80,10 @@ class Host {
 
   Scenario sc_;
   HostOptions opt_;
+  PoolPlan plan_;
   std::unique_ptr<Bus> bus_;
   std::vector<std::unique_ptr<Instance>> instances_;
+  std::vector<std::unique_ptr<Instance>> mirrors_;  // test fixture endpoints
   struct Slot;
   std::vector<Slot> phases_[3];
   std::vector<std::unique_ptr<PubHandle>> pubs_;
@@ -86,6 +94,7 @@ class Host {
   int64_t sim_ns_{0};
   uint64_t iteration_{0};
   bool shut_down_{false};
+  bool connections_pending_{false};
   bool set_up_{false};
   std::string failure_;
   std::string stop_request_;

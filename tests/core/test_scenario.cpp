@@ -1,0 +1,117 @@
+#include "config/scenario.hpp"
+
+#include "../support/process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+using namespace catsim::core;
+using catsim::test::tempDir;
+using catsim::test::writeFile;
+
+namespace {
+struct PluginPath {
+  PluginPath() { ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1); }
+};
+
+Scenario load(const std::string& text, std::map<std::string, std::string> over = {}) {
+  PluginPath p;
+  auto d = tempDir("scenario");
+  writeFile(d / "s.yaml", text);
+  return loadScenario((d / "s.yaml").string(), {over});
+}
+
+std::string errorOf(const std::string& text, std::map<std::string, std::string> over = {}) {
+  try {
+    load(text, over);
+  } catch (const UserError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST_CASE("Scenario args: defaults, $(arg), command-line overrides", "[core][config]") {
+  const char* text =
+      "args: {robot: {default: ego}, n: 5}\n"
+      "plugins:\n"
+      "  - plugin: counter\n"
+      "    robot: $(arg robot)\n"
+      "    params: {start: $(arg n), rate: 10}\n";
+  Scenario a = load(text);
+  REQUIRE(a.instances.size() == 1);
+  CHECK(a.instances[0].robot == "ego");
+  CHECK(a.instances[0].params.at("start").i == 5);
+  CHECK(a.instances[0].publishes.at(0).name == "/ego/count");
+  CHECK(a.instances[0].rate.num == 10000000);
+  Scenario b = load(text, {{"robot", "leader"}, {"n", "7"}});
+  CHECK(b.instances[0].publishes.at(0).name == "/leader/count");
+  CHECK(b.instances[0].params.at("start").i == 7);
+  CHECK_THAT(errorOf(text, {{"nosuch", "1"}}), Catch::Contains("does not declare") && Catch::Contains("nosuch"));
+}
+
+TEST_CASE("Scenario include passes args and honours if/unless", "[core][config]") {
+  PluginPath p;
+  auto d = tempDir("include");
+  writeFile(d / "car.yaml",
+            "args: {robot: car, start: 0}\n"
+            "plugins:\n  - {plugin: counter, robot: $(arg robot), params: {start: $(arg start)}}\n");
+  writeFile(d / "main.yaml",
+            "args: {second: false}\n"
+            "include:\n"
+            "  - {file: car.yaml, args: {robot: a, start: 1}}\n"
+            "  - {file: car.yaml, args: {robot: b}, if: $(arg second)}\n"
+            "  - {file: car.yaml, args: {robot: c}, unless: $(arg second)}\n");
+  Scenario s = loadScenario((d / "main.yaml").string(), {});
+  REQUIRE(s.instances.size() == 2);
+  CHECK(s.instances[0].robot == "a");
+  CHECK(s.instances[0].params.at("start").i == 1);
+  CHECK(s.instances[1].robot == "c");
+  Scenario t = loadScenario((d / "main.yaml").string(), {{{"second", "true"}}});
+  REQUIRE(t.instances.size() == 2);
+  CHECK(t.instances[1].robot == "b");
+}
+
+TEST_CASE("Scenario errors name file, line and field", "[core][config]") {
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    params: {rate: fast}\n"),
+             Catch::Contains("s.yaml:3:") && Catch::Contains("params.rate") && Catch::Contains("expected double"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    params: {rate: -3}\n"),
+             Catch::Contains("s.yaml:3") && Catch::Contains("out of range"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    params: {sped: 1}\n"),
+             Catch::Contains("no parameter 'sped'") && Catch::Contains("rate"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: probe\n    robot: r\n"),
+             Catch::Contains("s.yaml:2") && Catch::Contains("requires parameter 'file'"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: nosuchplugin\n"),
+             Catch::Contains("s.yaml:2:") && Catch::Contains("unknown plugin 'nosuchplugin'"));
+  CHECK_THAT(errorOf("plugins: [\n"), Catch::Contains("s.yaml:") && Catch::Contains("YAML syntax error"));
+  CHECK_THAT(errorOf("stepp: 0.001\n"), Catch::Contains("s.yaml:1:1") && Catch::Contains("unknown key 'stepp'"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /bad,name}\n"),
+             Catch::Contains("s.yaml:4") && Catch::Contains("','"));
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /" + std::string(120, 'x') + "}\n"),
+             Catch::Contains("at most 100"));
+  CHECK_THAT(errorOf("vehicles:\n  - {robot: ego}\n  - {robot: ego}\n"),
+             Catch::Contains("s.yaml:3") && Catch::Contains("duplicate robot name 'ego'"));
+  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a, remap: {~/count: /x}}\n"
+                     "  - {plugin: stepvel, robot: a, remap: {~/cmd_vel: /x}}\n"),
+             Catch::Contains("topic /x") && Catch::Contains("std_msgs/UInt32") &&
+                 Catch::Contains("geometry_msgs/Twist"));
+  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a}\n  - {plugin: counter, robot: a}\n"),
+             Catch::Contains("two plugin instances are named 'a.counter'"));
+  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, params: {rate: $(arg x)}}\n"),
+             Catch::Contains("$(arg x)") && Catch::Contains("no such arg"));
+}
+
+TEST_CASE("Manifest errors name the manifest file and field", "[core][config]") {
+  auto d = tempDir("manifest");
+  writeFile(d / "m" / "manifest.yaml",
+            "name: m\nkind: controller\nlibrary: catsim_m\nphase: pre_step\n"
+            "params:\n  r: {type: float}\n");
+  try {
+    findPlugin((d / "m").string(), "");
+    FAIL("no error");
+  } catch (const UserError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("manifest.yaml:6") && Catch::Contains("params.r.type") &&
+                             Catch::Contains("unknown parameter type 'float'"));
+  }
+}

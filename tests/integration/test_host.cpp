@@ -1,0 +1,183 @@
+// catsim-host as a user runs it: real process, real broker, real plugins.
+#include "../support/process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <regex>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Env {
+  Env() { ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1); }
+};
+
+// counter (pre_step) -> probe (post_step): the probe logs what it sees, and when
+std::string chain(const fs::path& log, const std::string& extra = "", double rate = 30) {
+  return "step: 0.001\n"
+         "plugins:\n"
+         "  - {plugin: counter, robot: a, params: {rate: " +
+         std::to_string(rate) +
+         "}}\n"
+         "  - {plugin: probe, robot: p, remap: {~/in: /a/count}, params: {file: \"" +
+         log.string() + "\"}}\n" + extra;
+}
+
+Result host(const fs::path& scenario, std::vector<std::string> extra = {}) {
+  Env e;
+  std::vector<std::string> argv{bin("catsim-host"), scenario.string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return run(argv);
+}
+
+std::vector<std::string> lines(const std::string& s, const std::string& filter = "") {
+  std::vector<std::string> v;
+  std::stringstream ss(s);
+  std::string l;
+  while (std::getline(ss, l))
+    if (filter.empty() || l.find(filter) != std::string::npos) v.push_back(l);
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("catsim-host runs a scenario to its duration and releases shared memory", "[integration][host]") {
+  auto d = tempDir("run");
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  Result r = host(d / "s.yaml", {"--duration", "2", "--stats"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("real-time factor") && Catch::Contains("a.counter") &&
+                        Catch::Contains("/a/count") && Catch::Contains("start to first tick"));
+  CHECK(noSharedMemoryLeft());
+  auto seen = lines(readFile(d / "log.txt"), "value=");
+  // 30 Hz for 2 s on a 1 ms tick: exactly 60 messages
+  CHECK(seen.size() == 60);
+}
+
+TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same tick", "[integration][sched]") {
+  auto d = tempDir("lockstep");
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  REQUIRE(host(d / "s.yaml", {"--duration", "1"}).code == 0);
+  auto seen = lines(readFile(d / "log.txt"), "value=");
+  REQUIRE(seen.size() == 30);
+  std::regex re(R"(t=(\d+) it=(\d+) dt=(\d+) value=(\d+) stamp=(\d+) seq=(\d+))");
+  for (size_t k = 0; k < seen.size(); ++k) {
+    std::smatch m;
+    REQUIRE(std::regex_search(seen[k], m, re));
+    int64_t t = std::stoll(m[1]), stamp = std::stoll(m[5]);
+    CHECK(t == stamp);                            // seen in the tick it was published
+    CHECK(std::stoll(m[4]) == int64_t(k));        // in order, none lost
+    // published at the first 1 ms tick at or after k/30 s
+    int64_t due = (int64_t(k) * 1000000000 + 29) / 30;
+    int64_t expect = std::max<int64_t>(1000000, (due + 999999) / 1000000 * 1000000);
+    CHECK(t == expect);
+  }
+  // the probe's /clock reads the previous tick's time at the last tick
+  CHECK_THAT(readFile(d / "log.txt"), Catch::Contains("end last_clock=999000000"));
+}
+
+TEST_CASE("Scheduler::run orders instances of a phase by priority, then scenario order", "[integration][sched]") {
+  auto d = tempDir("priority");
+  // p1 forwards to /fwd; p2 reads /fwd. If p1 runs first, p2 sees it in the same tick.
+  auto scenario = [&](int p1, int p2) {
+    return "plugins:\n"
+           "  - {plugin: counter, robot: a, params: {rate: 10}}\n"
+           "  - {plugin: probe, name: p2, robot: b, priority: " +
+           std::to_string(p2) + ", remap: {~/in: /fwd}, params: {file: \"" + (d / "log2.txt").string() +
+           "\"}}\n"
+           "  - {plugin: probe, name: p1, robot: c, priority: " +
+           std::to_string(p1) + ", remap: {~/in: /a/count, ~/out: /fwd}, params: {forward: true, file: \"" +
+           (d / "log1.txt").string() + "\"}}\n";
+  };
+  writeFile(d / "first.yaml", scenario(-5, 5));
+  REQUIRE(host(d / "first.yaml", {"--duration", "0.5"}).code == 0);
+  auto same = lines(readFile(d / "log2.txt"), "value=");
+  REQUIRE(!same.empty());
+  std::regex re(R"(t=(\d+) .* stamp=(\d+))");
+  std::smatch m;
+  REQUIRE(std::regex_search(same[0], m, re));
+  CHECK(m[1] == m[2]);
+  fs::remove(d / "log2.txt");
+  writeFile(d / "second.yaml", scenario(5, -5));
+  REQUIRE(host(d / "second.yaml", {"--duration", "0.5"}).code == 0);
+  auto next = lines(readFile(d / "log2.txt"), "value=");
+  REQUIRE(!next.empty());
+  REQUIRE(std::regex_search(next[0], m, re));
+  CHECK(std::stoll(m[1]) == std::stoll(m[2]) + 1000000);  // one tick later
+}
+
+TEST_CASE("catsim-host is deterministic for a scenario and seed, at any --rtf", "[integration][host]") {
+  auto d = tempDir("determinism");
+  std::string a, b;
+  for (int i = 0; i < 2; ++i) {
+    writeFile(d / "s.yaml", chain(d / ("log" + std::to_string(i) + ".txt"), "", 47));
+    std::vector<std::string> pace = i == 0 ? std::vector<std::string>{"--rtf", "max"}
+                                           : std::vector<std::string>{"--rtf", "5"};
+    pace.insert(pace.end(), {"--duration", "0.6", "--seed", "3"});
+    REQUIRE(host(d / "s.yaml", pace).code == 0);
+    (i == 0 ? a : b) = readFile(d / ("log" + std::to_string(i) + ".txt"));
+  }
+  CHECK(!a.empty());
+  CHECK(a == b);
+}
+
+TEST_CASE("catsim-host paces to --rtf against the wall clock", "[integration][host]") {
+  auto d = tempDir("rtf");
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  auto t0 = std::chrono::steady_clock::now();
+  REQUIRE(host(d / "s.yaml", {"--duration", "1", "--rtf", "2"}).code == 0);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CHECK(wall >= 0.5);  // 1 s of sim at 2x cannot take less than 0.5 s
+}
+
+TEST_CASE("SIGINT and SIGTERM: every shutdown runs, outputs are flushed, exit 0", "[integration][host]") {
+  for (int sig : {SIGINT, SIGTERM}) {
+    Env e;
+    auto d = tempDir("signal");
+    writeFile(d / "s.yaml", chain(d / "log.txt"));
+    Child c({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
+    REQUIRE(eventually([&] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    c.signal(sig);
+    Result r = c.wait(std::chrono::seconds(20));
+    INFO(r.err);
+    CHECK(r.code == 0);
+    std::string log = readFile(d / "log.txt");
+    CHECK_THAT(log, Catch::Contains("p.probe end"));  // written by shutdown()
+    CHECK(lines(log, "value=").size() >= 5);
+    CHECK(noSharedMemoryLeft());
+  }
+}
+
+TEST_CASE("catsim-host --describe prints a manifest as a user reads it", "[integration][host]") {
+  Env e;
+  Result r = run({bin("catsim-host"), "--describe", "counter"});
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("counter (controller plugin, phase pre_step") && Catch::Contains("rate (double)") &&
+                        Catch::Contains("[Hz]"));
+  CHECK_THAT(r.out, Catch::Contains("~/count [std_msgs/UInt32]"));
+  Result probe = run({bin("catsim-host"), "--describe", "probe"});
+  CHECK_THAT(probe.out, Catch::Contains("file (string) REQUIRED"));
+}
+
+TEST_CASE("catsim-host --roudi external attaches to a running iox-roudi", "[integration][host]") {
+  REQUIRE(fs::exists("/usr/bin/iox-roudi"));  // Debian's iceoryx package, installed by the set-up
+  Env e;
+  auto d = tempDir("external");
+  Child roudi({"/usr/bin/iox-roudi"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }, std::chrono::seconds(20)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--roudi", "external", "--duration", "1"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(lines(readFile(d / "log.txt"), "value=").size() == 30);
+  // the broker outlives the host; stop it after the host's keep-alive has settled
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  roudi.signal(SIGINT);
+  CHECK(roudi.wait(std::chrono::seconds(20)).code == 0);
+}

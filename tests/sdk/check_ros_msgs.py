@@ -1,0 +1,87 @@
+#!/usr/bin/python3
+"""Checks catsim's message types against Debian's ROS 1 message packages.
+
+Reads msg_samples' JSON lines; for each type: the MD5 and full definition
+must equal genpy's, the bytes must deserialize with the ROS class and
+serialize back to the same bytes, and every flattened field must have the
+value catsim wrote. Run with /usr/bin/python3 (the Debian ROS packages)."""
+import importlib
+import io
+import json
+import subprocess
+import sys
+
+
+def flatten(msg, prefix, out):
+    for slot, typ in zip(msg.__slots__, msg._slot_types):
+        value = getattr(msg, slot)
+        name = prefix + slot
+        add(value, typ, name, out)
+
+
+def add(value, typ, name, out):
+    base = typ.split('[')[0]
+    if '[' in typ:
+        if base in ('uint8', 'char') and isinstance(value, (bytes, bytearray)):
+            value = list(value)
+        for i, v in enumerate(value):
+            add(v, base, f"{name}_{i}", out)
+    elif typ in ('time', 'duration'):
+        out.append((name + '.secs', str(value.secs)))
+        out.append((name + '.nsecs', str(value.nsecs)))
+    elif hasattr(value, '__slots__'):
+        flatten(value, name + '.', out)
+    elif isinstance(value, bool):
+        out.append((name, 'True' if value else 'False'))
+    elif isinstance(value, float):
+        out.append((name, repr(value)))
+    elif isinstance(value, bytes):
+        out.append((name, value.decode()))
+    else:
+        out.append((name, str(value)))
+
+
+def main():
+    samples = subprocess.run([sys.argv[1]], check=True, capture_output=True, text=True).stdout.splitlines()
+    failures = 0
+    checked = 0
+    for line in samples:
+        s = json.loads(line)
+        pkg, name = s['type'].split('/')
+        cls = getattr(importlib.import_module(pkg + '.msg'), name)
+        problems = []
+        if cls._md5sum != s['md5']:
+            problems.append(f"md5 {s['md5']} != ROS {cls._md5sum}")
+        if cls._full_text != s['definition']:
+            problems.append("definition text differs from ROS")
+        data = bytes.fromhex(s['bytes'])
+        m = cls()
+        try:
+            m.deserialize(data)
+            buf = io.BytesIO()
+            m.serialize(buf)
+            if buf.getvalue() != data:
+                problems.append("ROS re-serialises to different bytes")
+            fields = []
+            flatten(m, '', fields)
+            if fields != [tuple(f) for f in s['fields']]:
+                for a, b in zip(fields, [tuple(f) for f in s['fields']]):
+                    if a != b:
+                        problems.append(f"field ROS {a} != catsim {b}")
+                        break
+                else:
+                    problems.append(f"{len(fields)} ROS fields, {len(s['fields'])} catsim fields")
+        except Exception as e:  # noqa: BLE001 - report any decode failure
+            problems.append(f"ROS cannot deserialize: {e}")
+        checked += 1
+        if problems:
+            failures += 1
+            print(f"FAIL {s['type']}: " + "; ".join(problems))
+        else:
+            print(f"ok   {s['type']}")
+    print(f"{checked - failures} passed, {failures} failed")
+    return 1 if failures or checked == 0 else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

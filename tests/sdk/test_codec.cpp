@@ -1,0 +1,122 @@
+#include "config/msg_yaml.hpp"
+
+#include "../support/msg_pattern.hpp"
+
+#include <catsim/msg/codec.hpp>
+#include <catsim/msg/types.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace catsim;
+namespace gm = catsim::msg::geometry_msgs;
+
+TEST_CASE("serialize writes ROS 1 bytes for a Twist", "[sdk][msg]") {
+  gm::Twist t;
+  t.linear.x = 1.5;
+  t.angular.z = -0.25;
+  std::string out;
+  msg::serialize(msg::Traits<gm::Twist>::info(), &t, out);
+  REQUIRE(out.size() == 48);
+  double v[6];
+  std::memcpy(v, out.data(), 48);
+  CHECK(v[0] == 1.5);
+  CHECK(v[5] == -0.25);
+}
+
+TEST_CASE("every SDK type survives serialize -> deserialize -> serialize", "[sdk][msg]") {
+  for (const msg::TypeInfo* t : msg::allTypes()) {
+    INFO(t->name);
+    size_t size = 0;
+    auto buf = test::patternMessage(*t, &size);
+    REQUIRE(msg::validateLayout(*t, buf.data(), size));
+    std::string wire;
+    msg::serialize(*t, buf.data(), wire);
+    std::string err;
+    auto need = msg::decodedSize(*t, wire.data(), wire.size(), &err);
+    REQUIRE(need.has_value());
+    std::vector<uint64_t> back(*need / 8 + 2);
+    REQUIRE(msg::deserialize(*t, wire.data(), wire.size(), back.data(), back.size() * 8, &err));
+    std::string again;
+    msg::serialize(*t, back.data(), again);
+    CHECK(again == wire);
+    CHECK(msg::flatten(*t, back.data()) == msg::flatten(*t, buf.data()));
+  }
+}
+
+TEST_CASE("deserialize refuses truncated and oversized input with a reason", "[sdk][msg]") {
+  const auto& ti = msg::Traits<msg::sensor_msgs::LaserScan>::info();
+  size_t size = 0;
+  auto buf = test::patternMessage(ti, &size);
+  std::string wire;
+  msg::serialize(ti, buf.data(), wire);
+  for (size_t cut : {size_t{0}, size_t{3}, wire.size() / 2, wire.size() - 1}) {
+    std::string err;
+    CHECK_FALSE(msg::decodedSize(ti, wire.data(), cut, &err).has_value());
+    CHECK_FALSE(err.empty());
+  }
+  std::string err;
+  std::string longer = wire + "xx";
+  CHECK_FALSE(msg::decodedSize(ti, longer.data(), longer.size(), &err));
+  CHECK_THAT(err, Catch::Contains("left over"));
+  // an absurd array count is caught before any allocation
+  std::string bogus = wire;
+  uint32_t huge = 0x7fffffff;
+  std::memcpy(&bogus[4 + 8 + 4 + 2 + 28], &huge, 4);  // header(seq,stamp,frame "s3") + 7 floats -> ranges count
+  CHECK_FALSE(msg::decodedSize(ti, bogus.data(), bogus.size(), &err));
+}
+
+TEST_CASE("validateLayout refuses arrays that point outside the chunk", "[sdk][msg]") {
+  const auto& ti = msg::Traits<msg::sensor_msgs::LaserScan>::info();
+  size_t size = 0;
+  auto buf = test::patternMessage(ti, &size);
+  auto* scan = reinterpret_cast<msg::sensor_msgs::LaserScan*>(buf.data());
+  CHECK(msg::validateLayout(ti, scan, size));
+  scan->ranges.offset_ = 1 << 20;
+  CHECK_FALSE(msg::validateLayout(ti, scan, size));
+  scan->ranges.offset_ = -1000;
+  CHECK_FALSE(msg::validateLayout(ti, scan, size));
+}
+
+TEST_CASE("toYaml prints rostopic-echo style text", "[sdk][msg]") {
+  gm::Twist t;
+  t.linear.x = 3;
+  std::string y = msg::toYaml(msg::Traits<gm::Twist>::info(), &t);
+  CHECK(y.rfind("linear:\n  x: 3.0\n  y: 0.0\n  z: 0.0\nangular:\n  x: 0.0", 0) == 0);
+  msg::rosgraph_msgs::Clock c{msg::Time::fromNs(1500000000)};
+  CHECK(msg::toYaml(msg::Traits<msg::rosgraph_msgs::Clock>::info(), &c) == "clock:\n  secs: 1\n  nsecs: 500000000");
+}
+
+TEST_CASE("flatten names columns as bagpy does", "[sdk][msg]") {
+  msg::nav_msgs::Odometry o;
+  auto cols = msg::flatten(msg::Traits<msg::nav_msgs::Odometry>::info(), &o);
+  CHECK(cols.at(0).first == "header.seq");
+  CHECK(cols.at(1).first == "header.stamp.secs");
+  CHECK(cols.at(3).first == "header.frame_id");
+  CHECK(cols.at(4).first == "child_frame_id");
+  CHECK(cols.at(5).first == "pose.pose.position.x");
+  bool cov = false;
+  for (auto& [k, v] : cols) cov |= k == "pose.covariance_35";
+  CHECK(cov);
+}
+
+TEST_CASE("messageFromYaml builds messages and names bad fields", "[sdk][msg]") {
+  using catsim::core::loadYamlText;
+  size_t size = 0;
+  auto b = core::messageFromYaml(msg::Traits<gm::Twist>::info(),
+                                 loadYamlText("{linear: {x: 2.5}, angular: {z: -0.1}}", "m"), &size);
+  auto* t = reinterpret_cast<gm::Twist*>(b.data());
+  CHECK(t->linear.x == 2.5);
+  CHECK(t->angular.z == -0.1);
+  CHECK(size == sizeof(gm::Twist));
+  auto s = core::messageFromYaml(msg::Traits<msg::sensor_msgs::LaserScan>::info(),
+                                 loadYamlText("{header: {frame_id: laser}, ranges: [1, 2, 3]}", "m"), &size);
+  auto* scan = reinterpret_cast<msg::sensor_msgs::LaserScan*>(s.data());
+  REQUIRE(scan->ranges.size() == 3);
+  CHECK(scan->ranges[2] == 3.0f);
+  CHECK(scan->header.frame_id.view() == "laser");
+  CHECK(msg::validateLayout(msg::Traits<msg::sensor_msgs::LaserScan>::info(), scan, size));
+  CHECK_THROWS_WITH(core::messageFromYaml(msg::Traits<gm::Twist>::info(), loadYamlText("{linear: {w: 1}}", "m"), &size),
+                    Catch::Contains("linear") && Catch::Contains("unknown key 'w'"));
+  CHECK_THROWS_WITH(core::messageFromYaml(msg::Traits<msg::std_msgs::UInt32>::info(), loadYamlText("{data: -1}", "m"), &size),
+                    Catch::Contains("does not fit"));
+}

@@ -1,0 +1,107 @@
+// catsim-topic as a second process attached to a running host.
+#include "../support/process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+// a host that runs until stopped, paced at real time
+struct RunningHost {
+  fs::path dir = tempDir("topic");
+  std::unique_ptr<Child> child;
+  explicit RunningHost(const std::string& scenario) {
+    ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+    writeFile(dir / "s.yaml", scenario);
+    child = std::make_unique<Child>(std::vector<std::string>{bin("catsim-host"), (dir / "s.yaml").string(), "--rtf", "1"},
+                                    dir);
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  }
+  Result stop() {
+    child->signal(SIGINT);
+    return child->wait(std::chrono::seconds(20));
+  }
+};
+Result topic(std::vector<std::string> args) {
+  args.insert(args.begin(), bin("catsim-topic"));
+  return run(args, std::chrono::seconds(30));
+}
+}  // namespace
+
+TEST_CASE("catsim-topic says at once when no host runs", "[integration][tools]") {
+  REQUIRE(noSharedMemoryLeft());
+  auto t0 = std::chrono::steady_clock::now();
+  Result r = topic({"list"});
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+  CHECK(r.code == 1);
+  CHECK_THAT(r.err, Catch::Contains("no catsim-host is running"));
+}
+
+TEST_CASE("catsim-topic list, info, echo, hz and pub against a running host", "[integration][tools]") {
+  auto log = tempDir("topiclog") / "probe.txt";
+  RunningHost h("plugins:\n"
+                "  - {plugin: stepvel, robot: ego, params: {constVel: 2.5, strAngle: 0.1}}\n"
+                "  - {plugin: probe, robot: p, remap: {~/in: /p/inbox}, params: {file: \"" +
+                log.string() + "\"}}\n");
+
+  Result list = topic({"list"});
+  INFO(list.err);
+  REQUIRE(list.code == 0);
+  CHECK_THAT(list.out, Catch::Contains("/ego/cmd_vel") && Catch::Contains("geometry_msgs/Twist") &&
+                           Catch::Contains("ego.stepvel") && Catch::Contains("/clock") &&
+                           Catch::Contains("rosgraph_msgs/Clock") && Catch::Contains("/p/inbox") &&
+                           Catch::Contains("p.probe"));
+
+  Result info = topic({"info", "/ego/cmd_vel"});
+  CHECK(info.code == 0);
+  CHECK_THAT(info.out, Catch::Contains("9f195f881246fdfa2798d1d3eebca84a") && Catch::Contains("Vector3  linear"));
+
+  Result echo = topic({"echo", "/ego/cmd_vel", "-n", "2"});
+  CHECK(echo.code == 0);
+  CHECK_THAT(echo.out, Catch::Contains("linear:\n  x: 2.5") && Catch::Contains("angular:\n  x: 0.0\n  y: 0.0\n  z: 0.1"));
+
+  // simulation time advances on /clock
+  Result clock = topic({"echo", "/clock", "-n", "200", "--csv"});
+  REQUIRE(clock.code == 0);
+  std::stringstream ss(clock.out);
+  std::string header, first, line, last;
+  std::getline(ss, header);
+  std::getline(ss, first);
+  while (std::getline(ss, line))
+    if (!line.empty()) last = line;
+  CHECK(header == "Time,clock.secs,clock.nsecs");
+  CHECK(std::stod(last) > std::stod(first));
+
+  Result hz = topic({"hz", "/ego/cmd_vel", "-n", "2"});
+  CHECK(hz.code == 0);
+  CHECK_THAT(hz.out, Catch::Contains("average rate: 20.000 Hz sim time"));
+
+  Result pub = topic({"pub", "/p/inbox", "std_msgs/UInt32", "{data: 4242}"});
+  CHECK(pub.code == 0);
+  Result wrong = topic({"pub", "/p/inbox", "std_msgs/Float64", "{data: 1}"});
+  CHECK(wrong.code == 2);
+  CHECK_THAT(wrong.err, Catch::Contains("carries std_msgs/UInt32"));
+  Result badyaml = topic({"pub", "/p/inbox", "std_msgs/UInt32", "{dta: 1}"});
+  CHECK(badyaml.code == 2);
+  CHECK_THAT(badyaml.err, Catch::Contains("unknown key 'dta'"));
+
+  Result stopped = h.stop();
+  CHECK(stopped.code == 0);
+  CHECK_THAT(readFile(log), Catch::Contains("value=4242"));
+  CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("catsim-topic echo ends when the host stops", "[integration][tools]") {
+  RunningHost h("plugins:\n  - {plugin: stepvel, robot: ego}\n");
+  Child echo({bin("catsim-topic"), "echo", "/ego/cmd_vel"}, h.dir / "echo");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  CHECK(h.stop().code == 0);
+  Result r = echo.wait(std::chrono::seconds(10));
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("the host has stopped"));
+  CHECK_THAT(r.out, Catch::Contains("linear:"));
+}
