@@ -48,7 +48,8 @@ endif()
 # the SDK package: find_package(catsim) -> catsim::sdk, catsim_add_plugin()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/catsimConfig.cmake.in ${PROJECT_BINARY_DIR}/catsimConfig.cmake
-                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim
+                              PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/catsimConfig.cmake ${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake
               cmake/CatsimPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <map>
 #include <set>
 #include <sstream>
@@ -46,6 +47,7 @@ struct Host::Instance {
   std::map<std::string, PubHandle*> pubs;  // by resolved topic
   std::map<std::string, SubHandle*> subs;
   std::vector<std::string> resolved_cache;  // strings returned through the C ABI
+  std::deque<TopicSpec> owned_specs;        // specs this instance made for itself (stable addresses)
   // figures for --stats
   uint64_t calls{0};
   int64_t total_ns{0}, max_ns{0};
@@ -516,15 +518,20 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
   auto in = std::make_unique<Instance>();
   in->host = this;
   in->spec.name = "fixture";
+  // a test reads outputs in bulk after many ticks: its queues hold all iceoryx allows
+  auto deep = [&](const ResolvedTopic& t) {
+    in->owned_specs.push_back(*t.spec);
+    in->owned_specs.back().queue = 256;
+    return ResolvedTopic{t.declared, t.name, &in->owned_specs.back()};
+  };
   for (auto& other : instances_) {
     if (in->spec.robot.empty()) in->spec.robot = other->spec.robot;
     for (auto& t : other->spec.subscribes) in->spec.publishes.push_back(t);
-    for (auto& t : other->spec.publishes) in->spec.subscribes.push_back(t);
+    for (auto& t : other->spec.publishes) in->spec.subscribes.push_back(deep(t));
   }
-  in->spec.subscribes.push_back({"/clock", "/clock", nullptr});
   static const TopicSpec kClock{"/clock", "rosgraph_msgs/Clock", &msg::Traits<msg::rosgraph_msgs::Clock>::info(),
-                                sizeof(msg::rosgraph_msgs::Clock), 16, 0, ""};
-  in->spec.subscribes.back().spec = &kClock;
+                                sizeof(msg::rosgraph_msgs::Clock), 256, 0, ""};
+  in->spec.subscribes.push_back({"/clock", "/clock", &kClock});
   void* ctx = in.get();
   mirrors_.push_back(std::move(in));
   connections_pending_ = true;

@@ -86,7 +86,7 @@ TEST_CASE("Scenario errors name file, line and field", "[core][config]") {
              Catch::Contains("s.yaml:2:") && Catch::Contains("unknown plugin 'nosuchplugin'"));
   CHECK_THAT(errorOf("plugins: [\n"), Catch::Contains("s.yaml:") && Catch::Contains("YAML syntax error"));
   CHECK_THAT(errorOf("stepp: 0.001\n"), Catch::Contains("s.yaml:1:1") && Catch::Contains("unknown key 'stepp'"));
-  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /bad,name}\n"),
+  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: \"/bad,name\"}\n"),
              Catch::Contains("s.yaml:4") && Catch::Contains("','"));
   CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /" + std::string(120, 'x') + "}\n"),
              Catch::Contains("at most 100"));

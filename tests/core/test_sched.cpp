@@ -31,14 +31,15 @@ TEST_CASE("dueTime keeps exact rates in integer arithmetic", "[core][sched]") {
 
 TEST_CASE("Scheduler rates average exactly with no drift on 1 ms and 10 ms ticks", "[core][sched]") {
   Rate r30{30000000, 1000000};
-  // the first run is at the first tick; then one per period
-  CHECK(runsIn(r30, 1000000, 10.0) == 300);
-  CHECK(runsIn(r30, 10000000, 10.0) == 300);
-  CHECK(runsIn(r30, 1000000, 3600.0) == 108000);
+  // due times 0, 1/R, 2/R, ... up to and including T: the first run is at the
+  // first tick, then one per period, so T seconds at R Hz make R*T + 1 runs
+  CHECK(runsIn(r30, 1000000, 10.0) == 301);
+  CHECK(runsIn(r30, 10000000, 10.0) == 301);
+  CHECK(runsIn(r30, 1000000, 3600.0) == 108001);
   Rate r20{20000000, 1000000};
-  CHECK(runsIn(r20, 1000000, 1.0) == 20);
+  CHECK(runsIn(r20, 1000000, 1.0) == 21);
   Rate r7{7000000, 1000000};
-  CHECK(runsIn(r7, 10000000, 100.0) == 700);
+  CHECK(runsIn(r7, 10000000, 100.0) == 701);
 }
 
 TEST_CASE("planPools sizes pools from declarations, not a fixed grab", "[core][bus]") {

@@ -33,7 +33,7 @@ void refused(const Result& r, const std::string& must_contain) {
 }  // namespace
 
 TEST_CASE("bad input: unknown plugin", "[integration][bad]") {
-  refused(hostWith("plugins:\n  - plugin: warp_drive\n"), "bad.yaml:2:11: plugins[0].plugin: unknown plugin 'warp_drive'");
+  refused(hostWith("plugins:\n  - plugin: warp_drive\n"), "bad.yaml:2:13: plugins[0].plugin: unknown plugin 'warp_drive'");
 }
 
 TEST_CASE("bad input: missing library", "[integration][bad]") {
@@ -84,7 +84,7 @@ TEST_CASE("bad input: topic names iceoryx cannot take or hold", "[integration][b
 
 TEST_CASE("bad input: duplicate robot name", "[integration][bad]") {
   refused(hostWith("vehicles:\n  - {robot: ego, X: 0}\n  - {robot: ego, X: 10}\n"),
-          "bad.yaml:3:12: vehicles[1].robot: duplicate robot name 'ego' (first used at ");
+          "bad.yaml:3:13: vehicles[1].robot: duplicate robot name 'ego' (first used at ");
 }
 
 TEST_CASE("bad input: two publishers of one topic with different types", "[integration][bad]") {

@@ -54,8 +54,8 @@ TEST_CASE("catsim-host runs a scenario to its duration and releases shared memor
                         Catch::Contains("/a/count") && Catch::Contains("start to first tick"));
   CHECK(noSharedMemoryLeft());
   auto seen = lines(readFile(d / "log.txt"), "value=");
-  // 30 Hz for 2 s on a 1 ms tick: exactly 60 messages
-  CHECK(seen.size() == 60);
+  // 30 Hz for 2 s on a 1 ms tick: one at the first tick, then one per period
+  CHECK(seen.size() == 61);
 }
 
 TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same tick", "[integration][sched]") {
@@ -63,7 +63,7 @@ TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same t
   writeFile(d / "s.yaml", chain(d / "log.txt"));
   REQUIRE(host(d / "s.yaml", {"--duration", "1"}).code == 0);
   auto seen = lines(readFile(d / "log.txt"), "value=");
-  REQUIRE(seen.size() == 30);
+  REQUIRE(seen.size() == 31);
   std::regex re(R"(t=(\d+) it=(\d+) dt=(\d+) value=(\d+) stamp=(\d+) seq=(\d+))");
   for (size_t k = 0; k < seen.size(); ++k) {
     std::smatch m;
@@ -175,7 +175,7 @@ TEST_CASE("catsim-host --roudi external attaches to a running iox-roudi", "[inte
   Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--roudi", "external", "--duration", "1"});
   INFO(r.err);
   CHECK(r.code == 0);
-  CHECK(lines(readFile(d / "log.txt"), "value=").size() == 30);
+  CHECK(lines(readFile(d / "log.txt"), "value=").size() == 31);
   // the broker outlives the host; stop it after the host's keep-alive has settled
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   roudi.signal(SIGINT);

@@ -97,6 +97,7 @@ TEST_CASE("catsim-topic list, info, echo, hz and pub against a running host", "[
 
 TEST_CASE("catsim-topic echo ends when the host stops", "[integration][tools]") {
   RunningHost h("plugins:\n  - {plugin: stepvel, robot: ego}\n");
+  fs::create_directories(h.dir / "echo");
   Child echo({bin("catsim-topic"), "echo", "/ego/cmd_vel"}, h.dir / "echo");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   CHECK(h.stop().code == 0);

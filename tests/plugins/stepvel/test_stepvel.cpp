@@ -5,9 +5,15 @@
 
 namespace gm = catsim::msg::geometry_msgs;
 
+static catsim::testing::FixtureOptions on(const std::string& robot, std::map<std::string, std::string> params) {
+  catsim::testing::FixtureOptions o;
+  o.robot = robot;
+  o.params = std::move(params);
+  return o;
+}
+
 TEST_CASE("stepvel publishes its constant command at updateRate", "[plugins][stepvel]") {
-  catsim::testing::PluginFixture fx("stepvel", {.robot = "ego",
-                                                .params = {{"constVel", "2.5"}, {"strAngle", "-0.2"}, {"updateRate", "20"}}});
+  catsim::testing::PluginFixture fx("stepvel", on("ego", {{"constVel", "2.5"}, {"strAngle", "-0.2"}, {"updateRate", "20"}}));
   auto cmd = fx.output<gm::Twist>("/ego/cmd_vel");
   fx.run(1.0);
   int n = 0;
@@ -17,14 +23,14 @@ TEST_CASE("stepvel publishes its constant command at updateRate", "[plugins][ste
     last_x = m->linear.x;
     last_z = m->angular.z;
   }
-  CHECK(n == 20);
+  CHECK(n == 21);  // at the first tick, then every 50 ms up to and including 1 s
   CHECK(last_x == 2.5);
   CHECK(last_z == -0.2);
   CHECK(fx.simTimeNs() == 1000000000);
 }
 
 TEST_CASE("stepvel sends zero before startTime", "[plugins][stepvel]") {
-  catsim::testing::PluginFixture fx("stepvel", {.robot = "car", .params = {{"constVel", "4"}, {"startTime", "0.5"}}});
+  catsim::testing::PluginFixture fx("stepvel", on("car", {{"constVel", "4"}, {"startTime", "0.5"}}));
   auto cmd = fx.output<gm::Twist>("/car/cmd_vel");
   fx.run(0.4);
   auto early = cmd.takeLatest();
@@ -38,6 +44,6 @@ TEST_CASE("stepvel sends zero before startTime", "[plugins][stepvel]") {
 }
 
 TEST_CASE("stepvel refuses a steering angle beyond the car's lock", "[plugins][stepvel]") {
-  CHECK_THROWS_WITH(catsim::testing::PluginFixture("stepvel", {.robot = "ego", .params = {{"strAngle", "0.8"}}}),
+  CHECK_THROWS_WITH(catsim::testing::PluginFixture("stepvel", on("ego", {{"strAngle", "0.8"}})),
                     Catch::Contains("strAngle") && Catch::Contains("out of range"));
 }

@@ -280,11 +280,27 @@ inline bool deserialize(const TypeInfo& t, const void* bytes, size_t n, void* ou
 inline std::string formatDouble(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  // Python's repr: the shortest digits that round-trip, in positional notation
+  // for exponents -4..15 and scientific ("1e+16", "1.5e-05") outside
   char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, res.ptr);
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  std::string sci(buf, res.ptr);
+  size_t e = sci.find('e');
+  int exp = std::stoi(sci.substr(e + 1));
+  if (exp < -4 || exp >= 16) return sci;
+  std::string digits;
+  bool neg = sci[0] == '-';
+  for (size_t i = neg ? 1 : 0; i < e; ++i)
+    if (sci[i] != '.') digits += sci[i];
+  std::string out;
+  if (exp < 0) {
+    out = "0." + std::string(static_cast<size_t>(-exp - 1), '0') + digits;
+  } else if (static_cast<size_t>(exp) + 1 >= digits.size()) {
+    out = digits + std::string(static_cast<size_t>(exp) + 1 - digits.size(), '0') + ".0";
+  } else {
+    out = digits.substr(0, static_cast<size_t>(exp) + 1) + "." + digits.substr(static_cast<size_t>(exp) + 1);
+  }
+  return neg ? "-" + out : out;
 }
 
 namespace detail {
