@@ -1,1 +1,14 @@
-
+# benchmarks: print figures as ratios against a baseline measured in the same run
+foreach(b bench_channel bench_startup bench_scheduler)
+  add_executable(${b} ${b}.cpp)
+  target_link_libraries(${b} PRIVATE catsim_core iceoryx_posh::iceoryx_posh iceoryx_hoofs::iceoryx_hoofs)
+  target_compile_definitions(${b} PRIVATE ${test_defs})
+endforeach()
+add_dependencies(bench_startup catsim-host catsim_stepvel)
+add_dependencies(bench_scheduler catsim_noop)
+# each runs briefly in the suite so it cannot rot; the figures come from running it by hand
+add_test(NAME "bench: channel round trip runs" COMMAND bench_channel --quick)
+add_test(NAME "bench: start to first tick runs" COMMAND bench_startup 1)
+add_test(NAME "bench: scheduler cost runs" COMMAND bench_scheduler 2000)
+set_tests_properties("bench: channel round trip runs" "bench: start to first tick runs" "bench: scheduler cost runs"
+                     PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)

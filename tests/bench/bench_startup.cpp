@@ -1,0 +1,80 @@
+// Host start to first tick for the default scenario, vs the iceoryx default
+// memory configuration (the "200 MiB grab"), measured in one run.
+//   build/bin/bench_startup [runs]
+#include "bus/bus.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace catsim::core;
+using Clock = std::chrono::steady_clock;
+extern char** environ;
+
+static double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int main(int argc, char** argv) {
+  int runs = argc > 1 ? std::stoi(argv[1]) : 7;
+  std::string host = std::string(CATSIM_BIN_DIR) + "/catsim-host";
+  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml";
+  std::vector<double> first_tick, whole, sized, deflt;
+  for (int i = 0; i < runs; ++i) {
+    // the real host, as a user starts it: process start to the end of tick 1, and to exit
+    std::string out = "/tmp/bench_startup_" + std::to_string(::getpid()) + ".txt";
+    std::vector<std::string> args{host, scenario, "--duration", "0.001", "--stats", "--quiet"};
+    std::vector<char*> a;
+    for (auto& s : args) a.push_back(s.data());
+    a.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    auto t0 = Clock::now();
+    pid_t pid;
+    posix_spawn(&pid, host.c_str(), &fa, nullptr, a.data(), environ);
+    int st;
+    ::waitpid(pid, &st, 0);
+    whole.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    std::ifstream f(out);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::smatch m;
+    std::string text = ss.str();
+    if (std::regex_search(text, m, std::regex("start to first tick ([0-9.]+) s"))) first_tick.push_back(std::stod(m[1]));
+    std::remove(out.c_str());
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+
+    // the broker alone: pools sized like the default scenario's, vs iceoryx's defaults
+    PoolPlan small = planPools({{48, 0, 8}, {24, 1, 8}, {65536, 1, 0}});
+    auto t1 = Clock::now();
+    { auto b = Bus::embedded(small, "bench_startup_small"); }
+    sized.push_back(std::chrono::duration<double>(Clock::now() - t1).count());
+    PoolPlan iox_default;
+    iox_default.pools = {{128, 10000}, {1024, 5000}, {1024 * 16, 1000}, {1024 * 128, 200},
+                         {1024 * 512, 50}, {1024 * 1024, 30}, {1024 * 1024 * 4, 10}};
+    auto t2 = Clock::now();
+    { auto b = Bus::embedded(iox_default, "bench_startup_default"); }
+    deflt.push_back(std::chrono::duration<double>(Clock::now() - t2).count());
+  }
+  double ft = first_tick.empty() ? -1 : median(first_tick);
+  std::printf("host start, median of %d runs (seconds)\n", runs);
+  std::printf("  catsim-host default scenario: start to first tick %.3f s (target < 0.3), whole run %.3f s\n", ft,
+              median(whole));
+  std::printf("  broker start+stop, pools sized from manifests: %.3f s\n", median(sized));
+  std::printf("  broker start+stop, iceoryx default pools:      %.3f s\n", median(deflt));
+  std::printf("  ratio default/sized broker start: %.1fx\n", median(deflt) / median(sized));
+  return 0;
+}

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# catsim set-up on Debian 12: installs what is missing, builds, then
+#   tools/setup.sh run   runs the default scenario
+#   tools/setup.sh test  runs the whole test suite
+# Extra arguments after `run` go to catsim-host (e.g. --rtf 1, speed:=5).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(build-essential cmake ninja-build pkg-config
+  iceoryx libiceoryx-posh-dev libiceoryx-hoofs-dev libiceoryx-introspection-dev libacl1-dev
+  libbullet-dev libeigen3-dev libboost-dev libboost-filesystem-dev catch2 libyaml-cpp-dev
+  libbz2-dev liblz4-dev libcairo2-dev
+  python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "== installing: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+echo "== building (build/)"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build build -j "$(nproc)"
+
+what=${1:-run}
+shift || true
+case "$what" in
+  run) exec build/bin/catsim-host configs/default.yaml --stats "$@" ;;
+  test) cd build && exec ctest -j2 --output-on-failure "$@" ;;
+  build) ;;
+  *) echo "usage: tools/setup.sh run|test|build" >&2; exit 2 ;;
+esac
