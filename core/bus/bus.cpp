@@ -19,8 +19,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <map>
@@ -31,7 +31,9 @@ namespace {
 constexpr const char* kEvent = "catsim";
 constexpr size_t kIdCapacity = 100;  // iox::capro::IdString_t
 
-iox::capro::IdString_t id(const std::string& s) { return iox::capro::IdString_t(iox::cxx::TruncateToCapacity, s); }
+iox::capro::IdString_t id(const std::string& s) {
+  return iox::capro::IdString_t(iox::cxx::TruncateToCapacity, s);
+}
 }  // namespace
 
 void quietIceoryx() {
@@ -41,10 +43,14 @@ void quietIceoryx() {
   auto level = iox::log::LogLevel::kError;
   if (const char* e = std::getenv("CATSIM_IOX_LOG")) {
     std::string v = e;
-    if (v == "warn") level = iox::log::LogLevel::kWarn;
-    else if (v == "info") level = iox::log::LogLevel::kInfo;
-    else if (v == "debug") level = iox::log::LogLevel::kDebug;
-    else if (v == "off") level = iox::log::LogLevel::kOff;
+    if (v == "warn")
+      level = iox::log::LogLevel::kWarn;
+    else if (v == "info")
+      level = iox::log::LogLevel::kInfo;
+    else if (v == "debug")
+      level = iox::log::LogLevel::kDebug;
+    else if (v == "off")
+      level = iox::log::LogLevel::kOff;
   }
   iox::log::LogManager::GetLogManager().SetDefaultLogLevel(level, iox::log::LogLevelOutput::kHideLogLevel);
 }
@@ -84,7 +90,9 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
   return p;
 }
 
-const char* brokerLockFile() { return "/tmp/iox-unique-roudi.lock"; }
+const char* brokerLockFile() {
+  return "/tmp/iox-unique-roudi.lock";
+}
 
 bool brokerRunning() {
   int fd = ::open(brokerLockFile(), O_RDONLY | O_CLOEXEC);
@@ -120,7 +128,9 @@ struct Bus::Sub::Impl {
 
 Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Bus::~Bus() = default;
-bool Bus::isEmbedded() const { return impl_->embedded; }
+bool Bus::isEmbedded() const {
+  return impl_->embedded;
+}
 
 namespace {
 class StdoutMute {
@@ -228,15 +238,17 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
 std::vector<Bus::Offered> Bus::discover() {
   std::vector<Offered> out;
   iox::runtime::ServiceDiscovery sd;
-  sd.findService(iox::cxx::nullopt, iox::cxx::nullopt, id(kEvent),
-                 [&](const iox::capro::ServiceDescription& d) {
-                   std::string topic = d.getServiceIDString().c_str();
-                   if (!topic.empty() && topic[0] == '/') out.push_back({topic, d.getInstanceIDString().c_str()});
-                 },
-                 iox::popo::MessagingPattern::PUB_SUB);
+  sd.findService(
+      iox::cxx::nullopt, iox::cxx::nullopt, id(kEvent),
+      [&](const iox::capro::ServiceDescription& d) {
+        std::string topic = d.getServiceIDString().c_str();
+        if (!topic.empty() && topic[0] == '/') out.push_back({topic, d.getInstanceIDString().c_str()});
+      },
+      iox::popo::MessagingPattern::PUB_SUB);
   std::sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic < b.topic; });
-  out.erase(std::unique(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic == b.topic && a.type == b.type; }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic == b.topic && a.type == b.type; }),
+      out.end());
   return out;
 }
 
@@ -257,8 +269,12 @@ void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
   impl_->pub.publish(payload);
 }
 
-void Bus::Pub::discard(void* payload) { impl_->pub.release(payload); }
-bool Bus::Pub::hasSubscribers() const { return impl_->pub.hasSubscribers(); }
+void Bus::Pub::discard(void* payload) {
+  impl_->pub.release(payload);
+}
+bool Bus::Pub::hasSubscribers() const {
+  return impl_->pub.hasSubscribers();
+}
 
 Bus::Sub::~Sub() = default;
 
@@ -277,8 +293,12 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
   return true;
 }
 
-void Bus::Sub::release(const void* payload) { impl_->sub.release(payload); }
-bool Bus::Sub::connected() const { return impl_->sub.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED; }
+void Bus::Sub::release(const void* payload) {
+  impl_->sub.release(payload);
+}
+bool Bus::Sub::connected() const {
+  return impl_->sub.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
+}
 bool Bus::Sub::requestSettled() const {
   auto s = impl_->sub.getSubscriptionState();
   return s == iox::SubscribeState::SUBSCRIBED || s == iox::SubscribeState::WAIT_FOR_OFFER;

@@ -15,19 +15,26 @@ namespace catsim::core {
 
 const char* paramTypeName(ParamType t) {
   switch (t) {
-    case ParamType::kBool: return "bool";
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "double";
-    case ParamType::kString: return "string";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "double";
+    case ParamType::kString:
+      return "string";
   }
   return "?";
 }
 
 const char* phaseName(Phase p) {
   switch (p) {
-    case Phase::kPreStep: return "pre_step";
-    case Phase::kStep: return "step";
-    case Phase::kPostStep: return "post_step";
+    case Phase::kPreStep:
+      return "pre_step";
+    case Phase::kStep:
+      return "step";
+    case Phase::kPostStep:
+      return "post_step";
   }
   return "?";
 }
@@ -62,7 +69,8 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
       v.d = *d;
       break;
     }
-    case ParamType::kString: break;
+    case ParamType::kString:
+      break;
   }
   if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble) {
     auto text = [](double x) { return msg::formatDouble(x); };
@@ -135,8 +143,8 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
 
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string());
-  root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "publishes",
-                  "subscribes"});
+  root.expectMap(
+      {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "publishes", "subscribes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -146,10 +154,14 @@ Manifest loadManifest(const fs::path& file) {
     root["kind"].fail("unknown kind '" + m.kind + "' (physics, sensor, injector, controller, recorder, bridge)");
   m.library = root["library"].str();
   std::string ph = root["phase"].str();
-  if (ph == "pre_step") m.phase = Phase::kPreStep;
-  else if (ph == "step") m.phase = Phase::kStep;
-  else if (ph == "post_step") m.phase = Phase::kPostStep;
-  else root["phase"].fail("unknown phase '" + ph + "' (pre_step, step, post_step)");
+  if (ph == "pre_step")
+    m.phase = Phase::kPreStep;
+  else if (ph == "step")
+    m.phase = Phase::kStep;
+  else if (ph == "post_step")
+    m.phase = Phase::kPostStep;
+  else
+    root["phase"].fail("unknown phase '" + ph + "' (pre_step, step, post_step)");
   if (root.has("priority")) m.priority = parsePriority(root["priority"]);
   if (root.has("doc")) m.doc = root["doc"].str();
   if (root.has("params")) {
@@ -162,11 +174,16 @@ Manifest loadManifest(const fs::path& file) {
       ParamSpec s;
       s.name = pname;
       std::string ty = p["type"].str();
-      if (ty == "bool") s.type = ParamType::kBool;
-      else if (ty == "int") s.type = ParamType::kInt;
-      else if (ty == "double") s.type = ParamType::kDouble;
-      else if (ty == "string") s.type = ParamType::kString;
-      else p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
+      if (ty == "bool")
+        s.type = ParamType::kBool;
+      else if (ty == "int")
+        s.type = ParamType::kInt;
+      else if (ty == "double")
+        s.type = ParamType::kDouble;
+      else if (ty == "string")
+        s.type = ParamType::kString;
+      else
+        p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
       if (p.has("unit")) s.unit = p["unit"].str();
       if (p.has("doc")) s.doc = p["doc"].str();
       if (p.has("range")) {
@@ -206,8 +223,10 @@ std::string describeManifest(const Manifest& m) {
   if (m.params.empty()) o << "  (none)\n";
   for (auto& p : m.params) {
     o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
-    if (p.default_value) o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
-    else o << " REQUIRED";
+    if (p.default_value)
+      o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
+    else
+      o << " REQUIRED";
     if (!p.unit.empty()) o << " [" << p.unit << "]";
     if (p.min || p.max)
       o << " range [" << (p.min ? msg::formatDouble(*p.min) : "-inf") << ", "
@@ -250,7 +269,7 @@ std::vector<fs::path> pluginSearchPath() {
       if (!part.empty()) out.emplace_back(part);
   }
   fs::path self = selfDir();
-  out.push_back(self.parent_path() / "plugins");                    // build tree: build/bin -> build/plugins
+  out.push_back(self.parent_path() / "plugins");                     // build tree: build/bin -> build/plugins
   out.push_back(self.parent_path() / "lib" / "catsim" / "plugins");  // install: bin -> lib/catsim/plugins
   return out;
 }

@@ -27,20 +27,38 @@ void fillStruct(const msg::TypeInfo& t, const Node& n, char* dst, msg::Arena& a)
 void fillValue(const msg::Field& f, const Node& n, char* dst, msg::Arena& a) {
   using msg::Kind;
   switch (f.kind) {
-    case Kind::kStruct: fillStruct(*f.nested(), n, dst, a); return;
+    case Kind::kStruct:
+      fillStruct(*f.nested(), n, dst, a);
+      return;
     case Kind::kBool: {
       bool b = n.boolean();
       if (dst) *reinterpret_cast<bool*>(dst) = b;
       return;
     }
-    case Kind::kInt8: putInt<int8_t>(n, dst); return;
-    case Kind::kUInt8: putInt<uint8_t>(n, dst); return;
-    case Kind::kInt16: putInt<int16_t>(n, dst); return;
-    case Kind::kUInt16: putInt<uint16_t>(n, dst); return;
-    case Kind::kInt32: putInt<int32_t>(n, dst); return;
-    case Kind::kUInt32: putInt<uint32_t>(n, dst); return;
-    case Kind::kInt64: putInt<int64_t>(n, dst); return;
-    case Kind::kUInt64: putInt<uint64_t>(n, dst); return;
+    case Kind::kInt8:
+      putInt<int8_t>(n, dst);
+      return;
+    case Kind::kUInt8:
+      putInt<uint8_t>(n, dst);
+      return;
+    case Kind::kInt16:
+      putInt<int16_t>(n, dst);
+      return;
+    case Kind::kUInt16:
+      putInt<uint16_t>(n, dst);
+      return;
+    case Kind::kInt32:
+      putInt<int32_t>(n, dst);
+      return;
+    case Kind::kUInt32:
+      putInt<uint32_t>(n, dst);
+      return;
+    case Kind::kInt64:
+      putInt<int64_t>(n, dst);
+      return;
+    case Kind::kUInt64:
+      putInt<uint64_t>(n, dst);
+      return;
     case Kind::kFloat32: {
       float v = static_cast<float>(n.num());
       if (dst) std::memcpy(dst, &v, 4);

@@ -105,9 +105,12 @@ struct Loader {
         } else if (verb == "env" || verb == "optenv") {
           std::string var = rest.substr(0, rest.find(' '));
           const char* v = std::getenv(var.c_str());
-          if (v) out += v;
-          else if (verb == "optenv") out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
-          else here.fail("$(env " + var + "): environment variable is not set");
+          if (v)
+            out += v;
+          else if (verb == "optenv")
+            out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
+          else
+            here.fail("$(env " + var + "): environment variable is not set");
         } else if (verb == "dirname") {
           out += dir;
         } else {
@@ -204,7 +207,8 @@ struct Loader {
           Node a = e["args"];
           if (!a.node.IsMap()) a.fail("expected a map of arg name to value");
           for (auto it = a.node.begin(); it != a.node.end(); ++it)
-            iargs[it->first.as<std::string>()] = Node{it->second, file, a.join(it->first.as<std::string>())}.scalarText();
+            iargs[it->first.as<std::string>()] =
+                Node{it->second, file, a.join(it->first.as<std::string>())}.scalarText();
         }
         try {
           load(f.string(), iargs, false, depth + 1);
@@ -280,7 +284,8 @@ struct Loader {
         if (!spec) {
           std::string known;
           for (auto& p : m.params) known += (known.empty() ? "" : ", ") + p.name;
-          v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + (known.empty() ? "none" : known) + ")");
+          v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + (known.empty() ? "none" : known) +
+                 ")");
         }
         inst.params[k] = parseParamValue(*spec, v);
       }

@@ -45,7 +45,9 @@ std::string Node::scalarText() const {
   return node.Scalar();
 }
 
-std::string Node::str() const { return scalarText(); }
+std::string Node::str() const {
+  return scalarText();
+}
 
 double Node::num() const {
   auto v = parseDouble(scalarText());
@@ -81,7 +83,9 @@ Node loadYamlFile(const std::string& file) {
   return parse(ss.str(), file);
 }
 
-Node loadYamlText(const std::string& text, const std::string& origin) { return parse(text, origin); }
+Node loadYamlText(const std::string& text, const std::string& origin) {
+  return parse(text, origin);
+}
 
 std::optional<bool> parseBool(const std::string& s) {
   if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on" || s == "1") return true;

@@ -124,7 +124,8 @@ struct HostApi {
         if (v.type != ParamType::kString) return 2;
         *static_cast<const char**>(out) = v.s.c_str();
         return 0;
-      default: return 2;
+      default:
+        return 2;
     }
   }
 
@@ -157,12 +158,14 @@ struct HostApi {
     std::string name = resolveFor(in, asked);
     const ResolvedTopic* t = findTopic(in->spec.publishes, asked, name);
     if (!t) {
-      copyErr(err, n, "advertise(" + asked + "): the manifest of " + in->spec.manifest.name +
-                          " declares no such topic under publishes");
+      copyErr(err, n,
+              "advertise(" + asked + "): the manifest of " + in->spec.manifest.name +
+                  " declares no such topic under publishes");
       return nullptr;
     }
     if (t->spec->type != type || std::strcmp(t->spec->info->md5, md5) != 0) {
-      copyErr(err, n, "advertise(" + asked + "): the manifest declares " + t->spec->type + " but the plugin uses " + type);
+      copyErr(err, n,
+              "advertise(" + asked + "): the manifest declares " + t->spec->type + " but the plugin uses " + type);
       return nullptr;
     }
     if (auto it = in->pubs.find(t->name); it != in->pubs.end()) return it->second;
@@ -185,12 +188,14 @@ struct HostApi {
     std::string name = resolveFor(in, asked);
     const ResolvedTopic* t = findTopic(in->spec.subscribes, asked, name);
     if (!t) {
-      copyErr(err, n, "subscribe(" + asked + "): the manifest of " + in->spec.manifest.name +
-                          " declares no such topic under subscribes");
+      copyErr(err, n,
+              "subscribe(" + asked + "): the manifest of " + in->spec.manifest.name +
+                  " declares no such topic under subscribes");
       return nullptr;
     }
     if (t->spec->type != type || std::strcmp(t->spec->info->md5, md5) != 0) {
-      copyErr(err, n, "subscribe(" + asked + "): the manifest declares " + t->spec->type + " but the plugin uses " + type);
+      copyErr(err, n,
+              "subscribe(" + asked + "): the manifest declares " + t->spec->type + " but the plugin uses " + type);
       return nullptr;
     }
     if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;
@@ -200,8 +205,8 @@ struct HostApi {
       for (auto& p : other->spec.publishes)
         if (p.name == t->name) history = std::max(history, p.spec->history);
     try {
-      auto h = std::make_unique<Host::SubHandle>(
-          Host::SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
+      auto h = std::make_unique<Host::SubHandle>(Host::SubHandle{
+          in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
       in->subs[t->name] = h.get();
       in->host->subs_.push_back(std::move(h));
       return in->subs[t->name];
@@ -214,8 +219,9 @@ struct HostApi {
   static void* loan(void* pub, size_t size, char* err, size_t n) {
     auto* p = static_cast<Host::PubHandle*>(pub);
     if (size > p->max_size) {
-      copyErr(err, n, "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
-                          std::to_string(p->max_size) + " its manifest declares");
+      copyErr(err, n,
+              "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
+                  std::to_string(p->max_size) + " its manifest declares");
       return nullptr;
     }
     std::string why;
@@ -275,7 +281,9 @@ Host::Host(Scenario scenario, HostOptions options) : sc_(std::move(scenario)), o
   if (sc_.clock_rate > 0) clock_rate_ = Rate{std::llround(sc_.clock_rate * 1e6), 1000000};
 }
 
-Host::~Host() { shutdown(); }
+Host::~Host() {
+  shutdown();
+}
 
 void Host::checkLimits() {
   // ports: every declared publisher and subscriber, plus the host's own
@@ -317,7 +325,7 @@ void Host::checkLimits() {
     throw UserError(at + "the scenario's channels need " + std::to_string(plan.pools.size()) +
                     " memory pools; iceoryx allows " + std::to_string(kMaxMemPools));
   if (!opt_.external_broker) {
-    struct statvfs vs{};
+    struct statvfs vs {};
     if (::statvfs("/dev/shm", &vs) == 0) {
       uint64_t free_bytes = uint64_t{vs.f_bavail} * vs.f_frsize;
       // the broker's management segment (port tables) comes on top of the pools
@@ -359,8 +367,7 @@ void Host::setup() {
   for (auto& in : instances_) {
     char err[1024] = {0};
     in->self = in->plugin.api->create(HostApi::table(), in.get(), err, sizeof err);
-    if (!in->self)
-      throw UserError(in->spec.origin + ": plugin " + in->spec.name + " could not be created: " + err);
+    if (!in->self) throw UserError(in->spec.origin + ": plugin " + in->spec.name + " could not be created: " + err);
   }
   for (auto& in : instances_) {
     char err[1024] = {0};
@@ -403,8 +410,7 @@ void Host::waitForConnections() {
 
 void Host::publishGraph() {
   std::ostringstream o;
-  o << "host_pid: " << ::getpid() << "\nscenario: \"" << sc_.file << "\"\nstep_ns: " << sc_.step_ns
-    << "\ntopics:\n";
+  o << "host_pid: " << ::getpid() << "\nscenario: \"" << sc_.file << "\"\nstep_ns: " << sc_.step_ns << "\ntopics:\n";
   struct T {
     std::string type;
     uint32_t max_size{0};
@@ -529,8 +535,13 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
     for (auto& t : other->spec.subscribes) in->spec.publishes.push_back(t);
     for (auto& t : other->spec.publishes) in->spec.subscribes.push_back(deep(t));
   }
-  static const TopicSpec kClock{"/clock", "rosgraph_msgs/Clock", &msg::Traits<msg::rosgraph_msgs::Clock>::info(),
-                                sizeof(msg::rosgraph_msgs::Clock), 256, 0, ""};
+  static const TopicSpec kClock{"/clock",
+                                "rosgraph_msgs/Clock",
+                                &msg::Traits<msg::rosgraph_msgs::Clock>::info(),
+                                sizeof(msg::rosgraph_msgs::Clock),
+                                256,
+                                0,
+                                ""};
   in->spec.subscribes.push_back({"/clock", "/clock", &kClock});
   void* ctx = in.get();
   mirrors_.push_back(std::move(in));

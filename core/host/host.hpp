@@ -23,9 +23,9 @@ struct HostOptions {
   std::optional<uint64_t> seed;    // overrides the scenario's
   bool stats{false};
   bool quiet{false};
-  bool progress{false};           // show a progress line (the caller decides: a terminal, a duration)
-  bool external_broker{false};    // attach to a running iox-roudi instead of embedding one
-  std::string runtime_name;       // iceoryx runtime name; default catsim_host_<pid>
+  bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
+  bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
+  std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
 

@@ -1,12 +1,12 @@
 // catsim-host: runs a scenario.
 #include "host.hpp"
 
+#include <unistd.h>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 
 using namespace catsim::core;
 

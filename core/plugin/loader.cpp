@@ -13,7 +13,9 @@ struct LoadedPlugin::Library {
   boost::dll::shared_library lib;
 };
 
-static std::string version(uint32_t v) { return std::to_string(v >> 16) + "." + std::to_string(v & 0xffff); }
+static std::string version(uint32_t v) {
+  return std::to_string(v >> 16) + "." + std::to_string(v & 0xffff);
+}
 
 LoadedPlugin loadPlugin(const Manifest& m) {
   const std::string where = m.file.string() + ": library: ";
@@ -56,10 +58,12 @@ LoadedPlugin loadPlugin(const Manifest& m) {
                        : m.phase == Phase::kStep  ? CATSIM_HOOK_STEP
                                                   : CATSIM_HOOK_POST_STEP;
   catsim_step_fn fn = m.phase == Phase::kPreStep ? api->pre_step : m.phase == Phase::kStep ? api->step : api->post_step;
-  need((api->hooks & phase_bit) && fn, m.phase == Phase::kPreStep ? "preStep" : m.phase == Phase::kStep ? "step" : "postStep");
+  need((api->hooks & phase_bit) && fn, m.phase == Phase::kPreStep ? "preStep"
+                                       : m.phase == Phase::kStep  ? "step"
+                                                                  : "postStep");
   if (!missing.empty())
-    throw UserError(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") +
-                    ") lacks " + missing + ", which its manifest's phase " + phaseName(m.phase) + " needs");
+    throw UserError(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
+                    missing + ", which its manifest's phase " + phaseName(m.phase) + " needs");
   return LoadedPlugin{lib, api};
 }
 

@@ -69,7 +69,9 @@ PluginFixture::~PluginFixture() {
   std::filesystem::remove(impl_->scenario_file, ec);
 }
 
-sdk::Context& PluginFixture::context() { return *impl_->ctx; }
+sdk::Context& PluginFixture::context() {
+  return *impl_->ctx;
+}
 
 void PluginFixture::step(uint64_t ticks) {
   if (impl_->host->run(ticks) == core::StopReason::kPluginError) throw std::runtime_error(impl_->host->failure());
@@ -79,6 +81,8 @@ void PluginFixture::run(double seconds) {
   step(static_cast<uint64_t>(std::llround(seconds * 1e9 / static_cast<double>(impl_->step_ns))));
 }
 
-int64_t PluginFixture::simTimeNs() const { return impl_->host->simTimeNs(); }
+int64_t PluginFixture::simTimeNs() const {
+  return impl_->host->simTimeNs();
+}
 
 }  // namespace catsim::testing

@@ -177,16 +177,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     auto bus = Bus::attach("bench_pong_" + std::to_string(::getpid()));
-    if (kind == "catsim") catsimPong(*bus, size, rounds, "x" + std::to_string(size));
-    else rawPong(size, rounds, "x" + std::to_string(size));
+    if (kind == "catsim")
+      catsimPong(*bus, size, rounds, "x" + std::to_string(size));
+    else
+      rawPong(size, rounds, "x" + std::to_string(size));
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     return 0;
   }
   bool quick = argc > 1 && std::string(argv[1]) == "--quick";
   auto bus = Bus::embedded(benchPools(), "bench_channel");
   std::printf("channel round trip, microseconds (lower is better); ratios from this run\n");
-  std::printf("%-9s %-8s %10s %10s %10s %14s %16s\n", "where", "size", "catsim", "iceoryx", "socket",
-              "catsim/iceoryx", "socket/catsim");
+  std::printf("%-9s %-8s %10s %10s %10s %14s %16s\n", "where", "size", "catsim", "iceoryx", "socket", "catsim/iceoryx",
+              "socket/catsim");
   for (bool cross : {false, true}) {
     for (uint32_t size : kSizes) {
       int rounds = roundsFor(size, quick);
@@ -215,15 +217,15 @@ int main(int argc, char** argv) {
         ::waitpid(p2, nullptr, 0);
         int sv[2];
         ::socketpair(AF_UNIX, SOCK_STREAM, 0, sv);
-        pid_t p3 = spawnSelf(argv[0], {"--pong", "sock", std::to_string(size), std::to_string(rounds),
-                                       std::to_string(sv[1])});
+        pid_t p3 =
+            spawnSelf(argv[0], {"--pong", "sock", std::to_string(size), std::to_string(rounds), std::to_string(sv[1])});
         s = sockPing(sv[0], size, rounds);
         ::waitpid(p3, nullptr, 0);
         ::close(sv[0]);
         ::close(sv[1]);
       }
       std::printf("%-9s %-8s %10.2f %10.2f %10.2f %14.2f %16.1f\n", cross ? "processes" : "threads",
-                  size < 1024 ? (std::to_string(size) + " B").c_str()
+                  size < 1024        ? (std::to_string(size) + " B").c_str()
                   : size < (1 << 20) ? (std::to_string(size >> 10) + " KiB").c_str()
                                      : (std::to_string(size >> 20) + " MiB").c_str(),
                   c, r, s, c / r, s / c);

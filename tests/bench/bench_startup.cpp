@@ -53,7 +53,8 @@ int main(int argc, char** argv) {
     ss << f.rdbuf();
     std::smatch m;
     std::string text = ss.str();
-    if (std::regex_search(text, m, std::regex("start to first tick ([0-9.]+) s"))) first_tick.push_back(std::stod(m[1]));
+    if (std::regex_search(text, m, std::regex("start to first tick ([0-9.]+) s")))
+      first_tick.push_back(std::stod(m[1]));
     std::remove(out.c_str());
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     { auto b = Bus::embedded(small, "bench_startup_small"); }
     sized.push_back(std::chrono::duration<double>(Clock::now() - t1).count());
     PoolPlan iox_default;
-    iox_default.pools = {{128, 10000}, {1024, 5000}, {1024 * 16, 1000}, {1024 * 128, 200},
+    iox_default.pools = {{128, 10000},     {1024, 5000},      {1024 * 16, 1000},    {1024 * 128, 200},
                          {1024 * 512, 50}, {1024 * 1024, 30}, {1024 * 1024 * 4, 10}};
     auto t2 = Clock::now();
     { auto b = Bus::embedded(iox_default, "bench_startup_default"); }

@@ -88,14 +88,15 @@ TEST_CASE("Scenario errors name file, line and field", "[core][config]") {
   CHECK_THAT(errorOf("stepp: 0.001\n"), Catch::Contains("s.yaml:1:1") && Catch::Contains("unknown key 'stepp'"));
   CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: \"/bad,name\"}\n"),
              Catch::Contains("s.yaml:4") && Catch::Contains("','"));
-  CHECK_THAT(errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /" + std::string(120, 'x') + "}\n"),
-             Catch::Contains("at most 100"));
+  CHECK_THAT(
+      errorOf("plugins:\n  - plugin: counter\n    robot: r\n    remap: {~/count: /" + std::string(120, 'x') + "}\n"),
+      Catch::Contains("at most 100"));
   CHECK_THAT(errorOf("vehicles:\n  - {robot: ego}\n  - {robot: ego}\n"),
              Catch::Contains("s.yaml:3") && Catch::Contains("duplicate robot name 'ego'"));
-  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a, remap: {~/count: /x}}\n"
-                     "  - {plugin: stepvel, robot: a, remap: {~/cmd_vel: /x}}\n"),
-             Catch::Contains("topic /x") && Catch::Contains("std_msgs/UInt32") &&
-                 Catch::Contains("geometry_msgs/Twist"));
+  CHECK_THAT(
+      errorOf("plugins:\n  - {plugin: counter, robot: a, remap: {~/count: /x}}\n"
+              "  - {plugin: stepvel, robot: a, remap: {~/cmd_vel: /x}}\n"),
+      Catch::Contains("topic /x") && Catch::Contains("std_msgs/UInt32") && Catch::Contains("geometry_msgs/Twist"));
   CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a}\n  - {plugin: counter, robot: a}\n"),
              Catch::Contains("two plugin instances are named 'a.counter'"));
   CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, params: {rate: $(arg x)}}\n"),

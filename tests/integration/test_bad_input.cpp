@@ -33,7 +33,8 @@ void refused(const Result& r, const std::string& must_contain) {
 }  // namespace
 
 TEST_CASE("bad input: unknown plugin", "[integration][bad]") {
-  refused(hostWith("plugins:\n  - plugin: warp_drive\n"), "bad.yaml:2:13: plugins[0].plugin: unknown plugin 'warp_drive'");
+  refused(hostWith("plugins:\n  - plugin: warp_drive\n"),
+          "bad.yaml:2:13: plugins[0].plugin: unknown plugin 'warp_drive'");
 }
 
 TEST_CASE("bad input: missing library", "[integration][bad]") {
@@ -67,7 +68,8 @@ TEST_CASE("bad input: unknown, mistyped, out-of-range and missing parameters", "
           "bad.yaml:4:14: plugins[0].params.start: expected int, got 'many'");
   refused(hostWith("plugins:\n  - plugin: counter\n    params:\n      rate: 0\n"),
           "bad.yaml:4:13: plugins[0].params.rate: value 0 is out of range [0.001, 1000000.0] Hz");
-  refused(hostWith("plugins:\n  - {plugin: probe, robot: r}\n"), "bad.yaml:2:5: plugins[0]: plugin probe requires parameter 'file'");
+  refused(hostWith("plugins:\n  - {plugin: probe, robot: r}\n"),
+          "bad.yaml:2:5: plugins[0]: plugin probe requires parameter 'file'");
 }
 
 TEST_CASE("bad input: YAML syntax error", "[integration][bad]") {
@@ -129,9 +131,10 @@ TEST_CASE("bad input: more shared memory than /dev/shm has, refused at validatio
 
 TEST_CASE("bad input: a plugin whose hook throws stops the host cleanly", "[integration][bad]") {
   auto d = tempDir("throw");
-  Result r = hostWith("plugins:\n  - {plugin: counter, robot: a, params: {throw_at: 5}}\n"
-                      "  - {plugin: probe, robot: p, remap: {~/in: /a/count}, params: {file: \"" +
-                      (d / "log.txt").string() + "\"}}\n");
+  Result r = hostWith(
+      "plugins:\n  - {plugin: counter, robot: a, params: {throw_at: 5}}\n"
+      "  - {plugin: probe, robot: p, remap: {~/in: /a/count}, params: {file: \"" +
+      (d / "log.txt").string() + "\"}}\n");
   refused(r, "plugin a.counter (counter, ");
   CHECK_THAT(r.err, Catch::Contains("failed in preStep at t=0.050 s: counter reached throw_at"));
   // outputs flushed: the probe's shutdown still wrote its log

@@ -69,8 +69,8 @@ TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same t
     std::smatch m;
     REQUIRE(std::regex_search(seen[k], m, re));
     int64_t t = std::stoll(m[1]), stamp = std::stoll(m[5]);
-    CHECK(t == stamp);                            // seen in the tick it was published
-    CHECK(std::stoll(m[4]) == int64_t(k));        // in order, none lost
+    CHECK(t == stamp);                      // seen in the tick it was published
+    CHECK(std::stoll(m[4]) == int64_t(k));  // in order, none lost
     // published at the first 1 ms tick at or after k/30 s
     int64_t due = (int64_t(k) * 1000000000 + 29) / 30;
     int64_t expect = std::max<int64_t>(1000000, (due + 999999) / 1000000 * 1000000);
@@ -115,8 +115,8 @@ TEST_CASE("catsim-host is deterministic for a scenario and seed, at any --rtf", 
   std::string a, b;
   for (int i = 0; i < 2; ++i) {
     writeFile(d / "s.yaml", chain(d / ("log" + std::to_string(i) + ".txt"), "", 47));
-    std::vector<std::string> pace = i == 0 ? std::vector<std::string>{"--rtf", "max"}
-                                           : std::vector<std::string>{"--rtf", "5"};
+    std::vector<std::string> pace =
+        i == 0 ? std::vector<std::string>{"--rtf", "max"} : std::vector<std::string>{"--rtf", "5"};
     pace.insert(pace.end(), {"--duration", "0.6", "--seed", "3"});
     REQUIRE(host(d / "s.yaml", pace).code == 0);
     (i == 0 ? a : b) = readFile(d / ("log" + std::to_string(i) + ".txt"));
@@ -180,4 +180,22 @@ TEST_CASE("catsim-host --roudi external attaches to a running iox-roudi", "[inte
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   roudi.signal(SIGINT);
   CHECK(roudi.wait(std::chrono::seconds(20)).code == 0);
+}
+
+TEST_CASE("catsim-host shows a progress line on a terminal, and not with --quiet or a pipe", "[integration][host]") {
+  REQUIRE(fs::exists("/usr/bin/script"));  // util-linux: runs the host on a pseudo-terminal
+  Env e;
+  auto d = tempDir("progress");
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  std::string cmd = bin("catsim-host") + " " + (d / "s.yaml").string() + " --duration 3 --rtf 5";
+  Result tty = run({"/usr/bin/script", "-qec", cmd, "/dev/null"});
+  CHECK(tty.code == 0);
+  CHECK_THAT(tty.out, Catch::Contains("sim ") && Catch::Contains("/ 3.00 s") && Catch::Contains("rtf ") &&
+                          Catch::Contains("left "));
+  Result quiet = run({"/usr/bin/script", "-qec", cmd + " --quiet", "/dev/null"});
+  CHECK(quiet.code == 0);
+  CHECK_THAT(quiet.out, !Catch::Contains("left "));
+  Result piped = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1"});
+  CHECK(piped.code == 0);
+  CHECK_THAT(piped.err, !Catch::Contains("left "));
 }

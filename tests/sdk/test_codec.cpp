@@ -117,6 +117,7 @@ TEST_CASE("messageFromYaml builds messages and names bad fields", "[sdk][msg]") 
   CHECK(msg::validateLayout(msg::Traits<msg::sensor_msgs::LaserScan>::info(), scan, size));
   CHECK_THROWS_WITH(core::messageFromYaml(msg::Traits<gm::Twist>::info(), loadYamlText("{linear: {w: 1}}", "m"), &size),
                     Catch::Contains("linear") && Catch::Contains("unknown key 'w'"));
-  CHECK_THROWS_WITH(core::messageFromYaml(msg::Traits<msg::std_msgs::UInt32>::info(), loadYamlText("{data: -1}", "m"), &size),
-                    Catch::Contains("does not fit"));
+  CHECK_THROWS_WITH(
+      core::messageFromYaml(msg::Traits<msg::std_msgs::UInt32>::info(), loadYamlText("{data: -1}", "m"), &size),
+      Catch::Contains("does not fit"));
 }

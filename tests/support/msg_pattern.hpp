@@ -19,20 +19,48 @@ inline void patternValue(const msg::Field& f, char* dst, msg::Arena& a, uint32_t
     if (dst) std::memcpy(dst, &x, sizeof x);
   };
   switch (f.kind) {
-    case Kind::kStruct: patternStruct(*f.nested(), dst, a, n); return;
-    case Kind::kBool: put(static_cast<bool>(v & 1)); return;
-    case Kind::kInt8: put(static_cast<int8_t>(-static_cast<int>(v % 100))); return;
-    case Kind::kUInt8: put(static_cast<uint8_t>(v % 250)); return;
-    case Kind::kInt16: put(static_cast<int16_t>(-static_cast<int>(v))); return;
-    case Kind::kUInt16: put(static_cast<uint16_t>(v)); return;
-    case Kind::kInt32: put(-static_cast<int32_t>(v) * 1000); return;
-    case Kind::kUInt32: put(v * 1001u); return;
-    case Kind::kInt64: put(-static_cast<int64_t>(v) * 100000000000LL); return;
-    case Kind::kUInt64: put(static_cast<uint64_t>(v) * 100000000000ULL); return;
-    case Kind::kFloat32: put(static_cast<float>(v) * 0.25f + 0.1f); return;
-    case Kind::kFloat64: put(static_cast<double>(v) * 1.5 + 0.1); return;
-    case Kind::kTime: put(msg::Time{v, v * 1000}); return;
-    case Kind::kDuration: put(msg::Duration{-static_cast<int32_t>(v), static_cast<int32_t>(v)}); return;
+    case Kind::kStruct:
+      patternStruct(*f.nested(), dst, a, n);
+      return;
+    case Kind::kBool:
+      put(static_cast<bool>(v & 1));
+      return;
+    case Kind::kInt8:
+      put(static_cast<int8_t>(-static_cast<int>(v % 100)));
+      return;
+    case Kind::kUInt8:
+      put(static_cast<uint8_t>(v % 250));
+      return;
+    case Kind::kInt16:
+      put(static_cast<int16_t>(-static_cast<int>(v)));
+      return;
+    case Kind::kUInt16:
+      put(static_cast<uint16_t>(v));
+      return;
+    case Kind::kInt32:
+      put(-static_cast<int32_t>(v) * 1000);
+      return;
+    case Kind::kUInt32:
+      put(v * 1001u);
+      return;
+    case Kind::kInt64:
+      put(-static_cast<int64_t>(v) * 100000000000LL);
+      return;
+    case Kind::kUInt64:
+      put(static_cast<uint64_t>(v) * 100000000000ULL);
+      return;
+    case Kind::kFloat32:
+      put(static_cast<float>(v) * 0.25f + 0.1f);
+      return;
+    case Kind::kFloat64:
+      put(static_cast<double>(v) * 1.5 + 0.1);
+      return;
+    case Kind::kTime:
+      put(msg::Time{v, v * 1000});
+      return;
+    case Kind::kDuration:
+      put(msg::Duration{-static_cast<int32_t>(v), static_cast<int32_t>(v)});
+      return;
     case Kind::kString: {
       std::string s = "s" + std::to_string(v);
       if (dst) std::memcpy(dst, s.data(), s.size());

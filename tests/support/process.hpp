@@ -22,7 +22,7 @@ extern char** environ;
 namespace catsim::test {
 
 struct Result {
-  int code{-1};   // exit code, or 128+signal
+  int code{-1};  // exit code, or 128+signal
   std::string out, err;
   [[nodiscard]] std::vector<std::string> errLines() const {
     std::vector<std::string> v;
@@ -69,7 +69,8 @@ class Child {
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&fa, 1, (dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, (dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&pid_, a[0], &fa, nullptr, a.data(), environ) != 0) throw std::runtime_error("spawn failed: " + argv[0]);
+    if (posix_spawn(&pid_, a[0], &fa, nullptr, a.data(), environ) != 0)
+      throw std::runtime_error("spawn failed: " + argv[0]);
     posix_spawn_file_actions_destroy(&fa);
   }
   ~Child() {
@@ -135,6 +136,8 @@ bool eventually(F pred, std::chrono::milliseconds timeout = std::chrono::seconds
   return pred();
 }
 
-inline std::string bin(const std::string& tool) { return std::string(CATSIM_BIN_DIR) + "/" + tool; }
+inline std::string bin(const std::string& tool) {
+  return std::string(CATSIM_BIN_DIR) + "/" + tool;
+}
 
 }  // namespace catsim::test

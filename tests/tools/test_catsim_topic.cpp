@@ -16,8 +16,8 @@ struct RunningHost {
   explicit RunningHost(const std::string& scenario) {
     ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
     writeFile(dir / "s.yaml", scenario);
-    child = std::make_unique<Child>(std::vector<std::string>{bin("catsim-host"), (dir / "s.yaml").string(), "--rtf", "1"},
-                                    dir);
+    child = std::make_unique<Child>(
+        std::vector<std::string>{bin("catsim-host"), (dir / "s.yaml").string(), "--rtf", "1"}, dir);
     REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
   }
@@ -43,10 +43,11 @@ TEST_CASE("catsim-topic says at once when no host runs", "[integration][tools]")
 
 TEST_CASE("catsim-topic list, info, echo, hz and pub against a running host", "[integration][tools]") {
   auto log = tempDir("topiclog") / "probe.txt";
-  RunningHost h("plugins:\n"
-                "  - {plugin: stepvel, robot: ego, params: {constVel: 2.5, strAngle: 0.1}}\n"
-                "  - {plugin: probe, robot: p, remap: {~/in: /p/inbox}, params: {file: \"" +
-                log.string() + "\"}}\n");
+  RunningHost h(
+      "plugins:\n"
+      "  - {plugin: stepvel, robot: ego, params: {constVel: 2.5, strAngle: 0.1}}\n"
+      "  - {plugin: probe, robot: p, remap: {~/in: /p/inbox}, params: {file: \"" +
+      log.string() + "\"}}\n");
 
   Result list = topic({"list"});
   INFO(list.err);
@@ -62,7 +63,8 @@ TEST_CASE("catsim-topic list, info, echo, hz and pub against a running host", "[
 
   Result echo = topic({"echo", "/ego/cmd_vel", "-n", "2"});
   CHECK(echo.code == 0);
-  CHECK_THAT(echo.out, Catch::Contains("linear:\n  x: 2.5") && Catch::Contains("angular:\n  x: 0.0\n  y: 0.0\n  z: 0.1"));
+  CHECK_THAT(echo.out,
+             Catch::Contains("linear:\n  x: 2.5") && Catch::Contains("angular:\n  x: 0.0\n  y: 0.0\n  z: 0.1"));
 
   // simulation time advances on /clock
   Result clock = topic({"echo", "/clock", "-n", "200", "--csv"});

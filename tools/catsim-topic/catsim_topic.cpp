@@ -41,7 +41,9 @@ const char* kUsage =
     "Attaches to the host's shared-memory channels; says so at once when no host runs.\n";
 
 std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop = true; }
+void onSignal(int) {
+  g_stop = true;
+}
 
 /// ends the process: with the broker alive, cleanly (this runtime unregisters, so the
 /// broker never has to reap it); with the broker gone, at once (nothing to unregister from)
@@ -267,8 +269,9 @@ int cmdHz(Session& s, const std::string& topic, size_t window, long reports) {
         double mean = sim / n, var = 0;
         for (double g : gaps) var += (g - mean) * (g - mean);
         auto [mn, mx] = std::minmax_element(gaps.begin(), gaps.end());
-        std::printf("average rate: %.3f Hz sim time, %.3f Hz wall time\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
-                    sim > 0 ? n / sim : 0.0, wall > 0 ? n / wall : 0.0, *mn, *mx, std::sqrt(var / n), stamps.size());
+        std::printf(
+            "average rate: %.3f Hz sim time, %.3f Hz wall time\n\tmin: %.6fs max: %.6fs std dev: %.6fs window: %zu\n",
+            sim > 0 ? n / sim : 0.0, wall > 0 ? n / wall : 0.0, *mn, *mx, std::sqrt(var / n), stamps.size());
       }
       std::fflush(stdout);
       ++printed;
@@ -295,7 +298,8 @@ int cmdPub(Session& s, const std::string& topic, const std::string& type, const 
     if (it->second.type != type) die(topic + " carries " + it->second.type + ", not " + type, 2);
     if (it->second.max_size && size > it->second.max_size)
       die("the message is " + std::to_string(size) + " bytes; " + topic + " takes at most " +
-              std::to_string(it->second.max_size), 2);
+              std::to_string(it->second.max_size),
+          2);
   }
   std::unique_ptr<Bus::Pub> pub;
   try {
@@ -367,15 +371,20 @@ int main(int argc, char** argv) {
       if (i + 1 >= args.size()) die(a + " needs a value", 2);
       return args[++i].c_str();
     };
-    if (a == "-n") count = parseCount(value(), "-n");
-    else if (a == "--csv") csv = true;
-    else if (a == "-w") window = static_cast<size_t>(std::max(2L, parseCount(value(), "-w")));
+    if (a == "-n")
+      count = parseCount(value(), "-n");
+    else if (a == "--csv")
+      csv = true;
+    else if (a == "-w")
+      window = static_cast<size_t>(std::max(2L, parseCount(value(), "-w")));
     else if (a == "-r") {
       auto r = parseDouble(value());
       if (!r || !(*r > 0)) die("-r needs a positive rate in Hz", 2);
       rate = *r;
-    } else if (a.size() > 1 && a[0] == '-' && !(cmd == "pub" && pos.size() == 2)) die("unknown option " + a, 2);
-    else pos.push_back(a);
+    } else if (a.size() > 1 && a[0] == '-' && !(cmd == "pub" && pos.size() == 2))
+      die("unknown option " + a, 2);
+    else
+      pos.push_back(a);
   }
   auto need = [&](size_t n, const char* form) {
     if (pos.size() != n) die(std::string("usage: catsim-topic ") + form, 2);
@@ -393,11 +402,16 @@ int main(int argc, char** argv) {
   if (cmd == "pub") need(3, "pub TOPIC TYPE 'YAML' [-r HZ] [-n N]");
   Session s;
   int rc = 0;
-  if (cmd == "list") rc = cmdList(s);
-  else if (cmd == "info") rc = cmdInfo(s, pos[0]);
-  else if (cmd == "echo") rc = cmdEcho(s, pos[0], count, csv);
-  else if (cmd == "hz") rc = cmdHz(s, pos[0], window, count);
-  else rc = cmdPub(s, pos[0], pos[1], pos[2], rate, count);
+  if (cmd == "list")
+    rc = cmdList(s);
+  else if (cmd == "info")
+    rc = cmdInfo(s, pos[0]);
+  else if (cmd == "echo")
+    rc = cmdEcho(s, pos[0], count, csv);
+  else if (cmd == "hz")
+    rc = cmdHz(s, pos[0], window, count);
+  else
+    rc = cmdPub(s, pos[0], pos[1], pos[2], rate, count);
   std::fflush(stdout);
   finish(rc);
 }

@@ -44,7 +44,12 @@ typedef enum catsim_param_type_t {
   CATSIM_PARAM_STRING = 3  /* out: const char* (host-owned, valid for the instance's life) */
 } catsim_param_type_t;
 
-typedef enum catsim_log_level_t { CATSIM_LOG_DEBUG = 0, CATSIM_LOG_INFO = 1, CATSIM_LOG_WARN = 2, CATSIM_LOG_ERROR = 3 } catsim_log_level_t;
+typedef enum catsim_log_level_t {
+  CATSIM_LOG_DEBUG = 0,
+  CATSIM_LOG_INFO = 1,
+  CATSIM_LOG_WARN = 2,
+  CATSIM_LOG_ERROR = 3
+} catsim_log_level_t;
 
 /* services the host offers a plugin instance; `ctx` identifies the instance */
 typedef struct catsim_host_api_t {
@@ -53,9 +58,9 @@ typedef struct catsim_host_api_t {
   void (*log)(void* ctx, int level, const char* text);
   /* 0: found and of that type; 1: not declared; 2: declared with another type */
   int (*param)(void* ctx, const char* name, int type, void* out);
-  const char* (*robot)(void* ctx);         /* "" when the instance has no robot */
+  const char* (*robot)(void* ctx); /* "" when the instance has no robot */
   const char* (*instance_name)(void* ctx);
-  uint64_t (*seed)(void* ctx);             /* per instance, derived from the run's seed */
+  uint64_t (*seed)(void* ctx); /* per instance, derived from the run's seed */
   /* channels: NULL with a reason in err when refused (undeclared topic, type mismatch) */
   void* (*advertise)(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t errlen);
   void* (*subscribe)(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t errlen);

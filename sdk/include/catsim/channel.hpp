@@ -31,7 +31,8 @@ class Publisher;
 template <msg::Message T>
 class Loan {
  public:
-  Loan(Loan&& o) noexcept : host_(o.host_), pub_(o.pub_), p_(std::exchange(o.p_, nullptr)), cap_(o.cap_), used_(o.used_) {}
+  Loan(Loan&& o) noexcept
+      : host_(o.host_), pub_(o.pub_), p_(std::exchange(o.p_, nullptr)), cap_(o.cap_), used_(o.used_) {}
   Loan& operator=(Loan&&) = delete;
   Loan(const Loan&) = delete;
   ~Loan() {
@@ -58,7 +59,8 @@ class Loan {
 
  private:
   friend class Publisher<T>;
-  Loan(const catsim_host_api_t* h, void* pub, T* p, size_t cap) : host_(h), pub_(pub), p_(p), cap_(cap), used_(sizeof(T)) {}
+  Loan(const catsim_host_api_t* h, void* pub, T* p, size_t cap)
+      : host_(h), pub_(pub), p_(p), cap_(cap), used_(sizeof(T)) {}
   void* reserve(size_t bytes, size_t align) {
     size_t start = (used_ + align - 1) / align * align;
     if (start + bytes > cap_)
@@ -91,9 +93,7 @@ class Publisher {
     return Loan<T>(host_, h_, new (p) T{}, sizeof(T) + extra);
   }
   /// publishes a loan; its chunk now belongs to the subscribers
-  void publish(Loan<T>&& l) {
-    host_->publish(h_, std::exchange(l.p_, nullptr), l.used_);
-  }
+  void publish(Loan<T>&& l) { host_->publish(h_, std::exchange(l.p_, nullptr), l.used_); }
   /// copies a fixed-size message into a chunk and publishes it
   void publish(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);

@@ -42,12 +42,12 @@ struct Instance {
 template <class C, class Ctx>
 struct Table {
   using I = Instance<C, Ctx>;
-  static constexpr bool kConfigure = requires(C& c, Ctx& x) { c.configure(x); };
-  static constexpr bool kPre = requires(C& c, const StepInfo& i) { c.preStep(i); };
-  static constexpr bool kStep = requires(C& c, const StepInfo& i) { c.step(i); };
-  static constexpr bool kPost = requires(C& c, const StepInfo& i) { c.postStep(i); };
-  static constexpr bool kReset = requires(C& c) { c.reset(); };
-  static constexpr bool kShutdown = requires(C& c) { c.shutdown(); };
+  static constexpr bool kConfigure = requires(C & c, Ctx& x) { c.configure(x); };
+  static constexpr bool kPre = requires(C & c, const StepInfo& i) { c.preStep(i); };
+  static constexpr bool kStep = requires(C & c, const StepInfo& i) { c.step(i); };
+  static constexpr bool kPost = requires(C & c, const StepInfo& i) { c.postStep(i); };
+  static constexpr bool kReset = requires(C & c) { c.reset(); };
+  static constexpr bool kShutdown = requires(C & c) { c.shutdown(); };
 
   static void* create(const catsim_host_api_t* h, void* ctx, char* err, size_t errlen) {
     I* out = nullptr;
@@ -113,7 +113,7 @@ struct Table {
 
 /// Registers `Class` as this library's plugin. Use once per library, at
 /// namespace scope, after the class definition (and include catsim/plugin.hpp).
-#define CATSIM_PLUGIN(Class)                                                                        \
-  extern "C" CATSIM_EXPORT_ const catsim_plugin_api_t* catsim_plugin_entry(void) {                  \
-    return ::catsim::sdk::detail::Table<Class, ::catsim::sdk::Context>::get(#Class);                \
+#define CATSIM_PLUGIN(Class)                                                         \
+  extern "C" CATSIM_EXPORT_ const catsim_plugin_api_t* catsim_plugin_entry(void) {   \
+    return ::catsim::sdk::detail::Table<Class, ::catsim::sdk::Context>::get(#Class); \
   }

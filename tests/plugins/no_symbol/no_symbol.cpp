@@ -1,2 +1,4 @@
 // no_symbol: forgot CATSIM_PLUGIN.
-extern "C" __attribute__((visibility("default"))) int catsim_something_else(void) { return 1; }
+extern "C" __attribute__((visibility("default"))) int catsim_something_else(void) {
+  return 1;
+}

@@ -13,7 +13,8 @@ static catsim::testing::FixtureOptions on(const std::string& robot, std::map<std
 }
 
 TEST_CASE("stepvel publishes its constant command at updateRate", "[plugins][stepvel]") {
-  catsim::testing::PluginFixture fx("stepvel", on("ego", {{"constVel", "2.5"}, {"strAngle", "-0.2"}, {"updateRate", "20"}}));
+  catsim::testing::PluginFixture fx("stepvel",
+                                    on("ego", {{"constVel", "2.5"}, {"strAngle", "-0.2"}, {"updateRate", "20"}}));
   auto cmd = fx.output<gm::Twist>("/ego/cmd_vel");
   fx.run(1.0);
   int n = 0;

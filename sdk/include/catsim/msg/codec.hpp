@@ -56,18 +56,23 @@ inline size_t wireSizeOfPrimitive(Kind k) {
   switch (k) {
     case Kind::kBool:
     case Kind::kInt8:
-    case Kind::kUInt8: return 1;
+    case Kind::kUInt8:
+      return 1;
     case Kind::kInt16:
-    case Kind::kUInt16: return 2;
+    case Kind::kUInt16:
+      return 2;
     case Kind::kInt32:
     case Kind::kUInt32:
-    case Kind::kFloat32: return 4;
+    case Kind::kFloat32:
+      return 4;
     case Kind::kInt64:
     case Kind::kUInt64:
     case Kind::kFloat64:
     case Kind::kTime:
-    case Kind::kDuration: return 8;
-    default: return 0;
+    case Kind::kDuration:
+      return 8;
+    default:
+      return 0;
   }
 }
 inline void putU32(std::string& out, uint32_t v) {
@@ -97,7 +102,9 @@ inline void serializeStruct(const TypeInfo& t, const char* base, std::string& ou
 
 inline void serializeValue(const Field& f, const char* p, std::string& out) {
   switch (f.kind) {
-    case Kind::kStruct: serializeStruct(*f.nested(), p, out); return;
+    case Kind::kStruct:
+      serializeStruct(*f.nested(), p, out);
+      return;
     case Kind::kString: {
       size_t n = ::strnlen(p, f.string_capacity);
       putU32(out, static_cast<uint32_t>(n));
@@ -110,8 +117,12 @@ inline void serializeValue(const Field& f, const char* p, std::string& out) {
       out.append(sv.data(), sv.size());
       return;
     }
-    case Kind::kBool: out.push_back(*reinterpret_cast<const bool*>(p) ? 1 : 0); return;
-    default: out.append(p, wireSizeOfPrimitive(f.kind)); return;
+    case Kind::kBool:
+      out.push_back(*reinterpret_cast<const bool*>(p) ? 1 : 0);
+      return;
+    default:
+      out.append(p, wireSizeOfPrimitive(f.kind));
+      return;
   }
 }
 
@@ -135,7 +146,8 @@ inline bool decodeStruct(const TypeInfo& t, Reader& r, char* dst, Arena& a);
 
 inline bool decodeValue(const Field& f, Reader& r, char* dst, Arena& a) {
   switch (f.kind) {
-    case Kind::kStruct: return decodeStruct(*f.nested(), r, dst, a);
+    case Kind::kStruct:
+      return decodeStruct(*f.nested(), r, dst, a);
     case Kind::kString:
     case Kind::kVarString: {
       if (!r.need(4, f.name)) return false;
@@ -306,17 +318,28 @@ inline std::string formatDouble(double v) {
 namespace detail {
 inline std::string scalarText(const Field& f, const char* p, bool quote_strings) {
   switch (f.kind) {
-    case Kind::kBool: return *reinterpret_cast<const bool*>(p) ? "True" : "False";
-    case Kind::kInt8: return std::to_string(*reinterpret_cast<const int8_t*>(p));
-    case Kind::kUInt8: return std::to_string(*reinterpret_cast<const uint8_t*>(p));
-    case Kind::kInt16: return std::to_string(*reinterpret_cast<const int16_t*>(p));
-    case Kind::kUInt16: return std::to_string(*reinterpret_cast<const uint16_t*>(p));
-    case Kind::kInt32: return std::to_string(*reinterpret_cast<const int32_t*>(p));
-    case Kind::kUInt32: return std::to_string(*reinterpret_cast<const uint32_t*>(p));
-    case Kind::kInt64: return std::to_string(*reinterpret_cast<const int64_t*>(p));
-    case Kind::kUInt64: return std::to_string(*reinterpret_cast<const uint64_t*>(p));
-    case Kind::kFloat32: return formatDouble(*reinterpret_cast<const float*>(p));
-    case Kind::kFloat64: return formatDouble(*reinterpret_cast<const double*>(p));
+    case Kind::kBool:
+      return *reinterpret_cast<const bool*>(p) ? "True" : "False";
+    case Kind::kInt8:
+      return std::to_string(*reinterpret_cast<const int8_t*>(p));
+    case Kind::kUInt8:
+      return std::to_string(*reinterpret_cast<const uint8_t*>(p));
+    case Kind::kInt16:
+      return std::to_string(*reinterpret_cast<const int16_t*>(p));
+    case Kind::kUInt16:
+      return std::to_string(*reinterpret_cast<const uint16_t*>(p));
+    case Kind::kInt32:
+      return std::to_string(*reinterpret_cast<const int32_t*>(p));
+    case Kind::kUInt32:
+      return std::to_string(*reinterpret_cast<const uint32_t*>(p));
+    case Kind::kInt64:
+      return std::to_string(*reinterpret_cast<const int64_t*>(p));
+    case Kind::kUInt64:
+      return std::to_string(*reinterpret_cast<const uint64_t*>(p));
+    case Kind::kFloat32:
+      return formatDouble(*reinterpret_cast<const float*>(p));
+    case Kind::kFloat64:
+      return formatDouble(*reinterpret_cast<const double*>(p));
     case Kind::kString:
     case Kind::kVarString: {
       std::string_view sv = f.kind == Kind::kString ? std::string_view(p, ::strnlen(p, f.string_capacity))
@@ -333,7 +356,8 @@ inline std::string scalarText(const Field& f, const char* p, bool quote_strings)
       }
       return q + "\"";
     }
-    default: return "?";
+    default:
+      return "?";
   }
 }
 
@@ -413,7 +437,8 @@ inline void flattenStruct(const TypeInfo& t, const char* base, const std::string
         n = arr->size();
         e = n ? p + arr->offset_ : nullptr;
       }
-      for (uint32_t i = 0; i < n; ++i) flattenValue(f, e + size_t{i} * f.elem_size, name + "_" + std::to_string(i), out);
+      for (uint32_t i = 0; i < n; ++i)
+        flattenValue(f, e + size_t{i} * f.elem_size, name + "_" + std::to_string(i), out);
     } else {
       flattenValue(f, p, name, out);
     }

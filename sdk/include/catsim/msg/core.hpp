@@ -120,11 +120,11 @@ struct TypeInfo;
 struct Field {
   const char* name;
   Kind kind;
-  uint32_t offset;           // bytes from the start of the enclosing struct
-  uint32_t fixed_count;      // 0: scalar; N: fixed array T[N]
-  bool var_array;            // Array<T>
-  uint32_t elem_size;        // sizeof one element (or of the scalar)
-  uint32_t string_capacity;  // kString: N of String<N>
+  uint32_t offset;              // bytes from the start of the enclosing struct
+  uint32_t fixed_count;         // 0: scalar; N: fixed array T[N]
+  bool var_array;               // Array<T>
+  uint32_t elem_size;           // sizeof one element (or of the scalar)
+  uint32_t string_capacity;     // kString: N of String<N>
   const TypeInfo* (*nested)();  // kStruct: the element type
 };
 
@@ -145,7 +145,9 @@ template <class T>
 struct Traits;
 
 template <class T>
-concept Message = requires { Traits<T>::info(); };
+concept Message = requires {
+  Traits<T>::info();
+};
 
 namespace detail {
 template <class T>
@@ -163,21 +165,36 @@ struct IsArray<Array<T>> : std::true_type {
 
 template <class T>
 constexpr Kind kindOf() {
-  if constexpr (std::is_same_v<T, bool>) return Kind::kBool;
-  else if constexpr (std::is_same_v<T, int8_t>) return Kind::kInt8;
-  else if constexpr (std::is_same_v<T, uint8_t>) return Kind::kUInt8;
-  else if constexpr (std::is_same_v<T, int16_t>) return Kind::kInt16;
-  else if constexpr (std::is_same_v<T, uint16_t>) return Kind::kUInt16;
-  else if constexpr (std::is_same_v<T, int32_t>) return Kind::kInt32;
-  else if constexpr (std::is_same_v<T, uint32_t>) return Kind::kUInt32;
-  else if constexpr (std::is_same_v<T, int64_t>) return Kind::kInt64;
-  else if constexpr (std::is_same_v<T, uint64_t>) return Kind::kUInt64;
-  else if constexpr (std::is_same_v<T, float>) return Kind::kFloat32;
-  else if constexpr (std::is_same_v<T, double>) return Kind::kFloat64;
-  else if constexpr (std::is_same_v<T, Time>) return Kind::kTime;
-  else if constexpr (std::is_same_v<T, Duration>) return Kind::kDuration;
-  else if constexpr (std::is_same_v<T, VarString>) return Kind::kVarString;
-  else if constexpr (IsString<T>::value) return Kind::kString;
+  if constexpr (std::is_same_v<T, bool>)
+    return Kind::kBool;
+  else if constexpr (std::is_same_v<T, int8_t>)
+    return Kind::kInt8;
+  else if constexpr (std::is_same_v<T, uint8_t>)
+    return Kind::kUInt8;
+  else if constexpr (std::is_same_v<T, int16_t>)
+    return Kind::kInt16;
+  else if constexpr (std::is_same_v<T, uint16_t>)
+    return Kind::kUInt16;
+  else if constexpr (std::is_same_v<T, int32_t>)
+    return Kind::kInt32;
+  else if constexpr (std::is_same_v<T, uint32_t>)
+    return Kind::kUInt32;
+  else if constexpr (std::is_same_v<T, int64_t>)
+    return Kind::kInt64;
+  else if constexpr (std::is_same_v<T, uint64_t>)
+    return Kind::kUInt64;
+  else if constexpr (std::is_same_v<T, float>)
+    return Kind::kFloat32;
+  else if constexpr (std::is_same_v<T, double>)
+    return Kind::kFloat64;
+  else if constexpr (std::is_same_v<T, Time>)
+    return Kind::kTime;
+  else if constexpr (std::is_same_v<T, Duration>)
+    return Kind::kDuration;
+  else if constexpr (std::is_same_v<T, VarString>)
+    return Kind::kVarString;
+  else if constexpr (IsString<T>::value)
+    return Kind::kString;
   else {
     static_assert(Message<T>, "field type is neither a ROS primitive nor a catsim message");
     return Kind::kStruct;
@@ -186,14 +203,18 @@ constexpr Kind kindOf() {
 
 template <class T>
 constexpr const TypeInfo* (*nestedOf())() {
-  if constexpr (kindOf<T>() == Kind::kStruct) return +[]() -> const TypeInfo* { return &Traits<T>::info(); };
-  else return nullptr;
+  if constexpr (kindOf<T>() == Kind::kStruct)
+    return +[]() -> const TypeInfo* { return &Traits<T>::info(); };
+  else
+    return nullptr;
 }
 
 template <class T>
 constexpr uint32_t capOf() {
-  if constexpr (IsString<T>::value) return static_cast<uint32_t>(IsString<T>::kCap);
-  else return 0;
+  if constexpr (IsString<T>::value)
+    return static_cast<uint32_t>(IsString<T>::kCap);
+  else
+    return 0;
 }
 
 /// builds the descriptor of a member of type M at `offset`
@@ -201,8 +222,14 @@ template <class M>
 constexpr Field makeField(const char* name, size_t offset) {
   if constexpr (std::is_array_v<M>) {
     using E = std::remove_extent_t<M>;
-    return Field{name, kindOf<E>(), static_cast<uint32_t>(offset), static_cast<uint32_t>(std::extent_v<M>),
-                 false, sizeof(E), capOf<E>(), nestedOf<E>()};
+    return Field{name,
+                 kindOf<E>(),
+                 static_cast<uint32_t>(offset),
+                 static_cast<uint32_t>(std::extent_v<M>),
+                 false,
+                 sizeof(E),
+                 capOf<E>(),
+                 nestedOf<E>()};
   } else if constexpr (IsArray<M>::value) {
     using E = typename IsArray<M>::Elem;
     return Field{name, kindOf<E>(), static_cast<uint32_t>(offset), 0, true, sizeof(E), capOf<E>(), nestedOf<E>()};
@@ -227,19 +254,19 @@ inline bool TypeInfo::isVariable() const {
   ::catsim::msg::detail::makeField<decltype(Type::member)>(#member, offsetof(Type, member))
 
 /// registers `Type` (a standard-layout struct) with its ROS name, MD5, definition and fields
-#define CATSIM_MSG_TYPE(Type, RosName, Md5, Definition, ...)                                           \
-  template <>                                                                                          \
-  struct catsim::msg::Traits<Type> {                                                                   \
-    static const ::catsim::msg::TypeInfo& info() {                                                     \
-      static_assert(std::is_standard_layout_v<Type> && std::is_trivially_copyable_v<Type>,             \
-                    "message types must be standard-layout and trivially copyable");                   \
-      static const ::catsim::msg::Field kFields[] = {__VA_ARGS__};                                     \
-      static const ::catsim::msg::TypeInfo kInfo{RosName,                                              \
-                                                 Md5,                                                  \
-                                                 Definition,                                           \
-                                                 static_cast<uint32_t>(sizeof(Type)),                  \
-                                                 static_cast<uint32_t>(alignof(Type)),                 \
-                                                 std::span<const ::catsim::msg::Field>(kFields)};      \
-      return kInfo;                                                                                    \
-    }                                                                                                  \
+#define CATSIM_MSG_TYPE(Type, RosName, Md5, Definition, ...)                                      \
+  template <>                                                                                     \
+  struct catsim::msg::Traits<Type> {                                                              \
+    static const ::catsim::msg::TypeInfo& info() {                                                \
+      static_assert(std::is_standard_layout_v<Type> && std::is_trivially_copyable_v<Type>,        \
+                    "message types must be standard-layout and trivially copyable");              \
+      static const ::catsim::msg::Field kFields[] = {__VA_ARGS__};                                \
+      static const ::catsim::msg::TypeInfo kInfo{RosName,                                         \
+                                                 Md5,                                             \
+                                                 Definition,                                      \
+                                                 static_cast<uint32_t>(sizeof(Type)),             \
+                                                 static_cast<uint32_t>(alignof(Type)),            \
+                                                 std::span<const ::catsim::msg::Field>(kFields)}; \
+      return kInfo;                                                                               \
+    }                                                                                             \
   }

@@ -96,8 +96,7 @@ struct Path {
 namespace sensor_msgs {
 struct LaserScan {
   std_msgs::Header header;
-  float angle_min{0}, angle_max{0}, angle_increment{0}, time_increment{0}, scan_time{0}, range_min{0},
-      range_max{0};
+  float angle_min{0}, angle_max{0}, angle_increment{0}, time_increment{0}, scan_time{0}, range_min{0}, range_max{0};
   Array<float> ranges;
   Array<float> intensities;
 };
@@ -161,13 +160,13 @@ struct Clock {
 }  // namespace catsim::msg
 
 // descriptors: ROS name, MD5, definition, fields in ROS order
-#define CATSIM_T_(ns, T) catsim::msg::ns::T, #ns "/" #T, catsim::msg::ros_text::k##ns##_##T##Md5, \
-                         catsim::msg::ros_text::k##ns##_##T##Def
+#define CATSIM_T_(ns, T) \
+  catsim::msg::ns::T, #ns "/" #T, catsim::msg::ros_text::k##ns##_##T##Md5, catsim::msg::ros_text::k##ns##_##T##Def
 #define CATSIM_DEF_(...) CATSIM_MSG_TYPE(__VA_ARGS__)
 #define CATSIM_F_(ns, T, m) CATSIM_MSG_FIELD(catsim::msg::ns::T, m)
 
 CATSIM_DEF_(CATSIM_T_(std_msgs, Header), CATSIM_F_(std_msgs, Header, seq), CATSIM_F_(std_msgs, Header, stamp),
-                CATSIM_F_(std_msgs, Header, frame_id));
+            CATSIM_F_(std_msgs, Header, frame_id));
 CATSIM_DEF_(CATSIM_T_(std_msgs, Float64), CATSIM_F_(std_msgs, Float64, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, Float32), CATSIM_F_(std_msgs, Float32, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, Bool), CATSIM_F_(std_msgs, Bool, data));
@@ -175,63 +174,61 @@ CATSIM_DEF_(CATSIM_T_(std_msgs, Int32), CATSIM_F_(std_msgs, Int32, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, UInt32), CATSIM_F_(std_msgs, UInt32, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, String), CATSIM_F_(std_msgs, String, data));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Vector3), CATSIM_F_(geometry_msgs, Vector3, x),
-                CATSIM_F_(geometry_msgs, Vector3, y), CATSIM_F_(geometry_msgs, Vector3, z));
-CATSIM_DEF_(CATSIM_T_(geometry_msgs, Point), CATSIM_F_(geometry_msgs, Point, x),
-                CATSIM_F_(geometry_msgs, Point, y), CATSIM_F_(geometry_msgs, Point, z));
+            CATSIM_F_(geometry_msgs, Vector3, y), CATSIM_F_(geometry_msgs, Vector3, z));
+CATSIM_DEF_(CATSIM_T_(geometry_msgs, Point), CATSIM_F_(geometry_msgs, Point, x), CATSIM_F_(geometry_msgs, Point, y),
+            CATSIM_F_(geometry_msgs, Point, z));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Point32), CATSIM_F_(geometry_msgs, Point32, x),
-                CATSIM_F_(geometry_msgs, Point32, y), CATSIM_F_(geometry_msgs, Point32, z));
+            CATSIM_F_(geometry_msgs, Point32, y), CATSIM_F_(geometry_msgs, Point32, z));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Quaternion), CATSIM_F_(geometry_msgs, Quaternion, x),
-                CATSIM_F_(geometry_msgs, Quaternion, y), CATSIM_F_(geometry_msgs, Quaternion, z),
-                CATSIM_F_(geometry_msgs, Quaternion, w));
+            CATSIM_F_(geometry_msgs, Quaternion, y), CATSIM_F_(geometry_msgs, Quaternion, z),
+            CATSIM_F_(geometry_msgs, Quaternion, w));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Pose), CATSIM_F_(geometry_msgs, Pose, position),
-                CATSIM_F_(geometry_msgs, Pose, orientation));
+            CATSIM_F_(geometry_msgs, Pose, orientation));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, PoseStamped), CATSIM_F_(geometry_msgs, PoseStamped, header),
-                CATSIM_F_(geometry_msgs, PoseStamped, pose));
+            CATSIM_F_(geometry_msgs, PoseStamped, pose));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Twist), CATSIM_F_(geometry_msgs, Twist, linear),
-                CATSIM_F_(geometry_msgs, Twist, angular));
+            CATSIM_F_(geometry_msgs, Twist, angular));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, Wrench), CATSIM_F_(geometry_msgs, Wrench, force),
-                CATSIM_F_(geometry_msgs, Wrench, torque));
+            CATSIM_F_(geometry_msgs, Wrench, torque));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, PoseWithCovariance), CATSIM_F_(geometry_msgs, PoseWithCovariance, pose),
-                CATSIM_F_(geometry_msgs, PoseWithCovariance, covariance));
-CATSIM_DEF_(CATSIM_T_(geometry_msgs, TwistWithCovariance),
-                CATSIM_F_(geometry_msgs, TwistWithCovariance, twist),
-                CATSIM_F_(geometry_msgs, TwistWithCovariance, covariance));
+            CATSIM_F_(geometry_msgs, PoseWithCovariance, covariance));
+CATSIM_DEF_(CATSIM_T_(geometry_msgs, TwistWithCovariance), CATSIM_F_(geometry_msgs, TwistWithCovariance, twist),
+            CATSIM_F_(geometry_msgs, TwistWithCovariance, covariance));
 CATSIM_DEF_(CATSIM_T_(nav_msgs, Odometry), CATSIM_F_(nav_msgs, Odometry, header),
-                CATSIM_F_(nav_msgs, Odometry, child_frame_id), CATSIM_F_(nav_msgs, Odometry, pose),
-                CATSIM_F_(nav_msgs, Odometry, twist));
+            CATSIM_F_(nav_msgs, Odometry, child_frame_id), CATSIM_F_(nav_msgs, Odometry, pose),
+            CATSIM_F_(nav_msgs, Odometry, twist));
 CATSIM_DEF_(CATSIM_T_(nav_msgs, Path), CATSIM_F_(nav_msgs, Path, header), CATSIM_F_(nav_msgs, Path, poses));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, LaserScan), CATSIM_F_(sensor_msgs, LaserScan, header),
-                CATSIM_F_(sensor_msgs, LaserScan, angle_min), CATSIM_F_(sensor_msgs, LaserScan, angle_max),
-                CATSIM_F_(sensor_msgs, LaserScan, angle_increment),
-                CATSIM_F_(sensor_msgs, LaserScan, time_increment), CATSIM_F_(sensor_msgs, LaserScan, scan_time),
-                CATSIM_F_(sensor_msgs, LaserScan, range_min), CATSIM_F_(sensor_msgs, LaserScan, range_max),
-                CATSIM_F_(sensor_msgs, LaserScan, ranges), CATSIM_F_(sensor_msgs, LaserScan, intensities));
+            CATSIM_F_(sensor_msgs, LaserScan, angle_min), CATSIM_F_(sensor_msgs, LaserScan, angle_max),
+            CATSIM_F_(sensor_msgs, LaserScan, angle_increment), CATSIM_F_(sensor_msgs, LaserScan, time_increment),
+            CATSIM_F_(sensor_msgs, LaserScan, scan_time), CATSIM_F_(sensor_msgs, LaserScan, range_min),
+            CATSIM_F_(sensor_msgs, LaserScan, range_max), CATSIM_F_(sensor_msgs, LaserScan, ranges),
+            CATSIM_F_(sensor_msgs, LaserScan, intensities));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, PointField), CATSIM_F_(sensor_msgs, PointField, name),
-                CATSIM_F_(sensor_msgs, PointField, offset), CATSIM_F_(sensor_msgs, PointField, datatype),
-                CATSIM_F_(sensor_msgs, PointField, count));
+            CATSIM_F_(sensor_msgs, PointField, offset), CATSIM_F_(sensor_msgs, PointField, datatype),
+            CATSIM_F_(sensor_msgs, PointField, count));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, PointCloud2), CATSIM_F_(sensor_msgs, PointCloud2, header),
-                CATSIM_F_(sensor_msgs, PointCloud2, height), CATSIM_F_(sensor_msgs, PointCloud2, width),
-                CATSIM_F_(sensor_msgs, PointCloud2, fields), CATSIM_F_(sensor_msgs, PointCloud2, is_bigendian),
-                CATSIM_F_(sensor_msgs, PointCloud2, point_step), CATSIM_F_(sensor_msgs, PointCloud2, row_step),
-                CATSIM_F_(sensor_msgs, PointCloud2, data), CATSIM_F_(sensor_msgs, PointCloud2, is_dense));
+            CATSIM_F_(sensor_msgs, PointCloud2, height), CATSIM_F_(sensor_msgs, PointCloud2, width),
+            CATSIM_F_(sensor_msgs, PointCloud2, fields), CATSIM_F_(sensor_msgs, PointCloud2, is_bigendian),
+            CATSIM_F_(sensor_msgs, PointCloud2, point_step), CATSIM_F_(sensor_msgs, PointCloud2, row_step),
+            CATSIM_F_(sensor_msgs, PointCloud2, data), CATSIM_F_(sensor_msgs, PointCloud2, is_dense));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, ChannelFloat32), CATSIM_F_(sensor_msgs, ChannelFloat32, name),
-                CATSIM_F_(sensor_msgs, ChannelFloat32, values));
+            CATSIM_F_(sensor_msgs, ChannelFloat32, values));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, PointCloud), CATSIM_F_(sensor_msgs, PointCloud, header),
-                CATSIM_F_(sensor_msgs, PointCloud, points), CATSIM_F_(sensor_msgs, PointCloud, channels));
-CATSIM_DEF_(CATSIM_T_(sensor_msgs, Image), CATSIM_F_(sensor_msgs, Image, header),
-                CATSIM_F_(sensor_msgs, Image, height), CATSIM_F_(sensor_msgs, Image, width),
-                CATSIM_F_(sensor_msgs, Image, encoding), CATSIM_F_(sensor_msgs, Image, is_bigendian),
-                CATSIM_F_(sensor_msgs, Image, step), CATSIM_F_(sensor_msgs, Image, data));
+            CATSIM_F_(sensor_msgs, PointCloud, points), CATSIM_F_(sensor_msgs, PointCloud, channels));
+CATSIM_DEF_(CATSIM_T_(sensor_msgs, Image), CATSIM_F_(sensor_msgs, Image, header), CATSIM_F_(sensor_msgs, Image, height),
+            CATSIM_F_(sensor_msgs, Image, width), CATSIM_F_(sensor_msgs, Image, encoding),
+            CATSIM_F_(sensor_msgs, Image, is_bigendian), CATSIM_F_(sensor_msgs, Image, step),
+            CATSIM_F_(sensor_msgs, Image, data));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, RegionOfInterest), CATSIM_F_(sensor_msgs, RegionOfInterest, x_offset),
-                CATSIM_F_(sensor_msgs, RegionOfInterest, y_offset), CATSIM_F_(sensor_msgs, RegionOfInterest, height),
-                CATSIM_F_(sensor_msgs, RegionOfInterest, width),
-                CATSIM_F_(sensor_msgs, RegionOfInterest, do_rectify));
+            CATSIM_F_(sensor_msgs, RegionOfInterest, y_offset), CATSIM_F_(sensor_msgs, RegionOfInterest, height),
+            CATSIM_F_(sensor_msgs, RegionOfInterest, width), CATSIM_F_(sensor_msgs, RegionOfInterest, do_rectify));
 CATSIM_DEF_(CATSIM_T_(sensor_msgs, CameraInfo), CATSIM_F_(sensor_msgs, CameraInfo, header),
-                CATSIM_F_(sensor_msgs, CameraInfo, height), CATSIM_F_(sensor_msgs, CameraInfo, width),
-                CATSIM_F_(sensor_msgs, CameraInfo, distortion_model), CATSIM_F_(sensor_msgs, CameraInfo, D),
-                CATSIM_F_(sensor_msgs, CameraInfo, K), CATSIM_F_(sensor_msgs, CameraInfo, R),
-                CATSIM_F_(sensor_msgs, CameraInfo, P), CATSIM_F_(sensor_msgs, CameraInfo, binning_x),
-                CATSIM_F_(sensor_msgs, CameraInfo, binning_y), CATSIM_F_(sensor_msgs, CameraInfo, roi));
+            CATSIM_F_(sensor_msgs, CameraInfo, height), CATSIM_F_(sensor_msgs, CameraInfo, width),
+            CATSIM_F_(sensor_msgs, CameraInfo, distortion_model), CATSIM_F_(sensor_msgs, CameraInfo, D),
+            CATSIM_F_(sensor_msgs, CameraInfo, K), CATSIM_F_(sensor_msgs, CameraInfo, R),
+            CATSIM_F_(sensor_msgs, CameraInfo, P), CATSIM_F_(sensor_msgs, CameraInfo, binning_x),
+            CATSIM_F_(sensor_msgs, CameraInfo, binning_y), CATSIM_F_(sensor_msgs, CameraInfo, roi));
 CATSIM_DEF_(CATSIM_T_(rosgraph_msgs, Clock), CATSIM_F_(rosgraph_msgs, Clock, clock));
 
 #undef CATSIM_T_

@@ -23,12 +23,12 @@
 namespace catsim::testing {
 
 struct FixtureOptions {
-  std::string robot;                              ///< the instance's robot ("" for none)
-  std::map<std::string, std::string> params;      ///< parameter values, as a scenario writes them
-  std::map<std::string, std::string> remap;       ///< declared topic -> channel name
-  double step = 0.001;                            ///< base tick, s
-  uint64_t seed = 0;                              ///< the run's seed
-  std::vector<std::string> extra_plugins;         ///< more plugins to load beside it (same robot, defaults)
+  std::string robot;                          ///< the instance's robot ("" for none)
+  std::map<std::string, std::string> params;  ///< parameter values, as a scenario writes them
+  std::map<std::string, std::string> remap;   ///< declared topic -> channel name
+  double step = 0.001;                        ///< base tick, s
+  uint64_t seed = 0;                          ///< the run's seed
+  std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot, defaults)
 };
 
 /// One plugin (plus optional companions) in a private host. Throws
