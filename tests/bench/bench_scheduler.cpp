@@ -50,12 +50,15 @@ int main(int argc, char** argv) {
   LoadedPlugin lp = loadPlugin(sc.instances[0].manifest);
   catsim_step_info_t info{0, 1000000, 0, 0};
   char err[64];
+  // a real instance: the no-op class never calls back into the host
+  void* self = lp.api->create(nullptr, nullptr, err, sizeof err);
   auto t0 = Clock::now();
   for (uint64_t t = 0; t < ticks; ++t) {
     info.sim_time_ns += 1000000;
-    for (int i = 0; i < 100; ++i) lp.api->pre_step(nullptr, &info, err, sizeof err);
+    for (int i = 0; i < 100; ++i) lp.api->pre_step(self, &info, err, sizeof err);
   }
   double bare = std::chrono::duration<double>(Clock::now() - t0).count() / (static_cast<double>(ticks) * 100) * 1e9;
+  lp.api->destroy(self);
   std::printf("scheduler, 100 no-op plugins x %llu ticks\n", static_cast<unsigned long long>(ticks));
   std::printf("  host tick without plugins: %.0f ns (publishes /clock)\n", empty / static_cast<double>(ticks) * 1e9);
   std::printf("  per plugin call in the host: %.1f ns (target < 100)\n", per_call);

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
     auto t0 = Clock::now();
     pid_t pid;
     posix_spawn(&pid, host.c_str(), &fa, nullptr, a.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
     int st;
     ::waitpid(pid, &st, 0);
     whole.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
