@@ -45,6 +45,12 @@ const ParamSpec* Manifest::param(const std::string& n) const {
   return nullptr;
 }
 
+const ParamSpec* Manifest::vehicleParam(const std::string& n) const {
+  for (auto& p : vehicle_params)
+    if (p.name == n) return &p;
+  return nullptr;
+}
+
 ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
   ParamValue v;
   v.type = spec.type;
@@ -108,7 +114,7 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
   list.expectList();
   for (size_t i = 0; i < list.node.size(); ++i) {
     Node t = list.at(i);
-    t.expectMap({"topic", "type", "max_size", "queue", "history", "doc"});
+    t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "doc"});
     TopicSpec s;
     s.name = t["topic"].str();
     s.type = t["type"].str();
@@ -135,7 +141,47 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
       if (h < 0 || h > 16) t["history"].fail("must be between 0 and 16 (iceoryx's history capacity)");
       s.history = static_cast<uint32_t>(h);
     }
+    if (t.has("per_vehicle")) s.per_vehicle = t["per_vehicle"].boolean();
+    if (t.has("switch")) {
+      if (!s.per_vehicle) t["switch"].fail("only per_vehicle topics have a switch");
+      s.switch_param = t["switch"].str();
+    }
     if (t.has("doc")) s.doc = t["doc"].str();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
+  std::vector<ParamSpec> out;
+  if (!ps.node) return out;
+  if (!ps.node.IsMap()) ps.fail("expected a map of parameter name to its declaration");
+  for (auto it = ps.node.begin(); it != ps.node.end(); ++it) {
+    std::string pname = it->first.as<std::string>();
+    Node p{it->second, ps.file, ps.join(pname)};
+    p.expectMap({"type", "default", "unit", "range", "choices", "doc"});
+    ParamSpec s;
+    s.name = pname;
+    std::string ty = p["type"].str();
+    if (ty == "bool") s.type = ParamType::kBool;
+    else if (ty == "int") s.type = ParamType::kInt;
+    else if (ty == "double") s.type = ParamType::kDouble;
+    else if (ty == "string") s.type = ParamType::kString;
+    else p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
+    if (p.has("unit")) s.unit = p["unit"].str();
+    if (p.has("doc")) s.doc = p["doc"].str();
+    if (p.has("range")) {
+      Node r = p["range"];
+      if (!r.node.IsSequence() || r.node.size() != 2) r.fail("expected [min, max]");
+      s.min = r.at(0).num();
+      s.max = r.at(1).num();
+    }
+    if (p.has("choices")) {
+      Node c = p["choices"];
+      c.expectList();
+      for (size_t i = 0; i < c.node.size(); ++i) s.choices.push_back(c.at(i).str());
+    }
+    if (p.has("default")) s.default_value = parseParamValue(s, p["default"]);
     out.push_back(std::move(s));
   }
   return out;
@@ -164,43 +210,8 @@ Manifest loadManifest(const fs::path& file) {
     root["phase"].fail("unknown phase '" + ph + "' (pre_step, step, post_step)");
   if (root.has("priority")) m.priority = parsePriority(root["priority"]);
   if (root.has("doc")) m.doc = root["doc"].str();
-  if (root.has("params")) {
-    Node ps = root["params"];
-    if (!ps.node.IsMap()) ps.fail("expected a map of parameter name to its declaration");
-    for (auto it = ps.node.begin(); it != ps.node.end(); ++it) {
-      std::string pname = it->first.as<std::string>();
-      Node p{it->second, ps.file, ps.join(pname)};
-      p.expectMap({"type", "default", "unit", "range", "choices", "doc"});
-      ParamSpec s;
-      s.name = pname;
-      std::string ty = p["type"].str();
-      if (ty == "bool")
-        s.type = ParamType::kBool;
-      else if (ty == "int")
-        s.type = ParamType::kInt;
-      else if (ty == "double")
-        s.type = ParamType::kDouble;
-      else if (ty == "string")
-        s.type = ParamType::kString;
-      else
-        p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
-      if (p.has("unit")) s.unit = p["unit"].str();
-      if (p.has("doc")) s.doc = p["doc"].str();
-      if (p.has("range")) {
-        Node r = p["range"];
-        if (!r.node.IsSequence() || r.node.size() != 2) r.fail("expected [min, max]");
-        s.min = r.at(0).num();
-        s.max = r.at(1).num();
-      }
-      if (p.has("choices")) {
-        Node c = p["choices"];
-        c.expectList();
-        for (size_t i = 0; i < c.node.size(); ++i) s.choices.push_back(c.at(i).str());
-      }
-      if (p.has("default")) s.default_value = parseParamValue(s, p["default"]);
-      m.params.push_back(std::move(s));
-    }
-  }
+  m.params = parseParamSpecs(root["params"]);
+  m.vehicle_params = parseParamSpecs(root["vehicle_params"]);
   if (root.has("rate_param")) {
     m.rate_param = root["rate_param"].str();
     const ParamSpec* rp = m.param(m.rate_param);
@@ -209,6 +220,14 @@ Manifest loadManifest(const fs::path& file) {
   }
   m.publishes = parseTopics(root["publishes"]);
   m.subscribes = parseTopics(root["subscribes"]);
+  for (auto* list : {&m.publishes, &m.subscribes})
+    for (auto& t : *list) {
+      if (t.switch_param.empty()) continue;
+      const ParamSpec* sp = m.param(t.switch_param);
+      if (!sp || sp->type != ParamType::kBool)
+        throw UserError(file.string() + ": topic " + t.name + ": switch '" + t.switch_param +
+                        "' is not a declared bool parameter");
+    }
   m.library_path = file.parent_path() / ("lib" + m.library + ".so");
   return m;
 }
@@ -239,12 +258,24 @@ std::string describeManifest(const Manifest& m) {
     o << "\n";
     if (!p.doc.empty()) o << "      " << p.doc << "\n";
   }
+  if (!m.vehicle_params.empty()) {
+    o << "\nvehicle fields (each entry of the scenario's vehicles:):\n";
+    for (auto& p : m.vehicle_params) {
+      o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
+      if (p.default_value) o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
+      else o << " REQUIRED";
+      if (!p.unit.empty()) o << " [" << p.unit << "]";
+      o << "\n";
+      if (!p.doc.empty()) o << "      " << p.doc << "\n";
+    }
+  }
   auto topics = [&](const char* title, const std::vector<TopicSpec>& ts) {
     o << "\n" << title << ":\n";
     if (ts.empty()) o << "  (none)\n";
     for (auto& t : ts) {
       o << "  " << t.name << " [" << t.type << "] max " << t.max_size << " B";
       if (t.history) o << ", history " << t.history;
+      if (t.per_vehicle) o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
       o << "\n";
       if (!t.doc.empty()) o << "      " << t.doc << "\n";
     }

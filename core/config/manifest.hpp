@@ -49,6 +49,8 @@ struct TopicSpec {
   uint32_t max_size{0};  // bytes of one message in its chunk
   uint32_t queue{16};    // subscriber queue depth
   uint32_t history{0};   // publisher history kept for late joiners
+  bool per_vehicle{false};  // one channel per scenario vehicle ("~" = the vehicle's robot)
+  std::string switch_param;  // a bool parameter that turns the per-vehicle channels on
   std::string doc;
 };
 
@@ -58,11 +60,13 @@ struct Manifest {
   int priority{kPriorityNormal};
   std::string rate_param;  // a parameter holding the rate in Hz, or ""
   std::vector<ParamSpec> params;
+  std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   std::vector<TopicSpec> publishes, subscribes;
   std::filesystem::path file;  // manifest.yaml
   std::filesystem::path library_path;
 
   [[nodiscard]] const ParamSpec* param(const std::string& n) const;
+  [[nodiscard]] const ParamSpec* vehicleParam(const std::string& n) const;
 };
 
 /// reads and checks a manifest file

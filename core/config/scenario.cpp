@@ -232,7 +232,7 @@ struct Loader {
         std::string origin = file + ":" + std::to_string(v.line());
         for (auto& prev : sc.vehicles)
           if (prev.robot == r) v["robot"].fail("duplicate robot name '" + r + "' (first used at " + prev.origin + ")");
-        sc.vehicles.push_back({r, v, origin});
+        sc.vehicles.push_back(VehicleSpec{r, v, origin, true, {}});
       }
     }
 
@@ -321,6 +321,7 @@ struct Loader {
     }
     auto resolveAll = [&](const std::vector<TopicSpec>& specs, std::vector<ResolvedTopic>& out) {
       for (auto& t : specs) {
+        if (t.per_vehicle) continue;  // expanded once every vehicle is known
         std::string declared = remap.count(t.name) ? remap[t.name] : t.name;
         std::string name = resolveTopic(declared, sc.instances.back().robot, origin + ": " + e.path + ": ");
         std::string bad = checkTopicName(name);
@@ -360,12 +361,78 @@ void checkTopicTypes(const Scenario& sc) {
   }
 }
 
+// vehicles: every field declared by some plugin's vehicle_params, typed and in range
+void finishVehicles(Scenario& sc) {
+  struct Declared {
+    const ParamSpec* spec;
+    std::string plugin;
+  };
+  std::map<std::string, Declared> fields;
+  for (auto& in : sc.instances)
+    for (auto& vp : in.manifest.vehicle_params) {
+      auto [it, fresh] = fields.emplace(vp.name, Declared{&vp, in.manifest.name});
+      if (!fresh && it->second.spec->type != vp.type)
+        throw UserError(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) +
+                        " for " + in.manifest.name + " but " + paramTypeName(it->second.spec->type) + " for " +
+                        it->second.plugin);
+    }
+  if (!sc.vehicles.empty() && fields.empty())
+    sc.vehicles[0].node.fail("no plugin in this scenario takes vehicles (add a physics plugin)");
+  for (auto& v : sc.vehicles) {
+    for (auto it = v.node.node.begin(); it != v.node.node.end(); ++it) {
+      std::string k = it->first.as<std::string>();
+      Node value{it->second, v.node.file, v.node.join(k)};
+      if (k == "robot" || k == "if" || k == "unless") continue;
+      if (k == "topics") {
+        v.topics = value.boolean();
+        continue;
+      }
+      auto f = fields.find(k);
+      if (f == fields.end()) {
+        std::string known = "robot, topics";
+        for (auto& [n, d] : fields) known += ", " + n;
+        value.fail("unknown vehicle field '" + k + "' (fields: " + known + ")");
+      }
+      v.params[k] = parseParamValue(*f->second.spec, value);
+    }
+    for (auto& [n, d] : fields) {
+      if (v.params.count(n)) continue;
+      if (!d.spec->default_value)
+        v.node.fail("vehicle '" + v.robot + "' needs field '" + n + "' (" + paramTypeName(d.spec->type) + ")");
+      v.params[n] = *d.spec->default_value;
+    }
+  }
+}
+
+// per-vehicle topics: one channel per vehicle whose topics are on
+void expandVehicleTopics(Scenario& sc) {
+  for (auto& in : sc.instances) {
+    auto expand = [&](const std::vector<TopicSpec>& specs, std::vector<ResolvedTopic>& out) {
+      for (auto& t : specs) {
+        if (!t.per_vehicle) continue;
+        if (!t.switch_param.empty() && !in.params.at(t.switch_param).b) continue;
+        for (auto& v : sc.vehicles) {
+          if (!v.topics) continue;
+          std::string name = resolveTopic(t.name, v.robot, v.origin + ": ");
+          std::string bad = checkTopicName(name);
+          if (!bad.empty()) v.node["robot"].fail("topic '" + name + "' " + bad);
+          out.push_back({t.name, name, &t});
+        }
+      }
+    };
+    expand(in.manifest.publishes, in.publishes);
+    expand(in.manifest.subscribes, in.subscribes);
+  }
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
   Loader l;
   l.sc.file = file;
   l.load(file, opt.overrides, true, 0);
+  finishVehicles(l.sc);
+  expandVehicleTopics(l.sc);
   checkTopicTypes(l.sc);
   return std::move(l.sc);
 }

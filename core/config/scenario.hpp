@@ -39,8 +39,10 @@ struct InstanceSpec {
 
 struct VehicleSpec {
   std::string robot;
-  Node node;  // every spawn field, for the physics plugin
+  Node node;  // the scenario entry, for error messages
   std::string origin;
+  bool topics{true};                         // its per-vehicle channels exist
+  std::map<std::string, ParamValue> params;  // every field the plugins declare, validated
 };
 
 struct Scenario {

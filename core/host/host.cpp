@@ -85,8 +85,9 @@ void copyErr(char* err, size_t n, const std::string& s) {
 
 const ResolvedTopic* findTopic(const std::vector<ResolvedTopic>& list, const std::string& asked,
                                const std::string& resolved) {
+  // a per-vehicle topic is asked for by its full name ("~/vel" would be every vehicle's)
   for (auto& t : list)
-    if (t.declared == asked || t.name == resolved) return &t;
+    if ((t.declared == asked && !t.spec->per_vehicle) || t.name == resolved) return &t;
   return nullptr;
 }
 
@@ -102,8 +103,7 @@ struct HostApi {
     std::fprintf(stderr, "[%s] %s: %s\n", kNames[std::clamp(level, 0, 3)], I(ctx)->spec.name.c_str(), text);
   }
 
-  static int param(void* ctx, const char* name, int type, void* out) {
-    auto& ps = I(ctx)->spec.params;
+  static int paramFrom(const std::map<std::string, ParamValue>& ps, const char* name, int type, void* out) {
     auto it = ps.find(name);
     if (it == ps.end()) return 1;
     const ParamValue& v = it->second;
@@ -124,9 +124,12 @@ struct HostApi {
         if (v.type != ParamType::kString) return 2;
         *static_cast<const char**>(out) = v.s.c_str();
         return 0;
-      default:
-        return 2;
+      default: return 2;
     }
+  }
+
+  static int param(void* ctx, const char* name, int type, void* out) {
+    return paramFrom(I(ctx)->spec.params, name, type, out);
   }
 
   static const char* robot(void* ctx) { return I(ctx)->spec.robot.c_str(); }
@@ -138,7 +141,7 @@ struct HostApi {
     // a remapped declared name resolves to its remapped channel
     for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
       for (auto& t : *list)
-        if (t.declared == topic) return t.name;
+        if (t.declared == topic && !t.spec->per_vehicle) return t.name;
     try {
       return resolveTopic(topic, in->spec.robot, "");
     } catch (const UserError&) {
@@ -253,6 +256,25 @@ struct HostApi {
     if (in->host->stop_request_.empty()) in->host->stop_request_ = in->spec.name + ": " + (reason ? reason : "");
   }
 
+  static const VehicleSpec* vehicle(void* ctx, int i) {
+    auto& vs = I(ctx)->host->sc_.vehicles;
+    return i >= 0 && static_cast<size_t>(i) < vs.size() ? &vs[static_cast<size_t>(i)] : nullptr;
+  }
+  static int vehicleCount(void* ctx) { return static_cast<int>(I(ctx)->host->sc_.vehicles.size()); }
+  static const char* vehicleRobot(void* ctx, int i) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    return v ? v->robot.c_str() : "";
+  }
+  static int vehicleTopics(void* ctx, int i) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    return v && v->topics ? 1 : 0;
+  }
+  static int vehicleParam(void* ctx, int i, const char* name, int type, void* out) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    if (!v) return 1;
+    return paramFrom(v->params, name, type, out);
+  }
+
   static const catsim_host_api_t* table() {
     static const catsim_host_api_t t{sizeof(catsim_host_api_t),
                                      CATSIM_API_VERSION,
@@ -269,7 +291,11 @@ struct HostApi {
                                      &take,
                                      &release,
                                      &requestStop,
-                                     &resolve};
+                                     &resolve,
+                                     &vehicleCount,
+                                     &vehicleRobot,
+                                     &vehicleTopics,
+                                     &vehicleParam};
     return &t;
   }
 };
@@ -535,13 +561,15 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
     for (auto& t : other->spec.subscribes) in->spec.publishes.push_back(t);
     for (auto& t : other->spec.publishes) in->spec.subscribes.push_back(deep(t));
   }
-  static const TopicSpec kClock{"/clock",
-                                "rosgraph_msgs/Clock",
-                                &msg::Traits<msg::rosgraph_msgs::Clock>::info(),
-                                sizeof(msg::rosgraph_msgs::Clock),
-                                256,
-                                0,
-                                ""};
+  static const TopicSpec kClock = [] {
+    TopicSpec t;
+    t.name = "/clock";
+    t.type = "rosgraph_msgs/Clock";
+    t.info = &msg::Traits<msg::rosgraph_msgs::Clock>::info();
+    t.max_size = sizeof(msg::rosgraph_msgs::Clock);
+    t.queue = 256;
+    return t;
+  }();
   in->spec.subscribes.push_back({"/clock", "/clock", &kClock});
   void* ctx = in.get();
   mirrors_.push_back(std::move(in));

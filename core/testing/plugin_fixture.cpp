@@ -45,6 +45,16 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
         for (auto& [k, v] : o.remap) f << "      " << quoted(k) << ": " << quoted(v) << "\n";
       }
     };
+    if (!o.vehicles.empty()) {
+      f << "vehicles:\n";
+      for (auto& v : o.vehicles) {
+        bool first = true;
+        for (auto& [k, val] : v) {
+          f << (first ? "  - " : "    ") << quoted(k) << ": " << quoted(val) << "\n";
+          first = false;
+        }
+      }
+    }
     entry(plugin, true);
     for (auto& extra : o.extra_plugins) entry(extra, false);
   }

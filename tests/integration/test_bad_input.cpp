@@ -54,7 +54,7 @@ TEST_CASE("bad input: library without the entry symbol", "[integration][bad]") {
 }
 
 TEST_CASE("bad input: api_version mismatch names both versions", "[integration][bad]") {
-  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks 1.0");
+  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks 1.1");
 }
 
 TEST_CASE("bad input: manifest phase the class does not implement", "[integration][bad]") {

@@ -48,7 +48,13 @@ def main():
     for line in samples:
         s = json.loads(line)
         pkg, name = s['type'].split('/')
-        cls = getattr(importlib.import_module(pkg + '.msg'), name)
+        try:
+            cls = getattr(importlib.import_module(pkg + '.msg'), name)
+        except ImportError:
+            # not packaged by Debian (gazebo_msgs): rosbag builds the class from the
+            # definition text, and genmsg computes its MD5 from it: so do we
+            import genpy.dynamic
+            cls = genpy.dynamic.generate_dynamic(s['type'], s['definition'])[s['type']]
         problems = []
         if cls._md5sum != s['md5']:
             problems.append(f"md5 {s['md5']} != ROS {cls._md5sum}")

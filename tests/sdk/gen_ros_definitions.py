@@ -12,5 +12,27 @@ for t in types:
     out.append(f'inline constexpr const char* k{ident}Md5 = "{m._md5sum}";')
     out.append(f'inline constexpr const char* k{ident}Def = R"catsim({m._full_text})catsim";')
     out.append("")
+# types Debian does not package: built from their definition text and the
+# packaged dependencies, the MD5 computed by genmsg exactly as rosbag would
+import genpy.dynamic
+def own(t):
+    return t._full_text.split('\n' + '=' * 80)[0]
+extra = {
+    "gazebo_msgs/ModelStates": (
+        "# every body's pose and velocity in the world frame (as Gazebo's /gazebo/model_states)\n"
+        "string[] name\ngeometry_msgs/Pose[] pose\ngeometry_msgs/Twist[] twist\n",
+        ["geometry_msgs/Pose", "geometry_msgs/Point", "geometry_msgs/Quaternion", "geometry_msgs/Twist",
+         "geometry_msgs/Vector3"]),
+}
+for t, (text, deps) in extra.items():
+    full = text
+    for d in deps:
+        dp, dn = d.split("/")
+        full += "\n" + "=" * 80 + "\nMSG: " + d + "\n" + own(getattr(importlib.import_module(dp + ".msg"), dn))
+    md5 = genpy.dynamic.generate_dynamic(t, full)[t]._md5sum
+    p, n = t.split("/")
+    out.append(f'inline constexpr const char* k{p}_{n}Md5 = "{md5}";')
+    out.append(f'inline constexpr const char* k{p}_{n}Def = R"catsim({full})catsim";')
+    out.append("")
 out.append("}  // namespace catsim::msg::ros_text")
 print("\n".join(out))

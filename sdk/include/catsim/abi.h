@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 #define CATSIM_API_VERSION_MAJOR 1
-#define CATSIM_API_VERSION_MINOR 0
+#define CATSIM_API_VERSION_MINOR 1
 #define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
 #define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
 
@@ -73,6 +73,11 @@ typedef struct catsim_host_api_t {
   void (*request_stop)(void* ctx, const char* reason);
   /* the resolved name of a topic as the instance wrote it ("~/vel" -> "/ego/vel") */
   const char* (*resolve)(void* ctx, const char* topic);
+  /* since 1.1: the scenario's vehicles, validated against the manifests' vehicle_params */
+  int (*vehicle_count)(void* ctx);
+  const char* (*vehicle_robot)(void* ctx, int index);
+  int (*vehicle_topics)(void* ctx, int index); /* 1 when its per-vehicle channels exist */
+  int (*vehicle_param)(void* ctx, int index, const char* name, int type, void* out); /* as param() */
 } catsim_host_api_t;
 
 enum {

@@ -10,6 +10,35 @@
 
 namespace catsim::sdk {
 
+namespace detail {
+/// reads one typed value through `call(type, out)`, which answers like catsim_host_api_t::param
+template <class T, class Call>
+T readParam(Call&& call, const char* name) {
+  auto check = [&](int rc, const char* type) {
+    if (rc == 1) throw Error(std::string("parameter '") + name + "' is not declared in the manifest");
+    if (rc == 2) throw Error(std::string("parameter '") + name + "' is not of type " + type + " in the manifest");
+  };
+  if constexpr (std::is_same_v<T, bool>) {
+    uint8_t v = 0;
+    check(call(CATSIM_PARAM_BOOL, &v), "bool");
+    return v != 0;
+  } else if constexpr (std::is_integral_v<T>) {
+    int64_t v = 0;
+    check(call(CATSIM_PARAM_INT, &v), "int");
+    return static_cast<T>(v);
+  } else if constexpr (std::is_floating_point_v<T>) {
+    double v = 0;
+    check(call(CATSIM_PARAM_DOUBLE, &v), "double");
+    return static_cast<T>(v);
+  } else {
+    static_assert(std::is_same_v<T, std::string>, "parameters are bool, integers, floating point or std::string");
+    const char* v = nullptr;
+    check(call(CATSIM_PARAM_STRING, &v), "string");
+    return v ? std::string(v) : std::string();
+  }
+}
+}  // namespace detail
+
 /// Read-only view of an instance's parameters. Every parameter the manifest
 /// declares has a value here (the scenario's, or the manifest default); its
 /// type and range were checked before the plugin was loaded.
@@ -21,33 +50,32 @@ class Params {
   /// throws Error when the manifest does not declare it with that type
   template <class T>
   [[nodiscard]] T get(const char* name) const {
-    if constexpr (std::is_same_v<T, bool>) {
-      uint8_t v = 0;
-      check(host_->param(ctx_, name, CATSIM_PARAM_BOOL, &v), name, "bool");
-      return v != 0;
-    } else if constexpr (std::is_integral_v<T>) {
-      int64_t v = 0;
-      check(host_->param(ctx_, name, CATSIM_PARAM_INT, &v), name, "int");
-      return static_cast<T>(v);
-    } else if constexpr (std::is_floating_point_v<T>) {
-      double v = 0;
-      check(host_->param(ctx_, name, CATSIM_PARAM_DOUBLE, &v), name, "double");
-      return static_cast<T>(v);
-    } else {
-      static_assert(std::is_same_v<T, std::string>, "parameters are bool, integers, floating point or std::string");
-      const char* v = nullptr;
-      check(host_->param(ctx_, name, CATSIM_PARAM_STRING, &v), name, "string");
-      return v ? std::string(v) : std::string();
-    }
+    return detail::readParam<T>([&](int type, void* out) { return host_->param(ctx_, name, type, out); }, name);
   }
 
  private:
-  static void check(int rc, const char* name, const char* type) {
-    if (rc == 1) throw Error(std::string("parameter '") + name + "' is not declared in the manifest");
-    if (rc == 2) throw Error(std::string("parameter '") + name + "' is not of type " + type + " in the manifest");
-  }
   const catsim_host_api_t* host_;
   void* ctx_;
+};
+
+/// One vehicle of the scenario: its robot name, whether its per-vehicle
+/// channels exist, and the fields the manifests' vehicle_params declare.
+class Vehicle {
+ public:
+  Vehicle(const catsim_host_api_t* host, void* ctx, int index) : host_(host), ctx_(ctx), index_(index) {}
+  [[nodiscard]] std::string robot() const { return host_->vehicle_robot(ctx_, index_); }
+  /// false when the scenario switched this vehicle's topics off (topics: false)
+  [[nodiscard]] bool topics() const { return host_->vehicle_topics(ctx_, index_) == 1; }
+  template <class T>
+  [[nodiscard]] T get(const char* name) const {
+    return detail::readParam<T>(
+        [&](int type, void* out) { return host_->vehicle_param(ctx_, index_, name, type, out); }, name);
+  }
+
+ private:
+  const catsim_host_api_t* host_;
+  void* ctx_;
+  int index_;
 };
 
 }  // namespace catsim::sdk

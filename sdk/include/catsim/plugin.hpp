@@ -25,7 +25,9 @@
 #include <catsim/register.hpp>
 #include <catsim/step_info.hpp>
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace catsim::sdk {
 
@@ -62,6 +64,16 @@ class Context {
     void* h = host_->subscribe(ctx_, topic.c_str(), ti.name, ti.md5, err, sizeof err);
     if (!h) throw Error(err);
     return Subscriber<T>(host_, h);
+  }
+
+  /// the scenario's vehicles (needs a host of plugin API 1.1 or later)
+  [[nodiscard]] std::vector<Vehicle> vehicles() const {
+    if (host_->struct_size < offsetof(catsim_host_api_t, vehicle_param) + sizeof(host_->vehicle_param))
+      throw Error("this host predates vehicles (plugin API 1.1)");
+    std::vector<Vehicle> out;
+    int n = host_->vehicle_count(ctx_);
+    for (int i = 0; i < n; ++i) out.emplace_back(host_, ctx_, i);
+    return out;
   }
 
   void logInfo(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_INFO, s.c_str()); }

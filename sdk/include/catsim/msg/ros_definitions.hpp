@@ -865,4 +865,51 @@ inline constexpr const char* krosgraph_msgs_ClockDef = R"catsim(# roslib/Clock i
 time clock
 )catsim";
 
+inline constexpr const char* kgazebo_msgs_ModelStatesMd5 = "48c080191eb15c41858319b4d8a609c2";
+inline constexpr const char* kgazebo_msgs_ModelStatesDef = R"catsim(# every body's pose and velocity in the world frame (as Gazebo's /gazebo/model_states)
+string[] name
+geometry_msgs/Pose[] pose
+geometry_msgs/Twist[] twist
+
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+
+================================================================================
+MSG: geometry_msgs/Twist
+# This expresses velocity in free space broken into its linear and angular parts.
+Vector3  linear
+Vector3  angular
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z)catsim";
+
 }  // namespace catsim::msg::ros_text

@@ -157,6 +157,15 @@ struct Clock {
 };
 }  // namespace rosgraph_msgs
 
+namespace gazebo_msgs {
+/// every body's pose and velocity in the world frame (/world/state)
+struct ModelStates {
+  Array<String<64>> name;
+  Array<geometry_msgs::Pose> pose;
+  Array<geometry_msgs::Twist> twist;
+};
+}  // namespace gazebo_msgs
+
 }  // namespace catsim::msg
 
 // descriptors: ROS name, MD5, definition, fields in ROS order
@@ -230,6 +239,8 @@ CATSIM_DEF_(CATSIM_T_(sensor_msgs, CameraInfo), CATSIM_F_(sensor_msgs, CameraInf
             CATSIM_F_(sensor_msgs, CameraInfo, P), CATSIM_F_(sensor_msgs, CameraInfo, binning_x),
             CATSIM_F_(sensor_msgs, CameraInfo, binning_y), CATSIM_F_(sensor_msgs, CameraInfo, roi));
 CATSIM_DEF_(CATSIM_T_(rosgraph_msgs, Clock), CATSIM_F_(rosgraph_msgs, Clock, clock));
+CATSIM_DEF_(CATSIM_T_(gazebo_msgs, ModelStates), CATSIM_F_(gazebo_msgs, ModelStates, name),
+            CATSIM_F_(gazebo_msgs, ModelStates, pose), CATSIM_F_(gazebo_msgs, ModelStates, twist));
 
 #undef CATSIM_T_
 #undef CATSIM_F_
@@ -267,6 +278,7 @@ inline std::span<const TypeInfo* const> allTypes() {
       &Traits<sensor_msgs::RegionOfInterest>::info(),
       &Traits<sensor_msgs::CameraInfo>::info(),
       &Traits<rosgraph_msgs::Clock>::info(),
+      &Traits<gazebo_msgs::ModelStates>::info(),
   };
   return kAll;
 }

@@ -29,6 +29,8 @@ struct FixtureOptions {
   double step = 0.001;                        ///< base tick, s
   uint64_t seed = 0;                          ///< the run's seed
   std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot, defaults)
+  /// the scenario\'s vehicles: each a map of field to value ({"robot", "ego"}, {"X", "0"}, ...)
+  std::vector<std::map<std::string, std::string>> vehicles;
 };
 
 /// One plugin (plus optional companions) in a private host. Throws
