@@ -32,7 +32,9 @@ find_package(iceoryx_posh CONFIG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(Bullet REQUIRED)
+find_package(PkgConfig REQUIRED)
+# double precision: no centimetre errors far from the origin, at about the same cost
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 include(cmake/CatsimPlugin.cmake)
 

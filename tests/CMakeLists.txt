@@ -28,10 +28,12 @@ target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
 add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim_stepvel)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
-add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp)
+add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
+                                   plugins/physics_bullet/test_physics_host.cpp)
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing)
-add_dependencies(catsim_plugin_tests catsim_stepvel)
-catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 120)
+target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
+add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim-host catsim-topic)
+catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 # the message types against Debian's ROS 1 message packages
 add_executable(catsim_msg_samples sdk/msg_samples.cpp)

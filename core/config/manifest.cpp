@@ -114,7 +114,8 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
   list.expectList();
   for (size_t i = 0; i < list.node.size(); ++i) {
     Node t = list.at(i);
-    t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "doc"});
+    t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle",
+                  "doc"});
     TopicSpec s;
     s.name = t["topic"].str();
     s.type = t["type"].str();
@@ -142,6 +143,11 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
       s.history = static_cast<uint32_t>(h);
     }
     if (t.has("per_vehicle")) s.per_vehicle = t["per_vehicle"].boolean();
+    if (t.has("max_size_per_vehicle")) {
+      int64_t m = t["max_size_per_vehicle"].integer();
+      if (m < 0 || m > (1 << 20)) t["max_size_per_vehicle"].fail("must be between 0 and 1 MiB");
+      s.max_size_per_vehicle = static_cast<uint32_t>(m);
+    }
     if (t.has("switch")) {
       if (!s.per_vehicle) t["switch"].fail("only per_vehicle topics have a switch");
       s.switch_param = t["switch"].str();
@@ -190,7 +196,8 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string());
   root.expectMap(
-      {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "publishes", "subscribes"});
+      {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params", "publishes",
+       "subscribes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();

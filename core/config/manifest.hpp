@@ -47,6 +47,7 @@ struct TopicSpec {
   std::string type;  // ROS type name
   const msg::TypeInfo* info{nullptr};
   uint32_t max_size{0};  // bytes of one message in its chunk
+  uint32_t max_size_per_vehicle{0};  // added to max_size for each vehicle of the scenario
   uint32_t queue{16};    // subscriber queue depth
   uint32_t history{0};   // publisher history kept for late joiners
   bool per_vehicle{false};  // one channel per scenario vehicle ("~" = the vehicle's robot)

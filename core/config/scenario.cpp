@@ -68,6 +68,7 @@ struct Loader {
   Scenario sc;
   size_t order = 0;
   std::set<std::string> robots_seen;
+  std::set<std::string> set_keys;  // top-level settings already taken
 
   // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
   void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args,
@@ -166,10 +167,10 @@ struct Loader {
       if (doc.has(key)) substitute(doc.node[key], doc, args, dir);
     if (root) sc.args = args;
 
+    // the top scenario's settings win; an included scenario's fill in what is still unset
     auto settable = [&](const char* key) {
       if (!doc.has(key)) return false;
-      if (!root) doc[key].fail(std::string("only the top scenario sets ") + key);
-      return true;
+      return set_keys.insert(key).second;
     };
     if (settable("step")) {
       double s = doc["step"].num();
@@ -329,7 +330,7 @@ struct Loader {
           Node at = remap.count(t.name) ? e["remap"][t.name] : e;
           at.fail("topic '" + name + "' " + bad);
         }
-        out.push_back({t.name, name, &t});
+        out.push_back({t.name, name, &t, t.max_size});
       }
     };
     sc.instances.push_back(std::move(inst));
@@ -416,12 +417,21 @@ void expandVehicleTopics(Scenario& sc) {
           std::string name = resolveTopic(t.name, v.robot, v.origin + ": ");
           std::string bad = checkTopicName(name);
           if (!bad.empty()) v.node["robot"].fail("topic '" + name + "' " + bad);
-          out.push_back({t.name, name, &t});
+          out.push_back({t.name, name, &t, t.max_size});
         }
       }
     };
     expand(in.manifest.publishes, in.publishes);
     expand(in.manifest.subscribes, in.subscribes);
+    // topics whose size grows with the fleet (/world/state)
+    for (auto* list : {&in.publishes, &in.subscribes})
+      for (auto& t : *list) {
+        uint64_t m = uint64_t{t.spec->max_size} + uint64_t{t.spec->max_size_per_vehicle} * sc.vehicles.size();
+        if (m > (uint64_t{1} << 30))
+          throw UserError(in.origin + ": topic " + t.name + " would need " + std::to_string(m >> 20) +
+                          " MiB per message for " + std::to_string(sc.vehicles.size()) + " vehicles (at most 1024)");
+        t.max_size = static_cast<uint32_t>(m);
+      }
   }
 }
 

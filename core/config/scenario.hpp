@@ -17,6 +17,7 @@ struct ResolvedTopic {
   std::string declared;  // as the manifest wrote it
   std::string name;      // the channel name
   const TopicSpec* spec{nullptr};
+  uint32_t max_size{0};  // bytes of one message, for this scenario
 };
 
 /// a rate as an exact fraction num/den Hz (den a power of ten)

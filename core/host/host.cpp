@@ -175,7 +175,7 @@ struct HostApi {
     try {
       auto h = std::make_unique<Host::PubHandle>(
           Host::PubHandle{in->host, in->host->bus_->advertise(t->name, t->spec->type, t->spec->history), t->name,
-                          t->spec->max_size, 0});
+                          t->max_size, 0});
       in->pubs[t->name] = h.get();
       in->host->pubs_.push_back(std::move(h));
       return in->pubs[t->name];
@@ -315,20 +315,20 @@ void Host::checkLimits() {
   // ports: every declared publisher and subscriber, plus the host's own
   uint64_t pubs = 2, subs = 0;
   std::map<std::string, ChannelDemand> demand;
-  demand["/clock"] = {msg::Traits<msg::rosgraph_msgs::Clock>::info().size, 0, 0};
+  demand["/clock"] = {msg::Traits<msg::rosgraph_msgs::Clock>::info().size, 0, opt_.mirror_queue};
   demand["/catsim/graph"] = {64 * 1024, 1, 0};
   for (auto& in : sc_.instances) {
     pubs += in.publishes.size();
     subs += in.subscribes.size();
     for (auto& t : in.publishes) {
       auto& d = demand[t.name];
-      d.max_size = std::max(d.max_size, t.spec->max_size);
+      d.max_size = std::max(d.max_size, t.max_size);
       d.history += t.spec->history;
-      d.queued += 8;
+      d.queued += 8 + opt_.mirror_queue;  // a fixture holds up to its queue depth of outputs
     }
     for (auto& t : in.subscribes) {
       auto& d = demand[t.name];
-      d.max_size = std::max(d.max_size, t.spec->max_size);
+      d.max_size = std::max(d.max_size, t.max_size);
       d.queued += t.spec->queue + 2;
     }
   }
@@ -373,10 +373,20 @@ void Host::setup() {
   set_up_ = true;
   // the whole scenario is checked before any library loads, and every library
   // before the broker starts or any instance is created
+  using C = std::chrono::steady_clock;
+  auto mark = [&](double& into, C::time_point& since) {
+    auto now = C::now();
+    into = std::chrono::duration<double>(now - since).count();
+    since = now;
+  };
+  C::time_point t = C::now();
+  startup_.scenario = std::chrono::duration<double>(t - opt_.started).count();
   checkLimits();
   std::vector<LoadedPlugin> loaded;
   for (auto& spec : sc_.instances) loaded.push_back(loadPlugin(spec.manifest));
+  mark(startup_.libraries, t);
   startBus();
+  mark(startup_.broker, t);
   clock_pub_ = bus_->advertise("/clock", "rosgraph_msgs/Clock", 1);
   graph_pub_ = bus_->advertise("/catsim/graph", "std_msgs/String", 1);
 
@@ -400,6 +410,7 @@ void Host::setup() {
     if (in->plugin.api->configure(in->self, err, sizeof err) != 0)
       throw UserError(in->spec.origin + ": plugin " + in->spec.name + " failed to configure: " + err);
   }
+  mark(startup_.configure, t);
   // schedule: by phase, then priority, then scenario order
   for (auto& in : instances_) {
     int ph = static_cast<int>(in->spec.manifest.phase);
@@ -415,6 +426,7 @@ void Host::setup() {
     });
   waitForConnections();
   publishGraph();
+  mark(startup_.connect, t);
 }
 
 void Host::waitForConnections() {
@@ -448,13 +460,13 @@ void Host::publishGraph() {
     for (auto& t : in->spec.publishes) {
       auto& e = topics[t.name];
       e.type = t.spec->type;
-      e.max_size = std::max(e.max_size, t.spec->max_size);
+      e.max_size = std::max(e.max_size, t.max_size);
       e.pubs.push_back(in->spec.name);
     }
     for (auto& t : in->spec.subscribes) {
       auto& e = topics[t.name];
       e.type = t.spec->type;
-      e.max_size = std::max(e.max_size, t.spec->max_size);
+      e.max_size = std::max(e.max_size, t.max_size);
       e.subs.push_back(in->spec.name);
     }
   }
@@ -553,8 +565,8 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
   // a test reads outputs in bulk after many ticks: its queues hold all iceoryx allows
   auto deep = [&](const ResolvedTopic& t) {
     in->owned_specs.push_back(*t.spec);
-    in->owned_specs.back().queue = 256;
-    return ResolvedTopic{t.declared, t.name, &in->owned_specs.back()};
+    in->owned_specs.back().queue = std::max<uint32_t>(opt_.mirror_queue, 1);
+    return ResolvedTopic{t.declared, t.name, &in->owned_specs.back(), t.max_size};
   };
   for (auto& other : instances_) {
     if (in->spec.robot.empty()) in->spec.robot = other->spec.robot;
@@ -567,10 +579,10 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
     t.type = "rosgraph_msgs/Clock";
     t.info = &msg::Traits<msg::rosgraph_msgs::Clock>::info();
     t.max_size = sizeof(msg::rosgraph_msgs::Clock);
-    t.queue = 256;
+    t.queue = 64;
     return t;
   }();
-  in->spec.subscribes.push_back({"/clock", "/clock", &kClock});
+  in->spec.subscribes.push_back({"/clock", "/clock", &kClock, kClock.max_size});
   void* ctx = in.get();
   mirrors_.push_back(std::move(in));
   connections_pending_ = true;
@@ -671,6 +683,12 @@ std::string Host::statsReport() const {
   char buf[256];
   std::snprintf(buf, sizeof buf, "sim time %.3f s in %.3f s wall: real-time factor %.1fx; start to first tick %.3f s\n",
                 sim, run_wall_s_, run_wall_s_ > 0 ? sim / run_wall_s_ : 0.0, first_tick_s_);
+  o << buf;
+  std::snprintf(buf, sizeof buf,
+                "start-up: scenario %.3f s, libraries %.3f s, broker %.3f s (%.1f MiB of pools), configure %.3f s, "
+                "channels %.3f s\n",
+                startup_.scenario, startup_.libraries, startup_.broker, static_cast<double>(plan_.bytes) / (1 << 20),
+                startup_.configure, startup_.connect);
   o << buf;
   o << "plugin                           calls      mean us     max us\n";
   for (auto& in : instances_) {

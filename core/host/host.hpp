@@ -25,6 +25,7 @@ struct HostOptions {
   bool quiet{false};
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
+  uint32_t mirror_queue{0};  // the test fixture's queue depth on every topic (0: no fixture)
   std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
@@ -99,6 +100,9 @@ class Host {
   std::string failure_;
   std::string stop_request_;
   double first_tick_s_{0};
+  struct {
+    double scenario{0}, libraries{0}, broker{0}, configure{0}, connect{0};
+  } startup_;
   std::chrono::steady_clock::time_point run_started_;
   std::chrono::steady_clock::time_point last_progress_;
   double run_wall_s_{0};

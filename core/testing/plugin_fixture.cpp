@@ -32,7 +32,7 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
                          ("catsim_fixture_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".yaml");
   {
     std::ofstream f(impl_->scenario_file);
-    f << "step: " << o.step << "\nseed: " << o.seed << "\nplugins:\n";
+    f << "step: " << o.step << "\nseed: " << o.seed << "\n";
     auto entry = [&](const std::string& name, bool main) {
       f << "  - plugin: " << quoted(name) << "\n";
       if (!o.robot.empty()) f << "    robot: " << quoted(o.robot) << "\n";
@@ -55,6 +55,7 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
         }
       }
     }
+    f << "plugins:\n";
     entry(plugin, true);
     for (auto& extra : o.extra_plugins) entry(extra, false);
   }
@@ -63,6 +64,7 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
     impl_->step_ns = sc.step_ns;
     core::HostOptions opt;
     opt.quiet = true;
+    opt.mirror_queue = 256;  // outputs are read in bulk after many ticks
     impl_->host = std::make_unique<core::Host>(std::move(sc), opt);
     auto [api, ctx] = impl_->host->addMirrorInstance();
     impl_->ctx = std::make_unique<sdk::Context>(api, ctx);

@@ -1,0 +1,17 @@
+# The CAT Vehicle's empty world: one car on a ground plane, driven by stepvel.
+doc: "one car on the empty world"
+args:
+  robot: {default: catvehicle}
+  speed: {default: 3.0, doc: "m/s"}
+  steer: {default: 0.0, doc: "rad"}
+  step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
+step: $(arg step)
+duration: 30
+vehicles:
+  - {robot: $(arg robot), X: 0, Y: 0, yaw: 0}
+plugins:
+  - plugin: physics_bullet
+    params: {world: empty}
+  - plugin: stepvel
+    robot: $(arg robot)
+    params: {constVel: $(arg speed), strAngle: $(arg steer)}

@@ -1,0 +1,22 @@
+# The CAT Vehicle neighbourhood launch: its world at a 1 ms step, one car
+# driven by stepvel (roslaunch catvehicle catvehicle_neighborhood.launch, then
+# rosrun catvehicle stepvel).
+doc: "catvehicle in the neighbourhood, driven at a constant speed"
+args:
+  robot: {default: catvehicle}
+  X: {default: 0.0}
+  Y: {default: 0.0}
+  yaw: {default: 0.0}
+  speed: {default: 3.0, doc: "stepvel constVel, m/s"}
+  steer: {default: 0.0, doc: "stepvel strAngle, rad"}
+  laser_sensor: {default: false}
+step: 0.001
+duration: 30
+vehicles:
+  - {robot: $(arg robot), X: $(arg X), Y: $(arg Y), yaw: $(arg yaw), updateRate: 20, laser_sensor: $(arg laser_sensor)}
+plugins:
+  - plugin: physics_bullet
+    params: {world: neighborhood}
+  - plugin: stepvel
+    robot: $(arg robot)
+    params: {constVel: $(arg speed), strAngle: $(arg steer), updateRate: 20}

@@ -1,0 +1,120 @@
+// The physics of catsim's cars on Bullet, independent of the plugin API (the
+// benchmark's bare loop drives the very same code).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace catsim::physics {
+
+/// the CAT Vehicle (Ford Escape) as modelled; see the plugin README for sources
+struct CarSpec {
+  double length = 4.43, width = 1.84, height = 1.58;  // body, m
+  double wheelbase = 2.60;                            // m
+  double front_track = 1.49, rear_track = 1.53;       // m
+  double mass = 1885;                                 // body 1703 + 4 wheels x 20 + 2 steering links x 50, kg
+  std::array<double, 3> inertia{347, 2330, 2529};     // body diagonal, kg m^2
+  double cog_height = 0.55;                           // centre of mass above ground, m
+  double wheel_radius = 0.367, wheel_width = 0.234;   // m
+  double max_steer = 0.5297;                          // rad
+  double suspension_rest = 0.30;                      // m
+  double suspension_stiffness = 30;                   // per unit chassis mass, 1/s^2 (about 1.7 Hz)
+  double suspension_compression = 3.3, suspension_relaxation = 5.5;  // damping per unit mass
+  double max_suspension_force = 1.0e5;                // N (Bullet's 6 kN default barely carries this car)
+  double tyre_friction = 1.1;                         // peak friction coefficient on asphalt
+  double roll_influence = 0.3;
+  double rolling_resistance = 0.015;  // coefficient
+  double drag_area = 0.84;            // Cd * A, m^2
+};
+
+/// how the drive turns a speed set-point into wheel forces
+struct DriveSpec {
+  double max_accel = 3.0;    // m/s^2 (Escape: 0-100 km/h in about 9 s)
+  double max_decel = 6.0;    // m/s^2 braking limit
+  double tau = 0.5;          // s, time constant of the speed loop
+  double max_power = 125e3;  // W at the wheels
+  double steer_rate = 0;     // rad/s, 0: steering is set at once (as the CAT Vehicle)
+  double speed_gain = 1.0;   // set-point scale (catvehicle compat: 2.6101 * r = 0.958)
+};
+
+struct Pose {
+  double x = 0, y = 0, z = 0, roll = 0, pitch = 0, yaw = 0;
+};
+
+struct WorldObject {
+  std::string name;
+  std::string shape;  // box, cylinder, mesh, patch (flat, drawn, no collision)
+  std::array<double, 3> size{0, 0, 0};  // box: x y z; patch: x y; cylinder: radius, radius, height
+  std::vector<std::array<double, 3>> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  Pose pose;
+  double friction = 0.8;
+  int line = 0;  // where it was declared
+};
+
+struct WorldDesc {
+  std::string name, file;
+  std::vector<WorldObject> objects;
+  double ground_size = 2000;  // m, the ground plane drawn (it is infinite for physics)
+  double ground_friction = 1.0;
+  double ring_circumference = 0;  // > 0: the world has a ring road (centre line at this length)
+  double ring_width = 0;
+};
+
+/// reads a world file; throws std::runtime_error "file:line:col: field: reason"
+WorldDesc loadWorld(const std::string& file);
+
+/// what a car reports each step
+struct CarState {
+  std::array<double, 3> position{};     // base_link (ground point below the centre of mass), world frame
+  std::array<double, 4> orientation{};  // x y z w
+  std::array<double, 3> linear{};       // world-frame velocity of base_link
+  std::array<double, 3> angular{};      // world-frame angular velocity
+  std::array<double, 3> body_linear{};  // the same, in the body frame
+  std::array<double, 3> body_angular{};
+  double steer = 0;  // mean front-wheel angle, rad
+};
+
+struct Contact {
+  int car;            // index of the car
+  std::string other;  // a car's name or a world object's
+  double impulse;     // N s
+};
+
+class Sim {
+ public:
+  Sim(const WorldDesc& world, CarSpec car = {}, DriveSpec drive = {});
+  ~Sim();
+  Sim(const Sim&) = delete;
+  Sim& operator=(const Sim&) = delete;
+
+  /// adds a car at `pose` (z: height of base_link above the ground) moving forward at `speed`
+  int addCar(const std::string& name, const Pose& pose, double speed);
+  /// the name of whatever the car overlaps at its spawn pose, or ""
+  std::string overlap(int car) const;
+  /// speed set-point (m/s) and steering angle (rad, clamped to the lock)
+  void command(int car, double speed, double steer);
+  /// one physics step of dt seconds
+  void step(double dt);
+  [[nodiscard]] CarState state(int car) const;
+  [[nodiscard]] size_t cars() const;
+  [[nodiscard]] const std::string& carName(int car) const;
+  /// contacts that began during the last step (a pair reports once until it separates)
+  [[nodiscard]] const std::vector<Contact>& newContacts() const;
+  [[nodiscard]] const CarSpec& carSpec() const { return car_; }
+  [[nodiscard]] const DriveSpec& driveSpec() const { return drive_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  CarSpec car_;
+  DriveSpec drive_;
+};
+
+/// the steering angles of the inner and outer front wheels for a centre angle (Ackermann)
+std::array<double, 2> ackermann(double centre, double wheelbase, double track);
+
+}  // namespace catsim::physics
