@@ -275,6 +275,8 @@ struct HostApi {
     return paramFrom(v->params, name, type, out);
   }
 
+  static int hasSubscribers(void* pub) { return static_cast<Host::PubHandle*>(pub)->pub->hasSubscribers() ? 1 : 0; }
+
   static const catsim_host_api_t* table() {
     static const catsim_host_api_t t{sizeof(catsim_host_api_t),
                                      CATSIM_API_VERSION,
@@ -295,7 +297,8 @@ struct HostApi {
                                      &vehicleCount,
                                      &vehicleRobot,
                                      &vehicleTopics,
-                                     &vehicleParam};
+                                     &vehicleParam,
+                                     &hasSubscribers};
     return &t;
   }
 };
@@ -621,7 +624,9 @@ StopReason Host::run(std::optional<uint64_t> max_ticks) {
       why = StopReason::kPluginError;
       break;
     }
-    if (clock_rate_.everyTick() || sim_ns_ >= dueTime(clock_rate_, clock_k_)) {
+    // /clock goes out when someone listens (a tool, a recorder, a plugin): its values
+    // depend on sim time alone, so listeners see the same stream either way
+    if ((clock_rate_.everyTick() || sim_ns_ >= dueTime(clock_rate_, clock_k_)) && clock_pub_->hasSubscribers()) {
       publishClock();
       if (!clock_rate_.everyTick())
         while (dueTime(clock_rate_, clock_k_) <= sim_ns_) ++clock_k_;

@@ -12,3 +12,10 @@ add_test(NAME "bench: start to first tick runs" COMMAND bench_startup 1)
 add_test(NAME "bench: scheduler cost runs" COMMAND bench_scheduler 2000)
 set_tests_properties("bench: channel round trip runs" "bench: start to first tick runs" "bench: scheduler cost runs"
                      PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
+
+add_executable(bench_vehicles bench_vehicles.cpp)
+target_link_libraries(bench_vehicles PRIVATE catsim_core catsim_physics_core)
+target_compile_definitions(bench_vehicles PRIVATE ${test_defs})
+add_dependencies(bench_vehicles catsim_physics_bullet)
+add_test(NAME "bench: vehicles on the ring runs" COMMAND bench_vehicles --quick)
+set_tests_properties("bench: vehicles on the ring runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)

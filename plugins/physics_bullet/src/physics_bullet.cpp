@@ -167,7 +167,7 @@ class PhysicsBullet {
     if (state_rate_ <= 0 || now >= state_due_) {
       if (state_rate_ > 0)
         while (state_due_ <= now) state_due_ = static_cast<int64_t>(std::llround(static_cast<double>(++state_k_) * 1e9 / state_rate_));
-      publishState();
+      if (state_.hasSubscribers()) publishState();  // built only for someone who reads it
     }
   }
 

@@ -200,7 +200,7 @@ class SkipSelfRaycaster : public btVehicleRaycaster {
 
 struct Car {
   std::string name;
-  std::unique_ptr<btCompoundShape> shape;
+  std::unique_ptr<btConvexHullShape> shape;
   std::unique_ptr<btDefaultMotionState> motion;
   std::unique_ptr<btRigidBody> body;
   std::unique_ptr<SkipSelfRaycaster> caster;
@@ -298,12 +298,14 @@ int Sim::addCar(const std::string& name, const Pose& pose, double speed) {
   auto& s = *impl_;
   auto c = std::make_unique<Car>();
   c->name = name;
-  // the body box sits 0.40 m above the centre of mass: from 0.40 m to 1.50 m above the ground
-  c->shape = std::make_unique<btCompoundShape>();
-  btTransform box_at;
-  box_at.setIdentity();
-  box_at.setOrigin(btVector3(0, 0, 0.95 - car_.cog_height));
-  c->shape->addChildShape(box_at, s.chassis_box.get());
+  // the body box, from 0.40 m to 1.50 m above the ground, around a centre of mass at
+  // cog_height: a convex hull of its corners (a compound shape costs more per contact)
+  c->shape = std::make_unique<btConvexHullShape>();
+  for (int i = 0; i < 8; ++i)
+    c->shape->addPoint(btVector3((i & 1 ? 0.5 : -0.5) * car_.length, (i & 2 ? 0.5 : -0.5) * car_.width,
+                                 (i & 4 ? 1.50 : 0.40) - car_.cog_height),
+                       i == 7);
+  c->shape->setMargin(0.02);
   btQuaternion q = rpy(pose);
   btTransform start(q, btVector3(pose.x, pose.y, pose.z) + quatRotate(q, btVector3(0, 0, car_.cog_height)));
   c->motion = std::make_unique<btDefaultMotionState>(start);

@@ -78,6 +78,7 @@ typedef struct catsim_host_api_t {
   const char* (*vehicle_robot)(void* ctx, int index);
   int (*vehicle_topics)(void* ctx, int index); /* 1 when its per-vehicle channels exist */
   int (*vehicle_param)(void* ctx, int index, const char* name, int type, void* out); /* as param() */
+  int (*has_subscribers)(void* pub); /* 1 when anything (in any process) subscribes */
 } catsim_host_api_t;
 
 enum {

@@ -16,6 +16,7 @@
 #include <catsim/error.hpp>
 #include <catsim/msg/core.hpp>
 
+#include <cstddef>
 #include <cstring>
 #include <new>
 #include <optional>
@@ -84,6 +85,12 @@ class Publisher {
   Publisher(const catsim_host_api_t* host, void* handle) : host_(host), h_(handle) {}
   [[nodiscard]] bool valid() const { return h_ != nullptr; }
 
+  /// true when anything subscribes (another plugin, a tool, a recorder): a
+  /// costly message nobody reads need not be built
+  [[nodiscard]] bool hasSubscribers() const {
+    if (host_->struct_size < offsetof(catsim_host_api_t, has_subscribers) + sizeof(host_->has_subscribers)) return true;
+    return host_->has_subscribers(h_) == 1;
+  }
   /// a zero-initialised chunk with `extra` bytes of room for variable arrays
   Loan<T> loan(size_t extra = 0) {
     char err[256] = {0};
