@@ -5,6 +5,7 @@ add_library(catsim_core SHARED
   config/scenario.cpp
   config/msg_yaml.cpp
   bus/bus.cpp
+  bus/graph.cpp
   plugin/loader.cpp
   host/host.cpp)
 target_include_directories(catsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,1 +1,2 @@
 add_subdirectory(catsim-topic)
+add_subdirectory(catsim-bag)

@@ -197,7 +197,7 @@ Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string());
   root.expectMap(
       {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params", "publishes",
-       "subscribes"});
+       "subscribes", "subscribes_all", "scenario_key"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -225,6 +225,12 @@ Manifest loadManifest(const fs::path& file) {
     if (!rp || rp->type != ParamType::kDouble)
       root["rate_param"].fail("names '" + m.rate_param + "', which is not a declared double parameter");
   }
+  if (root.has("subscribes_all")) {
+    int64_t q = root["subscribes_all"].integer();
+    if (q < 1 || q > 256) root["subscribes_all"].fail("the queue depth for every channel: 1 to 256");
+    m.subscribes_all = static_cast<uint32_t>(q);
+  }
+  if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
   m.publishes = parseTopics(root["publishes"]);
   m.subscribes = parseTopics(root["subscribes"]);
   for (auto* list : {&m.publishes, &m.subscribes})
@@ -289,6 +295,8 @@ std::string describeManifest(const Manifest& m) {
   };
   topics("publishes", m.publishes);
   topics("subscribes", m.subscribes);
+  if (m.subscribes_all) o << "  (and every channel of the scenario, queue " << m.subscribes_all << ")\n";
+  if (!m.scenario_key.empty()) o << "\nscenario key: " << m.scenario_key << ": {parameters...}\n";
   return o.str();
 }
 

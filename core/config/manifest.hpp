@@ -6,6 +6,7 @@
 #include <catsim/msg/core.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -62,7 +63,12 @@ struct Manifest {
   std::string rate_param;  // a parameter holding the rate in Hz, or ""
   std::vector<ParamSpec> params;
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
+  uint32_t subscribes_all{0};  // > 0: subscribes to every channel of the scenario, with this queue depth
+  std::string scenario_key;    // a top-level scenario key this plugin serves ("record": record: {...})
   std::vector<TopicSpec> publishes, subscribes;
+  // subscribes_all: the specs made for every channel; owned by pointer so their addresses
+  // survive moves (a deque's move is not noexcept, so a vector would copy manifests)
+  std::vector<std::unique_ptr<TopicSpec>> all_specs;
   std::filesystem::path file;  // manifest.yaml
   std::filesystem::path library_path;
 

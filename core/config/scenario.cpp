@@ -134,7 +134,22 @@ struct Loader {
     if (depth > 16) throw UserError(file + ": include: includes nest more than 16 deep (a cycle?)");
     Node doc = loadYamlFile(file);
     if (doc.node.IsNull()) doc.fail("the scenario is empty");
-    doc.expectMap({"doc", "args", "step", "duration", "seed", "clock_rate", "include", "vehicles", "plugins"});
+    static const std::set<std::string> kCore{"doc",     "args",     "step",   "duration", "seed",
+                                             "clock_rate", "include", "vehicles", "plugins"};
+    // a key the core does not know may be served by a plugin (record: -> the recorder)
+    std::vector<std::pair<std::string, Node>> served;
+    for (auto it = doc.node.begin(); it != doc.node.end(); ++it) {
+      std::string k = it->first.as<std::string>();
+      if (kCore.count(k)) continue;
+      std::string plugin = pluginForKey(k);
+      if (plugin.empty()) {
+        std::string known;
+        for (auto& c : kCore) known += (known.empty() ? "" : ", ") + c;
+        for (auto& [n, f] : keyedPlugins()) known += ", " + n;
+        Node{it->first, file, k}.fail("unknown key '" + k + "' (known: " + known + ")");
+      }
+      served.emplace_back(k, Node{it->second, file, k});
+    }
     std::string dir = fs::absolute(fs::path(file)).parent_path().string();
 
     // args: declared defaults, then what the includer or command line gives
@@ -237,6 +252,14 @@ struct Loader {
       }
     }
 
+    for (auto& [k, n] : served) {
+      substitute(n.node, doc, args, dir);
+      for (size_t i = 0; i < (n.node.IsSequence() ? n.node.size() : 1); ++i) {
+        Node e = n.node.IsSequence() ? n.at(i) : n;
+        if (!e.node.IsMap()) e.fail("expected a map of " + pluginForKey(k) + " parameters");
+        keyed(k, e, file, n.node.IsSequence() ? k + std::to_string(i) : k);
+      }
+    }
     if (doc.has("plugins")) {
       Node ps = doc["plugins"];
       ps.expectList();
@@ -249,8 +272,41 @@ struct Loader {
     }
   }
 
-  void instance(const Node& e, const std::string& file) {
-    std::string origin = file + ":" + std::to_string(e.line());
+  // plugins that serve a top-level scenario key, by key
+  static std::map<std::string, std::string>& keyedPlugins() {
+    static std::map<std::string, std::string> m;
+    static bool scanned = false;
+    if (!scanned) {
+      scanned = true;
+      for (auto& [name, mf] : listPlugins()) {
+        try {
+          Manifest man = loadManifest(mf);
+          if (!man.scenario_key.empty()) m.emplace(man.scenario_key, name);
+        } catch (const UserError&) {
+          // a broken manifest is reported when a scenario uses that plugin
+        }
+      }
+    }
+    return m;
+  }
+  static std::string pluginForKey(const std::string& k) {
+    auto& m = keyedPlugins();
+    auto it = m.find(k);
+    return it == m.end() ? "" : it->second;
+  }
+
+  // `record: {file: run.bag}` is the instance {plugin: <the recorder>, name: record, params: {file: run.bag}}
+  void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name) {
+    YAML::Node synth;
+    synth["plugin"] = pluginForKey(key);
+    synth["name"] = name;
+    synth["params"] = entry.node;
+    Node e{synth, file, key};
+    instance(e, file, entry.line());
+  }
+
+  void instance(const Node& e, const std::string& file, int line_override = 0) {
+    std::string origin = file + ":" + std::to_string(line_override ? line_override : e.line());
     std::string pname = e["plugin"].str();
     InstanceSpec inst;
     inst.origin = origin;
@@ -435,14 +491,55 @@ void expandVehicleTopics(Scenario& sc) {
   }
 }
 
+// instances that take every channel (recorders) get one subscription per published topic
+void subscribeAll(Scenario& sc) {
+  static const TopicSpec kClock = [] {
+    TopicSpec t;
+    t.name = "/clock";
+    t.type = "rosgraph_msgs/Clock";
+    t.info = msg::findType(t.type);
+    t.max_size = t.info->size;
+    return t;
+  }();
+  for (auto& in : sc.instances) {
+    if (!in.manifest.subscribes_all) continue;
+    std::map<std::string, const ResolvedTopic*> topics;
+    for (auto& other : sc.instances)
+      for (auto& t : other.publishes) topics.emplace(t.name, &t);
+    std::set<std::string> have;
+    for (auto& t : in.subscribes) have.insert(t.name);
+    // the specs must outlive the scenario: they live in the instance's manifest
+    auto add = [&](const std::string& name, const TopicSpec& spec, uint32_t max_size) {
+      if (have.count(name)) return;
+      TopicSpec copy = spec;
+      copy.name = name;
+      copy.queue = in.manifest.subscribes_all;
+      copy.per_vehicle = false;
+      copy.switch_param.clear();
+      in.manifest.all_specs.push_back(std::make_unique<TopicSpec>(copy));
+      in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
+      have.insert(name);
+    };
+    add("/clock", kClock, kClock.max_size);
+    for (auto& [name, t] : topics) add(name, *t->spec, t->max_size);
+  }
+}
+
 }  // namespace
 
 Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
   Loader l;
   l.sc.file = file;
   l.load(file, opt.overrides, true, 0);
+  for (auto& [k, text] : opt.entries) {
+    std::string plugin = Loader::pluginForKey(k);
+    if (plugin.empty()) throw UserError("--" + k + ": no plugin on the search path serves '" + k + ":'");
+    Node n = loadYamlText(text, "--" + k);
+    l.keyed(k, n, "--" + k, k);
+  }
   finishVehicles(l.sc);
   expandVehicleTopics(l.sc);
+  subscribeAll(l.sc);
   checkTopicTypes(l.sc);
   return std::move(l.sc);
 }

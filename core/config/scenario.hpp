@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace catsim::core {
@@ -38,6 +39,9 @@ struct InstanceSpec {
   size_t order{0};     // position in the scenario
 };
 
+// specs hold pointers into their manifests: moving must never copy
+static_assert(std::is_nothrow_move_constructible_v<InstanceSpec>, "InstanceSpec must move without copying");
+
 struct VehicleSpec {
   std::string robot;
   Node node;  // the scenario entry, for error messages
@@ -59,6 +63,8 @@ struct Scenario {
 
 struct ScenarioOptions {
   std::map<std::string, std::string> overrides;  // name:=value from the command line
+  /// extra top-level entries, as the command line gives them (--record F: {"record", "{file: F}"})
+  std::map<std::string, std::string> entries;
 };
 
 /// loads, resolves and validates a scenario: UserError (file:line:col) on any problem

@@ -277,6 +277,16 @@ struct HostApi {
 
   static int hasSubscribers(void* pub) { return static_cast<Host::PubHandle*>(pub)->pub->hasSubscribers() ? 1 : 0; }
 
+  static int subscriptionCount(void* ctx) { return static_cast<int>(I(ctx)->spec.subscribes.size()); }
+  static const char* subscriptionTopic(void* ctx, int i) {
+    auto& s = I(ctx)->spec.subscribes;
+    return i >= 0 && static_cast<size_t>(i) < s.size() ? s[static_cast<size_t>(i)].name.c_str() : "";
+  }
+  static const char* subscriptionType(void* ctx, int i) {
+    auto& s = I(ctx)->spec.subscribes;
+    return i >= 0 && static_cast<size_t>(i) < s.size() ? s[static_cast<size_t>(i)].spec->type.c_str() : "";
+  }
+
   static const catsim_host_api_t* table() {
     static const catsim_host_api_t t{sizeof(catsim_host_api_t),
                                      CATSIM_API_VERSION,
@@ -298,7 +308,10 @@ struct HostApi {
                                      &vehicleRobot,
                                      &vehicleTopics,
                                      &vehicleParam,
-                                     &hasSubscribers};
+                                     &hasSubscribers,
+                                     &subscriptionCount,
+                                     &subscriptionTopic,
+                                     &subscriptionType};
     return &t;
   }
 };

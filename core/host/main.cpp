@@ -26,6 +26,7 @@ const char* kUsage =
     "                     (default: max with a duration, 1 without)\n"
     "  --seed N           seed for every plugin's random numbers (default: the scenario's, else 0)\n"
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
+    "  --record FILE.bag  record every topic in lock step (like record: {file: FILE.bag})\n"
     "  --quiet            no progress line, no plugin info messages\n"
     "  --roudi embedded|external\n"
     "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
@@ -87,6 +88,10 @@ int main(int argc, char** argv) {
         auto s = parseInt(value("an integer"));
         if (!s || *s < 0) throw UserError("--seed needs a non-negative integer");
         opt.seed = static_cast<uint64_t>(*s);
+      } else if (a == "--record") {
+        // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
+        std::string f = value("a bag file");
+        sopt.entries["record"] = "{file: \"" + f + "\"}";
       } else if (a == "--stats") {
         opt.stats = true;
       } else if (a == "--quiet" || a == "-q") {

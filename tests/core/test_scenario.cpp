@@ -19,7 +19,9 @@ Scenario load(const std::string& text, std::map<std::string, std::string> over =
   PluginPath p;
   auto d = tempDir("scenario");
   writeFile(d / "s.yaml", text);
-  return loadScenario((d / "s.yaml").string(), {over});
+  ScenarioOptions o;
+  o.overrides = std::move(over);
+  return loadScenario((d / "s.yaml").string(), o);
 }
 
 std::string errorOf(const std::string& text, std::map<std::string, std::string> over = {}) {
@@ -68,7 +70,9 @@ TEST_CASE("Scenario include passes args and honours if/unless", "[core][config]"
   CHECK(s.instances[0].robot == "a");
   CHECK(s.instances[0].params.at("start").i == 1);
   CHECK(s.instances[1].robot == "c");
-  Scenario t = loadScenario((d / "main.yaml").string(), {{{"second", "true"}}});
+  ScenarioOptions second;
+  second.overrides = {{"second", "true"}};
+  Scenario t = loadScenario((d / "main.yaml").string(), second);
   REQUIRE(t.instances.size() == 2);
   CHECK(t.instances[1].robot == "b");
 }

@@ -1,5 +1,6 @@
 // catsim-topic: look at and talk to a running host's channels (rostopic for catsim).
 #include "bus/bus.hpp"
+#include "bus/graph.hpp"
 #include "config/msg_yaml.hpp"
 #include "config/yaml_doc.hpp"
 
@@ -60,13 +61,6 @@ void onSignal(int) {
   finish(code);
 }
 
-struct TopicRow {
-  std::string name, type;
-  uint32_t max_size{0};
-  std::vector<std::string> pubs, subs;
-  bool in_graph{false};
-};
-
 class Session {
  public:
   Session() {
@@ -91,52 +85,7 @@ class Session {
   }
 
   /// topics from the host's graph plus everything offered on the broker
-  std::map<std::string, TopicRow> topics() {
-    std::map<std::string, TopicRow> rows;
-    auto sub = bus_->subscribe("/catsim/graph", "std_msgs/String", 1, 1);
-    auto deadline = Clock::now() + std::chrono::milliseconds(1500);
-    const void* p = nullptr;
-    ChunkMeta meta;
-    bool got = false;
-    while (Clock::now() < deadline && !g_stop) {
-      if (sub->take(&p, &meta)) {
-        got = true;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
-    if (got) {
-      const auto& ti = msg::Traits<msg::std_msgs::String>::info();
-      if (msg::validateLayout(ti, p, meta.used)) {
-        std::string text(static_cast<const msg::std_msgs::String*>(p)->data.view());
-        try {
-          YAML::Node g = YAML::Load(text);
-          for (const auto& t : g["topics"]) {
-            TopicRow r;
-            r.name = t["name"].as<std::string>();
-            r.type = t["type"].as<std::string>();
-            r.max_size = t["max_size"].as<uint32_t>();
-            for (const auto& x : t["publishers"]) r.pubs.push_back(x.as<std::string>());
-            for (const auto& x : t["subscribers"]) r.subs.push_back(x.as<std::string>());
-            r.in_graph = true;
-            rows[r.name] = r;
-          }
-        } catch (const YAML::Exception&) {
-        }
-      }
-      sub->release(p);
-    }
-    for (auto& o : bus_->discover()) {
-      if (o.topic == "/catsim/graph") continue;
-      auto& r = rows[o.topic];
-      if (r.name.empty()) {
-        r.name = o.topic;
-        r.type = o.type;
-      }
-      if (!r.in_graph) r.pubs.push_back("(another process)");
-    }
-    return rows;
-  }
+  std::map<std::string, TopicRow> topics() { return listTopics(*bus_); }
 
   /// the type of a topic, waiting for it to appear (Ctrl-C to give up)
   TopicRow waitForTopic(const std::string& topic) {

@@ -79,6 +79,10 @@ typedef struct catsim_host_api_t {
   int (*vehicle_topics)(void* ctx, int index); /* 1 when its per-vehicle channels exist */
   int (*vehicle_param)(void* ctx, int index, const char* name, int type, void* out); /* as param() */
   int (*has_subscribers)(void* pub); /* 1 when anything (in any process) subscribes */
+  /* the instance's resolved subscriptions (with subscribes_all: every channel) */
+  int (*subscription_count)(void* ctx);
+  const char* (*subscription_topic)(void* ctx, int index);
+  const char* (*subscription_type)(void* ctx, int index);
 } catsim_host_api_t;
 
 enum {

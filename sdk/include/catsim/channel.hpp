@@ -180,4 +180,52 @@ class Subscriber {
   void* h_{nullptr};
 };
 
+/// A received message of a type known only at run time (see RawSubscriber).
+class RawReceived {
+ public:
+  RawReceived() = default;
+  RawReceived(const catsim_host_api_t* h, void* s, const void* p, catsim_msg_info_t i)
+      : host_(h), sub_(s), p_(p), info_(i) {}
+  RawReceived(RawReceived&& o) noexcept
+      : host_(o.host_), sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
+  RawReceived(const RawReceived&) = delete;
+  RawReceived& operator=(RawReceived&&) = delete;
+  ~RawReceived() {
+    if (p_) host_->release(sub_, p_);
+  }
+  explicit operator bool() const { return p_ != nullptr; }
+  /// the message in chunk layout (decode with msg::TypeInfo, see catsim/msg/codec.hpp)
+  [[nodiscard]] const void* data() const { return p_; }
+  [[nodiscard]] const catsim_msg_info_t& info() const { return info_; }
+
+ private:
+  const catsim_host_api_t* host_{nullptr};
+  void* sub_{nullptr};
+  const void* p_{nullptr};
+  catsim_msg_info_t info_{};
+};
+
+/// Receives messages whose type is known only at run time (recorders, bridges).
+class RawSubscriber {
+ public:
+  RawSubscriber() = default;
+  RawSubscriber(const catsim_host_api_t* host, void* handle, const msg::TypeInfo* type, std::string topic)
+      : host_(host), h_(handle), type_(type), topic_(std::move(topic)) {}
+  [[nodiscard]] const msg::TypeInfo& type() const { return *type_; }
+  [[nodiscard]] const std::string& topic() const { return topic_; }
+  /// the oldest waiting message; empty when none waits
+  RawReceived take() {
+    const void* p = nullptr;
+    catsim_msg_info_t info{};
+    if (host_->take(h_, &p, &info) != 1) return {};
+    return RawReceived(host_, h_, p, info);
+  }
+
+ private:
+  const catsim_host_api_t* host_{nullptr};
+  void* h_{nullptr};
+  const msg::TypeInfo* type_{nullptr};
+  std::string topic_;
+};
+
 }  // namespace catsim::sdk

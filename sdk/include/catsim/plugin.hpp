@@ -66,6 +66,30 @@ class Context {
     return Subscriber<T>(host_, h);
   }
 
+  /// a topic this instance subscribes to (its manifest's, or every channel with subscribes_all)
+  struct Subscription {
+    std::string topic, type;
+  };
+  [[nodiscard]] std::vector<Subscription> subscriptions() const {
+    std::vector<Subscription> out;
+    int n = host_->subscription_count(ctx_);
+    for (int i = 0; i < n; ++i) out.push_back({host_->subscription_topic(ctx_, i), host_->subscription_type(ctx_, i)});
+    return out;
+  }
+  /// a subscriber for any declared subscription, typed at run time
+  RawSubscriber subscribeRaw(const std::string& topic) {
+    for (auto& s : subscriptions())
+      if (s.topic == topic) {
+        const msg::TypeInfo* t = msg::findType(s.type);
+        if (!t) throw Error("subscribeRaw(" + topic + "): type " + s.type + " is unknown to this SDK");
+        char err[512] = {0};
+        void* h = host_->subscribe(ctx_, topic.c_str(), t->name, t->md5, err, sizeof err);
+        if (!h) throw Error(err);
+        return RawSubscriber(host_, h, t, topic);
+      }
+    throw Error("subscribeRaw(" + topic + "): not among this instance's subscriptions");
+  }
+
   /// the scenario's vehicles (needs a host of plugin API 1.1 or later)
   [[nodiscard]] std::vector<Vehicle> vehicles() const {
     if (host_->struct_size < offsetof(catsim_host_api_t, vehicle_param) + sizeof(host_->vehicle_param))

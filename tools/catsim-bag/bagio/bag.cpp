@@ -1,0 +1,461 @@
+#include "bag.hpp"
+
+#include <bzlib.h>
+#include <lz4frame.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace catsim::bag {
+
+namespace {
+
+constexpr char kMagic[] = "#ROSBAG V2.0\n";
+constexpr size_t kMagicLen = 13;
+constexpr size_t kFileHeaderLength = 4096;
+constexpr uint8_t kOpMsgData = 0x02, kOpFileHeader = 0x03, kOpIndexData = 0x04, kOpChunk = 0x05, kOpChunkInfo = 0x06,
+                  kOpConnection = 0x07;
+
+std::string u8(uint8_t v) { return std::string(1, static_cast<char>(v)); }
+std::string u32(uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); }
+std::string u64(uint64_t v) { return std::string(reinterpret_cast<const char*>(&v), 8); }
+std::string rtime(int64_t ns) {
+  if (ns < 0) ns = 0;
+  return u32(static_cast<uint32_t>(ns / 1000000000)) + u32(static_cast<uint32_t>(ns % 1000000000));
+}
+
+/// a header: the fields, then its length prefix
+std::string header(const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::string h;
+  for (auto& [k, v] : fields) h += u32(static_cast<uint32_t>(k.size() + 1 + v.size())) + k + "=" + v;
+  return u32(static_cast<uint32_t>(h.size())) + h;
+}
+std::string record(const std::vector<std::pair<std::string, std::string>>& fields, const std::string& data) {
+  return header(fields) + u32(static_cast<uint32_t>(data.size())) + data;
+}
+std::string connectionRecord(const Connection& c) {
+  std::vector<std::pair<std::string, std::string>> inner{
+      {"topic", c.topic}, {"type", c.type}, {"md5sum", c.md5}, {"message_definition", c.definition}};
+  if (!c.callerid.empty()) inner.emplace_back("callerid", c.callerid);
+  if (c.latching) inner.emplace_back("latching", "1");
+  std::string data = header(inner).substr(4);  // the second header block, sized as the record's data
+  return record({{"op", u8(kOpConnection)}, {"topic", c.topic}, {"conn", u32(c.id)}}, data);
+}
+
+std::string compress(Compression c, const std::string& in) {
+  if (c == Compression::kNone) return in;
+  if (c == Compression::kBz2) {
+    unsigned int cap = static_cast<unsigned int>(in.size() + in.size() / 100 + 600);
+    std::string out(cap, '\0');
+    int rc = BZ2_bzBuffToBuffCompress(out.data(), &cap, const_cast<char*>(in.data()),
+                                      static_cast<unsigned int>(in.size()), 9, 0, 30);
+    if (rc != BZ_OK) throw BagError("bz2 compression failed (" + std::to_string(rc) + ")");
+    out.resize(cap);
+    return out;
+  }
+  // the LZ4 frame rosbag's roslz4 writes: independent 1 MiB blocks, content checksum
+  LZ4F_preferences_t prefs{};
+  prefs.frameInfo.blockSizeID = LZ4F_max1MB;
+  prefs.frameInfo.blockMode = LZ4F_blockIndependent;
+  prefs.frameInfo.contentChecksumFlag = LZ4F_contentChecksumEnabled;
+  std::string out(LZ4F_compressFrameBound(in.size(), &prefs), '\0');
+  size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
+  if (LZ4F_isError(n)) throw BagError(std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+std::string decompress(const std::string& kind, const char* p, size_t n, size_t size, const std::string& where) {
+  if (kind == "none") {
+    if (n != size) throw BagError(where + ": chunk size " + std::to_string(size) + " != its data " + std::to_string(n));
+    return std::string(p, n);
+  }
+  if (size > (size_t{1} << 31)) throw BagError(where + ": chunk claims " + std::to_string(size) + " bytes");
+  std::string out(size, '\0');
+  if (kind == "bz2") {
+    unsigned int cap = static_cast<unsigned int>(size);
+    int rc = BZ2_bzBuffToBuffDecompress(out.data(), &cap, const_cast<char*>(p), static_cast<unsigned int>(n), 0, 0);
+    if (rc != BZ_OK || cap != size) throw BagError(where + ": corrupt bz2 chunk");
+    return out;
+  }
+  if (kind == "lz4") {
+    LZ4F_dctx* d = nullptr;
+    if (LZ4F_isError(LZ4F_createDecompressionContext(&d, LZ4F_VERSION))) throw BagError("lz4: no context");
+    size_t dst = size, src = n;
+    size_t rc = LZ4F_decompress(d, out.data(), &dst, p, &src, nullptr);
+    LZ4F_freeDecompressionContext(d);
+    if (LZ4F_isError(rc) || dst != size) throw BagError(where + ": corrupt lz4 chunk");
+    return out;
+  }
+  throw BagError(where + ": unknown compression '" + kind + "'");
+}
+
+/// bounds-checked parsing of records
+struct Cursor {
+  const char* p;
+  size_t n, pos;
+  const std::string* where;
+  [[noreturn]] void fail(const std::string& why) const {
+    throw BagError(*where + ": " + why + " at byte " + std::to_string(pos));
+  }
+  uint32_t u32at() {
+    if (n - pos < 4) fail("truncated record");
+    uint32_t v;
+    std::memcpy(&v, p + pos, 4);
+    pos += 4;
+    return v;
+  }
+  std::string bytes(size_t k) {
+    if (n - pos < k) fail("truncated record (needs " + std::to_string(k) + " bytes)");
+    std::string s(p + pos, k);
+    pos += k;
+    return s;
+  }
+};
+
+using Fields = std::map<std::string, std::string>;
+
+Fields parseFields(const std::string& h, const std::string& where) {
+  Fields f;
+  size_t i = 0;
+  while (i < h.size()) {
+    if (h.size() - i < 4) throw BagError(where + ": malformed header");
+    uint32_t len;
+    std::memcpy(&len, h.data() + i, 4);
+    i += 4;
+    if (len > h.size() - i) throw BagError(where + ": header field overruns its header");
+    std::string field = h.substr(i, len);
+    i += len;
+    auto eq = field.find('=');
+    if (eq == std::string::npos) throw BagError(where + ": header field without '='");
+    f[field.substr(0, eq)] = field.substr(eq + 1);
+  }
+  return f;
+}
+
+struct Rec {
+  Fields fields;
+  std::string data;
+  size_t start;
+};
+
+Rec readRecord(Cursor& c) {
+  Rec r;
+  r.start = c.pos;
+  std::string h = c.bytes(c.u32at());
+  r.fields = parseFields(h, *c.where);
+  r.data = c.bytes(c.u32at());
+  return r;
+}
+
+uint8_t op(const Rec& r, const std::string& where) {
+  auto it = r.fields.find("op");
+  if (it == r.fields.end() || it->second.size() != 1) throw BagError(where + ": record without op");
+  return static_cast<uint8_t>(it->second[0]);
+}
+uint32_t fu32(const Fields& f, const char* k, const std::string& where) {
+  auto it = f.find(k);
+  if (it == f.end() || it->second.size() != 4) throw BagError(where + ": missing or bad field '" + k + "'");
+  uint32_t v;
+  std::memcpy(&v, it->second.data(), 4);
+  return v;
+}
+uint64_t fu64(const Fields& f, const char* k, const std::string& where) {
+  auto it = f.find(k);
+  if (it == f.end() || it->second.size() != 8) throw BagError(where + ": missing or bad field '" + k + "'");
+  uint64_t v;
+  std::memcpy(&v, it->second.data(), 8);
+  return v;
+}
+int64_t ftime(const Fields& f, const char* k, const std::string& where) {
+  auto it = f.find(k);
+  if (it == f.end() || it->second.size() != 8) throw BagError(where + ": missing or bad time '" + k + "'");
+  uint32_t s, ns;
+  std::memcpy(&s, it->second.data(), 4);
+  std::memcpy(&ns, it->second.data() + 4, 4);
+  return int64_t{s} * 1000000000 + ns;
+}
+
+Connection parseConnection(const Rec& r, const std::string& where) {
+  Connection c;
+  c.id = fu32(r.fields, "conn", where);
+  auto t = r.fields.find("topic");
+  if (t == r.fields.end()) throw BagError(where + ": connection without topic");
+  c.topic = t->second;
+  Fields inner = parseFields(r.data, where);
+  for (const char* k : {"type", "md5sum", "message_definition"})
+    if (!inner.count(k)) throw BagError(where + ": connection " + c.topic + " lacks " + k);
+  c.type = inner["type"];
+  c.md5 = inner["md5sum"];
+  c.definition = inner["message_definition"];
+  if (inner.count("callerid")) c.callerid = inner["callerid"];
+  c.latching = inner.count("latching") && inner["latching"] == "1";
+  return c;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BagError(path + ": cannot open (" + std::strerror(errno) + ")");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+Compression parseCompression(const std::string& s) {
+  if (s == "none") return Compression::kNone;
+  if (s == "bz2") return Compression::kBz2;
+  if (s == "lz4") return Compression::kLz4;
+  throw BagError("unknown compression '" + s + "' (none, bz2, lz4)");
+}
+
+const char* compressionName(Compression c) {
+  return c == Compression::kBz2 ? "bz2" : c == Compression::kLz4 ? "lz4" : "none";
+}
+
+// --- Writer ------------------------------------------------------------------
+
+Writer::Writer(const std::string& path, WriterOptions options) : path_(path), active_(path + ".active"), opt_(options) {
+  f_ = std::fopen(active_.c_str(), "wb");
+  if (!f_) throw BagError(active_ + ": cannot create (" + std::strerror(errno) + ")");
+  put(kMagic, kMagicLen);
+  // a header with index_pos 0 (unindexed) until close() rewrites it
+  std::string h = header({{"op", u8(kOpFileHeader)}, {"index_pos", u64(0)}, {"conn_count", u32(0)}, {"chunk_count", u32(0)}});
+  std::string rec = h + u32(static_cast<uint32_t>(kFileHeaderLength - (h.size() - 4))) +
+                    std::string(kFileHeaderLength - (h.size() - 4), ' ');
+  put(rec.data(), rec.size());
+}
+
+Writer::~Writer() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void Writer::put(const void* p, size_t n) {
+  if (std::fwrite(p, 1, n, f_) != n) throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
+  pos_ += n;
+}
+
+uint32_t Writer::addConnection(const std::string& topic, const std::string& type, const std::string& md5,
+                               const std::string& definition, const std::string& callerid, bool latching) {
+  Connection c{static_cast<uint32_t>(conns_.size()), topic, type, md5, definition, callerid, latching};
+  conns_.push_back(c);
+  conn_in_bag_.push_back(false);
+  return c.id;
+}
+
+void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size) {
+  if (closed_) throw BagError(path_ + ": write after close");
+  if (conn >= conns_.size()) throw BagError(path_ + ": unknown connection " + std::to_string(conn));
+  if (chunk_.empty()) {
+    cur_ = ChunkInfo{pos_, time_ns, time_ns, {}};
+  }
+  if (!conn_in_bag_[conn]) {
+    // rosbag writes a connection into the chunk where it first appears
+    chunk_ += connectionRecord(conns_[conn]);
+    conn_in_bag_[conn] = true;
+  }
+  chunk_index_[conn].push_back({time_ns, static_cast<uint32_t>(chunk_.size())});
+  chunk_ += record({{"op", u8(kOpMsgData)}, {"conn", u32(conn)}, {"time", rtime(time_ns)}},
+                   std::string(static_cast<const char*>(data), size));
+  cur_.start_ns = std::min(cur_.start_ns, time_ns);
+  cur_.end_ns = std::max(cur_.end_ns, time_ns);
+  ++cur_.counts[conn];
+  ++messages_;
+  if (chunk_.size() >= opt_.chunk_threshold) finishChunk();
+}
+
+void Writer::finishChunk() {
+  if (chunk_.empty()) return;
+  std::string body = compress(opt_.compression, chunk_);
+  std::string rec = record({{"op", u8(kOpChunk)}, {"compression", compressionName(opt_.compression)},
+                            {"size", u32(static_cast<uint32_t>(chunk_.size()))}},
+                           body);
+  put(rec.data(), rec.size());
+  for (auto& [conn, entries] : chunk_index_) {
+    std::string data;
+    for (auto& e : entries) data += rtime(e.time_ns) + u32(e.offset);
+    std::string ix = record({{"op", u8(kOpIndexData)}, {"ver", u32(1)}, {"conn", u32(conn)},
+                             {"count", u32(static_cast<uint32_t>(entries.size()))}},
+                            data);
+    put(ix.data(), ix.size());
+  }
+  // a finished chunk reaches the disk: a killed writer loses at most the open one
+  std::fflush(f_);
+  chunks_.push_back(cur_);
+  chunk_.clear();
+  chunk_index_.clear();
+}
+
+void Writer::close() {
+  if (closed_) return;
+  closed_ = true;
+  finishChunk();
+  uint64_t index_pos = pos_;
+  for (auto& c : conns_) {
+    std::string r = connectionRecord(c);
+    put(r.data(), r.size());
+  }
+  for (auto& ci : chunks_) {
+    std::string data;
+    for (auto& [conn, count] : ci.counts) data += u32(conn) + u32(count);
+    std::string r = record({{"op", u8(kOpChunkInfo)}, {"ver", u32(1)}, {"chunk_pos", u64(ci.pos)},
+                            {"start_time", rtime(ci.start_ns)}, {"end_time", rtime(ci.end_ns)},
+                            {"count", u32(static_cast<uint32_t>(ci.counts.size()))}},
+                           data);
+    put(r.data(), r.size());
+  }
+  // the header now points at the index
+  std::string h = header({{"op", u8(kOpFileHeader)}, {"index_pos", u64(index_pos)},
+                          {"conn_count", u32(static_cast<uint32_t>(conns_.size()))},
+                          {"chunk_count", u32(static_cast<uint32_t>(chunks_.size()))}});
+  std::fseek(f_, static_cast<long>(kMagicLen), SEEK_SET);
+  std::fwrite(h.data(), 1, h.size(), f_);
+  bool ok = std::fflush(f_) == 0;
+  ok &= std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!ok) throw BagError(active_ + ": could not be written completely");
+  std::error_code ec;
+  std::filesystem::rename(active_, path_, ec);
+  if (ec) throw BagError(path_ + ": cannot rename from " + active_ + ": " + ec.message());
+}
+
+// --- Reader ------------------------------------------------------------------
+
+Reader::Reader(const std::string& path) : path_(path) {
+  bytes_ = readAll(path);
+  info_.path = path;
+  info_.size = bytes_.size();
+  if (bytes_.size() < kMagicLen || bytes_.compare(0, kMagicLen, kMagic) != 0)
+    throw BagError(path + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
+  Cursor c{bytes_.data(), bytes_.size(), kMagicLen, &path_};
+  Rec h = readRecord(c);
+  if (op(h, path) != kOpFileHeader) c.fail("the first record is not the bag header");
+  uint64_t index_pos = fu64(h.fields, "index_pos", path);
+  uint32_t conn_count = fu32(h.fields, "conn_count", path);
+  uint32_t chunk_count = fu32(h.fields, "chunk_count", path);
+  if (index_pos == 0) throw BagError(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
+  if (index_pos >= bytes_.size()) throw BagError(path + ": index position " + std::to_string(index_pos) + " is past the end of the file (truncated?)");
+  c.pos = index_pos;
+  for (uint32_t i = 0; i < conn_count; ++i) {
+    Rec r = readRecord(c);
+    if (op(r, path) != kOpConnection) c.fail("expected a connection record in the index");
+    Connection conn = parseConnection(r, path);
+    conns_[conn.id] = conn;
+    info_.connections.push_back(conn);
+  }
+  for (uint32_t i = 0; i < chunk_count; ++i) {
+    Rec r = readRecord(c);
+    if (op(r, path) != kOpChunkInfo) c.fail("expected a chunk info record in the index");
+    Chunk ch{fu64(r.fields, "chunk_pos", path), ftime(r.fields, "start_time", path), ftime(r.fields, "end_time", path)};
+    if (ch.pos >= index_pos) c.fail("chunk position past the index");
+    uint32_t n = fu32(r.fields, "count", path);
+    if (r.data.size() != size_t{n} * 8) c.fail("chunk info counts do not match");
+    for (uint32_t k = 0; k < n; ++k) {
+      uint32_t id, cnt;
+      std::memcpy(&id, r.data.data() + k * 8, 4);
+      std::memcpy(&cnt, r.data.data() + k * 8 + 4, 4);
+      if (!conns_.count(id)) c.fail("chunk info names unknown connection " + std::to_string(id));
+      info_.counts[id] += cnt;
+      info_.messages += cnt;
+    }
+    if (i == 0 || ch.start_ns < info_.start_ns) info_.start_ns = ch.start_ns;
+    if (i == 0 || ch.end_ns > info_.end_ns) info_.end_ns = ch.end_ns;
+    chunk_list_.push_back(ch);
+    // the chunk header: compression and sizes
+    Cursor cc{bytes_.data(), bytes_.size(), ch.pos, &path_};
+    std::string hh = cc.bytes(cc.u32at());
+    Fields cf = parseFields(hh, path);
+    if (!cf.count("compression")) cc.fail("chunk without compression field");
+    info_.compression_chunks[cf["compression"]]++;
+    info_.uncompressed_bytes += fu32(cf, "size", path);
+    info_.compressed_bytes += cc.u32at();
+  }
+  info_.chunks = chunk_count;
+}
+
+void Reader::forEach(const std::function<void(const Message&)>& fn, const std::vector<std::string>& topics) {
+  std::vector<Message> all;
+  for (auto& ch : chunk_list_) {
+    Cursor c{bytes_.data(), bytes_.size(), ch.pos, &path_};
+    Rec r = readRecord(c);
+    if (op(r, path_) != kOpChunk) c.fail("expected a chunk");
+    std::string where = path_ + ": chunk at " + std::to_string(ch.pos);
+    std::string data = decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", path_), where);
+    Cursor in{data.data(), data.size(), 0, &where};
+    while (in.pos < in.n) {
+      Rec m = readRecord(in);
+      uint8_t o = op(m, where);
+      if (o == kOpConnection) continue;
+      if (o != kOpMsgData) in.fail("unexpected record in a chunk");
+      uint32_t id = fu32(m.fields, "conn", where);
+      auto it = conns_.find(id);
+      if (it == conns_.end()) in.fail("message of unknown connection " + std::to_string(id));
+      if (!topics.empty() && std::find(topics.begin(), topics.end(), it->second.topic) == topics.end()) continue;
+      all.push_back({&it->second, ftime(m.fields, "time", where), std::move(m.data)});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Message& a, const Message& b) { return a.time_ns < b.time_ns; });
+  for (auto& m : all) fn(m);
+}
+
+uint64_t reindex(const std::string& in, const std::string& out) {
+  std::string bytes = readAll(in);
+  if (bytes.size() < kMagicLen || bytes.compare(0, kMagicLen, kMagic) != 0)
+    throw BagError(in + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
+  Cursor c{bytes.data(), bytes.size(), kMagicLen, &in};
+  Rec h = readRecord(c);
+  if (op(h, in) != kOpFileHeader) c.fail("the first record is not the bag header");
+  // walk the chunks; stop at the first one that is incomplete or damaged
+  std::map<uint32_t, Connection> conns;
+  std::map<uint32_t, uint32_t> remap;  // old conn id -> new
+  WriterOptions wo;
+  Writer w(out, wo);
+  uint64_t kept = 0;
+  while (c.pos < c.n) {
+    Rec r;
+    try {
+      r = readRecord(c);
+    } catch (const BagError&) {
+      break;  // a record cut off by the crash
+    }
+    uint8_t o = op(r, in);
+    if (o == kOpIndexData || o == kOpChunkInfo) continue;
+    if (o == kOpConnection) continue;  // the index section of a finished bag
+    if (o != kOpChunk) break;
+    std::string where = in + ": chunk at " + std::to_string(r.start);
+    std::string data;
+    try {
+      data = decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", in), where);
+    } catch (const BagError&) {
+      break;
+    }
+    Cursor ic{data.data(), data.size(), 0, &where};
+    while (ic.pos < ic.n) {
+      Rec m = readRecord(ic);
+      uint8_t mo = op(m, where);
+      if (mo == kOpConnection) {
+        Connection conn = parseConnection(m, where);
+        if (!remap.count(conn.id))
+          remap[conn.id] = w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
+        continue;
+      }
+      if (mo != kOpMsgData) continue;
+      uint32_t id = fu32(m.fields, "conn", where);
+      if (!remap.count(id)) continue;
+      w.write(remap[id], ftime(m.fields, "time", where), m.data.data(), m.data.size());
+      ++kept;
+    }
+  }
+  w.close();
+  return kept;
+}
+
+}  // namespace catsim::bag

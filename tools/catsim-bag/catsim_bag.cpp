@@ -1,0 +1,373 @@
+// catsim-bag: ROS 1 bags from catsim (or rosbag): info, export, reindex, record, play.
+#include "bag.hpp"
+#include "bus/bus.hpp"
+#include "bus/graph.hpp"
+#include "config/error.hpp"
+#include "config/yaml_doc.hpp"
+
+#include <catsim/msg/codec.hpp>
+#include <catsim/msg/types.hpp>
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cinttypes>
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace catsim;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const char* kUsage =
+    "usage: catsim-bag COMMAND ...\n"
+    "\n"
+    "  info BAG [--yaml]                  duration, start, end, messages, topics, compression\n"
+    "  export BAG --csv DIR [TOPIC...]    one CSV per topic, as bagpy writes them (/ego/vel -> ego-vel.csv)\n"
+    "  reindex BAG [-O OUT]               recover a bag whose writer died (BAG or BAG.active)\n"
+    "  record [-a | TOPIC...] -O BAG [--compression none|bz2|lz4]\n"
+    "                                     record a running host's channels from another process\n"
+    "  play BAG [--rate R] [TOPIC...]     publish a bag onto a running host's channels\n";
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+[[noreturn]] void fail(const std::string& msg, int code = 1) {
+  std::fflush(stdout);
+  std::fprintf(stderr, "catsim-bag: %s\n", msg.c_str());
+  if (core::brokerRunning()) std::exit(code);
+  std::_Exit(code);
+}
+
+std::string secs(int64_t ns) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.2f", static_cast<double>(ns) * 1e-9);
+  return b;
+}
+
+std::string date(int64_t ns) {
+  std::time_t t = static_cast<std::time_t>(ns / 1000000000);
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  char b[64];
+  std::strftime(b, sizeof b, "%b %d %Y %H:%M:%S", &tm);
+  char c[16];
+  std::snprintf(c, sizeof c, ".%02d", static_cast<int>((ns % 1000000000) / 10000000));
+  return std::string(b) + c;
+}
+
+std::string human(uint64_t bytes) {
+  const char* units[] = {"B", "KB", "MB", "GB"};
+  double v = static_cast<double>(bytes);
+  int u = 0;
+  while (v >= 1024 && u < 3) v /= 1024, ++u;
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f %s", v, units[u]);
+  return b;
+}
+
+int cmdInfo(const std::string& path, bool yaml) {
+  bag::Reader r(path);
+  const auto& i = r.info();
+  std::map<std::string, std::string> types;  // type -> md5
+  for (auto& c : i.connections) types[c.type] = c.md5;
+  std::map<std::string, std::pair<std::string, uint64_t>> topics;
+  for (auto& c : i.connections) {
+    auto& t = topics[c.topic];
+    t.first = c.type;
+    t.second += i.counts.count(c.id) ? i.counts.at(c.id) : 0;
+  }
+  std::string comp;
+  for (auto& [k, n] : i.compression_chunks) comp += (comp.empty() ? "" : ", ") + k + " [" + std::to_string(n) + "/" + std::to_string(i.chunks) + " chunks]";
+  if (comp.empty()) comp = "none";
+  if (yaml) {
+    std::printf("path: %s\nversion: 2.0\nduration: %.9f\nstart: %.9f\nend: %.9f\nsize: %" PRIu64 "\nmessages: %" PRIu64
+                "\nindexed: True\ncompression: %s\ntypes:\n",
+                path.c_str(), (i.end_ns - i.start_ns) * 1e-9, i.start_ns * 1e-9, i.end_ns * 1e-9, i.size, i.messages,
+                i.compression_chunks.size() == 1 ? i.compression_chunks.begin()->first.c_str() : "none");
+    for (auto& [t, m] : types) std::printf("    - type: %s\n      md5: %s\n", t.c_str(), m.c_str());
+    std::printf("topics:\n");
+    for (auto& [t, v] : topics)
+      std::printf("    - topic: %s\n      type: %s\n      messages: %" PRIu64 "\n", t.c_str(), v.first.c_str(), v.second);
+    return 0;
+  }
+  std::printf("path:        %s\nversion:     2.0\nduration:    %ss\nstart:       %s (%s)\nend:         %s (%s)\n",
+              path.c_str(), secs(i.end_ns - i.start_ns).c_str(), date(i.start_ns).c_str(), secs(i.start_ns).c_str(),
+              date(i.end_ns).c_str(), secs(i.end_ns).c_str());
+  std::printf("size:        %s\nmessages:    %" PRIu64 "\ncompression: %s\n", human(i.size).c_str(), i.messages,
+              comp.c_str());
+  bool first = true;
+  for (auto& [t, m] : types) {
+    std::printf("%s%s [%s]\n", first ? "types:       " : "             ", t.c_str(), m.c_str());
+    first = false;
+  }
+  size_t w = 0;
+  for (auto& [t, v] : topics) w = std::max(w, t.size());
+  first = true;
+  for (auto& [t, v] : topics) {
+    std::printf("%s%-*s %8" PRIu64 " msgs    : %s\n", first ? "topics:      " : "             ", static_cast<int>(w),
+                t.c_str(), v.second, v.first.c_str());
+    first = false;
+  }
+  return 0;
+}
+
+/// bagpy's file name for a topic: "/ego/vel" -> "ego-vel.csv"
+std::string csvName(const std::string& topic) {
+  std::string s = topic;
+  for (char& c : s)
+    if (c == '/') c = '-';
+  while (!s.empty() && s[0] == '-') s.erase(0, 1);
+  return s + ".csv";
+}
+
+std::string csvCell(const std::string& v) {
+  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+int cmdExport(const std::string& path, const std::string& dir, const std::vector<std::string>& topics) {
+  bag::Reader r(path);
+  std::map<std::string, const msg::TypeInfo*> types;
+  for (auto& c : r.info().connections) {
+    if (!topics.empty() && std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
+    const msg::TypeInfo* t = msg::findType(c.type);
+    if (!t) fail(path + ": topic " + c.topic + " has type " + c.type + ", which catsim cannot decode");
+    if (c.md5 != t->md5) fail(path + ": topic " + c.topic + " has " + c.type + " with MD5 " + c.md5 + ", not " + t->md5);
+    types[c.topic] = t;
+  }
+  fs::create_directories(dir);
+  // write each CSV beside its final name, and rename when complete: no half-written output
+  std::map<std::string, std::ofstream> files;
+  std::map<std::string, bool> header;
+  std::vector<uint64_t> buf;
+  r.forEach(
+      [&](const bag::Message& m) {
+        const msg::TypeInfo* t = types.at(m.conn->topic);
+        std::string err;
+        auto need = msg::decodedSize(*t, m.data.data(), m.data.size(), &err);
+        if (!need) fail(path + ": a " + t->name + " message on " + m.conn->topic + " is malformed: " + err);
+        buf.assign(*need / 8 + 2, 0);
+        msg::deserialize(*t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
+        auto cols = msg::flatten(*t, buf.data());
+        auto& f = files[m.conn->topic];
+        if (!f.is_open()) f.open(fs::path(dir) / (csvName(m.conn->topic) + ".part"));
+        if (!header[m.conn->topic]) {
+          f << "Time";
+          for (auto& [k, v] : cols) f << "," << csvCell(k);
+          f << "\n";
+          header[m.conn->topic] = true;
+        }
+        // Time as bagpy writes it: rospy's Time.to_sec()
+        double t_s = static_cast<double>(m.time_ns / 1000000000) + static_cast<double>(m.time_ns % 1000000000) / 1e9;
+        f << msg::formatDouble(t_s);
+        for (auto& [k, v] : cols) f << "," << csvCell(v);
+        f << "\n";
+      },
+      topics);
+  for (auto& [topic, f] : files) {
+    f.close();
+    fs::rename(fs::path(dir) / (csvName(topic) + ".part"), fs::path(dir) / csvName(topic));
+    std::printf("%s\n", (fs::path(dir) / csvName(topic)).string().c_str());
+  }
+  return 0;
+}
+
+int cmdReindex(const std::string& in, std::string out) {
+  if (out.empty()) {
+    out = in;
+    if (out.ends_with(".active")) out = out.substr(0, out.size() - 7);
+    else out = out.substr(0, out.size() - (out.ends_with(".bag") ? 4 : 0)) + ".reindexed.bag";
+  }
+  uint64_t n = bag::reindex(in, out);
+  std::printf("%s: %" PRIu64 " messages recovered\n", out.c_str(), n);
+  return 0;
+}
+
+std::unique_ptr<core::Bus> attach(const char* what) {
+  try {
+    return core::Bus::attach(std::string("catsim_bag_") + what + "_" + std::to_string(::getpid()));
+  } catch (const core::UserError& e) {
+    fail(e.what());
+  }
+}
+
+int cmdRecord(const std::vector<std::string>& topics, bool all, const std::string& out, bag::Compression comp) {
+  if (!all && topics.empty()) fail("record: name topics, or -a for all", 2);
+  auto bus = attach("record");
+  bag::WriterOptions wo;
+  wo.compression = comp;
+  bag::Writer w(out, wo);
+  struct Rec {
+    std::unique_ptr<core::Bus::Sub> sub;
+    const msg::TypeInfo* type;
+    uint32_t conn;
+    bool connected;
+  };
+  std::map<std::string, Rec> subs;
+  auto discover = [&] {
+    for (auto& [name, row] : core::listTopics(*bus, std::chrono::milliseconds(300))) {
+      if (subs.count(name) || name == "/catsim/graph") continue;
+      if (!all && std::find(topics.begin(), topics.end(), name) == topics.end()) continue;
+      const msg::TypeInfo* t = msg::findType(row.type);
+      if (!t) continue;
+      subs[name] = Rec{bus->subscribe(name, t->name, 256, 0), t, 0, false};
+    }
+  };
+  discover();
+  auto next_discovery = Clock::now() + std::chrono::seconds(1);
+  std::string wire;
+  uint64_t n = 0;
+  while (!g_stop) {
+    bool any = false;
+    for (auto& [name, r] : subs) {
+      const void* p;
+      core::ChunkMeta meta;
+      while (r.sub->take(&p, &meta)) {
+        any = true;
+        if (msg::validateLayout(*r.type, p, meta.used)) {
+          if (!r.connected) {
+            r.conn = w.addConnection(name, r.type->name, r.type->md5, r.type->definition, "/catsim_bag_record");
+            r.connected = true;
+          }
+          wire.clear();
+          msg::serialize(*r.type, p, wire);
+          w.write(r.conn, meta.sim_time_ns >= 0 ? meta.sim_time_ns : 0, wire.data(), wire.size());
+          ++n;
+        }
+        r.sub->release(p);
+      }
+    }
+    if (Clock::now() > next_discovery) {
+      next_discovery = Clock::now() + std::chrono::seconds(1);
+      if (!core::brokerRunning()) break;
+      discover();
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::microseconds(500));
+  }
+  w.close();
+  std::fprintf(stderr, "catsim-bag: %s: %" PRIu64 " messages\n", out.c_str(), n);
+  std::fflush(stdout);
+  if (core::brokerRunning()) std::exit(0);
+  std::_Exit(0);
+}
+
+int cmdPlay(const std::string& path, double rate, const std::vector<std::string>& topics) {
+  bag::Reader r(path);
+  std::map<uint32_t, const msg::TypeInfo*> types;
+  for (auto& c : r.info().connections) {
+    const msg::TypeInfo* t = msg::findType(c.type);
+    if (!t) fail(path + ": topic " + c.topic + " has type " + c.type + ", which catsim cannot decode");
+    types[c.id] = t;
+  }
+  auto bus = attach("play");
+  std::map<std::string, std::unique_ptr<core::Bus::Pub>> pubs;
+  for (auto& c : r.info().connections) {
+    if (!topics.empty() && std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
+    if (!pubs.count(c.topic)) pubs[c.topic] = bus->advertise(c.topic, c.type, 1);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let subscribers connect
+  auto t0 = Clock::now();
+  int64_t bag0 = r.info().start_ns;
+  uint64_t n = 0;
+  std::vector<uint64_t> buf;
+  r.forEach(
+      [&](const bag::Message& m) {
+        if (g_stop) return;
+        auto wait = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(m.time_ns - bag0) / rate));
+        std::this_thread::sleep_until(t0 + wait);
+        const msg::TypeInfo* t = types.at(m.conn->id);
+        std::string err;
+        auto need = msg::decodedSize(*t, m.data.data(), m.data.size(), &err);
+        if (!need) fail(path + ": a " + t->name + " message on " + m.conn->topic + " is malformed: " + err);
+        auto& pub = pubs.at(m.conn->topic);
+        void* p = pub->loan(static_cast<uint32_t>(*need), err);
+        if (!p) fail(m.conn->topic + ": " + err);
+        msg::deserialize(*t, m.data.data(), m.data.size(), p, *need, &err);
+        pub->publish(p, static_cast<uint32_t>(*need), -1);
+        ++n;
+      },
+      topics);
+  std::fprintf(stderr, "catsim-bag: played %" PRIu64 " messages from %s\n", n, path.c_str());
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::exit(0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  std::string cmd = args[0], out, csv_dir;
+  std::vector<std::string> pos;
+  bool yaml = false, all = false;
+  double rate = 1.0;
+  bag::Compression comp = bag::Compression::kNone;
+  try {
+    for (size_t i = 1; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) fail(a + " needs a value", 2);
+        return args[++i];
+      };
+      if (a == "--yaml" || a == "-y") yaml = true;
+      else if (a == "-a" || a == "--all") all = true;
+      else if (a == "-O" || a == "--output") out = value();
+      else if (a == "--csv") csv_dir = value();
+      else if (a == "--compression") comp = bag::parseCompression(value());
+      else if (a == "--bz2" || a == "-j") comp = bag::Compression::kBz2;
+      else if (a == "--lz4") comp = bag::Compression::kLz4;
+      else if (a == "--rate" || a == "-r") {
+        auto r = core::parseDouble(value());
+        if (!r || !(*r > 0)) fail("--rate needs a positive factor", 2);
+        rate = *r;
+      } else if (a.size() > 1 && a[0] == '-') fail("unknown option " + a, 2);
+      else pos.push_back(a);
+    }
+    if (cmd == "info") {
+      if (pos.size() != 1) fail("usage: catsim-bag info BAG [--yaml]", 2);
+      return cmdInfo(pos[0], yaml);
+    }
+    if (cmd == "export") {
+      if (pos.empty() || csv_dir.empty()) fail("usage: catsim-bag export BAG --csv DIR [TOPIC...]", 2);
+      return cmdExport(pos[0], csv_dir, std::vector<std::string>(pos.begin() + 1, pos.end()));
+    }
+    if (cmd == "reindex") {
+      if (pos.size() != 1) fail("usage: catsim-bag reindex BAG [-O OUT]", 2);
+      return cmdReindex(pos[0], out);
+    }
+    if (cmd == "record") {
+      if (out.empty()) fail("usage: catsim-bag record [-a | TOPIC...] -O BAG", 2);
+      return cmdRecord(pos, all, out, comp);
+    }
+    if (cmd == "play") {
+      if (pos.empty()) fail("usage: catsim-bag play BAG [--rate R] [TOPIC...]", 2);
+      return cmdPlay(pos[0], rate, std::vector<std::string>(pos.begin() + 1, pos.end()));
+    }
+    fail("unknown command '" + cmd + "' (info, export, reindex, record, play)", 2);
+  } catch (const bag::BagError& e) {
+    fail(e.what());
+  } catch (const core::UserError& e) {
+    fail(e.what());
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+}
