@@ -150,9 +150,14 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
     types[c.topic] = t;
   }
   fs::create_directories(dir);
-  // write each CSV beside its final name, and rename when complete: no half-written output
-  std::map<std::string, std::ofstream> files;
-  std::map<std::string, bool> header;
+  // bagpy builds a table from every row: its columns are the union over all messages, in the
+  // order they first appear (arrays grow: Path.poses), empty where a message has no such field
+  struct Table {
+    std::vector<std::string> columns;
+    std::map<std::string, size_t> index;
+    std::vector<std::pair<double, std::vector<std::pair<std::string, std::string>>>> rows;
+  };
+  std::map<std::string, Table> tables;
   std::vector<uint64_t> buf;
   r.forEach(
       [&](const bag::Message& m) {
@@ -163,24 +168,33 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
         buf.assign(*need / 8 + 2, 0);
         msg::deserialize(*t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
         auto cols = msg::flatten(*t, buf.data());
-        auto& f = files[m.conn->topic];
-        if (!f.is_open()) f.open(fs::path(dir) / (csvName(m.conn->topic) + ".part"));
-        if (!header[m.conn->topic]) {
-          f << "Time";
-          for (auto& [k, v] : cols) f << "," << csvCell(k);
-          f << "\n";
-          header[m.conn->topic] = true;
-        }
+        Table& tb = tables[m.conn->topic];
+        for (auto& [k, v] : cols)
+          if (tb.index.emplace(k, tb.columns.size()).second) tb.columns.push_back(k);
         // Time as bagpy writes it: rospy's Time.to_sec()
         double t_s = static_cast<double>(m.time_ns / 1000000000) + static_cast<double>(m.time_ns % 1000000000) / 1e9;
-        f << msg::formatDouble(t_s);
-        for (auto& [k, v] : cols) f << "," << csvCell(v);
-        f << "\n";
+        tb.rows.emplace_back(t_s, std::move(cols));
       },
       topics);
-  for (auto& [topic, f] : files) {
-    f.close();
-    fs::rename(fs::path(dir) / (csvName(topic) + ".part"), fs::path(dir) / csvName(topic));
+  // each CSV is written beside its final name and renamed when complete: no half-written output
+  for (auto& [topic, tb] : tables) {
+    fs::path part = fs::path(dir) / (csvName(topic) + ".part");
+    {
+      std::ofstream f(part);
+      f << "Time";
+      for (auto& c : tb.columns) f << "," << csvCell(c);
+      f << "\n";
+      std::vector<std::string> cells(tb.columns.size());
+      for (auto& [t_s, cols] : tb.rows) {
+        std::fill(cells.begin(), cells.end(), std::string());
+        for (auto& [k, v] : cols) cells[tb.index[k]] = v;
+        f << msg::formatDouble(t_s);
+        for (auto& c : cells) f << "," << csvCell(c);
+        f << "\n";
+      }
+      if (!f) fail(part.string() + ": write failed");
+    }
+    fs::rename(part, fs::path(dir) / csvName(topic));
     std::printf("%s\n", (fs::path(dir) / csvName(topic)).string().c_str());
   }
   return 0;

@@ -4,6 +4,7 @@
 #include <catsim/msg/codec.hpp>
 #include <catsim/plugin.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -37,20 +38,26 @@ class BagRecorder {
 
   void postStep(const catsim::sdk::StepInfo& info) {
     if (split_ns_ > 0 && info.sim_time_ns - started_ns_ >= split_ns_) rotate(info.sim_time_ns);
-    for (auto& s : subs_) {
+    // this tick's messages, in time order (a late joiner's history, stamped earlier, goes
+    // first): readers such as rosbag take a bag's start from its first chunk
+    batch_.clear();
+    for (size_t i = 0; i < subs_.size(); ++i) {
+      auto& s = subs_[i];
       while (auto m = s.sub.take()) {
         if (!s.connected) {
           const auto& t = s.sub.type();
           s.conn = writer_->addConnection(s.sub.topic(), t.name, t.md5, t.definition, "/catsim");
           s.connected = true;
         }
-        wire_.clear();
-        catsim::msg::serialize(s.sub.type(), m.data(), wire_);
         // messages from outside the host carry no sim time: they are recorded now
         int64_t t = m.info().sim_time_ns >= 0 ? m.info().sim_time_ns : info.sim_time_ns;
-        writer_->write(s.conn, t, wire_.data(), wire_.size());
+        std::string wire;
+        catsim::msg::serialize(s.sub.type(), m.data(), wire);
+        batch_.push_back({t, s.conn, std::move(wire)});
       }
     }
+    std::stable_sort(batch_.begin(), batch_.end(), [](const Item& a, const Item& b) { return a.time < b.time; });
+    for (auto& it : batch_) writer_->write(it.conn, it.time, it.wire.data(), it.wire.size());
     if (split_bytes_ > 0 && writer_->bytesWritten() >= split_bytes_) rotate(info.sim_time_ns);
   }
 
@@ -87,7 +94,12 @@ class BagRecorder {
   int part_{0};
   std::vector<Sub> subs_;
   std::unique_ptr<catsim::bag::Writer> writer_;
-  std::string wire_;
+  struct Item {
+    int64_t time;
+    uint32_t conn;
+    std::string wire;
+  };
+  std::vector<Item> batch_;
 };
 
 }  // namespace

@@ -1,0 +1,260 @@
+// Bags through real clients: recorded by catsim, read by Debian's python3-rosbag
+// (and the other way round); killed writers; damaged files.
+#include "../support/process.hpp"
+#include "bag.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <random>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kPy = "/usr/bin/python3";
+const std::string kCheck = std::string(CATSIM_SOURCE_DIR) + "/tests/tools/check_bag.py";
+
+void env() { ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1); }
+
+std::string scenario(const std::string& bag, const std::string& record_extra = "") {
+  return "step: 0.001\n"
+         "vehicles:\n  - {robot: ego, updateRate: 50}\n"
+         "plugins:\n"
+         "  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+         "  - {plugin: stepvel, robot: ego, params: {constVel: 4, strAngle: 0.05}}\n"
+         "  - {plugin: counter, robot: c, params: {rate: 7}}\n"
+         "record: {file: \"" + bag + "\"" + record_extra + "}\n";
+}
+
+/// catsim-bag info --yaml + export --csv, then check_bag.py against python3-rosbag
+Result checkWithRosbag(const fs::path& bag) {
+  fs::path dir = bag.parent_path() / (bag.stem().string() + "_csv");
+  Result info = run({bin("catsim-bag"), "info", bag.string(), "--yaml"});
+  REQUIRE(info.code == 0);
+  writeFile(dir / "info.yaml", info.out);
+  Result exp = run({bin("catsim-bag"), "export", bag.string(), "--csv", dir.string()});
+  INFO(exp.err);
+  REQUIRE(exp.code == 0);
+  return run({kPy, kCheck, bag.string(), dir.string(), (dir / "info.yaml").string()});
+}
+
+}  // namespace
+
+TEST_CASE("catsim-bag: a recorded bag reads in python3-rosbag for none, bz2 and lz4 chunks", "[tools][bag]") {
+  for (std::string comp : {"none", "bz2", "lz4"}) {
+    env();
+    auto d = tempDir("bag_" + comp);
+    fs::path bag = d / "run.bag";
+    writeFile(d / "s.yaml", scenario(bag.string(), ", compression: " + comp + ", chunk_size: 64"));
+    Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1.5"});
+    INFO(comp << ": " << r.err);
+    REQUIRE(r.code == 0);
+    REQUIRE(fs::exists(bag));
+    CHECK_FALSE(fs::exists(bag.string() + ".active"));
+    Result check = checkWithRosbag(bag);
+    INFO(check.out << check.err);
+    CHECK(check.code == 0);
+    CHECK_THAT(check.out, Catch::Contains("1 passed, 0 failed"));
+    Result info = run({bin("catsim-bag"), "info", bag.string()});
+    CHECK_THAT(info.out, Catch::Contains("compression: " + comp) && Catch::Contains("/ego/odom") &&
+                             Catch::Contains("nav_msgs/Odometry [cd5e73d190d741a2f92e81eda573aca7]") &&
+                             Catch::Contains("duration:    1.50s"));
+  }
+}
+
+TEST_CASE("catsim-host --record records every topic of any scenario", "[tools][bag]") {
+  env();
+  auto d = tempDir("record_flag");
+  fs::path bag = d / "all.bag";
+  Result r = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--duration", "1",
+                  "--record", bag.string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  Result info = run({bin("catsim-bag"), "info", bag.string()});
+  for (const char* t : {"/catvehicle/cmd_vel", "/catvehicle/vel", "/catvehicle/odom", "/world/state", "/clock",
+                        "/world/description"})
+    CHECK_THAT(info.out, Catch::Contains(t));
+  CHECK(checkWithRosbag(bag).code == 0);
+}
+
+TEST_CASE("catsim-bag: the same scenario and seed give byte-identical bags", "[tools][bag]") {
+  env();
+  auto d = tempDir("bag_det");
+  for (const char* n : {"a", "b"}) {
+    writeFile(d / (std::string(n) + ".yaml"), scenario((d / (std::string(n) + ".bag")).string(), ", compression: lz4"));
+    REQUIRE(run({bin("catsim-host"), (d / (std::string(n) + ".yaml")).string(), "--duration", "1", "--seed", "4"}).code == 0);
+  }
+  std::string a = readFile(d / "a.bag"), b = readFile(d / "b.bag");
+  CHECK(a.size() > 10000);
+  CHECK(a == b);
+}
+
+TEST_CASE("catsim-bag: SIGINT leaves a valid bag; SIGKILL leaves one that reindex recovers", "[tools][bag]") {
+  env();
+  auto d = tempDir("bag_kill");
+  fs::path bag = d / "int.bag";
+  writeFile(d / "int.yaml", scenario(bag.string(), ", chunk_size: 8"));
+  {
+    Child h({bin("catsim-host"), (d / "int.yaml").string(), "--rtf", "1"}, d);
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    h.signal(SIGINT);
+    REQUIRE(h.wait(std::chrono::seconds(20)).code == 0);
+  }
+  CHECK(fs::exists(bag));
+  CHECK_FALSE(fs::exists(bag.string() + ".active"));
+  CHECK(checkWithRosbag(bag).code == 0);
+
+  fs::path killed = d / "kill.bag";
+  writeFile(d / "kill.yaml", scenario(killed.string(), ", chunk_size: 8"));
+  {
+    Child h({bin("catsim-host"), (d / "kill.yaml").string(), "--rtf", "1"}, d);
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    h.signal(SIGKILL);
+    h.wait(std::chrono::seconds(20));
+  }
+  // the broker died with the host: a fresh one purges what it left (a short run)
+  REQUIRE(run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "0.01"}).code == 0);
+  CHECK(noSharedMemoryLeft());
+  REQUIRE(fs::exists(killed.string() + ".active"));
+  CHECK_FALSE(fs::exists(killed));
+  Result unindexed = run({bin("catsim-bag"), "info", killed.string() + ".active"});
+  CHECK(unindexed.code == 1);
+  CHECK_THAT(unindexed.err, Catch::Contains("unindexed") && Catch::Contains("reindex"));
+  Result re = run({bin("catsim-bag"), "reindex", killed.string() + ".active"});
+  INFO(re.err);
+  REQUIRE(re.code == 0);
+  CHECK_THAT(re.out, Catch::Contains("messages recovered"));
+  REQUIRE(fs::exists(killed));
+  Result check = checkWithRosbag(killed);
+  INFO(check.out);
+  CHECK(check.code == 0);
+  // about 1.5 s of a 1 kHz /world/state stream survived, all but the open chunk
+  catsim::bag::Reader r(killed.string());
+  CHECK(r.info().messages > 1000);
+}
+
+TEST_CASE("catsim-bag: a bag written by python3-rosbag is read by info, export and play", "[tools][bag]") {
+  env();
+  for (std::string comp : {"bz2", "lz4"}) {
+    auto d = tempDir("rosbag_" + comp);
+    fs::path bag = d / "py.bag";
+    REQUIRE(run({kPy, kCheck, "--write", bag.string(), comp}).code == 0);
+    Result info = run({bin("catsim-bag"), "info", bag.string()});
+    INFO(info.err);
+    REQUIRE(info.code == 0);
+    CHECK_THAT(info.out, Catch::Contains("/ego/cmd_vel") && Catch::Contains("50 msgs") &&
+                             Catch::Contains("/ego/front_laser_points") && Catch::Contains("compression: " + comp));
+    CHECK(checkWithRosbag(bag).code == 0);  // export gives bagpy's columns and values
+    std::string lead = readFile(d / "py_csv" / "ego-lead_dist.csv");
+    CHECK(lead.rfind("Time,data\n1.0,100.0\n1.02,99.0\n", 0) == 0);
+    std::string scan = readFile(d / "py_csv" / "ego-front_laser_points.csv");
+    CHECK_THAT(scan, Catch::Contains("ranges_0,ranges_1") && Catch::Contains("ego/laser"));
+  }
+  // play onto a running host: the probe logs what arrives on /p/inbox
+  auto d = tempDir("rosbag_play");
+  fs::path bag = d / "py.bag";
+  REQUIRE(run({kPy, kCheck, "--write", bag.string(), "lz4"}).code == 0);
+  writeFile(d / "s.yaml", "plugins:\n  - {plugin: probe, robot: p, remap: {~/in: /p/inbox}, params: {file: \"" +
+                              (d / "log.txt").string() + "\"}}\n");
+  Child h({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  Result play = run({bin("catsim-bag"), "play", bag.string(), "--rate", "4", "/p/inbox"});
+  INFO(play.err);
+  CHECK(play.code == 0);
+  h.signal(SIGINT);
+  REQUIRE(h.wait(std::chrono::seconds(20)).code == 0);
+  std::string log = readFile(d / "log.txt");
+  CHECK_THAT(log, Catch::Contains("value=7000 ") && Catch::Contains("value=7049 "));
+}
+
+TEST_CASE("catsim-bag record attaches to a running host from another process", "[tools][bag]") {
+  env();
+  auto d = tempDir("bag_ext");
+  writeFile(d / "s.yaml", "plugins:\n  - {plugin: counter, robot: c, params: {rate: 50}}\n");
+  Child h({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  fs::create_directories(d / "rec");
+  Child rec({bin("catsim-bag"), "record", "/c/count", "-O", (d / "ext.bag").string()}, d / "rec");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  rec.signal(SIGINT);
+  Result r = rec.wait(std::chrono::seconds(10));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  h.signal(SIGINT);
+  REQUIRE(h.wait(std::chrono::seconds(20)).code == 0);
+  catsim::bag::Reader bag((d / "ext.bag").string());
+  CHECK(bag.info().messages > 20);
+  CHECK(checkWithRosbag(d / "ext.bag").code == 0);
+}
+
+TEST_CASE("catsim-bag: damaged bags give one clear line, never a crash", "[tools][bag]") {
+  env();
+  auto d = tempDir("bag_bad");
+  fs::path good = d / "good.bag";
+  writeFile(d / "s.yaml", scenario(good.string(), ", chunk_size: 16"));
+  REQUIRE(run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "0.3"}).code == 0);
+  std::string bytes = readFile(good);
+  auto bad = [&](const std::string& name, const std::string& content, const std::string& expect) {
+    writeFile(d / name, content);
+    for (const char* cmd : {"info", "export"}) {
+      std::vector<std::string> argv{bin("catsim-bag"), cmd, (d / name).string()};
+      if (std::string(cmd) == "export") argv.insert(argv.end(), {"--csv", (d / (name + "_csv")).string()});
+      Result r = run(argv);
+      INFO(name << " " << cmd << ": " << r.err);
+      CHECK(r.code == 1);
+      CHECK(r.errLines().size() == 1);
+      CHECK_THAT(r.err, Catch::StartsWith("catsim-bag: ") && Catch::Contains(name) && Catch::Contains(expect));
+    }
+  };
+  bad("empty.bag", "", "not a ROS bag");
+  bad("magic.bag", "#ROSBAG V1.2\n" + bytes.substr(13), "not a ROS bag");
+  bad("truncated.bag", bytes.substr(0, bytes.size() / 2), "past the end");
+  std::string corrupt = bytes;
+  for (size_t i = bytes.size() - 200; i < bytes.size(); ++i) corrupt[i] = static_cast<char>(0xA5);
+  bad("corrupt.bag", corrupt, "");
+  // an unknown type: info shows it, export says what it cannot decode
+  std::string unknown = bytes;
+  for (size_t p = unknown.find("std_msgs/String"); p != std::string::npos; p = unknown.find("std_msgs/String", p))
+    unknown.replace(p, 15, "std_msgs/Strinx");
+  writeFile(d / "unknown.bag", unknown);
+  CHECK(run({bin("catsim-bag"), "info", (d / "unknown.bag").string()}).code == 0);
+  Result e = run({bin("catsim-bag"), "export", (d / "unknown.bag").string(), "--csv", (d / "u").string()});
+  CHECK(e.code == 1);
+  CHECK_THAT(e.err, Catch::Contains("std_msgs/Strinx, which catsim cannot decode"));
+  CHECK_FALSE(fs::exists(d / "u" / "world-description.csv"));  // nothing half-written
+}
+
+TEST_CASE("bag::Reader survives random damage (bounded fuzz)", "[tools][bag][fuzz]") {
+  env();
+  auto d = tempDir("bag_fuzz");
+  fs::path good = d / "good.bag";
+  writeFile(d / "s.yaml", scenario(good.string(), ", chunk_size: 4, compression: bz2"));
+  REQUIRE(run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "0.2"}).code == 0);
+  std::string bytes = readFile(good);
+  std::mt19937 rng(12345);
+  int opened = 0, refused = 0;
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  for (int i = 0; i < 400 && std::chrono::steady_clock::now() < deadline; ++i) {
+    std::string b = bytes;
+    int flips = 1 + static_cast<int>(rng() % 8);
+    for (int k = 0; k < flips; ++k) b[rng() % b.size()] = static_cast<char>(rng());
+    if (rng() % 4 == 0) b.resize(rng() % b.size());
+    writeFile(d / "f.bag", b);
+    try {
+      catsim::bag::Reader r((d / "f.bag").string());
+      uint64_t n = 0;
+      r.forEach([&](const catsim::bag::Message&) { ++n; });
+      ++opened;
+    } catch (const catsim::bag::BagError&) {
+      ++refused;
+    }
+  }
+  CHECK(opened + refused >= 100);
+  CHECK(refused > 0);
+}
