@@ -197,7 +197,7 @@ Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string());
   root.expectMap(
       {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params", "publishes",
-       "subscribes", "subscribes_all", "scenario_key"});
+       "subscribes", "subscribes_all", "scenario_key", "publishes_any"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -231,6 +231,15 @@ Manifest loadManifest(const fs::path& file) {
     m.subscribes_all = static_cast<uint32_t>(q);
   }
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
+  if (root.has("publishes_any")) {
+    Node a = root["publishes_any"];
+    a.expectMap({"topics", "max_size"});
+    int64_t t = a["topics"].integer(), sz = a["max_size"].integer();
+    if (t < 1 || t > 256) a["topics"].fail("1 to 256 channels");
+    if (sz < 8 || sz > (1 << 26)) a["max_size"].fail("8 bytes to 64 MiB");
+    m.any_topics = static_cast<uint32_t>(t);
+    m.any_max_size = static_cast<uint32_t>(sz);
+  }
   m.publishes = parseTopics(root["publishes"]);
   m.subscribes = parseTopics(root["subscribes"]);
   for (auto* list : {&m.publishes, &m.subscribes})

@@ -65,6 +65,9 @@ struct Manifest {
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};  // > 0: subscribes to every channel of the scenario, with this queue depth
   std::string scenario_key;    // a top-level scenario key this plugin serves ("record": record: {...})
+  // publishes_any: may advertise topics known only at run time (a bag player), up to
+  // `any_topics` channels of at most `any_max_size` bytes, each of a type the SDK knows
+  uint32_t any_topics{0}, any_max_size{0};
   std::vector<TopicSpec> publishes, subscribes;
   // subscribes_all: the specs made for every channel; owned by pointer so their addresses
   // survive moves (a deque's move is not noexcept, so a vector would copy manifests)

@@ -160,6 +160,7 @@ struct HostApi {
     std::string asked = topic ? topic : "";
     std::string name = resolveFor(in, asked);
     const ResolvedTopic* t = findTopic(in->spec.publishes, asked, name);
+    if (!t && in->spec.manifest.any_topics) return advertiseAny(in, name, type ? type : "", err, n);
     if (!t) {
       copyErr(err, n,
               "advertise(" + asked + "): the manifest of " + in->spec.manifest.name +
@@ -179,6 +180,43 @@ struct HostApi {
       in->pubs[t->name] = h.get();
       in->host->pubs_.push_back(std::move(h));
       return in->pubs[t->name];
+    } catch (const std::exception& e) {
+      copyErr(err, n, e.what());
+      return nullptr;
+    }
+  }
+
+  // a topic known only at run time: checked here as the scenario checks declared ones
+  static void* advertiseAny(Host::Instance* in, const std::string& name, const std::string& type, char* err, size_t n) {
+    std::string bad = checkTopicName(name);
+    if (!bad.empty()) {
+      copyErr(err, n, "advertise(" + name + "): topic " + bad);
+      return nullptr;
+    }
+    const msg::TypeInfo* info = msg::findType(type);
+    if (!info) {
+      copyErr(err, n, "advertise(" + name + "): unknown message type " + type);
+      return nullptr;
+    }
+    if (auto it = in->pubs.find(name); it != in->pubs.end()) return it->second;
+    for (auto& other : in->host->instances_)
+      for (auto* list : {&other->spec.publishes, &other->spec.subscribes})
+        for (auto& t : *list)
+          if (t.name == name && t.spec->type != type) {
+            copyErr(err, n, "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
+            return nullptr;
+          }
+    if (in->pubs.size() >= in->spec.manifest.any_topics + in->spec.publishes.size()) {
+      copyErr(err, n, "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +
+                          " channels the manifest's publishes_any allows");
+      return nullptr;
+    }
+    try {
+      auto h = std::make_unique<Host::PubHandle>(
+          Host::PubHandle{in->host, in->host->bus_->advertise(name, type, 0), name, in->spec.manifest.any_max_size, 0});
+      in->pubs[name] = h.get();
+      in->host->pubs_.push_back(std::move(h));
+      return in->pubs[name];
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
       return nullptr;
@@ -334,8 +372,10 @@ void Host::checkLimits() {
   demand["/clock"] = {msg::Traits<msg::rosgraph_msgs::Clock>::info().size, 0, opt_.mirror_queue};
   demand["/catsim/graph"] = {64 * 1024, 1, 0};
   for (auto& in : sc_.instances) {
-    pubs += in.publishes.size();
+    pubs += in.publishes.size() + in.manifest.any_topics;
     subs += in.subscribes.size();
+    for (uint32_t k = 0; k < in.manifest.any_topics; ++k)
+      demand["(any " + in.name + " " + std::to_string(k) + ")"] = {in.manifest.any_max_size, 0, 8};
     for (auto& t : in.publishes) {
       auto& d = demand[t.name];
       d.max_size = std::max(d.max_size, t.max_size);

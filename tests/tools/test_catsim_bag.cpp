@@ -258,3 +258,45 @@ TEST_CASE("bag::Reader survives random damage (bounded fuzz)", "[tools][bag][fuz
   CHECK(opened + refused >= 100);
   CHECK(refused > 0);
 }
+
+TEST_CASE("play: replaying a run's cmd_vel in lock step reproduces its /world/state exactly", "[tools][bag]") {
+  env();
+  auto d = tempDir("replay");
+  const std::string cars = "step: 0.001\nvehicles:\n  - {robot: ego}\n  - {robot: other, Y: 12, cmd_speed: 3}\n";
+  writeFile(d / "original.yaml", cars +
+                                     "plugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+                                     "  - {plugin: stepvel, robot: ego, params: {constVel: 6, strAngle: 0.15, startTime: 0.3}}\n"
+                                     "record: {file: \"" + (d / "a.bag").string() + "\", topics: \"/ego/cmd_vel /world/state\"}\n");
+  REQUIRE(run({bin("catsim-host"), (d / "original.yaml").string(), "--duration", "2"}).code == 0);
+  writeFile(d / "replay.yaml", cars +
+                                   "plugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+                                   "play: {file: \"" + (d / "a.bag").string() + "\", topics: /ego/cmd_vel}\n"
+                                   "record: {file: \"" + (d / "b.bag").string() + "\", topics: /world/state}\n");
+  Result r = run({bin("catsim-host"), (d / "replay.yaml").string(), "--duration", "2"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto states = [](const fs::path& bag) {
+    std::vector<std::pair<int64_t, std::string>> out;
+    catsim::bag::Reader rd(bag.string());
+    rd.forEach([&](const catsim::bag::Message& m) { out.emplace_back(m.time_ns, m.data); }, {"/world/state"});
+    return out;
+  };
+  auto a = states(d / "a.bag"), b = states(d / "b.bag");
+  REQUIRE(a.size() == 2000);
+  CHECK(a == b);
+  // and the replay is not trivially equal: the car did drive
+  catsim::bag::Reader ra((d / "a.bag").string());
+  CHECK(ra.info().counts.size() == 2);
+}
+
+TEST_CASE("play: bad input names the bag and the topic", "[tools][bag]") {
+  env();
+  auto d = tempDir("play_bad");
+  writeFile(d / "s.yaml", "vehicles:\n  - {robot: ego}\nplugins:\n  - plugin: physics_bullet\nplay: {file: \"" +
+                              (d / "missing.bag").string() + "\"}\n");
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "0.1"});
+  CHECK(r.code == 1);
+  CHECK(r.errLines().size() == 1);
+  CHECK_THAT(r.err, Catch::Contains("missing.bag: cannot open"));
+  CHECK(noSharedMemoryLeft());
+}

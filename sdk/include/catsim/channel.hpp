@@ -180,6 +180,29 @@ class Subscriber {
   void* h_{nullptr};
 };
 
+/// Publishes messages of a type known only at run time (players, bridges).
+class RawPublisher {
+ public:
+  RawPublisher() = default;
+  RawPublisher(const catsim_host_api_t* host, void* handle, const msg::TypeInfo* type)
+      : host_(host), h_(handle), type_(type) {}
+  [[nodiscard]] const msg::TypeInfo& type() const { return *type_; }
+  /// `size` bytes of shared memory for one message in chunk layout; throws Error when refused
+  void* loan(size_t size) {
+    char err[256] = {0};
+    void* p = host_->loan(h_, size, err, sizeof err);
+    if (!p) throw Error(err);
+    return p;
+  }
+  void publish(void* payload, size_t used) { host_->publish(h_, payload, used); }
+  void discard(void* payload) { host_->discard(h_, payload); }
+
+ private:
+  const catsim_host_api_t* host_{nullptr};
+  void* h_{nullptr};
+  const msg::TypeInfo* type_{nullptr};
+};
+
 /// A received message of a type known only at run time (see RawSubscriber).
 class RawReceived {
  public:

@@ -90,6 +90,14 @@ class Context {
     throw Error("subscribeRaw(" + topic + "): not among this instance's subscriptions");
   }
 
+  /// a publisher for a type known at run time (a declared topic, or any with publishes_any)
+  RawPublisher advertiseRaw(const std::string& topic, const msg::TypeInfo& type) {
+    char err[512] = {0};
+    void* h = host_->advertise(ctx_, topic.c_str(), type.name, type.md5, err, sizeof err);
+    if (!h) throw Error(err);
+    return RawPublisher(host_, h, &type);
+  }
+
   /// the scenario's vehicles (needs a host of plugin API 1.1 or later)
   [[nodiscard]] std::vector<Vehicle> vehicles() const {
     if (host_->struct_size < offsetof(catsim_host_api_t, vehicle_param) + sizeof(host_->vehicle_param))
