@@ -28,12 +28,12 @@ target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
 add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim_stepvel)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
-add_executable(catsim_bag_tests tools/test_catsim_bag.cpp)
-target_link_libraries(catsim_bag_tests PRIVATE catsim_test_main catsim_bagio)
+add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
+target_link_libraries(catsim_bag_tests PRIVATE catsim_test_main catsim_bagio catsim_plotlib)
 target_include_directories(catsim_bag_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_bag_tests PRIVATE ${test_defs})
-add_dependencies(catsim_bag_tests catsim-host catsim-bag catsim_bag_recorder catsim_physics_bullet catsim_stepvel
-                 catsim_counter catsim_probe)
+add_dependencies(catsim_bag_tests catsim-host catsim-bag catsim-plot catsim_bag_recorder catsim_bag_player
+                 catsim_plotter catsim_physics_bullet catsim_stepvel catsim_counter catsim_probe)
 catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp

@@ -1,2 +1,3 @@
 add_subdirectory(catsim-topic)
 add_subdirectory(catsim-bag)
+add_subdirectory(catsim-plot)

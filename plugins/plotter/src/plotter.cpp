@@ -1,0 +1,75 @@
+// plotter: collects the requested fields during a run and draws them at its end.
+#include "plot.hpp"
+
+#include <catsim/msg/codec.hpp>
+#include <catsim/plugin.hpp>
+
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace {
+
+class Plotter {
+ public:
+  void configure(catsim::sdk::Context& ctx) {
+    const auto& p = ctx.params();
+    file_ = p.get<std::string>("file");
+    opt_.title = p.get<std::string>("title");
+    opt_.width = p.get<int>("width");
+    opt_.height = p.get<int>("height");
+    std::map<std::string, std::string> types;
+    for (auto& s : ctx.subscriptions()) types[s.topic] = s.type;
+    std::stringstream ss(p.get<std::string>("series"));
+    for (std::string spec; ss >> spec;) {
+      std::pair<std::string, std::string> tf;
+      try {
+        tf = catsim::plot::parseSpec(spec);
+      } catch (const std::exception& e) {
+        throw catsim::sdk::Error(std::string("series: ") + e.what());
+      }
+      auto it = types.find(tf.first);
+      if (it == types.end()) throw catsim::sdk::Error("series: " + tf.first + " is not a channel of this scenario");
+      if (!subs_.count(tf.first)) subs_.emplace(tf.first, ctx.subscribeRaw(tf.first));
+      std::string unit = catsim::plot::unitOf(it->second, tf.first, tf.second);
+      series_.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
+      fields_.push_back(tf);
+    }
+    if (series_.empty()) throw catsim::sdk::Error("series: name at least one /topic:field");
+  }
+
+  void postStep(const catsim::sdk::StepInfo& info) {
+    for (auto& [topic, sub] : subs_) {
+      while (auto m = sub.take()) {
+        auto cols = catsim::msg::flatten(sub.type(), m.data());
+        double t = static_cast<double>(m.info().sim_time_ns >= 0 ? m.info().sim_time_ns : info.sim_time_ns) * 1e-9;
+        for (size_t k = 0; k < fields_.size(); ++k) {
+          if (fields_[k].first != topic) continue;
+          bool found = false;
+          for (auto& [name, v] : cols)
+            if (name == fields_[k].second) {
+              series_[k].t.push_back(t);
+              series_[k].y.push_back(v == "True" ? 1 : v == "False" ? 0 : std::strtod(v.c_str(), nullptr));
+              found = true;
+            }
+          if (!found && series_[k].t.empty())
+            throw catsim::sdk::Error("series: " + std::string(sub.type().name) + " on " + topic + " has no field '" +
+                                     fields_[k].second + "'");
+        }
+      }
+    }
+  }
+
+  void shutdown() { catsim::plot::draw(series_, opt_, file_); }
+
+ private:
+  std::string file_;
+  catsim::plot::Options opt_;
+  std::map<std::string, catsim::sdk::RawSubscriber> subs_;
+  std::vector<catsim::plot::Series> series_;
+  std::vector<std::pair<std::string, std::string>> fields_;
+};
+
+}  // namespace
+
+CATSIM_PLUGIN(Plotter)

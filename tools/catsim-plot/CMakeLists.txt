@@ -1,0 +1,10 @@
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# the figure code shared by catsim-plot and the plotter plugin
+add_library(catsim_plotlib STATIC plotlib/plot.cpp)
+target_include_directories(catsim_plotlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/plotlib)
+target_link_libraries(catsim_plotlib PUBLIC PkgConfig::CAIRO)
+set_target_properties(catsim_plotlib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(catsim-plot catsim_plot.cpp)
+target_link_libraries(catsim-plot PRIVATE catsim_plotlib catsim_bagio catsim::sdk)
+install(TARGETS catsim-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
