@@ -40,7 +40,7 @@ class BagRecorder {
     if (split_ns_ > 0 && info.sim_time_ns - started_ns_ >= split_ns_) rotate(info.sim_time_ns);
     // this tick's messages, in time order (a late joiner's history, stamped earlier, goes
     // first): readers such as rosbag take a bag's start from its first chunk
-    batch_.clear();
+    size_t used = 0;
     for (size_t i = 0; i < subs_.size(); ++i) {
       auto& s = subs_[i];
       while (auto m = s.sub.take()) {
@@ -51,13 +51,18 @@ class BagRecorder {
         }
         // messages from outside the host carry no sim time: they are recorded now
         int64_t t = m.info().sim_time_ns >= 0 ? m.info().sim_time_ns : info.sim_time_ns;
-        std::string wire;
-        catsim::msg::serialize(s.sub.type(), m.data(), wire);
-        batch_.push_back({t, s.conn, std::move(wire)});
+        if (used == batch_.size()) batch_.emplace_back();
+        Item& it = batch_[used++];  // its string keeps its capacity from earlier ticks
+        it.time = t;
+        it.conn = s.conn;
+        it.wire.clear();
+        catsim::msg::serialize(s.sub.type(), m.data(), it.wire);
       }
     }
-    std::stable_sort(batch_.begin(), batch_.end(), [](const Item& a, const Item& b) { return a.time < b.time; });
-    for (auto& it : batch_) writer_->write(it.conn, it.time, it.wire.data(), it.wire.size());
+    order_.resize(used);
+    for (size_t i = 0; i < used; ++i) order_[i] = i;
+    std::stable_sort(order_.begin(), order_.end(), [&](size_t a, size_t b) { return batch_[a].time < batch_[b].time; });
+    for (size_t i : order_) writer_->write(batch_[i].conn, batch_[i].time, batch_[i].wire.data(), batch_[i].wire.size());
     if (split_bytes_ > 0 && writer_->bytesWritten() >= split_bytes_) rotate(info.sim_time_ns);
   }
 
@@ -100,6 +105,7 @@ class BagRecorder {
     std::string wire;
   };
   std::vector<Item> batch_;
+  std::vector<size_t> order_;
 };
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "bag.hpp"
 
 #include <bzlib.h>
+#include <unistd.h>
 #include <lz4frame.h>
 
 #include <algorithm>
@@ -221,6 +222,7 @@ const char* compressionName(Compression c) {
 // --- Writer ------------------------------------------------------------------
 
 Writer::Writer(const std::string& path, WriterOptions options) : path_(path), active_(path + ".active"), opt_(options) {
+  chunk_.reserve(opt_.chunk_threshold + 64 * 1024);
   f_ = std::fopen(active_.c_str(), "wb");
   if (!f_) throw BagError(active_ + ": cannot create (" + std::strerror(errno) + ")");
   put(kMagic, kMagicLen);
@@ -262,9 +264,27 @@ void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size
     chunk_ += connectionRecord(conns_[conn]);
     conn_in_bag_[conn] = true;
   }
-  chunk_index_[conn].push_back({time_ns, static_cast<uint32_t>(chunk_.size())});
-  chunk_ += record({{"op", u8(kOpMsgData)}, {"conn", u32(conn)}, {"time", rtime(time_ns)}},
-                   std::string(static_cast<const char*>(data), size));
+  chunk_index_[conn].push_back({time_ns, static_cast<uint32_t>(chunk_.size())});  // (few connections: small maps)
+  // the message record, appended in place: header (op, conn, time), then the data
+  if (time_ns < 0) time_ns = 0;
+  const uint32_t sec = static_cast<uint32_t>(time_ns / 1000000000), nsec = static_cast<uint32_t>(time_ns % 1000000000);
+  char h[4 + 8 + 13 + 17 + 4];
+  char* w = h;
+  auto put32 = [&](uint32_t v) {
+    std::memcpy(w, &v, 4);
+    w += 4;
+  };
+  auto putRaw = [&](const char* s, size_t n) {
+    std::memcpy(w, s, n);
+    w += n;
+  };
+  put32(38);
+  put32(4), putRaw("op=", 3), *w++ = static_cast<char>(kOpMsgData);
+  put32(9), putRaw("conn=", 5), put32(conn);
+  put32(13), putRaw("time=", 5), put32(sec), put32(nsec);
+  put32(static_cast<uint32_t>(size));
+  chunk_.append(h, static_cast<size_t>(w - h));
+  chunk_.append(static_cast<const char*>(data), size);
   cur_.start_ns = std::min(cur_.start_ns, time_ns);
   cur_.end_ns = std::max(cur_.end_ns, time_ns);
   ++cur_.counts[conn];
@@ -274,11 +294,19 @@ void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size
 
 void Writer::finishChunk() {
   if (chunk_.empty()) return;
-  std::string body = compress(opt_.compression, chunk_);
-  std::string rec = record({{"op", u8(kOpChunk)}, {"compression", compressionName(opt_.compression)},
-                            {"size", u32(static_cast<uint32_t>(chunk_.size()))}},
-                           body);
-  put(rec.data(), rec.size());
+  // header, then the chunk itself: no copy of an uncompressed chunk
+  std::string h = header({{"op", u8(kOpChunk)}, {"compression", compressionName(opt_.compression)},
+                          {"size", u32(static_cast<uint32_t>(chunk_.size()))}});
+  if (opt_.compression == Compression::kNone) {
+    h += u32(static_cast<uint32_t>(chunk_.size()));
+    put(h.data(), h.size());
+    put(chunk_.data(), chunk_.size());
+  } else {
+    std::string body = compress(opt_.compression, chunk_);
+    h += u32(static_cast<uint32_t>(body.size()));
+    put(h.data(), h.size());
+    put(body.data(), body.size());
+  }
   for (auto& [conn, entries] : chunk_index_) {
     std::string data;
     for (auto& e : entries) data += rtime(e.time_ns) + u32(e.offset);
@@ -290,7 +318,7 @@ void Writer::finishChunk() {
   // a finished chunk reaches the disk: a killed writer loses at most the open one
   std::fflush(f_);
   chunks_.push_back(cur_);
-  chunk_.clear();
+  chunk_.clear();  // keeps its capacity: no reallocation per chunk
   chunk_index_.clear();
 }
 
@@ -319,6 +347,7 @@ void Writer::close() {
   std::fseek(f_, static_cast<long>(kMagicLen), SEEK_SET);
   std::fwrite(h.data(), 1, h.size(), f_);
   bool ok = std::fflush(f_) == 0;
+  if (opt_.sync) ok &= ::fsync(::fileno(f_)) == 0;
   ok &= std::fclose(f_) == 0;
   f_ = nullptr;
   if (!ok) throw BagError(active_ + ": could not be written completely");

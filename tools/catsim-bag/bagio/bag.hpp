@@ -33,6 +33,7 @@ struct Connection {
 struct WriterOptions {
   Compression compression{Compression::kNone};
   size_t chunk_threshold{768 * 1024};  // bytes of uncompressed chunk before it is written
+  bool sync{false};                     // fsync at close (the data is on the disk when close returns)
 };
 
 /// Writes FILE.active while recording and renames it to FILE when closed, so an
@@ -73,7 +74,7 @@ class Writer {
   uint64_t pos_{0}, messages_{0};
   std::vector<Connection> conns_;
   std::vector<bool> conn_in_bag_;
-  std::string chunk_;  // uncompressed chunk being filled
+  std::string chunk_;  // uncompressed chunk being filled (capacity kept across chunks)
   std::map<uint32_t, std::vector<IndexEntry>> chunk_index_;
   ChunkInfo cur_{};
   std::vector<ChunkInfo> chunks_;
