@@ -30,12 +30,15 @@ struct Host::PubHandle {
   std::string topic;
   uint32_t max_size;
   uint64_t count{0};
+  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
 };
 
 struct Host::SubHandle {
   Host* host;
   std::unique_ptr<Bus::Sub> sub;
   std::string topic;
+  const uint64_t* topic_published{nullptr};
+  uint64_t seen{0};  // topic_published when the queue was last found empty
 };
 
 struct Host::Instance {
@@ -177,6 +180,7 @@ struct HostApi {
       auto h = std::make_unique<Host::PubHandle>(
           Host::PubHandle{in->host, in->host->bus_->advertise(t->name, t->spec->type, t->spec->history), t->name,
                           t->max_size, 0});
+      h->topic_published = &in->host->published_[t->name];
       in->pubs[t->name] = h.get();
       in->host->pubs_.push_back(std::move(h));
       return in->pubs[t->name];
@@ -214,6 +218,7 @@ struct HostApi {
     try {
       auto h = std::make_unique<Host::PubHandle>(
           Host::PubHandle{in->host, in->host->bus_->advertise(name, type, 0), name, in->spec.manifest.any_max_size, 0});
+      h->topic_published = &in->host->published_[name];
       in->pubs[name] = h.get();
       in->host->pubs_.push_back(std::move(h));
       return in->pubs[name];
@@ -248,6 +253,7 @@ struct HostApi {
     try {
       auto h = std::make_unique<Host::SubHandle>(Host::SubHandle{
           in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
+      h->topic_published = &in->host->published_[t->name];
       in->subs[t->name] = h.get();
       in->host->subs_.push_back(std::move(h));
       return in->subs[t->name];
@@ -275,14 +281,22 @@ struct HostApi {
     auto* p = static_cast<Host::PubHandle*>(pub);
     p->pub->publish(payload, static_cast<uint32_t>(used), p->host->sim_ns_);
     ++p->count;
+    ++*p->topic_published;
     return 0;
   }
 
   static void discard(void* pub, void* payload) { static_cast<Host::PubHandle*>(pub)->pub->discard(payload); }
 
   static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
+    auto* s = static_cast<Host::SubHandle*>(sub);
+    // nothing published inside the host since the queue was last empty: skip asking the
+    // broker, except every 16th tick (messages from other processes arrive that way)
+    if (*s->topic_published == s->seen && (s->host->iteration_ & 15) != 0) return 0;
     ChunkMeta m;
-    if (!static_cast<Host::SubHandle*>(sub)->sub->take(payload, &m)) return 0;
+    if (!s->sub->take(payload, &m)) {
+      s->seen = *s->topic_published;
+      return 0;
+    }
     *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
     return 1;
   }
@@ -444,6 +458,7 @@ void Host::setup() {
   startBus();
   mark(startup_.broker, t);
   clock_pub_ = bus_->advertise("/clock", "rosgraph_msgs/Clock", 1);
+  clock_published_ = &published_["/clock"];
   graph_pub_ = bus_->advertise("/catsim/graph", "std_msgs/String", 1);
 
   for (size_t i = 0; i < sc_.instances.size(); ++i) {
@@ -556,6 +571,7 @@ void Host::publishClock() {
   if (!p) return;  // a tool holding every chunk must not stop the simulation
   new (p) msg::rosgraph_msgs::Clock{msg::Time::fromNs(sim_ns_)};
   clock_pub_->publish(p, sizeof(msg::rosgraph_msgs::Clock), sim_ns_);
+  ++*clock_published_;
 }
 
 bool Host::runPhase(int phase) {

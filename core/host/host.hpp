@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -88,6 +89,8 @@ class Host {
   struct Slot;
   std::vector<Slot> phases_[3];
   std::vector<std::unique_ptr<PubHandle>> pubs_;
+  std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
+  uint64_t* clock_published_{nullptr};
   std::vector<std::unique_ptr<SubHandle>> subs_;
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
   Rate clock_rate_;

@@ -83,7 +83,38 @@ inline void putU32(std::string& out, uint32_t v) {
 
 inline void serializeValue(const Field& f, const char* p, std::string& out);
 
+/// true when a struct's bytes in memory are exactly its ROS 1 bytes (fixed-size
+/// fields back to back, no padding): Vector3, Pose, Twist, PoseWithCovariance, ...
+inline bool isPlain(const TypeInfo& t) {
+  thread_local std::vector<std::pair<const TypeInfo*, bool>> cache;
+  for (auto& [k, v] : cache)
+    if (k == &t) return v;
+  uint32_t at = 0;
+  bool plain = true;
+  for (const Field& f : t.fields) {
+    if (f.var_array || f.kind == Kind::kString || f.kind == Kind::kVarString || f.kind == Kind::kBool ||
+        (f.kind == Kind::kStruct && !isPlain(*f.nested())) || f.offset != at) {
+      plain = false;
+      break;
+    }
+    at += f.elem_size * (f.fixed_count ? f.fixed_count : 1);
+  }
+  plain = plain && at == t.size;
+  cache.emplace_back(&t, plain);
+  return plain;
+}
+
+/// elements of this field are copied to the wire as they lie in memory
+inline bool isPlainElement(const Field& f) {
+  if (f.kind == Kind::kStruct) return isPlain(*f.nested());
+  return f.kind != Kind::kString && f.kind != Kind::kVarString && f.kind != Kind::kBool;
+}
+
 inline void serializeStruct(const TypeInfo& t, const char* base, std::string& out) {
+  if (isPlain(t)) {
+    out.append(base, t.size);
+    return;
+  }
   for (const Field& f : t.fields) {
     const char* p = base + f.offset;
     if (f.var_array) {
@@ -91,9 +122,13 @@ inline void serializeStruct(const TypeInfo& t, const char* base, std::string& ou
       uint32_t n = arr->size();
       putU32(out, n);
       const char* e = n ? p + arr->offset_ : nullptr;
-      for (uint32_t i = 0; i < n; ++i) serializeValue(f, e + size_t{i} * f.elem_size, out);
+      if (n && isPlainElement(f)) out.append(e, size_t{n} * f.elem_size);
+      else
+        for (uint32_t i = 0; i < n; ++i) serializeValue(f, e + size_t{i} * f.elem_size, out);
     } else if (f.fixed_count) {
-      for (uint32_t i = 0; i < f.fixed_count; ++i) serializeValue(f, p + size_t{i} * f.elem_size, out);
+      if (isPlainElement(f)) out.append(p, size_t{f.fixed_count} * f.elem_size);
+      else
+        for (uint32_t i = 0; i < f.fixed_count; ++i) serializeValue(f, p + size_t{i} * f.elem_size, out);
     } else {
       serializeValue(f, p, out);
     }
