@@ -58,9 +58,18 @@ TEST_CASE("catsim-bag: a recorded bag reads in python3-rosbag for none, bz2 and 
     CHECK(check.code == 0);
     CHECK_THAT(check.out, Catch::Contains("1 passed, 0 failed"));
     Result info = run({bin("catsim-bag"), "info", bag.string()});
-    CHECK_THAT(info.out, Catch::Contains("compression: " + comp) && Catch::Contains("/ego/odom") &&
-                             Catch::Contains("nav_msgs/Odometry [cd5e73d190d741a2f92e81eda573aca7]") &&
-                             Catch::Contains("duration:    1.50s"));
+    CHECK_THAT(info.out, Catch::Contains(comp + " [") && Catch::Contains("/ego/odom") &&
+                             Catch::Contains("[cd5e73d190d741a2f92e81eda573aca7]") && Catch::Contains("1.5s"));
+    // rosbag's own `rosbag info` prints the same (trailing blanks aside)
+    Result ros = run({"/usr/bin/rosbag", "info", bag.string()});
+    REQUIRE(ros.code == 0);
+    auto lines = [](const std::string& text) {
+      std::vector<std::string> out;
+      std::stringstream ss(text);
+      for (std::string l; std::getline(ss, l);) out.push_back(l.substr(0, l.find_last_not_of(' ') + 1));
+      return out;
+    };
+    CHECK(lines(info.out) == lines(ros.out));
   }
 }
 
@@ -147,7 +156,7 @@ TEST_CASE("catsim-bag: a bag written by python3-rosbag is read by info, export a
     INFO(info.err);
     REQUIRE(info.code == 0);
     CHECK_THAT(info.out, Catch::Contains("/ego/cmd_vel") && Catch::Contains("50 msgs") &&
-                             Catch::Contains("/ego/front_laser_points") && Catch::Contains("compression: " + comp));
+                             Catch::Contains("/ego/front_laser_points") && Catch::Contains(comp + " [1/1 chunks"));
     CHECK(checkWithRosbag(bag).code == 0);  // export gives bagpy's columns and values
     std::string lead = readFile(d / "py_csv" / "ego-lead_dist.csv");
     CHECK(lead.rfind("Time,data\n1.0,100.0\n1.02,99.0\n", 0) == 0);

@@ -67,14 +67,17 @@ std::string date(int64_t ns) {
   return std::string(b) + c;
 }
 
-std::string human(uint64_t bytes) {
-  const char* units[] = {"B", "KB", "MB", "GB"};
-  double v = static_cast<double>(bytes);
-  int u = 0;
-  while (v >= 1024 && u < 3) v /= 1024, ++u;
-  char b[32];
-  std::snprintf(b, sizeof b, "%.1f %s", v, units[u]);
-  return b;
+/// rosbag's sizes: always in KB or larger, one decimal
+std::string human(double size) {
+  for (const char* suffix : {"KB", "MB", "GB", "TB"}) {
+    size /= 1024.0;
+    if (size < 1024.0) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%.1f %s", size, suffix);
+      return b;
+    }
+  }
+  return "-";
 }
 
 int cmdInfo(const std::string& path, bool yaml) {
@@ -88,9 +91,6 @@ int cmdInfo(const std::string& path, bool yaml) {
     t.first = c.type;
     t.second += i.counts.count(c.id) ? i.counts.at(c.id) : 0;
   }
-  std::string comp;
-  for (auto& [k, n] : i.compression_chunks) comp += (comp.empty() ? "" : ", ") + k + " [" + std::to_string(n) + "/" + std::to_string(i.chunks) + " chunks]";
-  if (comp.empty()) comp = "none";
   if (yaml) {
     std::printf("path: %s\nversion: 2.0\nduration: %.9f\nstart: %.9f\nend: %.9f\nsize: %" PRIu64 "\nmessages: %" PRIu64
                 "\nindexed: True\ncompression: %s\ntypes:\n",
@@ -102,23 +102,72 @@ int cmdInfo(const std::string& path, bool yaml) {
       std::printf("    - topic: %s\n      type: %s\n      messages: %" PRIu64 "\n", t.c_str(), v.first.c_str(), v.second);
     return 0;
   }
-  std::printf("path:        %s\nversion:     2.0\nduration:    %ss\nstart:       %s (%s)\nend:         %s (%s)\n",
-              path.c_str(), secs(i.end_ns - i.start_ns).c_str(), date(i.start_ns).c_str(), secs(i.start_ns).c_str(),
-              date(i.end_ns).c_str(), secs(i.end_ns).c_str());
-  std::printf("size:        %s\nmessages:    %" PRIu64 "\ncompression: %s\n", human(i.size).c_str(), i.messages,
-              comp.c_str());
-  bool first = true;
-  for (auto& [t, m] : types) {
-    std::printf("%s%s [%s]\n", first ? "types:       " : "             ", t.c_str(), m.c_str());
-    first = false;
+  // laid out exactly as `rosbag info` lays it out
+  double dur = (i.end_ns - i.start_ns) * 1e-9;
+  char b[256];
+  std::vector<std::pair<std::string, std::string>> rows;
+  rows.emplace_back("path", path);
+  rows.emplace_back("version", "2.0");
+  if (dur < 60) std::snprintf(b, sizeof b, "%.1fs", dur);
+  else std::snprintf(b, sizeof b, "%d:%02ds (%ds)", static_cast<int>(dur) / 60, static_cast<int>(dur) % 60, static_cast<int>(dur));
+  rows.emplace_back("duration", b);
+  rows.emplace_back("start", date(i.start_ns) + " (" + secs(i.start_ns) + ")");
+  rows.emplace_back("end", date(i.end_ns) + " (" + secs(i.end_ns) + ")");
+  rows.emplace_back("size", human(static_cast<double>(i.size)));
+  rows.emplace_back("messages", std::to_string(i.messages));
+  bool compressed = false;
+  std::string comp;
+  for (auto& [k, n] : i.compression_chunks) {
+    if (k == "none") std::snprintf(b, sizeof b, "%s [%" PRIu64 "/%u chunks]", k.c_str(), n, i.chunks);
+    else {
+      compressed = true;
+      std::snprintf(b, sizeof b, "%s [%" PRIu64 "/%u chunks; %.2f%%]", k.c_str(), n, i.chunks,
+                    100.0 * static_cast<double>(i.compressed_bytes) / static_cast<double>(i.uncompressed_bytes));
+    }
+    comp += (comp.empty() ? "" : ", ") + std::string(b);
   }
-  size_t w = 0;
-  for (auto& [t, v] : topics) w = std::max(w, t.size());
-  first = true;
+  rows.emplace_back("compression", comp.empty() ? "none" : comp);
+  if (compressed) {
+    std::string us = human(static_cast<double>(i.uncompressed_bytes)), cs = human(static_cast<double>(i.compressed_bytes));
+    int sw = static_cast<int>(std::max(us.size(), cs.size()));
+    if (dur > 0) {
+      std::string ur = human(static_cast<double>(i.uncompressed_bytes) / dur), cr = human(static_cast<double>(i.compressed_bytes) / dur);
+      int rw = static_cast<int>(std::max(ur.size(), cr.size()));
+      std::snprintf(b, sizeof b, "%*s @ %*s/s", sw, us.c_str(), rw, ur.c_str());
+      rows.emplace_back("uncompressed", b);
+      std::snprintf(b, sizeof b, "%*s @ %*s/s (%.2f%%)", sw, cs.c_str(), rw, cr.c_str(),
+                    100.0 * static_cast<double>(i.compressed_bytes) / static_cast<double>(i.uncompressed_bytes));
+      rows.emplace_back("compressed", b);
+    } else {
+      rows.emplace_back("uncompressed", us);
+      rows.emplace_back("compressed", cs);
+    }
+  }
+  size_t tw = 0;
+  for (auto& [t, m] : types) tw = std::max(tw, t.size());
+  std::string tv;
+  for (auto& [t, m] : types) {
+    std::snprintf(b, sizeof b, "%-*s [%s]", static_cast<int>(tw), t.c_str(), m.c_str());
+    tv += (tv.empty() ? "" : "\n") + std::string(b);
+  }
+  rows.emplace_back("types", tv);
+  size_t w = 0, cw = 0;
+  for (auto& [t, v] : topics) w = std::max(w, t.size()), cw = std::max(cw, std::to_string(v.second).size());
+  std::string pv;
   for (auto& [t, v] : topics) {
-    std::printf("%s%-*s %8" PRIu64 " msgs    : %s\n", first ? "topics:      " : "             ", static_cast<int>(w),
-                t.c_str(), v.second, v.first.c_str());
-    first = false;
+    std::snprintf(b, sizeof b, "%-*s   %*" PRIu64 " %-4s    : %s", static_cast<int>(w), t.c_str(), static_cast<int>(cw),
+                  v.second, v.second == 1 ? "msg" : "msgs", v.first.c_str());
+    pv += (pv.empty() ? "" : "\n") + std::string(b);
+  }
+  rows.emplace_back("topics", pv);
+  size_t lw = 0;
+  for (auto& [l, v] : rows) lw = std::max(lw, l.size());
+  for (auto& [l, v] : rows) {
+    std::string label = l + ":";
+    std::string pad(lw + 2, ' ');
+    std::string out = label + std::string(lw + 2 - label.size(), ' ');
+    for (char c : v) out += c == '\n' ? "\n" + pad : std::string(1, c);
+    std::printf("%s\n", out.c_str());
   }
   return 0;
 }
