@@ -88,3 +88,18 @@ TEST_CASE("plot: a scenario draws its figure when the run ends", "[tools][plot]"
   REQUIRE(r.code == 0);
   CHECK(inkedPixels(d / "fig.png", 640, 400) > 300);
 }
+
+TEST_CASE("catsim-plot --live draws from a running host", "[tools][plot]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("plot_live");
+  Child h({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--rtf", "2"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  Result r = run({bin("catsim-plot"), "--live", "1.5", "/catvehicle/vel:linear.x", "-o", (d / "live.png").string(),
+                  "-W", "700", "-H", "450"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  h.signal(SIGINT);
+  REQUIRE(h.wait(std::chrono::seconds(20)).code == 0);
+  CHECK(inkedPixels(d / "live.png", 700, 450) > 200);
+}

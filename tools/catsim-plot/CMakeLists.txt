@@ -6,5 +6,5 @@ target_link_libraries(catsim_plotlib PUBLIC PkgConfig::CAIRO)
 set_target_properties(catsim_plotlib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(catsim-plot catsim_plot.cpp)
-target_link_libraries(catsim-plot PRIVATE catsim_plotlib catsim_bagio catsim::sdk)
+target_link_libraries(catsim-plot PRIVATE catsim_plotlib catsim_bagio catsim_core)
 install(TARGETS catsim-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,17 @@
 // catsim-plot: time series from a bag, e.g.
 //   catsim-plot run.bag /leader/vel:linear.x /ego/vel:linear.x /ego/lead_dist:data -o run.png
 #include "bag.hpp"
+#include "bus/bus.hpp"
+#include "bus/graph.hpp"
+#include "config/error.hpp"
 #include "plot.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 #include <catsim/msg/codec.hpp>
 #include <catsim/msg/types.hpp>
@@ -17,13 +27,94 @@ using namespace catsim;
 namespace {
 const char* kUsage =
     "usage: catsim-plot BAG /topic:field [/topic:field ...] -o OUT.png|svg|pdf [-W PX] [-H PX] [--title T]\n"
+    "       catsim-plot --live SECONDS /topic:field ... -o OUT.png   (from a running host)\n"
     "\n"
     "Plots fields of a recorded run against sim time, one line per series,\n"
     "labelled with topic, field and unit, e.g. /ego/vel:linear.x /ego/lead_dist:data.\n";
 
 [[noreturn]] void fail(const std::string& m, int code = 1) {
   std::fprintf(stderr, "catsim-plot: %s\n", m.c_str());
-  std::exit(code);
+  if (core::brokerRunning()) std::exit(code);
+  std::_Exit(code);
+}
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+/// value of `field` in a decoded message, or false when the type has no such field
+bool fieldValue(const msg::TypeInfo& t, const void* m, const std::string& field, double& out) {
+  for (auto& [name, v] : msg::flatten(t, m))
+    if (name == field) {
+      out = v == "True" ? 1 : v == "False" ? 0 : std::strtod(v.c_str(), nullptr);
+      return true;
+    }
+  return false;
+}
+
+/// collects the series from a running host for `seconds` of wall time (or until it stops)
+int live(double seconds, const std::vector<std::string>& specs, const plot::Options& opt, const std::string& out) {
+  std::unique_ptr<core::Bus> bus;
+  try {
+    bus = core::Bus::attach("catsim_plot_" + std::to_string(::getpid()));
+  } catch (const core::UserError& e) {
+    fail(e.what());
+  }
+  auto rows = core::listTopics(*bus);
+  struct Src {
+    std::unique_ptr<core::Bus::Sub> sub;
+    const msg::TypeInfo* type;
+  };
+  std::map<std::string, Src> subs;
+  std::vector<plot::Series> series;
+  std::vector<std::pair<std::string, std::string>> parsed;
+  for (auto& s : specs) {
+    auto tf = plot::parseSpec(s);
+    auto it = rows.find(tf.first);
+    if (it == rows.end()) fail("no topic " + tf.first + " on the running host (catsim-topic list shows them)");
+    const msg::TypeInfo* t = msg::findType(it->second.type);
+    if (!t) fail(tf.first + " carries " + it->second.type + ", which catsim cannot decode");
+    if (!subs.count(tf.first)) subs[tf.first] = Src{bus->subscribe(tf.first, t->name, 256, 0), t};
+    std::string unit = plot::unitOf(t->name, tf.first, tf.second);
+    series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
+    parsed.push_back(tf);
+  }
+  std::signal(SIGINT, onSignal);
+  auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  auto check = std::chrono::steady_clock::now();
+  while (!g_stop && std::chrono::steady_clock::now() < end) {
+    bool any = false;
+    for (auto& [topic, src] : subs) {
+      const void* p;
+      core::ChunkMeta meta;
+      while (src.sub->take(&p, &meta)) {
+        any = true;
+        if (msg::validateLayout(*src.type, p, meta.used))
+          for (size_t k = 0; k < parsed.size(); ++k) {
+            if (parsed[k].first != topic) continue;
+            double y;
+            if (!fieldValue(*src.type, p, parsed[k].second, y))
+              fail(specs[k] + ": " + src.type->name + " has no field '" + parsed[k].second + "'");
+            series[k].t.push_back(static_cast<double>(meta.sim_time_ns) * 1e-9);
+            series[k].y.push_back(y);
+          }
+        src.sub->release(p);
+      }
+    }
+    if (std::chrono::steady_clock::now() - check > std::chrono::milliseconds(500)) {
+      check = std::chrono::steady_clock::now();
+      if (!core::brokerRunning()) break;  // the host ended: draw what came
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  try {
+    plot::draw(series, opt, out);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
+  std::printf("%s\n", out.c_str());
+  std::fflush(stdout);
+  if (core::brokerRunning()) std::exit(0);
+  std::_Exit(0);
 }
 }  // namespace
 
@@ -35,6 +126,7 @@ int main(int argc, char** argv) {
   }
   plot::Options opt;
   std::string out, bagfile;
+  double live_s = -1;
   std::vector<std::string> specs;
   for (size_t i = 0; i < args.size(); ++i) {
     auto value = [&]() -> std::string {
@@ -45,8 +137,21 @@ int main(int argc, char** argv) {
     else if (args[i] == "-W") opt.width = std::atoi(value().c_str());
     else if (args[i] == "-H") opt.height = std::atoi(value().c_str());
     else if (args[i] == "--title") opt.title = value();
+    else if (args[i] == "--live") {
+      live_s = std::atof(value().c_str());
+      if (!(live_s > 0)) fail("--live needs a positive number of seconds", 2);
+    }
     else if (bagfile.empty()) bagfile = args[i];
     else specs.push_back(args[i]);
+  }
+  if (live_s > 0) {
+    if (!bagfile.empty()) specs.insert(specs.begin(), bagfile);
+    if (specs.empty() || out.empty()) fail("usage: catsim-plot --live SECONDS /topic:field ... -o OUT.png", 2);
+    try {
+      return live(live_s, specs, opt, out);
+    } catch (const std::exception& e) {
+      fail(e.what());
+    }
   }
   if (bagfile.empty() || specs.empty() || out.empty()) fail("usage: catsim-plot BAG /topic:field ... -o OUT.png", 2);
   try {
