@@ -114,8 +114,8 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
   list.expectList();
   for (size_t i = 0; i < list.node.size(); ++i) {
     Node t = list.at(i);
-    t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle",
-                  "doc"});
+    t.expectMap(
+        {"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle", "doc"});
     TopicSpec s;
     s.name = t["topic"].str();
     s.type = t["type"].str();
@@ -169,11 +169,16 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
     ParamSpec s;
     s.name = pname;
     std::string ty = p["type"].str();
-    if (ty == "bool") s.type = ParamType::kBool;
-    else if (ty == "int") s.type = ParamType::kInt;
-    else if (ty == "double") s.type = ParamType::kDouble;
-    else if (ty == "string") s.type = ParamType::kString;
-    else p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
+    if (ty == "bool")
+      s.type = ParamType::kBool;
+    else if (ty == "int")
+      s.type = ParamType::kInt;
+    else if (ty == "double")
+      s.type = ParamType::kDouble;
+    else if (ty == "string")
+      s.type = ParamType::kString;
+    else
+      p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
     if (p.has("unit")) s.unit = p["unit"].str();
     if (p.has("doc")) s.doc = p["doc"].str();
     if (p.has("range")) {
@@ -195,9 +200,8 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string());
-  root.expectMap(
-      {"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params", "publishes",
-       "subscribes", "subscribes_all", "scenario_key", "publishes_any"});
+  root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
+                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -284,8 +288,10 @@ std::string describeManifest(const Manifest& m) {
     o << "\nvehicle fields (each entry of the scenario's vehicles:):\n";
     for (auto& p : m.vehicle_params) {
       o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
-      if (p.default_value) o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
-      else o << " REQUIRED";
+      if (p.default_value)
+        o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
+      else
+        o << " REQUIRED";
       if (!p.unit.empty()) o << " [" << p.unit << "]";
       o << "\n";
       if (!p.doc.empty()) o << "      " << p.doc << "\n";
@@ -297,7 +303,8 @@ std::string describeManifest(const Manifest& m) {
     for (auto& t : ts) {
       o << "  " << t.name << " [" << t.type << "] max " << t.max_size << " B";
       if (t.history) o << ", history " << t.history;
-      if (t.per_vehicle) o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
+      if (t.per_vehicle)
+        o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
       o << "\n";
       if (!t.doc.empty()) o << "      " << t.doc << "\n";
     }

@@ -6,9 +6,9 @@
 #include <catsim/msg/core.hpp>
 
 #include <cstdint>
-#include <memory>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,12 +47,12 @@ struct TopicSpec {
   std::string name;  // as declared: "~/vel", "/clock"
   std::string type;  // ROS type name
   const msg::TypeInfo* info{nullptr};
-  uint32_t max_size{0};  // bytes of one message in its chunk
+  uint32_t max_size{0};              // bytes of one message in its chunk
   uint32_t max_size_per_vehicle{0};  // added to max_size for each vehicle of the scenario
-  uint32_t queue{16};    // subscriber queue depth
-  uint32_t history{0};   // publisher history kept for late joiners
-  bool per_vehicle{false};  // one channel per scenario vehicle ("~" = the vehicle's robot)
-  std::string switch_param;  // a bool parameter that turns the per-vehicle channels on
+  uint32_t queue{16};                // subscriber queue depth
+  uint32_t history{0};               // publisher history kept for late joiners
+  bool per_vehicle{false};           // one channel per scenario vehicle ("~" = the vehicle's robot)
+  std::string switch_param;          // a bool parameter that turns the per-vehicle channels on
   std::string doc;
 };
 
@@ -63,8 +63,8 @@ struct Manifest {
   std::string rate_param;  // a parameter holding the rate in Hz, or ""
   std::vector<ParamSpec> params;
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
-  uint32_t subscribes_all{0};  // > 0: subscribes to every channel of the scenario, with this queue depth
-  std::string scenario_key;    // a top-level scenario key this plugin serves ("record": record: {...})
+  uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
+  std::string scenario_key;               // a top-level scenario key this plugin serves ("record": record: {...})
   // publishes_any: may advertise topics known only at run time (a bag player), up to
   // `any_topics` channels of at most `any_max_size` bytes, each of a type the SDK knows
   uint32_t any_topics{0}, any_max_size{0};

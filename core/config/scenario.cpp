@@ -134,7 +134,7 @@ struct Loader {
     if (depth > 16) throw UserError(file + ": include: includes nest more than 16 deep (a cycle?)");
     Node doc = loadYamlFile(file);
     if (doc.node.IsNull()) doc.fail("the scenario is empty");
-    static const std::set<std::string> kCore{"doc",     "args",     "step",   "duration", "seed",
+    static const std::set<std::string> kCore{"doc",        "args",    "step",     "duration", "seed",
                                              "clock_rate", "include", "vehicles", "plugins"};
     // a key the core does not know may be served by a plugin (record: -> the recorder)
     std::vector<std::pair<std::string, Node>> served;

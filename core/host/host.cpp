@@ -127,7 +127,8 @@ struct HostApi {
         if (v.type != ParamType::kString) return 2;
         *static_cast<const char**>(out) = v.s.c_str();
         return 0;
-      default: return 2;
+      default:
+        return 2;
     }
   }
 
@@ -177,9 +178,8 @@ struct HostApi {
     }
     if (auto it = in->pubs.find(t->name); it != in->pubs.end()) return it->second;
     try {
-      auto h = std::make_unique<Host::PubHandle>(
-          Host::PubHandle{in->host, in->host->bus_->advertise(t->name, t->spec->type, t->spec->history), t->name,
-                          t->max_size, 0});
+      auto h = std::make_unique<Host::PubHandle>(Host::PubHandle{
+          in->host, in->host->bus_->advertise(t->name, t->spec->type, t->spec->history), t->name, t->max_size, 0});
       h->topic_published = &in->host->published_[t->name];
       in->pubs[t->name] = h.get();
       in->host->pubs_.push_back(std::move(h));
@@ -207,12 +207,14 @@ struct HostApi {
       for (auto* list : {&other->spec.publishes, &other->spec.subscribes})
         for (auto& t : *list)
           if (t.name == name && t.spec->type != type) {
-            copyErr(err, n, "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
+            copyErr(err, n,
+                    "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
             return nullptr;
           }
     if (in->pubs.size() >= in->spec.manifest.any_topics + in->spec.publishes.size()) {
-      copyErr(err, n, "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +
-                          " channels the manifest's publishes_any allows");
+      copyErr(err, n,
+              "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +
+                  " channels the manifest's publishes_any allows");
       return nullptr;
     }
     try {
@@ -747,7 +749,7 @@ void Host::shutdown() {
   mirrors_.clear();
   clock_pub_.reset();
   graph_pub_.reset();
-  instances_.clear();  // libraries unmap here, after every object they made is gone
+  instances_.clear();  // every object a library made is gone (the libraries stay mapped)
   bus_.reset();
 }
 

@@ -9,8 +9,8 @@
 
 #include <atomic>
 #include <chrono>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,7 +26,7 @@ struct HostOptions {
   bool quiet{false};
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
-  uint32_t mirror_queue{0};  // the test fixture's queue depth on every topic (0: no fixture)
+  uint32_t mirror_queue{0};     // the test fixture's queue depth on every topic (0: no fixture)
   std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };

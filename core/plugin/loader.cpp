@@ -22,9 +22,11 @@ LoadedPlugin loadPlugin(const Manifest& m) {
   const std::string path = m.library_path.string();
   if (!std::filesystem::exists(m.library_path))
     throw UserError(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
-  // one mapping per library file, shared by all instances
-  static std::map<std::string, std::weak_ptr<LoadedPlugin::Library>> cache;
-  std::shared_ptr<LoadedPlugin::Library> lib = cache[path].lock();
+  // one mapping per library file, shared by all instances, kept until the process exits:
+  // unloading C++ libraries (and what they pull in, e.g. cairo) strands their static state
+  // (never destroyed: a static map's destructor would dlclose them at exit)
+  static auto* cache = new std::map<std::string, std::shared_ptr<LoadedPlugin::Library>>();
+  std::shared_ptr<LoadedPlugin::Library> lib = (*cache)[path];
   if (!lib) {
     lib = std::make_shared<LoadedPlugin::Library>();
     boost::system::error_code ec;
@@ -34,7 +36,7 @@ LoadedPlugin loadPlugin(const Manifest& m) {
       throw UserError(where + "plugin " + m.name + ": cannot load " + path + ": " +
                       (detail ? std::string(detail) : ec.message()));
     }
-    cache[path] = lib;
+    (*cache)[path] = lib;  // only a library that loaded is kept
   }
   if (!lib->lib.has(CATSIM_PLUGIN_ENTRY_SYMBOL))
     throw UserError(where + "plugin " + m.name + ": " + path + " does not export " + CATSIM_PLUGIN_ENTRY_SYMBOL +

@@ -29,8 +29,9 @@ std::string ringScenario(int n, const std::string& record) {
   std::string s = "step: 0.001\nvehicles:\n";
   for (int i = 0; i < n; ++i) {
     double th = 2 * M_PI * i / n;
-    s += "  - {robot: car" + std::to_string(i) + ", X: " + std::to_string(r * std::cos(th)) + ", Y: " +
-         std::to_string(r * std::sin(th)) + ", yaw: " + std::to_string(std::remainder(th + M_PI / 2, 2 * M_PI)) +
+    s += "  - {robot: car" + std::to_string(i) + ", X: " + std::to_string(r * std::cos(th)) +
+         ", Y: " + std::to_string(r * std::sin(th)) +
+         ", yaw: " + std::to_string(std::remainder(th + M_PI / 2, 2 * M_PI)) +
          ", speed: 8, cmd_speed: 8, cmd_steer: " + std::to_string(steer) + "}\n";
   }
   s += "plugins:\n  - {plugin: physics_bullet, params: {world: ring}}\n";
@@ -87,8 +88,9 @@ int main(int argc, char** argv) {
   }
   bag::Reader ring((dir / "ring.bag").string());
   std::printf("recording, one run\n");
-  std::printf("  22 cars on the ring, 1 ms, every topic recorded: host %.1fx real time vs %.1fx without (%.1f %% slower)\n",
-              rec_rtf, plain_rtf, (1 - rec_rtf / plain_rtf) * 100);
+  std::printf(
+      "  22 cars on the ring, 1 ms, every topic recorded: host %.1fx real time vs %.1fx without (%.1f %% slower)\n",
+      rec_rtf, plain_rtf, (1 - rec_rtf / plain_rtf) * 100);
   std::printf("  bag: %.1f MB, %llu messages for %.1f s of sim time\n", static_cast<double>(ring.info().size) / 1e6,
               static_cast<unsigned long long>(ring.info().messages), sim_s);
 
@@ -111,7 +113,8 @@ int main(int argc, char** argv) {
           for (auto& m : msgs) {
             auto it = conns.find(m.conn);
             if (it == conns.end())
-              it = conns.emplace(m.conn, w.addConnection(m.conn->topic, m.conn->type, m.conn->md5, m.conn->definition)).first;
+              it = conns.emplace(m.conn, w.addConnection(m.conn->topic, m.conn->type, m.conn->md5, m.conn->definition))
+                       .first;
             w.write(it->second, m.time_ns, m.data.data(), m.data.size());
           }
         } else {
@@ -124,8 +127,8 @@ int main(int argc, char** argv) {
       double writer_mb = static_cast<double>(bytes) / std::chrono::duration<double>(Clock::now() - t0).count() / 1e6;
       double plain_mb = plainWrite(dir / "plain.bin", bytes, sync);
       std::printf("  %-34s %-10s writer %6.0f MB/s, plain write %6.0f MB/s, ratio %.2f\n",
-                  kind == 0 ? "the ring run's messages (small)," : "raw 1 MiB messages,", sync ? "to disk:" : "cached:",
-                  writer_mb, plain_mb, writer_mb / plain_mb);
+                  kind == 0 ? "the ring run's messages (small)," : "raw 1 MiB messages,",
+                  sync ? "to disk:" : "cached:", writer_mb, plain_mb, writer_mb / plain_mb);
       fs::remove(dir / "again.bag");
     }
   }

@@ -35,7 +35,8 @@ double bare(int n, double step, double sim_s) {
   physics::Sim sim(w);
   for (int i = 0; i < n; ++i) {
     double th = 2 * M_PI * i / n;
-    int car = sim.addCar("car" + std::to_string(i), {ring.radius * std::cos(th), ring.radius * std::sin(th), 0, 0, 0, th + M_PI / 2}, 8);
+    int car = sim.addCar("car" + std::to_string(i),
+                         {ring.radius * std::cos(th), ring.radius * std::sin(th), 0, 0, 0, th + M_PI / 2}, 8);
     sim.command(car, 8, ring.steer);
   }
   int steps = static_cast<int>(std::llround(sim_s / step));
@@ -84,8 +85,8 @@ int main(int argc, char** argv) {
     int n;
     double step, sim_s;
   };
-  const Case cases[] = {{1, 0.001, 20}, {22, 0.001, 5},  {100, 0.001, 2},  {1000, 0.001, 0.3},
-                        {1, 0.01, 100}, {22, 0.01, 50},  {100, 0.01, 10},  {1000, 0.01, 4}};
+  const Case cases[] = {{1, 0.001, 20}, {22, 0.001, 5}, {100, 0.001, 2}, {1000, 0.001, 0.3},
+                        {1, 0.01, 100}, {22, 0.01, 50}, {100, 0.01, 10}, {1000, 0.01, 4}};
   for (const Case& c : cases) {
     double sim_s = quick ? c.sim_s / 10 : c.sim_s;
     double b = 0, h = 0;

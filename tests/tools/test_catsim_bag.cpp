@@ -16,7 +16,9 @@ namespace {
 const std::string kPy = "/usr/bin/python3";
 const std::string kCheck = std::string(CATSIM_SOURCE_DIR) + "/tests/tools/check_bag.py";
 
-void env() { ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1); }
+void env() {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+}
 
 std::string scenario(const std::string& bag, const std::string& record_extra = "") {
   return "step: 0.001\n"
@@ -25,7 +27,8 @@ std::string scenario(const std::string& bag, const std::string& record_extra = "
          "  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
          "  - {plugin: stepvel, robot: ego, params: {constVel: 4, strAngle: 0.05}}\n"
          "  - {plugin: counter, robot: c, params: {rate: 7}}\n"
-         "record: {file: \"" + bag + "\"" + record_extra + "}\n";
+         "record: {file: \"" +
+         bag + "\"" + record_extra + "}\n";
 }
 
 /// catsim-bag info --yaml + export --csv, then check_bag.py against python3-rosbag
@@ -82,8 +85,8 @@ TEST_CASE("catsim-host --record records every topic of any scenario", "[tools][b
   INFO(r.err);
   REQUIRE(r.code == 0);
   Result info = run({bin("catsim-bag"), "info", bag.string()});
-  for (const char* t : {"/catvehicle/cmd_vel", "/catvehicle/vel", "/catvehicle/odom", "/world/state", "/clock",
-                        "/world/description"})
+  for (const char* t :
+       {"/catvehicle/cmd_vel", "/catvehicle/vel", "/catvehicle/odom", "/world/state", "/clock", "/world/description"})
     CHECK_THAT(info.out, Catch::Contains(t));
   CHECK(checkWithRosbag(bag).code == 0);
 }
@@ -93,7 +96,9 @@ TEST_CASE("catsim-bag: the same scenario and seed give byte-identical bags", "[t
   auto d = tempDir("bag_det");
   for (const char* n : {"a", "b"}) {
     writeFile(d / (std::string(n) + ".yaml"), scenario((d / (std::string(n) + ".bag")).string(), ", compression: lz4"));
-    REQUIRE(run({bin("catsim-host"), (d / (std::string(n) + ".yaml")).string(), "--duration", "1", "--seed", "4"}).code == 0);
+    REQUIRE(
+        run({bin("catsim-host"), (d / (std::string(n) + ".yaml")).string(), "--duration", "1", "--seed", "4"}).code ==
+        0);
   }
   std::string a = readFile(d / "a.bag"), b = readFile(d / "b.bag");
   CHECK(a.size() > 10000);
@@ -126,7 +131,9 @@ TEST_CASE("catsim-bag: SIGINT leaves a valid bag; SIGKILL leaves one that reinde
     h.wait(std::chrono::seconds(20));
   }
   // the broker died with the host: a fresh one purges what it left (a short run)
-  REQUIRE(run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "0.01"}).code == 0);
+  REQUIRE(
+      run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "0.01"}).code ==
+      0);
   CHECK(noSharedMemoryLeft());
   REQUIRE(fs::exists(killed.string() + ".active"));
   CHECK_FALSE(fs::exists(killed));
@@ -272,15 +279,20 @@ TEST_CASE("play: replaying a run's cmd_vel in lock step reproduces its /world/st
   env();
   auto d = tempDir("replay");
   const std::string cars = "step: 0.001\nvehicles:\n  - {robot: ego}\n  - {robot: other, Y: 12, cmd_speed: 3}\n";
-  writeFile(d / "original.yaml", cars +
-                                     "plugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
-                                     "  - {plugin: stepvel, robot: ego, params: {constVel: 6, strAngle: 0.15, startTime: 0.3}}\n"
-                                     "record: {file: \"" + (d / "a.bag").string() + "\", topics: \"/ego/cmd_vel /world/state\"}\n");
+  writeFile(d / "original.yaml",
+            cars +
+                "plugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+                "  - {plugin: stepvel, robot: ego, params: {constVel: 6, strAngle: 0.15, startTime: 0.3}}\n"
+                "record: {file: \"" +
+                (d / "a.bag").string() + "\", topics: \"/ego/cmd_vel /world/state\"}\n");
   REQUIRE(run({bin("catsim-host"), (d / "original.yaml").string(), "--duration", "2"}).code == 0);
   writeFile(d / "replay.yaml", cars +
                                    "plugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
-                                   "play: {file: \"" + (d / "a.bag").string() + "\", topics: /ego/cmd_vel}\n"
-                                   "record: {file: \"" + (d / "b.bag").string() + "\", topics: /world/state}\n");
+                                   "play: {file: \"" +
+                                   (d / "a.bag").string() +
+                                   "\", topics: /ego/cmd_vel}\n"
+                                   "record: {file: \"" +
+                                   (d / "b.bag").string() + "\", topics: /world/state}\n");
   Result r = run({bin("catsim-host"), (d / "replay.yaml").string(), "--duration", "2"});
   INFO(r.err);
   REQUIRE(r.code == 0);

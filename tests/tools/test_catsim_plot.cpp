@@ -52,7 +52,8 @@ TEST_CASE("catsim-plot draws a PNG of the requested size, and SVG and PDF", "[to
   CHECK(inkedPixels(d / "speed.png", 800, 500) > 500);
   for (std::string ext : {"svg", "pdf"}) {
     fs::path f = d / ("speed." + ext);
-    REQUIRE(run({bin("catsim-plot"), bag.string(), "/catvehicle/odom:pose.pose.position.x", "-o", f.string()}).code == 0);
+    REQUIRE(run({bin("catsim-plot"), bag.string(), "/catvehicle/odom:pose.pose.position.x", "-o", f.string()}).code ==
+            0);
     std::string s = readFile(f);
     CHECK_THAT(s.substr(0, 64), Catch::Contains(ext == "svg" ? "<?xml" : "%PDF"));
   }
@@ -79,10 +80,12 @@ TEST_CASE("catsim-plot refuses unknown topics, fields and formats in one line", 
 TEST_CASE("plot: a scenario draws its figure when the run ends", "[tools][plot]") {
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("plot_entry");
-  writeFile(d / "s.yaml", "duration: 2\nvehicles:\n  - {robot: ego}\n"
-                          "plugins:\n  - plugin: physics_bullet\n  - {plugin: stepvel, robot: ego, params: {constVel: 5}}\n"
-                          "plot: {file: \"" + (d / "fig.png").string() +
-                              "\", series: \"/ego/vel:linear.x /ego/odom:pose.pose.position.x\", width: 640, height: 400}\n");
+  writeFile(d / "s.yaml",
+            "duration: 2\nvehicles:\n  - {robot: ego}\n"
+            "plugins:\n  - plugin: physics_bullet\n  - {plugin: stepvel, robot: ego, params: {constVel: 5}}\n"
+            "plot: {file: \"" +
+                (d / "fig.png").string() +
+                "\", series: \"/ego/vel:linear.x /ego/odom:pose.pose.position.x\", width: 640, height: 400}\n");
   Result r = run({bin("catsim-host"), (d / "s.yaml").string()});
   INFO(r.err);
   REQUIRE(r.code == 0);

@@ -41,7 +41,9 @@ const char* kUsage =
     "  play BAG [--rate R] [TOPIC...]     publish a bag onto a running host's channels\n";
 
 std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop = true; }
+void onSignal(int) {
+  g_stop = true;
+}
 
 [[noreturn]] void fail(const std::string& msg, int code = 1) {
   std::fflush(stdout);
@@ -99,7 +101,8 @@ int cmdInfo(const std::string& path, bool yaml) {
     for (auto& [t, m] : types) std::printf("    - type: %s\n      md5: %s\n", t.c_str(), m.c_str());
     std::printf("topics:\n");
     for (auto& [t, v] : topics)
-      std::printf("    - topic: %s\n      type: %s\n      messages: %" PRIu64 "\n", t.c_str(), v.first.c_str(), v.second);
+      std::printf("    - topic: %s\n      type: %s\n      messages: %" PRIu64 "\n", t.c_str(), v.first.c_str(),
+                  v.second);
     return 0;
   }
   // laid out exactly as `rosbag info` lays it out
@@ -108,8 +111,11 @@ int cmdInfo(const std::string& path, bool yaml) {
   std::vector<std::pair<std::string, std::string>> rows;
   rows.emplace_back("path", path);
   rows.emplace_back("version", "2.0");
-  if (dur < 60) std::snprintf(b, sizeof b, "%.1fs", dur);
-  else std::snprintf(b, sizeof b, "%d:%02ds (%ds)", static_cast<int>(dur) / 60, static_cast<int>(dur) % 60, static_cast<int>(dur));
+  if (dur < 60)
+    std::snprintf(b, sizeof b, "%.1fs", dur);
+  else
+    std::snprintf(b, sizeof b, "%d:%02ds (%ds)", static_cast<int>(dur) / 60, static_cast<int>(dur) % 60,
+                  static_cast<int>(dur));
   rows.emplace_back("duration", b);
   rows.emplace_back("start", date(i.start_ns) + " (" + secs(i.start_ns) + ")");
   rows.emplace_back("end", date(i.end_ns) + " (" + secs(i.end_ns) + ")");
@@ -118,7 +124,8 @@ int cmdInfo(const std::string& path, bool yaml) {
   bool compressed = false;
   std::string comp;
   for (auto& [k, n] : i.compression_chunks) {
-    if (k == "none") std::snprintf(b, sizeof b, "%s [%" PRIu64 "/%u chunks]", k.c_str(), n, i.chunks);
+    if (k == "none")
+      std::snprintf(b, sizeof b, "%s [%" PRIu64 "/%u chunks]", k.c_str(), n, i.chunks);
     else {
       compressed = true;
       std::snprintf(b, sizeof b, "%s [%" PRIu64 "/%u chunks; %.2f%%]", k.c_str(), n, i.chunks,
@@ -128,10 +135,12 @@ int cmdInfo(const std::string& path, bool yaml) {
   }
   rows.emplace_back("compression", comp.empty() ? "none" : comp);
   if (compressed) {
-    std::string us = human(static_cast<double>(i.uncompressed_bytes)), cs = human(static_cast<double>(i.compressed_bytes));
+    std::string us = human(static_cast<double>(i.uncompressed_bytes)),
+                cs = human(static_cast<double>(i.compressed_bytes));
     int sw = static_cast<int>(std::max(us.size(), cs.size()));
     if (dur > 0) {
-      std::string ur = human(static_cast<double>(i.uncompressed_bytes) / dur), cr = human(static_cast<double>(i.compressed_bytes) / dur);
+      std::string ur = human(static_cast<double>(i.uncompressed_bytes) / dur),
+                  cr = human(static_cast<double>(i.compressed_bytes) / dur);
       int rw = static_cast<int>(std::max(ur.size(), cr.size()));
       std::snprintf(b, sizeof b, "%*s @ %*s/s", sw, us.c_str(), rw, ur.c_str());
       rows.emplace_back("uncompressed", b);
@@ -195,7 +204,8 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
     if (!topics.empty() && std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
     const msg::TypeInfo* t = msg::findType(c.type);
     if (!t) fail(path + ": topic " + c.topic + " has type " + c.type + ", which catsim cannot decode");
-    if (c.md5 != t->md5) fail(path + ": topic " + c.topic + " has " + c.type + " with MD5 " + c.md5 + ", not " + t->md5);
+    if (c.md5 != t->md5)
+      fail(path + ": topic " + c.topic + " has " + c.type + " with MD5 " + c.md5 + ", not " + t->md5);
     types[c.topic] = t;
   }
   fs::create_directories(dir);
@@ -211,12 +221,7 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
   r.forEach(
       [&](const bag::Message& m) {
         const msg::TypeInfo* t = types.at(m.conn->topic);
-        std::string err;
-        auto need = msg::decodedSize(*t, m.data.data(), m.data.size(), &err);
-        if (!need) fail(path + ": a " + t->name + " message on " + m.conn->topic + " is malformed: " + err);
-        buf.assign(*need / 8 + 2, 0);
-        msg::deserialize(*t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
-        auto cols = msg::flatten(*t, buf.data());
+        auto cols = msg::flatten(*t, bag::decode(*t, m, buf, path));
         Table& tb = tables[m.conn->topic];
         for (auto& [k, v] : cols)
           if (tb.index.emplace(k, tb.columns.size()).second) tb.columns.push_back(k);
@@ -252,8 +257,10 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
 int cmdReindex(const std::string& in, std::string out) {
   if (out.empty()) {
     out = in;
-    if (out.ends_with(".active")) out = out.substr(0, out.size() - 7);
-    else out = out.substr(0, out.size() - (out.ends_with(".bag") ? 4 : 0)) + ".reindexed.bag";
+    if (out.ends_with(".active"))
+      out = out.substr(0, out.size() - 7);
+    else
+      out = out.substr(0, out.size() - (out.ends_with(".bag") ? 4 : 0)) + ".reindexed.bag";
   }
   uint64_t n = bag::reindex(in, out);
   std::printf("%s: %" PRIu64 " messages recovered\n", out.c_str(), n);
@@ -391,19 +398,28 @@ int main(int argc, char** argv) {
         if (i + 1 >= args.size()) fail(a + " needs a value", 2);
         return args[++i];
       };
-      if (a == "--yaml" || a == "-y") yaml = true;
-      else if (a == "-a" || a == "--all") all = true;
-      else if (a == "-O" || a == "--output") out = value();
-      else if (a == "--csv") csv_dir = value();
-      else if (a == "--compression") comp = bag::parseCompression(value());
-      else if (a == "--bz2" || a == "-j") comp = bag::Compression::kBz2;
-      else if (a == "--lz4") comp = bag::Compression::kLz4;
+      if (a == "--yaml" || a == "-y")
+        yaml = true;
+      else if (a == "-a" || a == "--all")
+        all = true;
+      else if (a == "-O" || a == "--output")
+        out = value();
+      else if (a == "--csv")
+        csv_dir = value();
+      else if (a == "--compression")
+        comp = bag::parseCompression(value());
+      else if (a == "--bz2" || a == "-j")
+        comp = bag::Compression::kBz2;
+      else if (a == "--lz4")
+        comp = bag::Compression::kLz4;
       else if (a == "--rate" || a == "-r") {
         auto r = core::parseDouble(value());
         if (!r || !(*r > 0)) fail("--rate needs a positive factor", 2);
         rate = *r;
-      } else if (a.size() > 1 && a[0] == '-') fail("unknown option " + a, 2);
-      else pos.push_back(a);
+      } else if (a.size() > 1 && a[0] == '-')
+        fail("unknown option " + a, 2);
+      else
+        pos.push_back(a);
     }
     if (cmd == "info") {
       if (pos.size() != 1) fail("usage: catsim-bag info BAG [--yaml]", 2);

@@ -39,7 +39,9 @@ const char* kUsage =
 }
 
 std::atomic<bool> g_stop{false};
-void onSignal(int) { g_stop = true; }
+void onSignal(int) {
+  g_stop = true;
+}
 
 /// value of `field` in a decoded message, or false when the type has no such field
 bool fieldValue(const msg::TypeInfo& t, const void* m, const std::string& field, double& out) {
@@ -133,16 +135,21 @@ int main(int argc, char** argv) {
       if (i + 1 >= args.size()) fail(args[i] + " needs a value", 2);
       return args[++i];
     };
-    if (args[i] == "-o") out = value();
-    else if (args[i] == "-W") opt.width = std::atoi(value().c_str());
-    else if (args[i] == "-H") opt.height = std::atoi(value().c_str());
-    else if (args[i] == "--title") opt.title = value();
+    if (args[i] == "-o")
+      out = value();
+    else if (args[i] == "-W")
+      opt.width = std::atoi(value().c_str());
+    else if (args[i] == "-H")
+      opt.height = std::atoi(value().c_str());
+    else if (args[i] == "--title")
+      opt.title = value();
     else if (args[i] == "--live") {
       live_s = std::atof(value().c_str());
       if (!(live_s > 0)) fail("--live needs a positive number of seconds", 2);
-    }
-    else if (bagfile.empty()) bagfile = args[i];
-    else specs.push_back(args[i]);
+    } else if (bagfile.empty())
+      bagfile = args[i];
+    else
+      specs.push_back(args[i]);
   }
   if (live_s > 0) {
     if (!bagfile.empty()) specs.insert(specs.begin(), bagfile);
@@ -165,7 +172,8 @@ int main(int argc, char** argv) {
       auto [topic, field] = plot::parseSpec(s);
       auto it = conns.find(topic);
       if (it == conns.end()) fail(bagfile + ": no topic " + topic + " in the bag");
-      if (!msg::findType(it->second->type)) fail(bagfile + ": " + topic + " has type " + it->second->type + ", which catsim cannot decode");
+      if (!msg::findType(it->second->type))
+        fail(bagfile + ": " + topic + " has type " + it->second->type + ", which catsim cannot decode");
       std::string unit = plot::unitOf(it->second->type, topic, field);
       series.push_back({topic + ":" + field + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
       parsed.emplace_back(topic, field);
@@ -176,12 +184,7 @@ int main(int argc, char** argv) {
     r.forEach(
         [&](const bag::Message& m) {
           const msg::TypeInfo* t = msg::findType(m.conn->type);
-          std::string err;
-          auto need = msg::decodedSize(*t, m.data.data(), m.data.size(), &err);
-          if (!need) fail(bagfile + ": a message on " + m.conn->topic + " is malformed: " + err);
-          buf.assign(*need / 8 + 2, 0);
-          msg::deserialize(*t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
-          auto cols = msg::flatten(*t, buf.data());
+          auto cols = msg::flatten(*t, bag::decode(*t, m, buf, bagfile));
           for (size_t k = 0; k < parsed.size(); ++k) {
             if (parsed[k].first != m.conn->topic) continue;
             for (auto& [name, v] : cols)

@@ -62,7 +62,8 @@ class BagRecorder {
     order_.resize(used);
     for (size_t i = 0; i < used; ++i) order_[i] = i;
     std::stable_sort(order_.begin(), order_.end(), [&](size_t a, size_t b) { return batch_[a].time < batch_[b].time; });
-    for (size_t i : order_) writer_->write(batch_[i].conn, batch_[i].time, batch_[i].wire.data(), batch_[i].wire.size());
+    for (size_t i : order_)
+      writer_->write(batch_[i].conn, batch_[i].time, batch_[i].wire.data(), batch_[i].wire.size());
     if (split_bytes_ > 0 && writer_->bytesWritten() >= split_bytes_) rotate(info.sim_time_ns);
   }
 

@@ -75,7 +75,8 @@ class PhysicsBullet {
     world_ = catsim::physics::loadWorld(findWorld(p.get<std::string>("world")));
     double circ = p.get<double>("circumference");
     if (circ > 0) {
-      if (world_.ring_circumference <= 0) throw Error("circumference is set but world '" + world_.name + "' has no ring");
+      if (world_.ring_circumference <= 0)
+        throw Error("circumference is set but world '" + world_.name + "' has no ring");
       world_.ring_circumference = circ;
     }
     catsim::physics::DriveSpec drive;
@@ -101,7 +102,7 @@ class PhysicsBullet {
     for (const auto& v : ctx.vehicles()) {
       Vehicle veh;
       veh.robot = v.robot();
-      catsim::physics::Pose pose{v.get<double>("X"), v.get<double>("Y"),     v.get<double>("Z"),
+      catsim::physics::Pose pose{v.get<double>("X"),    v.get<double>("Y"),     v.get<double>("Z"),
                                  v.get<double>("roll"), v.get<double>("pitch"), v.get<double>("yaw")};
       veh.car = sim_->addCar(veh.robot, pose, v.get<double>("speed"));
       veh.rate = v.get<double>("updateRate");
@@ -166,7 +167,8 @@ class PhysicsBullet {
     }
     if (state_rate_ <= 0 || now >= state_due_) {
       if (state_rate_ > 0)
-        while (state_due_ <= now) state_due_ = static_cast<int64_t>(std::llround(static_cast<double>(++state_k_) * 1e9 / state_rate_));
+        while (state_due_ <= now)
+          state_due_ = static_cast<int64_t>(std::llround(static_cast<double>(++state_k_) * 1e9 / state_rate_));
       if (state_.hasSubscribers()) publishState();  // built only for someone who reads it
     }
   }
@@ -218,8 +220,8 @@ class PhysicsBullet {
 
   void publishState() {
     const uint32_t n = static_cast<uint32_t>(vehicles_.size());
-    auto m = state_.loan(n * (sizeof(msg::String<64>) + sizeof(msg::geometry_msgs::Pose) +
-                              sizeof(msg::geometry_msgs::Twist)) + 32);
+    auto m = state_.loan(
+        n * (sizeof(msg::String<64>) + sizeof(msg::geometry_msgs::Pose) + sizeof(msg::geometry_msgs::Twist)) + 32);
     auto* names = m.alloc(m->name, n);
     auto* poses = m.alloc(m->pose, n);
     auto* twists = m.alloc(m->twist, n);
@@ -240,15 +242,15 @@ class PhysicsBullet {
     o << "world: " << world_.name << "\nfile: \"" << world_.file << "\"\nground: {size: " << num(world_.ground_size)
       << ", friction: " << num(world_.ground_friction) << "}\n";
     if (world_.ring_circumference > 0)
-      o << "ring: {circumference: " << num(world_.ring_circumference) << ", radius: "
-        << num(world_.ring_circumference / (2 * M_PI)) << ", width: " << num(world_.ring_width)
+      o << "ring: {circumference: " << num(world_.ring_circumference)
+        << ", radius: " << num(world_.ring_circumference / (2 * M_PI)) << ", width: " << num(world_.ring_width)
         << ", centre_line: true}\n";
     o << "objects:\n";
     for (auto& ob : world_.objects) {
       o << "  - {name: " << ob.name << ", shape: " << ob.shape << ", size: [" << num(ob.size[0]) << ", "
-        << num(ob.size[1]) << ", " << num(ob.size[2]) << "], at: [" << num(ob.pose.x) << ", " << num(ob.pose.y)
-        << ", " << num(ob.pose.z) << "], rpy: [" << num(ob.pose.roll) << ", " << num(ob.pose.pitch) << ", "
-        << num(ob.pose.yaw) << "], collides: " << (ob.shape == "patch" ? "false" : "true");
+        << num(ob.size[1]) << ", " << num(ob.size[2]) << "], at: [" << num(ob.pose.x) << ", " << num(ob.pose.y) << ", "
+        << num(ob.pose.z) << "], rpy: [" << num(ob.pose.roll) << ", " << num(ob.pose.pitch) << ", " << num(ob.pose.yaw)
+        << "], collides: " << (ob.shape == "patch" ? "false" : "true");
       if (ob.shape == "mesh") o << ", triangles: " << ob.triangles.size();
       o << "}\n";
     }
@@ -256,8 +258,8 @@ class PhysicsBullet {
     o << "vehicles:\n";
     for (auto& v : vehicles_)
       o << "  - {robot: " << v.robot << ", model: catvehicle, length: " << num(c.length) << ", width: " << num(c.width)
-        << ", height: " << num(c.height) << ", wheelbase: " << num(c.wheelbase) << ", wheel_radius: "
-        << num(c.wheel_radius) << "}\n";
+        << ", height: " << num(c.height) << ", wheelbase: " << num(c.wheelbase)
+        << ", wheel_radius: " << num(c.wheel_radius) << "}\n";
     std::string text = o.str();
     // the manifest bounds it at 60000 bytes plus 160 per vehicle
     size_t cap = 60000 + 160 * vehicles_.size() - sizeof(msg::std_msgs::String) - 64;

@@ -1,7 +1,7 @@
 #include "sim.hpp"
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
+#include <btBulletDynamicsCommon.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -40,13 +40,15 @@ double number(const std::string& file, const YAML::Node& n, const std::string& f
 }
 
 std::vector<double> numbers(const std::string& file, const YAML::Node& n, const std::string& field, size_t count) {
-  if (!n.IsSequence() || n.size() != count) fail(file, n, field, "expected a list of " + std::to_string(count) + " numbers");
+  if (!n.IsSequence() || n.size() != count)
+    fail(file, n, field, "expected a list of " + std::to_string(count) + " numbers");
   std::vector<double> v;
   for (size_t i = 0; i < count; ++i) v.push_back(number(file, n[i], field + "[" + std::to_string(i) + "]"));
   return v;
 }
 
-void checkKeys(const std::string& file, const YAML::Node& n, const std::string& field, const std::set<std::string>& ok) {
+void checkKeys(const std::string& file, const YAML::Node& n, const std::string& field,
+               const std::set<std::string>& ok) {
   if (!n.IsMap()) fail(file, n, field, "expected a map");
   for (auto it = n.begin(); it != n.end(); ++it) {
     std::string k = it->first.as<std::string>();
@@ -178,7 +180,8 @@ class SkipSelfRaycaster : public btVehicleRaycaster {
   void* castRay(const btVector3& from, const btVector3& to, btVehicleRaycasterResult& result) override {
     struct Cb : btCollisionWorld::ClosestRayResultCallback {
       const btCollisionObject* self;
-      Cb(const btVector3& a, const btVector3& b, const btCollisionObject* s) : ClosestRayResultCallback(a, b), self(s) {}
+      Cb(const btVector3& a, const btVector3& b, const btCollisionObject* s)
+          : ClosestRayResultCallback(a, b), self(s) {}
       bool needsCollision(btBroadphaseProxy* proxy) const override {
         return proxy->m_clientObject != self && ClosestRayResultCallback::needsCollision(proxy);
       }
@@ -346,8 +349,8 @@ std::string Sim::overlap(int car) const {
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                              const btCollisionObjectWrapper* b, int, int) override {
       if (cp.getDistance() < -0.01 && hit.empty()) {
-        const btCollisionObject* other = a->getCollisionObject()->getUserIndex() == car_index ? b->getCollisionObject()
-                                                                                              : a->getCollisionObject();
+        const btCollisionObject* other =
+            a->getCollisionObject()->getUserIndex() == car_index ? b->getCollisionObject() : a->getCollisionObject();
         hit = impl->nameOf(other);
       }
       return 0;
@@ -462,8 +465,14 @@ CarState Sim::state(int car) const {
   return st;
 }
 
-size_t Sim::cars() const { return impl_->cars.size(); }
-const std::string& Sim::carName(int car) const { return impl_->cars[static_cast<size_t>(car)]->name; }
-const std::vector<Contact>& Sim::newContacts() const { return impl_->fresh; }
+size_t Sim::cars() const {
+  return impl_->cars.size();
+}
+const std::string& Sim::carName(int car) const {
+  return impl_->cars[static_cast<size_t>(car)]->name;
+}
+const std::vector<Contact>& Sim::newContacts() const {
+  return impl_->fresh;
+}
 
 }  // namespace catsim::physics

@@ -23,8 +23,8 @@ struct CarSpec {
   double suspension_rest = 0.30;                      // m
   double suspension_stiffness = 30;                   // per unit chassis mass, 1/s^2 (about 1.7 Hz)
   double suspension_compression = 3.3, suspension_relaxation = 5.5;  // damping per unit mass
-  double max_suspension_force = 1.0e5;                // N (Bullet's 6 kN default barely carries this car)
-  double tyre_friction = 1.1;                         // peak friction coefficient on asphalt
+  double max_suspension_force = 1.0e5;  // N (Bullet's 6 kN default barely carries this car)
+  double tyre_friction = 1.1;           // peak friction coefficient on asphalt
   double roll_influence = 0.3;
   double rolling_resistance = 0.015;  // coefficient
   double drag_area = 0.84;            // Cd * A, m^2
@@ -46,7 +46,7 @@ struct Pose {
 
 struct WorldObject {
   std::string name;
-  std::string shape;  // box, cylinder, mesh, patch (flat, drawn, no collision)
+  std::string shape;                    // box, cylinder, mesh, patch (flat, drawn, no collision)
   std::array<double, 3> size{0, 0, 0};  // box: x y z; patch: x y; cylinder: radius, radius, height
   std::vector<std::array<double, 3>> vertices;
   std::vector<std::array<int, 3>> triangles;

@@ -30,8 +30,8 @@ std::vector<Sample> drive(PluginFixture& fx, catsim::sdk::Subscriber<msg::nav_ms
   for (double done = 0; done < seconds - 1e-9; done += 1.0) {
     fx.run(std::min(1.0, seconds - done));
     while (auto m = odom.take())
-      out.push_back({m->header.stamp.toSec(), m->pose.pose.position.x, m->pose.pose.position.y,
-                     m->pose.pose.position.z, m->twist.twist.linear.x});
+      out.push_back({m->header.stamp.toSec(), m->pose.pose.position.x, m->pose.pose.position.y, m->pose.pose.position.z,
+                     m->twist.twist.linear.x});
   }
   return out;
 }
@@ -60,8 +60,9 @@ TEST_CASE("physics_bullet: speed step 0 -> 10 m/s settles within 1 % with the do
 }
 
 TEST_CASE("physics_bullet: a full-lock turn at 2 m/s has a 4.47 m radius", "[plugins][physics]") {
-  PluginFixture fx("physics_bullet",
-                   world({Fields{{"robot", "ego"}, {"updateRate", "50"}, {"cmd_speed", "2"}, {"cmd_steer", "0.5297"}}}));
+  PluginFixture fx(
+      "physics_bullet",
+      world({Fields{{"robot", "ego"}, {"updateRate", "50"}, {"cmd_speed", "2"}, {"cmd_steer", "0.5297"}}}));
   auto odom = fx.output<msg::nav_msgs::Odometry>("/ego/odom");
   auto s = drive(fx, odom, 40);
   // fit the circle: centroid of the samples after the car has settled, mean distance to it
@@ -95,8 +96,8 @@ TEST_CASE("physics_bullet: 100 m straight at 15 m/s drifts less than 5 cm", "[pl
 }
 
 TEST_CASE("physics_bullet: hard braking from 20 m/s stops within the documented distance", "[plugins][physics]") {
-  PluginFixture fx("physics_bullet", world({Fields{{"robot", "ego"}, {"updateRate", "100"}, {"speed", "20"}}},
-                                           {{"cmd_timeout", "0"}}));
+  PluginFixture fx("physics_bullet",
+                   world({Fields{{"robot", "ego"}, {"updateRate", "100"}, {"speed", "20"}}}, {{"cmd_timeout", "0"}}));
   auto odom = fx.output<msg::nav_msgs::Odometry>("/ego/odom");
   auto cmd = fx.input<msg::geometry_msgs::Twist>("/ego/cmd_vel");
   msg::geometry_msgs::Twist go;
@@ -118,9 +119,10 @@ TEST_CASE("physics_bullet: hard braking from 20 m/s stops within the documented 
 }
 
 TEST_CASE("physics_bullet: two cars meeting head-on report contact without tunnelling", "[plugins][physics]") {
-  PluginFixture fx("physics_bullet", world({Fields{{"robot", "a"}, {"X", "0"}, {"speed", "15"}, {"cmd_speed", "15"}},
-                                            Fields{{"robot", "b"}, {"X", "40"}, {"yaw", "3.14159265"}, {"speed", "15"},
-                                             {"cmd_speed", "15"}}}));
+  PluginFixture fx(
+      "physics_bullet",
+      world({Fields{{"robot", "a"}, {"X", "0"}, {"speed", "15"}, {"cmd_speed", "15"}},
+             Fields{{"robot", "b"}, {"X", "40"}, {"yaw", "3.14159265"}, {"speed", "15"}, {"cmd_speed", "15"}}}));
   auto hits = fx.output<msg::std_msgs::String>("/a/collisions");
   auto state = fx.output<msg::gazebo_msgs::ModelStates>("/world/state");
   std::vector<std::string> lines;
@@ -140,9 +142,9 @@ TEST_CASE("physics_bullet: two cars meeting head-on report contact without tunne
   REQUIRE(!lines.empty());
   CHECK_THAT(lines[0], Catch::Contains("a hit b"));
   INFO("closest centre gap " << min_gap << ", max speed " << max_speed);
-  CHECK(min_gap > 0);          // a never passed through b
-  CHECK(max_speed < 20);       // no explosion of velocities
-  CHECK(max_z < 3);            // nothing launched into the air
+  CHECK(min_gap > 0);     // a never passed through b
+  CHECK(max_speed < 20);  // no explosion of velocities
+  CHECK(max_z < 3);       // nothing launched into the air
 }
 
 TEST_CASE("physics_bullet: a stale cmd_vel brakes to a stop, compat catvehicle keeps the speed", "[plugins][physics]") {

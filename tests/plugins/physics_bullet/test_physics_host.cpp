@@ -63,7 +63,8 @@ TEST_CASE("physics_bullet: catsim-topic echo shows the car's speed while it driv
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("echo_vel");
   Child h({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--rtf", "2",
-           "--duration", "30"}, d);
+           "--duration", "30"},
+          d);
   REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   Result echo = run({bin("catsim-topic"), "echo", "/catvehicle/vel", "-n", "3"});
@@ -88,7 +89,8 @@ TEST_CASE("physics_bullet: bad input", "[plugins][physics][bad]") {
   refused(host(car + "plugins:\n  - {plugin: physics_bullet, params: {world: \"" + (d / "s.yaml").string() + "\"}}\n",
                {"--duration", "0.1"}),
           "s.yaml:4:1: YAML syntax error");
-  refused(host("vehicles:\n  - {robot: ego, X: 20, Y: 16}\nplugins:\n  - {plugin: physics_bullet, params: {world: neighborhood}}\n",
+  refused(host("vehicles:\n  - {robot: ego, X: 20, Y: 16}\nplugins:\n  - {plugin: physics_bullet, params: {world: "
+               "neighborhood}}\n",
                {"--duration", "0.1"}),
           "vehicle 'ego' spawned at (20, 16) overlaps 'house_1'");
   refused(host("vehicles:\n  - {robot: a, X: 0}\n  - {robot: b, X: 2}\nplugins:\n  - plugin: physics_bullet\n",

@@ -1,8 +1,10 @@
 #include "bag.hpp"
 
+#include <catsim/msg/codec.hpp>
+
 #include <bzlib.h>
-#include <unistd.h>
 #include <lz4frame.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -21,9 +23,15 @@ constexpr size_t kFileHeaderLength = 4096;
 constexpr uint8_t kOpMsgData = 0x02, kOpFileHeader = 0x03, kOpIndexData = 0x04, kOpChunk = 0x05, kOpChunkInfo = 0x06,
                   kOpConnection = 0x07;
 
-std::string u8(uint8_t v) { return std::string(1, static_cast<char>(v)); }
-std::string u32(uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); }
-std::string u64(uint64_t v) { return std::string(reinterpret_cast<const char*>(&v), 8); }
+std::string u8(uint8_t v) {
+  return std::string(1, static_cast<char>(v));
+}
+std::string u32(uint32_t v) {
+  return std::string(reinterpret_cast<const char*>(&v), 4);
+}
+std::string u64(uint64_t v) {
+  return std::string(reinterpret_cast<const char*>(&v), 8);
+}
 std::string rtime(int64_t ns) {
   if (ns < 0) ns = 0;
   return u32(static_cast<uint32_t>(ns / 1000000000)) + u32(static_cast<uint32_t>(ns % 1000000000));
@@ -227,7 +235,8 @@ Writer::Writer(const std::string& path, WriterOptions options) : path_(path), ac
   if (!f_) throw BagError(active_ + ": cannot create (" + std::strerror(errno) + ")");
   put(kMagic, kMagicLen);
   // a header with index_pos 0 (unindexed) until close() rewrites it
-  std::string h = header({{"op", u8(kOpFileHeader)}, {"index_pos", u64(0)}, {"conn_count", u32(0)}, {"chunk_count", u32(0)}});
+  std::string h =
+      header({{"op", u8(kOpFileHeader)}, {"index_pos", u64(0)}, {"conn_count", u32(0)}, {"chunk_count", u32(0)}});
   std::string rec = h + u32(static_cast<uint32_t>(kFileHeaderLength - (h.size() - 4))) +
                     std::string(kFileHeaderLength - (h.size() - 4), ' ');
   put(rec.data(), rec.size());
@@ -295,7 +304,8 @@ void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size
 void Writer::finishChunk() {
   if (chunk_.empty()) return;
   // header, then the chunk itself: no copy of an uncompressed chunk
-  std::string h = header({{"op", u8(kOpChunk)}, {"compression", compressionName(opt_.compression)},
+  std::string h = header({{"op", u8(kOpChunk)},
+                          {"compression", compressionName(opt_.compression)},
                           {"size", u32(static_cast<uint32_t>(chunk_.size()))}});
   if (opt_.compression == Compression::kNone) {
     h += u32(static_cast<uint32_t>(chunk_.size()));
@@ -310,7 +320,9 @@ void Writer::finishChunk() {
   for (auto& [conn, entries] : chunk_index_) {
     std::string data;
     for (auto& e : entries) data += rtime(e.time_ns) + u32(e.offset);
-    std::string ix = record({{"op", u8(kOpIndexData)}, {"ver", u32(1)}, {"conn", u32(conn)},
+    std::string ix = record({{"op", u8(kOpIndexData)},
+                             {"ver", u32(1)},
+                             {"conn", u32(conn)},
                              {"count", u32(static_cast<uint32_t>(entries.size()))}},
                             data);
     put(ix.data(), ix.size());
@@ -334,14 +346,18 @@ void Writer::close() {
   for (auto& ci : chunks_) {
     std::string data;
     for (auto& [conn, count] : ci.counts) data += u32(conn) + u32(count);
-    std::string r = record({{"op", u8(kOpChunkInfo)}, {"ver", u32(1)}, {"chunk_pos", u64(ci.pos)},
-                            {"start_time", rtime(ci.start_ns)}, {"end_time", rtime(ci.end_ns)},
+    std::string r = record({{"op", u8(kOpChunkInfo)},
+                            {"ver", u32(1)},
+                            {"chunk_pos", u64(ci.pos)},
+                            {"start_time", rtime(ci.start_ns)},
+                            {"end_time", rtime(ci.end_ns)},
                             {"count", u32(static_cast<uint32_t>(ci.counts.size()))}},
                            data);
     put(r.data(), r.size());
   }
   // the header now points at the index
-  std::string h = header({{"op", u8(kOpFileHeader)}, {"index_pos", u64(index_pos)},
+  std::string h = header({{"op", u8(kOpFileHeader)},
+                          {"index_pos", u64(index_pos)},
                           {"conn_count", u32(static_cast<uint32_t>(conns_.size()))},
                           {"chunk_count", u32(static_cast<uint32_t>(chunks_.size()))}});
   std::fseek(f_, static_cast<long>(kMagicLen), SEEK_SET);
@@ -370,8 +386,11 @@ Reader::Reader(const std::string& path) : path_(path) {
   uint64_t index_pos = fu64(h.fields, "index_pos", path);
   uint32_t conn_count = fu32(h.fields, "conn_count", path);
   uint32_t chunk_count = fu32(h.fields, "chunk_count", path);
-  if (index_pos == 0) throw BagError(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
-  if (index_pos >= bytes_.size()) throw BagError(path + ": index position " + std::to_string(index_pos) + " is past the end of the file (truncated?)");
+  if (index_pos == 0)
+    throw BagError(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
+  if (index_pos >= bytes_.size())
+    throw BagError(path + ": index position " + std::to_string(index_pos) +
+                   " is past the end of the file (truncated?)");
   c.pos = index_pos;
   for (uint32_t i = 0; i < conn_count; ++i) {
     Rec r = readRecord(c);
@@ -417,7 +436,8 @@ void Reader::forEach(const std::function<void(const Message&)>& fn, const std::v
     Rec r = readRecord(c);
     if (op(r, path_) != kOpChunk) c.fail("expected a chunk");
     std::string where = path_ + ": chunk at " + std::to_string(ch.pos);
-    std::string data = decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", path_), where);
+    std::string data =
+        decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", path_), where);
     Cursor in{data.data(), data.size(), 0, &where};
     while (in.pos < in.n) {
       Rec m = readRecord(in);
@@ -433,6 +453,15 @@ void Reader::forEach(const std::function<void(const Message&)>& fn, const std::v
   }
   std::stable_sort(all.begin(), all.end(), [](const Message& a, const Message& b) { return a.time_ns < b.time_ns; });
   for (auto& m : all) fn(m);
+}
+
+const void* decode(const msg::TypeInfo& t, const Message& m, std::vector<uint64_t>& buf, const std::string& bag) {
+  std::string err;
+  auto need = msg::decodedSize(t, m.data.data(), m.data.size(), &err);
+  if (!need) throw BagError(bag + ": a " + t.name + " message on " + m.conn->topic + " is malformed: " + err);
+  buf.assign(*need / 8 + 2, 0);
+  msg::deserialize(t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
+  return buf.data();
 }
 
 uint64_t reindex(const std::string& in, const std::string& out) {
@@ -473,7 +502,8 @@ uint64_t reindex(const std::string& in, const std::string& out) {
       if (mo == kOpConnection) {
         Connection conn = parseConnection(m, where);
         if (!remap.count(conn.id))
-          remap[conn.id] = w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
+          remap[conn.id] =
+              w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
         continue;
       }
       if (mo != kOpMsgData) continue;

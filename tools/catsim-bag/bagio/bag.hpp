@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <catsim/msg/core.hpp>
+
 namespace catsim::bag {
 
 enum class Compression { kNone, kBz2, kLz4 };
@@ -33,7 +35,7 @@ struct Connection {
 struct WriterOptions {
   Compression compression{Compression::kNone};
   size_t chunk_threshold{768 * 1024};  // bytes of uncompressed chunk before it is written
-  bool sync{false};                     // fsync at close (the data is on the disk when close returns)
+  bool sync{false};                    // fsync at close (the data is on the disk when close returns)
 };
 
 /// Writes FILE.active while recording and renames it to FILE when closed, so an
@@ -119,6 +121,10 @@ class Reader {
   std::vector<Chunk> chunk_list_;
   std::map<uint32_t, Connection> conns_;
 };
+
+/// decodes a message read from a bag into `buf` (chunk layout) as type `t`;
+/// throws BagError naming the bag and topic when the bytes do not fit the type
+const void* decode(const msg::TypeInfo& t, const Message& m, std::vector<uint64_t>& buf, const std::string& bag);
 
 /// rebuilds the index of a bag whose writer died (FILE.active or an unindexed
 /// FILE) into `out`, keeping every complete chunk; returns the messages kept

@@ -3,6 +3,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,12 +31,13 @@ std::string label(double v, double step) {
   return b;
 }
 
-const double kColors[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+const double kColors[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.50, 0.05},  {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                              {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}};
 
 void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
   const double W = o.width, H = o.height;
-  const double left = 80, right = 20, top = o.title.empty() ? 20 : 45, bottom = 60 + 18.0 * static_cast<double>(series.size());
+  const double left = 80, right = 20, top = o.title.empty() ? 20 : 45,
+               bottom = 60 + 18.0 * static_cast<double>(series.size());
   const double pw = W - left - right, ph = H - top - bottom;
   if (pw < 50 || ph < 50) throw std::runtime_error("the figure is too small for its legend");
   cairo_set_source_rgb(cr, 1, 1, 1);
@@ -102,8 +104,10 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
         pen = false;
         continue;
       }
-      if (pen) cairo_line_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
-      else cairo_move_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
+      if (pen)
+        cairo_line_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
+      else
+        cairo_move_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
       pen = true;
     }
     cairo_stroke(cr);
@@ -146,10 +150,14 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
   std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
   std::string tmp = path + ".part";  // renamed when complete
   cairo_surface_t* surf = nullptr;
-  if (ext == ".png") surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
-  else if (ext == ".svg") surf = cairo_svg_surface_create(tmp.c_str(), o.width, o.height);
-  else if (ext == ".pdf") surf = cairo_pdf_surface_create(tmp.c_str(), o.width, o.height);
-  else throw std::runtime_error(path + ": give a .png, .svg or .pdf file");
+  if (ext == ".png")
+    surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
+  else if (ext == ".svg")
+    surf = cairo_svg_surface_create(tmp.c_str(), o.width, o.height);
+  else if (ext == ".pdf")
+    surf = cairo_pdf_surface_create(tmp.c_str(), o.width, o.height);
+  else
+    throw std::runtime_error(path + ": give a .png, .svg or .pdf file");
   if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surf);
     throw std::runtime_error(path + ": cannot create the figure");
@@ -169,6 +177,10 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
   cairo_surface_finish(surf);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surf);
   cairo_surface_destroy(surf);
+  // no cairo object is alive now: give back the font caches cairo and fontconfig keep
+  // for the process's life (they reload on the next figure)
+  cairo_debug_reset_static_data();
+  FcFini();
   if (st != CAIRO_STATUS_SUCCESS || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
     throw std::runtime_error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");

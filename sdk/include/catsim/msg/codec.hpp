@@ -122,11 +122,13 @@ inline void serializeStruct(const TypeInfo& t, const char* base, std::string& ou
       uint32_t n = arr->size();
       putU32(out, n);
       const char* e = n ? p + arr->offset_ : nullptr;
-      if (n && isPlainElement(f)) out.append(e, size_t{n} * f.elem_size);
+      if (n && isPlainElement(f))
+        out.append(e, size_t{n} * f.elem_size);
       else
         for (uint32_t i = 0; i < n; ++i) serializeValue(f, e + size_t{i} * f.elem_size, out);
     } else if (f.fixed_count) {
-      if (isPlainElement(f)) out.append(p, size_t{f.fixed_count} * f.elem_size);
+      if (isPlainElement(f))
+        out.append(p, size_t{f.fixed_count} * f.elem_size);
       else
         for (uint32_t i = 0; i < f.fixed_count; ++i) serializeValue(f, p + size_t{i} * f.elem_size, out);
     } else {
