@@ -126,9 +126,34 @@ int main(int argc, char** argv) {
       }
       double writer_mb = static_cast<double>(bytes) / std::chrono::duration<double>(Clock::now() - t0).count() / 1e6;
       double plain_mb = plainWrite(dir / "plain.bin", bytes, sync);
-      std::printf("  %-34s %-10s writer %6.0f MB/s, plain write %6.0f MB/s, ratio %.2f\n",
+      // the same bytes, read from where the messages lie and gathered into blocks, as a
+      // minimal writer would: a hot block rewritten is cheaper than 17 k scattered messages
+      double gathered_mb = 0;
+      if (kind == 0) {
+        auto g0 = Clock::now();
+        int fd = ::open((dir / "gathered.bin").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        std::string block;
+        block.reserve(800 * 1024);
+        uint64_t total = 0;
+        for (auto& m : msgs) {
+          block.append(m.data);
+          if (block.size() >= 768 * 1024) {
+            total += static_cast<uint64_t>(::write(fd, block.data(), block.size()));
+            block.clear();
+          }
+        }
+        total += static_cast<uint64_t>(::write(fd, block.data(), block.size()));
+        if (sync) ::fsync(fd);
+        ::close(fd);
+        gathered_mb = static_cast<double>(total) / std::chrono::duration<double>(Clock::now() - g0).count() / 1e6;
+        fs::remove(dir / "gathered.bin");
+      }
+      std::printf("  %-34s %-10s writer %6.0f MB/s, plain write %6.0f MB/s, ratio %.2f",
                   kind == 0 ? "the ring run's messages (small)," : "raw 1 MiB messages,",
                   sync ? "to disk:" : "cached:", writer_mb, plain_mb, writer_mb / plain_mb);
+      if (kind == 0)
+        std::printf("; gathered from the messages %6.0f MB/s, ratio %.2f", gathered_mb, writer_mb / gathered_mb);
+      std::printf("\n");
       fs::remove(dir / "again.bag");
     }
   }

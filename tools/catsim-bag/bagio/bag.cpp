@@ -250,7 +250,21 @@ Writer::~Writer() {
 }
 
 void Writer::put(const void* p, size_t n) {
-  if (std::fwrite(p, 1, n, f_) != n) throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
+  if (n >= 64 * 1024) {
+    // a chunk: straight to the kernel (stdio would split it around its small buffer)
+    if (std::fflush(f_) != 0) throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
+    const char* c = static_cast<const char*>(p);
+    for (size_t done = 0; done < n;) {
+      ssize_t k = ::write(::fileno(f_), c + done, n - done);
+      if (k <= 0) {
+        if (k < 0 && errno == EINTR) continue;
+        throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
+      }
+      done += static_cast<size_t>(k);
+    }
+  } else if (std::fwrite(p, 1, n, f_) != n) {
+    throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
+  }
   pos_ += n;
 }
 
@@ -259,6 +273,7 @@ uint32_t Writer::addConnection(const std::string& topic, const std::string& type
   Connection c{static_cast<uint32_t>(conns_.size()), topic, type, md5, definition, callerid, latching};
   conns_.push_back(c);
   conn_in_bag_.push_back(false);
+  chunk_index_.emplace_back();
   return c.id;
 }
 
@@ -296,7 +311,6 @@ void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size
   chunk_.append(static_cast<const char*>(data), size);
   cur_.start_ns = std::min(cur_.start_ns, time_ns);
   cur_.end_ns = std::max(cur_.end_ns, time_ns);
-  ++cur_.counts[conn];
   ++messages_;
   if (chunk_.size() >= opt_.chunk_threshold) finishChunk();
 }
@@ -317,9 +331,19 @@ void Writer::finishChunk() {
     put(h.data(), h.size());
     put(body.data(), body.size());
   }
-  for (auto& [conn, entries] : chunk_index_) {
-    std::string data;
-    for (auto& e : entries) data += rtime(e.time_ns) + u32(e.offset);
+  for (uint32_t conn = 0; conn < chunk_index_.size(); ++conn) {
+    auto& entries = chunk_index_[conn];
+    if (entries.empty()) continue;
+    cur_.counts[conn] = static_cast<uint32_t>(entries.size());
+    // count x (u32 sec, u32 nsec, u32 offset), written in place
+    std::string data(entries.size() * 12, '\0');
+    char* w = data.data();
+    for (auto& e : entries) {
+      int64_t t = e.time_ns < 0 ? 0 : e.time_ns;
+      uint32_t v[3] = {static_cast<uint32_t>(t / 1000000000), static_cast<uint32_t>(t % 1000000000), e.offset};
+      std::memcpy(w, v, 12);
+      w += 12;
+    }
     std::string ix = record({{"op", u8(kOpIndexData)},
                              {"ver", u32(1)},
                              {"conn", u32(conn)},
@@ -331,7 +355,7 @@ void Writer::finishChunk() {
   std::fflush(f_);
   chunks_.push_back(cur_);
   chunk_.clear();  // keeps its capacity: no reallocation per chunk
-  chunk_index_.clear();
+  for (auto& e : chunk_index_) e.clear();
 }
 
 void Writer::close() {

@@ -66,7 +66,7 @@ class Writer {
   struct ChunkInfo {
     uint64_t pos;
     int64_t start_ns, end_ns;
-    std::map<uint32_t, uint32_t> counts;
+    std::map<uint32_t, uint32_t> counts;  // filled from chunk_index_ when the chunk closes
   };
   void put(const void* p, size_t n);
   void finishChunk();
@@ -77,7 +77,7 @@ class Writer {
   std::vector<Connection> conns_;
   std::vector<bool> conn_in_bag_;
   std::string chunk_;  // uncompressed chunk being filled (capacity kept across chunks)
-  std::map<uint32_t, std::vector<IndexEntry>> chunk_index_;
+  std::vector<std::vector<IndexEntry>> chunk_index_;  // by connection id (ids are dense)
   ChunkInfo cur_{};
   std::vector<ChunkInfo> chunks_;
   bool closed_{false};
