@@ -188,3 +188,27 @@ TEST_CASE("physics_bullet: vehicle topics can be switched off and /world/state s
   CHECK(s->pose[0].position.x > 2);
   CHECK(loud.take());
 }
+
+TEST_CASE("physics_bullet: 10 ms steps are stable (the CAT Vehicle's empty world)", "[plugins][physics]") {
+  FixtureOptions o = world(
+      {Fields{{"robot", "ego"}, {"updateRate", "20"}, {"cmd_speed", "10"}},
+       Fields{{"robot", "turner"}, {"Y", "30"}, {"updateRate", "20"}, {"cmd_speed", "5"}, {"cmd_steer", "0.5297"}}});
+  o.step = 0.01;
+  PluginFixture fx("physics_bullet", o);
+  auto ego = fx.output<msg::nav_msgs::Odometry>("/ego/odom");
+  auto turner = fx.output<msg::nav_msgs::Odometry>("/turner/odom");
+  auto straight = drive(fx, ego, 12);
+  std::vector<Sample> turn;
+  while (auto m = turner.take())
+    turn.push_back({m->header.stamp.toSec(), m->pose.pose.position.x, m->pose.pose.position.y, m->pose.pose.position.z,
+                    m->twist.twist.linear.x});
+  REQUIRE(!straight.empty());
+  REQUIRE(!turn.empty());
+  CHECK(straight.back().v == Approx(10.0).epsilon(0.01));
+  for (auto& p : straight) CHECK(std::abs(p.z) < 0.2);
+  for (auto& p : turn) {
+    CHECK(std::abs(p.z) < 0.2);  // stays on its wheels
+    CHECK(std::abs(p.v) < 6.0);  // no numerical blow-up
+  }
+  CHECK(std::abs(turn.back().v - 5.0) < 0.25);
+}
