@@ -120,6 +120,30 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
   cairo_text_extents(cr, o.xlabel.c_str(), &e);
   cairo_move_to(cr, left + pw / 2 - e.width / 2, top + ph + 36);
   cairo_show_text(cr, o.xlabel.c_str());
+  // the y axis: the one series' label, or the unit the series share
+  std::string ylabel = o.ylabel;
+  if (ylabel.empty()) {
+    auto unit = [](const std::string& l) {
+      auto a = l.rfind(" [");
+      return a == std::string::npos ? std::string() : l.substr(a + 1);
+    };
+    if (series.size() == 1) {
+      ylabel = series[0].label;
+    } else {
+      std::string u = unit(series[0].label);
+      for (auto& sr : series)
+        if (unit(sr.label) != u) u.clear();
+      ylabel = u;
+    }
+  }
+  if (!ylabel.empty()) {
+    cairo_save(cr);
+    cairo_text_extents(cr, ylabel.c_str(), &e);
+    cairo_move_to(cr, 18, top + ph / 2 + e.width / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    cairo_show_text(cr, ylabel.c_str());
+    cairo_restore(cr);
+  }
   if (!o.title.empty()) {
     cairo_set_font_size(cr, 16);
     cairo_text_extents(cr, o.title.c_str(), &e);

@@ -15,6 +15,7 @@ struct Options {
   int width{1000}, height{600};
   std::string title;
   std::string xlabel{"sim time [s]"};
+  std::string ylabel;  // "": the series' shared unit (or the one series' label)
 };
 
 /// draws the series against time into `path` (.png, .svg, .pdf); throws std::runtime_error
