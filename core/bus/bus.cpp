@@ -90,6 +90,13 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
   return p;
 }
 
+void exitAttached(int code) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  if (brokerRunning()) std::exit(code);
+  std::_Exit(code);
+}
+
 const char* brokerLockFile() {
   return "/tmp/iox-unique-roudi.lock";
 }

@@ -116,6 +116,11 @@ class Bus::Sub {
   std::unique_ptr<Impl> impl_;
 };
 
+/// ends a process that may have attached to a broker: with the broker alive, cleanly
+/// (static destructors run and the runtime unregisters, so the broker never has to reap
+/// it); with the broker gone, at once (a client of a dead broker must not try to unregister)
+[[noreturn]] void exitAttached(int code);
+
 /// sets iceoryx's own log level from CATSIM_IOX_LOG (default: errors only)
 void quietIceoryx();
 

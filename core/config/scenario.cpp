@@ -67,7 +67,6 @@ namespace {
 struct Loader {
   Scenario sc;
   size_t order = 0;
-  std::set<std::string> robots_seen;
   std::set<std::string> set_keys;  // top-level settings already taken
 
   // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar

@@ -159,6 +159,18 @@ struct HostApi {
     return in->resolved_cache.back().c_str();
   }
 
+  // a publisher port for an instance, counted for the take() fast path; throws UserError
+  static Host::PubHandle* addPub(Host::Instance* in, const std::string& name, const std::string& type, uint32_t history,
+                                 uint32_t max_size) {
+    auto h = std::make_unique<Host::PubHandle>(
+        Host::PubHandle{in->host, in->host->bus_->advertise(name, type, history), name, max_size, 0});
+    h->topic_published = &in->host->published_[name];
+    Host::PubHandle* raw = h.get();
+    in->pubs[name] = raw;
+    in->host->pubs_.push_back(std::move(h));
+    return raw;
+  }
+
   static void* advertise(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
     auto* in = I(ctx);
     std::string asked = topic ? topic : "";
@@ -178,12 +190,7 @@ struct HostApi {
     }
     if (auto it = in->pubs.find(t->name); it != in->pubs.end()) return it->second;
     try {
-      auto h = std::make_unique<Host::PubHandle>(Host::PubHandle{
-          in->host, in->host->bus_->advertise(t->name, t->spec->type, t->spec->history), t->name, t->max_size, 0});
-      h->topic_published = &in->host->published_[t->name];
-      in->pubs[t->name] = h.get();
-      in->host->pubs_.push_back(std::move(h));
-      return in->pubs[t->name];
+      return addPub(in, t->name, t->spec->type, t->spec->history, t->max_size);
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
       return nullptr;
@@ -218,12 +225,7 @@ struct HostApi {
       return nullptr;
     }
     try {
-      auto h = std::make_unique<Host::PubHandle>(
-          Host::PubHandle{in->host, in->host->bus_->advertise(name, type, 0), name, in->spec.manifest.any_max_size, 0});
-      h->topic_published = &in->host->published_[name];
-      in->pubs[name] = h.get();
-      in->host->pubs_.push_back(std::move(h));
-      return in->pubs[name];
+      return addPub(in, name, type, 0, in->spec.manifest.any_max_size);
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
       return nullptr;

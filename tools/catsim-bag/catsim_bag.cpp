@@ -48,8 +48,7 @@ void onSignal(int) {
 [[noreturn]] void fail(const std::string& msg, int code = 1) {
   std::fflush(stdout);
   std::fprintf(stderr, "catsim-bag: %s\n", msg.c_str());
-  if (core::brokerRunning()) std::exit(code);
-  std::_Exit(code);
+  core::exitAttached(code);
 }
 
 std::string secs(int64_t ns) {
@@ -330,9 +329,7 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
   }
   w.close();
   std::fprintf(stderr, "catsim-bag: %s: %" PRIu64 " messages\n", out.c_str(), n);
-  std::fflush(stdout);
-  if (core::brokerRunning()) std::exit(0);
-  std::_Exit(0);
+  core::exitAttached(0);
 }
 
 int cmdPlay(const std::string& path, double rate, const std::vector<std::string>& topics) {

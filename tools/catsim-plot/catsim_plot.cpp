@@ -34,8 +34,7 @@ const char* kUsage =
 
 [[noreturn]] void fail(const std::string& m, int code = 1) {
   std::fprintf(stderr, "catsim-plot: %s\n", m.c_str());
-  if (core::brokerRunning()) std::exit(code);
-  std::_Exit(code);
+  core::exitAttached(code);
 }
 
 std::atomic<bool> g_stop{false};
@@ -114,9 +113,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     fail(e.what());
   }
   std::printf("%s\n", out.c_str());
-  std::fflush(stdout);
-  if (core::brokerRunning()) std::exit(0);
-  std::_Exit(0);
+  core::exitAttached(0);
 }
 }  // namespace
 

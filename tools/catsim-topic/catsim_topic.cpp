@@ -46,13 +46,8 @@ void onSignal(int) {
   g_stop = true;
 }
 
-/// ends the process: with the broker alive, cleanly (this runtime unregisters, so the
-/// broker never has to reap it); with the broker gone, at once (nothing to unregister from)
 [[noreturn]] void finish(int code) {
-  std::fflush(stdout);
-  std::fflush(stderr);
-  if (brokerRunning()) std::exit(code);
-  std::_Exit(code);
+  exitAttached(code);
 }
 
 [[noreturn]] void die(const std::string& msg, int code = 1) {
