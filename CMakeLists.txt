@@ -17,8 +17,10 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CATSIM_PLUGIN_BUILD_DIR ${PROJECT_BINARY_DIR}/plugins)
+# where plugins install: the host searches <libdir>/catsim/plugins next to libcatsim_core
 set(CATSIM_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/catsim/plugins)
-# installed programs find libcatsim_core next door; plugins find nothing of ours (they need no library)
+# installed programs find libcatsim_core in <libdir>; libraries find each other in <libdir>;
+# plugins find catsim::bag and catsim::plot three folders up (see CatsimPlugin.cmake)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -47,11 +49,17 @@ if(CATSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# the SDK package: find_package(catsim) -> catsim::sdk, catsim_add_plugin()
+foreach(lib catsim_core catsim_bag catsim_plot catsim_testing)
+  set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
+endforeach()
+
+# the SDK package: find_package(catsim) -> catsim::sdk, catsim::bag, catsim::plot,
+# catsim::testing, catsim_add_plugin()
 include(CMakePackageConfigHelpers)
+install(EXPORT catsimTargets NAMESPACE catsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)
 configure_package_config_file(cmake/catsimConfig.cmake.in ${PROJECT_BINARY_DIR}/catsimConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim
-                              PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_BINDIR)
+                              PATH_VARS CMAKE_INSTALL_BINDIR)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/catsimConfig.cmake ${PROJECT_BINARY_DIR}/catsimConfigVersion.cmake
               cmake/CatsimPlugin.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)

@@ -3,8 +3,13 @@
 #
 # Builds a plugin library `libcatsim_<name>.so` and puts it next to a copy of
 # its manifest in <OUTPUT_DIR>/<name>/ (default: ${CATSIM_PLUGIN_BUILD_DIR},
-# else ${CMAKE_BINARY_DIR}/plugins), which is what the host searches. The
-# manifest's `library:` must say catsim_<name>.
+# else ${CMAKE_BINARY_DIR}/plugins), which is a folder the host can search
+# (CATSIM_PLUGIN_PATH). The manifest's `library:` must say catsim_<name>.
+#
+# Unless NO_INSTALL, `cmake --install` puts the library and its manifest in
+# <prefix>/${CATSIM_PLUGIN_INSTALL_DIR}/<name>/ (<libdir>/catsim/plugins/<name>):
+# installed into catsim's own prefix, the installed catsim-host finds it with no
+# environment variable.
 function(catsim_add_plugin)
   cmake_parse_arguments(P "NO_INSTALL" "NAME;MANIFEST;OUTPUT_DIR" "SOURCES;LINK" ${ARGN})
   if(NOT P_NAME OR NOT P_SOURCES)
@@ -20,6 +25,9 @@ function(catsim_add_plugin)
       set(P_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
     endif()
   endif()
+  if(NOT CATSIM_PLUGIN_INSTALL_DIR)
+    message(FATAL_ERROR "catsim_add_plugin: CATSIM_PLUGIN_INSTALL_DIR is not set (use find_package(catsim))")
+  endif()
   set(target catsim_${P_NAME})
   add_library(${target} MODULE ${P_SOURCES})
   target_link_libraries(${target} PRIVATE catsim::sdk ${P_LINK})
@@ -27,9 +35,11 @@ function(catsim_add_plugin)
     LIBRARY_OUTPUT_DIRECTORY ${P_OUTPUT_DIR}/${P_NAME}
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON
-    PREFIX "lib")
+    PREFIX "lib"
+    # <libdir>/catsim/plugins/<name>/ -> <libdir>: catsim::bag, catsim::plot
+    INSTALL_RPATH "$ORIGIN/../../..")
   configure_file(${P_MANIFEST} ${P_OUTPUT_DIR}/${P_NAME}/manifest.yaml COPYONLY)
-  if(NOT P_NO_INSTALL AND CATSIM_PLUGIN_INSTALL_DIR)
+  if(NOT P_NO_INSTALL)
     install(TARGETS ${target} LIBRARY DESTINATION ${CATSIM_PLUGIN_INSTALL_DIR}/${P_NAME})
     install(FILES ${P_MANIFEST} DESTINATION ${CATSIM_PLUGIN_INSTALL_DIR}/${P_NAME} RENAME manifest.yaml)
   endif()

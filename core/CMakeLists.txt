@@ -1,28 +1,45 @@
-# the microkernel: knows no plugin by name
+# the microkernel: knows no plugin by name. Its headers are private: the host and
+# the test fixture use them here, tools reach the kernel only through client/.
 add_library(catsim_core SHARED
   config/yaml_doc.cpp
   config/manifest.cpp
   config/scenario.cpp
   config/msg_yaml.cpp
   bus/bus.cpp
-  bus/graph.cpp
+  bus/budget.cpp
+  bus/protocol.cpp
   plugin/loader.cpp
-  host/host.cpp)
-target_include_directories(catsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  sched/scheduler.cpp
+  host/host.cpp
+  host/host_api.cpp
+  host/report.cpp
+  client/client.cpp)
+target_include_directories(catsim_core
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include>)
 target_link_libraries(catsim_core
-  PUBLIC catsim::sdk yaml-cpp
-  PRIVATE iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
+  PUBLIC catsim::sdk
+  PRIVATE yaml-cpp iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
           Boost::filesystem ${CMAKE_DL_LIBS})
-set_target_properties(catsim_core PROPERTIES OUTPUT_NAME catsim_core)
 install(TARGETS catsim_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
+# what tools link: the client face of the kernel
+add_library(catsim_client INTERFACE)
+target_link_libraries(catsim_client INTERFACE catsim_core)
+add_library(catsim::client ALIAS catsim_client)
+
+# the kernel's insides, for its own tests and benchmarks only
+add_library(catsim_core_internal INTERFACE)
+target_include_directories(catsim_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catsim_core_internal INTERFACE catsim_core yaml-cpp)
+
 add_executable(catsim-host host/main.cpp)
-target_link_libraries(catsim-host PRIVATE catsim_core)
+target_link_libraries(catsim-host PRIVATE catsim_core_internal)
 install(TARGETS catsim-host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # the plugin authors' test fixture (catsim/testing/plugin_fixture.hpp)
 add_library(catsim_testing SHARED testing/plugin_fixture.cpp)
-target_link_libraries(catsim_testing PUBLIC catsim::sdk PRIVATE catsim_core)
-target_include_directories(catsim_testing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(catsim_testing PUBLIC catsim::sdk PRIVATE catsim_core_internal)
+set_target_properties(catsim_testing PROPERTIES EXPORT_NAME testing)
 add_library(catsim::testing ALIAS catsim_testing)
-install(TARGETS catsim_testing LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS catsim_testing EXPORT catsimTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

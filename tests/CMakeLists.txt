@@ -14,7 +14,7 @@ set(test_defs
 
 # unit tests: no broker, run in parallel
 add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_codec.cpp)
-target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core)
+target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal)
 target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})
 add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe)
 catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
@@ -29,7 +29,8 @@ add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim_stepve
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
-target_link_libraries(catsim_bag_tests PRIVATE catsim_test_main catsim_bagio catsim_plotlib)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the figure tests read PNGs back
+target_link_libraries(catsim_bag_tests PRIVATE catsim_test_main catsim::bag catsim::plot PkgConfig::CAIRO)
 target_include_directories(catsim_bag_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_bag_tests PRIVATE ${test_defs})
 add_dependencies(catsim_bag_tests catsim-host catsim-bag catsim-plot catsim_bag_recorder catsim_bag_player

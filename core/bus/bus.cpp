@@ -1,6 +1,7 @@
 #include "bus.hpp"
 
 #include "../config/error.hpp"
+#include "limits.hpp"
 
 #include <iceoryx_hoofs/log/logmanager.hpp>
 #include <iceoryx_hoofs/posix_wrapper/posix_access_rights.hpp>
@@ -29,7 +30,6 @@ namespace catsim::core {
 
 namespace {
 constexpr const char* kEvent = "catsim";
-constexpr size_t kIdCapacity = 100;  // iox::capro::IdString_t
 
 iox::capro::IdString_t id(const std::string& s) {
   return iox::capro::IdString_t(iox::cxx::TruncateToCapacity, s);
@@ -40,11 +40,13 @@ void quietIceoryx() {
   static bool done = false;
   if (done) return;
   done = true;
-  auto level = iox::log::LogLevel::kError;
+  auto level = iox::log::LogLevel::kFatal;
   if (const char* e = std::getenv("CATSIM_IOX_LOG")) {
     std::string v = e;
     if (v == "warn")
       level = iox::log::LogLevel::kWarn;
+    else if (v == "error")
+      level = iox::log::LogLevel::kError;
     else if (v == "info")
       level = iox::log::LogLevel::kInfo;
     else if (v == "debug")
@@ -58,36 +60,15 @@ void quietIceoryx() {
 std::string toServiceName(const std::string& topic, const std::string& type, ServiceName& out) {
   for (const std::string* s : {&topic, &type}) {
     if (s->empty()) return "is empty";
-    if (s->size() > kIdCapacity)
+    if (s->size() > kMaxNameLength)
       return "'" + *s + "' is " + std::to_string(s->size()) + " characters; iceoryx holds at most " +
-             std::to_string(kIdCapacity);
+             std::to_string(kMaxNameLength);
     if (s->find(',') != std::string::npos) return "'" + *s + "' contains ',' (iceoryx's separator)";
     for (unsigned char c : *s)
       if (c < 0x21 || c > 0x7e) return "'" + *s + "' contains a space or control character";
   }
   out = {topic, type, kEvent};
   return "";
-}
-
-PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
-  // chunk payload classes are powers of two; each class gets the chunks its
-  // channels can hold at once, plus room for tools that attach
-  std::map<uint32_t, uint64_t> classes;
-  for (auto& c : channels) {
-    uint64_t need = uint64_t{c.max_size} + 64;  // user header and alignment
-    uint32_t cls = 256;
-    while (cls < need) cls *= 2;
-    uint32_t tools = cls <= 65536 ? 16 : 4;
-    classes[cls] += c.history + c.queued + 8 /* loans per publisher */ + tools;
-  }
-  if (classes.empty() || classes.begin()->first > 1024) classes[1024] += 0;
-  PoolPlan p;
-  for (auto& [size, count] : classes) {
-    uint64_t n = count + (size <= 65536 ? 32 : 4);  // tools publishing (catsim-topic pub)
-    p.pools.emplace_back(size, static_cast<uint32_t>(n));
-    p.bytes += uint64_t{size} * n;
-  }
-  return p;
 }
 
 void exitAttached(int code) {
@@ -174,19 +155,16 @@ class StdoutMute {
 }  // namespace
 
 static void checkRuntimeName(const std::string& name) {
-  if (name.empty() || name.size() > 100 || name.find('/') != std::string::npos)
-    throw UserError("invalid iceoryx runtime name '" + name + "'");
+  if (name.empty() || name.size() > kMaxNameLength || name.find('/') != std::string::npos)
+    throw Error("invalid iceoryx runtime name '" + name + "'");
 }
 
 std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   quietIceoryx();
   if (brokerRunning())
-    throw UserError(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
+    throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
                     " is locked; stop it, or attach to it with --roudi external");
-  if (plan.pools.size() > kMaxMemPools)
-    throw UserError("the scenario needs " + std::to_string(plan.pools.size()) + " memory pools; iceoryx allows " +
-                    std::to_string(kMaxMemPools));
   iox::RouDiConfig_t config;
   iox::mepoo::MePooConfig mempools;
   for (auto& [size, count] : plan.pools) mempools.addMemPool({size, count});
@@ -210,7 +188,7 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   quietIceoryx();
   if (!brokerRunning())
-    throw UserError(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
+    throw Error(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
                     "); start one, e.g. build/bin/catsim-host configs/default.yaml");
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
   return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
@@ -219,9 +197,9 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
 std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history) {
   ServiceName n;
   std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw UserError("channel " + topic + ": " + bad);
+  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
   iox::popo::PublisherOptions o;
-  o.historyCapacity = std::min<uint64_t>(history, 16);
+  o.historyCapacity = std::min<uint64_t>(history, kMaxHistory);
   o.subscriberTooSlowPolicy = iox::popo::ConsumerTooSlowPolicy::DISCARD_OLDEST_DATA;
   auto p = std::unique_ptr<Pub>(new Pub());
   p->impl_ = std::make_unique<Pub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);
@@ -232,10 +210,10 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
                                          uint32_t history_request) {
   ServiceName n;
   std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw UserError("channel " + topic + ": " + bad);
+  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
   iox::popo::SubscriberOptions o;
-  o.queueCapacity = std::clamp<uint64_t>(queue, 1, 256);
-  o.historyRequest = std::min<uint64_t>(history_request, 16);
+  o.queueCapacity = std::clamp<uint64_t>(queue, 1, kMaxQueue);
+  o.historyRequest = std::min<uint64_t>(history_request, kMaxHistory);
   o.queueFullPolicy = iox::popo::QueueFullPolicy::DISCARD_OLDEST_DATA;
   auto s = std::unique_ptr<Sub>(new Sub());
   s->impl_ = std::make_unique<Sub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);

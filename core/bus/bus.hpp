@@ -2,6 +2,8 @@
 // core/bus includes an iceoryx header.
 #pragma once
 
+#include "budget.hpp"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,29 +19,6 @@ struct ChunkMeta {
   uint32_t magic{0};
   static constexpr uint32_t kMagic = 0x63617473;  // "cats"
 };
-
-/// iceoryx limits (Debian's 2.0.3 build), checked before iceoryx sees a request
-inline constexpr uint32_t kMaxPublishers = 512;
-inline constexpr uint32_t kMaxSubscribers = 1024;
-inline constexpr uint32_t kMaxMemPools = 32;
-/// ports kept free for the broker's own services and for tools that attach
-inline constexpr uint32_t kReservedPublishers = 16;
-inline constexpr uint32_t kReservedSubscribers = 32;
-
-/// what one channel needs from the memory pools
-struct ChannelDemand {
-  uint32_t max_size{0};
-  uint32_t history{0};
-  uint32_t queued{0};  // sum of the queue depths of its subscribers in the host
-};
-
-struct PoolPlan {
-  std::vector<std::pair<uint32_t, uint32_t>> pools;  // (payload bytes, chunk count), ascending
-  uint64_t bytes{0};                                 // total payload memory
-};
-
-/// sizes iceoryx memory pools from what the channels declare
-PoolPlan planPools(const std::vector<ChannelDemand>& channels);
 
 /// the service triple a channel maps to: (topic, type, "catsim"); refuses what iceoryx cannot take
 struct ServiceName {
@@ -58,9 +37,9 @@ class Bus {
   class Pub;
   class Sub;
 
-  /// starts a broker inside this process (throws UserError when one already runs)
+  /// starts a broker inside this process (throws Error when one already runs)
   static std::unique_ptr<Bus> embedded(const PoolPlan& plan, const std::string& runtime_name);
-  /// attaches to a running broker (throws UserError when none runs)
+  /// attaches to a running broker (throws Error when none runs)
   static std::unique_ptr<Bus> attach(const std::string& runtime_name);
   ~Bus();
 
@@ -121,7 +100,7 @@ class Bus::Sub {
 /// it); with the broker gone, at once (a client of a dead broker must not try to unregister)
 [[noreturn]] void exitAttached(int code);
 
-/// sets iceoryx's own log level from CATSIM_IOX_LOG (default: errors only)
+/// sets iceoryx's own log level from CATSIM_IOX_LOG (default: fatal only; catsim reports in its own words)
 void quietIceoryx();
 
 }  // namespace catsim::core

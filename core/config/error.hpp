@@ -1,16 +1,12 @@
-// One error type for everything a user can get wrong in a file.
+// Errors of the kernel: catsim::Error (the one user-facing type), and the
+// "file:line:col: field: message" form every error about a file takes.
 #pragma once
 
-#include <stdexcept>
+#include <catsim/error.hpp>
+
 #include <string>
 
 namespace catsim::core {
-
-/// a user-facing error; what() is the single line to print
-class UserError : public std::runtime_error {
- public:
-  explicit UserError(const std::string& line) : std::runtime_error(line) {}
-};
 
 /// "file:line:col: field: message" (line and column 1-based; 0 leaves them out)
 std::string where(const std::string& file, int line, int col, const std::string& field, const std::string& msg);

@@ -1,8 +1,11 @@
 #include "manifest.hpp"
 
-#include <catsim/msg/codec.hpp>
+#include "../bus/limits.hpp"
+
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 
+#include <dlfcn.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -134,12 +137,14 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
     }
     if (t.has("queue")) {
       int64_t q = t["queue"].integer();
-      if (q < 1 || q > 256) t["queue"].fail("must be between 1 and 256 (iceoryx's queue capacity)");
+      if (q < 1 || q > kMaxQueue)
+        t["queue"].fail("must be between 1 and " + std::to_string(kMaxQueue) + " (iceoryx's queue capacity)");
       s.queue = static_cast<uint32_t>(q);
     }
     if (t.has("history")) {
       int64_t h = t["history"].integer();
-      if (h < 0 || h > 16) t["history"].fail("must be between 0 and 16 (iceoryx's history capacity)");
+      if (h < 0 || h > kMaxHistory)
+        t["history"].fail("must be between 0 and " + std::to_string(kMaxHistory) + " (iceoryx's history capacity)");
       s.history = static_cast<uint32_t>(h);
     }
     if (t.has("per_vehicle")) s.per_vehicle = t["per_vehicle"].boolean();
@@ -231,7 +236,8 @@ Manifest loadManifest(const fs::path& file) {
   }
   if (root.has("subscribes_all")) {
     int64_t q = root["subscribes_all"].integer();
-    if (q < 1 || q > 256) root["subscribes_all"].fail("the queue depth for every channel: 1 to 256");
+    if (q < 1 || q > kMaxQueue)
+      root["subscribes_all"].fail("the queue depth for every channel: 1 to " + std::to_string(kMaxQueue));
     m.subscribes_all = static_cast<uint32_t>(q);
   }
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
@@ -251,7 +257,7 @@ Manifest loadManifest(const fs::path& file) {
       if (t.switch_param.empty()) continue;
       const ParamSpec* sp = m.param(t.switch_param);
       if (!sp || sp->type != ParamType::kBool)
-        throw UserError(file.string() + ": topic " + t.name + ": switch '" + t.switch_param +
+        throw Error(file.string() + ": topic " + t.name + ": switch '" + t.switch_param +
                         "' is not a declared bool parameter");
     }
   m.library_path = file.parent_path() / ("lib" + m.library + ".so");
@@ -316,10 +322,13 @@ std::string describeManifest(const Manifest& m) {
   return o.str();
 }
 
-static fs::path selfDir() {
-  std::error_code ec;
-  fs::path p = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path(".") : p.parent_path();
+/// the folder libcatsim_core.so was loaded from (build/lib, or <prefix>/<libdir> once installed):
+/// the host, the tools and the test fixture all link it, so they all search alike
+static fs::path coreDir() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&coreDir), &info) && info.dli_fname)
+    return fs::absolute(fs::path(info.dli_fname)).parent_path();
+  return fs::path(".");
 }
 
 std::vector<fs::path> pluginSearchPath() {
@@ -330,9 +339,9 @@ std::vector<fs::path> pluginSearchPath() {
     while (std::getline(ss, part, ':'))
       if (!part.empty()) out.emplace_back(part);
   }
-  fs::path self = selfDir();
-  out.push_back(self.parent_path() / "plugins");                     // build tree: build/bin -> build/plugins
-  out.push_back(self.parent_path() / "lib" / "catsim" / "plugins");  // install: bin -> lib/catsim/plugins
+  fs::path lib = coreDir();
+  out.push_back((lib.parent_path() / "plugins").lexically_normal());  // build tree: build/lib -> build/plugins
+  out.push_back(lib / "catsim" / "plugins");                           // installed: <libdir>/catsim/plugins
   return out;
 }
 
@@ -352,7 +361,7 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
   fs::path file;
   if (!name.empty() && name[0] == '/') {
     file = fs::is_directory(name) ? fs::path(name) / "manifest.yaml" : fs::path(name);
-    if (!fs::exists(file)) throw UserError(asked_where + "no plugin manifest at " + file.string());
+    if (!fs::exists(file)) throw Error(asked_where + "no plugin manifest at " + file.string());
   } else {
     std::string searched;
     for (auto& dir : pluginSearchPath()) {
@@ -366,13 +375,13 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
     if (file.empty()) {
       std::string known;
       for (auto& [n, f] : listPlugins()) known += (known.empty() ? "" : ", ") + n;
-      throw UserError(asked_where + "unknown plugin '" + name + "' (searched " + searched +
+      throw Error(asked_where + "unknown plugin '" + name + "' (searched " + searched +
                       "; found: " + (known.empty() ? "none" : known) + ")");
     }
   }
   Manifest m = loadManifest(file);
   if (name[0] != '/' && m.name != name)
-    throw UserError(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
+    throw Error(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
   return m;
 }
 

@@ -88,7 +88,7 @@ std::string describeManifest(const Manifest& m);
 
 /// where plugins are searched: CATSIM_PLUGIN_PATH, then next to the running host
 std::vector<std::filesystem::path> pluginSearchPath();
-/// finds a plugin's manifest by name or absolute path; throws UserError listing the search path
+/// finds a plugin's manifest by name or absolute path; throws Error listing the search path
 Manifest findPlugin(const std::string& name_or_path, const std::string& asked_where);
 /// every plugin on the search path (name -> manifest file), first match wins
 std::map<std::string, std::filesystem::path> listPlugins();

@@ -1,6 +1,6 @@
 #include "msg_yaml.hpp"
 
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/arena.hpp>
 
 #include <cstring>
 #include <limits>

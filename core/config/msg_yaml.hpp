@@ -10,7 +10,7 @@
 namespace catsim::core {
 
 /// the message in chunk layout (8-byte aligned storage); fields not named stay zero.
-/// Throws UserError naming the field when the YAML does not fit the type.
+/// Throws Error naming the field when the YAML does not fit the type.
 std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& t, const Node& n, size_t* size);
 
 }  // namespace catsim::core

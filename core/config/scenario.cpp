@@ -1,5 +1,8 @@
 #include "scenario.hpp"
 
+#include "../bus/limits.hpp"
+#include "../bus/protocol.hpp"
+
 #include <catsim/msg/types.hpp>
 
 #include <cmath>
@@ -12,14 +15,11 @@ namespace fs = std::filesystem;
 
 namespace catsim::core {
 
-/// longest channel name iceoryx holds without truncating (IdString_t capacity)
-inline constexpr size_t kMaxTopicLength = 100;
-
 std::string checkTopicName(const std::string& n) {
   if (n.empty() || n[0] != '/') return "topic names start with '/'";
-  if (n.size() > kMaxTopicLength)
+  if (n.size() > kMaxNameLength)
     return "is " + std::to_string(n.size()) + " characters long; channels hold at most " +
-           std::to_string(kMaxTopicLength);
+           std::to_string(kMaxNameLength);
   if (n.size() > 1 && n.back() == '/') return "ends with '/'";
   bool seg_start = true;
   for (size_t i = 0; i < n.size(); ++i) {
@@ -49,7 +49,7 @@ std::string resolveTopic(const std::string& declared, const std::string& robot, 
   if (declared.rfind("~/", 0) == 0 || (declared[0] != '/')) {
     std::string rest = declared.rfind("~/", 0) == 0 ? declared.substr(2) : declared;
     if (robot.empty())
-      throw UserError(where + "topic '" + declared + "' is relative to the robot, but the instance has no robot:");
+      throw Error(where + "topic '" + declared + "' is relative to the robot, but the instance has no robot:");
     return "/" + robot + "/" + rest;
   }
   return declared;
@@ -68,14 +68,30 @@ struct Loader {
   Scenario sc;
   size_t order = 0;
   std::set<std::string> set_keys;  // top-level settings already taken
+  // scalars whose text came from a command-line override, so an error about them can say so
+  struct Noted {
+    std::string file;
+    int line, col;
+    std::string note;  // "speed:=abc on the command line"
+  };
+  std::vector<Noted> noted;
+
+  [[nodiscard]] std::string noteAt(const std::string& file, int line, int col) const {
+    for (auto& n : noted)
+      if (n.file == file && n.line == line && n.col == col) return n.note;
+    return "";
+  }
+  [[nodiscard]] std::string noteFor(const Node& n) const {
+    return n.node.IsDefined() ? noteAt(n.file, n.line(), n.column()) : "";
+  }
 
   // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
   void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args,
-                  const std::string& dir) {
+                  const std::string& dir, const std::map<std::string, std::string>& notes = {}) {
     if (n.IsMap()) {
-      for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir);
+      for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir, notes);
     } else if (n.IsSequence()) {
-      for (size_t i = 0; i < n.size(); ++i) substitute(n[i], ctx, args, dir);
+      for (size_t i = 0; i < n.size(); ++i) substitute(n[i], ctx, args, dir, notes);
     } else if (n.IsScalar()) {
       std::string s = n.Scalar();
       if (s.find("$(") == std::string::npos) return;
@@ -102,6 +118,8 @@ struct Loader {
             here.fail("$(arg " + rest + "): no such arg (declared: " + (known.empty() ? "none" : known) + ")");
           }
           out += it->second;
+          if (auto nt = notes.find(rest); nt != notes.end())
+            noted.push_back({ctx.file, here.line(), here.column(), nt->second});
         } else if (verb == "env" || verb == "optenv") {
           std::string var = rest.substr(0, rest.find(' '));
           const char* v = std::getenv(var.c_str());
@@ -129,9 +147,13 @@ struct Loader {
     return true;
   }
 
-  void load(const std::string& file, const std::map<std::string, std::string>& given, bool root, int depth) {
-    if (depth > 16) throw UserError(file + ": include: includes nest more than 16 deep (a cycle?)");
-    Node doc = loadYamlFile(file);
+  // given: the args the includer or the command line sets; notes: which of them come from
+  // the command line (as "name:=value on the command line")
+  // `text`: the document itself (made in code), else it is read from `file`
+  void load(const std::string& file, const std::map<std::string, std::string>& given,
+            const std::map<std::string, std::string>& given_notes, bool root, int depth, const Node* text = nullptr) {
+    if (depth > 16) throw Error(file + ": include: includes nest more than 16 deep (a cycle?)");
+    Node doc = text ? *text : loadYamlFile(file);
     if (doc.node.IsNull()) doc.fail("the scenario is empty");
     static const std::set<std::string> kCore{"doc",        "args",    "step",     "duration", "seed",
                                              "clock_rate", "include", "vehicles", "plugins"};
@@ -149,7 +171,7 @@ struct Loader {
       }
       served.emplace_back(k, Node{it->second, file, k});
     }
-    std::string dir = fs::absolute(fs::path(file)).parent_path().string();
+    std::string dir = text ? fs::current_path().string() : fs::absolute(fs::path(file)).parent_path().string();
 
     // args: declared defaults, then what the includer or command line gives
     std::map<std::string, std::string> args;
@@ -172,13 +194,16 @@ struct Loader {
       if (!args.count(k)) {
         std::string known;
         for (auto& [ak, av] : args) known += (known.empty() ? "" : ", ") + ak;
-        throw UserError(file + ": args: " + (root ? "command line sets" : "include sets") + " arg '" + k +
+        throw Error(file + ": args: " + (root ? "command line sets" : "include sets") + " arg '" + k +
                         "', which the scenario does not declare (declared: " + (known.empty() ? "none" : known) + ")");
       }
       args[k] = v;
     }
+    std::map<std::string, std::string> notes;
+    for (auto& [k, v] : given_notes)
+      if (args.count(k)) notes[k] = v;
     for (const char* key : {"step", "duration", "seed", "clock_rate", "include", "vehicles", "plugins"})
-      if (doc.has(key)) substitute(doc.node[key], doc, args, dir);
+      if (doc.has(key)) substitute(doc.node[key], doc, args, dir, notes);
     if (root) sc.args = args;
 
     // the top scenario's settings win; an included scenario's fill in what is still unset
@@ -217,18 +242,22 @@ struct Loader {
         fs::path f = e["file"].str();
         if (f.is_relative()) f = fs::path(dir) / f;
         if (!fs::exists(f)) e["file"].fail("no such scenario file: " + f.string());
-        std::map<std::string, std::string> iargs;
+        std::map<std::string, std::string> iargs, inotes;
         if (e.has("args")) {
           Node a = e["args"];
           if (!a.node.IsMap()) a.fail("expected a map of arg name to value");
-          for (auto it = a.node.begin(); it != a.node.end(); ++it)
-            iargs[it->first.as<std::string>()] =
-                Node{it->second, file, a.join(it->first.as<std::string>())}.scalarText();
+          for (auto it = a.node.begin(); it != a.node.end(); ++it) {
+            std::string k = it->first.as<std::string>();
+            Node v{it->second, file, a.join(k)};
+            iargs[k] = v.scalarText();
+            if (std::string nt = noteFor(v); !nt.empty()) inotes[k] = nt;
+          }
         }
         try {
-          load(f.string(), iargs, false, depth + 1);
-        } catch (const UserError& err) {
-          throw UserError(std::string(err.what()) + " (included from " + file + ":" + std::to_string(e.line()) + ")");
+          load(f.string(), iargs, inotes, false, depth + 1);
+        } catch (const Error& err) {
+          throw Error(std::string(err.what()) + " (included from " + file + ":" + std::to_string(e.line()) + ")",
+                      err.location());
         }
       }
     }
@@ -252,7 +281,7 @@ struct Loader {
     }
 
     for (auto& [k, n] : served) {
-      substitute(n.node, doc, args, dir);
+      substitute(n.node, doc, args, dir, notes);
       for (size_t i = 0; i < (n.node.IsSequence() ? n.node.size() : 1); ++i) {
         Node e = n.node.IsSequence() ? n.at(i) : n;
         if (!e.node.IsMap()) e.fail("expected a map of " + pluginForKey(k) + " parameters");
@@ -281,7 +310,7 @@ struct Loader {
         try {
           Manifest man = loadManifest(mf);
           if (!man.scenario_key.empty()) m.emplace(man.scenario_key, name);
-        } catch (const UserError&) {
+        } catch (const Error&) {
           // a broken manifest is reported when a scenario uses that plugin
         }
       }
@@ -301,11 +330,14 @@ struct Loader {
     synth["name"] = name;
     synth["params"] = entry.node;
     Node e{synth, file, key};
-    instance(e, file, entry.line());
+    instance(e, file, &entry);
   }
 
-  void instance(const Node& e, const std::string& file, int line_override = 0) {
-    std::string origin = file + ":" + std::to_string(line_override ? line_override : e.line());
+  // `at`: the entry's position when `e` was made for it (a scenario key such as record:)
+  void instance(const Node& e, const std::string& file, const Node* at = nullptr) {
+    const Node& pos = at ? *at : e;
+    std::string origin = where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
+    origin = origin.substr(0, origin.size() - 2);  // "file:line:col" without the ": "
     std::string pname = e["plugin"].str();
     InstanceSpec inst;
     inst.origin = origin;
@@ -344,8 +376,11 @@ struct Loader {
                  ")");
         }
         inst.params[k] = parseParamValue(*spec, v);
+        if (std::string nt = noteFor(v); !nt.empty())
+          inst.set_by += std::string(inst.set_by.empty() ? " (" : "; ") + "parameter " + k + " comes from " + nt;
       }
     }
+    if (!inst.set_by.empty()) inst.set_by += ")";
     for (auto& p : m.params) {
       if (inst.params.count(p.name)) continue;
       if (!p.default_value)
@@ -356,7 +391,7 @@ struct Loader {
     if (!m.rate_param.empty()) {
       double hz = inst.params[m.rate_param].d;
       if (!(hz > 0) || !std::isfinite(hz)) given.fail(m.rate_param + " must be a positive rate in Hz");
-      inst.rate = Rate{std::llround(hz * 1e6), 1000000};
+      inst.rate = Rate::fromHz(hz);
       if (inst.rate.num == 0) given.fail(m.rate_param + " is below 1e-6 Hz");
     }
 
@@ -400,18 +435,17 @@ void checkTopicTypes(const Scenario& sc) {
   struct Seen {
     std::string type, who;
   };
-  std::map<std::string, Seen> seen{{"/clock", {"rosgraph_msgs/Clock", "the host"}},
-                                   {"/catsim/graph", {"std_msgs/String", "the host"}}};
+  std::map<std::string, Seen> seen{{kClockTopic, {kClockType, "the host"}}, {kGraphTopic, {kGraphType, "the host"}}};
   for (auto& inst : sc.instances) {
     for (auto& t : inst.publishes)
-      if (t.name == "/clock" || t.name == "/catsim/graph")
-        throw UserError(inst.origin + ": plugins: " + inst.name + " publishes " + t.name +
+      if (isReservedTopic(t.name))
+        throw Error(inst.origin + ": plugins: " + inst.name + " publishes " + t.name +
                         ", which the host publishes itself");
     for (auto* list : {&inst.publishes, &inst.subscribes})
       for (auto& t : *list) {
         auto [it, fresh] = seen.emplace(t.name, Seen{t.spec->type, inst.name + " (" + inst.origin + ")"});
         if (!fresh && it->second.type != t.spec->type)
-          throw UserError(inst.origin + ": plugins: topic " + t.name + " is " + t.spec->type + " for " + inst.name +
+          throw Error(inst.origin + ": plugins: topic " + t.name + " is " + t.spec->type + " for " + inst.name +
                           " but " + it->second.type + " for " + it->second.who);
       }
   }
@@ -428,7 +462,7 @@ void finishVehicles(Scenario& sc) {
     for (auto& vp : in.manifest.vehicle_params) {
       auto [it, fresh] = fields.emplace(vp.name, Declared{&vp, in.manifest.name});
       if (!fresh && it->second.spec->type != vp.type)
-        throw UserError(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) +
+        throw Error(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) +
                         " for " + in.manifest.name + " but " + paramTypeName(it->second.spec->type) + " for " +
                         it->second.plugin);
     }
@@ -483,7 +517,7 @@ void expandVehicleTopics(Scenario& sc) {
       for (auto& t : *list) {
         uint64_t m = uint64_t{t.spec->max_size} + uint64_t{t.spec->max_size_per_vehicle} * sc.vehicles.size();
         if (m > (uint64_t{1} << 30))
-          throw UserError(in.origin + ": topic " + t.name + " would need " + std::to_string(m >> 20) +
+          throw Error(in.origin + ": topic " + t.name + " would need " + std::to_string(m >> 20) +
                           " MiB per message for " + std::to_string(sc.vehicles.size()) + " vehicles (at most 1024)");
         t.max_size = static_cast<uint32_t>(m);
       }
@@ -494,8 +528,8 @@ void expandVehicleTopics(Scenario& sc) {
 void subscribeAll(Scenario& sc) {
   static const TopicSpec kClock = [] {
     TopicSpec t;
-    t.name = "/clock";
-    t.type = "rosgraph_msgs/Clock";
+    t.name = kClockTopic;
+    t.type = kClockType;
     t.info = msg::findType(t.type);
     t.max_size = t.info->size;
     return t;
@@ -519,20 +553,31 @@ void subscribeAll(Scenario& sc) {
       in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
       have.insert(name);
     };
-    add("/clock", kClock, kClock.max_size);
+    add(kClockTopic, kClock, kClock.max_size);
     for (auto& [name, t] : topics) add(name, *t->spec, t->max_size);
   }
 }
 
 }  // namespace
 
-Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
+namespace {
+Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions& opt) {
   Loader l;
   l.sc.file = file;
-  l.load(file, opt.overrides, true, 0);
+  std::map<std::string, std::string> notes;
+  for (auto& [k, v] : opt.overrides) notes[k] = k + ":=" + v + " on the command line";
+  try {
+    l.load(file, opt.overrides, notes, true, 0, doc);
+  } catch (const Error& e) {
+    // a value a name:=value override put there: say so
+    const Location& at = e.location();
+    std::string nt = at.line ? l.noteAt(at.file, at.line, at.column) : "";
+    if (nt.empty()) throw;
+    throw Error(std::string(e.what()) + " (the value comes from " + nt + ")", at);
+  }
   for (auto& [k, text] : opt.entries) {
     std::string plugin = Loader::pluginForKey(k);
-    if (plugin.empty()) throw UserError("--" + k + ": no plugin on the search path serves '" + k + ":'");
+    if (plugin.empty()) throw Error("--" + k + ": no plugin on the search path serves '" + k + ":'");
     Node n = loadYamlText(text, "--" + k);
     l.keyed(k, n, "--" + k, k);
   }
@@ -541,6 +586,15 @@ Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
   subscribeAll(l.sc);
   checkTopicTypes(l.sc);
   return std::move(l.sc);
+}
+}  // namespace
+
+Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
+  return loadAny(file, nullptr, opt);
+}
+
+Scenario loadScenario(const Node& doc, const ScenarioOptions& opt) {
+  return loadAny(doc.file, &doc, opt);
 }
 
 }  // namespace catsim::core

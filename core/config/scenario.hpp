@@ -4,6 +4,8 @@
 
 #include "manifest.hpp"
 
+#include "../sched/rate.hpp"
+
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -21,13 +23,6 @@ struct ResolvedTopic {
   uint32_t max_size{0};  // bytes of one message, for this scenario
 };
 
-/// a rate as an exact fraction num/den Hz (den a power of ten)
-struct Rate {
-  int64_t num{0};
-  int64_t den{1};
-  [[nodiscard]] bool everyTick() const { return num == 0; }
-};
-
 struct InstanceSpec {
   std::string name;
   Manifest manifest;
@@ -35,7 +30,8 @@ struct InstanceSpec {
   std::map<std::string, ParamValue> params;  // every declared parameter
   std::vector<ResolvedTopic> publishes, subscribes;
   Rate rate;
-  std::string origin;  // "file:line" of its scenario entry
+  std::string origin;  // "file:line:col" of its scenario entry
+  std::string set_by;  // " (parameter x comes from name:=value on the command line)", or ""
   size_t order{0};     // position in the scenario
 };
 
@@ -67,8 +63,11 @@ struct ScenarioOptions {
   std::map<std::string, std::string> entries;
 };
 
-/// loads, resolves and validates a scenario: UserError (file:line:col) on any problem
+/// loads, resolves and validates a scenario: catsim::Error (file:line:col) on any problem
 Scenario loadScenario(const std::string& file, const ScenarioOptions& opt);
+/// the same for a document made in code (doc.file names it in errors; relative paths are
+/// relative to the working directory)
+Scenario loadScenario(const Node& doc, const ScenarioOptions& opt);
 
 /// parses "ns:=value" arguments; returns false when `arg` is not of that form
 bool parseOverride(const std::string& arg, std::map<std::string, std::string>& out);
@@ -77,7 +76,7 @@ bool parseOverride(const std::string& arg, std::map<std::string, std::string>& o
 std::string checkTopicName(const std::string& name);
 /// checks a robot name (one ROS name segment); "" or the reason
 std::string checkRobotName(const std::string& name);
-/// "~/x" -> "/<robot>/x"; throws UserError (with `where`) when it cannot
+/// "~/x" -> "/<robot>/x"; throws Error (with `where`) when it cannot
 std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where);
 
 }  // namespace catsim::core

@@ -20,7 +20,7 @@ std::string where(const std::string& file, int line, int col, const std::string&
 void Node::fail(const std::string& msg) const {
   // a missing node has no mark of its own: yaml-cpp reports -1
   int l = node.IsDefined() ? line() : 0, c = node.IsDefined() ? column() : 0;
-  throw UserError(where(file, l, c, path, msg));
+  throw Error(where(file, l, c, path, msg), Location{file, l, c});
 }
 
 void Node::expectMap(const std::set<std::string>& allowed) const {
@@ -71,13 +71,14 @@ static Node parse(const std::string& text, const std::string& origin) {
   try {
     return Node{YAML::Load(text), origin, ""};
   } catch (const YAML::ParserException& e) {
-    throw UserError(where(origin, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg));
+    throw Error(where(origin, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg),
+                Location{origin, e.mark.line + 1, e.mark.column + 1});
   }
 }
 
 Node loadYamlFile(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw UserError(file + ": cannot open file");
+  if (!in) throw Error(file + ": cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parse(ss.str(), file);
@@ -85,32 +86,6 @@ Node loadYamlFile(const std::string& file) {
 
 Node loadYamlText(const std::string& text, const std::string& origin) {
   return parse(text, origin);
-}
-
-std::optional<bool> parseBool(const std::string& s) {
-  if (s == "true" || s == "True" || s == "TRUE" || s == "yes" || s == "on" || s == "1") return true;
-  if (s == "false" || s == "False" || s == "FALSE" || s == "no" || s == "off" || s == "0") return false;
-  return std::nullopt;
-}
-
-std::optional<double> parseDouble(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  if (s == ".inf" || s == "inf") return HUGE_VAL;
-  if (s == "-.inf" || s == "-inf") return -HUGE_VAL;
-  char* end = nullptr;
-  errno = 0;
-  double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || errno == ERANGE || std::isnan(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<int64_t> parseInt(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  long long v = std::strtoll(s.c_str(), &end, 10);
-  if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
-  return v;
 }
 
 }  // namespace catsim::core

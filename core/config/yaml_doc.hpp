@@ -3,6 +3,8 @@
 
 #include "error.hpp"
 
+#include <catsim/strings.hpp>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -37,14 +39,10 @@ struct Node {
   [[nodiscard]] int column() const { return node.Mark().column + 1; }
 };
 
-/// parses `file`; a syntax error becomes a UserError naming file:line:col
+/// parses `file`; a syntax error becomes a Error naming file:line:col
 Node loadYamlFile(const std::string& file);
 /// parses text (for tools and tests); `origin` names it in errors
 Node loadYamlText(const std::string& text, const std::string& origin);
 
-/// parses text as a bool the way YAML 1.1 users expect (true/false/yes/no/on/off/1/0)
-std::optional<bool> parseBool(const std::string& s);
-std::optional<double> parseDouble(const std::string& s);
-std::optional<int64_t> parseInt(const std::string& s);
 
 }  // namespace catsim::core

@@ -1,9 +1,13 @@
-// The microkernel: owns simulation time, the bus and every plugin instance.
+// The microkernel: owns the bus and every plugin instance, and runs them on
+// the scheduler's simulation time. host.cpp reads as the story of a run;
+// host_api.cpp is what plugins call, report.cpp what --stats prints.
 #pragma once
 
+#include "../bus/budget.hpp"
 #include "../bus/bus.hpp"
 #include "../config/scenario.hpp"
-#include "../plugin/loader.hpp"
+#include "../sched/scheduler.hpp"
+#include "instance.hpp"
 
 #include <catsim/abi.h>
 
@@ -31,26 +35,29 @@ struct HostOptions {
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
 
-/// why a run ended
-enum class StopReason { kDuration, kTicks, kSignal, kRequested, kPluginError };
+/// seconds each start-up stage took (--stats)
+struct StartupTimes {
+  double scenario{0}, libraries{0}, broker{0}, configure{0}, connect{0};
+};
 
-class Host {
+class Host : private TickObserver {
  public:
   Host(Scenario scenario, HostOptions options);
-  ~Host();
+  ~Host() override;
   Host(const Host&) = delete;
   Host& operator=(const Host&) = delete;
 
-  /// checks broker limits, starts the bus, loads and configures every instance,
-  /// and waits until every channel between instances is connected; throws UserError
+  /// checks the broker budget, loads every library, starts the bus, creates and
+  /// configures every instance, and waits until every channel between instances is
+  /// connected; throws catsim::Error
   void setup();
   /// runs until the duration, `max_ticks`, a signal or a plugin error; returns why
   StopReason run(std::optional<uint64_t> max_ticks = std::nullopt);
   /// shuts every instance down (once), releases ports and the broker
   void shutdown();
 
-  [[nodiscard]] int64_t simTimeNs() const { return sim_ns_; }
-  [[nodiscard]] uint64_t iteration() const { return iteration_; }
+  [[nodiscard]] int64_t simTimeNs() const { return sched_.simTimeNs(); }
+  [[nodiscard]] uint64_t iteration() const { return sched_.iteration(); }
   [[nodiscard]] const std::string& failure() const { return failure_; }
   [[nodiscard]] const Scenario& scenario() const { return sc_; }
   [[nodiscard]] Bus& bus() { return *bus_; }
@@ -67,51 +74,39 @@ class Host {
   /// set from a signal handler: the run stops after the current tick
   static std::atomic<int> stop_signal;
 
-  struct Instance;
-  struct PubHandle;
-  struct SubHandle;
-
  private:
-  void checkLimits();
-  void startBus();
+  friend struct HostApi;
+  void createInstances(std::vector<LoadedPlugin> loaded);
+  void schedule();
   void waitForConnections();
-  void publishClock();
   void publishGraph();
-  bool runPhase(int phase);
-  void printProgress(bool final_line);
+  void publishClock(int64_t sim_ns);
+  // TickObserver
+  void beforePhases(int64_t sim_ns) override;
+  bool afterTick(int64_t sim_ns, uint64_t iteration) override;
 
   Scenario sc_;
   HostOptions opt_;
   PoolPlan plan_;
+  Scheduler sched_;
   std::unique_ptr<Bus> bus_;
   std::vector<std::unique_ptr<Instance>> instances_;
   std::vector<std::unique_ptr<Instance>> mirrors_;  // test fixture endpoints
-  struct Slot;
-  std::vector<Slot> phases_[3];
   std::vector<std::unique_ptr<PubHandle>> pubs_;
-  std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
-  uint64_t* clock_published_{nullptr};
   std::vector<std::unique_ptr<SubHandle>> subs_;
+  std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
+  uint64_t* clock_published_{nullptr};
   Rate clock_rate_;
   int64_t clock_k_{0};
-  int64_t sim_ns_{0};
-  uint64_t iteration_{0};
   bool shut_down_{false};
   bool connections_pending_{false};
   bool set_up_{false};
   std::string failure_;
   std::string stop_request_;
   double first_tick_s_{0};
-  struct {
-    double scenario{0}, libraries{0}, broker{0}, configure{0}, connect{0};
-  } startup_;
-  std::chrono::steady_clock::time_point run_started_;
-  std::chrono::steady_clock::time_point last_progress_;
-  double run_wall_s_{0};
-  int64_t run_sim_ns_{0};
-
-  friend struct HostApi;
+  StartupTimes startup_;
+  std::chrono::steady_clock::time_point run_started_, last_progress_;
 };
 
 }  // namespace catsim::core

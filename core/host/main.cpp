@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+using namespace catsim;
 using namespace catsim::core;
 
 namespace {
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       std::string a = argv[i];
       auto value = [&](const char* what) -> std::string {
-        if (i + 1 >= argc) throw UserError(a + " needs " + what);
+        if (i + 1 >= argc) throw Error(a + " needs " + what);
         return argv[++i];
       };
       if (a == "--help" || a == "-h") {
@@ -74,19 +75,19 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "--duration") {
         auto d = parseDouble(value("seconds"));
-        if (!d || !(*d > 0)) throw UserError("--duration needs a positive number of seconds");
+        if (!d || !(*d > 0)) throw Error("--duration needs a positive number of seconds");
         opt.duration = *d;
       } else if (a == "--rtf") {
         std::string v = value("max or a factor");
         rtf_given = true;
         if (v != "max") {
           auto r = parseDouble(v);
-          if (!r || !(*r > 0)) throw UserError("--rtf needs 'max' or a positive factor, got '" + v + "'");
+          if (!r || !(*r > 0)) throw Error("--rtf needs 'max' or a positive factor, got '" + v + "'");
           opt.rtf = *r;
         }
       } else if (a == "--seed") {
         auto s = parseInt(value("an integer"));
-        if (!s || *s < 0) throw UserError("--seed needs a non-negative integer");
+        if (!s || *s < 0) throw Error("--seed needs a non-negative integer");
         opt.seed = static_cast<uint64_t>(*s);
       } else if (a == "--record") {
         // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
         opt.quiet = true;
       } else if (a == "--roudi") {
         std::string v = value("embedded or external");
-        if (v != "embedded" && v != "external") throw UserError("--roudi takes embedded or external, got '" + v + "'");
+        if (v != "embedded" && v != "external") throw Error("--roudi takes embedded or external, got '" + v + "'");
         opt.external_broker = v == "external";
       } else if (a.rfind("--", 0) == 0) {
         return usageError("unknown option " + a);
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
         return usageError("unexpected argument '" + a + "' (args are name:=value)");
       }
     }
-  } catch (const UserError& e) {
+  } catch (const Error& e) {
     return usageError(e.what());
   }
   if (scenario_file.empty()) return usageError("no scenario given");
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     return 0;
-  } catch (const UserError& e) {
+  } catch (const Error& e) {
     std::fprintf(stderr, "catsim-host: error: %s\n", e.what());
     return 1;
   } catch (const std::exception& e) {

@@ -21,7 +21,7 @@ LoadedPlugin loadPlugin(const Manifest& m) {
   const std::string where = m.file.string() + ": library: ";
   const std::string path = m.library_path.string();
   if (!std::filesystem::exists(m.library_path))
-    throw UserError(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
+    throw Error(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
   // one mapping per library file, shared by all instances, kept until the process exits:
   // unloading C++ libraries (and what they pull in, e.g. cairo) strands their static state
   // (never destroyed: a static map's destructor would dlclose them at exit)
@@ -33,22 +33,22 @@ LoadedPlugin loadPlugin(const Manifest& m) {
     lib->lib.load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
     if (ec) {
       const char* detail = ::dlerror();
-      throw UserError(where + "plugin " + m.name + ": cannot load " + path + ": " +
+      throw Error(where + "plugin " + m.name + ": cannot load " + path + ": " +
                       (detail ? std::string(detail) : ec.message()));
     }
     (*cache)[path] = lib;  // only a library that loaded is kept
   }
   if (!lib->lib.has(CATSIM_PLUGIN_ENTRY_SYMBOL))
-    throw UserError(where + "plugin " + m.name + ": " + path + " does not export " + CATSIM_PLUGIN_ENTRY_SYMBOL +
+    throw Error(where + "plugin " + m.name + ": " + path + " does not export " + CATSIM_PLUGIN_ENTRY_SYMBOL +
                     " (register the class with CATSIM_PLUGIN)");
   auto& entry = lib->lib.get<const catsim_plugin_api_t*()>(CATSIM_PLUGIN_ENTRY_SYMBOL);
   const catsim_plugin_api_t* api = entry();
-  if (!api) throw UserError(where + "plugin " + m.name + ": " + CATSIM_PLUGIN_ENTRY_SYMBOL + " returned no table");
+  if (!api) throw Error(where + "plugin " + m.name + ": " + CATSIM_PLUGIN_ENTRY_SYMBOL + " returned no table");
   if ((api->api_version >> 16) != CATSIM_API_VERSION_MAJOR)
-    throw UserError(where + "plugin " + m.name + " was built for catsim plugin API " + version(api->api_version) +
+    throw Error(where + "plugin " + m.name + " was built for catsim plugin API " + version(api->api_version) +
                     " but this host speaks " + version(CATSIM_API_VERSION) + "; rebuild the plugin against this SDK");
-  if (api->struct_size < offsetof(catsim_plugin_api_t, destroy) + sizeof(api->destroy))
-    throw UserError(where + "plugin " + m.name + ": entry table is too small (" + std::to_string(api->struct_size) +
+  if (!CATSIM_ABI_HAS(api, catsim_plugin_api_t, destroy))
+    throw Error(where + "plugin " + m.name + ": entry table is too small (" + std::to_string(api->struct_size) +
                     " bytes); rebuild the plugin");
   // report every missing piece at once
   std::string missing;
@@ -64,7 +64,7 @@ LoadedPlugin loadPlugin(const Manifest& m) {
                                        : m.phase == Phase::kStep  ? "step"
                                                                   : "postStep");
   if (!missing.empty())
-    throw UserError(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
+    throw Error(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
                     missing + ", which its manifest's phase " + phaseName(m.phase) + " needs");
   return LoadedPlugin{lib, api};
 }

@@ -16,7 +16,7 @@ struct LoadedPlugin {
   const catsim_plugin_api_t* api{nullptr};
 };
 
-/// loads the manifest's library; throws UserError naming the manifest and library on any failure
+/// loads the manifest's library; throws Error naming the manifest and library on any failure
 /// (missing or corrupt file, no entry symbol, API version or phase mismatch)
 LoadedPlugin loadPlugin(const Manifest& m);
 

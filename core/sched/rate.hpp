@@ -1,11 +1,19 @@
 // Exact rate arithmetic for the lock-step scheduler.
 #pragma once
 
-#include "../config/scenario.hpp"
-
+#include <cmath>
 #include <cstdint>
 
 namespace catsim::core {
+
+/// a rate as an exact fraction num/den Hz (den a power of ten); num 0: every tick
+struct Rate {
+  int64_t num{0};
+  int64_t den{1};
+  [[nodiscard]] bool everyTick() const { return num == 0; }
+  /// a rate in Hz, kept to a micro-hertz (0 or less: every tick)
+  static Rate fromHz(double hz) { return hz > 0 ? Rate{std::llround(hz * 1e6), 1000000} : Rate{}; }
+};
 
 /// the k-th due time (ns) of a rate: ceil(k * 1e9 / rate), in integers, so due
 /// times never drift however long the run (30 Hz averages exactly 30 Hz)

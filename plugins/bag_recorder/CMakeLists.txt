@@ -1,1 +1,1 @@
-catsim_add_plugin(NAME bag_recorder SOURCES src/bag_recorder.cpp LINK catsim_bagio)
+catsim_add_plugin(NAME bag_recorder SOURCES src/bag_recorder.cpp LINK catsim::bag)

@@ -4,4 +4,7 @@ target_include_directories(catsim_physics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(catsim_physics_core PUBLIC PkgConfig::BULLET PRIVATE yaml-cpp)
 set_target_properties(catsim_physics_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 catsim_add_plugin(NAME physics_bullet SOURCES src/physics_bullet.cpp LINK catsim_physics_core)
-target_compile_definitions(catsim_physics_bullet PRIVATE CATSIM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# worlds: $CATSIM_DATA_PATH, the installed share/catsim/data/worlds (relative to the installed plugin), the source tree
+file(RELATIVE_PATH worlds_rel /p/${CATSIM_PLUGIN_INSTALL_DIR}/physics_bullet /p/${CMAKE_INSTALL_DATADIR}/catsim/data/worlds)
+target_compile_definitions(catsim_physics_bullet PRIVATE CATSIM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                                         CATSIM_WORLDS_FROM_PLUGIN="${worlds_rel}")

@@ -1,1 +1,1 @@
-catsim_add_plugin(NAME plotter SOURCES src/plotter.cpp LINK catsim_plotlib)
+catsim_add_plugin(NAME plotter SOURCES src/plotter.cpp LINK catsim::plot)

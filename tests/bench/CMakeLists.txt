@@ -1,7 +1,7 @@
 # benchmarks: print figures as ratios against a baseline measured in the same run
 foreach(b bench_channel bench_startup bench_scheduler)
   add_executable(${b} ${b}.cpp)
-  target_link_libraries(${b} PRIVATE catsim_core iceoryx_posh::iceoryx_posh iceoryx_hoofs::iceoryx_hoofs)
+  target_link_libraries(${b} PRIVATE catsim_core_internal iceoryx_posh::iceoryx_posh iceoryx_hoofs::iceoryx_hoofs)
   target_compile_definitions(${b} PRIVATE ${test_defs})
 endforeach()
 add_dependencies(bench_startup catsim-host catsim_stepvel)
@@ -14,14 +14,14 @@ set_tests_properties("bench: channel round trip runs" "bench: start to first tic
                      PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(bench_vehicles bench_vehicles.cpp)
-target_link_libraries(bench_vehicles PRIVATE catsim_core catsim_physics_core)
+target_link_libraries(bench_vehicles PRIVATE catsim_core_internal catsim_physics_core)
 target_compile_definitions(bench_vehicles PRIVATE ${test_defs})
 add_dependencies(bench_vehicles catsim_physics_bullet)
 add_test(NAME "bench: vehicles on the ring runs" COMMAND bench_vehicles --quick)
 set_tests_properties("bench: vehicles on the ring runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
 
 add_executable(bench_record bench_record.cpp)
-target_link_libraries(bench_record PRIVATE catsim_core catsim_bagio)
+target_link_libraries(bench_record PRIVATE catsim_core_internal catsim::bag)
 target_compile_definitions(bench_record PRIVATE ${test_defs})
 add_dependencies(bench_record catsim_physics_bullet catsim_bag_recorder)
 add_test(NAME "bench: recording throughput runs" COMMAND bench_record --quick)

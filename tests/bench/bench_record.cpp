@@ -4,7 +4,7 @@
 //  2. that bag's message stream through bag::Writer vs plain write() of the same bytes;
 //  3. raw 1 MiB messages through bag::Writer vs plain write().
 //   build/bin/bench_record [--quick]
-#include "bag.hpp"
+#include <catsim/bag/bag.hpp>
 #include "host/host.hpp"
 
 #include <fcntl.h>

@@ -27,7 +27,7 @@ Scenario load(const std::string& text, std::map<std::string, std::string> over =
 std::string errorOf(const std::string& text, std::map<std::string, std::string> over = {}) {
   try {
     load(text, over);
-  } catch (const UserError& e) {
+  } catch (const catsim::Error& e) {
     return e.what();
   }
   return "(no error)";
@@ -115,7 +115,7 @@ TEST_CASE("Manifest errors name the manifest file and field", "[core][config]") 
   try {
     findPlugin((d / "m").string(), "");
     FAIL("no error");
-  } catch (const UserError& e) {
+  } catch (const catsim::Error& e) {
     CHECK_THAT(e.what(), Catch::Contains("manifest.yaml:6") && Catch::Contains("params.r.type") &&
                              Catch::Contains("unknown parameter type 'float'"));
   }

@@ -76,8 +76,8 @@ TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same t
     int64_t expect = std::max<int64_t>(1000000, (due + 999999) / 1000000 * 1000000);
     CHECK(t == expect);
   }
-  // the probe's /clock reads the previous tick's time at the last tick
-  CHECK_THAT(readFile(d / "log.txt"), Catch::Contains("end last_clock=999000000"));
+  // /clock goes out before the phases of a tick: the probe reads this tick's time, the last one too
+  CHECK_THAT(readFile(d / "log.txt"), Catch::Contains("end last_clock=1000000000"));
 }
 
 TEST_CASE("Scheduler::run orders instances of a phase by priority, then scenario order", "[integration][sched]") {

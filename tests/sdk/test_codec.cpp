@@ -2,7 +2,8 @@
 
 #include "../support/msg_pattern.hpp"
 
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/text.hpp>
+#include <catsim/msg/wire.hpp>
 #include <catsim/msg/types.hpp>
 
 #include <catch2/catch.hpp>

@@ -2,7 +2,8 @@
 // its descriptor alone (every field distinct, every variable array 2 long).
 #pragma once
 
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/text.hpp>
+#include <catsim/msg/wire.hpp>
 
 #include <cstring>
 #include <vector>

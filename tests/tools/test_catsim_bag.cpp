@@ -1,7 +1,7 @@
 // Bags through real clients: recorded by catsim, read by Debian's python3-rosbag
 // (and the other way round); killed writers; damaged files.
 #include "../support/process.hpp"
-#include "bag.hpp"
+#include <catsim/bag/bag.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -267,7 +267,7 @@ TEST_CASE("bag::Reader survives random damage (bounded fuzz)", "[tools][bag][fuz
       uint64_t n = 0;
       r.forEach([&](const catsim::bag::Message&) { ++n; });
       ++opened;
-    } catch (const catsim::bag::BagError&) {
+    } catch (const catsim::Error&) {
       ++refused;
     }
   }

@@ -1,12 +1,10 @@
 // catsim-bag: ROS 1 bags from catsim (or rosbag): info, export, reindex, record, play.
-#include "bag.hpp"
-#include "bus/bus.hpp"
-#include "bus/graph.hpp"
-#include "config/error.hpp"
-#include "config/yaml_doc.hpp"
-
-#include <catsim/msg/codec.hpp>
+#include <catsim/bag/bag.hpp>
+#include <catsim/bag/recorder.hpp>
+#include <catsim/client/client.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
+#include <catsim/strings.hpp>
 
 #include <unistd.h>
 
@@ -48,7 +46,7 @@ void onSignal(int) {
 [[noreturn]] void fail(const std::string& msg, int code = 1) {
   std::fflush(stdout);
   std::fprintf(stderr, "catsim-bag: %s\n", msg.c_str());
-  core::exitAttached(code);
+  client::exit(code);
 }
 
 std::string secs(int64_t ns) {
@@ -189,13 +187,6 @@ std::string csvName(const std::string& topic) {
   return s + ".csv";
 }
 
-std::string csvCell(const std::string& v) {
-  if (v.find_first_of(",\"\n") == std::string::npos) return v;
-  std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 int cmdExport(const std::string& path, const std::string& dir, const std::vector<std::string>& topics) {
   bag::Reader r(path);
   std::map<std::string, const msg::TypeInfo*> types;
@@ -266,111 +257,84 @@ int cmdReindex(const std::string& in, std::string out) {
   return 0;
 }
 
-std::unique_ptr<core::Bus> attach(const char* what) {
+std::unique_ptr<client::Session> attach(const char* what) {
   try {
-    return core::Bus::attach(std::string("catsim_bag_") + what + "_" + std::to_string(::getpid()));
-  } catch (const core::UserError& e) {
+    return std::make_unique<client::Session>(std::string("catsim_bag_") + what);
+  } catch (const Error& e) {
     fail(e.what());
   }
 }
 
 int cmdRecord(const std::vector<std::string>& topics, bool all, const std::string& out, bag::Compression comp) {
   if (!all && topics.empty()) fail("record: name topics, or -a for all", 2);
-  auto bus = attach("record");
-  bag::WriterOptions wo;
-  wo.compression = comp;
-  bag::Writer w(out, wo);
-  struct Rec {
-    std::unique_ptr<core::Bus::Sub> sub;
-    const msg::TypeInfo* type;
-    uint32_t conn;
-    bool connected;
+  auto selection = bag::TopicSelection::of(all ? std::vector<std::string>{} : topics);
+  auto session = attach("record");
+  bag::RecorderOptions ro;
+  ro.file = out;
+  ro.writer.compression = comp;
+  ro.callerid = "/catsim_bag_record";
+  bag::Recorder rec(ro);
+  struct Source {
+    client::Subscriber sub;
+    size_t topic;
   };
-  std::map<std::string, Rec> subs;
+  std::map<std::string, Source> subs;
   auto discover = [&] {
-    for (auto& [name, row] : core::listTopics(*bus, std::chrono::milliseconds(300))) {
-      if (subs.count(name) || name == "/catsim/graph") continue;
-      if (!all && std::find(topics.begin(), topics.end(), name) == topics.end()) continue;
+    for (auto& [name, row] : session->topics(std::chrono::milliseconds(300))) {
+      if (subs.count(name) || !selection.wants(name)) continue;
       const msg::TypeInfo* t = msg::findType(row.type);
       if (!t) continue;
-      subs[name] = Rec{bus->subscribe(name, t->name, 256, 0), t, 0, false};
+      subs.emplace(name, Source{session->subscribe(name, *t), rec.topic(name, *t)});
     }
   };
   discover();
   auto next_discovery = Clock::now() + std::chrono::seconds(1);
-  std::string wire;
-  uint64_t n = 0;
   while (!g_stop) {
     bool any = false;
-    for (auto& [name, r] : subs) {
-      const void* p;
-      core::ChunkMeta meta;
-      while (r.sub->take(&p, &meta)) {
+    int64_t latest = 0;
+    for (auto& [name, s] : subs)
+      while (auto m = s.sub.take()) {
         any = true;
-        if (msg::validateLayout(*r.type, p, meta.used)) {
-          if (!r.connected) {
-            r.conn = w.addConnection(name, r.type->name, r.type->md5, r.type->definition, "/catsim_bag_record");
-            r.connected = true;
-          }
-          wire.clear();
-          msg::serialize(*r.type, p, wire);
-          w.write(r.conn, meta.sim_time_ns >= 0 ? meta.sim_time_ns : 0, wire.data(), wire.size());
-          ++n;
-        }
-        r.sub->release(p);
+        int64_t t = m.info().hasSimTime() ? m.info().sim_time_ns : 0;
+        latest = std::max(latest, t);
+        rec.add(s.topic, t, m.data());
       }
-    }
+    rec.flush(latest);
     if (Clock::now() > next_discovery) {
       next_discovery = Clock::now() + std::chrono::seconds(1);
-      if (!core::brokerRunning()) break;
+      if (!session->hostRunning()) break;
       discover();
     }
     if (!any) std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
-  w.close();
-  std::fprintf(stderr, "catsim-bag: %s: %" PRIu64 " messages\n", out.c_str(), n);
-  core::exitAttached(0);
+  rec.close();
+  std::fprintf(stderr, "catsim-bag: %s: %" PRIu64 " messages\n", out.c_str(), rec.messages());
+  client::exit(0);
 }
 
 int cmdPlay(const std::string& path, double rate, const std::vector<std::string>& topics) {
-  bag::Reader r(path);
-  std::map<uint32_t, const msg::TypeInfo*> types;
-  for (auto& c : r.info().connections) {
-    const msg::TypeInfo* t = msg::findType(c.type);
-    if (!t) fail(path + ": topic " + c.topic + " has type " + c.type + ", which catsim cannot decode");
-    types[c.id] = t;
-  }
-  auto bus = attach("play");
-  std::map<std::string, std::unique_ptr<core::Bus::Pub>> pubs;
-  for (auto& c : r.info().connections) {
-    if (!topics.empty() && std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
-    if (!pubs.count(c.topic)) pubs[c.topic] = bus->advertise(c.topic, c.type, 1);
-  }
+  bag::Player player(path, bag::TopicSelection::of(topics));
+  auto session = attach("play");
+  std::vector<client::Publisher> pubs;
+  for (auto& t : player.topics()) pubs.push_back(session->advertise(t.name, *t.type));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let subscribers connect
   auto t0 = Clock::now();
-  int64_t bag0 = r.info().start_ns;
+  const int64_t bag0 = player.peek() ? player.peek()->time_ns : 0;
   uint64_t n = 0;
-  std::vector<uint64_t> buf;
-  r.forEach(
-      [&](const bag::Message& m) {
-        if (g_stop) return;
-        auto wait = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(m.time_ns - bag0) / rate));
-        std::this_thread::sleep_until(t0 + wait);
-        const msg::TypeInfo* t = types.at(m.conn->id);
-        std::string err;
-        auto need = msg::decodedSize(*t, m.data.data(), m.data.size(), &err);
-        if (!need) fail(path + ": a " + t->name + " message on " + m.conn->topic + " is malformed: " + err);
-        auto& pub = pubs.at(m.conn->topic);
-        void* p = pub->loan(static_cast<uint32_t>(*need), err);
-        if (!p) fail(m.conn->topic + ": " + err);
-        msg::deserialize(*t, m.data.data(), m.data.size(), p, *need, &err);
-        pub->publish(p, static_cast<uint32_t>(*need), -1);
-        ++n;
-      },
-      topics);
+  while (const auto* it = player.peek()) {
+    if (g_stop) break;
+    auto wait = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(it->time_ns - bag0) / rate));
+    std::this_thread::sleep_until(t0 + wait);
+    auto& pub = pubs[it->topic];
+    void* p = pub.loan(it->size);
+    player.decode(*it, p);
+    pub.publish(p, it->size);
+    player.pop();
+    ++n;
+  }
   std::fprintf(stderr, "catsim-bag: played %" PRIu64 " messages from %s\n", n, path.c_str());
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  std::exit(0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the last messages be taken
+  client::exit(0);
 }
 
 }  // namespace
@@ -410,7 +374,7 @@ int main(int argc, char** argv) {
       else if (a == "--lz4")
         comp = bag::Compression::kLz4;
       else if (a == "--rate" || a == "-r") {
-        auto r = core::parseDouble(value());
+        auto r = parseDouble(value());
         if (!r || !(*r > 0)) fail("--rate needs a positive factor", 2);
         rate = *r;
       } else if (a.size() > 1 && a[0] == '-')
@@ -439,10 +403,6 @@ int main(int argc, char** argv) {
       return cmdPlay(pos[0], rate, std::vector<std::string>(pos.begin() + 1, pos.end()));
     }
     fail("unknown command '" + cmd + "' (info, export, reindex, record, play)", 2);
-  } catch (const bag::BagError& e) {
-    fail(e.what());
-  } catch (const core::UserError& e) {
-    fail(e.what());
   } catch (const std::exception& e) {
     fail(e.what());
   }

@@ -1,10 +1,11 @@
 // catsim-plot: time series from a bag, e.g.
 //   catsim-plot run.bag /leader/vel:linear.x /ego/vel:linear.x /ego/lead_dist:data -o run.png
-#include "bag.hpp"
-#include "bus/bus.hpp"
-#include "bus/graph.hpp"
-#include "config/error.hpp"
-#include "plot.hpp"
+#include <catsim/bag/bag.hpp>
+#include <catsim/client/client.hpp>
+#include <catsim/msg/text.hpp>
+#include <catsim/msg/types.hpp>
+#include <catsim/plot/plot.hpp>
+#include <catsim/strings.hpp>
 
 #include <unistd.h>
 
@@ -12,9 +13,6 @@
 #include <chrono>
 #include <csignal>
 #include <thread>
-
-#include <catsim/msg/codec.hpp>
-#include <catsim/msg/types.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -34,7 +32,7 @@ const char* kUsage =
 
 [[noreturn]] void fail(const std::string& m, int code = 1) {
   std::fprintf(stderr, "catsim-plot: %s\n", m.c_str());
-  core::exitAttached(code);
+  client::exit(code);
 }
 
 std::atomic<bool> g_stop{false};
@@ -42,27 +40,17 @@ void onSignal(int) {
   g_stop = true;
 }
 
-/// value of `field` in a decoded message, or false when the type has no such field
-bool fieldValue(const msg::TypeInfo& t, const void* m, const std::string& field, double& out) {
-  for (auto& [name, v] : msg::flatten(t, m))
-    if (name == field) {
-      out = v == "True" ? 1 : v == "False" ? 0 : std::strtod(v.c_str(), nullptr);
-      return true;
-    }
-  return false;
-}
-
 /// collects the series from a running host for `seconds` of wall time (or until it stops)
 int live(double seconds, const std::vector<std::string>& specs, const plot::Options& opt, const std::string& out) {
-  std::unique_ptr<core::Bus> bus;
+  std::unique_ptr<client::Session> session;
   try {
-    bus = core::Bus::attach("catsim_plot_" + std::to_string(::getpid()));
-  } catch (const core::UserError& e) {
+    session = std::make_unique<client::Session>("catsim_plot");
+  } catch (const Error& e) {
     fail(e.what());
   }
-  auto rows = core::listTopics(*bus);
+  auto rows = session->topics();
   struct Src {
-    std::unique_ptr<core::Bus::Sub> sub;
+    client::Subscriber sub;
     const msg::TypeInfo* type;
   };
   std::map<std::string, Src> subs;
@@ -74,7 +62,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     if (it == rows.end()) fail("no topic " + tf.first + " on the running host (catsim-topic list shows them)");
     const msg::TypeInfo* t = msg::findType(it->second.type);
     if (!t) fail(tf.first + " carries " + it->second.type + ", which catsim cannot decode");
-    if (!subs.count(tf.first)) subs[tf.first] = Src{bus->subscribe(tf.first, t->name, 256, 0), t};
+    if (!subs.count(tf.first)) subs.emplace(tf.first, Src{session->subscribe(tf.first, *t), t});
     std::string unit = plot::unitOf(t->name, tf.first, tf.second);
     series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
     parsed.push_back(tf);
@@ -85,25 +73,20 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
   while (!g_stop && std::chrono::steady_clock::now() < end) {
     bool any = false;
     for (auto& [topic, src] : subs) {
-      const void* p;
-      core::ChunkMeta meta;
-      while (src.sub->take(&p, &meta)) {
+      while (auto m = src.sub.take()) {
         any = true;
-        if (msg::validateLayout(*src.type, p, meta.used))
-          for (size_t k = 0; k < parsed.size(); ++k) {
-            if (parsed[k].first != topic) continue;
-            double y;
-            if (!fieldValue(*src.type, p, parsed[k].second, y))
-              fail(specs[k] + ": " + src.type->name + " has no field '" + parsed[k].second + "'");
-            series[k].t.push_back(static_cast<double>(meta.sim_time_ns) * 1e-9);
-            series[k].y.push_back(y);
-          }
-        src.sub->release(p);
+        for (size_t k = 0; k < parsed.size(); ++k) {
+          if (parsed[k].first != topic) continue;
+          auto y = msg::numericField(*src.type, m.data(), parsed[k].second);
+          if (!y) fail(specs[k] + ": " + src.type->name + " has no field '" + parsed[k].second + "'");
+          series[k].t.push_back(m.info().simTime());
+          series[k].y.push_back(*y);
+        }
       }
     }
     if (std::chrono::steady_clock::now() - check > std::chrono::milliseconds(500)) {
       check = std::chrono::steady_clock::now();
-      if (!core::brokerRunning()) break;  // the host ended: draw what came
+      if (!session->hostRunning()) break;  // the host ended: draw what came
     }
     if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -113,7 +96,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     fail(e.what());
   }
   std::printf("%s\n", out.c_str());
-  core::exitAttached(0);
+  client::exit(0);
 }
 }  // namespace
 
@@ -177,24 +160,21 @@ int main(int argc, char** argv) {
       topics.push_back(topic);
     }
     std::vector<uint64_t> buf;
-    std::map<std::string, bool> field_seen;
     r.forEach(
         [&](const bag::Message& m) {
           const msg::TypeInfo* t = msg::findType(m.conn->type);
-          auto cols = msg::flatten(*t, bag::decode(*t, m, buf, bagfile));
+          const void* data = bag::decode(*t, m, buf, bagfile);
           for (size_t k = 0; k < parsed.size(); ++k) {
             if (parsed[k].first != m.conn->topic) continue;
-            for (auto& [name, v] : cols)
-              if (name == parsed[k].second) {
-                double y = v == "True" ? 1 : v == "False" ? 0 : std::strtod(v.c_str(), nullptr);
-                series[k].t.push_back(static_cast<double>(m.time_ns) * 1e-9);
-                series[k].y.push_back(y);
-                field_seen[specs[k]] = true;
-              }
-            if (!field_seen[specs[k]] && series[k].t.empty()) {
-              std::string known;
-              for (size_t c = 0; c < cols.size() && c < 12; ++c) known += (c ? ", " : "") + cols[c].first;
-              fail(specs[k] + ": " + m.conn->type + " has no field '" + parsed[k].second + "' (fields: " + known + ")");
+            if (auto y = msg::numericField(*t, data, parsed[k].second)) {
+              series[k].t.push_back(static_cast<double>(m.time_ns) * 1e-9);
+              series[k].y.push_back(*y);
+            } else if (series[k].t.empty()) {
+              std::vector<std::string> known;
+              for (auto& [name, v] : msg::flatten(*t, data))
+                if (known.size() < 12) known.push_back(name);
+              fail(specs[k] + ": " + m.conn->type + " has no field '" + parsed[k].second + "' (fields: " + join(known) +
+                   ")");
             }
           }
         },

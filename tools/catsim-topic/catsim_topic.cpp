@@ -1,11 +1,8 @@
 // catsim-topic: look at and talk to a running host's channels (rostopic for catsim).
-#include "bus/bus.hpp"
-#include "bus/graph.hpp"
-#include "config/msg_yaml.hpp"
-#include "config/yaml_doc.hpp"
-
-#include <catsim/msg/codec.hpp>
+#include <catsim/client/client.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
+#include <catsim/strings.hpp>
 
 #include <unistd.h>
 
@@ -23,7 +20,7 @@
 #include <vector>
 
 using namespace catsim;
-using namespace catsim::core;
+using client::Topic;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -47,7 +44,7 @@ void onSignal(int) {
 }
 
 [[noreturn]] void finish(int code) {
-  exitAttached(code);
+  client::exit(code);
 }
 
 [[noreturn]] void die(const std::string& msg, int code = 1) {
@@ -60,30 +57,30 @@ class Session {
  public:
   Session() {
     try {
-      bus_ = Bus::attach("catsim_topic_" + std::to_string(::getpid()));
-    } catch (const UserError& e) {
+      session_ = std::make_unique<client::Session>("catsim_topic");
+    } catch (const Error& e) {
       die(e.what());
     }
     last_check_ = Clock::now();
   }
-  // the bus lives until the process ends (see finish())
-  ~Session() { (void)bus_.release(); }
+  // the session lives until the process ends (see finish())
+  ~Session() { (void)session_.release(); }
 
-  Bus& bus() { return *bus_; }
+  client::Session& client() { return *session_; }
 
   /// exits when the host went away (checked at most twice a second)
   void checkHost() {
     auto now = Clock::now();
     if (now - last_check_ < std::chrono::milliseconds(500)) return;
     last_check_ = now;
-    if (!brokerRunning()) die("the host has stopped", 0);
+    if (!session_->hostRunning()) die("the host has stopped", 0);
   }
 
   /// topics from the host's graph plus everything offered on the broker
-  std::map<std::string, TopicRow> topics() { return listTopics(*bus_); }
+  std::map<std::string, Topic> topics() { return session_->topics(); }
 
   /// the type of a topic, waiting for it to appear (Ctrl-C to give up)
-  TopicRow waitForTopic(const std::string& topic) {
+  Topic waitForTopic(const std::string& topic) {
     bool said = false;
     for (;;) {
       auto rows = topics();
@@ -99,20 +96,18 @@ class Session {
   }
 
  private:
-  std::unique_ptr<Bus> bus_;
+  std::unique_ptr<client::Session> session_;
   Clock::time_point last_check_;
 };
 
-const msg::TypeInfo& typeOf(const TopicRow& r) {
+const msg::TypeInfo& typeOf(const Topic& r) {
   const msg::TypeInfo* t = msg::findType(r.type);
   if (!t) die(r.name + " carries type '" + r.type + "', which this catsim-topic does not know");
   return *t;
 }
 
 std::string joinNames(const std::vector<std::string>& v) {
-  std::string s;
-  for (auto& x : v) s += (s.empty() ? "" : ", ") + x;
-  return s.empty() ? "-" : s;
+  return join(v, ", ", "-");
 }
 
 int cmdList(Session& s) {
@@ -126,7 +121,7 @@ int cmdList(Session& s) {
               "SUBSCRIBERS");
   for (auto& [n, r] : rows)
     std::printf("%-*s  %-*s  %s  |  %s\n", static_cast<int>(w), n.c_str(), static_cast<int>(tw), r.type.c_str(),
-                joinNames(r.pubs).c_str(), joinNames(r.subs).c_str());
+                joinNames(r.publishers).c_str(), joinNames(r.subscribers).c_str());
   return 0;
 }
 
@@ -134,50 +129,48 @@ int cmdInfo(Session& s, const std::string& topic) {
   auto rows = s.topics();
   auto it = rows.find(topic);
   if (it == rows.end()) die("no topic " + topic + " (catsim-topic list shows them)");
-  const TopicRow& r = it->second;
+  const Topic& r = it->second;
   const msg::TypeInfo& t = typeOf(r);
   std::printf("topic:       %s\ntype:        %s\nmd5:         %s\n", r.name.c_str(), t.name, t.md5);
   if (r.max_size) std::printf("max size:    %u bytes\n", r.max_size);
-  std::printf("publishers:  %s\nsubscribers: %s\n\ndefinition:\n%s\n", joinNames(r.pubs).c_str(),
-              joinNames(r.subs).c_str(), t.definition);
+  std::printf("publishers:  %s\nsubscribers: %s\n\ndefinition:\n%s\n", joinNames(r.publishers).c_str(),
+              joinNames(r.subscribers).c_str(), t.definition);
   return 0;
 }
 
 int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
-  TopicRow r = s.waitForTopic(topic);
+  Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  auto sub = s.bus().subscribe(topic, t.name, 256, 0);
+  auto sub = s.client().subscribe(topic, t);
   long seen = 0;
+  uint64_t malformed = 0;
   bool header = false;
   while (!g_stop && (count < 0 || seen < count)) {
-    const void* p = nullptr;
-    ChunkMeta meta;
-    if (!sub->take(&p, &meta)) {
+    auto m = sub.take();
+    if (sub.malformed() != malformed) {
+      malformed = sub.malformed();
+      std::fprintf(stderr, "catsim-topic: skipped a malformed %s message on %s\n", t.name, topic.c_str());
+    }
+    if (!m) {
       s.checkHost();
       std::this_thread::sleep_for(std::chrono::microseconds(500));
       continue;
     }
-    if (!msg::validateLayout(t, p, meta.used)) {
-      std::fprintf(stderr, "catsim-topic: skipped a malformed %s message on %s\n", t.name, topic.c_str());
-    } else if (csv) {
-      auto cols = msg::flatten(t, p);
+    if (csv) {
+      auto cols = msg::flatten(t, m.data());
       if (!header) {
         std::string h = "Time";
-        for (auto& [k, v] : cols) h += "," + k;
+        for (auto& [k, v] : cols) h += "," + csvCell(k);
         std::printf("%s\n", h.c_str());
         header = true;
       }
-      std::string line = msg::formatDouble(meta.sim_time_ns * 1e-9);
-      for (auto& [k, v] : cols) {
-        bool quote = v.find_first_of(",\"\n") != std::string::npos;
-        line += "," + (quote ? "\"" + v + "\"" : v);
-      }
+      std::string line = msg::formatDouble(m.info().simTime());
+      for (auto& [k, v] : cols) line += "," + csvCell(v);
       std::printf("%s\n", line.c_str());
     } else {
-      std::printf("%s\n---\n", msg::toYaml(t, p).c_str());
+      std::printf("%s\n---\n", msg::toYaml(t, m.data()).c_str());
     }
     std::fflush(stdout);
-    sub->release(p);
     ++seen;
   }
   std::fflush(stdout);
@@ -185,20 +178,17 @@ int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
 }
 
 int cmdHz(Session& s, const std::string& topic, size_t window, long reports) {
-  TopicRow r = s.waitForTopic(topic);
+  Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  auto sub = s.bus().subscribe(topic, t.name, 256, 0);
+  auto sub = s.client().subscribe(topic, t);
   std::deque<std::pair<int64_t, double>> stamps;  // sim ns, wall s
   auto t0 = Clock::now();
   auto next = t0 + std::chrono::seconds(1);
   long printed = 0;
   while (!g_stop && (reports < 0 || printed < reports)) {
-    const void* p = nullptr;
-    ChunkMeta meta;
-    while (sub->take(&p, &meta)) {
-      stamps.emplace_back(meta.sim_time_ns, std::chrono::duration<double>(Clock::now() - t0).count());
+    while (auto m = sub.take()) {
+      stamps.emplace_back(m.info().sim_time_ns, std::chrono::duration<double>(Clock::now() - t0).count());
       if (stamps.size() > window) stamps.pop_front();
-      sub->release(p);
     }
     if (Clock::now() >= next) {
       next += std::chrono::seconds(1);
@@ -233,8 +223,8 @@ int cmdPub(Session& s, const std::string& topic, const std::string& type, const 
   size_t size = 0;
   std::vector<uint64_t> body;
   try {
-    body = messageFromYaml(*t, loadYamlText(yaml, "message"), &size);
-  } catch (const UserError& e) {
+    body = client::messageFromYaml(*t, yaml, &size);
+  } catch (const Error& e) {
     die(e.what(), 2);
   }
   auto rows = s.topics();
@@ -245,25 +235,28 @@ int cmdPub(Session& s, const std::string& topic, const std::string& type, const 
               std::to_string(it->second.max_size),
           2);
   }
-  std::unique_ptr<Bus::Pub> pub;
+  client::Publisher pub;
   try {
-    pub = s.bus().advertise(topic, type, 1);
-  } catch (const UserError& e) {
+    pub = s.client().advertise(topic, *t);
+  } catch (const Error& e) {
     die(e.what(), 2);
   }
   // wait (up to 3 s) for a subscriber, so a one-shot message is not lost
   auto deadline = Clock::now() + std::chrono::seconds(3);
-  while (!pub->hasSubscribers() && Clock::now() < deadline && !g_stop) {
+  while (!pub.hasSubscribers() && Clock::now() < deadline && !g_stop) {
     s.checkHost();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   auto send = [&] {
-    std::string err;
-    void* p = pub->loan(static_cast<uint32_t>(size), err);
-    if (!p) die(topic + ": " + err);
+    void* p = nullptr;
+    try {
+      p = pub.loan(size);
+    } catch (const Error& e) {
+      die(e.what());
+    }
     std::memcpy(p, body.data(), size);
     // arrays are self-relative: the copy is valid where it lands
-    pub->publish(p, static_cast<uint32_t>(size), -1);
+    pub.publish(p, size);
   };
   long sent = 0;
   if (!rate) {

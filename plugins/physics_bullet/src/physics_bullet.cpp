@@ -2,6 +2,10 @@
 // scenario vehicle from its cmd_vel, publishing what the CAT Vehicle did.
 #include "sim.hpp"
 
+#include <catsim/msg/gazebo_msgs.hpp>
+#include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/nav_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 
 #include <dlfcn.h>
@@ -30,7 +34,7 @@ std::string findWorld(const std::string& world) {
   }
   Dl_info info{};
   if (::dladdr(reinterpret_cast<void*>(&findWorld), &info) && info.dli_fname)  // lib/catsim/plugins/physics_bullet/
-    dirs.push_back(fs::path(info.dli_fname).parent_path() / "../../../../share/catsim/data/worlds");
+    dirs.push_back(fs::path(info.dli_fname).parent_path() / CATSIM_WORLDS_FROM_PLUGIN);
   dirs.emplace_back(fs::path(CATSIM_SOURCE_DATA_DIR) / "worlds");
   std::string searched;
   for (auto& d : dirs) {
@@ -142,7 +146,7 @@ class PhysicsBullet {
         if (auto m = v.cmd.takeLatest()) {
           v.speed = m->linear.x;
           v.steer = m->angular.z;
-          v.last_cmd_ns = m.info().sim_time_ns >= 0 ? m.info().sim_time_ns : now;
+          v.last_cmd_ns = m.info().hasSimTime() ? m.info().sim_time_ns : now;
         }
         // a stale command brakes the car to a stop (the CAT Vehicle kept its last wheel speed)
         if (timeout_ns_ > 0 && v.last_cmd_ns >= 0 && now - v.last_cmd_ns > timeout_ns_) v.speed = 0;
@@ -160,6 +164,8 @@ class PhysicsBullet {
         v.collisions.publish(std::move(l));
       }
     }
+    for (auto& v : vehicles_)
+      if (v.topics) extendPath(v, now);
     for (auto& v : vehicles_) {
       if (!v.topics || now < v.due) continue;
       while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
@@ -194,8 +200,12 @@ class PhysicsBullet {
     msg::geometry_msgs::Wrench w;
     w.torque.z = s.steer;
     v.steering.publish(w);
+  }
 
-    // the path: a pose whenever the car has moved a metre
+  // the path: a pose whenever the car has moved a metre (checked every tick, so at any
+  // speed the poses lie a metre apart), published at once
+  void extendPath(Vehicle& v, int64_t now) {
+    auto s = sim_->state(v.car);
     bool moved = v.trail.empty();
     if (!moved) {
       auto& last = v.trail.back().pose.position;

@@ -1,10 +1,9 @@
 // plotter: collects the requested fields during a run and draws them at its end.
-#include "plot.hpp"
-
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/text.hpp>
+#include <catsim/msg/types.hpp>
+#include <catsim/plot/plot.hpp>
 #include <catsim/plugin.hpp>
 
-#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -26,35 +25,34 @@ class Plotter {
       try {
         tf = catsim::plot::parseSpec(spec);
       } catch (const std::exception& e) {
-        throw catsim::sdk::Error(std::string("series: ") + e.what());
+        throw catsim::Error(std::string("series: ") + e.what());
       }
       auto it = types.find(tf.first);
-      if (it == types.end()) throw catsim::sdk::Error("series: " + tf.first + " is not a channel of this scenario");
-      if (!subs_.count(tf.first)) subs_.emplace(tf.first, ctx.subscribeRaw(tf.first));
+      if (it == types.end()) throw catsim::Error("series: " + tf.first + " is not a channel of this scenario");
+      const catsim::msg::TypeInfo* type = catsim::msg::findType(it->second);
+      if (!type) throw catsim::Error("series: " + tf.first + " has type " + it->second + ", unknown to this plugin");
+      if (!subs_.count(tf.first)) subs_.emplace(tf.first, ctx.subscribeRaw(tf.first, *type));
       std::string unit = catsim::plot::unitOf(it->second, tf.first, tf.second);
       series_.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
       fields_.push_back(tf);
     }
-    if (series_.empty()) throw catsim::sdk::Error("series: name at least one /topic:field");
+    if (series_.empty()) throw catsim::Error("series: name at least one /topic:field");
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
     for (auto& [topic, sub] : subs_) {
       while (auto m = sub.take()) {
-        auto cols = catsim::msg::flatten(sub.type(), m.data());
-        double t = static_cast<double>(m.info().sim_time_ns >= 0 ? m.info().sim_time_ns : info.sim_time_ns) * 1e-9;
+        double t = m.info().hasSimTime() ? m.info().simTime() : info.simTime();
         for (size_t k = 0; k < fields_.size(); ++k) {
           if (fields_[k].first != topic) continue;
-          bool found = false;
-          for (auto& [name, v] : cols)
-            if (name == fields_[k].second) {
-              series_[k].t.push_back(t);
-              series_[k].y.push_back(v == "True" ? 1 : v == "False" ? 0 : std::strtod(v.c_str(), nullptr));
-              found = true;
-            }
-          if (!found && series_[k].t.empty())
-            throw catsim::sdk::Error("series: " + std::string(sub.type().name) + " on " + topic + " has no field '" +
+          auto y = catsim::msg::numericField(sub.type(), m.data(), fields_[k].second);
+          if (y) {
+            series_[k].t.push_back(t);
+            series_[k].y.push_back(*y);
+          } else if (series_[k].t.empty()) {
+            throw catsim::Error("series: " + std::string(sub.type().name) + " on " + topic + " has no field '" +
                                      fields_[k].second + "'");
+          }
         }
       }
     }

@@ -1,5 +1,6 @@
 // stepvel: a constant speed and steering command, so a car can be driven
 // before any controller exists.
+#include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/plugin.hpp>
 
 namespace {

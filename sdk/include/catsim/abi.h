@@ -22,6 +22,14 @@ extern "C" {
 #define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
 #define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
 
+/* the size of every `err` buffer either side passes: a one-line reason fits */
+#define CATSIM_ERROR_LENGTH 512
+
+/* non-zero when a table of type `type` at `ptr` is large enough to hold `field`
+ * (a table from an older peer ends before the fields appended after it) */
+#define CATSIM_ABI_HAS(ptr, type, field) \
+  ((ptr)->struct_size >= offsetof(type, field) + sizeof(((const type*)0)->field))
+
 /* what a hook receives each time it runs */
 typedef struct catsim_step_info_t {
   int64_t sim_time_ns; /* simulation time reached after this tick */

@@ -6,10 +6,13 @@
 //   pub.publish(std::move(m));      // no copy: subscribers read this chunk
 //
 //   auto sub = ctx.subscribe<msg::std_msgs::Float64>("~/lead_dist");
-//   while (auto r = sub.take()) use(r->data, r.info().sim_time_ns);  // r is falsy when empty
+//   while (auto r = sub.take()) use(r->data, r.info().simTime());  // r is falsy when empty
 //
 // Variable-length messages reserve room for their arrays at loan time and
 // allocate them from the loan: `auto s = pub.loan(n * sizeof(float)); s.alloc(s->ranges, n);`
+//
+// Channels of a type known only at run time (recorders, players, bridges) use
+// RawPublisher / RawSubscriber with a msg::TypeInfo.
 #pragma once
 
 #include <catsim/abi.h>
@@ -19,29 +22,117 @@
 #include <cstddef>
 #include <cstring>
 #include <new>
-#include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace catsim::sdk {
+
+/// What travels with every received message.
+struct MessageInfo {
+  int64_t sim_time_ns{0};  ///< sim time at which it was published; < 0 from a process that has no sim time
+  uint64_t seq{0};         ///< per-publisher sequence number, from 0
+  uint32_t size{0};        ///< bytes of its chunk in use
+
+  /// false for a message from another process that knows no sim time (a tool's pub)
+  [[nodiscard]] bool hasSimTime() const { return sim_time_ns >= 0; }
+  [[nodiscard]] double simTime() const { return static_cast<double>(sim_time_ns) * 1e-9; }
+  static MessageInfo from(const catsim_msg_info_t& c) { return {c.sim_time_ns, c.seq, c.size}; }
+};
+
+namespace detail {
+/// a chunk taken from a subscriber: given back to the channel when dropped
+class Taken {
+ public:
+  Taken() = default;
+  Taken(const catsim_host_api_t* h, void* s, const void* p, const catsim_msg_info_t& i)
+      : p_(p), host_(h), sub_(s), info_(MessageInfo::from(i)) {}
+  Taken(Taken&& o) noexcept : p_(std::exchange(o.p_, nullptr)), host_(o.host_), sub_(o.sub_), info_(o.info_) {}
+  Taken& operator=(Taken&& o) noexcept {
+    if (this != &o) {
+      reset();
+      host_ = o.host_;
+      sub_ = o.sub_;
+      p_ = std::exchange(o.p_, nullptr);
+      info_ = o.info_;
+    }
+    return *this;
+  }
+  Taken(const Taken&) = delete;
+  Taken& operator=(const Taken&) = delete;
+  ~Taken() { reset(); }
+  explicit operator bool() const { return p_ != nullptr; }
+  /// when it was published (sim time), its sequence number and size
+  [[nodiscard]] const MessageInfo& info() const { return info_; }
+  /// gives the chunk back now
+  void reset() {
+    if (p_) host_->release(sub_, std::exchange(p_, nullptr));
+  }
+
+ protected:
+  const void* p_{nullptr};
+
+ private:
+  const catsim_host_api_t* host_{nullptr};
+  void* sub_{nullptr};
+  MessageInfo info_{};
+};
+
+/// takes the oldest waiting chunk of a subscription (an empty Taken when none waits)
+inline Taken take(const catsim_host_api_t* host, void* sub) {
+  const void* p = nullptr;
+  catsim_msg_info_t info{};
+  if (!host || host->take(sub, &p, &info) != 1) return {};
+  return Taken(host, sub, p, info);
+}
+
+/// a loaned chunk: given back to the channel unless published
+class Loaned {
+ public:
+  Loaned(const catsim_host_api_t* h, void* pub, void* p, size_t cap) : host_(h), pub_(pub), p_(p), cap_(cap) {}
+  Loaned(Loaned&& o) noexcept
+      : host_(o.host_), pub_(o.pub_), p_(std::exchange(o.p_, nullptr)), cap_(o.cap_), used_(o.used_) {}
+  Loaned& operator=(Loaned&&) = delete;
+  Loaned(const Loaned&) = delete;
+  ~Loaned() {
+    if (p_) host_->discard(pub_, p_);
+  }
+  /// bytes the chunk holds
+  [[nodiscard]] size_t capacity() const { return cap_; }
+
+ protected:
+  void publishUsed(size_t used) { host_->publish(pub_, std::exchange(p_, nullptr), used); }
+  const catsim_host_api_t* host_;
+  void* pub_;
+  void* p_;
+  size_t cap_;
+  size_t used_{0};
+};
+
+/// a chunk of `size` bytes from a publisher; throws Error with the host's reason
+inline void* loanChunk(const catsim_host_api_t* host, void* pub, size_t size) {
+  char err[CATSIM_ERROR_LENGTH] = {0};
+  void* p = host->loan(pub, size, err, sizeof err);
+  if (!p) throw Error(err);
+  return p;
+}
+
+inline bool hasSubscribers(const catsim_host_api_t* host, void* pub) {
+  if (!CATSIM_ABI_HAS(host, catsim_host_api_t, has_subscribers)) return true;  // an old host: assume someone listens
+  return host->has_subscribers(pub) == 1;
+}
+}  // namespace detail
 
 template <msg::Message T>
 class Publisher;
 
 /// A chunk loaned from a publisher: write it, then publish it (or drop it to give it back).
 template <msg::Message T>
-class Loan {
+class Loan : public detail::Loaned {
  public:
-  Loan(Loan&& o) noexcept
-      : host_(o.host_), pub_(o.pub_), p_(std::exchange(o.p_, nullptr)), cap_(o.cap_), used_(o.used_) {}
-  Loan& operator=(Loan&&) = delete;
-  Loan(const Loan&) = delete;
-  ~Loan() {
-    if (p_) host_->discard(pub_, p_);
-  }
-  T* operator->() { return p_; }
-  T& operator*() { return *p_; }
-  T* get() { return p_; }
+  T* operator->() { return static_cast<T*>(p_); }
+  T& operator*() { return *static_cast<T*>(p_); }
+  T* get() { return static_cast<T*>(p_); }
 
   /// gives `arr` room for n elements from the loan's reserve; throws Error when it is too small
   template <class E>
@@ -60,21 +151,16 @@ class Loan {
 
  private:
   friend class Publisher<T>;
-  Loan(const catsim_host_api_t* h, void* pub, T* p, size_t cap)
-      : host_(h), pub_(pub), p_(p), cap_(cap), used_(sizeof(T)) {}
+  Loan(const catsim_host_api_t* h, void* pub, T* p, size_t cap) : Loaned(h, pub, p, cap) { used_ = sizeof(T); }
   void* reserve(size_t bytes, size_t align) {
     size_t start = (used_ + align - 1) / align * align;
     if (start + bytes > cap_)
       throw Error("message of type " + std::string(msg::Traits<T>::info().name) + " needs " +
                   std::to_string(start + bytes) + " bytes but its loan holds " + std::to_string(cap_));
     used_ = start + bytes;
-    return reinterpret_cast<char*>(p_) + start;
+    return static_cast<char*>(p_) + start;
   }
-  const catsim_host_api_t* host_;
-  void* pub_;
-  T* p_;
-  size_t cap_;
-  size_t used_;
+  void publish() { publishUsed(used_); }
 };
 
 /// Publishes messages of type T on one channel.
@@ -87,20 +173,15 @@ class Publisher {
 
   /// true when anything subscribes (another plugin, a tool, a recorder): a
   /// costly message nobody reads need not be built
-  [[nodiscard]] bool hasSubscribers() const {
-    if (host_->struct_size < offsetof(catsim_host_api_t, has_subscribers) + sizeof(host_->has_subscribers)) return true;
-    return host_->has_subscribers(h_) == 1;
-  }
+  [[nodiscard]] bool hasSubscribers() const { return detail::hasSubscribers(host_, h_); }
   /// a zero-initialised chunk with `extra` bytes of room for variable arrays
   Loan<T> loan(size_t extra = 0) {
-    char err[256] = {0};
-    void* p = host_->loan(h_, sizeof(T) + extra, err, sizeof err);
-    if (!p) throw Error(err);
+    void* p = detail::loanChunk(host_, h_, sizeof(T) + extra);
     std::memset(p, 0, sizeof(T) + extra);
     return Loan<T>(host_, h_, new (p) T{}, sizeof(T) + extra);
   }
   /// publishes a loan; its chunk now belongs to the subscribers
-  void publish(Loan<T>&& l) { host_->publish(h_, std::exchange(l.p_, nullptr), l.used_); }
+  void publish(Loan<T>&& l) { l.publish(); }
   /// copies a fixed-size message into a chunk and publishes it
   void publish(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
@@ -117,40 +198,12 @@ class Publisher {
 /// A received message: read-only, returned to the channel when dropped.
 /// An empty Received (nothing was waiting) converts to false.
 template <msg::Message T>
-class Received {
+class Received : public detail::Taken {
  public:
   Received() = default;
-  Received(Received&& o) noexcept : host_(o.host_), sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
-  Received(const Received&) = delete;
-  Received& operator=(Received&& o) noexcept {
-    if (this != &o) {
-      reset();
-      host_ = o.host_;
-      sub_ = o.sub_;
-      p_ = std::exchange(o.p_, nullptr);
-      info_ = o.info_;
-    }
-    return *this;
-  }
-  ~Received() { reset(); }
-  explicit operator bool() const { return p_ != nullptr; }
-  const T* operator->() const { return p_; }
-  const T& operator*() const { return *p_; }
-  /// when it was published (sim time), its sequence number and size
-  [[nodiscard]] const catsim_msg_info_t& info() const { return info_; }
-  /// gives the chunk back now
-  void reset() {
-    if (p_) host_->release(sub_, std::exchange(p_, nullptr));
-  }
-
- private:
-  template <msg::Message U>
-  friend class Subscriber;
-  Received(const catsim_host_api_t* h, void* s, const T* p, catsim_msg_info_t i) : host_(h), sub_(s), p_(p), info_(i) {}
-  const catsim_host_api_t* host_{nullptr};
-  void* sub_{nullptr};
-  const T* p_{nullptr};
-  catsim_msg_info_t info_{};
+  explicit Received(detail::Taken&& t) : Taken(std::move(t)) {}
+  const T* operator->() const { return static_cast<const T*>(p_); }
+  const T& operator*() const { return *static_cast<const T*>(p_); }
 };
 
 /// Receives messages of type T from one channel, oldest first.
@@ -162,12 +215,7 @@ class Subscriber {
   [[nodiscard]] bool valid() const { return h_ != nullptr; }
 
   /// the oldest waiting message; an empty Received when none is waiting
-  Received<T> take() {
-    const void* p = nullptr;
-    catsim_msg_info_t info{};
-    if (host_->take(h_, &p, &info) != 1) return {};
-    return Received<T>(host_, h_, static_cast<const T*>(p), info);
-  }
+  Received<T> take() { return Received<T>(detail::take(host_, h_)); }
   /// drains the queue and returns the newest message (empty when none waited)
   Received<T> takeLatest() {
     Received<T> last;
@@ -180,6 +228,17 @@ class Subscriber {
   void* h_{nullptr};
 };
 
+/// A chunk loaned from a RawPublisher: fill `size` bytes in chunk layout, then publish.
+class RawLoan : public detail::Loaned {
+ public:
+  using Loaned::Loaned;
+  [[nodiscard]] void* data() { return p_; }
+
+ private:
+  friend class RawPublisher;
+  void publish(size_t used) { publishUsed(used); }
+};
+
 /// Publishes messages of a type known only at run time (players, bridges).
 class RawPublisher {
  public:
@@ -187,15 +246,11 @@ class RawPublisher {
   RawPublisher(const catsim_host_api_t* host, void* handle, const msg::TypeInfo* type)
       : host_(host), h_(handle), type_(type) {}
   [[nodiscard]] const msg::TypeInfo& type() const { return *type_; }
+  [[nodiscard]] bool hasSubscribers() const { return detail::hasSubscribers(host_, h_); }
   /// `size` bytes of shared memory for one message in chunk layout; throws Error when refused
-  void* loan(size_t size) {
-    char err[256] = {0};
-    void* p = host_->loan(h_, size, err, sizeof err);
-    if (!p) throw Error(err);
-    return p;
-  }
-  void publish(void* payload, size_t used) { host_->publish(h_, payload, used); }
-  void discard(void* payload) { host_->discard(h_, payload); }
+  RawLoan loan(size_t size) { return RawLoan(host_, h_, detail::loanChunk(host_, h_, size), size); }
+  /// publishes the first `used` bytes of a loan
+  void publish(RawLoan&& l, size_t used) { l.publish(used); }
 
  private:
   const catsim_host_api_t* host_{nullptr};
@@ -204,28 +259,12 @@ class RawPublisher {
 };
 
 /// A received message of a type known only at run time (see RawSubscriber).
-class RawReceived {
+class RawReceived : public detail::Taken {
  public:
   RawReceived() = default;
-  RawReceived(const catsim_host_api_t* h, void* s, const void* p, catsim_msg_info_t i)
-      : host_(h), sub_(s), p_(p), info_(i) {}
-  RawReceived(RawReceived&& o) noexcept
-      : host_(o.host_), sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
-  RawReceived(const RawReceived&) = delete;
-  RawReceived& operator=(RawReceived&&) = delete;
-  ~RawReceived() {
-    if (p_) host_->release(sub_, p_);
-  }
-  explicit operator bool() const { return p_ != nullptr; }
-  /// the message in chunk layout (decode with msg::TypeInfo, see catsim/msg/codec.hpp)
+  explicit RawReceived(detail::Taken&& t) : Taken(std::move(t)) {}
+  /// the message in chunk layout (decode with its msg::TypeInfo, see catsim/msg/wire.hpp and text.hpp)
   [[nodiscard]] const void* data() const { return p_; }
-  [[nodiscard]] const catsim_msg_info_t& info() const { return info_; }
-
- private:
-  const catsim_host_api_t* host_{nullptr};
-  void* sub_{nullptr};
-  const void* p_{nullptr};
-  catsim_msg_info_t info_{};
 };
 
 /// Receives messages whose type is known only at run time (recorders, bridges).
@@ -237,12 +276,7 @@ class RawSubscriber {
   [[nodiscard]] const msg::TypeInfo& type() const { return *type_; }
   [[nodiscard]] const std::string& topic() const { return topic_; }
   /// the oldest waiting message; empty when none waits
-  RawReceived take() {
-    const void* p = nullptr;
-    catsim_msg_info_t info{};
-    if (host_->take(h_, &p, &info) != 1) return {};
-    return RawReceived(host_, h_, p, info);
-  }
+  RawReceived take() { return RawReceived(detail::take(host_, h_)); }
 
  private:
   const catsim_host_api_t* host_{nullptr};

@@ -1,6 +1,7 @@
-// The one header a plugin author includes.
+// The one header a plugin author includes (plus the message packages it uses).
 //
 //   #include <catsim/plugin.hpp>
+//   #include <catsim/msg/std_msgs.hpp>
 //   class Hello {
 //    public:
 //     void configure(catsim::sdk::Context& ctx) { pub_ = ctx.advertise<catsim::msg::std_msgs::Float64>("~/hello"); }
@@ -14,16 +15,17 @@
 //   configure(Context&), preStep(const StepInfo&), step(const StepInfo&),
 //   postStep(const StepInfo&), reset(), shutdown().
 // The manifest names the phase the instance runs in; the host refuses a
-// manifest whose phase the class does not implement.
+// manifest whose phase the class does not implement. Anything a hook throws
+// reaches the host as the one line the run stops with.
 #pragma once
 
 #include <catsim/abi.h>
 #include <catsim/channel.hpp>
 #include <catsim/error.hpp>
-#include <catsim/msg/types.hpp>
 #include <catsim/params.hpp>
 #include <catsim/register.hpp>
 #include <catsim/step_info.hpp>
+#include <catsim/vehicle.hpp>
 
 #include <cstddef>
 #include <string>
@@ -50,25 +52,26 @@ class Context {
   /// a publisher on a topic the manifest declares under `publishes`
   template <msg::Message T>
   Publisher<T> advertise(const std::string& topic) {
-    char err[512] = {0};
-    const auto& ti = msg::Traits<T>::info();
-    void* h = host_->advertise(ctx_, topic.c_str(), ti.name, ti.md5, err, sizeof err);
-    if (!h) throw Error(err);
-    return Publisher<T>(host_, h);
+    return Publisher<T>(host_, open(host_->advertise, topic, msg::Traits<T>::info()));
   }
   /// a subscriber on a topic the manifest declares under `subscribes`
   template <msg::Message T>
   Subscriber<T> subscribe(const std::string& topic) {
-    char err[512] = {0};
-    const auto& ti = msg::Traits<T>::info();
-    void* h = host_->subscribe(ctx_, topic.c_str(), ti.name, ti.md5, err, sizeof err);
-    if (!h) throw Error(err);
-    return Subscriber<T>(host_, h);
+    return Subscriber<T>(host_, open(host_->subscribe, topic, msg::Traits<T>::info()));
+  }
+  /// a publisher for a type known at run time (a declared topic, or any with publishes_any)
+  RawPublisher advertiseRaw(const std::string& topic, const msg::TypeInfo& type) {
+    return RawPublisher(host_, open(host_->advertise, topic, type), &type);
+  }
+  /// a subscriber for a declared subscription (or any channel with subscribes_all), typed at run
+  /// time: look the type up by the name subscriptions() gives with msg::findType (catsim/msg/types.hpp)
+  RawSubscriber subscribeRaw(const std::string& topic, const msg::TypeInfo& type) {
+    return RawSubscriber(host_, open(host_->subscribe, topic, type), &type, topic);
   }
 
   /// a topic this instance subscribes to (its manifest's, or every channel with subscribes_all)
   struct Subscription {
-    std::string topic, type;
+    std::string topic, type;  ///< resolved channel name, ROS type name
   };
   [[nodiscard]] std::vector<Subscription> subscriptions() const {
     std::vector<Subscription> out;
@@ -76,31 +79,10 @@ class Context {
     for (int i = 0; i < n; ++i) out.push_back({host_->subscription_topic(ctx_, i), host_->subscription_type(ctx_, i)});
     return out;
   }
-  /// a subscriber for any declared subscription, typed at run time
-  RawSubscriber subscribeRaw(const std::string& topic) {
-    for (auto& s : subscriptions())
-      if (s.topic == topic) {
-        const msg::TypeInfo* t = msg::findType(s.type);
-        if (!t) throw Error("subscribeRaw(" + topic + "): type " + s.type + " is unknown to this SDK");
-        char err[512] = {0};
-        void* h = host_->subscribe(ctx_, topic.c_str(), t->name, t->md5, err, sizeof err);
-        if (!h) throw Error(err);
-        return RawSubscriber(host_, h, t, topic);
-      }
-    throw Error("subscribeRaw(" + topic + "): not among this instance's subscriptions");
-  }
-
-  /// a publisher for a type known at run time (a declared topic, or any with publishes_any)
-  RawPublisher advertiseRaw(const std::string& topic, const msg::TypeInfo& type) {
-    char err[512] = {0};
-    void* h = host_->advertise(ctx_, topic.c_str(), type.name, type.md5, err, sizeof err);
-    if (!h) throw Error(err);
-    return RawPublisher(host_, h, &type);
-  }
 
   /// the scenario's vehicles (needs a host of plugin API 1.1 or later)
   [[nodiscard]] std::vector<Vehicle> vehicles() const {
-    if (host_->struct_size < offsetof(catsim_host_api_t, vehicle_param) + sizeof(host_->vehicle_param))
+    if (!CATSIM_ABI_HAS(host_, catsim_host_api_t, vehicle_param))
       throw Error("this host predates vehicles (plugin API 1.1)");
     std::vector<Vehicle> out;
     int n = host_->vehicle_count(ctx_);
@@ -115,6 +97,14 @@ class Context {
   void requestStop(const std::string& reason) const { host_->request_stop(ctx_, reason.c_str()); }
 
  private:
+  using OpenFn = void* (*)(void*, const char*, const char*, const char*, char*, size_t);
+  void* open(OpenFn fn, const std::string& topic, const msg::TypeInfo& type) {
+    char err[CATSIM_ERROR_LENGTH] = {0};
+    void* h = fn(ctx_, topic.c_str(), type.name, type.md5, err, sizeof err);
+    if (!h) throw Error(err);
+    return h;
+  }
+
   const catsim_host_api_t* host_;
   void* ctx_;
   Params params_;

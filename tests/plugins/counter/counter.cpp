@@ -1,4 +1,5 @@
 // counter: publishes an increasing number; throws on request (for the host's error path).
+#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 
 #include <stdexcept>

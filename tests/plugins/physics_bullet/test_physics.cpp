@@ -1,4 +1,5 @@
 // physics_bullet through the SDK fixture: the real plugin, real Bullet, real channels.
+#include <catsim/msg/types.hpp>
 #include <catsim/testing/plugin_fixture.hpp>
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,6 @@
 // probe: records what arrives, when, so tests can check lock-step delivery.
+#include <catsim/msg/rosgraph_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 
 #include <cstdio>

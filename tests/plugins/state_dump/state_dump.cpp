@@ -1,5 +1,6 @@
 // state_dump: the /world/state stream, byte for byte, for determinism tests.
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/gazebo_msgs.hpp>
+#include <catsim/msg/wire.hpp>
 #include <catsim/plugin.hpp>
 
 #include <cstdio>

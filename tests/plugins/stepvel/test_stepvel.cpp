@@ -1,4 +1,5 @@
 // stepvel through the SDK's test fixture (the real host, in-process).
+#include <catsim/msg/types.hpp>
 #include <catsim/testing/plugin_fixture.hpp>
 
 #include <catch2/catch.hpp>

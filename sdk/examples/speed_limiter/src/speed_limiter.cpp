@@ -1,4 +1,6 @@
 // speed_limiter: the SDK example. Reads a command, clamps its speed, passes it on.
+#include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 
 #include <algorithm>

@@ -28,14 +28,17 @@ struct FixtureOptions {
   std::map<std::string, std::string> remap;   ///< declared topic -> channel name
   double step = 0.001;                        ///< base tick, s
   uint64_t seed = 0;                          ///< the run's seed
-  std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot, defaults)
-  /// the scenario\'s vehicles: each a map of field to value ({"robot", "ego"}, {"X", "0"}, ...)
+  std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot, defaults),
+                                              ///< e.g. "physics_bullet" to drive real cars
+  /// the scenario's vehicles: each a map of field to value ({"robot", "ego"}, {"X", "0"}, ...)
   std::vector<std::map<std::string, std::string>> vehicles;
 };
 
-/// One plugin (plus optional companions) in a private host. Throws
-/// std::runtime_error with the host's one-line message when the plugin cannot
-/// be found, validated, loaded or configured.
+/// One plugin (plus optional companions) in a private host. Plugins are found
+/// as the installed catsim-host finds them ($CATSIM_PLUGIN_PATH, then next to
+/// libcatsim_core). Throws catsim::Error with the host's one-line message
+/// (naming PluginFixture("plugin") and the option at fault) when a plugin
+/// cannot be found, validated, loaded or configured.
 class PluginFixture {
  public:
   PluginFixture(const std::string& plugin, FixtureOptions options = {});
@@ -53,7 +56,7 @@ class PluginFixture {
   sdk::Subscriber<T> output(const std::string& topic) {
     return context().subscribe<T>(topic);
   }
-  /// runs `ticks` ticks; throws std::runtime_error when a hook fails
+  /// runs `ticks` ticks; throws catsim::Error when a hook fails
   void step(uint64_t ticks = 1);
   /// runs until sim time has advanced by `seconds`
   void run(double seconds);

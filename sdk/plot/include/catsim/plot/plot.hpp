@@ -1,4 +1,5 @@
 // Time-series figures with cairo: PNG, SVG or PDF by the file's extension.
+// catsim::plot, shared by catsim-plot and the plotter plugin; installed for third parties.
 #pragma once
 
 #include <string>
@@ -18,13 +19,13 @@ struct Options {
   std::string ylabel;  // "": the series' shared unit (or the one series' label)
 };
 
-/// draws the series against time into `path` (.png, .svg, .pdf); throws std::runtime_error
+/// draws the series against time into `path` (.png, .svg, .pdf); throws catsim::Error
 void draw(const std::vector<Series>& series, const Options& opt, const std::string& path);
 
 /// the unit of a field as CAT Vehicle users read it ("m/s" for /ego/vel:linear.x), or ""
 std::string unitOf(const std::string& type, const std::string& topic, const std::string& field);
 
-/// "topic:field" -> {topic, field}; throws std::runtime_error naming the spec
+/// "topic:field" -> {topic, field}; throws catsim::Error naming the spec
 std::pair<std::string, std::string> parseSpec(const std::string& spec);
 
 }  // namespace catsim::plot

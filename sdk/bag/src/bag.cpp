@@ -1,6 +1,6 @@
-#include "bag.hpp"
+#include <catsim/bag/bag.hpp>
 
-#include <catsim/msg/codec.hpp>
+#include <catsim/msg/wire.hpp>
 
 #include <bzlib.h>
 #include <lz4frame.h>
@@ -62,7 +62,7 @@ std::string compress(Compression c, const std::string& in) {
     std::string out(cap, '\0');
     int rc = BZ2_bzBuffToBuffCompress(out.data(), &cap, const_cast<char*>(in.data()),
                                       static_cast<unsigned int>(in.size()), 9, 0, 30);
-    if (rc != BZ_OK) throw BagError("bz2 compression failed (" + std::to_string(rc) + ")");
+    if (rc != BZ_OK) throw Error("bz2 compression failed (" + std::to_string(rc) + ")");
     out.resize(cap);
     return out;
   }
@@ -73,34 +73,34 @@ std::string compress(Compression c, const std::string& in) {
   prefs.frameInfo.contentChecksumFlag = LZ4F_contentChecksumEnabled;
   std::string out(LZ4F_compressFrameBound(in.size(), &prefs), '\0');
   size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
-  if (LZ4F_isError(n)) throw BagError(std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
+  if (LZ4F_isError(n)) throw Error(std::string("lz4 compression failed: ") + LZ4F_getErrorName(n));
   out.resize(n);
   return out;
 }
 
 std::string decompress(const std::string& kind, const char* p, size_t n, size_t size, const std::string& where) {
   if (kind == "none") {
-    if (n != size) throw BagError(where + ": chunk size " + std::to_string(size) + " != its data " + std::to_string(n));
+    if (n != size) throw Error(where + ": chunk size " + std::to_string(size) + " != its data " + std::to_string(n));
     return std::string(p, n);
   }
-  if (size > (size_t{1} << 31)) throw BagError(where + ": chunk claims " + std::to_string(size) + " bytes");
+  if (size > (size_t{1} << 31)) throw Error(where + ": chunk claims " + std::to_string(size) + " bytes");
   std::string out(size, '\0');
   if (kind == "bz2") {
     unsigned int cap = static_cast<unsigned int>(size);
     int rc = BZ2_bzBuffToBuffDecompress(out.data(), &cap, const_cast<char*>(p), static_cast<unsigned int>(n), 0, 0);
-    if (rc != BZ_OK || cap != size) throw BagError(where + ": corrupt bz2 chunk");
+    if (rc != BZ_OK || cap != size) throw Error(where + ": corrupt bz2 chunk");
     return out;
   }
   if (kind == "lz4") {
     LZ4F_dctx* d = nullptr;
-    if (LZ4F_isError(LZ4F_createDecompressionContext(&d, LZ4F_VERSION))) throw BagError("lz4: no context");
+    if (LZ4F_isError(LZ4F_createDecompressionContext(&d, LZ4F_VERSION))) throw Error("lz4: no context");
     size_t dst = size, src = n;
     size_t rc = LZ4F_decompress(d, out.data(), &dst, p, &src, nullptr);
     LZ4F_freeDecompressionContext(d);
-    if (LZ4F_isError(rc) || dst != size) throw BagError(where + ": corrupt lz4 chunk");
+    if (LZ4F_isError(rc) || dst != size) throw Error(where + ": corrupt lz4 chunk");
     return out;
   }
-  throw BagError(where + ": unknown compression '" + kind + "'");
+  throw Error(where + ": unknown compression '" + kind + "'");
 }
 
 /// bounds-checked parsing of records
@@ -109,7 +109,7 @@ struct Cursor {
   size_t n, pos;
   const std::string* where;
   [[noreturn]] void fail(const std::string& why) const {
-    throw BagError(*where + ": " + why + " at byte " + std::to_string(pos));
+    throw Error(*where + ": " + why + " at byte " + std::to_string(pos));
   }
   uint32_t u32at() {
     if (n - pos < 4) fail("truncated record");
@@ -132,15 +132,15 @@ Fields parseFields(const std::string& h, const std::string& where) {
   Fields f;
   size_t i = 0;
   while (i < h.size()) {
-    if (h.size() - i < 4) throw BagError(where + ": malformed header");
+    if (h.size() - i < 4) throw Error(where + ": malformed header");
     uint32_t len;
     std::memcpy(&len, h.data() + i, 4);
     i += 4;
-    if (len > h.size() - i) throw BagError(where + ": header field overruns its header");
+    if (len > h.size() - i) throw Error(where + ": header field overruns its header");
     std::string field = h.substr(i, len);
     i += len;
     auto eq = field.find('=');
-    if (eq == std::string::npos) throw BagError(where + ": header field without '='");
+    if (eq == std::string::npos) throw Error(where + ": header field without '='");
     f[field.substr(0, eq)] = field.substr(eq + 1);
   }
   return f;
@@ -163,26 +163,26 @@ Rec readRecord(Cursor& c) {
 
 uint8_t op(const Rec& r, const std::string& where) {
   auto it = r.fields.find("op");
-  if (it == r.fields.end() || it->second.size() != 1) throw BagError(where + ": record without op");
+  if (it == r.fields.end() || it->second.size() != 1) throw Error(where + ": record without op");
   return static_cast<uint8_t>(it->second[0]);
 }
 uint32_t fu32(const Fields& f, const char* k, const std::string& where) {
   auto it = f.find(k);
-  if (it == f.end() || it->second.size() != 4) throw BagError(where + ": missing or bad field '" + k + "'");
+  if (it == f.end() || it->second.size() != 4) throw Error(where + ": missing or bad field '" + k + "'");
   uint32_t v;
   std::memcpy(&v, it->second.data(), 4);
   return v;
 }
 uint64_t fu64(const Fields& f, const char* k, const std::string& where) {
   auto it = f.find(k);
-  if (it == f.end() || it->second.size() != 8) throw BagError(where + ": missing or bad field '" + k + "'");
+  if (it == f.end() || it->second.size() != 8) throw Error(where + ": missing or bad field '" + k + "'");
   uint64_t v;
   std::memcpy(&v, it->second.data(), 8);
   return v;
 }
 int64_t ftime(const Fields& f, const char* k, const std::string& where) {
   auto it = f.find(k);
-  if (it == f.end() || it->second.size() != 8) throw BagError(where + ": missing or bad time '" + k + "'");
+  if (it == f.end() || it->second.size() != 8) throw Error(where + ": missing or bad time '" + k + "'");
   uint32_t s, ns;
   std::memcpy(&s, it->second.data(), 4);
   std::memcpy(&ns, it->second.data() + 4, 4);
@@ -193,11 +193,11 @@ Connection parseConnection(const Rec& r, const std::string& where) {
   Connection c;
   c.id = fu32(r.fields, "conn", where);
   auto t = r.fields.find("topic");
-  if (t == r.fields.end()) throw BagError(where + ": connection without topic");
+  if (t == r.fields.end()) throw Error(where + ": connection without topic");
   c.topic = t->second;
   Fields inner = parseFields(r.data, where);
   for (const char* k : {"type", "md5sum", "message_definition"})
-    if (!inner.count(k)) throw BagError(where + ": connection " + c.topic + " lacks " + k);
+    if (!inner.count(k)) throw Error(where + ": connection " + c.topic + " lacks " + k);
   c.type = inner["type"];
   c.md5 = inner["md5sum"];
   c.definition = inner["message_definition"];
@@ -208,7 +208,7 @@ Connection parseConnection(const Rec& r, const std::string& where) {
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw BagError(path + ": cannot open (" + std::strerror(errno) + ")");
+  if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -220,19 +220,75 @@ Compression parseCompression(const std::string& s) {
   if (s == "none") return Compression::kNone;
   if (s == "bz2") return Compression::kBz2;
   if (s == "lz4") return Compression::kLz4;
-  throw BagError("unknown compression '" + s + "' (none, bz2, lz4)");
+  throw Error("unknown compression '" + s + "' (none, bz2, lz4)");
 }
 
 const char* compressionName(Compression c) {
   return c == Compression::kBz2 ? "bz2" : c == Compression::kLz4 ? "lz4" : "none";
 }
 
+// --- Sinks -------------------------------------------------------------------
+
+FileSink::FileSink(const std::string& path, bool sync) : path_(path), active_(path + ".active"), sync_(sync) {
+  f_ = std::fopen(active_.c_str(), "wb");
+  if (!f_) throw Error(active_ + ": cannot create (" + std::strerror(errno) + ")");
+}
+
+FileSink::~FileSink() {
+  if (f_) std::fclose(f_);  // not closed: the .active file stays for reindex
+}
+
+void FileSink::write(const void* p, size_t n) {
+  if (n >= 64 * 1024) {
+    // a chunk: straight to the kernel (stdio would split it around its small buffer)
+    if (std::fflush(f_) != 0) throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+    const char* c = static_cast<const char*>(p);
+    for (size_t done = 0; done < n;) {
+      ssize_t k = ::write(::fileno(f_), c + done, n - done);
+      if (k <= 0) {
+        if (k < 0 && errno == EINTR) continue;
+        throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+      }
+      done += static_cast<size_t>(k);
+    }
+  } else if (std::fwrite(p, 1, n, f_) != n) {
+    throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+  }
+}
+
+void FileSink::writeAt(uint64_t pos, const void* p, size_t n) {
+  if (std::fflush(f_) != 0 || ::pwrite(::fileno(f_), p, n, static_cast<off_t>(pos)) != static_cast<ssize_t>(n))
+    throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void FileSink::flush() {
+  if (std::fflush(f_) != 0) throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void FileSink::close() {
+  if (!f_) return;
+  bool ok = std::fflush(f_) == 0;
+  if (sync_) ok &= ::fsync(::fileno(f_)) == 0;
+  ok &= std::fclose(f_) == 0;
+  f_ = nullptr;
+  if (!ok) throw Error(active_ + ": could not be written completely (" + std::strerror(errno) + ")");
+  std::error_code ec;
+  std::filesystem::rename(active_, path_, ec);
+  if (ec) throw Error(path_ + ": cannot rename from " + active_ + ": " + ec.message());
+}
+
+void MemorySink::writeAt(uint64_t pos, const void* p, size_t n) {
+  if (pos + n > bytes_.size()) throw Error("memory: write past the end of the bag");
+  std::memcpy(bytes_.data() + pos, p, n);
+}
+
 // --- Writer ------------------------------------------------------------------
 
-Writer::Writer(const std::string& path, WriterOptions options) : path_(path), active_(path + ".active"), opt_(options) {
+Writer::Writer(const std::string& path, WriterOptions options)
+    : Writer(std::make_unique<FileSink>(path, options.sync), options) {}
+
+Writer::Writer(std::unique_ptr<Sink> sink, WriterOptions options) : sink_(std::move(sink)), opt_(options) {
   chunk_.reserve(opt_.chunk_threshold + 64 * 1024);
-  f_ = std::fopen(active_.c_str(), "wb");
-  if (!f_) throw BagError(active_ + ": cannot create (" + std::strerror(errno) + ")");
   put(kMagic, kMagicLen);
   // a header with index_pos 0 (unindexed) until close() rewrites it
   std::string h =
@@ -250,21 +306,7 @@ Writer::~Writer() {
 }
 
 void Writer::put(const void* p, size_t n) {
-  if (n >= 64 * 1024) {
-    // a chunk: straight to the kernel (stdio would split it around its small buffer)
-    if (std::fflush(f_) != 0) throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
-    const char* c = static_cast<const char*>(p);
-    for (size_t done = 0; done < n;) {
-      ssize_t k = ::write(::fileno(f_), c + done, n - done);
-      if (k <= 0) {
-        if (k < 0 && errno == EINTR) continue;
-        throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
-      }
-      done += static_cast<size_t>(k);
-    }
-  } else if (std::fwrite(p, 1, n, f_) != n) {
-    throw BagError(active_ + ": write failed (" + std::strerror(errno) + ")");
-  }
+  sink_->write(p, n);
   pos_ += n;
 }
 
@@ -278,8 +320,8 @@ uint32_t Writer::addConnection(const std::string& topic, const std::string& type
 }
 
 void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size) {
-  if (closed_) throw BagError(path_ + ": write after close");
-  if (conn >= conns_.size()) throw BagError(path_ + ": unknown connection " + std::to_string(conn));
+  if (closed_) throw Error(name() + ": write after close");
+  if (conn >= conns_.size()) throw Error(name() + ": unknown connection " + std::to_string(conn));
   if (chunk_.empty()) {
     cur_ = ChunkInfo{pos_, time_ns, time_ns, {}};
   }
@@ -352,7 +394,7 @@ void Writer::finishChunk() {
     put(ix.data(), ix.size());
   }
   // a finished chunk reaches the disk: a killed writer loses at most the open one
-  std::fflush(f_);
+  sink_->flush();
   chunks_.push_back(cur_);
   chunk_.clear();  // keeps its capacity: no reallocation per chunk
   for (auto& e : chunk_index_) e.clear();
@@ -384,26 +426,31 @@ void Writer::close() {
                           {"index_pos", u64(index_pos)},
                           {"conn_count", u32(static_cast<uint32_t>(conns_.size()))},
                           {"chunk_count", u32(static_cast<uint32_t>(chunks_.size()))}});
-  std::fseek(f_, static_cast<long>(kMagicLen), SEEK_SET);
-  std::fwrite(h.data(), 1, h.size(), f_);
-  bool ok = std::fflush(f_) == 0;
-  if (opt_.sync) ok &= ::fsync(::fileno(f_)) == 0;
-  ok &= std::fclose(f_) == 0;
-  f_ = nullptr;
-  if (!ok) throw BagError(active_ + ": could not be written completely");
-  std::error_code ec;
-  std::filesystem::rename(active_, path_, ec);
-  if (ec) throw BagError(path_ + ": cannot rename from " + active_ + ": " + ec.message());
+  sink_->writeAt(kMagicLen, h.data(), h.size());
+  sink_->close();
 }
 
 // --- Reader ------------------------------------------------------------------
 
 Reader::Reader(const std::string& path) : path_(path) {
   bytes_ = readAll(path);
+  parse();
+}
+
+Reader Reader::fromBytes(std::string bytes, const std::string& name) {
+  Reader r;
+  r.path_ = name;
+  r.bytes_ = std::move(bytes);
+  r.parse();
+  return r;
+}
+
+void Reader::parse() {
+  const std::string& path = path_;
   info_.path = path;
   info_.size = bytes_.size();
   if (bytes_.size() < kMagicLen || bytes_.compare(0, kMagicLen, kMagic) != 0)
-    throw BagError(path + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
+    throw Error(path + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
   Cursor c{bytes_.data(), bytes_.size(), kMagicLen, &path_};
   Rec h = readRecord(c);
   if (op(h, path) != kOpFileHeader) c.fail("the first record is not the bag header");
@@ -411,9 +458,9 @@ Reader::Reader(const std::string& path) : path_(path) {
   uint32_t conn_count = fu32(h.fields, "conn_count", path);
   uint32_t chunk_count = fu32(h.fields, "chunk_count", path);
   if (index_pos == 0)
-    throw BagError(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
+    throw Error(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
   if (index_pos >= bytes_.size())
-    throw BagError(path + ": index position " + std::to_string(index_pos) +
+    throw Error(path + ": index position " + std::to_string(index_pos) +
                    " is past the end of the file (truncated?)");
   c.pos = index_pos;
   for (uint32_t i = 0; i < conn_count; ++i) {
@@ -482,7 +529,7 @@ void Reader::forEach(const std::function<void(const Message&)>& fn, const std::v
 const void* decode(const msg::TypeInfo& t, const Message& m, std::vector<uint64_t>& buf, const std::string& bag) {
   std::string err;
   auto need = msg::decodedSize(t, m.data.data(), m.data.size(), &err);
-  if (!need) throw BagError(bag + ": a " + t.name + " message on " + m.conn->topic + " is malformed: " + err);
+  if (!need) throw Error(bag + ": a " + t.name + " message on " + m.conn->topic + " is malformed: " + err);
   buf.assign(*need / 8 + 2, 0);
   msg::deserialize(t, m.data.data(), m.data.size(), buf.data(), buf.size() * 8, &err);
   return buf.data();
@@ -491,7 +538,7 @@ const void* decode(const msg::TypeInfo& t, const Message& m, std::vector<uint64_
 uint64_t reindex(const std::string& in, const std::string& out) {
   std::string bytes = readAll(in);
   if (bytes.size() < kMagicLen || bytes.compare(0, kMagicLen, kMagic) != 0)
-    throw BagError(in + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
+    throw Error(in + ": not a ROS bag (no '#ROSBAG V2.0' at the start)");
   Cursor c{bytes.data(), bytes.size(), kMagicLen, &in};
   Rec h = readRecord(c);
   if (op(h, in) != kOpFileHeader) c.fail("the first record is not the bag header");
@@ -505,7 +552,7 @@ uint64_t reindex(const std::string& in, const std::string& out) {
     Rec r;
     try {
       r = readRecord(c);
-    } catch (const BagError&) {
+    } catch (const Error&) {
       break;  // a record cut off by the crash
     }
     uint8_t o = op(r, in);
@@ -516,7 +563,7 @@ uint64_t reindex(const std::string& in, const std::string& out) {
     std::string data;
     try {
       data = decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", in), where);
-    } catch (const BagError&) {
+    } catch (const Error&) {
       break;
     }
     Cursor ic{data.data(), data.size(), 0, &where};

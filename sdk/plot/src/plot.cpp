@@ -1,4 +1,6 @@
-#include "plot.hpp"
+#include <catsim/plot/plot.hpp>
+
+#include <catsim/error.hpp>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -9,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 
 namespace catsim::plot {
 
@@ -39,7 +40,7 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
   const double left = 80, right = 20, top = o.title.empty() ? 20 : 45,
                bottom = 60 + 18.0 * static_cast<double>(series.size());
   const double pw = W - left - right, ph = H - top - bottom;
-  if (pw < 50 || ph < 50) throw std::runtime_error("the figure is too small for its legend");
+  if (pw < 50 || ph < 50) throw Error("the figure is too small for its legend");
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, y0 = t0, y1 = -t0;
@@ -49,7 +50,7 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
       t0 = std::min(t0, s.t[i]), t1 = std::max(t1, s.t[i]);
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
-  if (!std::isfinite(t0)) throw std::runtime_error("no data to plot");
+  if (!std::isfinite(t0)) throw Error("no data to plot");
   if (t1 - t0 < 1e-9) t1 = t0 + 1;
   if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
   double pad = (y1 - y0) * 0.05;
@@ -168,9 +169,9 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
 }  // namespace
 
 void draw(const std::vector<Series>& series, const Options& o, const std::string& path) {
-  if (series.empty()) throw std::runtime_error("nothing to plot");
+  if (series.empty()) throw Error("nothing to plot");
   if (o.width < 200 || o.height < 150 || o.width > 10000 || o.height > 10000)
-    throw std::runtime_error("figure size must be between 200x150 and 10000x10000 pixels");
+    throw Error("figure size must be between 200x150 and 10000x10000 pixels");
   std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
   std::string tmp = path + ".part";  // renamed when complete
   cairo_surface_t* surf = nullptr;
@@ -181,10 +182,10 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
   else if (ext == ".pdf")
     surf = cairo_pdf_surface_create(tmp.c_str(), o.width, o.height);
   else
-    throw std::runtime_error(path + ": give a .png, .svg or .pdf file");
+    throw Error(path + ": give a .png, .svg or .pdf file");
   if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surf);
-    throw std::runtime_error(path + ": cannot create the figure");
+    throw Error(path + ": cannot create the figure");
   }
   cairo_t* cr = cairo_create(surf);
   try {
@@ -207,7 +208,7 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
   FcFini();
   if (st != CAIRO_STATUS_SUCCESS || std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");
+    throw Error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");
   }
 }
 
@@ -231,7 +232,7 @@ std::string unitOf(const std::string& type, const std::string& topic, const std:
 std::pair<std::string, std::string> parseSpec(const std::string& spec) {
   auto c = spec.rfind(':');
   if (c == std::string::npos || c == 0 || c + 1 == spec.size() || spec[0] != '/')
-    throw std::runtime_error("'" + spec + "': a series is /topic:field, e.g. /ego/vel:linear.x");
+    throw Error("'" + spec + "': a series is /topic:field, e.g. /ego/vel:linear.x");
   return {spec.substr(0, c), spec.substr(c + 1)};
 }
 

@@ -1,0 +1,40 @@
+// The broker's budget: the ports and shared memory a scenario needs, checked
+// against what iceoryx has (limits.hpp) before the broker starts, and the
+// memory pools sized from what the manifests declare.
+#pragma once
+
+#include "limits.hpp"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace catsim::core {
+
+struct Scenario;
+
+/// what one channel needs from the memory pools
+struct ChannelDemand {
+  uint32_t max_size{0};
+  uint32_t history{0};
+  uint32_t queued{0};  ///< sum of the queue depths of its subscribers in the host
+};
+
+struct PoolPlan {
+  std::vector<std::pair<uint32_t, uint32_t>> pools;  ///< (payload bytes, chunk count), ascending
+  uint64_t bytes{0};                                 ///< total payload memory
+};
+
+/// sizes iceoryx memory pools from what the channels declare
+PoolPlan planPools(const std::vector<ChannelDemand>& channels);
+
+struct BudgetOptions {
+  bool external_broker{false};  ///< pools belong to a running iox-roudi: no /dev/shm check
+  uint32_t mirror_queue{0};     ///< the test fixture's queue depth on every topic
+};
+
+/// the pools a scenario needs; throws catsim::Error naming the scenario when it needs more
+/// ports, pools or shared memory than the broker has
+PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt);
+
+}  // namespace catsim::core

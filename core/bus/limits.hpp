@@ -1,0 +1,28 @@
+// Every limit of iceoryx 2.0.3 as Debian builds it, in one place: the kernel
+// checks a scenario against these before iceoryx sees a request (iceoryx
+// aborts or silently truncates past them).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace catsim::core {
+
+/// longest service, instance, event or runtime name (iox::capro::IdString_t; longer ones are truncated)
+inline constexpr size_t kMaxNameLength = 100;
+/// publisher and subscriber ports, machine-wide
+inline constexpr uint32_t kMaxPublishers = 512;
+inline constexpr uint32_t kMaxSubscribers = 1024;
+/// memory pools of one shared-memory segment
+inline constexpr uint32_t kMaxMemPools = 32;
+/// a subscriber's queue and a publisher's history
+inline constexpr uint32_t kMaxQueue = 256;
+inline constexpr uint32_t kMaxHistory = 16;
+
+/// ports kept free for the broker's own services and for tools that attach
+inline constexpr uint32_t kReservedPublishers = 16;
+inline constexpr uint32_t kReservedSubscribers = 32;
+/// the broker's management segment (port tables) comes on top of the pools
+inline constexpr uint64_t kManagementBytes = 80ull << 20;
+
+}  // namespace catsim::core

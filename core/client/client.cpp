@@ -1,0 +1,145 @@
+#include <catsim/client/client.hpp>
+
+#include "../bus/bus.hpp"
+#include "../bus/protocol.hpp"
+#include "../config/msg_yaml.hpp"
+
+#include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/wire.hpp>
+
+#include <unistd.h>
+
+#include <thread>
+
+namespace catsim::client {
+
+struct Message::Sub {
+  std::unique_ptr<core::Bus::Sub> sub;
+};
+
+Message::Message(Message&& o) noexcept : sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
+Message& Message::operator=(Message&& o) noexcept {
+  if (this != &o) {
+    if (p_) sub_->sub->release(p_);
+    sub_ = o.sub_;
+    p_ = std::exchange(o.p_, nullptr);
+    info_ = o.info_;
+  }
+  return *this;
+}
+Message::~Message() {
+  if (p_) sub_->sub->release(p_);
+}
+
+Subscriber::Subscriber() = default;
+Subscriber::Subscriber(Subscriber&&) noexcept = default;
+Subscriber& Subscriber::operator=(Subscriber&&) noexcept = default;
+Subscriber::~Subscriber() = default;
+
+Message Subscriber::take() {
+  for (;;) {
+    const void* p = nullptr;
+    core::ChunkMeta m;
+    if (!impl_ || !impl_->sub->take(&p, &m)) return {};
+    if (msg::validateLayout(*type_, p, m.used)) return Message(impl_.get(), p, {m.sim_time_ns, m.seq, m.used});
+    impl_->sub->release(p);
+    ++malformed_;
+  }
+}
+
+struct Publisher::Impl {
+  std::unique_ptr<core::Bus::Pub> pub;
+};
+Publisher::Publisher() = default;
+Publisher::Publisher(Publisher&&) noexcept = default;
+Publisher& Publisher::operator=(Publisher&&) noexcept = default;
+Publisher::~Publisher() = default;
+
+void* Publisher::loan(size_t size) {
+  std::string err;
+  void* p = impl_->pub->loan(static_cast<uint32_t>(size), err);
+  if (!p) throw Error(topic_ + ": " + err);
+  return p;
+}
+void Publisher::publish(void* payload, size_t used) {
+  impl_->pub->publish(payload, static_cast<uint32_t>(used), -1);
+}
+bool Publisher::hasSubscribers() const {
+  return impl_->pub->hasSubscribers();
+}
+
+struct Session::Impl {
+  std::unique_ptr<core::Bus> bus;
+};
+
+Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
+  impl_->bus = core::Bus::attach(tool + "_" + std::to_string(::getpid()));
+}
+
+Session::~Session() {
+  // with the broker gone, tearing down the runtime would wait on it: the process ends instead
+  if (!core::brokerRunning()) (void)impl_->bus.release();
+}
+
+bool Session::hostRunning() const {
+  return core::brokerRunning();
+}
+
+Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t queue) {
+  Subscriber s;
+  s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, 0)});
+  s.type_ = &type;
+  return s;
+}
+
+Publisher Session::advertise(const std::string& topic, const msg::TypeInfo& type) {
+  Publisher p;
+  p.impl_ = std::make_unique<Publisher::Impl>(Publisher::Impl{impl_->bus->advertise(topic, type.name, 1)});
+  p.topic_ = topic;
+  return p;
+}
+
+std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
+  std::map<std::string, Topic> rows;
+  auto sub = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 1, 1);
+  auto deadline = std::chrono::steady_clock::now() + wait;
+  const void* p = nullptr;
+  core::ChunkMeta meta;
+  bool got = false;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (sub->take(&p, &meta)) {
+      got = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  if (got) {
+    const auto& ti = msg::Traits<msg::std_msgs::String>::info();
+    if (msg::validateLayout(ti, p, meta.used)) {
+      std::string text(static_cast<const msg::std_msgs::String*>(p)->data.view());
+      if (auto g = core::readGraph(text))
+        for (auto& t : g->topics) rows[t.name] = Topic{t.name, t.type, t.max_size, t.publishers, t.subscribers, true};
+    }
+    sub->release(p);
+  }
+  for (auto& o : impl_->bus->discover()) {
+    if (o.topic == core::kGraphTopic) continue;
+    auto& r = rows[o.topic];
+    if (r.name.empty()) {
+      r.name = o.topic;
+      r.type = o.type;
+    }
+    if (!r.in_graph) r.publishers.push_back("(another process)");
+  }
+  return rows;
+}
+
+std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::string& yaml, size_t* size) {
+  return core::messageFromYaml(type, core::loadYamlText(yaml, "message"), size);
+}
+
+void exit(int code) {
+  core::exitAttached(code);
+}
+
+}  // namespace catsim::client

@@ -1,0 +1,132 @@
+// The kernel's one face for tools: attach to the running host from another
+// process, list its topics, subscribe and publish raw messages, build a message
+// from text, and leave by the one exit rule. Tools include this and the SDK,
+// nothing else of core/.
+//
+//   catsim::client::Session s("catsim_mytool");                 // throws catsim::Error: no host
+//   auto topics = s.topics();                                   // name -> type, publishers, ...
+//   auto sub = s.subscribe("/ego/vel", *catsim::msg::findType(topics.at("/ego/vel").type));
+//   while (s.hostRunning()) if (auto m = sub.take()) use(m.data(), m.info().sim_time_ns);
+//   catsim::client::exit(0);
+#pragma once
+
+#include <catsim/channel.hpp>
+#include <catsim/error.hpp>
+#include <catsim/msg/core.hpp>
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace catsim::client {
+
+/// one topic of the running host: from its graph, or offered by another process
+struct Topic {
+  std::string name, type;
+  uint32_t max_size{0};  ///< bytes of one message; 0: unknown (offered by another process)
+  std::vector<std::string> publishers, subscribers;
+  bool in_graph{false};  ///< the host declared it (else only another process offers it)
+};
+
+class Session;
+
+/// a received message in chunk layout, given back to its channel when dropped
+class Message {
+ public:
+  Message() = default;
+  Message(Message&& o) noexcept;
+  Message& operator=(Message&& o) noexcept;
+  Message(const Message&) = delete;
+  Message& operator=(const Message&) = delete;
+  ~Message();
+  explicit operator bool() const { return p_ != nullptr; }
+  [[nodiscard]] const void* data() const { return p_; }
+  /// publish sim time (< 0 from a process without sim time), sequence, bytes in use
+  [[nodiscard]] const sdk::MessageInfo& info() const { return info_; }
+  struct Sub;  ///< the channel it came from (opaque)
+
+ private:
+  friend class Subscriber;
+  Message(Sub* s, const void* p, sdk::MessageInfo i) : sub_(s), p_(p), info_(i) {}
+  Sub* sub_{nullptr};
+  const void* p_{nullptr};
+  sdk::MessageInfo info_{};
+};
+
+/// receives one channel of the host
+class Subscriber {
+ public:
+  Subscriber();
+  Subscriber(Subscriber&&) noexcept;
+  Subscriber& operator=(Subscriber&&) noexcept;
+  ~Subscriber();
+  /// the oldest waiting message; empty when none waits. A chunk whose layout does not
+  /// fit its type (a damaged or hostile publisher) is dropped and counted in malformed().
+  Message take();
+  [[nodiscard]] uint64_t malformed() const { return malformed_; }
+
+ private:
+  friend class Session;
+  std::unique_ptr<Message::Sub> impl_;
+  const msg::TypeInfo* type_{nullptr};
+  uint64_t malformed_{0};
+};
+
+/// publishes onto one channel of the host
+class Publisher {
+ public:
+  Publisher();
+  Publisher(Publisher&&) noexcept;
+  Publisher& operator=(Publisher&&) noexcept;
+  ~Publisher();
+  /// `size` bytes of shared memory (chunk layout); throws catsim::Error when none is free
+  void* loan(size_t size);
+  /// publishes a loan (no sim time: the host stamps it with the tick that takes it)
+  void publish(void* payload, size_t used);
+  /// true while anything subscribes
+  [[nodiscard]] bool hasSubscribers() const;
+
+ private:
+  friend class Session;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string topic_;
+};
+
+/// A tool attached to the running host's channels.
+class Session {
+ public:
+  /// attaches as "<tool>_<pid>"; throws catsim::Error (one line) when no host runs
+  explicit Session(const std::string& tool);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// every topic of the running host (its graph, waiting up to `wait` for it) plus
+  /// what other processes offer
+  std::map<std::string, Topic> topics(std::chrono::milliseconds wait = std::chrono::milliseconds(1500));
+  /// a subscriber keeping up to `queue` messages (the oldest dropped beyond)
+  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t queue = 256);
+  /// a publisher; throws catsim::Error for a name or type iceoryx cannot take
+  Publisher advertise(const std::string& topic, const msg::TypeInfo& type);
+  /// true while the host (its broker) runs
+  [[nodiscard]] bool hostRunning() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// a message of `type` from YAML text ("{linear: {x: 1.0}}") in chunk layout (8-byte
+/// aligned); `size` receives its bytes. Throws catsim::Error naming the field.
+std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::string& yaml, size_t* size);
+
+/// the one way a tool leaves: flushes, then exits cleanly while the host runs (the broker
+/// unregisters the tool) or at once when the host is gone (a client of a dead broker must
+/// not try to unregister)
+[[noreturn]] void exit(int code);
+
+}  // namespace catsim::client

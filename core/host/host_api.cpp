@@ -1,0 +1,310 @@
+// The C ABI the host offers plugins (catsim_host_api_t): every call from a
+// plugin enters the kernel here. Failures are status codes plus one line in
+// `err`, never exceptions (see CONTRIBUTING.md, "errors").
+#include "host.hpp"
+
+#include <catsim/msg/types.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace catsim::core {
+
+namespace {
+
+void copyErr(char* err, size_t n, const std::string& s) {
+  if (err && n) std::snprintf(err, n, "%s", s.c_str());
+}
+
+}  // namespace
+
+struct HostApi {
+  static Instance* I(void* ctx) { return static_cast<Instance*>(ctx); }
+
+  static void log(void* ctx, int level, const char* text) {
+    static const char* kNames[] = {"debug", "info", "warn", "error"};
+    if (level < CATSIM_LOG_WARN && I(ctx)->host->opt_.quiet) return;
+    std::fprintf(stderr, "[%s] %s: %s\n", kNames[std::clamp(level, 0, 3)], I(ctx)->spec.name.c_str(), text);
+  }
+
+  static int paramFrom(const std::map<std::string, ParamValue>& ps, const char* name, int type, void* out) {
+    auto it = ps.find(name);
+    if (it == ps.end()) return 1;
+    const ParamValue& v = it->second;
+    switch (type) {
+      case CATSIM_PARAM_BOOL:
+        if (v.type != ParamType::kBool) return 2;
+        *static_cast<uint8_t*>(out) = v.b;
+        return 0;
+      case CATSIM_PARAM_INT:
+        if (v.type != ParamType::kInt) return 2;
+        *static_cast<int64_t*>(out) = v.i;
+        return 0;
+      case CATSIM_PARAM_DOUBLE:
+        if (v.type != ParamType::kDouble && v.type != ParamType::kInt) return 2;
+        *static_cast<double*>(out) = v.d;
+        return 0;
+      case CATSIM_PARAM_STRING:
+        if (v.type != ParamType::kString) return 2;
+        *static_cast<const char**>(out) = v.s.c_str();
+        return 0;
+      default:
+        return 2;
+    }
+  }
+
+  static int param(void* ctx, const char* name, int type, void* out) {
+    return paramFrom(I(ctx)->spec.params, name, type, out);
+  }
+
+  static const char* robot(void* ctx) { return I(ctx)->spec.robot.c_str(); }
+  static const char* instanceName(void* ctx) { return I(ctx)->spec.name.c_str(); }
+  static uint64_t seed(void* ctx) { return I(ctx)->seed; }
+
+  static std::string resolveFor(Instance* in, const std::string& topic) {
+    if (topic.empty()) return topic;
+    // a remapped declared name resolves to its remapped channel
+    for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
+      for (auto& t : *list)
+        if (t.declared == topic && !t.spec->per_vehicle) return t.name;
+    try {
+      return resolveTopic(topic, in->spec.robot, "");
+    } catch (const Error&) {
+      return topic;
+    }
+  }
+
+  static const char* resolve(void* ctx, const char* topic) {
+    auto* in = I(ctx);
+    in->resolved_cache.push_back(resolveFor(in, topic ? topic : ""));
+    return in->resolved_cache.back().c_str();
+  }
+
+  /// the topic an instance asks to advertise or subscribe, as its manifest declares it;
+  /// nullptr with the reason in `err` when it declares no such topic or another type
+  static const ResolvedTopic* declared(Instance* in, bool publishes, const std::string& asked, const std::string& name,
+                                       const char* type, const char* md5, char* err, size_t n) {
+    const char* verb = publishes ? "advertise" : "subscribe";
+    const auto& list = publishes ? in->spec.publishes : in->spec.subscribes;
+    const ResolvedTopic* t = nullptr;
+    // a per-vehicle topic is asked for by its full name ("~/vel" would be every vehicle's)
+    for (auto& c : list)
+      if ((c.declared == asked && !c.spec->per_vehicle) || c.name == name) {
+        t = &c;
+        break;
+      }
+    if (!t) {
+      copyErr(err, n,
+              std::string(verb) + "(" + asked + "): the manifest of " + in->spec.manifest.name +
+                  " declares no such topic under " + (publishes ? "publishes" : "subscribes"));
+      return nullptr;
+    }
+    if (t->spec->type != type || std::strcmp(t->spec->info->md5, md5) != 0) {
+      copyErr(err, n,
+              std::string(verb) + "(" + asked + "): the manifest declares " + t->spec->type + " but the plugin uses " +
+                  type);
+      return nullptr;
+    }
+    return t;
+  }
+
+  // a publisher port for an instance, counted for the take() fast path; throws catsim::Error
+  static PubHandle* addPub(Instance* in, const std::string& name, const std::string& type, uint32_t history,
+                           uint32_t max_size) {
+    auto h = std::make_unique<PubHandle>(
+        PubHandle{in->host, in->host->bus_->advertise(name, type, history), name, max_size, 0});
+    h->topic_published = &in->host->published_[name];
+    PubHandle* raw = h.get();
+    in->pubs[name] = raw;
+    in->host->pubs_.push_back(std::move(h));
+    return raw;
+  }
+
+  static void* advertise(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
+    auto* in = I(ctx);
+    std::string asked = topic ? topic : "", name = resolveFor(in, asked);
+    type = type ? type : "";
+    md5 = md5 ? md5 : "";
+    if (in->spec.manifest.any_topics && !declared(in, true, asked, name, type, md5, nullptr, 0))
+      return advertiseAny(in, name, type, err, n);
+    const ResolvedTopic* t = declared(in, true, asked, name, type, md5, err, n);
+    if (!t) return nullptr;
+    if (auto it = in->pubs.find(t->name); it != in->pubs.end()) return it->second;
+    try {
+      return addPub(in, t->name, t->spec->type, t->spec->history, t->max_size);
+    } catch (const std::exception& e) {
+      copyErr(err, n, e.what());
+      return nullptr;
+    }
+  }
+
+  // a topic known only at run time: checked here as the scenario checks declared ones
+  static void* advertiseAny(Instance* in, const std::string& name, const std::string& type, char* err, size_t n) {
+    std::string bad = checkTopicName(name);
+    if (!bad.empty()) {
+      copyErr(err, n, "advertise(" + name + "): topic " + bad);
+      return nullptr;
+    }
+    if (!msg::findType(type)) {
+      copyErr(err, n, "advertise(" + name + "): unknown message type " + type);
+      return nullptr;
+    }
+    if (auto it = in->pubs.find(name); it != in->pubs.end()) return it->second;
+    for (auto& other : in->host->instances_)
+      for (auto* list : {&other->spec.publishes, &other->spec.subscribes})
+        for (auto& t : *list)
+          if (t.name == name && t.spec->type != type) {
+            copyErr(err, n,
+                    "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
+            return nullptr;
+          }
+    if (in->pubs.size() >= in->spec.manifest.any_topics + in->spec.publishes.size()) {
+      copyErr(err, n,
+              "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +
+                  " channels the manifest's publishes_any allows");
+      return nullptr;
+    }
+    try {
+      return addPub(in, name, type, 0, in->spec.manifest.any_max_size);
+    } catch (const std::exception& e) {
+      copyErr(err, n, e.what());
+      return nullptr;
+    }
+  }
+
+  static void* subscribe(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
+    auto* in = I(ctx);
+    std::string asked = topic ? topic : "", name = resolveFor(in, asked);
+    const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
+    if (!t) return nullptr;
+    if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;
+    // late joiners get what a publisher keeps in its history
+    uint32_t history = 0;
+    for (auto& other : in->host->instances_)
+      for (auto& p : other->spec.publishes)
+        if (p.name == t->name) history = std::max(history, p.spec->history);
+    try {
+      auto h = std::make_unique<SubHandle>(
+          SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
+      h->topic_published = &in->host->published_[t->name];
+      SubHandle* raw = h.get();
+      in->subs[t->name] = raw;
+      in->host->subs_.push_back(std::move(h));
+      return raw;
+    } catch (const std::exception& e) {
+      copyErr(err, n, e.what());
+      return nullptr;
+    }
+  }
+
+  static void* loan(void* pub, size_t size, char* err, size_t n) {
+    auto* p = static_cast<PubHandle*>(pub);
+    if (size > p->max_size) {
+      copyErr(err, n,
+              "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
+                  std::to_string(p->max_size) + " its manifest declares");
+      return nullptr;
+    }
+    std::string why;
+    void* chunk = p->pub->loan(static_cast<uint32_t>(size), why);
+    if (!chunk) copyErr(err, n, p->topic + ": " + why);
+    return chunk;
+  }
+
+  static int publish(void* pub, void* payload, size_t used) {
+    auto* p = static_cast<PubHandle*>(pub);
+    p->pub->publish(payload, static_cast<uint32_t>(used), p->host->sched_.simTimeNs());
+    ++p->count;
+    ++*p->topic_published;
+    return 0;
+  }
+
+  static void discard(void* pub, void* payload) { static_cast<PubHandle*>(pub)->pub->discard(payload); }
+
+  static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
+    auto* s = static_cast<SubHandle*>(sub);
+    // nothing published inside the host since the queue was last empty: skip asking the
+    // broker, except every 16th tick (messages from other processes arrive that way)
+    if (*s->topic_published == s->seen && (s->host->sched_.iteration() & 15) != 0) return 0;
+    ChunkMeta m;
+    if (!s->sub->take(payload, &m)) {
+      s->seen = *s->topic_published;
+      return 0;
+    }
+    *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
+    return 1;
+  }
+
+  static void release(void* sub, const void* payload) { static_cast<SubHandle*>(sub)->sub->release(payload); }
+
+  static void requestStop(void* ctx, const char* reason) {
+    auto* in = I(ctx);
+    if (in->host->stop_request_.empty()) in->host->stop_request_ = in->spec.name + ": " + (reason ? reason : "");
+  }
+
+  static const VehicleSpec* vehicle(void* ctx, int i) {
+    auto& vs = I(ctx)->host->sc_.vehicles;
+    return i >= 0 && static_cast<size_t>(i) < vs.size() ? &vs[static_cast<size_t>(i)] : nullptr;
+  }
+  static int vehicleCount(void* ctx) { return static_cast<int>(I(ctx)->host->sc_.vehicles.size()); }
+  static const char* vehicleRobot(void* ctx, int i) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    return v ? v->robot.c_str() : "";
+  }
+  static int vehicleTopics(void* ctx, int i) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    return v && v->topics ? 1 : 0;
+  }
+  static int vehicleParam(void* ctx, int i, const char* name, int type, void* out) {
+    const VehicleSpec* v = vehicle(ctx, i);
+    if (!v) return 1;
+    return paramFrom(v->params, name, type, out);
+  }
+
+  static int hasSubscribers(void* pub) { return static_cast<PubHandle*>(pub)->pub->hasSubscribers() ? 1 : 0; }
+
+  static int subscriptionCount(void* ctx) { return static_cast<int>(I(ctx)->spec.subscribes.size()); }
+  static const ResolvedTopic* subscription(void* ctx, int i) {
+    auto& s = I(ctx)->spec.subscribes;
+    return i >= 0 && static_cast<size_t>(i) < s.size() ? &s[static_cast<size_t>(i)] : nullptr;
+  }
+  static const char* subscriptionTopic(void* ctx, int i) {
+    const ResolvedTopic* t = subscription(ctx, i);
+    return t ? t->name.c_str() : "";
+  }
+  static const char* subscriptionType(void* ctx, int i) {
+    const ResolvedTopic* t = subscription(ctx, i);
+    return t ? t->spec->type.c_str() : "";
+  }
+};
+
+const catsim_host_api_t* hostApiTable() {
+  static const catsim_host_api_t t{sizeof(catsim_host_api_t),
+                                   CATSIM_API_VERSION,
+                                   &HostApi::log,
+                                   &HostApi::param,
+                                   &HostApi::robot,
+                                   &HostApi::instanceName,
+                                   &HostApi::seed,
+                                   &HostApi::advertise,
+                                   &HostApi::subscribe,
+                                   &HostApi::loan,
+                                   &HostApi::publish,
+                                   &HostApi::discard,
+                                   &HostApi::take,
+                                   &HostApi::release,
+                                   &HostApi::requestStop,
+                                   &HostApi::resolve,
+                                   &HostApi::vehicleCount,
+                                   &HostApi::vehicleRobot,
+                                   &HostApi::vehicleTopics,
+                                   &HostApi::vehicleParam,
+                                   &HostApi::hasSubscribers,
+                                   &HostApi::subscriptionCount,
+                                   &HostApi::subscriptionTopic,
+                                   &HostApi::subscriptionType};
+  return &t;
+}
+
+}  // namespace catsim::core

@@ -1,0 +1,55 @@
+// One plugin instance inside the host, and the channel handles it holds: what
+// the C-ABI adapter (host_api.cpp) hands plugins as opaque pointers.
+#pragma once
+
+#include "../bus/bus.hpp"
+#include "../config/scenario.hpp"
+#include "../plugin/loader.hpp"
+
+#include <catsim/abi.h>
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace catsim::core {
+
+class Host;
+
+/// a publisher as a plugin holds it
+struct PubHandle {
+  Host* host;
+  std::unique_ptr<Bus::Pub> pub;
+  std::string topic;
+  uint32_t max_size;
+  uint64_t count{0};
+  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
+};
+
+/// a subscriber as a plugin holds it
+struct SubHandle {
+  Host* host;
+  std::unique_ptr<Bus::Sub> sub;
+  std::string topic;
+  const uint64_t* topic_published{nullptr};
+  uint64_t seen{0};  // topic_published when the queue was last found empty
+};
+
+struct Instance {
+  Host* host;
+  InstanceSpec spec;
+  LoadedPlugin plugin;
+  void* self{nullptr};
+  uint64_t seed{0};
+  std::map<std::string, PubHandle*> pubs;  // by resolved topic
+  std::map<std::string, SubHandle*> subs;
+  std::deque<std::string> resolved_cache;  // strings returned through the C ABI (stable addresses)
+  std::deque<TopicSpec> owned_specs;       // specs this instance made for itself (stable addresses)
+};
+
+/// the table of host services every instance receives (catsim_host_api_t); `ctx` is its Instance
+const catsim_host_api_t* hostApiTable();
+
+}  // namespace catsim::core

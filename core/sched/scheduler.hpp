@@ -1,0 +1,103 @@
+// The lock-step scheduler: owns simulation time and runs every instance's hook
+// at its rate, phase by phase, in a fixed order.
+//
+// Each tick advances sim time by one step, then runs the due tasks of
+// pre_step, step and post_step; within a phase by priority, then scenario
+// order. A task with a rate runs at the first tick at or after each due time
+// (exact integer due times, see rate.hpp); one without runs every tick.
+#pragma once
+
+#include "rate.hpp"
+
+#include <catsim/abi.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace catsim::core {
+
+/// why a run ended
+enum class StopReason { kDuration, kTicks, kSignal, kRequested, kPluginError };
+
+/// one instance's hook, as the host hands it to the scheduler
+struct Task {
+  std::string name;   ///< the instance, for --stats
+  std::string label;  ///< "plugin NAME (MANIFEST, FILE:LINE:COL)", for the failure line
+  catsim_step_fn fn{nullptr};
+  void* self{nullptr};
+  int phase{0};  ///< 0 pre_step, 1 step, 2 post_step
+  int priority{0};
+  size_t order{0};  ///< position in the scenario
+  Rate rate;
+};
+
+/// figures for --stats, per task
+struct TaskStats {
+  uint64_t calls{0};
+  int64_t total_ns{0}, max_ns{0};
+};
+
+/// what the host does around each tick
+class TickObserver {
+ public:
+  virtual ~TickObserver() = default;
+  /// before the phases of the tick that reaches `sim_ns` (the host publishes /clock here)
+  virtual void beforePhases(int64_t sim_ns) = 0;
+  /// after the tick; return false to end the run (a plugin asked to stop)
+  virtual bool afterTick(int64_t sim_ns, uint64_t iteration) = 0;
+};
+
+struct RunLimits {
+  int64_t end_ns{INT64_MAX};         ///< no tick goes past this sim time
+  std::optional<uint64_t> max_ticks;  ///< at most this many ticks in this call
+  std::optional<double> rtf;          ///< pace at this real-time factor; nullopt: as fast as possible
+  bool timed{false};                  ///< measure every call (--stats)
+  const std::atomic<int>* stop{nullptr};  ///< non-zero: stop after the current tick (a signal)
+};
+
+class Scheduler {
+ public:
+  explicit Scheduler(int64_t step_ns) : step_ns_(step_ns) {}
+
+  /// adds a task (before the first run)
+  void add(Task t);
+  /// runs ticks until a limit, a stop, a failure or the observer says so
+  StopReason run(const RunLimits& limits, TickObserver& observer);
+
+  [[nodiscard]] int64_t simTimeNs() const { return sim_ns_; }
+  [[nodiscard]] int64_t stepNs() const { return step_ns_; }
+  [[nodiscard]] uint64_t iteration() const { return iteration_; }
+  /// the one line a failed hook left
+  [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// every task with its figures, in scenario order
+  [[nodiscard]] std::vector<std::pair<const Task*, TaskStats>> stats() const;
+  /// wall and sim time spent in run() so far
+  [[nodiscard]] double wallSeconds() const { return wall_s_; }
+  [[nodiscard]] int64_t simRunNs() const { return sim_run_ns_; }
+
+ private:
+  struct Slot {
+    Task task;
+    int64_t due_ns{0};
+    int64_t k{0};
+    int64_t last_run_ns{0};
+    TaskStats stats;
+  };
+  void order();
+  bool runPhase(std::vector<Slot>& slots, bool timed);
+
+  int64_t step_ns_;
+  int64_t sim_ns_{0};
+  uint64_t iteration_{0};
+  std::vector<Slot> phases_[3];
+  bool ordered_{false};
+  std::string failure_;
+  double wall_s_{0};
+  int64_t sim_run_ns_{0};
+};
+
+}  // namespace catsim::core
