@@ -36,11 +36,47 @@ iox::capro::IdString_t id(const std::string& s) {
 }
 }  // namespace
 
+namespace {
+/// std::cerr for a process that uses iceoryx: iceoryx's failed POSIX calls write
+/// "file:line { function -> call } :::  [ errno ] text" (and its socket wrapper "internal
+/// logic error in unix domain socket ...") straight to std::cerr, past its log level;
+/// those lines are dropped (catsim reports in its own words), the rest pass
+class IceoryxLineFilter : public std::streambuf {
+ public:
+  explicit IceoryxLineFilter(std::streambuf* out) : out_(out) {}
+
+ protected:
+  int overflow(int c) override {
+    if (c == traits_type::eof()) return 0;
+    line_ += static_cast<char>(c);
+    if (c == '\n') emit();
+    return c;
+  }
+  // std::cerr flushes after every <<: a line is judged only once it is whole
+  int sync() override { return out_->pubsync(); }
+
+ private:
+  void emit() {
+    bool iceoryx = line_.find(":::  [") != std::string::npos ||
+                   line_.rfind("internal logic error in unix domain socket", 0) == 0;
+    if (!iceoryx) out_->sputn(line_.data(), static_cast<std::streamsize>(line_.size()));
+    line_.clear();
+  }
+  std::streambuf* out_;
+  std::string line_;
+};
+}  // namespace
+
 void quietIceoryx() {
   static bool done = false;
   if (done) return;
   done = true;
   auto level = iox::log::LogLevel::kFatal;
+  if (std::getenv("CATSIM_IOX_LOG") == nullptr) {
+    // never destroyed: std::cerr is flushed at exit after function statics are gone
+    static auto* filter = new IceoryxLineFilter(std::cerr.rdbuf());
+    std::cerr.rdbuf(filter);
+  }
   if (const char* e = std::getenv("CATSIM_IOX_LOG")) {
     std::string v = e;
     if (v == "warn")
@@ -95,9 +131,11 @@ struct Bus::Impl {
   std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
   std::unique_ptr<iox::roudi::RouDi> roudi;
   std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> single;
+  std::unique_ptr<iox::runtime::ServiceDiscovery> discovery;  // one for the bus's life: its port is made once
   bool embedded{false};
   ~Impl() {
     // ports are gone by now; the runtime goes before the broker, the broker before its memory
+    discovery.reset();
     single.reset();
     roudi.reset();
     components.reset();
@@ -222,8 +260,8 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
 
 std::vector<Bus::Offered> Bus::discover() {
   std::vector<Offered> out;
-  iox::runtime::ServiceDiscovery sd;
-  sd.findService(
+  if (!impl_->discovery) impl_->discovery = std::make_unique<iox::runtime::ServiceDiscovery>();
+  impl_->discovery->findService(
       iox::cxx::nullopt, iox::cxx::nullopt, id(kEvent),
       [&](const iox::capro::ServiceDescription& d) {
         std::string topic = d.getServiceIDString().c_str();

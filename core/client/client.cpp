@@ -7,7 +7,12 @@
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/wire.hpp>
 
+#include <iceoryx_hoofs/error_handling/error_handling.hpp>
+
 #include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
 
 #include <thread>
 
@@ -70,10 +75,38 @@ bool Publisher::hasSubscribers() const {
 
 struct Session::Impl {
   std::unique_ptr<core::Bus> bus;
+  std::unique_ptr<core::Bus::Sub> graph;  // made once: every new port is a request to the broker
+  std::string graph_text;                 // the newest graph seen
 };
 
+namespace {
+std::string g_tool = "catsim";  // the tool's name, for the lines iceoryx's failures become
+
+/// iceoryx's failures in a tool: with the host gone (the common case: it stopped while the
+/// tool made a request) the tool leaves as it would have on its next check; otherwise one
+/// line of ours, then the process ends (iceoryx cannot go on after a severe error)
+void onIceoryxError(const iox::Error e, std::function<void()>, const iox::ErrorLevel level) {
+  if (!core::brokerRunning()) {
+    std::fprintf(stderr, "%s: the host has stopped\n", g_tool.c_str());
+    std::fflush(stdout);
+    std::_Exit(0);
+  }
+  if (level == iox::ErrorLevel::MODERATE) return;
+  std::fprintf(stderr, "%s: shared-memory error %s\n", g_tool.c_str(), iox::ErrorHandler::toString(e));
+  std::fflush(stdout);
+  std::_Exit(70);
+}
+}  // namespace
+
 Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
-  impl_->bus = core::Bus::attach(tool + "_" + std::to_string(::getpid()));
+  g_tool = tool;
+  static auto* handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));
+  (void)handler;
+  std::string runtime = tool;
+  for (char& c : runtime)
+    if (c == '-') c = '_';
+  impl_->bus = core::Bus::attach(runtime + "_" + std::to_string(::getpid()));
+  impl_->graph = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 1, 1);
 }
 
 Session::~Session() {
@@ -101,27 +134,22 @@ Publisher Session::advertise(const std::string& topic, const msg::TypeInfo& type
 
 std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
   std::map<std::string, Topic> rows;
-  auto sub = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 1, 1);
+  // the newest graph: wait for the first one, then take whatever is newer
   auto deadline = std::chrono::steady_clock::now() + wait;
-  const void* p = nullptr;
-  core::ChunkMeta meta;
-  bool got = false;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (sub->take(&p, &meta)) {
-      got = true;
-      break;
+  for (;;) {
+    const void* p = nullptr;
+    core::ChunkMeta meta;
+    while (impl_->graph->take(&p, &meta)) {
+      const auto& ti = msg::Traits<msg::std_msgs::String>::info();
+      if (msg::validateLayout(ti, p, meta.used))
+        impl_->graph_text = std::string(static_cast<const msg::std_msgs::String*>(p)->data.view());
+      impl_->graph->release(p);
     }
+    if (!impl_->graph_text.empty() || std::chrono::steady_clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  if (got) {
-    const auto& ti = msg::Traits<msg::std_msgs::String>::info();
-    if (msg::validateLayout(ti, p, meta.used)) {
-      std::string text(static_cast<const msg::std_msgs::String*>(p)->data.view());
-      if (auto g = core::readGraph(text))
-        for (auto& t : g->topics) rows[t.name] = Topic{t.name, t.type, t.max_size, t.publishers, t.subscribers, true};
-    }
-    sub->release(p);
-  }
+  if (auto g = core::readGraph(impl_->graph_text))
+    for (auto& t : g->topics) rows[t.name] = Topic{t.name, t.type, t.max_size, t.publishers, t.subscribers, true};
   for (auto& o : impl_->bus->discover()) {
     if (o.topic == core::kGraphTopic) continue;
     auto& r = rows[o.topic];

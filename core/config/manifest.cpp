@@ -8,6 +8,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -88,13 +89,8 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
              (spec.max ? text(*spec.max) : "inf") + "]" + (spec.unit.empty() ? "" : " " + spec.unit));
   }
   if (!spec.choices.empty()) {
-    bool ok = false;
-    std::string all;
-    for (auto& c : spec.choices) {
-      ok |= c == v.s;
-      all += (all.empty() ? "" : ", ") + c;
-    }
-    if (!ok) n.fail("'" + v.s + "' is not one of: " + all);
+    if (std::find(spec.choices.begin(), spec.choices.end(), v.s) == spec.choices.end())
+      n.fail("'" + v.s + "' is not one of: " + join(spec.choices));
   }
   return v;
 }
@@ -264,15 +260,27 @@ Manifest loadManifest(const fs::path& file) {
   return m;
 }
 
-std::string describeManifest(const Manifest& m) {
-  std::ostringstream o;
-  o << m.name << " (" << m.kind << " plugin, phase " << phaseName(m.phase) << ", priority " << m.priority << ")\n";
-  if (!m.doc.empty()) o << "  " << m.doc << "\n";
-  o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
-  if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
-  o << "\nparameters:\n";
-  if (m.params.empty()) o << "  (none)\n";
-  for (auto& p : m.params) {
+namespace {
+std::string priorityName(int p) {
+  switch (p) {
+    case kPriorityFirst:
+      return "first";
+    case kPriorityEarly:
+      return "early";
+    case kPriorityNormal:
+      return "normal";
+    case kPriorityLate:
+      return "late";
+    case kPriorityLast:
+      return "last";
+    default:
+      return std::to_string(p);
+  }
+}
+
+void describeParams(std::ostringstream& o, const std::vector<ParamSpec>& ps) {
+  if (ps.empty()) o << "  (none)\n";
+  for (auto& p : ps) {
     o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
     if (p.default_value)
       o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
@@ -282,43 +290,48 @@ std::string describeManifest(const Manifest& m) {
     if (p.min || p.max)
       o << " range [" << (p.min ? msg::formatDouble(*p.min) : "-inf") << ", "
         << (p.max ? msg::formatDouble(*p.max) : "inf") << "]";
-    if (!p.choices.empty()) {
-      o << " one of {";
-      for (size_t i = 0; i < p.choices.size(); ++i) o << (i ? ", " : "") << p.choices[i];
-      o << "}";
-    }
+    if (!p.choices.empty()) o << " one of {" << join(p.choices) << "}";
     o << "\n";
     if (!p.doc.empty()) o << "      " << p.doc << "\n";
   }
+}
+
+void describeTopics(std::ostringstream& o, const std::vector<TopicSpec>& ts, bool subscribes) {
+  if (ts.empty()) o << "  (none)\n";
+  for (auto& t : ts) {
+    o << "  " << t.name << " [" << t.type << "] max_size " << t.max_size << " B";
+    if (t.max_size_per_vehicle) o << " + " << t.max_size_per_vehicle << " B per vehicle";
+    if (subscribes) o << ", queue " << t.queue;
+    if (t.history) o << ", history " << t.history;
+    if (t.per_vehicle) o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
+    o << "\n";
+    if (!t.doc.empty()) o << "      " << t.doc << "\n";
+  }
+}
+}  // namespace
+
+std::string describeManifest(const Manifest& m) {
+  std::ostringstream o;
+  o << m.name << " (" << m.kind << " plugin, phase " << phaseName(m.phase) << ", priority " << priorityName(m.priority)
+    << ")\n";
+  if (!m.doc.empty()) o << "  " << m.doc << "\n";
+  o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
+  if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
+  if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
+  o << "\nparameters:\n";
+  describeParams(o, m.params);
   if (!m.vehicle_params.empty()) {
     o << "\nvehicle fields (each entry of the scenario's vehicles:):\n";
-    for (auto& p : m.vehicle_params) {
-      o << "  " << p.name << " (" << paramTypeName(p.type) << ")";
-      if (p.default_value)
-        o << " default " << (p.default_value->s.empty() ? "\"\"" : p.default_value->s);
-      else
-        o << " REQUIRED";
-      if (!p.unit.empty()) o << " [" << p.unit << "]";
-      o << "\n";
-      if (!p.doc.empty()) o << "      " << p.doc << "\n";
-    }
+    describeParams(o, m.vehicle_params);
   }
-  auto topics = [&](const char* title, const std::vector<TopicSpec>& ts) {
-    o << "\n" << title << ":\n";
-    if (ts.empty()) o << "  (none)\n";
-    for (auto& t : ts) {
-      o << "  " << t.name << " [" << t.type << "] max " << t.max_size << " B";
-      if (t.history) o << ", history " << t.history;
-      if (t.per_vehicle)
-        o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
-      o << "\n";
-      if (!t.doc.empty()) o << "      " << t.doc << "\n";
-    }
-  };
-  topics("publishes", m.publishes);
-  topics("subscribes", m.subscribes);
-  if (m.subscribes_all) o << "  (and every channel of the scenario, queue " << m.subscribes_all << ")\n";
-  if (!m.scenario_key.empty()) o << "\nscenario key: " << m.scenario_key << ": {parameters...}\n";
+  o << "\npublishes:\n";
+  describeTopics(o, m.publishes, false);
+  if (m.any_topics)
+    o << "  (and up to " << m.any_topics << " topics chosen at run time, max_size " << m.any_max_size
+      << " B each: publishes_any)\n";
+  o << "\nsubscribes:\n";
+  describeTopics(o, m.subscribes, true);
+  if (m.subscribes_all) o << "  (and every channel of the scenario, queue " << m.subscribes_all << ": subscribes_all)\n";
   return o.str();
 }
 
@@ -373,10 +386,8 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
       searched += (searched.empty() ? "" : ":") + dir.string();
     }
     if (file.empty()) {
-      std::string known;
-      for (auto& [n, f] : listPlugins()) known += (known.empty() ? "" : ", ") + n;
       throw Error(asked_where + "unknown plugin '" + name + "' (searched " + searched +
-                      "; found: " + (known.empty() ? "none" : known) + ")");
+                  "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
     }
   }
   Manifest m = loadManifest(file);

@@ -113,9 +113,7 @@ struct Loader {
         if (verb == "arg") {
           auto it = args.find(rest);
           if (it == args.end()) {
-            std::string known;
-            for (auto& [k, v] : args) known += (known.empty() ? "" : ", ") + k;
-            here.fail("$(arg " + rest + "): no such arg (declared: " + (known.empty() ? "none" : known) + ")");
+            here.fail("$(arg " + rest + "): no such arg (declared: " + joinKeys(args, ", ", "none") + ")");
           }
           out += it->second;
           if (auto nt = notes.find(rest); nt != notes.end())
@@ -164,10 +162,9 @@ struct Loader {
       if (kCore.count(k)) continue;
       std::string plugin = pluginForKey(k);
       if (plugin.empty()) {
-        std::string known;
-        for (auto& c : kCore) known += (known.empty() ? "" : ", ") + c;
-        for (auto& [n, f] : keyedPlugins()) known += ", " + n;
-        Node{it->first, file, k}.fail("unknown key '" + k + "' (known: " + known + ")");
+        std::vector<std::string> known(kCore.begin(), kCore.end());
+        for (auto& [n, f] : keyedPlugins()) known.push_back(n);
+        Node{it->first, file, k}.fail("unknown key '" + k + "' (known: " + join(known) + ")");
       }
       served.emplace_back(k, Node{it->second, file, k});
     }
@@ -192,10 +189,8 @@ struct Loader {
     }
     for (auto& [k, v] : given) {
       if (!args.count(k)) {
-        std::string known;
-        for (auto& [ak, av] : args) known += (known.empty() ? "" : ", ") + ak;
         throw Error(file + ": args: " + (root ? "command line sets" : "include sets") + " arg '" + k +
-                        "', which the scenario does not declare (declared: " + (known.empty() ? "none" : known) + ")");
+                    "', which the scenario does not declare (declared: " + joinKeys(args, ", ", "none") + ")");
       }
       args[k] = v;
     }
@@ -370,10 +365,9 @@ struct Loader {
         Node v{it->second, file, given.join(k)};
         const ParamSpec* spec = m.param(k);
         if (!spec) {
-          std::string known;
-          for (auto& p : m.params) known += (known.empty() ? "" : ", ") + p.name;
-          v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + (known.empty() ? "none" : known) +
-                 ")");
+          std::vector<std::string> known;
+          for (auto& p : m.params) known.push_back(p.name);
+          v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + join(known, ", ", "none") + ")");
         }
         inst.params[k] = parseParamValue(*spec, v);
         if (std::string nt = noteFor(v); !nt.empty())

@@ -28,9 +28,7 @@ void Node::expectMap(const std::set<std::string>& allowed) const {
   for (auto it = node.begin(); it != node.end(); ++it) {
     std::string k = it->first.as<std::string>();
     if (!allowed.count(k)) {
-      std::string known;
-      for (auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
-      Node{it->first, file, join(k)}.fail("unknown key '" + k + "' (known: " + known + ")");
+      Node{it->first, file, join(k)}.fail("unknown key '" + k + "' (known: " + catsim::join(allowed) + ")");
     }
   }
 }

@@ -51,9 +51,9 @@ LoadedPlugin loadPlugin(const Manifest& m) {
     throw Error(where + "plugin " + m.name + ": entry table is too small (" + std::to_string(api->struct_size) +
                     " bytes); rebuild the plugin");
   // report every missing piece at once
-  std::string missing;
+  std::vector<std::string> missing;
   auto need = [&](bool ok, const char* what) {
-    if (!ok) missing += (missing.empty() ? "" : ", ") + std::string(what);
+    if (!ok) missing.push_back(what);
   };
   need(api->create && api->destroy && api->configure && api->reset && api->shutdown, "lifecycle functions");
   uint32_t phase_bit = m.phase == Phase::kPreStep ? CATSIM_HOOK_PRE_STEP
@@ -65,7 +65,7 @@ LoadedPlugin loadPlugin(const Manifest& m) {
                                                                   : "postStep");
   if (!missing.empty())
     throw Error(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
-                    missing + ", which its manifest's phase " + phaseName(m.phase) + " needs");
+                    join(missing) + ", which its manifest's phase " + phaseName(m.phase) + " needs");
   return LoadedPlugin{lib, api};
 }
 

@@ -155,3 +155,56 @@ TEST_CASE("bad input: command-line errors", "[integration][bad]") {
   CHECK(arg.code == 1);
   CHECK_THAT(arg.err, Catch::Contains("arg 'sped', which the scenario does not declare (declared: speed)"));
 }
+
+TEST_CASE("bad input: a value set by a name:=value override names the override", "[integration][bad]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  // speed flows from the command line through default.yaml's include into stepvel's constVel
+  Result r = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml", "speed:=fast"});
+  INFO(r.err);
+  CHECK(r.code == 1);
+  REQUIRE(r.errLines().size() == 1);
+  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:22:24: plugins[1].params.constVel") && Catch::Contains("expected double, got 'fast'") &&
+                        Catch::Contains("(the value comes from speed:=fast on the command line)"));
+  CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("bad input: a plugin that fails to configure is named with file:line:col and its override",
+          "[integration][bad]") {
+  refused(hostWith("plugins:\n  - plugin: physics_bullet\n    params: {world: atlantis}\n"),
+          "bad.yaml:2:5: plugin physics_bullet failed to configure: unknown world 'atlantis'");
+  Result r = hostWith(
+      "args: {world: empty}\nplugins:\n  - plugin: physics_bullet\n    params: {world: $(arg world)}\n",
+      {"world:=atlantis"});
+  refused(r, "bad.yaml:3:5: plugin physics_bullet failed to configure: unknown world 'atlantis'");
+  CHECK_THAT(r.err, Catch::Contains("(parameter world comes from world:=atlantis on the command line)"));
+}
+
+TEST_CASE("catsim-host --describe shows every field a manifest declares", "[integration][describe]") {
+  auto d = tempDir("describe");
+  writeFile(d / "full" / "manifest.yaml",
+            "name: full\nkind: bridge\nlibrary: catsim_full\nphase: post_step\npriority: late\nrate_param: hz\n"
+            "scenario_key: fullkey\nsubscribes_all: 7\npublishes_any: {topics: 3, max_size: 4096}\n"
+            "params:\n  hz: {type: double, default: 5, unit: Hz, range: [0.5, 50], doc: \"how often\"}\n"
+            "  mode: {type: string, choices: [a, b]}\n"
+            "vehicle_params:\n  lidar: {type: bool, default: false, doc: \"a switch\"}\n"
+            "  height: {type: double, default: 1, unit: m, range: [0, 3]}\n"
+            "publishes:\n  - {topic: ~/out, type: nav_msgs/Path, max_size: 9000, max_size_per_vehicle: 64, history: 2,"
+            " per_vehicle: true, switch: on, doc: \"per car\"}\n"
+            "subscribes:\n  - {topic: /in, type: std_msgs/Float64, queue: 5}\n");
+  // a bool parameter for the switch
+  std::string m = readFile(d / "full" / "manifest.yaml");
+  m.insert(m.find("vehicle_params:"), "  on: {type: bool, default: true}\n");
+  writeFile(d / "full" / "manifest.yaml", m);
+  Result r = run({bin("catsim-host"), "--describe", (d / "full").string()});
+  INFO(r.err << r.out);
+  REQUIRE(r.code == 0);
+  for (const char* want :
+       {"full (bridge plugin, phase post_step, priority late)", "rate:     parameter hz (Hz)",
+        "scenario key: fullkey", "hz (double) default 5 [Hz] range [0.5, 50.0]", "how often",
+        "mode (string) REQUIRED one of {a, b}", "lidar (bool) default false", "a switch",
+        "height (double) default 1 [m] range [0.0, 3.0]",
+        "~/out [nav_msgs/Path] max_size 9000 B + 64 B per vehicle, history 2, one per vehicle (switch: on)", "per car",
+        "/in [std_msgs/Float64] max_size 8 B, queue 5", "up to 3 topics chosen at run time, max_size 4096 B",
+        "every channel of the scenario, queue 7"})
+    CHECK_THAT(r.out, Catch::Contains(want));
+}

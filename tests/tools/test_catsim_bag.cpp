@@ -81,7 +81,7 @@ TEST_CASE("catsim-host --record records every topic of any scenario", "[tools][b
   auto d = tempDir("record_flag");
   fs::path bag = d / "all.bag";
   Result r = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--duration", "1",
-                  "--record", bag.string()});
+                  "--record", bag.string(), "--stats"});
   INFO(r.err);
   REQUIRE(r.code == 0);
   Result info = run({bin("catsim-bag"), "info", bag.string()});
@@ -89,6 +89,9 @@ TEST_CASE("catsim-host --record records every topic of any scenario", "[tools][b
        {"/catvehicle/cmd_vel", "/catvehicle/vel", "/catvehicle/odom", "/world/state", "/clock", "/world/description"})
     CHECK_THAT(info.out, Catch::Contains(t));
   CHECK(checkWithRosbag(bag).code == 0);
+  // every tick's /clock is in the bag, the last one too: --stats and the bag agree
+  CHECK_THAT(r.out, Catch::Contains("\n/clock                                       1000\n"));
+  CHECK_THAT(info.out, Catch::Contains("/clock") && Catch::Contains("1000 msgs    : rosgraph_msgs/Clock"));
 }
 
 TEST_CASE("catsim-bag: the same scenario and seed give byte-identical bags", "[tools][bag]") {

@@ -108,3 +108,22 @@ TEST_CASE("catsim-topic echo ends when the host stops", "[integration][tools]") 
   CHECK_THAT(r.err, Catch::Contains("the host has stopped"));
   CHECK_THAT(r.out, Catch::Contains("linear:"));
 }
+
+TEST_CASE("catsim-topic hz and echo leave with our one line when the host stops, never iceoryx's",
+          "[integration][tools]") {
+  for (int round = 0; round < 3; ++round) {
+    RunningHost h("plugins:\n  - {plugin: stepvel, robot: ego}\n");
+    auto hz_dir = tempDir("hz_stop"), echo_dir = tempDir("echo_stop");
+    Child hz({bin("catsim-topic"), "hz", "/ego/cmd_vel"}, hz_dir);
+    Child echo({bin("catsim-topic"), "echo", "/nobody/publishes"}, echo_dir);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    REQUIRE(h.stop().code == 0);
+    for (Child* c : {&hz, &echo}) {
+      Result r = c->wait(std::chrono::seconds(20));
+      INFO("round " << round << " stderr: " << r.err);
+      CHECK(r.code < 128);
+      for (auto& line : r.errLines()) CHECK_THAT(line, Catch::StartsWith("catsim-topic: "));
+    }
+    CHECK(noSharedMemoryLeft());
+  }
+}

@@ -257,9 +257,9 @@ int cmdReindex(const std::string& in, std::string out) {
   return 0;
 }
 
-std::unique_ptr<client::Session> attach(const char* what) {
+std::unique_ptr<client::Session> attach() {
   try {
-    return std::make_unique<client::Session>(std::string("catsim_bag_") + what);
+    return std::make_unique<client::Session>("catsim-bag");
   } catch (const Error& e) {
     fail(e.what());
   }
@@ -268,7 +268,7 @@ std::unique_ptr<client::Session> attach(const char* what) {
 int cmdRecord(const std::vector<std::string>& topics, bool all, const std::string& out, bag::Compression comp) {
   if (!all && topics.empty()) fail("record: name topics, or -a for all", 2);
   auto selection = bag::TopicSelection::of(all ? std::vector<std::string>{} : topics);
-  auto session = attach("record");
+  auto session = attach();
   bag::RecorderOptions ro;
   ro.file = out;
   ro.writer.compression = comp;
@@ -314,7 +314,7 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
 
 int cmdPlay(const std::string& path, double rate, const std::vector<std::string>& topics) {
   bag::Player player(path, bag::TopicSelection::of(topics));
-  auto session = attach("play");
+  auto session = attach();
   std::vector<client::Publisher> pubs;
   for (auto& t : player.topics()) pubs.push_back(session->advertise(t.name, *t.type));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let subscribers connect

@@ -44,7 +44,7 @@ void onSignal(int) {
 int live(double seconds, const std::vector<std::string>& specs, const plot::Options& opt, const std::string& out) {
   std::unique_ptr<client::Session> session;
   try {
-    session = std::make_unique<client::Session>("catsim_plot");
+    session = std::make_unique<client::Session>("catsim-plot");
   } catch (const Error& e) {
     fail(e.what());
   }

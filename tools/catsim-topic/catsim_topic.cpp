@@ -57,7 +57,7 @@ class Session {
  public:
   Session() {
     try {
-      session_ = std::make_unique<client::Session>("catsim_topic");
+      session_ = std::make_unique<client::Session>("catsim-topic");
     } catch (const Error& e) {
       die(e.what());
     }

@@ -7,6 +7,7 @@
 #include <catsim/msg/nav_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
+#include <catsim/strings.hpp>
 
 #include <dlfcn.h>
 
@@ -36,13 +37,13 @@ std::string findWorld(const std::string& world) {
   if (::dladdr(reinterpret_cast<void*>(&findWorld), &info) && info.dli_fname)  // lib/catsim/plugins/physics_bullet/
     dirs.push_back(fs::path(info.dli_fname).parent_path() / CATSIM_WORLDS_FROM_PLUGIN);
   dirs.emplace_back(fs::path(CATSIM_SOURCE_DATA_DIR) / "worlds");
-  std::string searched;
+  std::vector<std::string> searched;
   for (auto& d : dirs) {
     fs::path f = d / (world + ".yaml");
     if (fs::exists(f)) return fs::weakly_canonical(f).string();
-    searched += (searched.empty() ? "" : ", ") + d.lexically_normal().string();
+    searched.push_back(d.lexically_normal().string());
   }
-  throw Error("unknown world '" + world + "' (searched " + searched + ")");
+  throw Error("unknown world '" + world + "' (searched " + catsim::join(searched) + ")");
 }
 
 std::string num(double v) {

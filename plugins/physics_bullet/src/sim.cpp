@@ -1,5 +1,8 @@
 #include "sim.hpp"
 
+#include <catsim/error.hpp>
+#include <catsim/strings.hpp>
+
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
 #include <btBulletDynamicsCommon.h>
 #include <yaml-cpp/yaml.h>
@@ -10,7 +13,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace catsim::physics {
 
@@ -24,19 +26,14 @@ constexpr double kGravity = 9.8;
   std::string at = file;
   if (n.IsDefined() && n.Mark().line >= 0)
     at += ":" + std::to_string(n.Mark().line + 1) + ":" + std::to_string(n.Mark().column + 1);
-  throw std::runtime_error(at + ": " + field + ": " + why);
+  throw Error(at + ": " + field + ": " + why);
 }
 
 double number(const std::string& file, const YAML::Node& n, const std::string& field) {
   if (!n.IsScalar()) fail(file, n, field, "expected a number");
-  try {
-    size_t used = 0;
-    double v = std::stod(n.Scalar(), &used);
-    if (used != n.Scalar().size() || !std::isfinite(v)) throw std::invalid_argument("x");
-    return v;
-  } catch (const std::exception&) {
-    fail(file, n, field, "expected a number, got '" + n.Scalar() + "'");
-  }
+  auto v = parseDouble(n.Scalar());
+  if (!v) fail(file, n, field, "expected a finite number, got '" + n.Scalar() + "'");
+  return *v;
 }
 
 std::vector<double> numbers(const std::string& file, const YAML::Node& n, const std::string& field, size_t count) {
@@ -53,9 +50,7 @@ void checkKeys(const std::string& file, const YAML::Node& n, const std::string& 
   for (auto it = n.begin(); it != n.end(); ++it) {
     std::string k = it->first.as<std::string>();
     if (!ok.count(k)) {
-      std::string known;
-      for (auto& o : ok) known += (known.empty() ? "" : ", ") + o;
-      fail(file, it->first, field.empty() ? k : field + "." + k, "unknown key '" + k + "' (known: " + known + ")");
+      fail(file, it->first, field.empty() ? k : field + "." + k, "unknown key '" + k + "' (known: " + join(ok) + ")");
     }
   }
 }
@@ -70,15 +65,15 @@ btQuaternion rpy(const Pose& p) {
 
 WorldDesc loadWorld(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": cannot open world file");
+  if (!in) throw Error(file + ": cannot open world file");
   std::stringstream ss;
   ss << in.rdbuf();
   YAML::Node root;
   try {
     root = YAML::Load(ss.str());
   } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                             ": YAML syntax error: " + e.msg);
+    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": YAML syntax error: " + e.msg);
   }
   WorldDesc w;
   w.file = file;

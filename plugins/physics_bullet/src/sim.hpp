@@ -64,7 +64,7 @@ struct WorldDesc {
   double ring_width = 0;
 };
 
-/// reads a world file; throws std::runtime_error "file:line:col: field: reason"
+/// reads a world file; throws catsim::Error "file:line:col: field: reason"
 WorldDesc loadWorld(const std::string& file);
 
 /// what a car reports each step

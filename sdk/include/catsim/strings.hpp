@@ -12,16 +12,25 @@
 
 namespace catsim {
 
-/// "a, b, c" (or `empty` when there is nothing to join)
-inline std::string join(const std::vector<std::string>& items, std::string_view sep = ", ",
-                        std::string_view empty = "") {
-  if (items.empty()) return std::string(empty);
-  std::string s = items[0];
-  for (size_t i = 1; i < items.size(); ++i) {
-    s += sep;
-    s += items[i];
+/// "a, b, c" from any range of strings (or `empty` when there is nothing to join)
+template <class Range>
+std::string join(const Range& items, std::string_view sep = ", ", std::string_view empty = "") {
+  std::string s;
+  bool first = true;
+  for (const auto& item : items) {
+    if (!first) s += sep;
+    s += std::string_view(item);
+    first = false;
   }
-  return s;
+  return first ? std::string(empty) : s;
+}
+
+/// "a, b, c" from the keys of a map
+template <class Map>
+std::string joinKeys(const Map& m, std::string_view sep = ", ", std::string_view empty = "") {
+  std::vector<std::string_view> keys;
+  for (const auto& kv : m) keys.push_back(kv.first);
+  return join(keys, sep, empty);
 }
 
 /// one CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break; quotes doubled

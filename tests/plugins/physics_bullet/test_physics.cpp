@@ -213,3 +213,20 @@ TEST_CASE("physics_bullet: 10 ms steps are stable (the CAT Vehicle's empty world
   }
   CHECK(std::abs(turn.back().v - 5.0) < 0.25);
 }
+
+TEST_CASE("physics_bullet: /path gets a pose every metre at any speed", "[plugins][physics]") {
+  PluginFixture fx("physics_bullet", world({Fields{{"robot", "ego"}, {"speed", "10"}, {"cmd_speed", "10"}}}));
+  auto path = fx.output<msg::nav_msgs::Path>("/ego/path");
+  fx.run(6.0);
+  auto last = path.takeLatest();
+  REQUIRE(last);
+  REQUIRE(last->poses.size() > 50);  // 10 m/s for 6 s: about 60 poses
+  for (uint32_t i = 1; i < last->poses.size(); ++i) {
+    const auto& a = last->poses[i - 1].pose.position;
+    const auto& b = last->poses[i].pose.position;
+    double gap = std::hypot(b.x - a.x, b.y - a.y);
+    INFO("poses " << i - 1 << " and " << i);
+    CHECK(gap >= 1.0);
+    CHECK(gap < 1.0 + 10.0 * 0.001 + 1e-6);  // at most one 1 ms tick past the metre
+  }
+}

@@ -49,3 +49,16 @@ TEST_CASE("stepvel refuses a steering angle beyond the car's lock", "[plugins][s
   CHECK_THROWS_WITH(catsim::testing::PluginFixture("stepvel", on("ego", {{"strAngle", "0.8"}})),
                     Catch::Contains("strAngle") && Catch::Contains("out of range"));
 }
+
+TEST_CASE("PluginFixture errors name the fixture and the option the test set", "[plugins][fixture]") {
+  try {
+    catsim::testing::PluginFixture fx("stepvel", on("ego", {{"constVel", "fast"}}));
+    FAIL("the fixture accepted constVel: fast");
+  } catch (const catsim::Error& e) {
+    std::string what = e.what();
+    CHECK_THAT(what, Catch::StartsWith("PluginFixture(\"stepvel\"): plugins[0].params.constVel: expected double"));
+    CHECK_THAT(what, !Catch::Contains("/tmp") && !Catch::Contains(".yaml"));
+  }
+  CHECK_THROWS_WITH(catsim::testing::PluginFixture("warp_drive"),
+                    Catch::StartsWith("PluginFixture(\"warp_drive\"): plugins[0].plugin: unknown plugin 'warp_drive'"));
+}
