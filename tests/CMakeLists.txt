@@ -51,9 +51,13 @@ add_test(NAME "sdk: message types match ROS 1 (python3-*-msgs)"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sdk/check_ros_msgs.py $<TARGET_FILE:catsim_msg_samples>)
 
 # install, build the SDK example out of tree, run it in the installed host
-add_test(NAME "sdk: example plugin builds out of tree and runs in the installed host"
+add_test(NAME "sdk: a third-party plugin builds, tests and installs against the installed SDK"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties("sdk: example plugin builds out of tree and runs in the installed host"
+set_tests_properties("sdk: a third-party plugin builds, tests and installs against the installed SDK"
                      PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
 
 add_subdirectory(bench)
+
+# the tree tells the architecture: what may include what (CONTRIBUTING.md, "Layout")
+add_test(NAME "layout: plugins, examples and tools include only what the architecture allows"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})

@@ -1,24 +1,45 @@
 #!/usr/bin/env bash
-# Installs catsim to a fresh prefix, builds sdk/examples/speed_limiter against
-# the installed SDK with find_package(catsim), and runs it in the installed host
-# (which must find the installed stepvel plugin by itself).
+# What a third party does with an installed catsim:
+#  1. install catsim to a fresh prefix;
+#  2. build sdk/examples/speed_limiter against it (find_package(catsim)) and run its
+#     fixture test, which loads the installed physics_bullet beside the example;
+#  3. install the example into catsim's prefix with its own `cmake --install`;
+#  4. run a scenario with the installed host and no CATSIM_PLUGIN_PATH: it finds the
+#     example, the installed stepvel and the installed recorder;
+#  5. read the recorded bag with a program built against the installed catsim::bag.
 set -euo pipefail
 build=$1 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cmake --install "$build" --prefix "$work/prefix" >/dev/null
-cmake -S "$src/sdk/examples/speed_limiter" -B "$work/example" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+unset CATSIM_PLUGIN_PATH
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" >/dev/null
+
+cmake -S "$src/sdk/examples/speed_limiter" -B "$work/example" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/example" >/dev/null
 test -f "$work/example/plugins/speed_limiter/libcatsim_speed_limiter.so"
-unset CATSIM_PLUGIN_PATH
-export CATSIM_PLUGIN_PATH="$work/example/plugins"
-out=$("$work/prefix/bin/catsim-host" "$src/sdk/examples/speed_limiter/scenario.yaml" --stats --quiet)
+ctest --test-dir "$work/example" --output-on-failure
+installed=$(cmake --install "$work/example" --prefix "$prefix")
+echo "$installed"
+grep -q "catsim/plugins/speed_limiter/libcatsim_speed_limiter.so" <<<"$installed" ||
+  { echo "FAIL: cmake --install of the example installed no plugin library"; exit 1; }
+
+out=$(cd "$work" && "$prefix/bin/catsim-host" "$src/sdk/examples/speed_limiter/scenario.yaml" --stats --quiet \
+  --record "$work/run.bag")
 echo "$out"
-# the installed host found the installed stepvel and the example's library
+# the installed host found the installed example, stepvel and recorder by itself
 grep -q "car.stepvel .* 41 " <<<"$out" || { echo "FAIL: stepvel did not run 41 times"; exit 1; }
 grep -q "car.speed_limiter .* 2000 " <<<"$out" || { echo "FAIL: speed_limiter did not run every tick"; exit 1; }
 grep -q "^/car/cmd_vel  *41$" <<<"$out" || { echo "FAIL: the example did not pass 41 commands on"; exit 1; }
 grep -q "^/car/limited  *41$" <<<"$out" || { echo "FAIL: the example did not publish /car/limited"; exit 1; }
-# the installed host describes the installed plugin
-"$work/prefix/bin/catsim-host" --describe stepvel | grep -q "constVel (double) default 0.0 \[m/s\]"
-echo "out-of-tree example: 1 passed, 0 failed"
+# the installed host describes the installed plugins
+"$prefix/bin/catsim-host" --describe stepvel | grep -q "constVel (double) default 0.0 \[m/s\]"
+"$prefix/bin/catsim-host" --describe speed_limiter | grep -q "max_speed (double) default 5.0 \[m/s\]"
+
+cmake -S "$src/sdk/examples/bag_summary" -B "$work/summary" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/summary" >/dev/null
+summary=$("$work/summary/bag_summary" "$work/run.bag")
+echo "$summary"
+grep -q "^/car/cmd_vel 41 .*linear.x=4 " <<<"$summary" || { echo "FAIL: the bag does not hold 41 commands at 4 m/s"; exit 1; }
+grep -q "^/car/cmd_raw 41 .*linear.x=9 " <<<"$summary" || { echo "FAIL: the bag does not hold stepvel's 9 m/s"; exit 1; }
+echo "out-of-tree: 5 passed, 0 failed"

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""The tree tells the architecture (CONTRIBUTING.md, "Layout"); this keeps it so.
+
+- core/ names no plugin;
+- plugins and SDK examples include only the SDK (<catsim/...> headers of sdk/) and
+  files of their own folder: nothing of core/ or tools/;
+- tools include the SDK, the libraries beside it and the client face
+  (<catsim/client/...>), and files of their own folder: nothing else of core/;
+- SDK headers include no iceoryx, Bullet or Boost header;
+- every plugin folder has its manifest, README and CMakeLists.txt.
+"""
+import pathlib
+import re
+import sys
+
+root = pathlib.Path(sys.argv[1])
+problems = []
+include = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
+sdk_headers = {p.relative_to(root / "sdk" / "include").as_posix() for p in (root / "sdk" / "include").rglob("*.h*")}
+for lib in ("bag", "plot"):
+    inc = root / "sdk" / lib / "include"
+    sdk_headers |= {p.relative_to(inc).as_posix() for p in inc.rglob("*.h*")}
+client_headers = {p.relative_to(root / "core" / "client" / "include").as_posix()
+                  for p in (root / "core" / "client" / "include").rglob("*.h*")}
+
+
+def sources(folder):
+    return [p for p in folder.rglob("*") if p.suffix in (".cpp", ".hpp", ".h", ".c")]
+
+
+def check_includes(folder, allowed_catsim, what):
+    for f in sources(folder):
+        for kind, name in include.findall(f.read_text()):
+            if kind == '"':
+                target = (f.parent / name).resolve()
+                if not str(target).startswith(str(folder.resolve()) + "/") or not target.exists():
+                    problems.append(f"{f.relative_to(root)}: includes \"{name}\", outside its folder ({what})")
+            elif name.startswith("catsim/") and name not in allowed_catsim:
+                problems.append(f"{f.relative_to(root)}: includes <{name}>, which is not {what}")
+
+
+plugins = [p for p in (root / "plugins").iterdir() if (p / "manifest.yaml").exists()]
+for p in plugins:
+    for need in ("manifest.yaml", "README.md", "CMakeLists.txt"):
+        if not (p / need).exists():
+            problems.append(f"plugins/{p.name}: has no {need}")
+    check_includes(p, sdk_headers, "the SDK")
+for ex in (root / "sdk" / "examples").iterdir():
+    if ex.is_dir():
+        check_includes(ex, sdk_headers, "the SDK")
+for tool in (root / "tools").iterdir():
+    if tool.is_dir():
+        check_includes(tool, sdk_headers | client_headers, "the SDK or the client face")
+
+names = [p.name for p in plugins]
+for f in sources(root / "core"):
+    text = f.read_text()
+    for n in names:
+        if re.search(r"\b" + re.escape(n) + r"\b", text):
+            problems.append(f"{f.relative_to(root)}: names the plugin {n} (core knows no plugin by name)")
+
+for f in sources(root / "sdk" / "include"):
+    for kind, name in include.findall(f.read_text()):
+        if name.startswith(("iceoryx", "iox", "bullet", "Bullet", "bt", "boost/")):
+            problems.append(f"{f.relative_to(root)}: a public SDK header includes <{name}>")
+
+for p in problems:
+    print(p)
+print(f"layout: {len(problems)} problems in {len(plugins)} plugins, {sum(1 for t in (root / 'tools').iterdir() if t.is_dir())} tools")
+sys.exit(1 if problems else 0)
