@@ -58,9 +58,9 @@ PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
   }
   const std::string at = sc.file + ": ";
   if (pubs > kMaxPublishers - kReservedPublishers)
-    throw Error(at + "plugins: the scenario declares " + std::to_string(pubs) + " publishers; the iceoryx broker allows " +
-                std::to_string(kMaxPublishers) + " machine-wide, of which catsim keeps " +
-                std::to_string(kReservedPublishers) +
+    throw Error(at + "plugins: the scenario declares " + std::to_string(pubs) +
+                " publishers; the iceoryx broker allows " + std::to_string(kMaxPublishers) +
+                " machine-wide, of which catsim keeps " + std::to_string(kReservedPublishers) +
                 " for the broker and tools (switch off per-robot topics you do not need)");
   if (subs > kMaxSubscribers - kReservedSubscribers)
     throw Error(at + "plugins: the scenario declares " + std::to_string(subs) +

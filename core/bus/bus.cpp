@@ -57,8 +57,8 @@ class IceoryxLineFilter : public std::streambuf {
 
  private:
   void emit() {
-    bool iceoryx = line_.find(":::  [") != std::string::npos ||
-                   line_.rfind("internal logic error in unix domain socket", 0) == 0;
+    bool iceoryx =
+        line_.find(":::  [") != std::string::npos || line_.rfind("internal logic error in unix domain socket", 0) == 0;
     if (!iceoryx) out_->sputn(line_.data(), static_cast<std::streamsize>(line_.size()));
     line_.clear();
   }
@@ -202,7 +202,7 @@ std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runt
   quietIceoryx();
   if (brokerRunning())
     throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
-                    " is locked; stop it, or attach to it with --roudi external");
+                " is locked; stop it, or attach to it with --roudi external");
   iox::RouDiConfig_t config;
   iox::mepoo::MePooConfig mempools;
   for (auto& [size, count] : plan.pools) mempools.addMemPool({size, count});
@@ -227,7 +227,7 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
   quietIceoryx();
   if (!brokerRunning())
     throw Error(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
-                    "); start one, e.g. build/bin/catsim-host configs/default.yaml");
+                "); start one, e.g. build/bin/catsim-host configs/default.yaml");
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
   return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
 }

@@ -11,6 +11,8 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 
@@ -164,6 +166,28 @@ std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
 
 std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::string& yaml, size_t* size) {
   return core::messageFromYaml(type, core::loadYamlText(yaml, "message"), size);
+}
+
+namespace {
+std::atomic<bool> g_stop{false};
+void onStopSignal(int) {
+  g_stop = true;
+}
+}  // namespace
+
+std::vector<std::string> startTool(int argc, char** argv, const char* usage) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(usage, args.empty() ? stderr : stdout);
+    std::exit(args.empty() ? 2 : 0);
+  }
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  return args;
+}
+
+bool stopRequested() {
+  return g_stop.load(std::memory_order_relaxed);
 }
 
 void exit(int code) {

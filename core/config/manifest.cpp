@@ -254,7 +254,7 @@ Manifest loadManifest(const fs::path& file) {
       const ParamSpec* sp = m.param(t.switch_param);
       if (!sp || sp->type != ParamType::kBool)
         throw Error(file.string() + ": topic " + t.name + ": switch '" + t.switch_param +
-                        "' is not a declared bool parameter");
+                    "' is not a declared bool parameter");
     }
   m.library_path = file.parent_path() / ("lib" + m.library + ".so");
   return m;
@@ -331,7 +331,8 @@ std::string describeManifest(const Manifest& m) {
       << " B each: publishes_any)\n";
   o << "\nsubscribes:\n";
   describeTopics(o, m.subscribes, true);
-  if (m.subscribes_all) o << "  (and every channel of the scenario, queue " << m.subscribes_all << ": subscribes_all)\n";
+  if (m.subscribes_all)
+    o << "  (and every channel of the scenario, queue " << m.subscribes_all << ": subscribes_all)\n";
   return o.str();
 }
 
@@ -354,7 +355,7 @@ std::vector<fs::path> pluginSearchPath() {
   }
   fs::path lib = coreDir();
   out.push_back((lib.parent_path() / "plugins").lexically_normal());  // build tree: build/lib -> build/plugins
-  out.push_back(lib / "catsim" / "plugins");                           // installed: <libdir>/catsim/plugins
+  out.push_back(lib / "catsim" / "plugins");                          // installed: <libdir>/catsim/plugins
   return out;
 }
 

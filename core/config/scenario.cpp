@@ -86,8 +86,8 @@ struct Loader {
   }
 
   // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
-  void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args,
-                  const std::string& dir, const std::map<std::string, std::string>& notes = {}) {
+  void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args, const std::string& dir,
+                  const std::map<std::string, std::string>& notes = {}) {
     if (n.IsMap()) {
       for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir, notes);
     } else if (n.IsSequence()) {
@@ -331,7 +331,8 @@ struct Loader {
   // `at`: the entry's position when `e` was made for it (a scenario key such as record:)
   void instance(const Node& e, const std::string& file, const Node* at = nullptr) {
     const Node& pos = at ? *at : e;
-    std::string origin = where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
+    std::string origin =
+        where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
     origin = origin.substr(0, origin.size() - 2);  // "file:line:col" without the ": "
     std::string pname = e["plugin"].str();
     InstanceSpec inst;
@@ -434,13 +435,13 @@ void checkTopicTypes(const Scenario& sc) {
     for (auto& t : inst.publishes)
       if (isReservedTopic(t.name))
         throw Error(inst.origin + ": plugins: " + inst.name + " publishes " + t.name +
-                        ", which the host publishes itself");
+                    ", which the host publishes itself");
     for (auto* list : {&inst.publishes, &inst.subscribes})
       for (auto& t : *list) {
         auto [it, fresh] = seen.emplace(t.name, Seen{t.spec->type, inst.name + " (" + inst.origin + ")"});
         if (!fresh && it->second.type != t.spec->type)
           throw Error(inst.origin + ": plugins: topic " + t.name + " is " + t.spec->type + " for " + inst.name +
-                          " but " + it->second.type + " for " + it->second.who);
+                      " but " + it->second.type + " for " + it->second.who);
       }
   }
 }
@@ -456,9 +457,8 @@ void finishVehicles(Scenario& sc) {
     for (auto& vp : in.manifest.vehicle_params) {
       auto [it, fresh] = fields.emplace(vp.name, Declared{&vp, in.manifest.name});
       if (!fresh && it->second.spec->type != vp.type)
-        throw Error(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) +
-                        " for " + in.manifest.name + " but " + paramTypeName(it->second.spec->type) + " for " +
-                        it->second.plugin);
+        throw Error(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) + " for " +
+                    in.manifest.name + " but " + paramTypeName(it->second.spec->type) + " for " + it->second.plugin);
     }
   if (!sc.vehicles.empty() && fields.empty())
     sc.vehicles[0].node.fail("no plugin in this scenario takes vehicles (add a physics plugin)");
@@ -512,7 +512,7 @@ void expandVehicleTopics(Scenario& sc) {
         uint64_t m = uint64_t{t.spec->max_size} + uint64_t{t.spec->max_size_per_vehicle} * sc.vehicles.size();
         if (m > (uint64_t{1} << 30))
           throw Error(in.origin + ": topic " + t.name + " would need " + std::to_string(m >> 20) +
-                          " MiB per message for " + std::to_string(sc.vehicles.size()) + " vehicles (at most 1024)");
+                      " MiB per message for " + std::to_string(sc.vehicles.size()) + " vehicles (at most 1024)");
         t.max_size = static_cast<uint32_t>(m);
       }
   }

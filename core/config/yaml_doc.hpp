@@ -44,5 +44,4 @@ Node loadYamlFile(const std::string& file);
 /// parses text (for tools and tests); `origin` names it in errors
 Node loadYamlText(const std::string& text, const std::string& origin);
 
-
 }  // namespace catsim::core

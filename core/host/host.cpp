@@ -148,7 +148,8 @@ void Host::publishGraph() {
   g.scenario = sc_.file;
   g.step_ns = sc_.step_ns;
   std::map<std::string, GraphTopic> topics;
-  topics[kClockTopic] = {kClockTopic, kClockType, msg::Traits<msg::rosgraph_msgs::Clock>::info().size, {"catsim-host"}, {}};
+  topics[kClockTopic] = {
+      kClockTopic, kClockType, msg::Traits<msg::rosgraph_msgs::Clock>::info().size, {"catsim-host"}, {}};
   for (auto& in : instances_)
     for (bool pub : {true, false})
       for (auto& t : pub ? in->spec.publishes : in->spec.subscribes) {
@@ -252,8 +253,8 @@ StopReason Host::run(std::optional<uint64_t> max_ticks) {
   if (why == StopReason::kPluginError) failure_ = sched_.failure();
   if (opt_.progress)
     printProgress(static_cast<double>(sched_.simTimeNs()) * 1e-9,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count(),
-                  sc_.duration, true);
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count(), sc_.duration,
+                  true);
   return why;
 }
 

@@ -34,22 +34,22 @@ LoadedPlugin loadPlugin(const Manifest& m) {
     if (ec) {
       const char* detail = ::dlerror();
       throw Error(where + "plugin " + m.name + ": cannot load " + path + ": " +
-                      (detail ? std::string(detail) : ec.message()));
+                  (detail ? std::string(detail) : ec.message()));
     }
     (*cache)[path] = lib;  // only a library that loaded is kept
   }
   if (!lib->lib.has(CATSIM_PLUGIN_ENTRY_SYMBOL))
     throw Error(where + "plugin " + m.name + ": " + path + " does not export " + CATSIM_PLUGIN_ENTRY_SYMBOL +
-                    " (register the class with CATSIM_PLUGIN)");
+                " (register the class with CATSIM_PLUGIN)");
   auto& entry = lib->lib.get<const catsim_plugin_api_t*()>(CATSIM_PLUGIN_ENTRY_SYMBOL);
   const catsim_plugin_api_t* api = entry();
   if (!api) throw Error(where + "plugin " + m.name + ": " + CATSIM_PLUGIN_ENTRY_SYMBOL + " returned no table");
   if ((api->api_version >> 16) != CATSIM_API_VERSION_MAJOR)
     throw Error(where + "plugin " + m.name + " was built for catsim plugin API " + version(api->api_version) +
-                    " but this host speaks " + version(CATSIM_API_VERSION) + "; rebuild the plugin against this SDK");
+                " but this host speaks " + version(CATSIM_API_VERSION) + "; rebuild the plugin against this SDK");
   if (!CATSIM_ABI_HAS(api, catsim_plugin_api_t, destroy))
     throw Error(where + "plugin " + m.name + ": entry table is too small (" + std::to_string(api->struct_size) +
-                    " bytes); rebuild the plugin");
+                " bytes); rebuild the plugin");
   // report every missing piece at once
   std::vector<std::string> missing;
   auto need = [&](bool ok, const char* what) {
@@ -65,7 +65,7 @@ LoadedPlugin loadPlugin(const Manifest& m) {
                                                                   : "postStep");
   if (!missing.empty())
     throw Error(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
-                    join(missing) + ", which its manifest's phase " + phaseName(m.phase) + " needs");
+                join(missing) + ", which its manifest's phase " + phaseName(m.phase) + " needs");
   return LoadedPlugin{lib, api};
 }
 

@@ -88,8 +88,8 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
       break;
     }
     if (lim.rtf) {
-      auto target = started + std::chrono::nanoseconds(
-                                  static_cast<int64_t>(static_cast<double>(sim_ns_ - sim_start) / *lim.rtf));
+      auto target =
+          started + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(sim_ns_ - sim_start) / *lim.rtf));
       if (target > Clock::now()) std::this_thread::sleep_until(target);
     }
   }

@@ -52,10 +52,10 @@ class TickObserver {
 };
 
 struct RunLimits {
-  int64_t end_ns{INT64_MAX};         ///< no tick goes past this sim time
-  std::optional<uint64_t> max_ticks;  ///< at most this many ticks in this call
-  std::optional<double> rtf;          ///< pace at this real-time factor; nullopt: as fast as possible
-  bool timed{false};                  ///< measure every call (--stats)
+  int64_t end_ns{INT64_MAX};              ///< no tick goes past this sim time
+  std::optional<uint64_t> max_ticks;      ///< at most this many ticks in this call
+  std::optional<double> rtf;              ///< pace at this real-time factor; nullopt: as fast as possible
+  bool timed{false};                      ///< measure every call (--stats)
   const std::atomic<int>* stop{nullptr};  ///< non-zero: stop after the current tick (a signal)
 };
 

@@ -163,7 +163,8 @@ TEST_CASE("bad input: a value set by a name:=value override names the override",
   INFO(r.err);
   CHECK(r.code == 1);
   REQUIRE(r.errLines().size() == 1);
-  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:22:24: plugins[1].params.constVel") && Catch::Contains("expected double, got 'fast'") &&
+  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:22:24: plugins[1].params.constVel") &&
+                        Catch::Contains("expected double, got 'fast'") &&
                         Catch::Contains("(the value comes from speed:=fast on the command line)"));
   CHECK(noSharedMemoryLeft());
 }
@@ -172,9 +173,8 @@ TEST_CASE("bad input: a plugin that fails to configure is named with file:line:c
           "[integration][bad]") {
   refused(hostWith("plugins:\n  - plugin: physics_bullet\n    params: {world: atlantis}\n"),
           "bad.yaml:2:5: plugin physics_bullet failed to configure: unknown world 'atlantis'");
-  Result r = hostWith(
-      "args: {world: empty}\nplugins:\n  - plugin: physics_bullet\n    params: {world: $(arg world)}\n",
-      {"world:=atlantis"});
+  Result r = hostWith("args: {world: empty}\nplugins:\n  - plugin: physics_bullet\n    params: {world: $(arg world)}\n",
+                      {"world:=atlantis"});
   refused(r, "bad.yaml:3:5: plugin physics_bullet failed to configure: unknown world 'atlantis'");
   CHECK_THAT(r.err, Catch::Contains("(parameter world comes from world:=atlantis on the command line)"));
 }
@@ -199,10 +199,9 @@ TEST_CASE("catsim-host --describe shows every field a manifest declares", "[inte
   INFO(r.err << r.out);
   REQUIRE(r.code == 0);
   for (const char* want :
-       {"full (bridge plugin, phase post_step, priority late)", "rate:     parameter hz (Hz)",
-        "scenario key: fullkey", "hz (double) default 5 [Hz] range [0.5, 50.0]", "how often",
-        "mode (string) REQUIRED one of {a, b}", "lidar (bool) default false", "a switch",
-        "height (double) default 1 [m] range [0.0, 3.0]",
+       {"full (bridge plugin, phase post_step, priority late)", "rate:     parameter hz (Hz)", "scenario key: fullkey",
+        "hz (double) default 5 [Hz] range [0.5, 50.0]", "how often", "mode (string) REQUIRED one of {a, b}",
+        "lidar (bool) default false", "a switch", "height (double) default 1 [m] range [0.0, 3.0]",
         "~/out [nav_msgs/Path] max_size 9000 B + 64 B per vehicle, history 2, one per vehicle (switch: on)", "per car",
         "/in [std_msgs/Float64] max_size 8 B, queue 5", "up to 3 topics chosen at run time, max_size 4096 B",
         "every channel of the scenario, queue 7"})

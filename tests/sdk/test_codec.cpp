@@ -3,8 +3,8 @@
 #include "../support/msg_pattern.hpp"
 
 #include <catsim/msg/text.hpp>
-#include <catsim/msg/wire.hpp>
 #include <catsim/msg/types.hpp>
+#include <catsim/msg/wire.hpp>
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Bags through real clients: recorded by catsim, read by Debian's python3-rosbag
 // (and the other way round); killed writers; damaged files.
-#include "../support/process.hpp"
 #include <catsim/bag/bag.hpp>
+#include "../support/process.hpp"
 
 #include <catch2/catch.hpp>
 

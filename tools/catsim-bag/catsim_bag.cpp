@@ -38,11 +38,6 @@ const char* kUsage =
     "                                     record a running host's channels from another process\n"
     "  play BAG [--rate R] [TOPIC...]     publish a bag onto a running host's channels\n";
 
-std::atomic<bool> g_stop{false};
-void onSignal(int) {
-  g_stop = true;
-}
-
 [[noreturn]] void fail(const std::string& msg, int code = 1) {
   std::fflush(stdout);
   std::fprintf(stderr, "catsim-bag: %s\n", msg.c_str());
@@ -289,7 +284,7 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
   };
   discover();
   auto next_discovery = Clock::now() + std::chrono::seconds(1);
-  while (!g_stop) {
+  while (!client::stopRequested()) {
     bool any = false;
     int64_t latest = 0;
     for (auto& [name, s] : subs)
@@ -322,7 +317,7 @@ int cmdPlay(const std::string& path, double rate, const std::vector<std::string>
   const int64_t bag0 = player.peek() ? player.peek()->time_ns : 0;
   uint64_t n = 0;
   while (const auto* it = player.peek()) {
-    if (g_stop) break;
+    if (client::stopRequested()) break;
     auto wait = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(it->time_ns - bag0) / rate));
     std::this_thread::sleep_until(t0 + wait);
     auto& pub = pubs[it->topic];
@@ -340,13 +335,7 @@ int cmdPlay(const std::string& path, double rate, const std::vector<std::string>
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  std::vector<std::string> args = client::startTool(argc, argv, kUsage);
   std::string cmd = args[0], out, csv_dir;
   std::vector<std::string> pos;
   bool yaml = false, all = false;

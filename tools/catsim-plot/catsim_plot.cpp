@@ -35,11 +35,6 @@ const char* kUsage =
   client::exit(code);
 }
 
-std::atomic<bool> g_stop{false};
-void onSignal(int) {
-  g_stop = true;
-}
-
 /// collects the series from a running host for `seconds` of wall time (or until it stops)
 int live(double seconds, const std::vector<std::string>& specs, const plot::Options& opt, const std::string& out) {
   std::unique_ptr<client::Session> session;
@@ -67,10 +62,9 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
     parsed.push_back(tf);
   }
-  std::signal(SIGINT, onSignal);
   auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   auto check = std::chrono::steady_clock::now();
-  while (!g_stop && std::chrono::steady_clock::now() < end) {
+  while (!client::stopRequested() && std::chrono::steady_clock::now() < end) {
     bool any = false;
     for (auto& [topic, src] : subs) {
       while (auto m = src.sub.take()) {
@@ -101,11 +95,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
+  std::vector<std::string> args = client::startTool(argc, argv, kUsage);
   plot::Options opt;
   std::string out, bagfile;
   double live_s = -1;

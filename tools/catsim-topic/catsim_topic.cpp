@@ -38,11 +38,6 @@ const char* kUsage =
     "\n"
     "Attaches to the host's shared-memory channels; says so at once when no host runs.\n";
 
-std::atomic<bool> g_stop{false};
-void onSignal(int) {
-  g_stop = true;
-}
-
 [[noreturn]] void finish(int code) {
   client::exit(code);
 }
@@ -89,7 +84,7 @@ class Session {
         std::fprintf(stderr, "catsim-topic: %s is not published yet; waiting (Ctrl-C to stop)\n", topic.c_str());
         said = true;
       }
-      if (g_stop) finish(1);
+      if (client::stopRequested()) finish(1);
       checkHost();
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
@@ -145,7 +140,7 @@ int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
   long seen = 0;
   uint64_t malformed = 0;
   bool header = false;
-  while (!g_stop && (count < 0 || seen < count)) {
+  while (!client::stopRequested() && (count < 0 || seen < count)) {
     auto m = sub.take();
     if (sub.malformed() != malformed) {
       malformed = sub.malformed();
@@ -185,7 +180,7 @@ int cmdHz(Session& s, const std::string& topic, size_t window, long reports) {
   auto t0 = Clock::now();
   auto next = t0 + std::chrono::seconds(1);
   long printed = 0;
-  while (!g_stop && (reports < 0 || printed < reports)) {
+  while (!client::stopRequested() && (reports < 0 || printed < reports)) {
     while (auto m = sub.take()) {
       stamps.emplace_back(m.info().sim_time_ns, std::chrono::duration<double>(Clock::now() - t0).count());
       if (stamps.size() > window) stamps.pop_front();
@@ -243,7 +238,7 @@ int cmdPub(Session& s, const std::string& topic, const std::string& type, const 
   }
   // wait (up to 3 s) for a subscriber, so a one-shot message is not lost
   auto deadline = Clock::now() + std::chrono::seconds(3);
-  while (!pub.hasSubscribers() && Clock::now() < deadline && !g_stop) {
+  while (!pub.hasSubscribers() && Clock::now() < deadline && !client::stopRequested()) {
     s.checkHost();
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -269,7 +264,7 @@ int cmdPub(Session& s, const std::string& topic, const std::string& type, const 
   }
   auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / *rate));
   auto next = Clock::now();
-  while (!g_stop && (count < 0 || sent < count)) {
+  while (!client::stopRequested() && (count < 0 || sent < count)) {
     send();
     ++sent;
     next += period;
@@ -289,13 +284,7 @@ long parseCount(const char* v, const char* what) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? 2 : 0;
-  }
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  std::vector<std::string> args = client::startTool(argc, argv, kUsage);
   const std::string cmd = args[0];
   std::vector<std::string> pos;
   long count = -1;

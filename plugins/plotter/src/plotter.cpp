@@ -51,7 +51,7 @@ class Plotter {
             series_[k].y.push_back(*y);
           } else if (series_[k].t.empty()) {
             throw catsim::Error("series: " + std::string(sub.type().name) + " on " + topic + " has no field '" +
-                                     fields_[k].second + "'");
+                                fields_[k].second + "'");
           }
         }
       }

@@ -457,11 +457,9 @@ void Reader::parse() {
   uint64_t index_pos = fu64(h.fields, "index_pos", path);
   uint32_t conn_count = fu32(h.fields, "conn_count", path);
   uint32_t chunk_count = fu32(h.fields, "chunk_count", path);
-  if (index_pos == 0)
-    throw Error(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
+  if (index_pos == 0) throw Error(path + ": the bag is unindexed (its writer did not finish): catsim-bag reindex it");
   if (index_pos >= bytes_.size())
-    throw Error(path + ": index position " + std::to_string(index_pos) +
-                   " is past the end of the file (truncated?)");
+    throw Error(path + ": index position " + std::to_string(index_pos) + " is past the end of the file (truncated?)");
   c.pos = index_pos;
   for (uint32_t i = 0; i < conn_count; ++i) {
     Rec r = readRecord(c);

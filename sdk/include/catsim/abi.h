@@ -27,8 +27,7 @@ extern "C" {
 
 /* non-zero when a table of type `type` at `ptr` is large enough to hold `field`
  * (a table from an older peer ends before the fields appended after it) */
-#define CATSIM_ABI_HAS(ptr, type, field) \
-  ((ptr)->struct_size >= offsetof(type, field) + sizeof(((const type*)0)->field))
+#define CATSIM_ABI_HAS(ptr, type, field) ((ptr)->struct_size >= offsetof(type, field) + sizeof(((const type*)0)->field))
 
 /* what a hook receives each time it runs */
 typedef struct catsim_step_info_t {

@@ -1,5 +1,5 @@
-// ROS 1 geometry_msgs: Vector3, Point, Point32, Quaternion, Pose, PoseStamped, Twist, Wrench, PoseWithCovariance, TwistWithCovariance.
-// Laid out for zero copy; field names and order follow the ROS definitions.
+// ROS 1 geometry_msgs: Vector3, Point, Point32, Quaternion, Pose, PoseStamped, Twist, Wrench, PoseWithCovariance,
+// TwistWithCovariance. Laid out for zero copy; field names and order follow the ROS definitions.
 #pragma once
 
 #include <catsim/msg/detail/define.hpp>

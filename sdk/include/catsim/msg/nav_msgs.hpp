@@ -3,8 +3,8 @@
 #pragma once
 
 #include <catsim/msg/detail/define.hpp>
-#include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
 
 namespace catsim::msg {
 namespace nav_msgs {

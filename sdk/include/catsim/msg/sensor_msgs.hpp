@@ -1,10 +1,10 @@
-// ROS 1 sensor_msgs: LaserScan, PointField, PointCloud2, ChannelFloat32, PointCloud, Image, RegionOfInterest, CameraInfo.
-// Laid out for zero copy; field names and order follow the ROS definitions.
+// ROS 1 sensor_msgs: LaserScan, PointField, PointCloud2, ChannelFloat32, PointCloud, Image, RegionOfInterest,
+// CameraInfo. Laid out for zero copy; field names and order follow the ROS definitions.
 #pragma once
 
 #include <catsim/msg/detail/define.hpp>
-#include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
 
 namespace catsim::msg {
 namespace sensor_msgs {

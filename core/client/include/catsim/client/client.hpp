@@ -124,6 +124,13 @@ class Session {
 /// aligned); `size` receives its bytes. Throws catsim::Error naming the field.
 std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::string& yaml, size_t* size);
 
+/// the common start of a tool: its arguments (argv[1..]); prints `usage` and exits for
+/// --help / -h (status 0) or no arguments (status 2); from now on Ctrl-C and SIGTERM set
+/// stopRequested() instead of killing the tool
+std::vector<std::string> startTool(int argc, char** argv, const char* usage);
+/// true once Ctrl-C or SIGTERM arrived (the tool finishes what it does and leaves)
+bool stopRequested();
+
 /// the one way a tool leaves: flushes, then exits cleanly while the host runs (the broker
 /// unregisters the tool) or at once when the host is gone (a client of a dead broker must
 /// not try to unregister)

@@ -133,7 +133,7 @@ class Writer {
   uint64_t pos_{0}, messages_{0};
   std::vector<Connection> conns_;
   std::vector<bool> conn_in_bag_;
-  std::string chunk_;  // uncompressed chunk being filled (capacity kept across chunks)
+  std::string chunk_;                                 // uncompressed chunk being filled (capacity kept across chunks)
   std::vector<std::vector<IndexEntry>> chunk_index_;  // by connection id (ids are dense)
   ChunkInfo cur_{};
   std::vector<ChunkInfo> chunks_;

@@ -36,8 +36,8 @@ class TopicSelection {
 };
 
 struct RecorderOptions {
-  std::string file;        ///< the bag (FILE.active while recording)
-  WriterOptions writer;    ///< compression, chunk size
+  std::string file;         ///< the bag (FILE.active while recording)
+  WriterOptions writer;     ///< compression, chunk size
   uint64_t split_bytes{0};  ///< start a new bag past this size (0: never); run.bag -> run_0.bag, run_1.bag
   int64_t split_ns{0};      ///< start a new bag after this much time (0: never)
   std::string callerid;     ///< the connections' callerid
