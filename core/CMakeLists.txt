@@ -8,6 +8,7 @@ add_library(catsim_core SHARED
   bus/bus.cpp
   bus/budget.cpp
   bus/protocol.cpp
+  bus/watch.cpp
   plugin/loader.cpp
   sched/scheduler.cpp
   host/host.cpp

@@ -20,7 +20,9 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
     uint64_t need = uint64_t{c.max_size} + 64;  // user header and alignment
     uint32_t cls = 256;
     while (cls < need) cls *= 2;
-    uint32_t tools = cls <= 65536 ? 16 : 4;
+    // outside subscribers that stop taking messages hold their queue and the one they read
+    uint32_t tools = c.max_size > kLargeMessage ? kToolsPerLargeChannel * (kToolQueueLarge + 1)
+                                                : kToolsPerChannel * (kToolQueue + 1);
     classes[cls] += c.history + c.queued + 8 /* loans per publisher */ + tools;
   }
   if (classes.empty() || classes.begin()->first > 1024) classes[1024] += 0;

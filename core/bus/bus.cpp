@@ -3,6 +3,8 @@
 #include "../config/error.hpp"
 #include "limits.hpp"
 
+#include <catsim/strings.hpp>
+
 #include <iceoryx_hoofs/log/logmanager.hpp>
 #include <iceoryx_hoofs/posix_wrapper/posix_access_rights.hpp>
 #include <iceoryx_posh/iceoryx_posh_config.hpp>
@@ -15,11 +17,16 @@
 #include <iceoryx_posh/runtime/posh_runtime_single_process.hpp>
 #include <iceoryx_posh/runtime/service_discovery.hpp>
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -107,10 +114,64 @@ std::string toServiceName(const std::string& topic, const std::string& type, Ser
   return "";
 }
 
+namespace {
+// paths for emergencyCleanup, fixed before any signal can arrive
+constexpr int kMaxCleanupFiles = 8;
+char g_cleanup[kMaxCleanupFiles][256];
+std::atomic<int> g_cleanup_count{0};
+}  // namespace
+
+void prepareEmergencyCleanup(bool embedded, const std::string& runtime_name) {
+  std::vector<std::string> files{"/tmp/" + runtime_name, "/tmp/" + runtime_name + ".lock"};
+  if (embedded) {
+    auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
+    for (const char* f : {"/dev/shm/iceoryx_mgmt", "/tmp/roudi", "/tmp/roudi.lock"}) files.emplace_back(f);
+    files.push_back(std::string("/dev/shm/") + group.c_str());
+  }
+  int n = 0;
+  for (auto& f : files) {
+    if (n == kMaxCleanupFiles || f.size() >= sizeof g_cleanup[0]) break;
+    std::memcpy(g_cleanup[n], f.c_str(), f.size() + 1);
+    ++n;
+  }
+  g_cleanup_count = n;
+}
+
+void emergencyCleanup() noexcept {
+  int n = g_cleanup_count.load();
+  for (int i = 0; i < n; ++i) ::unlink(g_cleanup[i]);
+}
+
+void removeStaleRuntimeFiles() {
+  // a runtime named catsim_<tool>_<pid> owns /tmp/catsim_<tool>_<pid> and its .lock
+  DIR* d = ::opendir("/tmp");
+  if (!d) return;
+  std::vector<std::string> stale;
+  while (dirent* e = ::readdir(d)) {
+    std::string name = e->d_name;
+    if (name.rfind("catsim_", 0) != 0) continue;
+    std::string base = name.ends_with(".lock") ? name.substr(0, name.size() - 5) : name;
+    size_t us = base.rfind('_');
+    if (us == std::string::npos || us + 1 >= base.size()) continue;
+    auto pid = parseInt(base.substr(us + 1));
+    if (!pid || *pid <= 0 || *pid > INT32_MAX) continue;
+    if (::kill(static_cast<pid_t>(*pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    // only what an iceoryx runtime makes: its socket, and its lock as a regular file
+    struct stat st {};
+    std::string path = "/tmp/" + name;
+    if (::lstat(path.c_str(), &st) != 0) continue;
+    if (name.ends_with(".lock") ? S_ISREG(st.st_mode) : S_ISSOCK(st.st_mode)) stale.push_back(path);
+  }
+  ::closedir(d);
+  for (auto& f : stale) ::unlink(f.c_str());
+}
+
 void exitAttached(int code) {
   std::fflush(stdout);
   std::fflush(stderr);
   if (brokerRunning()) std::exit(code);
+  // a client of a dead broker leaves at once; its runtime's socket would stay behind
+  emergencyCleanup();
   std::_Exit(code);
 }
 
@@ -200,6 +261,7 @@ static void checkRuntimeName(const std::string& name) {
 std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   quietIceoryx();
+  removeStaleRuntimeFiles();
   if (brokerRunning())
     throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
                 " is locked; stop it, or attach to it with --roudi external");
@@ -225,9 +287,11 @@ std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runt
 std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   quietIceoryx();
+  removeStaleRuntimeFiles();
   if (!brokerRunning())
     throw Error(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
                 "); start one, e.g. build/bin/catsim-host configs/default.yaml");
+  prepareEmergencyCleanup(false, runtime_name);
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
   return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
 }

@@ -100,6 +100,15 @@ class Bus::Sub {
 /// it); with the broker gone, at once (a client of a dead broker must not try to unregister)
 [[noreturn]] void exitAttached(int code);
 
+/// lists the files a killed process would leave: with `embedded`, the broker's shared memory
+/// and sockets; always the runtime's socket (for emergencyCleanup)
+void prepareEmergencyCleanup(bool embedded, const std::string& runtime_name);
+/// removes what prepareEmergencyCleanup listed; async-signal-safe (a second Ctrl-C)
+void emergencyCleanup() noexcept;
+/// removes the runtime sockets (/tmp/catsim_*_PID, .lock) of catsim processes that died
+/// without cleaning up (SIGKILL); called when a host or a tool starts
+void removeStaleRuntimeFiles();
+
 /// sets iceoryx's own log level from CATSIM_IOX_LOG (default: fatal only; catsim reports in its own words)
 void quietIceoryx();
 

@@ -22,6 +22,19 @@ inline constexpr uint32_t kMaxHistory = 16;
 /// ports kept free for the broker's own services and for tools that attach
 inline constexpr uint32_t kReservedPublishers = 16;
 inline constexpr uint32_t kReservedSubscribers = 32;
+/// what an outside subscriber (a tool) may hold of a channel: its queue (the oldest dropped
+/// beyond) plus the one message it reads; the pools keep room for kToolsPerChannel such
+/// subscribers that stop taking messages (killed, suspended, slow), so they never starve the host
+inline constexpr uint32_t kToolQueue = 16;
+inline constexpr uint32_t kToolQueueLarge = 4;    // messages above kLargeMessage
+inline constexpr uint32_t kLargeMessage = 64 * 1024;
+inline constexpr uint32_t kToolsPerChannel = 4;
+inline constexpr uint32_t kToolsPerLargeChannel = 2;
+/// the queue an outside subscriber of messages of `max_size` bytes gets
+inline constexpr uint32_t toolQueue(uint32_t max_size) {
+  return max_size > kLargeMessage ? kToolQueueLarge : kToolQueue;
+}
+
 /// the broker's management segment (port tables) comes on top of the pools
 inline constexpr uint64_t kManagementBytes = 80ull << 20;
 

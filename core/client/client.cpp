@@ -1,6 +1,7 @@
 #include <catsim/client/client.hpp>
 
 #include "../bus/bus.hpp"
+#include "../bus/limits.hpp"
 #include "../bus/protocol.hpp"
 #include "../config/msg_yaml.hpp"
 
@@ -120,8 +121,9 @@ bool Session::hostRunning() const {
   return core::brokerRunning();
 }
 
-Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t queue) {
+Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size) {
   Subscriber s;
+  uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
   s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, 0)});
   s.type_ = &type;
   return s;

@@ -27,6 +27,8 @@ const char* paramTypeName(ParamType t) {
       return "double";
     case ParamType::kString:
       return "string";
+    case ParamType::kPath:
+      return "path";
   }
   return "?";
 }
@@ -80,6 +82,7 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
       break;
     }
     case ParamType::kString:
+    case ParamType::kPath:
       break;
   }
   if (spec.type == ParamType::kInt || spec.type == ParamType::kDouble) {
@@ -95,7 +98,7 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
   return v;
 }
 
-static int parsePriority(const Node& n) {
+int parsePriority(const Node& n) {
   std::string s = n.scalarText();
   if (s == "first") return kPriorityFirst;
   if (s == "early") return kPriorityEarly;
@@ -103,7 +106,8 @@ static int parsePriority(const Node& n) {
   if (s == "late") return kPriorityLate;
   if (s == "last") return kPriorityLast;
   auto i = parseInt(s);
-  if (!i) n.fail("expected an integer or one of first, early, normal, late, last; got '" + s + "'");
+  if (!i || *i < -kMaxPriority || *i > kMaxPriority)
+    n.fail("expected an integer from -1000000 to 1000000 or one of first, early, normal, late, last; got '" + s + "'");
   return static_cast<int>(*i);
 }
 
@@ -178,8 +182,10 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
       s.type = ParamType::kDouble;
     else if (ty == "string")
       s.type = ParamType::kString;
+    else if (ty == "path")
+      s.type = ParamType::kPath;
     else
-      p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string)");
+      p["type"].fail("unknown parameter type '" + ty + "' (bool, int, double, string, path)");
     if (p.has("unit")) s.unit = p["unit"].str();
     if (p.has("doc")) s.doc = p["doc"].str();
     if (p.has("range")) {
@@ -200,7 +206,7 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 }
 
 Manifest loadManifest(const fs::path& file) {
-  Node root = loadYamlFile(file.string());
+  Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
                   "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any"});
   Manifest m;

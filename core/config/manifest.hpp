@@ -15,7 +15,8 @@
 
 namespace catsim::core {
 
-enum class ParamType { kBool, kInt, kDouble, kString };
+/// kPath: a string naming a file; a relative one is resolved against the file that sets it
+enum class ParamType { kBool, kInt, kDouble, kString, kPath };
 const char* paramTypeName(ParamType t);
 
 /// a typed parameter value
@@ -39,9 +40,12 @@ struct ParamSpec {
 enum class Phase { kPreStep = 0, kStep = 1, kPostStep = 2 };
 const char* phaseName(Phase p);
 
-/// named priorities (lower runs first within a phase)
+/// named priorities (lower runs first within a phase); any integer within kMaxPriority too
 inline constexpr int kPriorityFirst = -1000, kPriorityEarly = -100, kPriorityNormal = 0, kPriorityLate = 100,
                      kPriorityLast = 1000;
+inline constexpr int64_t kMaxPriority = 1000000;
+/// a priority: an integer within kMaxPriority or first, early, normal, late, last
+int parsePriority(const Node& n);
 
 struct TopicSpec {
   std::string name;  // as declared: "~/vel", "/clock"

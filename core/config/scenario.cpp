@@ -3,6 +3,7 @@
 #include "../bus/limits.hpp"
 #include "../bus/protocol.hpp"
 
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 
 #include <cmath>
@@ -30,7 +31,7 @@ std::string checkTopicName(const std::string& n) {
       continue;
     }
     bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-    if (!ok) return std::string("has the character '") + c + "' (allowed: A-Z a-z 0-9 _ /)";
+    if (!ok) return "has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ /)";
     if (seg_start && c >= '0' && c <= '9') return "has a segment starting with a digit";
     seg_start = false;
   }
@@ -42,6 +43,18 @@ std::string checkRobotName(const std::string& n) {
   std::string r = checkTopicName("/" + n);
   if (!r.empty()) return r;
   if (n.find('/') != std::string::npos) return "has a '/' (a robot name is one segment)";
+  return "";
+}
+
+std::string checkInstanceName(const std::string& n) {
+  if (n.empty()) return "is empty";
+  if (n.size() > kMaxNameLength)
+    return "is " + std::to_string(n.size()) + " characters long; names hold at most " + std::to_string(kMaxNameLength);
+  for (char c : n) {
+    bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+              c == '-' || c == '/';
+    if (!ok) return "has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ . - /)";
+  }
   return "";
 }
 
@@ -83,6 +96,17 @@ struct Loader {
   }
   [[nodiscard]] std::string noteFor(const Node& n) const {
     return n.node.IsDefined() ? noteAt(n.file, n.line(), n.column()) : "";
+  }
+
+  /// the one rule for paths: a relative path (one with a '/' or a '.'; a bare name such as
+  /// a world's is kept) is relative to the folder of the file that names it, or to the
+  /// working directory when the command line gave it (name:=value, --record)
+  void resolvePath(ParamValue& v, const Node& at) const {
+    if (v.type != ParamType::kPath || v.s.empty() || v.s[0] == '/') return;
+    if (v.s.find('/') == std::string::npos && v.s.find('.') == std::string::npos) return;
+    bool from_command_line = !noteFor(at).empty() || at.file.rfind("--", 0) == 0 || !fs::exists(at.file);
+    fs::path base = from_command_line ? fs::current_path() : fs::absolute(fs::path(at.file)).parent_path();
+    v.s = (base / v.s).lexically_normal().string();
   }
 
   // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
@@ -151,8 +175,11 @@ struct Loader {
   void load(const std::string& file, const std::map<std::string, std::string>& given,
             const std::map<std::string, std::string>& given_notes, bool root, int depth, const Node* text = nullptr) {
     if (depth > 16) throw Error(file + ": include: includes nest more than 16 deep (a cycle?)");
-    Node doc = text ? *text : loadYamlFile(file);
+    Node doc = text ? *text : loadYamlFile(file, "scenario");
     if (doc.node.IsNull()) doc.fail("the scenario is empty");
+    if (!doc.node.IsMap())
+      doc.fail(std::string("a scenario is a map of keys (doc, args, vehicles, plugins, ...), not a ") +
+               (doc.node.IsSequence() ? "list" : "single value"));
     static const std::set<std::string> kCore{"doc",        "args",    "step",     "duration", "seed",
                                              "clock_rate", "include", "vehicles", "plugins"};
     // a key the core does not know may be served by a plugin (record: -> the recorder)
@@ -208,12 +235,12 @@ struct Loader {
     };
     if (settable("step")) {
       double s = doc["step"].num();
-      if (!(s >= 1e-6 && s <= 1.0)) doc["step"].fail("physics step must be between 1e-6 and 1 s");
+      if (!(s >= kMinStepS && s <= kMaxStepS)) doc["step"].fail("physics step must be between 1e-6 and 1 s");
       sc.step_ns = std::llround(s * 1e9);
     }
     if (settable("duration")) {
       double d = doc["duration"].num();
-      if (!(d > 0 && std::isfinite(d))) doc["duration"].fail("must be a positive number of seconds");
+      if (!(d > 0 && d <= kMaxDurationS)) doc["duration"].fail("must be between 0 and 1e9 seconds");
       sc.duration = d;
     }
     if (settable("seed")) {
@@ -223,7 +250,7 @@ struct Loader {
     }
     if (settable("clock_rate")) {
       double r = doc["clock_rate"].num();
-      if (!(r >= 0 && std::isfinite(r))) doc["clock_rate"].fail("must be a rate in Hz (0: every tick)");
+      if (!(r >= 0 && r <= kMaxRateHz)) doc["clock_rate"].fail("must be a rate from 0 (every tick) to 1e9 Hz");
       sc.clock_rate = r;
     }
 
@@ -347,11 +374,11 @@ struct Loader {
     }
     // a scenario may reorder an instance within its phase (lower runs first)
     if (e.has("priority")) {
-      auto pr = parseInt(e["priority"].scalarText());
-      if (!pr) e["priority"].fail("expected an integer priority, got '" + e["priority"].scalarText() + "'");
-      inst.manifest.priority = static_cast<int>(*pr);
+      inst.manifest.priority = parsePriority(e["priority"]);
     }
     inst.name = e.has("name") ? e["name"].str() : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
+    if (std::string bad = checkInstanceName(inst.name); !bad.empty())
+      (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + bad);
     for (auto& other : sc.instances)
       if (other.name == inst.name)
         e.fail("two plugin instances are named '" + inst.name + "' (the other at " + other.origin +
@@ -371,6 +398,7 @@ struct Loader {
           v.fail("plugin " + m.name + " has no parameter '" + k + "' (parameters: " + join(known, ", ", "none") + ")");
         }
         inst.params[k] = parseParamValue(*spec, v);
+        resolvePath(inst.params[k], v);
         if (std::string nt = noteFor(v); !nt.empty())
           inst.set_by += std::string(inst.set_by.empty() ? " (" : "; ") + "parameter " + k + " comes from " + nt;
       }
@@ -385,9 +413,9 @@ struct Loader {
     }
     if (!m.rate_param.empty()) {
       double hz = inst.params[m.rate_param].d;
-      if (!(hz > 0) || !std::isfinite(hz)) given.fail(m.rate_param + " must be a positive rate in Hz");
+      Node at = given.has(m.rate_param) ? given[m.rate_param] : e;
+      if (!(hz >= kMinRateHz && hz <= kMaxRateHz)) at.fail(m.rate_param + " must be a rate from 1e-6 to 1e9 Hz");
       inst.rate = Rate::fromHz(hz);
-      if (inst.rate.num == 0) given.fail(m.rate_param + " is below 1e-6 Hz");
     }
 
     // topics: expand ~, apply remaps, check names
@@ -447,7 +475,7 @@ void checkTopicTypes(const Scenario& sc) {
 }
 
 // vehicles: every field declared by some plugin's vehicle_params, typed and in range
-void finishVehicles(Scenario& sc) {
+void finishVehicles(Scenario& sc, const Loader& l) {
   struct Declared {
     const ParamSpec* spec;
     std::string plugin;
@@ -478,6 +506,7 @@ void finishVehicles(Scenario& sc) {
         value.fail("unknown vehicle field '" + k + "' (fields: " + known + ")");
       }
       v.params[k] = parseParamValue(*f->second.spec, value);
+      l.resolvePath(v.params[k], value);
     }
     for (auto& [n, d] : fields) {
       if (v.params.count(n)) continue;
@@ -568,14 +597,22 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
     std::string nt = at.line ? l.noteAt(at.file, at.line, at.column) : "";
     if (nt.empty()) throw;
     throw Error(std::string(e.what()) + " (the value comes from " + nt + ")", at);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp's own complaint about a node we did not foresee: in our words, with its place
+    int line = e.mark.line >= 0 ? e.mark.line + 1 : 0, col = e.mark.column >= 0 ? e.mark.column + 1 : 0;
+    throw Error(where(file, line, col, "", "cannot read this YAML (" + e.msg + ")"), Location{file, line, col});
   }
-  for (auto& [k, text] : opt.entries) {
+  for (auto& [k, params] : opt.entries) {
     std::string plugin = Loader::pluginForKey(k);
     if (plugin.empty()) throw Error("--" + k + ": no plugin on the search path serves '" + k + ":'");
-    Node n = loadYamlText(text, "--" + k);
-    l.keyed(k, n, "--" + k, k);
+    YAML::Node n;
+    for (auto& [p, v] : params) n[p] = v;
+    l.keyed(k, Node{n, "--" + k, ""}, "--" + k, k);
   }
-  finishVehicles(l.sc);
+  if (l.sc.duration && *l.sc.duration * 1e9 < static_cast<double>(l.sc.step_ns))
+    throw Error(file + ": duration: " + msg::formatDouble(*l.sc.duration) + " s is shorter than one step (" +
+                msg::formatDouble(static_cast<double>(l.sc.step_ns) * 1e-9) + " s)");
+  finishVehicles(l.sc, l);
   expandVehicleTopics(l.sc);
   subscribeAll(l.sc);
   checkTopicTypes(l.sc);

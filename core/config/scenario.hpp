@@ -15,6 +15,11 @@
 
 namespace catsim::core {
 
+/// every number of a scenario is checked against these before it becomes integer nanoseconds
+inline constexpr double kMinStepS = 1e-6, kMaxStepS = 1.0;  ///< the base tick
+inline constexpr double kMaxDurationS = 1e9;                ///< about 31 years of sim time
+inline constexpr double kMinRateHz = 1e-6, kMaxRateHz = 1e9;  ///< rates (rate_param, clock_rate)
+
 /// a topic of one instance after `~` expansion and remapping
 struct ResolvedTopic {
   std::string declared;  // as the manifest wrote it
@@ -59,8 +64,9 @@ struct Scenario {
 
 struct ScenarioOptions {
   std::map<std::string, std::string> overrides;  // name:=value from the command line
-  /// extra top-level entries, as the command line gives them (--record F: {"record", "{file: F}"})
-  std::map<std::string, std::string> entries;
+  /// extra top-level entries the command line gives, as parameter maps
+  /// (--record F: {"record", {{"file", F}}}); relative paths in them are relative to the working directory
+  std::map<std::string, std::map<std::string, std::string>> entries;
 };
 
 /// loads, resolves and validates a scenario: catsim::Error (file:line:col) on any problem
@@ -76,6 +82,8 @@ bool parseOverride(const std::string& arg, std::map<std::string, std::string>& o
 std::string checkTopicName(const std::string& name);
 /// checks a robot name (one ROS name segment); "" or the reason
 std::string checkRobotName(const std::string& name);
+/// checks a plugin instance's name (A-Z a-z 0-9 _ . - /, at most 100 characters); "" or the reason
+std::string checkInstanceName(const std::string& name);
 /// "~/x" -> "/<robot>/x"; throws Error (with `where`) when it cannot
 std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where);
 

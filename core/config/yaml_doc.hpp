@@ -21,7 +21,7 @@ struct Node {
   std::string file;
   std::string path;  // e.g. "plugins[2].params.constVel"
 
-  [[nodiscard]] bool has(const std::string& key) const { return node.IsMap() && node[key]; }
+  [[nodiscard]] bool has(const std::string& key) const { return node.IsDefined() && node.IsMap() && node[key]; }
   [[nodiscard]] Node operator[](const std::string& key) const { return {node[key], file, join(key)}; }
   [[nodiscard]] Node at(size_t i) const { return {node[i], file, path + "[" + std::to_string(i) + "]"}; }
   [[nodiscard]] std::string join(const std::string& key) const { return path.empty() ? key : path + "." + key; }
@@ -39,9 +39,17 @@ struct Node {
   [[nodiscard]] int column() const { return node.Mark().column + 1; }
 };
 
-/// parses `file`; a syntax error becomes a Error naming file:line:col
-Node loadYamlFile(const std::string& file);
+/// the most values a document may expand to (an alias counts each time it is used)
+inline constexpr size_t kMaxYamlNodes = 1000000;
+
+/// parses `file` (a regular file of at most kMaxTextFileBytes; `what` names it in errors:
+/// "scenario", "manifest") and checks it as checkDocument does; every problem is a
+/// catsim::Error naming file:line:col
+Node loadYamlFile(const std::string& file, const std::string& what);
 /// parses text (for tools and tests); `origin` names it in errors
 Node loadYamlText(const std::string& text, const std::string& origin);
+/// refuses what YAML allows but no catsim file means: a key that appears twice, a key that
+/// is a map or list, a document that expands (through aliases) past kMaxYamlNodes values
+void checkDocument(const YAML::Node& root, const std::string& origin);
 
 }  // namespace catsim::core

@@ -64,18 +64,27 @@ void Host::setup() {
   // before the broker starts or any instance is created
   auto t = std::chrono::steady_clock::now();
   startup_.scenario = std::chrono::duration<double>(t - opt_.started).count();
+  // a signal at any stage ends start-up there: run() then returns at once and shutdown()
+  // undoes what was done (the README's promise holds from the first moment)
+  auto stopped = [&] { return stop_signal.load() != 0; };
   plan_ = planBudget(sc_, {opt_.external_broker, opt_.mirror_queue});
   std::vector<LoadedPlugin> loaded;
-  for (auto& spec : sc_.instances) loaded.push_back(loadPlugin(spec.manifest));
+  for (auto& spec : sc_.instances) {
+    if (stopped()) return;
+    loaded.push_back(loadPlugin(spec.manifest));
+  }
   startup_.libraries = since(t);
 
+  if (stopped()) return;
+  prepareEmergencyCleanup(!opt_.external_broker, opt_.runtime_name);
   bus_ = opt_.external_broker ? Bus::attach(opt_.runtime_name) : Bus::embedded(plan_, opt_.runtime_name);
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1);
   clock_published_ = &published_[kClockTopic];
   graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1);
+  if (!opt_.mirror_queue) watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
   startup_.broker = since(t);
 
-  createInstances(std::move(loaded));
+  if (!createInstances(std::move(loaded))) return;
   startup_.configure = since(t);
   schedule();
   waitForConnections();
@@ -83,7 +92,7 @@ void Host::setup() {
   startup_.connect = since(t);
 }
 
-void Host::createInstances(std::vector<LoadedPlugin> loaded) {
+bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
   for (size_t i = 0; i < sc_.instances.size(); ++i) {
     auto in = std::make_unique<Instance>();
     in->host = this;
@@ -96,16 +105,21 @@ void Host::createInstances(std::vector<LoadedPlugin> loaded) {
   sc_.instances.clear();
   char err[CATSIM_ERROR_LENGTH];
   for (auto& in : instances_) {
+    if (stop_signal) return false;
     err[0] = '\0';
     in->self = in->plugin.api->create(hostApiTable(), in.get(), err, sizeof err);
     if (!in->self)
       throw Error(in->spec.origin + ": plugin " + in->spec.name + " could not be created: " + err + in->spec.set_by);
   }
   for (auto& in : instances_) {
+    if (stop_signal) return false;
     err[0] = '\0';
+    // a plugin that failed to configure is shut down like the others (it may hold files)
+    in->configured = true;
     if (in->plugin.api->configure(in->self, err, sizeof err) != 0)
       throw Error(in->spec.origin + ": plugin " + in->spec.name + " failed to configure: " + err + in->spec.set_by);
   }
+  return true;
 }
 
 void Host::schedule() {
@@ -181,6 +195,23 @@ void Host::publishClock(int64_t sim_ns) {
   ++*clock_published_;
 }
 
+void* Host::waitForChunk(PubHandle& p, size_t size, std::string& why) {
+  constexpr auto kChunkWait = std::chrono::seconds(4);
+  auto deadline = std::chrono::steady_clock::now() + kChunkWait;
+  if (waited_for_.insert(p.topic).second)
+    std::fprintf(stderr,
+                 "catsim-host: warning: %s: outside subscribers hold every chunk; the run waits while the broker "
+                 "takes back what stopped processes hold\n",
+                 p.topic.c_str());
+  while (std::chrono::steady_clock::now() < deadline && !stop_signal) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (watch_) watch_->poll();
+    if (void* chunk = p.pub->loan(static_cast<uint32_t>(size), why)) return chunk;
+  }
+  why += "; outside subscribers still held every chunk after 4 s (catsim-host --stats names the topic)";
+  return nullptr;
+}
+
 void Host::beforePhases(int64_t sim_ns) {
   // /clock carries the time this tick reaches (the StepInfo rule), before any phase, so
   // every plugin of the tick (a recorder too) sees it; it goes out only while someone
@@ -195,6 +226,13 @@ void Host::beforePhases(int64_t sim_ns) {
 bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
+  if (watch_ && (iteration & 1023) == 0) {
+    auto now = std::chrono::steady_clock::now();
+    if (now >= next_watch_) {
+      next_watch_ = now + std::chrono::milliseconds(500);
+      watch_->poll();
+    }
+  }
   if (opt_.progress && (iteration & 255) == 0) {
     auto now = std::chrono::steady_clock::now();
     if (now - last_progress_ > std::chrono::milliseconds(200)) {
@@ -238,6 +276,7 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
 
 StopReason Host::run(std::optional<uint64_t> max_ticks) {
   setup();
+  if (stop_signal || !bus_ || sched_.size() < instances_.size()) return StopReason::kSignal;  // stopped in start-up
   if (connections_pending_) {
     waitForConnections();
     connections_pending_ = false;
@@ -264,7 +303,7 @@ void Host::shutdown() {
   // every instance's shutdown runs, even after another failed
   char err[CATSIM_ERROR_LENGTH];
   for (auto& in : instances_) {
-    if (!in->self) continue;
+    if (!in->self || !in->configured) continue;
     err[0] = '\0';
     if (in->plugin.api->shutdown(in->self, err, sizeof err) != 0) {
       std::fprintf(stderr, "catsim-host: warning: plugin %s failed to shut down: %s\n", in->spec.name.c_str(), err);
@@ -281,6 +320,7 @@ void Host::shutdown() {
   mirrors_.clear();
   clock_pub_.reset();
   graph_pub_.reset();
+  watch_.reset();
   instances_.clear();  // every object a library made is gone (the libraries stay mapped)
   bus_.reset();
 }

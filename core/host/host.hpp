@@ -5,6 +5,7 @@
 
 #include "../bus/budget.hpp"
 #include "../bus/bus.hpp"
+#include "../bus/watch.hpp"
 #include "../config/scenario.hpp"
 #include "../sched/scheduler.hpp"
 #include "instance.hpp"
@@ -17,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -76,11 +78,15 @@ class Host : private TickObserver {
 
  private:
   friend struct HostApi;
-  void createInstances(std::vector<LoadedPlugin> loaded);
+  bool createInstances(std::vector<LoadedPlugin> loaded);  // false: stopped by a signal
   void schedule();
   void waitForConnections();
   void publishGraph();
   void publishClock(int64_t sim_ns);
+  /// the pool of a channel is empty: more outside subscribers stopped than the pools keep room
+  /// for. The broker takes back what unresponsive or dead processes hold within ~1.5 s, so
+  /// the tick waits (up to kChunkWait of wall time) instead of failing
+  void* waitForChunk(PubHandle& p, size_t size, std::string& why);
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;
@@ -96,6 +102,9 @@ class Host : private TickObserver {
   std::vector<std::unique_ptr<SubHandle>> subs_;
   std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
+  std::unique_ptr<ToolWatch> watch_;  // outside subscribers that stop taking messages
+  std::chrono::steady_clock::time_point next_watch_;
+  std::set<std::string> waited_for_;  // topics whose pool ran dry (warned once)
   uint64_t* clock_published_{nullptr};
   Rate clock_rate_;
   int64_t clock_k_{0};

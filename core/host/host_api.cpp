@@ -46,7 +46,7 @@ struct HostApi {
         *static_cast<double*>(out) = v.d;
         return 0;
       case CATSIM_PARAM_STRING:
-        if (v.type != ParamType::kString) return 2;
+        if (v.type != ParamType::kString && v.type != ParamType::kPath) return 2;
         *static_cast<const char**>(out) = v.s.c_str();
         return 0;
       default:
@@ -208,6 +208,7 @@ struct HostApi {
     }
     std::string why;
     void* chunk = p->pub->loan(static_cast<uint32_t>(size), why);
+    if (!chunk) chunk = p->host->waitForChunk(*p, size, why);
     if (!chunk) copyErr(err, n, p->topic + ": " + why);
     return chunk;
   }

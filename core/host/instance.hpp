@@ -42,6 +42,7 @@ struct Instance {
   InstanceSpec spec;
   LoadedPlugin plugin;
   void* self{nullptr};
+  bool configured{false};  // its configure ran (so its shutdown runs)
   uint64_t seed{0};
   std::map<std::string, PubHandle*> pubs;  // by resolved topic
   std::map<std::string, SubHandle*> subs;

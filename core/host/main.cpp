@@ -1,6 +1,8 @@
 // catsim-host: runs a scenario.
 #include "host.hpp"
 
+#include <catsim/strings.hpp>
+
 #include <unistd.h>
 #include <csignal>
 #include <cstdio>
@@ -38,15 +40,21 @@ const char* kUsage =
 
 void onSignal(int sig) {
   if (Host::stop_signal.exchange(sig) != 0) {
-    // a second signal: the user insists
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
+    // a second signal: the user insists (a plugin hangs in a hook): leave at once, but
+    // leave no broker files behind (unlink is async-signal-safe)
+    emergencyCleanup();
+    _exit(128 + sig);
   }
 }
 
 int usageError(const std::string& msg) {
-  std::fprintf(stderr, "catsim-host: %s\n(see catsim-host --help)\n", msg.c_str());
+  std::fprintf(stderr, "catsim-host: %s\n(see catsim-host --help)\n", printable(msg).c_str());
   return 2;
+}
+
+int fail(const std::string& msg) {
+  std::fprintf(stderr, "catsim-host: error: %s\n", printable(msg).c_str());
+  return 1;
 }
 
 }  // namespace
@@ -75,14 +83,15 @@ int main(int argc, char** argv) {
         return 0;
       } else if (a == "--duration") {
         auto d = parseDouble(value("seconds"));
-        if (!d || !(*d > 0)) throw Error("--duration needs a positive number of seconds");
+        if (!d || !(*d > 0 && *d <= kMaxDurationS)) throw Error("--duration needs seconds between 0 and 1e9");
         opt.duration = *d;
       } else if (a == "--rtf") {
         std::string v = value("max or a factor");
         rtf_given = true;
         if (v != "max") {
           auto r = parseDouble(v);
-          if (!r || !(*r > 0)) throw Error("--rtf needs 'max' or a positive factor, got '" + v + "'");
+          if (!r || !(*r >= 1e-3 && *r <= 1e6))
+            throw Error("--rtf needs 'max' or a factor from 0.001 to 1e6, got '" + v + "'");
           opt.rtf = *r;
         }
       } else if (a == "--seed") {
@@ -92,7 +101,7 @@ int main(int argc, char** argv) {
       } else if (a == "--record") {
         // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
         std::string f = value("a bag file");
-        sopt.entries["record"] = "{file: \"" + f + "\"}";
+        sopt.entries["record"] = {{"file", f}};
       } else if (a == "--stats") {
         opt.stats = true;
       } else if (a == "--quiet" || a == "-q") {
@@ -119,6 +128,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
   try {
     Scenario sc = loadScenario(scenario_file, sopt);
+    if (Host::stop_signal) return 0;  // stopped while the scenario loaded: nothing was started
     if (opt.duration) sc.duration = opt.duration;
     if (!rtf_given && !sc.duration) opt.rtf = 1.0;  // an open-ended run tracks the wall clock
     opt.progress = !opt.quiet && sc.duration && ::isatty(STDERR_FILENO);
@@ -128,16 +138,9 @@ int main(int argc, char** argv) {
     if (opt.stats) std::fputs(host.statsReport().c_str(), stdout);
     host.shutdown();
     std::fflush(stdout);
-    if (why == StopReason::kPluginError || !host.failure().empty()) {
-      std::fprintf(stderr, "catsim-host: error: %s\n", host.failure().c_str());
-      return 1;
-    }
+    if (why == StopReason::kPluginError || !host.failure().empty()) return fail(host.failure());
     return 0;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "catsim-host: error: %s\n", e.what());
-    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "catsim-host: error: %s\n", e.what());
-    return 1;
+    return fail(e.what());
   }
 }

@@ -71,6 +71,8 @@ class Scheduler {
   [[nodiscard]] int64_t simTimeNs() const { return sim_ns_; }
   [[nodiscard]] int64_t stepNs() const { return step_ns_; }
   [[nodiscard]] uint64_t iteration() const { return iteration_; }
+  /// tasks added
+  [[nodiscard]] size_t size() const { return phases_[0].size() + phases_[1].size() + phases_[2].size(); }
   /// the one line a failed hook left
   [[nodiscard]] const std::string& failure() const { return failure_; }
   /// every task with its figures, in scenario order

@@ -5,7 +5,7 @@ phase: step
 priority: normal
 doc: "Bullet dynamics: the CAT Vehicle car (raycast vehicle, rear-wheel drive, Ackermann steering) on a world file."
 params:
-  world: {type: string, default: empty, doc: "a world in data/worlds (empty, neighborhood, ring) or a path to a world file"}
+  world: {type: path, default: empty, doc: "a world in data/worlds (empty, neighborhood, ring), or a world file (relative to the scenario's folder)"}
   circumference: {type: double, default: 0, unit: m, range: [0, 100000], doc: "ring road length (0: the world file's)"}
   compat: {type: string, default: none, choices: [none, catvehicle], doc: "catvehicle: the original's speed gain, no limits, hold-last-command"}
   cmd_timeout: {type: double, default: 0.5, unit: s, range: [0, 1.0e6], doc: "brake to a stop when the last cmd_vel is older (0: never)"}

@@ -145,10 +145,10 @@ TEST_CASE("bad input: a plugin whose hook throws stops the host cleanly", "[inte
 TEST_CASE("bad input: command-line errors", "[integration][bad]") {
   Result r = run({bin("catsim-host"), "--rtf", "fast"});
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Catch::Contains("--rtf needs 'max' or a positive factor"));
+  CHECK_THAT(r.err, Catch::Contains("--rtf needs 'max' or a factor from 0.001 to 1e6"));
   Result missing = run({bin("catsim-host"), "/nonexistent/scenario.yaml"});
   CHECK(missing.code == 1);
-  CHECK_THAT(missing.err, Catch::Contains("/nonexistent/scenario.yaml: cannot open file"));
+  CHECK_THAT(missing.err, Catch::Contains("/nonexistent/scenario.yaml: cannot open scenario (No such file"));
   auto d = tempDir("argbad");
   writeFile(d / "s.yaml", "args: {speed: 1}\n");
   Result arg = run({bin("catsim-host"), (d / "s.yaml").string(), "sped:=3"});

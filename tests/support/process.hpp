@@ -47,13 +47,28 @@ inline void writeFile(const std::filesystem::path& p, const std::string& text) {
   f << text;
 }
 
-/// a fresh empty directory under the system temp dir
+/// a fresh empty directory under the system temp dir, removed when the test process ends
+/// (kept with CATSIM_KEEP_TEST_DIRS=1, to look at after a failure)
+inline std::vector<std::filesystem::path>* tempDirs() {
+  static auto* made = [] {
+    auto* v = new std::vector<std::filesystem::path>();  // never destroyed: used at exit
+    std::atexit([] {
+      if (std::getenv("CATSIM_KEEP_TEST_DIRS")) return;
+      std::error_code ec;
+      for (auto& d : *tempDirs()) std::filesystem::remove_all(d, ec);
+    });
+    return v;
+  }();
+  return made;
+}
+
 inline std::filesystem::path tempDir(const std::string& tag) {
   static int n = 0;
   auto d = std::filesystem::temp_directory_path() /
            ("catsim_test_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(n++));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  tempDirs()->push_back(d);
   return d;
 }
 

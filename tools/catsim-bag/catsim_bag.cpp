@@ -44,6 +44,15 @@ const char* kUsage =
   client::exit(code);
 }
 
+/// messages a damaged index disowns are left out, and the user told once
+void warnSkipped(const std::string& path, uint64_t n) {
+  if (n)
+    std::fprintf(stderr,
+                 "catsim-bag: warning: %s: %" PRIu64
+                 " messages left out: their record times disagree with the bag's index (a damaged bag)\n",
+                 path.c_str(), n);
+}
+
 std::string secs(int64_t ns) {
   char b[64];
   std::snprintf(b, sizeof b, "%.2f", static_cast<double>(ns) * 1e-9);
@@ -215,6 +224,7 @@ int cmdExport(const std::string& path, const std::string& dir, const std::vector
         tb.rows.emplace_back(t_s, std::move(cols));
       },
       topics);
+  warnSkipped(path, r.skipped());
   // each CSV is written beside its final name and renamed when complete: no half-written output
   for (auto& [topic, tb] : tables) {
     fs::path part = fs::path(dir) / (csvName(topic) + ".part");
@@ -279,7 +289,7 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
       if (subs.count(name) || !selection.wants(name)) continue;
       const msg::TypeInfo* t = msg::findType(row.type);
       if (!t) continue;
-      subs.emplace(name, Source{session->subscribe(name, *t), rec.topic(name, *t)});
+      subs.emplace(name, Source{session->subscribe(name, *t, row.max_size), rec.topic(name, *t)});
     }
   };
   discover();
@@ -312,6 +322,7 @@ int cmdPlay(const std::string& path, double rate, const std::vector<std::string>
   auto session = attach();
   std::vector<client::Publisher> pubs;
   for (auto& t : player.topics()) pubs.push_back(session->advertise(t.name, *t.type));
+  warnSkipped(path, player.skipped());
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let subscribers connect
   auto t0 = Clock::now();
   const int64_t bag0 = player.peek() ? player.peek()->time_ns : 0;

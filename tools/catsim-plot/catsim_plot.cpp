@@ -57,7 +57,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     if (it == rows.end()) fail("no topic " + tf.first + " on the running host (catsim-topic list shows them)");
     const msg::TypeInfo* t = msg::findType(it->second.type);
     if (!t) fail(tf.first + " carries " + it->second.type + ", which catsim cannot decode");
-    if (!subs.count(tf.first)) subs.emplace(tf.first, Src{session->subscribe(tf.first, *t), t});
+    if (!subs.count(tf.first)) subs.emplace(tf.first, Src{session->subscribe(tf.first, *t, it->second.max_size), t});
     std::string unit = plot::unitOf(t->name, tf.first, tf.second);
     series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
     parsed.push_back(tf);
@@ -169,6 +169,9 @@ int main(int argc, char** argv) {
           }
         },
         topics);
+    if (r.skipped())
+      std::fprintf(stderr, "catsim-plot: warning: %s: %llu messages left out: their record times disagree with the "
+                   "bag's index (a damaged bag)\n", bagfile.c_str(), static_cast<unsigned long long>(r.skipped()));
     plot::draw(series, opt, out);
     std::printf("%s\n", out.c_str());
   } catch (const std::exception& e) {

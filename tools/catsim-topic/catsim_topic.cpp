@@ -136,7 +136,7 @@ int cmdInfo(Session& s, const std::string& topic) {
 int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
   Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  auto sub = s.client().subscribe(topic, t);
+  auto sub = s.client().subscribe(topic, t, r.max_size);
   long seen = 0;
   uint64_t malformed = 0;
   bool header = false;
@@ -175,7 +175,7 @@ int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
 int cmdHz(Session& s, const std::string& topic, size_t window, long reports) {
   Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  auto sub = s.client().subscribe(topic, t);
+  auto sub = s.client().subscribe(topic, t, r.max_size);
   std::deque<std::pair<int64_t, double>> stamps;  // sim ns, wall s
   auto t0 = Clock::now();
   auto next = t0 + std::chrono::seconds(1);

@@ -14,6 +14,9 @@ class BagPlayer {
                                                     catsim::bag::TopicSelection::parse(p.get<std::string>("topics")),
                                                     static_cast<int64_t>(p.get<double>("offset") * 1e9));
     for (auto& t : player_->topics()) pubs_.push_back(ctx.advertiseRaw(t.name, *t.type));
+    if (player_->skipped())
+      ctx.logWarn(std::to_string(player_->skipped()) +
+                  " messages left out: their record times disagree with the bag's index (a damaged bag)");
   }
 
   void preStep(const catsim::sdk::StepInfo& info) {

@@ -16,6 +16,7 @@ class BagRecorder {
     o.file = p.get<std::string>("file");
     o.writer.compression = catsim::bag::parseCompression(p.get<std::string>("compression"));
     o.writer.chunk_threshold = static_cast<size_t>(p.get<double>("chunk_size") * 1024);
+    o.writer.chunk_duration_ns = static_cast<int64_t>(p.get<double>("chunk_duration") * 1e9);
     o.split_bytes = static_cast<uint64_t>(p.get<double>("split_size") * 1024 * 1024);
     o.split_ns = static_cast<int64_t>(p.get<double>("split_duration") * 1e9);
     o.callerid = "/catsim";

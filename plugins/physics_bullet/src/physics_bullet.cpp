@@ -80,6 +80,8 @@ class PhysicsBullet {
     world_ = catsim::physics::loadWorld(findWorld(p.get<std::string>("world")));
     double circ = p.get<double>("circumference");
     if (circ > 0) {
+      if (circ < catsim::physics::kMinRing)
+        throw Error("circumference: " + num(circ) + " m is too short for a ring road (at least 20 m, or 0 for the world's)");
       if (world_.ring_circumference <= 0)
         throw Error("circumference is set but world '" + world_.name + "' has no ring");
       world_.ring_circumference = circ;

@@ -1,6 +1,8 @@
 #include "sim.hpp"
 
 #include <catsim/error.hpp>
+#include <catsim/files.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/strings.hpp>
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
@@ -19,6 +21,7 @@ namespace catsim::physics {
 namespace {
 
 constexpr double kGravity = 9.8;
+using msg::formatDouble;
 
 // --- world files -----------------------------------------------------------
 
@@ -34,6 +37,14 @@ double number(const std::string& file, const YAML::Node& n, const std::string& f
   auto v = parseDouble(n.Scalar());
   if (!v) fail(file, n, field, "expected a finite number, got '" + n.Scalar() + "'");
   return *v;
+}
+
+/// a number within [lo, hi] (every number of a world has a range: no zero friction, no 1e-300 m ring)
+double ranged(const std::string& file, const YAML::Node& n, const std::string& field, double lo, double hi) {
+  double v = number(file, n, field);
+  if (v < lo || v > hi)
+    fail(file, n, field, "value " + n.Scalar() + " is out of range [" + formatDouble(lo) + ", " + formatDouble(hi) + "]");
+  return v;
 }
 
 std::vector<double> numbers(const std::string& file, const YAML::Node& n, const std::string& field, size_t count) {
@@ -64,13 +75,10 @@ btQuaternion rpy(const Pose& p) {
 }  // namespace
 
 WorldDesc loadWorld(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file + ": cannot open world file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text = readTextFile(file, "world file");
   YAML::Node root;
   try {
-    root = YAML::Load(ss.str());
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                 ": YAML syntax error: " + e.msg);
@@ -82,14 +90,13 @@ WorldDesc loadWorld(const std::string& file) {
   w.name = root["name"].as<std::string>();
   if (auto g = root["ground"]) {
     checkKeys(file, g, "ground", {"size", "friction"});
-    if (g["size"]) w.ground_size = number(file, g["size"], "ground.size");
-    if (g["friction"]) w.ground_friction = number(file, g["friction"], "ground.friction");
+    if (g["size"]) w.ground_size = ranged(file, g["size"], "ground.size", 10, 1e6);
+    if (g["friction"]) w.ground_friction = ranged(file, g["friction"], "ground.friction", 0.05, 5);
   }
   if (auto r = root["ring"]) {
     checkKeys(file, r, "ring", {"circumference", "width"});
-    w.ring_circumference = number(file, r["circumference"], "ring.circumference");
-    w.ring_width = r["width"] ? number(file, r["width"], "ring.width") : 6.0;
-    if (w.ring_circumference <= 0) fail(file, r["circumference"], "ring.circumference", "must be positive");
+    w.ring_circumference = ranged(file, r["circumference"], "ring.circumference", kMinRing, 1e5);
+    w.ring_width = r["width"] ? ranged(file, r["width"], "ring.width", 2, 100) : 6.0;
   }
   if (auto objs = root["objects"]) {
     if (!objs.IsSequence()) fail(file, objs, "objects", "expected a list");
@@ -142,15 +149,15 @@ WorldDesc loadWorld(const std::string& file) {
       }
       if (ob.shape != "mesh")
         for (double s : ob.size)
-          if (s < 0 || (s == 0 && ob.shape != "patch")) fail(file, o, f, "sizes must be positive");
+          if (s < 0 || s > 1e4 || (s == 0 && ob.shape != "patch")) fail(file, o, f, "sizes must be positive, at most 1e4 m");
       if (o["at"]) {
         auto v = numbers(file, o["at"], f + ".at", 3);
         ob.pose.x = v[0], ob.pose.y = v[1], ob.pose.z = v[2];
       }
-      if (o["roll"]) ob.pose.roll = number(file, o["roll"], f + ".roll");
-      if (o["pitch"]) ob.pose.pitch = number(file, o["pitch"], f + ".pitch");
-      if (o["yaw"]) ob.pose.yaw = number(file, o["yaw"], f + ".yaw");
-      if (o["friction"]) ob.friction = number(file, o["friction"], f + ".friction");
+      if (o["roll"]) ob.pose.roll = ranged(file, o["roll"], f + ".roll", -7, 7);
+      if (o["pitch"]) ob.pose.pitch = ranged(file, o["pitch"], f + ".pitch", -7, 7);
+      if (o["yaw"]) ob.pose.yaw = ranged(file, o["yaw"], f + ".yaw", -7, 7);
+      if (o["friction"]) ob.friction = ranged(file, o["friction"], f + ".friction", 0.05, 5);
       w.objects.push_back(std::move(ob));
     }
   }

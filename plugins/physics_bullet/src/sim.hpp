@@ -64,6 +64,9 @@ struct WorldDesc {
   double ring_width = 0;
 };
 
+/// the shortest ring road a world may have (m): a car must fit around it
+inline constexpr double kMinRing = 20.0;
+
 /// reads a world file; throws catsim::Error "file:line:col: field: reason"
 WorldDesc loadWorld(const std::string& file);
 

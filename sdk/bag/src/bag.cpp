@@ -1,9 +1,11 @@
 #include <catsim/bag/bag.hpp>
 
+#include <catsim/files.hpp>
 #include <catsim/msg/wire.hpp>
 
 #include <bzlib.h>
 #include <lz4frame.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -207,6 +209,7 @@ Connection parseConnection(const Rec& r, const std::string& where) {
 }
 
 std::string readAll(const std::string& path) {
+  requireRegularFile(path, "bag");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::stringstream ss;
@@ -229,7 +232,27 @@ const char* compressionName(Compression c) {
 
 // --- Sinks -------------------------------------------------------------------
 
+namespace {
+/// a bag may be written where nothing is, or over a regular file, in a folder we can write:
+/// never over a device, a directory, a link or a pipe (as root, /dev/full would be replaced)
+void checkTarget(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory; give the bag a file name");
+    if (!S_ISREG(st.st_mode))
+      throw Error(path + ": exists and is not a regular file (a device, link or pipe); catsim writes bags only "
+                         "where nothing is or over a regular file");
+  }
+  std::string dir = std::filesystem::path(path).parent_path().string();
+  if (dir.empty()) dir = ".";
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw Error(path + ": cannot write in " + dir + " (" + std::strerror(errno) + ")");
+}
+}  // namespace
+
 FileSink::FileSink(const std::string& path, bool sync) : path_(path), active_(path + ".active"), sync_(sync) {
+  checkTarget(path_);
+  checkTarget(active_);
   f_ = std::fopen(active_.c_str(), "wb");
   if (!f_) throw Error(active_ + ": cannot create (" + std::strerror(errno) + ")");
 }
@@ -272,6 +295,7 @@ void FileSink::close() {
   ok &= std::fclose(f_) == 0;
   f_ = nullptr;
   if (!ok) throw Error(active_ + ": could not be written completely (" + std::strerror(errno) + ")");
+  checkTarget(path_);
   std::error_code ec;
   std::filesystem::rename(active_, path_, ec);
   if (ec) throw Error(path_ + ": cannot rename from " + active_ + ": " + ec.message());
@@ -355,6 +379,11 @@ void Writer::write(uint32_t conn, int64_t time_ns, const void* data, size_t size
   cur_.end_ns = std::max(cur_.end_ns, time_ns);
   ++messages_;
   if (chunk_.size() >= opt_.chunk_threshold) finishChunk();
+  finishChunkOlderThan(time_ns);
+}
+
+void Writer::finishChunkOlderThan(int64_t now_ns) {
+  if (opt_.chunk_duration_ns > 0 && !chunk_.empty() && now_ns - cur_.start_ns >= opt_.chunk_duration_ns) finishChunk();
 }
 
 void Writer::finishChunk() {
@@ -499,6 +528,7 @@ void Reader::parse() {
 }
 
 void Reader::forEach(const std::function<void(const Message&)>& fn, const std::vector<std::string>& topics) {
+  skipped_ = 0;
   std::vector<Message> all;
   for (auto& ch : chunk_list_) {
     Cursor c{bytes_.data(), bytes_.size(), ch.pos, &path_};
@@ -517,7 +547,12 @@ void Reader::forEach(const std::function<void(const Message&)>& fn, const std::v
       auto it = conns_.find(id);
       if (it == conns_.end()) in.fail("message of unknown connection " + std::to_string(id));
       if (!topics.empty() && std::find(topics.begin(), topics.end(), it->second.topic) == topics.end()) continue;
-      all.push_back({&it->second, ftime(m.fields, "time", where), std::move(m.data)});
+      int64_t t = ftime(m.fields, "time", where);
+      if (t < ch.start_ns || t > ch.end_ns) {
+        ++skipped_;  // a damaged time: replaying it would wait for ever
+        continue;
+      }
+      all.push_back({&it->second, t, std::move(m.data)});
     }
   }
   std::stable_sort(all.begin(), all.end(), [](const Message& a, const Message& b) { return a.time_ns < b.time_ns; });
@@ -540,49 +575,69 @@ uint64_t reindex(const std::string& in, const std::string& out) {
   Cursor c{bytes.data(), bytes.size(), kMagicLen, &in};
   Rec h = readRecord(c);
   if (op(h, in) != kOpFileHeader) c.fail("the first record is not the bag header");
-  // walk the chunks; stop at the first one that is incomplete or damaged
-  std::map<uint32_t, Connection> conns;
-  std::map<uint32_t, uint32_t> remap;  // old conn id -> new
-  WriterOptions wo;
-  Writer w(out, wo);
+  // walk the chunks, each parsed whole before it counts; stop at the first one that is
+  // incomplete or damaged (a crash, a full disk)
+  struct Staged {
+    std::vector<Connection> conns;
+    std::vector<std::pair<uint32_t, Rec>> messages;  // old connection id, record
+  };
+  std::vector<Staged> chunks;
+  std::map<uint32_t, bool> known;
   uint64_t kept = 0;
   while (c.pos < c.n) {
-    Rec r;
     try {
-      r = readRecord(c);
-    } catch (const Error&) {
-      break;  // a record cut off by the crash
-    }
-    uint8_t o = op(r, in);
-    if (o == kOpIndexData || o == kOpChunkInfo) continue;
-    if (o == kOpConnection) continue;  // the index section of a finished bag
-    if (o != kOpChunk) break;
-    std::string where = in + ": chunk at " + std::to_string(r.start);
-    std::string data;
-    try {
-      data = decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", in), where);
-    } catch (const Error&) {
-      break;
-    }
-    Cursor ic{data.data(), data.size(), 0, &where};
-    while (ic.pos < ic.n) {
-      Rec m = readRecord(ic);
-      uint8_t mo = op(m, where);
-      if (mo == kOpConnection) {
-        Connection conn = parseConnection(m, where);
-        if (!remap.count(conn.id))
-          remap[conn.id] =
-              w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
-        continue;
+      Rec r = readRecord(c);
+      uint8_t o = op(r, in);
+      if (o == kOpIndexData || o == kOpChunkInfo || o == kOpConnection) continue;  // index records
+      if (o != kOpChunk) break;
+      std::string where = in + ": chunk at " + std::to_string(r.start);
+      std::string data =
+          decompress(r.fields["compression"], r.data.data(), r.data.size(), fu32(r.fields, "size", in), where);
+      Staged st;
+      Cursor ic{data.data(), data.size(), 0, &where};
+      std::map<uint32_t, bool> seen = known;
+      while (ic.pos < ic.n) {
+        Rec m = readRecord(ic);
+        uint8_t mo = op(m, where);
+        if (mo == kOpConnection) {
+          Connection conn = parseConnection(m, where);
+          if (!seen[conn.id]) st.conns.push_back(conn);
+          seen[conn.id] = true;
+        } else if (mo == kOpMsgData) {
+          uint32_t id = fu32(m.fields, "conn", where);
+          ftime(m.fields, "time", where);
+          if (seen.count(id)) st.messages.emplace_back(id, std::move(m));
+        }
       }
-      if (mo != kOpMsgData) continue;
-      uint32_t id = fu32(m.fields, "conn", where);
-      if (!remap.count(id)) continue;
-      w.write(remap[id], ftime(m.fields, "time", where), m.data.data(), m.data.size());
-      ++kept;
+      known = std::move(seen);
+      kept += st.messages.size();
+      chunks.push_back(std::move(st));
+    } catch (const Error&) {
+      break;  // a record cut off, a chunk that does not decompress or parse
     }
   }
-  w.close();
+  if (kept == 0)
+    throw Error(in + ": recovered nothing: no complete chunk with messages in its " + std::to_string(bytes.size()) +
+                " bytes");
+  bool written = false;
+  try {
+    Writer w(out, WriterOptions{});
+    std::map<uint32_t, uint32_t> remap;  // old conn id -> new
+    for (auto& st : chunks) {
+      for (auto& conn : st.conns)
+        remap[conn.id] = w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
+      for (auto& [id, m] : st.messages) w.write(remap.at(id), ftime(m.fields, "time", in), m.data.data(), m.data.size());
+    }
+    w.close();
+    written = true;
+    // what was written must read back whole
+    if (Reader(out).info().messages != kept) throw Error(out + ": the recovered bag does not read back whole");
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove(out + ".active", ec);
+    if (written) std::filesystem::remove(out, ec);  // ours, but unreadable
+    throw;
+  }
   return kept;
 }
 

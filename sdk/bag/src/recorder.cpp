@@ -109,6 +109,7 @@ void Recorder::flush(int64_t now_ns) {
   }
   messages_ += used_;
   used_ = 0;
+  writer_->finishChunkOlderThan(now_ns);
   if (opt_.split_bytes > 0 && writer_->bytesWritten() >= opt_.split_bytes) rotate(now_ns);
 }
 
@@ -149,6 +150,7 @@ Player::Player(const std::string& file, const TopicSelection& topics, int64_t of
     if (!need) throw Error(file + ": a " + t.name + " message on " + m.conn->topic + " is malformed: " + err);
     items_.push_back({it->second, m.time_ns + offset_ns, m.data, *need});
   });
+  skipped_ = reader.skipped();
 }
 
 void Player::decode(const Item& item, void* out) const {

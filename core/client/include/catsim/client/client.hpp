@@ -108,8 +108,10 @@ class Session {
   /// every topic of the running host (its graph, waiting up to `wait` for it) plus
   /// what other processes offer
   std::map<std::string, Topic> topics(std::chrono::milliseconds wait = std::chrono::milliseconds(1500));
-  /// a subscriber keeping up to `queue` messages (the oldest dropped beyond)
-  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t queue = 256);
+  /// a subscriber keeping the newest few messages (16; 4 of messages above 64 KiB; the
+  /// oldest are dropped beyond): what the host keeps room for, so a tool that stops reading
+  /// never starves it. `max_size` (from topics()) picks the queue; 0: the type's fixed size
+  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size = 0);
   /// a publisher; throws catsim::Error for a name or type iceoryx cannot take
   Publisher advertise(const std::string& topic, const msg::TypeInfo& type);
   /// true while the host (its broker) runs

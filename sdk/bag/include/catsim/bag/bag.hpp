@@ -87,6 +87,9 @@ class MemorySink : public Sink {
 struct WriterOptions {
   Compression compression{Compression::kNone};
   size_t chunk_threshold{768 * 1024};  ///< bytes of uncompressed chunk before it is written
+  /// record time a chunk may span before it is written (0: by size alone), so a killed
+  /// writer loses at most this much: reindex recovers every finished chunk
+  int64_t chunk_duration_ns{1000000000};
   bool sync{false};                    ///< FileSink: fsync at close
 };
 
@@ -108,6 +111,8 @@ class Writer {
   void write(uint32_t conn, int64_t time_ns, const void* data, size_t size);
   /// finishes the open chunk now (it reaches the sink, so a killed writer keeps it)
   void finishChunk();
+  /// finishes the open chunk when it began chunk_duration_ns or more before `now_ns`
+  void finishChunkOlderThan(int64_t now_ns);
   /// true while a chunk is open (messages written since the last finished chunk)
   [[nodiscard]] bool chunkOpen() const { return !chunk_.empty(); }
   /// finishes the chunk, writes the index, rewrites the header, commits the sink; idempotent
@@ -168,8 +173,11 @@ class Reader {
   /// a bag held in memory; `name` is what errors call it
   static Reader fromBytes(std::string bytes, const std::string& name);
   [[nodiscard]] const BagInfo& info() const { return info_; }
-  /// every message (of the given topics, or all), in time order
+  /// every message (of the given topics, or all), in time order. A message whose record
+  /// time lies outside its chunk's range in the index (a damaged bag) is skipped and counted
   void forEach(const std::function<void(const Message&)>& fn, const std::vector<std::string>& topics = {});
+  /// messages the last forEach skipped because their record time disagreed with the index
+  [[nodiscard]] uint64_t skipped() const { return skipped_; }
 
  private:
   Reader() = default;
@@ -182,6 +190,7 @@ class Reader {
   };
   std::vector<Chunk> chunk_list_;
   std::map<uint32_t, Connection> conns_;
+  uint64_t skipped_{0};
 };
 
 /// decodes a message read from a bag into `buf` (chunk layout) as type `t`;

@@ -115,12 +115,15 @@ class Player {
   void pop() { ++next_; }
   /// decodes an item into `out` (item.size bytes, chunk layout)
   void decode(const Item& item, void* out) const;
+  /// messages left out because their record time disagreed with the bag's index
+  [[nodiscard]] uint64_t skipped() const { return skipped_; }
 
  private:
   std::string file_;
   std::vector<Topic> topics_;
   std::vector<Item> items_;
   size_t next_{0};
+  uint64_t skipped_{0};
 };
 
 }  // namespace catsim::bag
