@@ -13,19 +13,21 @@ set(test_defs
   CATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # unit tests: no broker, run in parallel
-add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_codec.cpp)
+add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp
+                                 core/test_scenario_fuzz.cpp sdk/test_codec.cpp)
 target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal)
 target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})
-add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe)
+add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe catsim_physics_bullet catsim_bag_recorder)
 catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
 
 # everything that runs a broker shares one lock: iceoryx allows one per machine
 add_executable(catsim_integration_tests integration/test_host.cpp integration/test_bad_input.cpp
-                                        tools/test_catsim_topic.cpp)
+                                        integration/test_faults.cpp tools/test_catsim_topic.cpp)
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
-add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim_stepvel)
+add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow
+                 catsim_physics_bullet catsim_bag_recorder)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)

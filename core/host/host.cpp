@@ -6,6 +6,8 @@
 #include "../bus/protocol.hpp"
 #include "report.hpp"
 
+#include <catsim/strings.hpp>
+
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 
@@ -306,8 +308,12 @@ void Host::shutdown() {
     if (!in->self || !in->configured) continue;
     err[0] = '\0';
     if (in->plugin.api->shutdown(in->self, err, sizeof err) != 0) {
-      std::fprintf(stderr, "catsim-host: warning: plugin %s failed to shut down: %s\n", in->spec.name.c_str(), err);
-      if (failure_.empty()) failure_ = "plugin " + in->spec.name + " failed to shut down: " + err;
+      std::string line = "plugin " + in->spec.name + " failed to shut down: " + err;
+      // the plugin that stopped the run failing again as it shuts down says nothing new
+      if (failure_.empty())
+        failure_ = line;
+      else if (failure_.find("plugin " + in->spec.name + " ") != 0)
+        std::fprintf(stderr, "catsim-host: warning: %s\n", printable(line).c_str());
     }
   }
   for (auto& in : instances_)

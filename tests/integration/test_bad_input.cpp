@@ -4,7 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 using namespace catsim::test;
 namespace fs = std::filesystem;
@@ -206,4 +210,185 @@ TEST_CASE("catsim-host --describe shows every field a manifest declares", "[inte
         "/in [std_msgs/Float64] max_size 8 B, queue 5", "up to 3 topics chosen at run time, max_size 4096 B",
         "every channel of the scenario, queue 7"})
     CHECK_THAT(r.out, Catch::Contains(want));
+}
+
+namespace {
+/// the error line of a host run that must be refused quickly
+Result quickly(const std::vector<std::string>& argv) {
+  auto t0 = std::chrono::steady_clock::now();
+  Result r = run(argv, std::chrono::seconds(20));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(8));
+  return r;
+}
+
+bool validUtf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    auto c = static_cast<unsigned char>(s[i]);
+    size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return false;
+    i += n;
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("bad input: devices, pipes and huge files are refused at once wherever a file is named",
+          "[integration][bad]") {
+  auto d = tempDir("devfiles");
+  ::mkfifo((d / "pipe.yaml").c_str(), 0644);
+  {
+    // a sparse 100 MB file: its size alone refuses it
+    std::ofstream big(d / "big.yaml");
+    big.seekp(100 << 20);
+    big << "x";
+  }
+  for (const std::string& f : std::vector<std::string>{"/dev/zero", "/dev/urandom", (d / "pipe.yaml").string()}) {
+    INFO(f);
+    refused(hostWith("include:\n  - {file: " + f + "}\n"), "not a regular file");
+    refused(hostWith("plugins:\n  - {plugin: physics_bullet, params: {world: " + f + "}}\n"), "not a regular file");
+    Result desc = quickly({bin("catsim-host"), "--describe", f});
+    CHECK(desc.code != 0);
+    CHECK_THAT(desc.err, Catch::Contains("not a regular file"));
+    Result top = quickly({bin("catsim-host"), f});
+    CHECK(top.code == 1);
+    CHECK_THAT(top.err, Catch::Contains("not a regular file"));
+  }
+  refused(hostWith("include:\n  - {file: " + (d / "big.yaml").string() + "}\n"), "may hold at most 16 MiB");
+  Result bag = quickly({bin("catsim-bag"), "info", "/dev/zero"});
+  CHECK(bag.code == 1);
+  CHECK_THAT(bag.err, Catch::Contains("not a regular file"));
+}
+
+TEST_CASE("bad input: YAML alias bombs and oversized documents are refused in a moment", "[integration][bad]") {
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'j'; ++c)
+    bomb += std::string(1, c) + ": &" + c + " [*" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" +
+            char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) + ", *" + char(c - 1) +
+            ", *" + char(c - 1) + ", *" + char(c - 1) + "]\n";
+  // 10^10 values once expanded, under each key that takes a value
+  std::string indented;
+  std::stringstream in(bomb);
+  for (std::string l; std::getline(in, l);) indented += "    " + l + "\n";
+  for (std::string key : {"doc", "args", "vehicles"}) {
+    INFO(key);
+    refused(hostWith(key + ":\n  defs:\n" + indented), "expands to more than");
+  }
+  std::string deep(300, '[');
+  refused(hostWith("doc: " + deep + "\n"), "nested more than 256 levels deep");
+}
+
+TEST_CASE("bad input: documents that are not maps, keys that are not names, keys given twice", "[integration][bad]") {
+  refused(hostWith("just a string\n"), "bad.yaml:1:1: a scenario is a map of keys");
+  refused(hostWith("- plugin: counter\n"),
+          "bad.yaml:1:1: a scenario is a map of keys (doc, args, vehicles, plugins, ...), "
+          "not a list");
+  refused(hostWith("? {a: 1}\n: 2\n"), "bad.yaml:1:3: a key must be a plain name, not a map");
+  refused(hostWith("step: 0.001\nduration: 1\nstep: 0.01\n"),
+          "bad.yaml:3:1: key 'step' appears twice (first at line 1)");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a}\nplugins:\n  - {plugin: counter, robot: b}\n"),
+          "bad.yaml:3:1: key 'plugins' appears twice (first at line 1)");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, params: {rate: 5, rate: 6}}\n"),
+          "key 'rate' appears twice");
+}
+
+TEST_CASE("bad input: every number is checked against its range before it becomes nanoseconds", "[integration][bad]") {
+  refused(hostWith("clock_rate: 1.0e13\n"), "bad.yaml:1:13: clock_rate: must be a rate from 0 (every tick) to 1e9 Hz");
+  refused(hostWith("duration: 1.0e12\n"), "bad.yaml:1:11: duration: must be between 0 and 1e9 seconds");
+  refused(hostWith("duration: 1e308\n"), "duration: must be between 0 and 1e9 seconds");
+  refused(hostWith("duration: 0.0000001\n"), "is shorter than one step");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, priority: 99999999999}\n"),
+          "priority: expected an integer from -1000000 to 1000000");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, params: {rate: 1.0e12}}\n"),
+          "rate: value 1.0e12 is out of range");
+  Result inf =
+      quickly({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml", "--duration", "inf"});
+  CHECK(inf.code == 2);
+  CHECK_THAT(inf.err, Catch::Contains("--duration needs seconds between 0 and 1e9"));
+  Result rtf =
+      quickly({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml", "--rtf", "1e-300"});
+  CHECK(rtf.code == 2);
+  CHECK_THAT(rtf.err, Catch::Contains("--rtf needs 'max' or a factor from 0.001 to 1e6"));
+  refused(hostWith("vehicles:\n  - {robot: ego}\nplugins:\n  - {plugin: physics_bullet, params: {world: ring, "
+                   "circumference: 1.0e-300}}\n"),
+          "circumference: 1e-300 m is too short for a ring road");
+  auto d = tempDir("friction");
+  writeFile(d / "slick.yaml", "name: slick\nground: {friction: 0}\n");
+  refused(hostWith("plugins:\n  - {plugin: physics_bullet, params: {world: " + (d / "slick.yaml").string() + "}}\n"),
+          "slick.yaml:2:20: ground.friction: value 0 is out of range [0.05, 5.0]");
+}
+
+TEST_CASE("bad input: instance and robot names follow the name rule, and error lines stay valid UTF-8",
+          "[integration][bad]") {
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, name: \"a,b\"}\n"),
+          "instance name 'a,b' has the character ','");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, name: \"[x]\"}\n"), "has the character '['");
+  Result nl = hostWith("plugins:\n  - {plugin: counter, robot: a, name: \"two\\nlines\"}\n");
+  refused(nl, "has the character '\\x0a'");
+  Result utf = hostWith("vehicles:\n  - {robot: \"f\xc3\xbcr\"}\nplugins:\n  - plugin: physics_bullet\n");
+  refused(utf, "robot name");
+  CHECK(validUtf8(utf.err));
+  Result raw = hostWith("vehicles:\n  - {robot: \"\xff\xfe\"}\nplugins:\n  - plugin: physics_bullet\n");
+  refused(raw, "");
+  CHECK(validUtf8(raw.err));
+}
+
+TEST_CASE("bad input: --record takes any file name, never replaces a non-regular file, and checks before the run",
+          "[integration][bad]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("recordname");
+  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml";
+  // quotes and would-be YAML are just a name
+  for (std::string name : {"a\"b.bag", "x.bag\", compression: bz2, y: \"z.bag"}) {
+    Result r = run({bin("catsim-host"), scenario, "--duration", "0.2", "--quiet", "--record", (d / name).string()});
+    INFO(r.err);
+    CHECK(r.code == 0);
+    CHECK(fs::is_regular_file(d / name));
+    Result info = run({bin("catsim-bag"), "info", (d / name).string()});
+    CHECK_THAT(info.out, Catch::Contains("compression: none"));
+  }
+  struct stat before {};
+  REQUIRE(::stat("/dev/full", &before) == 0);
+  for (std::string target : {std::string("/dev/full"), d.string()}) {
+    Result r = quickly({bin("catsim-host"), scenario, "--duration", "30", "--record", target});
+    INFO(r.err);
+    CHECK(r.code == 1);
+    REQUIRE(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::Contains(target + ": "));
+    CHECK_THAT(r.err, Catch::Contains("not a regular file") || Catch::Contains("is a directory"));
+    CHECK(noSharedMemoryLeft());
+  }
+  struct stat after {};
+  REQUIRE(::stat("/dev/full", &after) == 0);
+  CHECK(S_ISCHR(after.st_mode));
+  CHECK(after.st_rdev == before.st_rdev);
+  fs::create_symlink("/dev/null", d / "link.bag");
+  Result link = quickly({bin("catsim-host"), scenario, "--duration", "1", "--record", (d / "link.bag").string()});
+  CHECK(link.code == 1);
+  CHECK_THAT(link.err, Catch::Contains("link.bag: exists and is not a regular file"));
+}
+
+TEST_CASE("bad input: every path of a scenario is relative to the file that names it", "[integration][bad]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("paths");
+  writeFile(d / "scen" / "worlds" / "tiny.yaml", "name: tiny\nground: {size: 200}\n");
+  std::string body =
+      "duration: 0.2\nvehicles:\n  - {robot: ego}\nplugins:\n"
+      "  - {plugin: physics_bullet, params: {world: worlds/tiny.yaml}}\n";
+  writeFile(d / "scen" / "run.yaml", "args: {bag: out/run.bag}\n" + body + "record: {file: $(arg bag)}\n");
+  writeFile(d / "scen" / "plain.yaml", body);
+  fs::create_directories(d / "scen" / "out");
+  fs::create_directories(d / "cwd");
+  // run from another folder: the world and the bag are the scenario's
+  std::string cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/run.yaml --quiet";
+  CHECK(std::system(cmd.c_str()) == 0);
+  CHECK(fs::exists(d / "scen" / "out" / "run.bag"));
+  // what the command line names is relative to the working directory
+  cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/run.yaml --quiet bag:=mine.bag";
+  CHECK(std::system(cmd.c_str()) == 0);
+  CHECK(fs::exists(d / "cwd" / "mine.bag"));
+  cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/plain.yaml --quiet --record flag.bag";
+  CHECK(std::system(cmd.c_str()) == 0);
+  CHECK(fs::exists(d / "cwd" / "flag.bag"));
 }

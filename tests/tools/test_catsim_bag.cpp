@@ -108,7 +108,7 @@ TEST_CASE("catsim-bag: the same scenario and seed give byte-identical bags", "[t
   CHECK(a == b);
 }
 
-TEST_CASE("catsim-bag: SIGINT leaves a valid bag; SIGKILL leaves one that reindex recovers", "[tools][bag]") {
+TEST_CASE("catsim-bag: SIGINT leaves a valid bag, and SIGKILL leaves one that reindex recovers", "[tools][bag]") {
   env();
   auto d = tempDir("bag_kill");
   fs::path bag = d / "int.bag";
@@ -323,4 +323,41 @@ TEST_CASE("play: bad input names the bag and the topic", "[tools][bag]") {
   CHECK(r.errLines().size() == 1);
   CHECK_THAT(r.err, Catch::Contains("missing.bag: cannot open"));
   CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("catsim-bag: a record time that disagrees with the index is left out with a warning, never waited for",
+          "[tools][bag]") {
+  env();
+  auto d = tempDir("bag_time");
+  writeFile(d / "s.yaml", scenario((d / "run.bag").string()));
+  REQUIRE(run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1"}).code == 0);
+  std::string bytes = readFile(d / "run.bag");
+  // one flipped byte in a message's record time: about 50 000 s later
+  size_t at = bytes.find(std::string("\x04\x00\x00\x00op=\x02", 8));
+  REQUIRE(at != std::string::npos);
+  size_t time = bytes.find("time=", at);
+  REQUIRE(time != std::string::npos);
+  bytes[time + 5 + 2] = static_cast<char>(bytes[time + 5 + 2] ^ 0x01);  // sec += 65536
+  writeFile(d / "flipped.bag", bytes);
+  catsim::bag::Reader good((d / "run.bag").string()), bad((d / "flipped.bag").string());
+  uint64_t n_good = 0, n_bad = 0;
+  int64_t last = 0;
+  good.forEach([&](const catsim::bag::Message&) { ++n_good; });
+  bad.forEach([&](const catsim::bag::Message& m) {
+    ++n_bad;
+    last = std::max(last, m.time_ns);
+  });
+  CHECK(bad.skipped() == 1);
+  CHECK(n_bad == n_good - 1);
+  CHECK(last <= 1000000000);
+  Result exp = run({bin("catsim-bag"), "export", (d / "flipped.bag").string(), "--csv", (d / "csv").string()});
+  CHECK(exp.code == 0);
+  CHECK_THAT(exp.err, Catch::Contains("1 messages left out: their record times disagree with the bag's index"));
+  // replayed in lock step: the run ends with the bag, with the warning
+  writeFile(d / "play.yaml",
+            "play: {file: flipped.bag, topics: /ego/cmd_vel}\nplugins:\n  - {plugin: stepvel, "
+            "robot: other}\n");
+  Result play = run({bin("catsim-host"), (d / "play.yaml").string(), "--duration", "1.5"});
+  INFO(play.err);
+  CHECK(play.code == 0);
 }

@@ -1,0 +1,231 @@
+// Faults from other processes, signals at any moment, a killed recording and a
+// full disk: real processes, real iceoryx, real files.
+#include "../support/process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sys/mount.h>
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <regex>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string neighborhood() {
+  return std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml";
+}
+
+void plugins() {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+}
+
+/// every line is one of `prog`'s own (no iceoryx line, no assertion)
+void onlyOurLines(const Result& r, const std::string& prog) {
+  INFO(prog << " stderr: " << r.err);
+  for (auto& line : r.errLines()) CHECK_THAT(line, Catch::StartsWith(prog + ": "));
+}
+
+/// how many /clock messages a bag holds, by catsim-bag info
+long clockMessages(const fs::path& bag) {
+  Result info = run({bin("catsim-bag"), "info", bag.string()});
+  std::smatch m;
+  std::regex re(R"(/clock\s+(\d+) msgs)");
+  if (!std::regex_search(info.out, m, re)) return -1;
+  return std::stol(m[1]);
+}
+
+}  // namespace
+
+TEST_CASE("faults: killed, suspended and slow subscribers never stop the host, which names them",
+          "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_subs");
+  Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--duration", "7", "--quiet"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // more stuck subscribers of one channel than the pools keep room for, one killed, one slow
+  std::vector<std::unique_ptr<Child>> tools;
+  for (int i = 0; i < 7; ++i) {
+    auto td = tempDir("faults_tool");
+    tools.push_back(std::make_unique<Child>(std::vector<std::string>{bin("catsim-topic"), "echo", "/world/state"}, td));
+  }
+  auto kd = tempDir("faults_kill");
+  Child killed({bin("catsim-topic"), "echo", "/clock"}, kd);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  for (auto& t : tools) t->signal(SIGSTOP);
+  killed.signal(SIGKILL);
+  Result h = host.wait(std::chrono::seconds(40));
+  for (auto& t : tools) t->signal(SIGCONT);
+  INFO("host stderr: " << h.err);
+  CHECK(h.code == 0);  // the run went on to its end
+  onlyOurLines(h, "catsim-host");
+  CHECK_THAT(h.err, Catch::Contains("catsim-topic (pid ") && Catch::Contains("(the run goes on)"));
+  CHECK_THAT(h.err, !Catch::Contains("Mempool") && !Catch::Contains("[ Error ]") && !Catch::Contains("no free chunk"));
+  for (auto& t : tools) CHECK(t->wait(std::chrono::seconds(20)).code < 128);
+  CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("faults: every tool leaves with one line of its own when the host ends", "[integration][faults]") {
+  plugins();
+  for (int round = 0; round < 2; ++round) {
+    auto d = tempDir("faults_tools");
+    Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet"}, d);
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    struct Tool {
+      std::string prog;
+      std::vector<std::string> argv;
+    };
+    std::vector<Tool> spec{
+        {"catsim-topic",
+         {bin("catsim-topic"), "pub", "/catvehicle/cmd_vel", "geometry_msgs/Twist", "{linear: {x: 1}}", "-r", "10"}},
+        {"catsim-topic", {bin("catsim-topic"), "echo", "/nobody/publishes"}},
+        {"catsim-topic", {bin("catsim-topic"), "hz", "/catvehicle/odom"}},
+        {"catsim-bag", {bin("catsim-bag"), "record", "-a", "-O", (d / "live.bag").string()}},
+        {"catsim-plot", {bin("catsim-plot"), "--live", "30", "/catvehicle/vel:linear.x", "-o", (d / "v.png").string()}},
+    };
+    std::vector<std::unique_ptr<Child>> tools;
+    for (auto& t : spec) tools.push_back(std::make_unique<Child>(t.argv, tempDir("faults_tool")));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    host.signal(SIGTERM);
+    REQUIRE(host.wait(std::chrono::seconds(20)).code == 0);
+    for (size_t i = 0; i < tools.size(); ++i) {
+      Result r = tools[i]->wait(std::chrono::seconds(20));
+      INFO("round " << round << ": " << spec[i].argv[1] << " exit " << r.code);
+      CHECK(r.code < 128);
+      onlyOurLines(r, spec[i].prog);
+    }
+    CHECK(noSharedMemoryLeft());
+  }
+}
+
+TEST_CASE("faults: a signal while plugins configure stops the host cleanly, and a second leaves nothing behind",
+          "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_start");
+  fs::path mark = d / "mark.txt";
+  writeFile(d / "s.yaml", "plugins:\n  - {plugin: slow, name: quick, params: {mark: \"" + mark.string() +
+                              "\"}}\n  - {plugin: slow, name: sleepy, params: {configure_s: 1.5, mark: \"" +
+                              mark.string() + "\"}}\n  - {plugin: slow, name: never, params: {mark: \"" +
+                              mark.string() + "\"}}\n");
+  {
+    Child host({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "5"}, d);
+    REQUIRE(eventually([&] { return readFile(mark).find("sleepy configuring") != std::string::npos; }));
+    host.signal(SIGTERM);
+    auto t0 = std::chrono::steady_clock::now();
+    Result r = host.wait(std::chrono::seconds(20));
+    INFO(r.err);
+    CHECK(r.code == 0);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));  // not the 5 s run
+    // what configured was shut down; what never configured was not
+    std::string marks = readFile(mark);
+    CHECK_THAT(marks, Catch::Contains("quick shut down") && Catch::Contains("sleepy shut down"));
+    CHECK_THAT(marks, !Catch::Contains("never"));
+    CHECK(noSharedMemoryLeft());
+  }
+  {
+    fs::path hung = d / "hung.txt";
+    writeFile(d / "hang.yaml",
+              "plugins:\n  - {plugin: slow, params: {configure_s: 60, mark: \"" + hung.string() + "\"}}\n");
+    Child host({bin("catsim-host"), (d / "hang.yaml").string()}, d);
+    REQUIRE(eventually([&] { return readFile(hung).find("configuring") != std::string::npos; }));
+    host.signal(SIGTERM);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    host.signal(SIGTERM);  // the user insists: the plugin hangs in configure
+    Result r = host.wait(std::chrono::seconds(10));
+    CHECK(r.code == 128 + SIGTERM);
+    CHECK(noSharedMemoryLeft());
+    CHECK(!fs::exists("/dev/shm/root"));
+  }
+}
+
+TEST_CASE("faults: a SIGKILLed recording keeps all but its last second", "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_reckill");
+  fs::path bag = d / "run.bag";
+  Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet", "--record", bag.string()}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  auto started = std::chrono::steady_clock::now();
+  // 768 KiB chunks held about 3 s of this run: killed at 2.5 s of sim time, nothing was left
+  std::this_thread::sleep_for(std::chrono::milliseconds(2900));
+  host.signal(SIGKILL);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  host.wait();
+  REQUIRE(fs::exists(fs::path(bag.string() + ".active")));
+  Result r = run({bin("catsim-bag"), "reindex", bag.string() + ".active"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  long clocks = clockMessages(bag);
+  // at real time the run reached `wall` s of sim time less its start-up (< 0.5 s): every
+  // finished one-second chunk is back, so at most the last second (and a tick) is lost
+  INFO("recovered " << clocks << " ticks of a run killed after " << wall << " s");
+  CHECK(clocks >= static_cast<long>((wall - 0.7 - 1.1) * 1000));
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // the killed broker's files are purged by the next one
+}
+
+TEST_CASE("faults: a full disk stops the recording with one line, and reindex recovers what is whole or says so",
+          "[integration][faults]") {
+  plugins();
+  REQUIRE(::geteuid() == 0);  // the test mounts a small tmpfs
+  auto d = tempDir("faults_full");
+  fs::path full = d / "full";
+  fs::create_directories(full);
+  REQUIRE(::mount("tmpfs", full.c_str(), "tmpfs", 0, "size=3m") == 0);
+  struct Unmount {
+    fs::path p;
+    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+  } unmount{full};
+  Result rec =
+      run({bin("catsim-host"), neighborhood(), "--duration", "30", "--quiet", "--record", (full / "run.bag").string()});
+  INFO(rec.err);
+  CHECK(rec.code == 1);
+  CHECK_THAT(rec.err, Catch::Contains("run.bag.active") && Catch::Contains("No space left on device"));
+  CHECK(noSharedMemoryLeft());
+  // into the full disk: refused, nothing half-written
+  Result into =
+      run({bin("catsim-bag"), "reindex", (full / "run.bag.active").string(), "-O", (full / "again.bag").string()});
+  CHECK(into.code == 1);
+  REQUIRE(into.errLines().size() == 1);
+  CHECK(!fs::exists(full / "again.bag"));
+  CHECK(!fs::exists(full / "again.bag.active"));
+  // elsewhere: every complete chunk, in a bag rosbag reads
+  fs::path out = d / "recovered.bag";
+  Result ok = run({bin("catsim-bag"), "reindex", (full / "run.bag.active").string(), "-O", out.string()});
+  INFO(ok.out << ok.err);
+  CHECK(ok.code == 0);
+  CHECK(clockMessages(out) > 0);
+  Result ros = run({"/usr/bin/rosbag", "info", out.string()});
+  CHECK(ros.code == 0);
+  // a file with no complete chunk: it says it recovered nothing, and writes nothing
+  std::string head = readFile(full / "run.bag.active").substr(0, 5000);
+  writeFile(d / "stub.bag.active", head);
+  Result none = run({bin("catsim-bag"), "reindex", (d / "stub.bag.active").string()});
+  CHECK(none.code == 1);
+  CHECK_THAT(none.err, Catch::Contains("recovered nothing"));
+  CHECK(!fs::exists(d / "stub.bag"));
+}
+
+TEST_CASE("faults: runtime files a killed tool leaves are removed by the next tool", "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_stale");
+  Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  Child victim({bin("catsim-topic"), "echo", "/clock"}, tempDir("faults_victim"));
+  std::string socket = "/tmp/catsim_topic_" + std::to_string(victim.pid());
+  REQUIRE(eventually([&] { return fs::exists(socket); }));
+  victim.signal(SIGKILL);
+  victim.wait();
+  REQUIRE(fs::exists(socket));  // what SIGKILL leaves
+  Result list = run({bin("catsim-topic"), "list"});
+  CHECK(list.code == 0);
+  CHECK(!fs::exists(socket));
+  CHECK(!fs::exists(socket + ".lock"));
+  host.signal(SIGINT);
+  CHECK(host.wait(std::chrono::seconds(20)).code == 0);
+  CHECK(noSharedMemoryLeft());
+}

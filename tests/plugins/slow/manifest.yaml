@@ -1,0 +1,8 @@
+name: slow
+kind: controller
+library: catsim_slow
+phase: pre_step
+doc: "Test plugin: takes its time to configure, and leaves a mark when it is shut down."
+params:
+  configure_s: {type: double, default: 0, unit: s, range: [0, 600], doc: "wall time configure sleeps"}
+  mark: {type: string, default: "", doc: "a file shutdown appends its name to"}
