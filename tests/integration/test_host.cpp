@@ -141,7 +141,7 @@ TEST_CASE("SIGINT and SIGTERM: every shutdown runs, outputs are flushed, exit 0"
     writeFile(d / "s.yaml", chain(d / "log.txt"));
     Child c({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
     REQUIRE(eventually([&] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
-    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // start-up is slower under the sanitizers
     c.signal(sig);
     Result r = c.wait(std::chrono::seconds(20));
     INFO(r.err);
