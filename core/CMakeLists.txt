@@ -11,6 +11,7 @@ add_library(catsim_core SHARED
   bus/watch.cpp
   plugin/loader.cpp
   sched/scheduler.cpp
+  sched/workers.cpp
   host/host.cpp
   host/host_api.cpp
   host/report.cpp

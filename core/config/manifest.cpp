@@ -208,7 +208,7 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
-                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any"});
+                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any", "per_vehicle"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -243,6 +243,17 @@ Manifest loadManifest(const fs::path& file) {
     m.subscribes_all = static_cast<uint32_t>(q);
   }
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
+  if (root.has("per_vehicle")) {
+    Node pv = root["per_vehicle"];
+    pv.expectMap({"switch"});
+    m.per_vehicle_instances = true;
+    if (pv.has("switch")) {
+      m.vehicle_switch = pv["switch"].str();
+      const ParamSpec* sw = m.vehicleParam(m.vehicle_switch);
+      if (!sw || sw->type != ParamType::kBool)
+        pv["switch"].fail("names '" + m.vehicle_switch + "', which is not a bool field of vehicle_params");
+    }
+  }
   if (root.has("publishes_any")) {
     Node a = root["publishes_any"];
     a.expectMap({"topics", "max_size"});
@@ -324,6 +335,10 @@ std::string describeManifest(const Manifest& m) {
   o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
   if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
+  if (m.per_vehicle_instances)
+    o << "  one instance per vehicle"
+      << (m.vehicle_switch.empty() ? "" : " whose field " + m.vehicle_switch + " is true (the field inserts it)")
+      << "\n";
   o << "\nparameters:\n";
   describeParams(o, m.params);
   if (!m.vehicle_params.empty()) {

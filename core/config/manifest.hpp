@@ -69,6 +69,10 @@ struct Manifest {
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
   std::string scenario_key;               // a top-level scenario key this plugin serves ("record": record: {...})
+  // per_vehicle: one instance per scenario vehicle (its robot), for the vehicles whose bool
+  // field `vehicle_switch` is true ("" with per_vehicle_instances: every vehicle)
+  bool per_vehicle_instances{false};
+  std::string vehicle_switch;
   // publishes_any: may advertise topics known only at run time (a bag player), up to
   // `any_topics` channels of at most `any_max_size` bytes, each of a type the SDK knows
   uint32_t any_topics{0}, any_max_size{0};

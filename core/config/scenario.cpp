@@ -180,8 +180,8 @@ struct Loader {
     if (!doc.node.IsMap())
       doc.fail(std::string("a scenario is a map of keys (doc, args, vehicles, plugins, ...), not a ") +
                (doc.node.IsSequence() ? "list" : "single value"));
-    static const std::set<std::string> kCore{"doc",        "args",    "step",     "duration", "seed",
-                                             "clock_rate", "include", "vehicles", "plugins"};
+    static const std::set<std::string> kCore{"doc",     "args",     "step",    "duration", "seed", "clock_rate",
+                                             "threads", "include", "vehicles", "plugins"};
     // a key the core does not know may be served by a plugin (record: -> the recorder)
     std::vector<std::pair<std::string, Node>> served;
     for (auto it = doc.node.begin(); it != doc.node.end(); ++it) {
@@ -224,7 +224,7 @@ struct Loader {
     std::map<std::string, std::string> notes;
     for (auto& [k, v] : given_notes)
       if (args.count(k)) notes[k] = v;
-    for (const char* key : {"step", "duration", "seed", "clock_rate", "include", "vehicles", "plugins"})
+    for (const char* key : {"step", "duration", "seed", "clock_rate", "threads", "include", "vehicles", "plugins"})
       if (doc.has(key)) substitute(doc.node[key], doc, args, dir, notes);
     if (root) sc.args = args;
 
@@ -247,6 +247,11 @@ struct Loader {
       int64_t s = doc["seed"].integer();
       if (s < 0) doc["seed"].fail("must be non-negative");
       sc.seed = static_cast<uint64_t>(s);
+    }
+    if (settable("threads")) {
+      int64_t t = doc["threads"].integer();
+      if (t < 0 || t > 256) doc["threads"].fail("must be from 0 (the machine's cores) to 256");
+      sc.threads = static_cast<int>(t);
     }
     if (settable("clock_rate")) {
       double r = doc["clock_rate"].num();
@@ -322,22 +327,58 @@ struct Loader {
     }
   }
 
-  // plugins that serve a top-level scenario key, by key
-  static std::map<std::string, std::string>& keyedPlugins() {
-    static std::map<std::string, std::string> m;
-    static bool scanned = false;
-    if (!scanned) {
-      scanned = true;
+  // what the plugins on the search path offer a scenario beyond plugins:, read once
+  struct PluginIndex {
+    std::map<std::string, std::string> by_key;  // top-level scenario key -> plugin
+    std::map<std::string, std::string> per_vehicle;  // plugin made once per vehicle -> its switch field
+  };
+  static const PluginIndex& pluginIndex() {
+    static const PluginIndex index = [] {
+      PluginIndex ix;
       for (auto& [name, mf] : listPlugins()) {
         try {
           Manifest man = loadManifest(mf);
-          if (!man.scenario_key.empty()) m.emplace(man.scenario_key, name);
+          if (!man.scenario_key.empty()) ix.by_key.emplace(man.scenario_key, name);
+          if (man.per_vehicle_instances && !man.vehicle_switch.empty()) ix.per_vehicle.emplace(name, man.vehicle_switch);
         } catch (const Error&) {
           // a broken manifest is reported when a scenario uses that plugin
         }
       }
-    }
-    return m;
+      return ix;
+    }();
+    return index;
+  }
+  static const std::map<std::string, std::string>& keyedPlugins() { return pluginIndex().by_key; }
+
+  // per-vehicle plugins: a plugins: entry without a robot is the settings of every vehicle's
+  // instance; vehicles whose switch field is true get one (unless an entry names their robot)
+  struct Template {
+    YAML::Node entry;
+    std::string file;
+  };
+  std::map<std::string, Template> templates;
+
+  void insertPerVehicle() {
+    std::set<std::string> wanted;  // plugins with a template or a switch
+    for (auto& [p, t] : templates) wanted.insert(p);
+    for (auto& [p, sw] : pluginIndex().per_vehicle) wanted.insert(p);
+    for (auto& v : sc.vehicles)
+      for (auto& plugin : wanted) {
+        bool have = false;
+        for (auto& in : sc.instances) have |= in.manifest.name == plugin && in.robot == v.robot;
+        if (have) continue;
+        auto sw = pluginIndex().per_vehicle.find(plugin);
+        bool on = sw == pluginIndex().per_vehicle.end();  // no switch: every vehicle
+        if (!on && v.node.has(sw->second)) on = v.node[sw->second].boolean();
+        if (!on) continue;
+        auto t = templates.find(plugin);
+        YAML::Node e = t != templates.end() ? YAML::Clone(t->second.entry) : YAML::Node();
+        if (t == templates.end()) e["plugin"] = plugin;
+        e["robot"] = v.robot;
+        e.remove("name");
+        std::string file = t != templates.end() ? t->second.file : v.node.file;
+        instance(Node{e, file, t != templates.end() ? "plugins(" + plugin + ")" : v.node.path}, file, &v.node);
+      }
   }
   static std::string pluginForKey(const std::string& k) {
     auto& m = keyedPlugins();
@@ -367,6 +408,13 @@ struct Loader {
     inst.order = order++;
     inst.manifest = findPlugin(pname, where(file, e["plugin"].line(), e["plugin"].column(), e["plugin"].path, ""));
     const Manifest& m = inst.manifest;
+    if (m.per_vehicle_instances && !e.has("robot")) {
+      // the settings for every vehicle's instance, made once the vehicles are known
+      if (templates.count(m.name)) e.fail("plugin " + m.name + " is listed twice without a robot");
+      templates[m.name] = Template{YAML::Clone(e.node), file};
+      --order;
+      return;
+    }
     if (e.has("robot")) {
       inst.robot = e["robot"].str();
       std::string bad = checkRobotName(inst.robot);
@@ -612,6 +660,7 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
   if (l.sc.duration && *l.sc.duration * 1e9 < static_cast<double>(l.sc.step_ns))
     throw Error(file + ": duration: " + msg::formatDouble(*l.sc.duration) + " s is shorter than one step (" +
                 msg::formatDouble(static_cast<double>(l.sc.step_ns) * 1e-9) + " s)");
+  l.insertPerVehicle();
   finishVehicles(l.sc, l);
   expandVehicleTopics(l.sc);
   subscribeAll(l.sc);

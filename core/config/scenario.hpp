@@ -56,6 +56,7 @@ struct Scenario {
   int64_t step_ns{1000000};
   double clock_rate{0};  // Hz of /clock; 0: every tick
   uint64_t seed{0};
+  int threads{0};                  // worker threads for parallel waves; 0: the machine's cores
   std::optional<double> duration;  // s
   std::vector<InstanceSpec> instances;
   std::vector<VehicleSpec> vehicles;

@@ -137,8 +137,15 @@ void Host::schedule() {
     t.priority = in->spec.manifest.priority;
     t.order = in->spec.order;
     t.rate = in->spec.rate;
+    for (auto& r : in->spec.subscribes) t.reads.push_back(r.name);
+    for (auto& w : in->spec.publishes) t.writes.push_back(w.name);
+    // a recorder reads every channel; a player may write any: neither shares a wave
+    t.reads_all = in->spec.manifest.subscribes_all > 0 || in->spec.manifest.any_topics > 0;
     sched_.add(std::move(t));
   }
+  int threads = opt_.threads ? *opt_.threads : sc_.threads;
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  sched_.setThreads(threads);
 }
 
 void Host::waitForConnections() {
@@ -339,6 +346,7 @@ std::string Host::statsReport() const {
   f.pool_mib = static_cast<double>(plan_.bytes) / (1 << 20);
   f.startup = &startup_;
   f.sched = &sched_;
+  f.thread_busy_ns = sched_.threadBusyNs();
   f.messages[kClockTopic] = clock_pub_ ? clock_pub_->published() : 0;
   for (auto& p : pubs_) f.messages[p->topic] += p->count;
   return core::statsReport(f);

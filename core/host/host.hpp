@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <mutex>
 #include <memory>
 #include <optional>
 #include <set>
@@ -28,6 +29,7 @@ struct HostOptions {
   std::optional<double> duration;  // s; overrides the scenario's
   std::optional<double> rtf;       // real-time factor to pace at; nullopt: as fast as possible
   std::optional<uint64_t> seed;    // overrides the scenario's
+  std::optional<int> threads;      // overrides the scenario's threads: (0: the machine's cores)
   bool stats{false};
   bool quiet{false};
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
@@ -87,6 +89,7 @@ class Host : private TickObserver {
   /// for. The broker takes back what unresponsive or dead processes hold within ~1.5 s, so
   /// the tick waits (up to kChunkWait of wall time) instead of failing
   void* waitForChunk(PubHandle& p, size_t size, std::string& why);
+  std::mutex api_mutex_;  // host services plugins may call from parallel waves (advertise, stop, ...)
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;

@@ -123,6 +123,7 @@ struct HostApi {
 
   static void* advertise(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
     auto* in = I(ctx);
+    std::lock_guard<std::mutex> lock(in->host->api_mutex_);
     std::string asked = topic ? topic : "", name = resolveFor(in, asked);
     type = type ? type : "";
     md5 = md5 ? md5 : "";
@@ -175,6 +176,7 @@ struct HostApi {
 
   static void* subscribe(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
     auto* in = I(ctx);
+    std::lock_guard<std::mutex> lock(in->host->api_mutex_);
     std::string asked = topic ? topic : "", name = resolveFor(in, asked);
     const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
     if (!t) return nullptr;
@@ -208,7 +210,10 @@ struct HostApi {
     }
     std::string why;
     void* chunk = p->pub->loan(static_cast<uint32_t>(size), why);
-    if (!chunk) chunk = p->host->waitForChunk(*p, size, why);
+    if (!chunk) {
+      std::lock_guard<std::mutex> lock(p->host->api_mutex_);
+      chunk = p->host->waitForChunk(*p, size, why);
+    }
     if (!chunk) copyErr(err, n, p->topic + ": " + why);
     return chunk;
   }
@@ -241,6 +246,7 @@ struct HostApi {
 
   static void requestStop(void* ctx, const char* reason) {
     auto* in = I(ctx);
+    std::lock_guard<std::mutex> lock(in->host->api_mutex_);
     if (in->host->stop_request_.empty()) in->host->stop_request_ = in->spec.name + ": " + (reason ? reason : "");
   }
 

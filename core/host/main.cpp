@@ -28,6 +28,8 @@ const char* kUsage =
     "  --rtf max|X        pace: as fast as possible, or X times real time\n"
     "                     (default: max with a duration, 1 without)\n"
     "  --seed N           seed for every plugin's random numbers (default: the scenario's, else 0)\n"
+    "  --threads N        threads for plugins that can run at once (default: the scenario's, else\n"
+    "                     the machine's cores); any N gives the same outputs\n"
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
     "  --record FILE.bag  record every topic in lock step (like record: {file: FILE.bag})\n"
     "  --quiet            no progress line, no plugin info messages\n"
@@ -98,6 +100,10 @@ int main(int argc, char** argv) {
         auto s = parseInt(value("an integer"));
         if (!s || *s < 0) throw Error("--seed needs a non-negative integer");
         opt.seed = static_cast<uint64_t>(*s);
+      } else if (a == "--threads") {
+        auto t = parseInt(value("a number of threads"));
+        if (!t || *t < 0 || *t > 256) throw Error("--threads needs 0 (the machine's cores) to 256");
+        opt.threads = static_cast<int>(*t);
       } else if (a == "--record") {
         // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
         std::string f = value("a bag file");

@@ -23,6 +23,18 @@ std::string statsReport(const RunFigures& f) {
                   s.scenario, s.libraries, s.broker, f.pool_mib, s.configure, s.connect);
     o << buf;
   }
+  if (f.sched) {
+    std::snprintf(buf, sizeof buf, "threads: %d", f.sched->threads());
+    o << buf;
+    if (!f.thread_busy_ns.empty()) {
+      o << "; busy in parallel waves:";
+      for (size_t i = 0; i < f.thread_busy_ns.size(); ++i) {
+        std::snprintf(buf, sizeof buf, " %zu: %.3f s", i, static_cast<double>(f.thread_busy_ns[i]) * 1e-9);
+        o << buf;
+      }
+    }
+    o << "\n";
+  }
   o << "plugin                           calls      mean us     max us\n";
   if (f.sched)
     for (auto& [task, st] : f.sched->stats()) {

@@ -18,6 +18,7 @@ struct RunFigures {
   const StartupTimes* startup{nullptr};
   const Scheduler* sched{nullptr};
   std::map<std::string, uint64_t> messages;  ///< per topic, published inside the host
+  std::vector<int64_t> thread_busy_ns;       ///< per thread, in waves that ran in parallel
 };
 
 /// the --stats report: real-time factor, start-up breakdown, per-plugin times, messages per topic

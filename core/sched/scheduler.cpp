@@ -1,6 +1,7 @@
 #include "scheduler.hpp"
 
 #include <algorithm>
+#include <set>
 #include <cstdio>
 #include <thread>
 
@@ -8,49 +9,120 @@ namespace catsim::core {
 
 void Scheduler::add(Task t) {
   int ph = std::clamp(t.phase, 0, 2);
-  phases_[ph].push_back(Slot{std::move(t), 0, 0, 0, {}});
+  phases_[ph].push_back(Slot{std::move(t), 0, 0, 0, {}, 0, {}});
   ordered_ = false;
 }
 
+void Scheduler::setThreads(int threads) {
+  pool_ = threads > 1 ? std::make_unique<WorkerPool>(threads) : nullptr;
+}
+
+std::vector<int64_t> Scheduler::threadBusyNs() const {
+  return pool_ ? pool_->busyNs() : std::vector<int64_t>{};
+}
+
 void Scheduler::order() {
-  for (auto& ph : phases_)
+  for (int p = 0; p < 3; ++p) {
+    auto& ph = phases_[p];
     std::stable_sort(ph.begin(), ph.end(), [](const Slot& a, const Slot& b) {
       if (a.task.priority != b.task.priority) return a.task.priority < b.task.priority;
       return a.task.order < b.task.order;
     });
+    // waves: runs of one priority whose tasks share no channel
+    waves_[p].clear();
+    std::set<std::string> reads, writes;
+    bool reads_all = false;
+    size_t begin = 0;
+    for (size_t i = 0; i < ph.size(); ++i) {
+      const Task& t = ph[i].task;
+      bool conflict = i > begin && (t.priority != ph[begin].task.priority || t.reads_all ||
+                                    (reads_all && !t.writes.empty()));
+      for (auto& w : t.writes) conflict |= reads.count(w) > 0 || writes.count(w) > 0;
+      for (auto& r : t.reads) conflict |= writes.count(r) > 0;
+      if (conflict) {
+        waves_[p].emplace_back(begin, i);
+        begin = i;
+        reads.clear(), writes.clear();
+        reads_all = false;
+      }
+      reads.insert(t.reads.begin(), t.reads.end());
+      writes.insert(t.writes.begin(), t.writes.end());
+      reads_all |= t.reads_all;
+    }
+    if (begin < ph.size()) waves_[p].emplace_back(begin, ph.size());
+  }
   ordered_ = true;
 }
 
-bool Scheduler::runPhase(std::vector<Slot>& slots, bool timed) {
+std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
+  if (!ordered_) order();
+  std::vector<std::vector<std::string>> out;
+  for (auto [b, e] : waves_[phase]) {
+    out.emplace_back();
+    for (size_t i = b; i < e; ++i) out.back().push_back(phases_[phase][i].task.name);
+  }
+  return out;
+}
+
+void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
+  catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
+  s.last_run_ns = sim_ns_;
+  // the next due time after now, on the exact grid
+  if (!s.task.rate.everyTick()) {
+    do s.due_ns = dueTime(s.task.rate, ++s.k);
+    while (s.due_ns <= sim_ns_);
+  }
+  err[0] = '\0';
+  if (timed) {
+    auto t0 = std::chrono::steady_clock::now();
+    s.rc = s.task.fn(s.task.self, &info, err, errlen);
+    int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+    s.stats.total_ns += ns;
+    s.stats.max_ns = std::max(s.stats.max_ns, ns);
+  } else {
+    s.rc = s.task.fn(s.task.self, &info, err, errlen);
+  }
+  ++s.stats.calls;
+}
+
+bool Scheduler::runPhase(int phase, bool timed) {
+  static const char* kHook[] = {"preStep", "step", "postStep"};
+  auto& slots = phases_[phase];
   char err[CATSIM_ERROR_LENGTH];
-  for (Slot& s : slots) {
-    if (sim_ns_ < s.due_ns) continue;
-    catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
-    s.last_run_ns = sim_ns_;
-    // the next due time after now, on the exact grid
-    if (!s.task.rate.everyTick()) {
-      do s.due_ns = dueTime(s.task.rate, ++s.k);
-      while (s.due_ns <= sim_ns_);
+  auto failed = [&](Slot& s, const char* why) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.3f", static_cast<double>(sim_ns_) * 1e-9);
+    failure_ = s.task.label + " failed in " + kHook[phase] + " at t=" + t + " s: " + why;
+    return false;
+  };
+  for (auto [b, e] : waves_[phase]) {
+    if (!pool_ || e - b < 2) {
+      for (size_t i = b; i < e; ++i) {
+        Slot& s = slots[i];
+        if (sim_ns_ < s.due_ns) continue;
+        runSlot(s, timed, err, sizeof err);
+        if (s.rc != 0) return failed(s, err);
+      }
+      continue;
     }
-    err[0] = '\0';
-    int rc;
-    if (timed) {
-      auto t0 = std::chrono::steady_clock::now();
-      rc = s.task.fn(s.task.self, &info, err, sizeof err);
-      int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-      s.stats.total_ns += ns;
-      s.stats.max_ns = std::max(s.stats.max_ns, ns);
-    } else {
-      rc = s.task.fn(s.task.self, &info, err, sizeof err);
+    due_.clear();
+    for (size_t i = b; i < e; ++i)
+      if (sim_ns_ >= slots[i].due_ns) due_.push_back(&slots[i]);
+    if (due_.size() < 2) {
+      for (Slot* s : due_) {
+        runSlot(*s, timed, err, sizeof err);
+        if (s->rc != 0) return failed(*s, err);
+      }
+      continue;
     }
-    ++s.stats.calls;
-    if (rc != 0) {
-      static const char* kHook[] = {"preStep", "step", "postStep"};
-      char t[32];
-      std::snprintf(t, sizeof t, "%.3f", static_cast<double>(sim_ns_) * 1e-9);
-      failure_ = s.task.label + " failed in " + kHook[std::clamp(s.task.phase, 0, 2)] + " at t=" + t + " s: " + err;
-      return false;
-    }
+    pool_->run(due_.size(), [&](size_t i, int) {
+      char own[CATSIM_ERROR_LENGTH];
+      runSlot(*due_[i], timed, own, sizeof own);
+      if (due_[i]->rc != 0) due_[i]->err = own;
+    });
+    // a failure is reported for the first failing task in scenario order, whoever finished first
+    for (Slot* s : due_)
+      if (s->rc != 0) return failed(*s, s->err.c_str());
   }
   return true;
 }
@@ -79,7 +151,7 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     ++iteration_;
     ++ticks;
     obs.beforePhases(sim_ns_);
-    if (!runPhase(phases_[0], lim.timed) || !runPhase(phases_[1], lim.timed) || !runPhase(phases_[2], lim.timed)) {
+    if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
       break;
     }

@@ -5,15 +5,24 @@
 // pre_step, step and post_step; within a phase by priority, then scenario
 // order. A task with a rate runs at the first tick at or after each due time
 // (exact integer due times, see rate.hpp); one without runs every tick.
+//
+// Every core works: within a phase, consecutive tasks of one priority that share
+// no channel (none reads what another writes, no two write one channel) form a
+// wave, and a wave's due tasks run at once on a worker pool. What they publish
+// lands on distinct channels, so every subscriber sees the same messages in the
+// same order whatever the thread count or finishing order: --threads 1 and
+// --threads 8 give the same bytes.
 #pragma once
 
 #include "rate.hpp"
+#include "workers.hpp"
 
 #include <catsim/abi.h>
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +42,10 @@ struct Task {
   int priority{0};
   size_t order{0};  ///< position in the scenario
   Rate rate;
+  /// the channels it subscribes to and publishes on (resolved names), so tasks that do not
+  /// share a channel can run at once; `reads_all`: it subscribes to every channel
+  std::vector<std::string> reads, writes;
+  bool reads_all{false};
 };
 
 /// figures for --stats, per task
@@ -65,6 +78,13 @@ class Scheduler {
 
   /// adds a task (before the first run)
   void add(Task t);
+  /// runs waves on `threads` threads (1: all in the calling thread)
+  void setThreads(int threads);
+  [[nodiscard]] int threads() const { return pool_ ? pool_->threads() : 1; }
+  /// busy wall time of each thread in waves that ran in parallel, ns
+  [[nodiscard]] std::vector<int64_t> threadBusyNs() const;
+  /// the waves of a phase, as task names (for tests and --stats)
+  [[nodiscard]] std::vector<std::vector<std::string>> waves(int phase);
   /// runs ticks until a limit, a stop, a failure or the observer says so
   StopReason run(const RunLimits& limits, TickObserver& observer);
 
@@ -88,14 +108,21 @@ class Scheduler {
     int64_t k{0};
     int64_t last_run_ns{0};
     TaskStats stats;
+    int rc{0};
+    std::string err;  // the line a failed hook left (parallel waves keep one each)
   };
   void order();
-  bool runPhase(std::vector<Slot>& slots, bool timed);
+  bool runPhase(int phase, bool timed);
+  /// runs one slot's hook if it is due; false when it failed (with failure_)
+  void runSlot(Slot& s, bool timed, char* err, size_t errlen);
 
   int64_t step_ns_;
   int64_t sim_ns_{0};
   uint64_t iteration_{0};
   std::vector<Slot> phases_[3];
+  std::vector<std::pair<size_t, size_t>> waves_[3];  // [begin, end) slot ranges
+  std::vector<Slot*> due_;
+  std::unique_ptr<WorkerPool> pool_;
   bool ordered_{false};
   std::string failure_;
   double wall_s_{0};
