@@ -49,7 +49,7 @@ if(CATSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-foreach(lib catsim_core catsim_bag catsim_plot catsim_testing)
+foreach(lib catsim_core catsim_bag catsim_plot catsim_scene catsim_testing)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
 endforeach()
 

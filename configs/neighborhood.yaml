@@ -9,11 +9,17 @@ args:
   yaw: {default: 0.0}
   speed: {default: 3.0, doc: "stepvel constVel, m/s"}
   steer: {default: 0.0, doc: "stepvel strAngle, rad"}
-  laser_sensor: {default: false}
+  laser_sensor: {default: false, doc: "front laser and lead-distance estimator"}
+  velodyne_points: {default: false, doc: "3-D lidar"}
+  camera_left: {default: false, doc: "left camera"}
+  camera_right: {default: false, doc: "right camera"}
+  triclops: {default: false, doc: "front camera"}
 step: 0.001
 duration: 30
 vehicles:
-  - {robot: $(arg robot), X: $(arg X), Y: $(arg Y), yaw: $(arg yaw), updateRate: 20, laser_sensor: $(arg laser_sensor)}
+  - {robot: $(arg robot), X: $(arg X), Y: $(arg Y), yaw: $(arg yaw), updateRate: 20, laser_sensor: $(arg laser_sensor),
+     velodyne_points: $(arg velodyne_points), camera_left: $(arg camera_left), camera_right: $(arg camera_right),
+     triclops: $(arg triclops)}
 plugins:
   - plugin: physics_bullet
     params: {world: neighborhood}

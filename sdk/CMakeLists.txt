@@ -27,3 +27,4 @@ endfunction()
 
 add_subdirectory(bag)
 add_subdirectory(plot)
+add_subdirectory(scene)

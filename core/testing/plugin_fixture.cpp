@@ -22,8 +22,9 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
     YAML::Node e;
     e["plugin"] = name;
     if (!o.robot.empty()) e["robot"] = o.robot;
-    if (main)
-      for (auto& [k, v] : o.params) e["params"][k] = v;
+    auto extra = o.extra_params.find(name);
+    for (auto& [k, v] : main ? o.params : extra != o.extra_params.end() ? extra->second : o.params)
+      if (main || extra != o.extra_params.end()) e["params"][k] = v;
     if (main)
       for (auto& [k, v] : o.remap) e["remap"][k] = v;
     doc["plugins"].push_back(e);

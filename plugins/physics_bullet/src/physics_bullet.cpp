@@ -264,7 +264,19 @@ class PhysicsBullet {
         << num(ob.size[1]) << ", " << num(ob.size[2]) << "], at: [" << num(ob.pose.x) << ", " << num(ob.pose.y) << ", "
         << num(ob.pose.z) << "], rpy: [" << num(ob.pose.roll) << ", " << num(ob.pose.pitch) << ", " << num(ob.pose.yaw)
         << "], collides: " << (ob.shape == "patch" ? "false" : "true");
-      if (ob.shape == "mesh") o << ", triangles: " << ob.triangles.size();
+      if (ob.color[0] >= 0) o << ", color: [" << num(ob.color[0]) << ", " << num(ob.color[1]) << ", " << num(ob.color[2]) << "]";
+      if (ob.shape == "mesh") {
+        // the geometry itself, so a sensor in any process (or replaying a bag) can rebuild it
+        o << ", vertices: [";
+        for (size_t k = 0; k < ob.vertices.size(); ++k)
+          o << (k ? ", " : "") << "[" << num(ob.vertices[k][0]) << ", " << num(ob.vertices[k][1]) << ", "
+            << num(ob.vertices[k][2]) << "]";
+        o << "], triangles: [";
+        for (size_t k = 0; k < ob.triangles.size(); ++k)
+          o << (k ? ", " : "") << "[" << ob.triangles[k][0] << ", " << ob.triangles[k][1] << ", " << ob.triangles[k][2]
+            << "]";
+        o << "]";
+      }
       o << "}\n";
     }
     const auto& c = sim_->carSpec();
@@ -272,10 +284,12 @@ class PhysicsBullet {
     for (auto& v : vehicles_)
       o << "  - {robot: " << v.robot << ", model: catvehicle, length: " << num(c.length) << ", width: " << num(c.width)
         << ", height: " << num(c.height) << ", wheelbase: " << num(c.wheelbase)
-        << ", wheel_radius: " << num(c.wheel_radius) << "}\n";
+        << ", wheel_radius: " << num(c.wheel_radius) << ", body_min: [" << num(-c.length / 2) << ", "
+        << num(-c.width / 2) << ", " << num(catsim::physics::kBodyBottom) << "], body_max: [" << num(c.length / 2)
+        << ", " << num(c.width / 2) << ", " << num(catsim::physics::kBodyTop) << "]}\n";
     std::string text = o.str();
-    // the manifest bounds it at 60000 bytes plus 160 per vehicle
-    size_t cap = 60000 + 160 * vehicles_.size() - sizeof(msg::std_msgs::String) - 64;
+    // the manifest bounds it at 60000 bytes plus 256 per vehicle
+    size_t cap = 60000 + 256 * vehicles_.size() - sizeof(msg::std_msgs::String) - 64;
     if (text.size() > cap) text = text.substr(0, cap) + "\n# truncated\n";
     auto m = description_.loan(text.size());
     m.assign(m->data, text);

@@ -104,7 +104,8 @@ WorldDesc loadWorld(const std::string& file) {
     for (size_t i = 0; i < objs.size(); ++i) {
       YAML::Node o = objs[i];
       std::string f = "objects[" + std::to_string(i) + "]";
-      checkKeys(file, o, f, {"name", "box", "cylinder", "mesh", "patch", "at", "roll", "pitch", "yaw", "friction"});
+      checkKeys(file, o, f,
+                {"name", "box", "cylinder", "mesh", "patch", "at", "roll", "pitch", "yaw", "friction", "color"});
       WorldObject ob;
       ob.line = o.Mark().line + 1;
       if (!o["name"]) fail(file, o, f + ".name", "every object needs a name");
@@ -158,6 +159,13 @@ WorldDesc loadWorld(const std::string& file) {
       if (o["pitch"]) ob.pose.pitch = ranged(file, o["pitch"], f + ".pitch", -7, 7);
       if (o["yaw"]) ob.pose.yaw = ranged(file, o["yaw"], f + ".yaw", -7, 7);
       if (o["friction"]) ob.friction = ranged(file, o["friction"], f + ".friction", 0.05, 5);
+      if (o["color"]) {
+        auto c = numbers(file, o["color"], f + ".color", 3);
+        for (int k = 0; k < 3; ++k) {
+          if (c[k] < 0 || c[k] > 1) fail(file, o["color"], f + ".color", "RGB values are from 0 to 1");
+          ob.color[k] = c[k];
+        }
+      }
       w.objects.push_back(std::move(ob));
     }
   }
@@ -308,7 +316,7 @@ int Sim::addCar(const std::string& name, const Pose& pose, double speed) {
   c->shape = std::make_unique<btConvexHullShape>();
   for (int i = 0; i < 8; ++i)
     c->shape->addPoint(btVector3((i & 1 ? 0.5 : -0.5) * car_.length, (i & 2 ? 0.5 : -0.5) * car_.width,
-                                 (i & 4 ? 1.50 : 0.40) - car_.cog_height),
+                                 (i & 4 ? kBodyTop : kBodyBottom) - car_.cog_height),
                        i == 7);
   c->shape->setMargin(0.02);
   btQuaternion q = rpy(pose);

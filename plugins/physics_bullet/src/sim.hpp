@@ -52,6 +52,7 @@ struct WorldObject {
   std::vector<std::array<int, 3>> triangles;
   Pose pose;
   double friction = 0.8;
+  std::array<double, 3> color{-1, -1, -1};  // RGB 0..1 for cameras; -1: the shape's default
   int line = 0;  // where it was declared
 };
 
@@ -63,6 +64,9 @@ struct WorldDesc {
   double ring_circumference = 0;  // > 0: the world has a ring road (centre line at this length)
   double ring_width = 0;
 };
+
+/// the car's body box above the ground, base_link frame (m): what it collides with and sensors see
+inline constexpr double kBodyBottom = 0.40, kBodyTop = 1.50;
 
 /// the shortest ring road a world may have (m): a car must fit around it
 inline constexpr double kMinRing = 20.0;

@@ -28,8 +28,10 @@ struct FixtureOptions {
   std::map<std::string, std::string> remap;   ///< declared topic -> channel name
   double step = 0.001;                        ///< base tick, s
   uint64_t seed = 0;                          ///< the run's seed
-  std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot, defaults),
+  std::vector<std::string> extra_plugins;     ///< more plugins to load beside it (same robot),
                                               ///< e.g. "physics_bullet" to drive real cars
+  /// parameters of the extra plugins, by plugin name ({"physics_bullet", {{"world", "ring"}}})
+  std::map<std::string, std::map<std::string, std::string>> extra_params;
   /// the scenario's vehicles: each a map of field to value ({"robot", "ego"}, {"X", "0"}, ...)
   std::vector<std::map<std::string, std::string>> vehicles;
 };

@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME distance_estimator SOURCES src/distance_estimator.cpp)

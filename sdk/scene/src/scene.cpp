@@ -1,0 +1,474 @@
+#include <catsim/scene/scene.hpp>
+
+#include <catsim/strings.hpp>
+
+#include <embree3/rtcore.h>
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <shared_mutex>
+
+namespace catsim::scene {
+
+// --- poses ---------------------------------------------------------------------
+
+Vec3 Pose::rotate(const Vec3& v) const {
+  // v' = q v q*, expanded
+  double tx = 2 * (qy * v.z - qz * v.y), ty = 2 * (qz * v.x - qx * v.z), tz = 2 * (qx * v.y - qy * v.x);
+  return {v.x + qw * tx + (qy * tz - qz * ty), v.y + qw * ty + (qz * tx - qx * tz),
+          v.z + qw * tz + (qx * ty - qy * tx)};
+}
+
+Pose Pose::compose(const Pose& in) const {
+  Pose o;
+  o.p = apply(in.p);
+  o.qw = qw * in.qw - qx * in.qx - qy * in.qy - qz * in.qz;
+  o.qx = qw * in.qx + qx * in.qw + qy * in.qz - qz * in.qy;
+  o.qy = qw * in.qy - qx * in.qz + qy * in.qw + qz * in.qx;
+  o.qz = qw * in.qz + qx * in.qy - qy * in.qx + qz * in.qw;
+  return o;
+}
+
+Pose Pose::fromRpy(const Vec3& at, double roll, double pitch, double yaw) {
+  double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2), sp = std::sin(pitch / 2),
+         cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
+  Pose p;
+  p.p = at;
+  p.qw = cr * cp * cy + sr * sp * sy;
+  p.qx = sr * cp * cy - cr * sp * sy;
+  p.qy = cr * sp * cy + sr * cp * sy;
+  p.qz = cr * cp * sy - sr * sp * cy;
+  return p;
+}
+
+namespace {
+
+using Tri = std::array<uint32_t, 3>;
+using V3 = std::array<float, 3>;
+
+std::array<float, 3> defaultColor(const std::string& shape, const std::string& name) {
+  if (shape == "ground") return {0.42f, 0.55f, 0.35f};  // grass
+  if (shape == "patch" || shape == "ring") return {0.22f, 0.22f, 0.24f};  // asphalt
+  if (shape == "box" && name.find("house") != std::string::npos) return {0.86f, 0.78f, 0.62f};
+  if (shape == "mesh" || name.find("barrier") != std::string::npos) return {0.72f, 0.72f, 0.70f};  // concrete
+  if (shape == "cylinder") return {0.60f, 0.62f, 0.66f};
+  return {0.80f, 0.74f, 0.64f};
+}
+
+/// the 12 triangles of a box [lo, hi], outward faces
+void boxTriangles(const V3& lo, const V3& hi, std::vector<V3>& v, std::vector<Tri>& t) {
+  uint32_t b = static_cast<uint32_t>(v.size());
+  for (int i = 0; i < 8; ++i) v.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  const uint32_t f[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (auto& tri : f) t.push_back({b + tri[0], b + tri[1], b + tri[2]});
+}
+
+double num(const YAML::Node& n, double fallback) {
+  if (!n || !n.IsScalar()) return fallback;
+  auto v = parseDouble(n.Scalar());
+  return v ? *v : fallback;
+}
+
+std::array<double, 3> triple(const YAML::Node& n, std::array<double, 3> fallback) {
+  if (!n || !n.IsSequence() || n.size() != 3) return fallback;
+  return {num(n[0], fallback[0]), num(n[1], fallback[1]), num(n[2], fallback[2])};
+}
+
+}  // namespace
+
+// --- the scene -----------------------------------------------------------------
+
+struct Scene::Impl {
+  RTCDevice device{nullptr};
+  RTCScene top{nullptr};
+  RTCScene car{nullptr};  // one car body, instanced per vehicle
+  std::vector<Object> objects;
+  std::vector<VehicleShape> shapes;
+  std::vector<unsigned> instance_geom;  // vehicle index -> its instance's geomID
+  std::vector<int32_t> geom_vehicle;    // geomID -> vehicle index (-1: static)
+  std::vector<Pose> poses;
+  std::string text;  // the description it was built from
+  int64_t state_ns{-1};
+  int builds{0};
+  mutable std::shared_mutex lock;  // casts share it; describe and update hold it alone
+
+  Impl() {
+    device = rtcNewDevice("threads=1,set_affinity=0");
+    if (!device) throw Error("scene: Embree could not start (rtcNewDevice failed)");
+  }
+  ~Impl() {
+    clear();
+    rtcReleaseDevice(device);
+  }
+  void clear() {
+    if (top) rtcReleaseScene(top);
+    if (car) rtcReleaseScene(car);
+    top = car = nullptr;
+    objects.clear();
+    shapes.clear();
+    instance_geom.clear();
+    geom_vehicle.clear();
+    poses.clear();
+    state_ns = -1;
+  }
+
+  unsigned addMesh(RTCScene scene, const std::vector<V3>& v, const std::vector<Tri>& t) {
+    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), v.size()));
+    for (size_t i = 0; i < v.size(); ++i)
+      for (int k = 0; k < 3; ++k) vb[3 * i + k] = v[i][k];
+    auto* ib = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), t.size()));
+    for (size_t i = 0; i < t.size(); ++i)
+      for (int k = 0; k < 3; ++k) ib[3 * i + k] = t[i][k];
+    rtcCommitGeometry(g);
+    unsigned id = rtcAttachGeometry(scene, g);
+    rtcReleaseGeometry(g);
+    return id;
+  }
+
+  void placeInstance(size_t i) {
+    const Pose& p = poses[i];
+    // column-major 3x4: rotation columns, then translation
+    double xx = p.qx * p.qx, yy = p.qy * p.qy, zz = p.qz * p.qz, xy = p.qx * p.qy, xz = p.qx * p.qz,
+           yz = p.qy * p.qz, wx = p.qw * p.qx, wy = p.qw * p.qy, wz = p.qw * p.qz;
+    float m[12] = {static_cast<float>(1 - 2 * (yy + zz)), static_cast<float>(2 * (xy + wz)),
+                   static_cast<float>(2 * (xz - wy)),     static_cast<float>(2 * (xy - wz)),
+                   static_cast<float>(1 - 2 * (xx + zz)), static_cast<float>(2 * (yz + wx)),
+                   static_cast<float>(2 * (xz + wy)),     static_cast<float>(2 * (yz - wx)),
+                   static_cast<float>(1 - 2 * (xx + yy)), static_cast<float>(p.p.x),
+                   static_cast<float>(p.p.y),             static_cast<float>(p.p.z)};
+    RTCGeometry g = rtcGetGeometry(top, instance_geom[i]);
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+    rtcCommitGeometry(g);
+  }
+};
+
+Scene::Scene() : impl_(std::make_unique<Impl>()) {}
+Scene::~Scene() = default;
+
+Scene& Scene::shared() {
+  // never destroyed: sensors of plugin libraries that stay mapped may use it until exit
+  static Scene* s = new Scene();
+  return *s;
+}
+
+void Scene::describe(std::string_view yaml) {
+  auto& m = *impl_;
+  std::unique_lock lock(m.lock);
+  if (m.text == yaml && m.top) return;
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    throw Error("scene: /world/description is not readable YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw Error("scene: /world/description is not a map");
+  m.clear();
+  m.text = std::string(yaml);
+  ++m.builds;
+  m.top = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+  rtcSetSceneBuildQuality(m.top, RTC_BUILD_QUALITY_LOW);
+
+  // the ground: a square of the drawn size
+  float g = static_cast<float>(num(root["ground"]["size"], 2000)) / 2;
+  Object ground{"ground", "ground", defaultColor("ground", ""), true, {{-g, -g, 0}, {g, -g, 0}, {g, g, 0}, {-g, g, 0}},
+                {{0, 1, 2}, {0, 2, 3}}};
+  m.objects.push_back(ground);
+  if (auto r = root["ring"]) {
+    // the ring road's paint: an annulus of its width around the centre line
+    double radius = num(r["radius"], 0), w = num(r["width"], 6);
+    Object ring{"ring", "ring", defaultColor("ring", ""), false, {}, {}};
+    const int n = 128;
+    for (int i = 0; i <= n; ++i) {
+      double a = 2 * M_PI * i / n;
+      for (double rr : {radius - w / 2, radius + w / 2})
+        ring.vertices.push_back({static_cast<float>(rr * std::cos(a)), static_cast<float>(rr * std::sin(a)), 0.01f});
+    }
+    for (uint32_t i = 0; i < n; ++i)
+      ring.triangles.push_back({2 * i, 2 * i + 1, 2 * i + 3}), ring.triangles.push_back({2 * i, 2 * i + 3, 2 * i + 2});
+    m.objects.push_back(std::move(ring));
+  }
+  for (const auto& o : root["objects"]) {
+    Object ob;
+    ob.name = o["name"] ? o["name"].as<std::string>() : "";
+    ob.shape = o["shape"] ? o["shape"].as<std::string>() : "box";
+    ob.collides = !o["collides"] || o["collides"].as<std::string>() != "false";
+    auto size = triple(o["size"], {1, 1, 1});
+    auto at = triple(o["at"], {0, 0, 0});
+    auto rpy = triple(o["rpy"], {0, 0, 0});
+    auto col = triple(o["color"], {-1, -1, -1});
+    ob.color = col[0] >= 0 ? std::array<float, 3>{static_cast<float>(col[0]), static_cast<float>(col[1]),
+                                                  static_cast<float>(col[2])}
+                           : defaultColor(ob.shape, ob.name);
+    Pose pose = Pose::fromRpy({at[0], at[1], at[2]}, rpy[0], rpy[1], rpy[2]);
+    std::vector<V3> local;
+    if (ob.shape == "box") {
+      boxTriangles({static_cast<float>(-size[0] / 2), static_cast<float>(-size[1] / 2), static_cast<float>(-size[2] / 2)},
+                   {static_cast<float>(size[0] / 2), static_cast<float>(size[1] / 2), static_cast<float>(size[2] / 2)},
+                   local, ob.triangles);
+    } else if (ob.shape == "patch") {
+      float hx = static_cast<float>(size[0] / 2), hy = static_cast<float>(size[1] / 2);
+      local = {{-hx, -hy, 0.02f}, {hx, -hy, 0.02f}, {hx, hy, 0.02f}, {-hx, hy, 0.02f}};
+      ob.triangles = {{0, 1, 2}, {0, 2, 3}};
+    } else if (ob.shape == "cylinder") {
+      // 32 segments: within r(1 - cos(pi/32)) of the true surface
+      const int n = 32;
+      float r = static_cast<float>(size[0]), h = static_cast<float>(size[2] / 2);
+      for (int i = 0; i < n; ++i) {
+        float a = static_cast<float>(2 * M_PI * i / n);
+        local.push_back({r * std::cos(a), r * std::sin(a), -h});
+        local.push_back({r * std::cos(a), r * std::sin(a), h});
+      }
+      local.push_back({0, 0, -h});
+      local.push_back({0, 0, h});
+      for (uint32_t i = 0; i < n; ++i) {
+        uint32_t a = 2 * i, b = 2 * ((i + 1) % n), lo = 2 * n, hi = 2 * n + 1;
+        ob.triangles.push_back({a, b, a + 1});
+        ob.triangles.push_back({b, b + 1, a + 1});
+        ob.triangles.push_back({lo, b, a});
+        ob.triangles.push_back({hi, a + 1, b + 1});
+      }
+    } else if (ob.shape == "mesh") {
+      for (const auto& v : o["vertices"]) {
+        auto p = triple(v, {0, 0, 0});
+        local.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
+      }
+      for (const auto& t : o["triangles"]) {
+        if (!t.IsSequence() || t.size() != 3) continue;
+        Tri tri{t[0].as<uint32_t>(), t[1].as<uint32_t>(), t[2].as<uint32_t>()};
+        if (tri[0] < local.size() && tri[1] < local.size() && tri[2] < local.size()) ob.triangles.push_back(tri);
+      }
+    } else {
+      continue;  // a shape this scene does not know
+    }
+    for (auto& v : local) {
+      Vec3 w = pose.apply({v[0], v[1], v[2]});
+      ob.vertices.push_back({static_cast<float>(w.x), static_cast<float>(w.y), static_cast<float>(w.z)});
+    }
+    m.objects.push_back(std::move(ob));
+  }
+  for (auto& ob : m.objects) {
+    if (!ob.collides || ob.triangles.empty()) continue;
+    unsigned id = m.addMesh(m.top, ob.vertices, ob.triangles);
+    if (m.geom_vehicle.size() <= id) m.geom_vehicle.resize(id + 1, -1);
+  }
+  // the cars: one body scene, instanced once per vehicle (all cars of a world share a shape)
+  static const std::array<float, 3> kCarColors[] = {{0.80f, 0.10f, 0.10f}, {0.10f, 0.30f, 0.80f},
+                                                    {0.95f, 0.75f, 0.10f}, {0.15f, 0.60f, 0.20f},
+                                                    {0.55f, 0.20f, 0.65f}, {0.95f, 0.45f, 0.10f}};
+  for (const auto& v : root["vehicles"]) {
+    VehicleShape s;
+    s.robot = v["robot"] ? v["robot"].as<std::string>() : "";
+    double len = num(v["length"], 4.43), wid = num(v["width"], 1.84);
+    auto lo = triple(v["body_min"], {-len / 2, -wid / 2, 0.40}), hi = triple(v["body_max"], {len / 2, wid / 2, 1.50});
+    for (int k = 0; k < 3; ++k) s.body_min[k] = static_cast<float>(lo[k]), s.body_max[k] = static_cast<float>(hi[k]);
+    s.wheel_radius = static_cast<float>(num(v["wheel_radius"], 0.367));
+    s.wheelbase = static_cast<float>(num(v["wheelbase"], 2.6));
+    s.color = kCarColors[m.shapes.size() % 6];
+    m.shapes.push_back(s);
+  }
+  if (!m.shapes.empty()) {
+    m.car = rtcNewScene(m.device);
+    std::vector<V3> v;
+    std::vector<Tri> t;
+    boxTriangles(m.shapes[0].body_min, m.shapes[0].body_max, v, t);
+    m.addMesh(m.car, v, t);
+    rtcCommitScene(m.car);
+  }
+  for (size_t i = 0; i < m.shapes.size(); ++i) {
+    RTCGeometry inst = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, m.car);
+    rtcSetGeometryTimeStepCount(inst, 1);
+    unsigned id = rtcAttachGeometry(m.top, inst);
+    rtcReleaseGeometry(inst);
+    m.instance_geom.push_back(id);
+    if (m.geom_vehicle.size() <= id) m.geom_vehicle.resize(id + 1, -1);
+    m.geom_vehicle[id] = static_cast<int32_t>(i);
+    // parked far below the ground until a state places it
+    m.poses.push_back(Pose{{0, 0, -1.0e4}});
+    m.placeInstance(i);
+  }
+  rtcCommitScene(m.top);
+}
+
+bool Scene::described() const {
+  std::shared_lock lock(impl_->lock);
+  return impl_->top != nullptr;
+}
+
+void Scene::update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns) {
+  auto& m = *impl_;
+  {
+    std::shared_lock lock(m.lock);
+    if (!m.top || sim_ns <= m.state_ns) return;
+  }
+  std::unique_lock lock(m.lock);
+  if (!m.top || sim_ns <= m.state_ns) return;
+  size_t n = std::min<size_t>({state.name.size(), state.pose.size()});
+  for (size_t k = 0; k < n; ++k) {
+    // /world/state lists the vehicles in the description's order; match by name all the same
+    size_t i = k < m.shapes.size() && state.name[k].view() == m.shapes[k].robot ? k : m.shapes.size();
+    if (i == m.shapes.size())
+      for (size_t j = 0; j < m.shapes.size(); ++j)
+        if (state.name[k].view() == m.shapes[j].robot) i = j;
+    if (i == m.shapes.size()) continue;
+    const auto& p = state.pose[k];
+    m.poses[i] = Pose{{p.position.x, p.position.y, p.position.z},
+                      p.orientation.x,
+                      p.orientation.y,
+                      p.orientation.z,
+                      p.orientation.w};
+    m.placeInstance(i);
+  }
+  rtcCommitScene(m.top);
+  m.state_ns = sim_ns;
+}
+
+int64_t Scene::stateTime() const {
+  std::shared_lock lock(impl_->lock);
+  return impl_->state_ns;
+}
+
+int Scene::vehicle(std::string_view robot) const {
+  std::shared_lock lock(impl_->lock);
+  for (size_t i = 0; i < impl_->shapes.size(); ++i)
+    if (impl_->shapes[i].robot == robot) return static_cast<int>(i);
+  return -1;
+}
+
+size_t Scene::vehicles() const {
+  std::shared_lock lock(impl_->lock);
+  return impl_->shapes.size();
+}
+
+Pose Scene::vehiclePose(int index) const {
+  std::shared_lock lock(impl_->lock);
+  if (index < 0 || static_cast<size_t>(index) >= impl_->poses.size()) return {};
+  return impl_->poses[static_cast<size_t>(index)];
+}
+
+const std::vector<Object>& Scene::objects() const {
+  return impl_->objects;
+}
+const std::vector<VehicleShape>& Scene::vehicleShapes() const {
+  return impl_->shapes;
+}
+int Scene::builds() const {
+  return impl_->builds;
+}
+
+namespace {
+/// an intersect context that knows which instance to pass through
+struct SkipContext {
+  RTCIntersectContext base;
+  unsigned skip_geom;
+};
+
+void skipOwn(const RTCFilterFunctionNArguments* a) {
+  const auto* ctx = reinterpret_cast<const SkipContext*>(a->context);
+  for (unsigned i = 0; i < a->N; ++i)
+    if (a->valid[i] != 0 && RTCHitN_instID(a->hit, a->N, i, 0) == ctx->skip_geom) a->valid[i] = 0;
+}
+}  // namespace
+
+void Scene::cast(const Vec3& origin, const float* dirs, size_t n, float tmin, float tmax, int skip, float* t,
+                 int32_t* what) const {
+  float o[48];
+  for (int k = 0; k < 16; ++k) {
+    o[3 * k] = static_cast<float>(origin.x);
+    o[3 * k + 1] = static_cast<float>(origin.y);
+    o[3 * k + 2] = static_cast<float>(origin.z);
+  }
+  for (size_t b = 0; b < n; b += 16) {
+    size_t m = std::min<size_t>(16, n - b);
+    // the same origin for the whole packet: pass the 16 copies as per-ray origins
+    cast(o, dirs + 3 * b, m, tmin, tmax, skip, t + b, what ? what + b : nullptr);
+  }
+}
+
+void Scene::cast(const float* origins, const float* dirs, size_t n, float tmin, float tmax, int skip, float* t,
+                 int32_t* what) const {
+  auto& m = *impl_;
+  std::shared_lock lock(m.lock);
+  // Embree wants denormals flushed in the casting thread
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  if (!m.top) {
+    for (size_t i = 0; i < n; ++i) {
+      t[i] = kInf;
+      if (what) what[i] = static_cast<int32_t>(HitKind::kNothing);
+    }
+    return;
+  }
+  SkipContext ctx{};
+  rtcInitIntersectContext(&ctx.base);
+  ctx.skip_geom = skip >= 0 && static_cast<size_t>(skip) < m.instance_geom.size()
+                      ? m.instance_geom[static_cast<size_t>(skip)]
+                      : RTC_INVALID_GEOMETRY_ID;
+  if (ctx.skip_geom != RTC_INVALID_GEOMETRY_ID) ctx.base.filter = &skipOwn;
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  for (size_t b = 0; b < n; b += 16) {
+    size_t cnt = std::min<size_t>(16, n - b);
+    for (size_t k = 0; k < 16; ++k) {
+      size_t i = b + std::min(k, cnt - 1);  // lanes past the end repeat the last ray, masked off
+      valid[k] = k < cnt ? -1 : 0;
+      rh.ray.org_x[k] = origins[3 * i];
+      rh.ray.org_y[k] = origins[3 * i + 1];
+      rh.ray.org_z[k] = origins[3 * i + 2];
+      rh.ray.dir_x[k] = dirs[3 * i];
+      rh.ray.dir_y[k] = dirs[3 * i + 1];
+      rh.ray.dir_z[k] = dirs[3 * i + 2];
+      rh.ray.tnear[k] = tmin;
+      rh.ray.tfar[k] = tmax;
+      rh.ray.time[k] = 0;
+      rh.ray.mask[k] = 0xFFFFFFFFu;
+      rh.ray.id[k] = static_cast<unsigned>(k);
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, m.top, &ctx.base, &rh);
+    for (size_t k = 0; k < cnt; ++k) {
+      bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      t[b + k] = hit ? rh.ray.tfar[k] : kInf;
+      if (what) {
+        unsigned inst = rh.hit.instID[0][k];
+        if (!hit)
+          what[b + k] = static_cast<int32_t>(HitKind::kNothing);
+        else if (inst != RTC_INVALID_GEOMETRY_ID && inst < m.geom_vehicle.size())
+          what[b + k] = m.geom_vehicle[inst];
+        else
+          what[b + k] = static_cast<int32_t>(HitKind::kStatic);
+      }
+    }
+  }
+}
+
+// --- the feed ------------------------------------------------------------------
+
+Feed::Feed(sdk::Context& ctx)
+    : description_(ctx.subscribe<msg::std_msgs::String>("/world/description")),
+      state_(ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state")) {}
+
+bool Feed::sync() {
+  Scene& s = Scene::shared();
+  if (auto d = description_.takeLatest()) s.describe(d->data.view());
+  if (!s.described()) return false;
+  if (auto st = state_.takeLatest()) {
+    s.update(*st, st.info().hasSimTime() ? st.info().sim_time_ns : s.stateTime() + 1);
+    have_state_ = true;
+  }
+  return have_state_ || s.stateTime() >= 0;
+}
+
+}  // namespace catsim::scene
