@@ -40,10 +40,11 @@ add_dependencies(catsim_bag_tests catsim-host catsim-bag catsim-plot catsim_bag_
 catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
-                                   plugins/physics_bullet/test_physics_host.cpp)
+                                   plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp)
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
-add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim-host catsim-topic)
+add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim_laser
+                 catsim_distance_estimator catsim-host catsim-topic)
 catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 # the message types against Debian's ROS 1 message packages

@@ -353,7 +353,7 @@ struct Loader {
   // per-vehicle plugins: a plugins: entry without a robot is the settings of every vehicle's
   // instance; vehicles whose switch field is true get one (unless an entry names their robot)
   struct Template {
-    YAML::Node entry;
+    Node entry;  // as written (its marks name the scenario's line in errors)
     std::string file;
   };
   std::map<std::string, Template> templates;
@@ -372,12 +372,13 @@ struct Loader {
         if (!on && v.node.has(sw->second)) on = v.node[sw->second].boolean();
         if (!on) continue;
         auto t = templates.find(plugin);
-        YAML::Node e = t != templates.end() ? YAML::Clone(t->second.entry) : YAML::Node();
-        if (t == templates.end()) e["plugin"] = plugin;
-        e["robot"] = v.robot;
-        e.remove("name");
-        std::string file = t != templates.end() ? t->second.file : v.node.file;
-        instance(Node{e, file, t != templates.end() ? "plugins(" + plugin + ")" : v.node.path}, file, &v.node);
+        if (t != templates.end()) {
+          instance(t->second.entry, t->second.file, nullptr, &v.robot);
+        } else {
+          YAML::Node e;
+          e["plugin"] = plugin;
+          instance(Node{e, v.node.file, v.node.path}, v.node.file, &v.node, &v.robot);
+        }
       }
   }
   static std::string pluginForKey(const std::string& k) {
@@ -396,8 +397,10 @@ struct Loader {
     instance(e, file, &entry);
   }
 
-  // `at`: the entry's position when `e` was made for it (a scenario key such as record:)
-  void instance(const Node& e, const std::string& file, const Node* at = nullptr) {
+  // `at`: the entry's position when `e` was made for it (a scenario key such as record:);
+  // `for_robot`: a per-vehicle plugin's instance for that vehicle (the entry names no robot)
+  void instance(const Node& e, const std::string& file, const Node* at = nullptr,
+                const std::string* for_robot = nullptr) {
     const Node& pos = at ? *at : e;
     std::string origin =
         where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
@@ -408,14 +411,17 @@ struct Loader {
     inst.order = order++;
     inst.manifest = findPlugin(pname, where(file, e["plugin"].line(), e["plugin"].column(), e["plugin"].path, ""));
     const Manifest& m = inst.manifest;
-    if (m.per_vehicle_instances && !e.has("robot")) {
+    if (m.per_vehicle_instances && !e.has("robot") && !for_robot) {
       // the settings for every vehicle's instance, made once the vehicles are known
       if (templates.count(m.name)) e.fail("plugin " + m.name + " is listed twice without a robot");
-      templates[m.name] = Template{YAML::Clone(e.node), file};
+      if (e.has("name")) e["name"].fail("a per-vehicle plugin's instances are named <robot>." + m.name);
+      templates.emplace(m.name, Template{e, file});
       --order;
       return;
     }
-    if (e.has("robot")) {
+    if (for_robot) {
+      inst.robot = *for_robot;
+    } else if (e.has("robot")) {
       inst.robot = e["robot"].str();
       std::string bad = checkRobotName(inst.robot);
       if (!bad.empty()) e["robot"].fail("robot name '" + inst.robot + "' " + bad);
@@ -424,7 +430,8 @@ struct Loader {
     if (e.has("priority")) {
       inst.manifest.priority = parsePriority(e["priority"]);
     }
-    inst.name = e.has("name") ? e["name"].str() : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
+    inst.name = e.has("name") && !for_robot ? e["name"].str()
+                                            : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
     if (std::string bad = checkInstanceName(inst.name); !bad.empty())
       (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + bad);
     for (auto& other : sc.instances)

@@ -277,6 +277,8 @@ void Scene::describe(std::string_view yaml) {
   }
   if (!m.shapes.empty()) {
     m.car = rtcNewScene(m.device);
+    // the own-car filter runs on hits inside the instanced scene: it needs the flag too
+    rtcSetSceneFlags(m.car, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     std::vector<V3> v;
     std::vector<Tri> t;
     boxTriangles(m.shapes[0].body_min, m.shapes[0].body_max, v, t);
