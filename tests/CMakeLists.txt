@@ -31,7 +31,6 @@ add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag ca
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # the figure tests read PNGs back
 target_link_libraries(catsim_bag_tests PRIVATE catsim_test_main catsim::bag catsim::plot PkgConfig::CAIRO)
 target_include_directories(catsim_bag_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_bag_tests PRIVATE ${test_defs})
@@ -40,11 +39,13 @@ add_dependencies(catsim_bag_tests catsim-host catsim-bag catsim-plot catsim_bag_
 catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
-                                   plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp)
-target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing)
+                                   plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp
+                                   plugins/camera/test_camera.cpp)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
+target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
 add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim_laser
-                 catsim_distance_estimator catsim-host catsim-topic)
+                 catsim_distance_estimator catsim_lidar3d catsim_camera catsim-host catsim-topic)
 catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 # the message types against Debian's ROS 1 message packages

@@ -21,9 +21,11 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
     uint32_t cls = 256;
     while (cls < need) cls *= 2;
     // outside subscribers that stop taking messages hold their queue and the one they read
-    uint32_t tools = c.max_size > kLargeMessage ? kToolsPerLargeChannel * (kToolQueueLarge + 1)
-                                                : kToolsPerChannel * (kToolQueue + 1);
-    classes[cls] += c.history + c.queued + 8 /* loans per publisher */ + tools;
+    bool large = c.max_size > kLargeMessage;
+    uint32_t tools = large ? kToolsPerLargeChannel * (kToolQueueLarge + 1) : kToolsPerChannel * (kToolQueue + 1);
+    // loans a publisher holds at once: a few for small messages, two for images and clouds
+    uint32_t loans = large ? 2 : 8;
+    classes[cls] += c.history + c.queued + loans + tools;
   }
   if (classes.empty() || classes.begin()->first > 1024) classes[1024] += 0;
   PoolPlan p;
@@ -50,7 +52,7 @@ PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
       auto& d = demand[t.name];
       d.max_size = std::max(d.max_size, t.max_size);
       d.history += t.spec->history;
-      d.queued += 8 + opt.mirror_queue;  // a fixture holds up to its queue depth of outputs
+      d.queued += 8 + fixtureQueue(opt.mirror_queue, t.max_size);  // a fixture holds up to its queue of outputs
     }
     for (auto& t : in.subscribes) {
       auto& d = demand[t.name];

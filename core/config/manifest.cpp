@@ -153,10 +153,7 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
       if (m < 0 || m > (1 << 20)) t["max_size_per_vehicle"].fail("must be between 0 and 1 MiB");
       s.max_size_per_vehicle = static_cast<uint32_t>(m);
     }
-    if (t.has("switch")) {
-      if (!s.per_vehicle) t["switch"].fail("only per_vehicle topics have a switch");
-      s.switch_param = t["switch"].str();
-    }
+    if (t.has("switch")) s.switch_param = t["switch"].str();
     if (t.has("doc")) s.doc = t["doc"].str();
     out.push_back(std::move(s));
   }
@@ -245,13 +242,37 @@ Manifest loadManifest(const fs::path& file) {
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
   if (root.has("per_vehicle")) {
     Node pv = root["per_vehicle"];
-    pv.expectMap({"switch"});
+    pv.expectMap({"switch", "switches"});
     m.per_vehicle_instances = true;
+    auto field = [&](const Node& at, const std::string& f) {
+      const ParamSpec* sw = m.vehicleParam(f);
+      if (!sw || sw->type != ParamType::kBool) at.fail("names '" + f + "', which is not a bool field of vehicle_params");
+    };
     if (pv.has("switch")) {
-      m.vehicle_switch = pv["switch"].str();
-      const ParamSpec* sw = m.vehicleParam(m.vehicle_switch);
-      if (!sw || sw->type != ParamType::kBool)
-        pv["switch"].fail("names '" + m.vehicle_switch + "', which is not a bool field of vehicle_params");
+      field(pv["switch"], pv["switch"].str());
+      m.switches.push_back({pv["switch"].str(), false, {}, {}});
+    }
+    if (pv.has("switches")) {
+      Node ss = pv["switches"];
+      if (!ss.node.IsMap()) ss.fail("expected a map of vehicle field to {params: {...}, remap: {...}}");
+      for (auto it = ss.node.begin(); it != ss.node.end(); ++it) {
+        std::string f = it->first.as<std::string>();
+        Node s{it->second, ss.file, ss.join(f)};
+        field(s, f);
+        Manifest::VehicleSwitch sw{f, true, {}, {}};
+        if (!s.node.IsNull()) {
+          s.expectMap({"params", "remap"});
+          for (const char* what : {"params", "remap"}) {
+            if (!s.has(what)) continue;
+            Node kv = s[what];
+            if (!kv.node.IsMap()) kv.fail("expected a map");
+            for (auto i = kv.node.begin(); i != kv.node.end(); ++i)
+              (std::string(what) == "params" ? sw.params : sw.remap)[i->first.as<std::string>()] =
+                  Node{i->second, kv.file, kv.join(i->first.as<std::string>())}.scalarText();
+          }
+        }
+        m.switches.push_back(std::move(sw));
+      }
     }
   }
   if (root.has("publishes_any")) {
@@ -320,7 +341,8 @@ void describeTopics(std::ostringstream& o, const std::vector<TopicSpec>& ts, boo
     if (t.max_size_per_vehicle) o << " + " << t.max_size_per_vehicle << " B per vehicle";
     if (subscribes) o << ", queue " << t.queue;
     if (t.history) o << ", history " << t.history;
-    if (t.per_vehicle) o << ", one per vehicle" << (t.switch_param.empty() ? "" : " (switch: " + t.switch_param + ")");
+    if (t.per_vehicle) o << ", one per vehicle";
+    if (!t.switch_param.empty()) o << " (switch: " + t.switch_param + ")";
     o << "\n";
     if (!t.doc.empty()) o << "      " << t.doc << "\n";
   }
@@ -335,10 +357,13 @@ std::string describeManifest(const Manifest& m) {
   o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
   if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
-  if (m.per_vehicle_instances)
+  if (m.per_vehicle_instances) {
+    std::vector<std::string> fields;
+    for (auto& s : m.switches) fields.push_back(s.field);
     o << "  one instance per vehicle"
-      << (m.vehicle_switch.empty() ? "" : " whose field " + m.vehicle_switch + " is true (the field inserts it)")
+      << (fields.empty() ? "" : ", for each of its fields " + join(fields, " / ") + " that is true (the field inserts it)")
       << "\n";
+  }
   o << "\nparameters:\n";
   describeParams(o, m.params);
   if (!m.vehicle_params.empty()) {

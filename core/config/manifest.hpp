@@ -69,10 +69,16 @@ struct Manifest {
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
   std::string scenario_key;               // a top-level scenario key this plugin serves ("record": record: {...})
-  // per_vehicle: one instance per scenario vehicle (its robot), for the vehicles whose bool
-  // field `vehicle_switch` is true ("" with per_vehicle_instances: every vehicle)
+  // per_vehicle: one instance per scenario vehicle (its robot): for every vehicle, or for
+  // each switch (a bool vehicle field) that is true, with the switch's parameters and remaps
   bool per_vehicle_instances{false};
-  std::string vehicle_switch;
+  struct VehicleSwitch {
+    std::string field;
+    bool named_by_field{false};                // the instance is <robot>.<field> (else <robot>.<plugin>)
+    std::map<std::string, std::string> params;  // parameters the switch sets (text, as a scenario writes them)
+    std::map<std::string, std::string> remap;   // declared topic -> channel
+  };
+  std::vector<VehicleSwitch> switches;
   // publishes_any: may advertise topics known only at run time (a bag player), up to
   // `any_topics` channels of at most `any_max_size` bytes, each of a type the SDK knows
   uint32_t any_topics{0}, any_max_size{0};

@@ -330,7 +330,7 @@ struct Loader {
   // what the plugins on the search path offer a scenario beyond plugins:, read once
   struct PluginIndex {
     std::map<std::string, std::string> by_key;  // top-level scenario key -> plugin
-    std::map<std::string, std::string> per_vehicle;  // plugin made once per vehicle -> its switch field
+    std::map<std::string, std::vector<Manifest::VehicleSwitch>> per_vehicle;  // plugin -> the fields that insert it
   };
   static const PluginIndex& pluginIndex() {
     static const PluginIndex index = [] {
@@ -339,7 +339,7 @@ struct Loader {
         try {
           Manifest man = loadManifest(mf);
           if (!man.scenario_key.empty()) ix.by_key.emplace(man.scenario_key, name);
-          if (man.per_vehicle_instances && !man.vehicle_switch.empty()) ix.per_vehicle.emplace(name, man.vehicle_switch);
+          if (man.per_vehicle_instances && !man.switches.empty()) ix.per_vehicle.emplace(name, man.switches);
         } catch (const Error&) {
           // a broken manifest is reported when a scenario uses that plugin
         }
@@ -362,22 +362,25 @@ struct Loader {
     std::set<std::string> wanted;  // plugins with a template or a switch
     for (auto& [p, t] : templates) wanted.insert(p);
     for (auto& [p, sw] : pluginIndex().per_vehicle) wanted.insert(p);
+    static const std::vector<Manifest::VehicleSwitch> kEvery{{"", false, {}, {}}};  // no switch: every vehicle
     for (auto& v : sc.vehicles)
       for (auto& plugin : wanted) {
+        // an entry naming this robot replaces what the switches would insert
         bool have = false;
-        for (auto& in : sc.instances) have |= in.manifest.name == plugin && in.robot == v.robot;
+        for (auto& in : sc.instances) have |= in.manifest.name == plugin && in.robot == v.robot && !in.inserted;
         if (have) continue;
         auto sw = pluginIndex().per_vehicle.find(plugin);
-        bool on = sw == pluginIndex().per_vehicle.end();  // no switch: every vehicle
-        if (!on && v.node.has(sw->second)) on = v.node[sw->second].boolean();
-        if (!on) continue;
-        auto t = templates.find(plugin);
-        if (t != templates.end()) {
-          instance(t->second.entry, t->second.file, nullptr, &v.robot);
-        } else {
-          YAML::Node e;
-          e["plugin"] = plugin;
-          instance(Node{e, v.node.file, v.node.path}, v.node.file, &v.node, &v.robot);
+        for (auto& s : sw == pluginIndex().per_vehicle.end() ? kEvery : sw->second) {
+          if (!s.field.empty() && !(v.node.has(s.field) && v.node[s.field].boolean())) continue;
+          Inserted as{v.robot, s.named_by_field ? v.robot + "." + s.field : "", &s};
+          auto t = templates.find(plugin);
+          if (t != templates.end()) {
+            instance(t->second.entry, t->second.file, nullptr, &as);
+          } else {
+            YAML::Node e;
+            e["plugin"] = plugin;
+            instance(Node{e, v.node.file, v.node.path}, v.node.file, &v.node, &as);
+          }
         }
       }
   }
@@ -397,10 +400,15 @@ struct Loader {
     instance(e, file, &entry);
   }
 
+  // a per-vehicle plugin's instance for one vehicle, inserted by a switch (or for every vehicle)
+  struct Inserted {
+    std::string robot, name;  // name "": <robot>.<plugin>
+    const Manifest::VehicleSwitch* by;
+  };
+
   // `at`: the entry's position when `e` was made for it (a scenario key such as record:);
-  // `for_robot`: a per-vehicle plugin's instance for that vehicle (the entry names no robot)
-  void instance(const Node& e, const std::string& file, const Node* at = nullptr,
-                const std::string* for_robot = nullptr) {
+  // `as`: an inserted per-vehicle instance (the entry names no robot)
+  void instance(const Node& e, const std::string& file, const Node* at = nullptr, const Inserted* as = nullptr) {
     const Node& pos = at ? *at : e;
     std::string origin =
         where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
@@ -411,7 +419,7 @@ struct Loader {
     inst.order = order++;
     inst.manifest = findPlugin(pname, where(file, e["plugin"].line(), e["plugin"].column(), e["plugin"].path, ""));
     const Manifest& m = inst.manifest;
-    if (m.per_vehicle_instances && !e.has("robot") && !for_robot) {
+    if (m.per_vehicle_instances && !e.has("robot") && !as) {
       // the settings for every vehicle's instance, made once the vehicles are known
       if (templates.count(m.name)) e.fail("plugin " + m.name + " is listed twice without a robot");
       if (e.has("name")) e["name"].fail("a per-vehicle plugin's instances are named <robot>." + m.name);
@@ -419,8 +427,9 @@ struct Loader {
       --order;
       return;
     }
-    if (for_robot) {
-      inst.robot = *for_robot;
+    if (as) {
+      inst.robot = as->robot;
+      inst.inserted = true;
     } else if (e.has("robot")) {
       inst.robot = e["robot"].str();
       std::string bad = checkRobotName(inst.robot);
@@ -430,8 +439,9 @@ struct Loader {
     if (e.has("priority")) {
       inst.manifest.priority = parsePriority(e["priority"]);
     }
-    inst.name = e.has("name") && !for_robot ? e["name"].str()
-                                            : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
+    inst.name = as && !as->name.empty() ? as->name
+                : e.has("name") && !as  ? e["name"].str()
+                                        : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
     if (std::string bad = checkInstanceName(inst.name); !bad.empty())
       (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + bad);
     for (auto& other : sc.instances)
@@ -459,6 +469,14 @@ struct Loader {
       }
     }
     if (!inst.set_by.empty()) inst.set_by += ")";
+    // what the switch that inserted the instance sets wins over the entry's settings
+    if (as && as->by)
+      for (auto& [k, text] : as->by->params) {
+        const ParamSpec* spec = m.param(k);
+        if (!spec) throw Error(m.file.string() + ": per_vehicle: a switch sets '" + k + "', which is no parameter");
+        YAML::Node n(text);
+        inst.params[k] = parseParamValue(*spec, Node{n, m.file.string(), "per_vehicle." + as->by->field + "." + k});
+      }
     for (auto& p : m.params) {
       if (inst.params.count(p.name)) continue;
       if (!p.default_value)
@@ -475,6 +493,7 @@ struct Loader {
 
     // topics: expand ~, apply remaps, check names
     std::map<std::string, std::string> remap;
+    if (as && as->by) remap = as->by->remap;
     if (e.has("remap")) {
       Node r = e["remap"];
       if (!r.node.IsMap()) r.fail("expected a map of declared topic to new name");
@@ -491,6 +510,7 @@ struct Loader {
     auto resolveAll = [&](const std::vector<TopicSpec>& specs, std::vector<ResolvedTopic>& out) {
       for (auto& t : specs) {
         if (t.per_vehicle) continue;  // expanded once every vehicle is known
+        if (!t.switch_param.empty() && !sc.instances.back().params.at(t.switch_param).b) continue;  // switched off
         std::string declared = remap.count(t.name) ? remap[t.name] : t.name;
         std::string name = resolveTopic(declared, sc.instances.back().robot, origin + ": " + e.path + ": ");
         std::string bad = checkTopicName(name);

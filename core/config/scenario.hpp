@@ -37,6 +37,7 @@ struct InstanceSpec {
   Rate rate;
   std::string origin;  // "file:line:col" of its scenario entry
   std::string set_by;  // " (parameter x comes from name:=value on the command line)", or ""
+  bool inserted{false};  // made per vehicle by a switch field, not written in the scenario
   size_t order{0};     // position in the scenario
 };
 

@@ -261,7 +261,7 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
   // a test reads outputs in bulk after many ticks: its queues hold all iceoryx allows
   auto deep = [&](const ResolvedTopic& t) {
     in->owned_specs.push_back(*t.spec);
-    in->owned_specs.back().queue = std::max<uint32_t>(opt_.mirror_queue, 1);
+    in->owned_specs.back().queue = std::max<uint32_t>(fixtureQueue(opt_.mirror_queue, t.max_size), 1);
     return ResolvedTopic{t.declared, t.name, &in->owned_specs.back(), t.max_size};
   };
   for (auto& other : instances_) {
