@@ -40,7 +40,7 @@ catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_
 
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
                                    plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp
-                                   plugins/camera/test_camera.cpp)
+                                   plugins/camera/test_camera.cpp plugins/lidar3d/test_lidar3d.cpp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
