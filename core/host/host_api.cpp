@@ -181,8 +181,9 @@ struct HostApi {
     const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
     if (!t) return nullptr;
     if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;
-    // late joiners get what a publisher keeps in its history
-    uint32_t history = 0;
+    // late joiners get what a publisher keeps in its history (at least the newest message, for
+    // publishers in other processes: a world description another host published at its start)
+    uint32_t history = 1;
     for (auto& other : in->host->instances_)
       for (auto& p : other->spec.publishes)
         if (p.name == t->name) history = std::max(history, p.spec->history);

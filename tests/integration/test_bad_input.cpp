@@ -167,7 +167,7 @@ TEST_CASE("bad input: a value set by a name:=value override names the override",
   INFO(r.err);
   CHECK(r.code == 1);
   REQUIRE(r.errLines().size() == 1);
-  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:22:24: plugins[1].params.constVel") &&
+  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:28:24: plugins[1].params.constVel") &&
                         Catch::Contains("expected double, got 'fast'") &&
                         Catch::Contains("(the value comes from speed:=fast on the command line)"));
   CHECK(noSharedMemoryLeft());

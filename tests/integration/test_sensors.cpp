@@ -1,0 +1,182 @@
+// Sensors as a whole: the same bytes on one thread or two, a sensor in a second
+// process, sensors re-run on a recorded bag, every sensor at its declared rate.
+#include "../support/process.hpp"
+
+#include <catsim/bag/bag.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <cstring>
+#include <regex>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+void plugins() {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+}
+
+/// every message of a topic in a bag, as ROS 1 bytes in time order
+std::vector<std::string> messagesOf(const fs::path& bag, const std::string& topic) {
+  std::vector<std::string> out;
+  catsim::bag::Reader r(bag.string());
+  r.forEach([&](const catsim::bag::Message& m) { out.push_back(m.data); }, {topic});
+  return out;
+}
+
+/// a LaserScan's ranges (after its fixed part: header seq+stamp+frame, 7 floats, then the array)
+std::string rangesOf(const std::string& wire) {
+  uint32_t frame_len;
+  std::memcpy(&frame_len, wire.data() + 12, 4);
+  size_t at = 16 + frame_len + 7 * 4;
+  return wire.substr(at);
+}
+
+const char* kSensors =
+    "step: 0.001\nduration: 2\n"
+    "vehicles:\n"
+    "  - {robot: ego, laser_sensor: true, velodyne_points: true, cmd_speed: 4}\n"
+    "  - {robot: lead, X: 25, laser_sensor: true, speed: 3, cmd_speed: 3}\n"
+    "  - {robot: side, X: 10, Y: -3.5, laser_sensor: true, cmd_speed: 2}\n"
+    "plugins:\n"
+    "  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+    "  - {plugin: laser, params: {noise_stddev: 0.02}}\n";
+
+}  // namespace
+
+TEST_CASE("sensors: --threads 1 and --threads 2 give byte-identical bags", "[integration][sensors]") {
+  plugins();
+  auto d = tempDir("threads");
+  writeFile(d / "s.yaml", std::string(kSensors) + "record: {file: $(optenv BAG run.bag)}\n");
+  std::string stats;
+  for (const char* t : {"1", "2"}) {
+    ::setenv("BAG", (d / (std::string("t") + t + ".bag")).string().c_str(), 1);
+    Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--threads", t, "--stats", "--seed", "7"});
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    if (std::string(t) == "2") stats = r.out;
+  }
+  ::unsetenv("BAG");
+  std::string a = readFile(d / "t1.bag"), b = readFile(d / "t2.bag");
+  CHECK(a.size() > 1000000);  // lasers of three cars, a VLP-16
+  CHECK(a == b);
+  // two threads really ran waves at once
+  std::smatch m;
+  REQUIRE(std::regex_search(stats, m, std::regex(R"(threads: 2; busy in parallel waves: 0: ([0-9.]+) s 1: ([0-9.]+) s)")));
+  CHECK(std::stod(m[2]) > 0);
+}
+
+TEST_CASE("sensors: a laser in a second process publishes the ranges of the one in the host", "[integration][sensors]") {
+  REQUIRE(fs::exists("/usr/bin/iox-roudi"));
+  plugins();
+  auto d = tempDir("sensor_process");
+  Child roudi({"/usr/bin/iox-roudi"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }, std::chrono::seconds(20)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // the world (parked cars) and ego's laser in one host; the same laser in another
+  writeFile(d / "world.yaml",
+            "step: 0.001\nvehicles:\n  - {robot: ego, laser_sensor: true}\n  - {robot: lead, X: 20}\n"
+            "  - {robot: side, X: 12, Y: 4, yaw: 0.5}\nplugins:\n  - {plugin: physics_bullet, params: {world: "
+            "neighborhood}}\n");
+  writeFile(d / "sensor.yaml",
+            "step: 0.001\nvehicles:\n  - {robot: ego, laser_sensor: true}\nplugins:\n"
+            "  - {plugin: laser, remap: {~/front_laser_points: /ego/laser_b}}\n"
+            "  - {plugin: distance_estimator, remap: {~/front_laser_points: /ego/laser_b, ~/lead_dist: /ego/lead_b, "
+            "~/lead_angle: /ego/angle_b, ~/rel_vel: /ego/rel_b}}\n");
+  Child world({bin("catsim-host"), (d / "world.yaml").string(), "--roudi", "external", "--rtf", "1", "--quiet"},
+              tempDir("sensor_world"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  Child sensor({bin("catsim-host"), (d / "sensor.yaml").string(), "--roudi", "external", "--rtf", "1", "--quiet"},
+               tempDir("sensor_other"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  // a third process records both lasers
+  Child rec({bin("catsim-bag"), "record", "/ego/front_laser_points", "/ego/laser_b", "-O", (d / "both.bag").string()},
+            tempDir("sensor_rec"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  rec.signal(SIGINT);
+  CHECK(rec.wait(std::chrono::seconds(20)).code == 0);
+  sensor.signal(SIGINT);
+  Result rs = sensor.wait(std::chrono::seconds(20));
+  world.signal(SIGINT);
+  Result rw = world.wait(std::chrono::seconds(20));
+  INFO(rs.err << rw.err);
+  CHECK(rs.code == 0);
+  CHECK(rw.code == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  roudi.signal(SIGINT);
+  roudi.wait(std::chrono::seconds(20));
+  REQUIRE(fs::exists(d / "both.bag"));
+  auto here = messagesOf(d / "both.bag", "/ego/front_laser_points");
+  auto there = messagesOf(d / "both.bag", "/ego/laser_b");
+  REQUIRE(here.size() > 30);
+  REQUIRE(there.size() > 10);
+  // a parked world: every scan of either laser has the same ranges
+  for (auto& m : there) CHECK(rangesOf(m) == rangesOf(here.back()));
+}
+
+TEST_CASE("sensors: re-run on a recorded bag, they give the live run's messages", "[integration][sensors]") {
+  plugins();
+  auto d = tempDir("rerun");
+  writeFile(d / "live.yaml",
+            "step: 0.001\nduration: 2\nvehicles:\n  - {robot: ego, laser_sensor: true, cmd_speed: 5}\n"
+            "  - {robot: lead, X: 30, speed: 3, cmd_speed: 3}\nplugins:\n"
+            "  - {plugin: physics_bullet, params: {world: neighborhood}}\n"
+            "record: {file: live.bag}\n");
+  // no physics: the world comes from the bag, the sensors are new
+  writeFile(d / "replay.yaml",
+            "step: 0.001\nduration: 2\nvehicles:\n  - {robot: ego, laser_sensor: true}\n"
+            "play: {file: live.bag, topics: \"/world/description /world/state\"}\n"
+            "record: {file: replay.bag, topics: \"/ego/front_laser_points /ego/lead_dist /ego/rel_vel\"}\n");
+  Result live = run({bin("catsim-host"), (d / "live.yaml").string()});
+  INFO(live.err);
+  REQUIRE(live.code == 0);
+  Result replay = run({bin("catsim-host"), (d / "replay.yaml").string()});
+  INFO(replay.err);
+  REQUIRE(replay.code == 0);
+  for (const char* topic : {"/ego/front_laser_points", "/ego/lead_dist", "/ego/rel_vel"}) {
+    auto a = messagesOf(d / "live.bag", topic), b = messagesOf(d / "replay.bag", topic);
+    INFO(topic);
+    CHECK(a.size() == 61);
+    CHECK(a == b);
+  }
+  // and other settings on the old run: a wider, finer laser
+  writeFile(d / "other.yaml",
+            "step: 0.001\nduration: 2\nvehicles:\n  - {robot: ego, laser_sensor: true}\n"
+            "play: {file: live.bag, topics: \"/world/description /world/state\"}\n"
+            "plugins:\n  - {plugin: laser, params: {samples: 720, updateRate: 10}}\n"
+            "record: {file: other.bag, topics: /ego/front_laser_points}\n");
+  Result other = run({bin("catsim-host"), (d / "other.yaml").string()});
+  REQUIRE(other.code == 0);
+  auto c = messagesOf(d / "other.bag", "/ego/front_laser_points");
+  CHECK(c.size() == 21);
+}
+
+TEST_CASE("sensors: the neighbourhood with every sensor, each at its declared rate", "[integration][sensors]") {
+  plugins();
+  auto d = tempDir("all_sensors");
+  Child host({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "laser_sensor:=true",
+              "camera_left:=true", "velodyne_points:=true", "--duration", "10", "--rtf", "1", "--quiet"},
+             d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  struct Want {
+    const char* topic;
+    double hz;
+  };
+  for (Want w : {Want{"/catvehicle/front_laser_points", 30}, Want{"/catvehicle/velodyne_points", 10},
+                 Want{"/catvehicle/camera_left/image_raw_left", 30}, Want{"/catvehicle/lead_dist", 30}}) {
+    Result hz = run({bin("catsim-topic"), "hz", w.topic, "-n", "2", "-w", "20"}, std::chrono::seconds(20));
+    INFO(w.topic << ": " << hz.out << hz.err);
+    std::smatch m;
+    std::string out = hz.out;
+    REQUIRE(std::regex_search(out, m, std::regex(R"(average rate: ([0-9.]+) Hz sim time)")));
+    CHECK(std::stod(m[1]) == Approx(w.hz).epsilon(0.05));
+  }
+  Result r = host.wait(std::chrono::seconds(30));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(noSharedMemoryLeft());
+}
