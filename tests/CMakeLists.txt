@@ -27,7 +27,7 @@ add_executable(catsim_integration_tests integration/test_host.cpp integration/te
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main catsim::bag)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
-add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow
+add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow catsim_listener
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
                  catsim_lidar3d catsim_camera)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)

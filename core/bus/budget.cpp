@@ -8,6 +8,8 @@
 #include <sys/statvfs.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 namespace catsim::core {
@@ -17,11 +19,8 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
   // channels can hold at once, plus room for tools that attach
   std::map<uint32_t, uint64_t> classes;
   for (auto& c : channels) {
-    uint64_t need = uint64_t{c.max_size} + 64;  // user header and alignment
-    uint32_t cls = 256;
-    while (cls < need) cls *= 2;
-    // outside subscribers that stop taking messages hold their queue and the one they read
-    bool large = c.max_size > kLargeMessage;
+    uint32_t cls = chunkClass(c.max_size);
+    bool large = isLarge(c.max_size);
     uint32_t tools = large ? kToolsPerLargeChannel * (kToolQueueLarge + 1) : kToolsPerChannel * (kToolQueue + 1);
     // loans a publisher holds at once: a few for small messages, two for images and clouds
     uint32_t loans = large ? 2 : 8;

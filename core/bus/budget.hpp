@@ -36,7 +36,7 @@ struct BudgetOptions {
 /// the test fixture's queue on a channel of `max_size` bytes: `requested` (it reads outputs in
 /// bulk after many ticks), but a few only of images and clouds (each holds a chunk)
 inline uint32_t fixtureQueue(uint32_t requested, uint32_t max_size) {
-  return max_size > kLargeMessage ? (requested < 4 ? requested : 4) : requested;
+  return isLarge(max_size) ? (requested < 4 ? requested : 4) : requested;
 }
 
 /// the pools a scenario needs; throws catsim::Error naming the scenario when it needs more

@@ -26,13 +26,25 @@ inline constexpr uint32_t kReservedSubscribers = 32;
 /// beyond) plus the one message it reads; the pools keep room for kToolsPerChannel such
 /// subscribers that stop taking messages (killed, suspended, slow), so they never starve the host
 inline constexpr uint32_t kToolQueue = 16;
-inline constexpr uint32_t kToolQueueLarge = 4;    // messages above kLargeMessage
-inline constexpr uint32_t kLargeMessage = 64 * 1024;
+inline constexpr uint32_t kToolQueueLarge = 4;  // messages whose chunks are kLargeChunk or more
+inline constexpr uint32_t kLargeChunk = 16 * 1024;
 inline constexpr uint32_t kToolsPerChannel = 4;
 inline constexpr uint32_t kToolsPerLargeChannel = 2;
+
+/// the chunk a message of `max_size` bytes takes: a power of two of at least 256 bytes
+/// holding it and catsim's header (the memory pools are made of such classes)
+inline constexpr uint32_t chunkClass(uint32_t max_size) {
+  uint64_t need = uint64_t{max_size} + 64, cls = 256;
+  while (cls < need) cls *= 2;
+  return static_cast<uint32_t>(cls);
+}
+/// scans, paths, clouds, images: chunks of 16 KiB and more, of which few are kept anywhere
+inline constexpr bool isLarge(uint32_t max_size) {
+  return chunkClass(max_size) >= kLargeChunk;
+}
 /// the queue an outside subscriber of messages of `max_size` bytes gets
 inline constexpr uint32_t toolQueue(uint32_t max_size) {
-  return max_size > kLargeMessage ? kToolQueueLarge : kToolQueue;
+  return isLarge(max_size) ? kToolQueueLarge : kToolQueue;
 }
 
 /// the broker's management segment (port tables) comes on top of the pools

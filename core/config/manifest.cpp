@@ -111,14 +111,18 @@ int parsePriority(const Node& n) {
   return static_cast<int>(*i);
 }
 
-static std::vector<TopicSpec> parseTopics(const Node& list) {
+static std::vector<TopicSpec> parseTopics(const Node& list, bool subscribes) {
   std::vector<TopicSpec> out;
   if (!list.node) return out;
   list.expectList();
   for (size_t i = 0; i < list.node.size(); ++i) {
     Node t = list.at(i);
-    t.expectMap(
-        {"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle", "doc"});
+    if (subscribes)
+      t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle",
+                   "shared", "doc"});
+    else
+      t.expectMap(
+          {"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle", "doc"});
     TopicSpec s;
     s.name = t["topic"].str();
     s.type = t["type"].str();
@@ -154,6 +158,7 @@ static std::vector<TopicSpec> parseTopics(const Node& list) {
       s.max_size_per_vehicle = static_cast<uint32_t>(m);
     }
     if (t.has("switch")) s.switch_param = t["switch"].str();
+    if (t.has("shared")) s.shared = t["shared"].boolean();
     if (t.has("doc")) s.doc = t["doc"].str();
     out.push_back(std::move(s));
   }
@@ -205,7 +210,8 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
-                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any", "per_vehicle"});
+                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any", "per_vehicle",
+                  "runs_on"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -246,7 +252,8 @@ Manifest loadManifest(const fs::path& file) {
     m.per_vehicle_instances = true;
     auto field = [&](const Node& at, const std::string& f) {
       const ParamSpec* sw = m.vehicleParam(f);
-      if (!sw || sw->type != ParamType::kBool) at.fail("names '" + f + "', which is not a bool field of vehicle_params");
+      if (!sw || sw->type != ParamType::kBool)
+        at.fail("names '" + f + "', which is not a bool field of vehicle_params");
     };
     if (pv.has("switch")) {
       field(pv["switch"], pv["switch"].str());
@@ -284,8 +291,8 @@ Manifest loadManifest(const fs::path& file) {
     m.any_topics = static_cast<uint32_t>(t);
     m.any_max_size = static_cast<uint32_t>(sz);
   }
-  m.publishes = parseTopics(root["publishes"]);
-  m.subscribes = parseTopics(root["subscribes"]);
+  m.publishes = parseTopics(root["publishes"], false);
+  m.subscribes = parseTopics(root["subscribes"], true);
   for (auto* list : {&m.publishes, &m.subscribes})
     for (auto& t : *list) {
       if (t.switch_param.empty()) continue;
@@ -294,6 +301,12 @@ Manifest loadManifest(const fs::path& file) {
         throw Error(file.string() + ": topic " + t.name + ": switch '" + t.switch_param +
                     "' is not a declared bool parameter");
     }
+  if (root.has("runs_on")) {
+    m.runs_on = root["runs_on"].str();
+    bool found = false;
+    for (auto& t : m.subscribes) found |= t.name == m.runs_on;
+    if (!found) root["runs_on"].fail("names '" + m.runs_on + "', which is not a topic under subscribes");
+  }
   m.library_path = file.parent_path() / ("lib" + m.library + ".so");
   return m;
 }
@@ -343,6 +356,7 @@ void describeTopics(std::ostringstream& o, const std::vector<TopicSpec>& ts, boo
     if (t.history) o << ", history " << t.history;
     if (t.per_vehicle) o << ", one per vehicle";
     if (!t.switch_param.empty()) o << " (switch: " + t.switch_param + ")";
+    if (t.shared) o << ", shared by the host's instances";
     o << "\n";
     if (!t.doc.empty()) o << "      " << t.doc << "\n";
   }
@@ -356,12 +370,14 @@ std::string describeManifest(const Manifest& m) {
   if (!m.doc.empty()) o << "  " << m.doc << "\n";
   o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
   if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
+  if (!m.runs_on.empty()) o << "  runs on:  " << m.runs_on << " (in the ticks a message arrives there)\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
   if (m.per_vehicle_instances) {
     std::vector<std::string> fields;
     for (auto& s : m.switches) fields.push_back(s.field);
     o << "  one instance per vehicle"
-      << (fields.empty() ? "" : ", for each of its fields " + join(fields, " / ") + " that is true (the field inserts it)")
+      << (fields.empty() ? ""
+                         : ", for each of its fields " + join(fields, " / ") + " that is true (the field inserts it)")
       << "\n";
   }
   o << "\nparameters:\n";

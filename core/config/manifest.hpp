@@ -57,6 +57,7 @@ struct TopicSpec {
   uint32_t history{0};               // publisher history kept for late joiners
   bool per_vehicle{false};           // one channel per scenario vehicle ("~" = the vehicle's robot)
   std::string switch_param;          // a bool parameter that turns the per-vehicle channels on
+  bool shared{false};                // subscribes: one subscription for every instance of the host asking
   std::string doc;
 };
 
@@ -65,6 +66,9 @@ struct Manifest {
   Phase phase{Phase::kPreStep};
   int priority{kPriorityNormal};
   std::string rate_param;  // a parameter holding the rate in Hz, or ""
+  // a subscription (as declared) whose messages run the hook: it runs only in ticks when
+  // something arrived there (like a ROS callback), on top of its rate if it has one
+  std::string runs_on;
   std::vector<ParamSpec> params;
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
@@ -74,7 +78,7 @@ struct Manifest {
   bool per_vehicle_instances{false};
   struct VehicleSwitch {
     std::string field;
-    bool named_by_field{false};                // the instance is <robot>.<field> (else <robot>.<plugin>)
+    bool named_by_field{false};                 // the instance is <robot>.<field> (else <robot>.<plugin>)
     std::map<std::string, std::string> params;  // parameters the switch sets (text, as a scenario writes them)
     std::map<std::string, std::string> remap;   // declared topic -> channel
   };

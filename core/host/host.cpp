@@ -141,6 +141,9 @@ void Host::schedule() {
     for (auto& w : in->spec.publishes) t.writes.push_back(w.name);
     // a recorder reads every channel; a player may write any: neither shares a wave
     t.reads_all = in->spec.manifest.subscribes_all > 0 || in->spec.manifest.any_topics > 0;
+    if (!in->spec.manifest.runs_on.empty())
+      for (auto& r : in->spec.subscribes)
+        if (r.declared == in->spec.manifest.runs_on) t.trigger = &published_[r.name];
     sched_.add(std::move(t));
   }
   int threads = opt_.threads ? *opt_.threads : sc_.threads;
@@ -204,7 +207,7 @@ void Host::publishClock(int64_t sim_ns) {
   ++*clock_published_;
 }
 
-void* Host::waitForChunk(PubHandle& p, size_t size, std::string& why) {
+void* Host::waitForChunk(PubHandle& p, std::string& why) {
   constexpr auto kChunkWait = std::chrono::seconds(4);
   auto deadline = std::chrono::steady_clock::now() + kChunkWait;
   if (waited_for_.insert(p.topic).second)
@@ -215,7 +218,7 @@ void* Host::waitForChunk(PubHandle& p, size_t size, std::string& why) {
   while (std::chrono::steady_clock::now() < deadline && !stop_signal) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
     if (watch_) watch_->poll();
-    if (void* chunk = p.pub->loan(static_cast<uint32_t>(size), why)) return chunk;
+    if (void* chunk = p.pub->loan(p.max_size, why)) return chunk;
   }
   why += "; outside subscribers still held every chunk after 4 s (catsim-host --stats names the topic)";
   return nullptr;
@@ -329,6 +332,7 @@ void Host::shutdown() {
       in->self = nullptr;
     }
   pubs_.clear();
+  shared_subs_.clear();
   subs_.clear();
   mirrors_.clear();
   clock_pub_.reset();

@@ -16,8 +16,8 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
-#include <mutex>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -88,7 +88,7 @@ class Host : private TickObserver {
   /// the pool of a channel is empty: more outside subscribers stopped than the pools keep room
   /// for. The broker takes back what unresponsive or dead processes hold within ~1.5 s, so
   /// the tick waits (up to kChunkWait of wall time) instead of failing
-  void* waitForChunk(PubHandle& p, size_t size, std::string& why);
+  void* waitForChunk(PubHandle& p, std::string& why);
   std::mutex api_mutex_;  // host services plugins may call from parallel waves (advertise, stop, ...)
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
@@ -103,7 +103,8 @@ class Host : private TickObserver {
   std::vector<std::unique_ptr<Instance>> mirrors_;  // test fixture endpoints
   std::vector<std::unique_ptr<PubHandle>> pubs_;
   std::vector<std::unique_ptr<SubHandle>> subs_;
-  std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
+  std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
+  std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
   std::unique_ptr<ToolWatch> watch_;  // outside subscribers that stop taking messages
   std::chrono::steady_clock::time_point next_watch_;

@@ -181,6 +181,13 @@ struct HostApi {
     const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
     if (!t) return nullptr;
     if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;
+    // a shared subscription: every instance of the host that asks gets the same one
+    const std::string shared_key = t->name + " " + t->spec->type;
+    if (t->spec->shared)
+      if (auto it = in->host->shared_subs_.find(shared_key); it != in->host->shared_subs_.end()) {
+        in->subs[t->name] = it->second;
+        return it->second;
+      }
     // late joiners get what a publisher keeps in its history (at least the newest message, for
     // publishers in other processes: a world description another host published at its start)
     uint32_t history = 1;
@@ -193,6 +200,7 @@ struct HostApi {
       h->topic_published = &in->host->published_[t->name];
       SubHandle* raw = h.get();
       in->subs[t->name] = raw;
+      if (t->spec->shared) in->host->shared_subs_[shared_key] = raw;
       in->host->subs_.push_back(std::move(h));
       return raw;
     } catch (const std::exception& e) {
@@ -210,10 +218,12 @@ struct HostApi {
       return nullptr;
     }
     std::string why;
-    void* chunk = p->pub->loan(static_cast<uint32_t>(size), why);
+    // always a chunk of the channel's own class (its max_size): the pools are planned per
+    // class, and a short message in a smaller class would eat another channel's budget
+    void* chunk = p->pub->loan(p->max_size, why);
     if (!chunk) {
       std::lock_guard<std::mutex> lock(p->host->api_mutex_);
-      chunk = p->host->waitForChunk(*p, size, why);
+      chunk = p->host->waitForChunk(*p, why);
     }
     if (!chunk) copyErr(err, n, p->topic + ": " + why);
     return chunk;

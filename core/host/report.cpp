@@ -27,7 +27,10 @@ std::string statsReport(const RunFigures& f) {
     std::snprintf(buf, sizeof buf, "threads: %d", f.sched->threads());
     o << buf;
     if (!f.thread_busy_ns.empty()) {
-      o << "; busy in parallel waves:";
+      std::snprintf(buf, sizeof buf, "; %llu parallel waves in %.3f s of wall time, busy:",
+                    static_cast<unsigned long long>(f.sched->parallelWaves()),
+                    static_cast<double>(f.sched->parallelWallNs()) * 1e-9);
+      o << buf;
       for (size_t i = 0; i < f.thread_busy_ns.size(); ++i) {
         std::snprintf(buf, sizeof buf, " %zu: %.3f s", i, static_cast<double>(f.thread_busy_ns[i]) * 1e-9);
         o << buf;

@@ -1,15 +1,17 @@
 #include "scheduler.hpp"
 
 #include <algorithm>
-#include <set>
 #include <cstdio>
+#include <set>
 #include <thread>
 
 namespace catsim::core {
 
 void Scheduler::add(Task t) {
   int ph = std::clamp(t.phase, 0, 2);
-  phases_[ph].push_back(Slot{std::move(t), 0, 0, 0, {}, 0, {}});
+  Slot s;
+  s.task = std::move(t);
+  phases_[ph].push_back(std::move(s));
   ordered_ = false;
 }
 
@@ -35,12 +37,12 @@ void Scheduler::order() {
     size_t begin = 0;
     for (size_t i = 0; i < ph.size(); ++i) {
       const Task& t = ph[i].task;
-      bool conflict = i > begin && (t.priority != ph[begin].task.priority || t.reads_all ||
-                                    (reads_all && !t.writes.empty()));
+      bool conflict =
+          i > begin && (t.priority != ph[begin].task.priority || t.reads_all || (reads_all && !t.writes.empty()));
       for (auto& w : t.writes) conflict |= reads.count(w) > 0 || writes.count(w) > 0;
       for (auto& r : t.reads) conflict |= writes.count(r) > 0;
       if (conflict) {
-        waves_[p].emplace_back(begin, i);
+        waves_[p].push_back({begin, i});
         begin = i;
         reads.clear(), writes.clear();
         reads_all = false;
@@ -49,7 +51,7 @@ void Scheduler::order() {
       writes.insert(t.writes.begin(), t.writes.end());
       reads_all |= t.reads_all;
     }
-    if (begin < ph.size()) waves_[p].emplace_back(begin, ph.size());
+    if (begin < ph.size()) waves_[p].push_back({begin, ph.size()});
   }
   ordered_ = true;
 }
@@ -57,7 +59,7 @@ void Scheduler::order() {
 std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
   if (!ordered_) order();
   std::vector<std::vector<std::string>> out;
-  for (auto [b, e] : waves_[phase]) {
+  for (auto& [b, e, ns] : waves_[phase]) {
     out.emplace_back();
     for (size_t i = b; i < e; ++i) out.back().push_back(phases_[phase][i].task.name);
   }
@@ -67,6 +69,7 @@ std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
 void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
   catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
   s.last_run_ns = sim_ns_;
+  if (s.task.trigger) s.trigger_seen = *s.task.trigger;
   // the next due time after now, on the exact grid
   if (!s.task.rate.everyTick()) {
     do s.due_ns = dueTime(s.task.rate, ++s.k);
@@ -95,11 +98,12 @@ bool Scheduler::runPhase(int phase, bool timed) {
     failure_ = s.task.label + " failed in " + kHook[phase] + " at t=" + t + " s: " + why;
     return false;
   };
-  for (auto [b, e] : waves_[phase]) {
+  for (auto& wave : waves_[phase]) {
+    const size_t b = wave.begin, e = wave.end;
     if (!pool_ || e - b < 2) {
       for (size_t i = b; i < e; ++i) {
         Slot& s = slots[i];
-        if (sim_ns_ < s.due_ns) continue;
+        if (!due(s)) continue;
         runSlot(s, timed, err, sizeof err);
         if (s.rc != 0) return failed(s, err);
       }
@@ -107,7 +111,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
     }
     due_.clear();
     for (size_t i = b; i < e; ++i)
-      if (sim_ns_ >= slots[i].due_ns) due_.push_back(&slots[i]);
+      if (due(slots[i])) due_.push_back(&slots[i]);
     if (due_.size() < 2) {
       for (Slot* s : due_) {
         runSlot(*s, timed, err, sizeof err);
@@ -115,11 +119,27 @@ bool Scheduler::runPhase(int phase, bool timed) {
       }
       continue;
     }
-    pool_->run(due_.size(), [&](size_t i, int) {
-      char own[CATSIM_ERROR_LENGTH];
-      runSlot(*due_[i], timed, own, sizeof own);
-      if (due_[i]->rc != 0) due_[i]->err = own;
-    });
+    // waking another thread costs some 10 us: worth it for a wave of real work only
+    constexpr double kParallelNs = 40000;
+    auto t0 = std::chrono::steady_clock::now();
+    bool parallel = wave.ns_per_task * static_cast<double>(due_.size()) >= kParallelNs;
+    if (parallel) {
+      pool_->run(due_.size(), [&](size_t i, int) {
+        char own[CATSIM_ERROR_LENGTH];
+        runSlot(*due_[i], timed, own, sizeof own);
+        if (due_[i]->rc != 0) due_[i]->err = own;
+      });
+    } else {
+      for (Slot* s : due_) {
+        runSlot(*s, timed, err, sizeof err);
+        if (s->rc != 0) return failed(*s, err);
+      }
+    }
+    double ns = static_cast<double>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count());
+    if (parallel) ++parallel_waves_, parallel_wall_ns_ += static_cast<int64_t>(ns);
+    double per = (parallel ? ns * pool_->threads() : ns) / static_cast<double>(due_.size());
+    wave.ns_per_task = wave.ns_per_task == 0 ? per : 0.9 * wave.ns_per_task + 0.1 * per;
     // a failure is reported for the first failing task in scenario order, whoever finished first
     for (Slot* s : due_)
       if (s->rc != 0) return failed(*s, s->err.c_str());

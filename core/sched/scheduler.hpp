@@ -11,7 +11,8 @@
 // wave, and a wave's due tasks run at once on a worker pool. What they publish
 // lands on distinct channels, so every subscriber sees the same messages in the
 // same order whatever the thread count or finishing order: --threads 1 and
-// --threads 8 give the same bytes.
+// --threads 8 give the same bytes. A wave goes to the pool only when its due tasks
+// take long enough (their measured time) to be worth waking another thread for.
 #pragma once
 
 #include "rate.hpp"
@@ -46,6 +47,10 @@ struct Task {
   /// share a channel can run at once; `reads_all`: it subscribes to every channel
   std::vector<std::string> reads, writes;
   bool reads_all{false};
+  /// runs_on: the count of messages published inside the host on the channel whose messages
+  /// run it (nullptr: none). It runs when the count changed since its last run, and every
+  /// 16th tick (messages from other processes, which the host cannot count, arrive that way)
+  const uint64_t* trigger{nullptr};
 };
 
 /// figures for --stats, per task
@@ -83,6 +88,9 @@ class Scheduler {
   [[nodiscard]] int threads() const { return pool_ ? pool_->threads() : 1; }
   /// busy wall time of each thread in waves that ran in parallel, ns
   [[nodiscard]] std::vector<int64_t> threadBusyNs() const;
+  /// waves that went to the pool, and the wall time they took, ns
+  [[nodiscard]] uint64_t parallelWaves() const { return parallel_waves_; }
+  [[nodiscard]] int64_t parallelWallNs() const { return parallel_wall_ns_; }
   /// the waves of a phase, as task names (for tests and --stats)
   [[nodiscard]] std::vector<std::vector<std::string>> waves(int phase);
   /// runs ticks until a limit, a stop, a failure or the observer says so
@@ -109,10 +117,15 @@ class Scheduler {
     int64_t last_run_ns{0};
     TaskStats stats;
     int rc{0};
+    uint64_t trigger_seen{UINT64_MAX};
     std::string err;  // the line a failed hook left (parallel waves keep one each)
   };
   void order();
   bool runPhase(int phase, bool timed);
+  /// due now: its time has come and, with a trigger, something arrived
+  [[nodiscard]] bool due(const Slot& s) const {
+    return sim_ns_ >= s.due_ns && (!s.task.trigger || *s.task.trigger != s.trigger_seen || (iteration_ & 15) == 0);
+  }
   /// runs one slot's hook if it is due; false when it failed (with failure_)
   void runSlot(Slot& s, bool timed, char* err, size_t errlen);
 
@@ -120,8 +133,14 @@ class Scheduler {
   int64_t sim_ns_{0};
   uint64_t iteration_{0};
   std::vector<Slot> phases_[3];
-  std::vector<std::pair<size_t, size_t>> waves_[3];  // [begin, end) slot ranges
+  struct Wave {
+    size_t begin, end;      // slot range
+    double ns_per_task{0};  // wall time a due task of it takes (a running average)
+  };
+  std::vector<Wave> waves_[3];
   std::vector<Slot*> due_;
+  uint64_t parallel_waves_{0};
+  int64_t parallel_wall_ns_{0};
   std::unique_ptr<WorkerPool> pool_;
   bool ordered_{false};
   std::string failure_;

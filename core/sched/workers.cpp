@@ -1,29 +1,48 @@
 #include "workers.hpp"
 
-#include <chrono>
+#include <immintrin.h>
+
+#include <algorithm>
 
 namespace catsim::core {
+
+namespace {
+constexpr uint64_t kField = (uint64_t{1} << 20) - 1;
+constexpr uint64_t waveOf(uint64_t w) {
+  return w >> 40;
+}
+constexpr uint64_t sizeOf(uint64_t w) {
+  return (w >> 20) & kField;
+}
+constexpr uint64_t nextOf(uint64_t w) {
+  return w & kField;
+}
+}  // namespace
 
 WorkerPool::WorkerPool(int threads) : busy_(static_cast<size_t>(std::max(threads, 1))) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 WorkerPool::~WorkerPool() {
-  {
-    std::lock_guard<std::mutex> l(m_);
-    quit_ = true;
-    generation_.fetch_add(1);
-  }
+  quit_ = true;
+  wave_ = (wave_ + 1) & ((uint64_t{1} << 24) - 1);
+  work_.store(wave_ << 40);
+  { std::lock_guard<std::mutex> l(m_); }
   wake_.notify_all();
   for (auto& w : workers_) w.join();
 }
 
-void WorkerPool::drain(int thread) {
+void WorkerPool::drain(int thread, uint64_t wave) {
   auto t0 = std::chrono::steady_clock::now();
   bool any = false;
-  for (size_t i; (i = next_.fetch_add(1)) < n_;) {
-    (*fn_)(i, thread);
+  uint64_t w = work_.load(std::memory_order_acquire);
+  while (waveOf(w) == wave && nextOf(w) < sizeOf(w)) {
+    // claim call nextOf(w) of this wave; a claim means the wave is still running, so fn_ is its
+    if (!work_.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
+    (*fn_.load(std::memory_order_relaxed))(static_cast<size_t>(nextOf(w)), thread);
+    done_.fetch_add(1, std::memory_order_release);
     any = true;
+    w = work_.load(std::memory_order_acquire);
   }
   if (any)
     busy_[static_cast<size_t>(thread)] +=
@@ -33,42 +52,50 @@ void WorkerPool::drain(int thread) {
 void WorkerPool::work(int thread) {
   uint64_t seen = 0;
   for (;;) {
-    // spin a little: the next wave usually comes within microseconds
-    auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(50);
-    while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until) {
+    // spin for about the usual gap between waves (the clock is read every 64 polls only)
+    auto until = std::chrono::steady_clock::now() + std::chrono::nanoseconds(spin_ns_.load(std::memory_order_relaxed));
+    for (unsigned polls = 1; waveOf(work_.load(std::memory_order_acquire)) == seen; ++polls) {
+      _mm_pause();
+      if ((polls & 63) == 0 && std::chrono::steady_clock::now() >= until) break;
     }
-    if (generation_.load(std::memory_order_acquire) == seen) {
+    if (waveOf(work_.load()) == seen) {
+      sleepers_.fetch_add(1);
       std::unique_lock<std::mutex> l(m_);
-      wake_.wait(l, [&] { return generation_.load() != seen; });
+      wake_.wait(l, [&] { return waveOf(work_.load()) != seen; });
+      sleepers_.fetch_sub(1);
     }
-    seen = generation_.load(std::memory_order_acquire);
     if (quit_) return;
-    drain(thread);
-    // every worker checks in for every wave, so none can linger into the next one
-    arrived_.fetch_add(1, std::memory_order_release);
+    seen = waveOf(work_.load(std::memory_order_acquire));
+    drain(thread, seen);
   }
 }
 
 void WorkerPool::run(size_t n, const std::function<void(size_t, int)>& fn) {
+  auto start = std::chrono::steady_clock::now();
+  if (last_end_.time_since_epoch().count() != 0) {
+    double gap = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(start - last_end_).count());
+    gap_ns_ = gap_ns_ == 0 ? gap : 0.9 * gap_ns_ + 0.1 * gap;
+    // long enough to bridge a physics step between waves, short enough not to burn a core
+    // while the host sleeps between ticks (--rtf 1)
+    spin_ns_.store(static_cast<int64_t>(std::clamp(2 * gap_ns_, 50e3, 300e3)), std::memory_order_relaxed);
+  }
   if (workers_.empty() || n < 2) {
-    fn_ = &fn;
-    n_ = n;
-    next_ = 0;
-    drain(0);
+    for (size_t i = 0; i < n; ++i) fn(i, 0);
+    last_end_ = std::chrono::steady_clock::now();
     return;
   }
-  {
-    std::lock_guard<std::mutex> l(m_);
-    fn_ = &fn;
-    n_ = n;
-    arrived_ = 0;
-    next_ = 0;
-    generation_.fetch_add(1, std::memory_order_release);
+  fn_.store(&fn, std::memory_order_relaxed);
+  done_.store(0, std::memory_order_relaxed);
+  wave_ = (wave_ + 1) & ((uint64_t{1} << 24) - 1);
+  if (wave_ == 0) wave_ = 1;                     // 0 is the workers' "seen nothing yet"
+  work_.store(wave_ << 40 | uint64_t{n} << 20);  // seq_cst: pairs with the sleepers count
+  if (sleepers_.load() > 0) {
+    { std::lock_guard<std::mutex> l(m_); }
+    wake_.notify_all();
   }
-  wake_.notify_all();
-  drain(0);
-  while (arrived_.load(std::memory_order_acquire) < workers_.size()) {
-  }
+  drain(0, wave_);
+  while (done_.load(std::memory_order_acquire) < n) _mm_pause();
+  last_end_ = std::chrono::steady_clock::now();
 }
 
 std::vector<int64_t> WorkerPool::busyNs() const {

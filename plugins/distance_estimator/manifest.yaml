@@ -4,6 +4,7 @@ library: catsim_distance_estimator
 phase: post_step
 priority: late
 per_vehicle: {switch: laser_sensor}
+runs_on: ~/front_laser_points
 doc: "Headway to the vehicle ahead from the front laser: lead_dist, lead_angle and rel_vel (d lead_dist/dt), on every scan."
 params:
   mode: {type: string, default: cone, choices: [cone, catvehicle], doc: "cone: the nearest return within half_angle of straight ahead, an unbiased average; catvehicle: the original (whole scan, 100 m when empty, 64/63 average, warm-up zeros)"}
@@ -14,7 +15,7 @@ params:
 vehicle_params:
   laser_sensor: {type: bool, default: false, doc: "the CAT Vehicle's front laser and lead-distance estimator"}
 subscribes:
-  - {topic: ~/front_laser_points, type: sensor_msgs/LaserScan, max_size: 65800, queue: 4, doc: "the scan"}
+  - {topic: ~/front_laser_points, type: sensor_msgs/LaserScan, max_size: 64300, queue: 4, doc: "the scan"}
 publishes:
   - {topic: ~/lead_dist, type: std_msgs/Float64, doc: "distance to the nearest return ahead (m)"}
   - {topic: ~/lead_angle, type: std_msgs/Float64, doc: "its bearing in the sensor frame (rad)"}

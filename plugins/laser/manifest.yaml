@@ -8,7 +8,7 @@ per_vehicle: {switch: laser_sensor}
 doc: "A planar laser on each vehicle whose laser_sensor is true (defaults: the CAT Vehicle's front SICK LMS291), ray-cast against the shared scene."
 params:
   updateRate: {type: double, default: 30, unit: Hz, range: [0.1, 1000], doc: "scans per second of sim time"}
-  samples: {type: int, default: 180, range: [1, 16384], doc: "rays per scan (a LaserScan holds at most 16384)"}
+  samples: {type: int, default: 180, range: [1, 16000], doc: "rays per scan (a LaserScan holds at most 16000)"}
   angle_min: {type: double, default: -1.57, unit: rad, range: [-3.1416, 3.1416], doc: "first ray, from the sensor's x axis (counter-clockwise positive)"}
   angle_max: {type: double, default: 1.57, unit: rad, range: [-3.1416, 3.1416], doc: "last ray"}
   range_min: {type: double, default: 1.5, unit: m, range: [0, 1000], doc: "nothing nearer is seen"}
@@ -25,7 +25,7 @@ params:
 vehicle_params:
   laser_sensor: {type: bool, default: false, doc: "the CAT Vehicle's front laser and lead-distance estimator"}
 publishes:
-  - {topic: ~/front_laser_points, type: sensor_msgs/LaserScan, max_size: 65800, doc: "the scan, at updateRate"}
+  - {topic: ~/front_laser_points, type: sensor_msgs/LaserScan, max_size: 64300, doc: "the scan, at updateRate"}
 subscribes:
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the static world (the shared scene)"}
-  - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, doc: "where every car is (the shared scene)"}
+  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
+  - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, shared: true, doc: "where every car is (the shared scene)"}

@@ -120,3 +120,28 @@ TEST_CASE("Manifest errors name the manifest file and field", "[core][config]") 
                              Catch::Contains("unknown parameter type 'float'"));
   }
 }
+
+TEST_CASE("Manifest: runs_on names a subscription; shared is for subscriptions only", "[core][config]") {
+  auto d = tempDir("manifest_runs_on");
+  auto errorOf = [&](const std::string& body) -> std::string {
+    static int n = 0;
+    std::filesystem::path dir = d / ("m" + std::to_string(++n));
+    writeFile(dir / "manifest.yaml", "name: m\nkind: sensor\nlibrary: catsim_m\nphase: post_step\n" + body);
+    try {
+      findPlugin(dir.string(), "");
+    } catch (const catsim::Error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK_THAT(errorOf("runs_on: ~/scan\nsubscribes:\n  - {topic: ~/other, type: std_msgs/UInt32}\n"),
+             Catch::Contains("manifest.yaml:5") && Catch::Contains("runs_on") &&
+                 Catch::Contains("'~/scan', which is not a topic under subscribes"));
+  CHECK_THAT(errorOf("publishes:\n  - {topic: ~/out, type: std_msgs/UInt32, shared: true}\n"),
+             Catch::Contains("publishes[0]") && Catch::Contains("shared"));
+  CHECK(errorOf("runs_on: ~/in\nsubscribes:\n  - {topic: ~/in, type: std_msgs/UInt32, shared: true}\n").empty());
+  Manifest m = loadManifest(d / "m3" / "manifest.yaml");
+  CHECK(m.runs_on == "~/in");
+  CHECK(m.subscribes.at(0).shared);
+  CHECK_THAT(describeManifest(m), Catch::Contains("runs on:  ~/in") && Catch::Contains("shared by the host"));
+}

@@ -1,7 +1,11 @@
 #include "bus/bus.hpp"
 #include "sched/rate.hpp"
+#include "sched/workers.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <atomic>
+#include <vector>
 
 using namespace catsim::core;
 
@@ -53,4 +57,32 @@ TEST_CASE("planPools sizes pools from declarations, not a fixed grab", "[core][b
   // every chunk class a channel asks for exists
   for (uint32_t size : {100u, 5000u, 70000u, 1u << 20})
     CHECK(planPools({{size, 0, 1}}).pools.back().first >= size + 64);
+}
+
+TEST_CASE("WorkerPool runs every call of every wave exactly once, back-to-back waves included", "[core][sched]") {
+  for (int threads : {2, 3}) {
+    WorkerPool pool(threads);
+    std::vector<std::atomic<int>> hits(64);
+    std::atomic<int> bad_thread{0};
+    for (int wave = 0; wave < 20000; ++wave) {
+      size_t n = 2 + static_cast<size_t>(wave % 40);
+      for (auto& h : hits) h = 0;
+      pool.run(n, [&](size_t i, int t) {
+        if (t < 0 || t >= threads) ++bad_thread;
+        hits[i].fetch_add(1);
+        // some waves do a little work, most none: workers that wake late find them done
+        if (wave % 97 == 0) {
+          volatile int sink = 0;
+          for (int k = 0; k < 2000; ++k) sink = sink + k;
+        }
+      });
+      for (size_t i = 0; i < n; ++i)
+        if (hits[i].load() != 1) FAIL("wave " << wave << " call " << i << " ran " << hits[i].load() << " times");
+      // nothing runs after run() returned
+      for (size_t i = n; i < hits.size(); ++i) REQUIRE(hits[i].load() == 0);
+    }
+    CHECK(bad_thread == 0);
+    auto busy = pool.busyNs();
+    CHECK(busy.size() == static_cast<size_t>(threads));
+  }
 }

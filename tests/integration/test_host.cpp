@@ -3,7 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <regex>
 
 using namespace catsim::test;
@@ -108,6 +110,51 @@ TEST_CASE("Scheduler::run orders instances of a phase by priority, then scenario
   REQUIRE(!next.empty());
   REQUIRE(std::regex_search(next[0], m, re));
   CHECK(std::stoll(m[1]) == std::stoll(m[2]) + 1000000);  // one tick later
+}
+
+TEST_CASE(
+    "runs_on: a hook runs in the ticks its messages arrive; a shared subscription hands each message to one instance",
+    "[integration][sched]") {
+  auto d = tempDir("runs_on");
+  const auto log = (d / "log.txt").string();
+  writeFile(d / "s.yaml",
+            "step: 0.001\nthreads: 1\nplugins:\n"
+            "  - {plugin: counter, robot: a, params: {rate: 10}}\n"
+            "  - {plugin: counter, robot: b, remap: {~/count: /shared}, params: {rate: 50}}\n"
+            "  - {plugin: listener, robot: x, remap: {~/in: /a/count}, params: {file: \"" +
+                log +
+                "\"}}\n"
+                "  - {plugin: listener, robot: y, remap: {~/in: /a/count}, params: {file: \"" +
+                log + "\"}}\n");
+  REQUIRE(host(d / "s.yaml", {"--duration", "1"}).code == 0);
+  std::regex call(R"((\S+) call t=(\d+) it=(\d+)(.*))"), in(R"( in=(\d+)@(\d+))"), shared(R"( shared=(\d+))");
+  std::map<std::string, int> calls, received;
+  std::vector<int> shared_values;
+  for (auto& l : lines(readFile(log), " call ")) {
+    std::smatch m;
+    REQUIRE(std::regex_match(l, m, call));
+    std::string who = m[1], rest = m[4];
+    ++calls[who];
+    int64_t t = std::stoll(m[2]);
+    bool got = false;
+    for (std::sregex_iterator it(rest.begin(), rest.end(), in), end; it != end; ++it) {
+      got = true;
+      ++received[who];
+      CHECK(std::stoll((*it)[2]) == t);  // run in the very tick the message came
+    }
+    // a call with nothing new is the every-16th-tick look for other processes' messages
+    if (!got) CHECK(std::stoll(m[3]) % 16 == 0);
+    for (std::sregex_iterator it(rest.begin(), rest.end(), shared), end; it != end; ++it)
+      shared_values.push_back(std::stoi((*it)[1]));
+  }
+  for (const char* who : {"x.listener", "y.listener"}) {
+    CHECK(received[who] == 11);              // 10 Hz for 1 s, none lost
+    CHECK(calls[who] < 11 + 1000 / 16 + 2);  // not every tick
+  }
+  // 51 messages on /shared, each taken once by one of the two (a subscription each would make 102)
+  std::sort(shared_values.begin(), shared_values.end());
+  REQUIRE(shared_values.size() == 51);
+  for (int i = 0; i <= 50; ++i) CHECK(shared_values[static_cast<size_t>(i)] == i);
 }
 
 TEST_CASE("catsim-host is deterministic for a scenario and seed, at any --rtf", "[integration][host]") {

@@ -65,11 +65,15 @@ TEST_CASE("sensors: --threads 1 and --threads 2 give byte-identical bags", "[int
   CHECK(a == b);
   // two threads really ran waves at once
   std::smatch m;
-  REQUIRE(std::regex_search(stats, m, std::regex(R"(threads: 2; busy in parallel waves: 0: ([0-9.]+) s 1: ([0-9.]+) s)")));
+  REQUIRE(std::regex_search(
+      stats, m,
+      std::regex(
+          R"(threads: 2; [0-9]+ parallel waves in [0-9.]+ s of wall time, busy: 0: ([0-9.]+) s 1: ([0-9.]+) s)")));
   CHECK(std::stod(m[2]) > 0);
 }
 
-TEST_CASE("sensors: a laser in a second process publishes the ranges of the one in the host", "[integration][sensors]") {
+TEST_CASE("sensors: a laser in a second process publishes the ranges of the one in the host",
+          "[integration][sensors]") {
   REQUIRE(fs::exists("/usr/bin/iox-roudi"));
   plugins();
   auto d = tempDir("sensor_process");

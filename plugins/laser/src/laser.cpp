@@ -73,11 +73,12 @@ class Laser {
     m->range_min = rmin_;
     m->range_max = rmax_;
     float* r = m.alloc(m->ranges, n_);
+    const double inv_res = res_ > 0 ? 1 / res_ : 0;
     for (uint32_t i = 0; i < n_; ++i) {
       double v = ranges_[i];
       if (std::isfinite(v)) {
         if (noise_ > 0) v += noise_ * gauss_(rng_);
-        if (res_ > 0) v = std::round(v / res_) * res_;
+        if (res_ > 0) v = std::round(v * inv_res) * res_;
         if (v > rmax_) v = std::numeric_limits<double>::infinity();
       }
       r[i] = static_cast<float>(v);

@@ -7,10 +7,12 @@
 #include <xmmintrin.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <shared_mutex>
+#include <thread>
 
 namespace catsim::scene {
 
@@ -51,7 +53,7 @@ using Tri = std::array<uint32_t, 3>;
 using V3 = std::array<float, 3>;
 
 std::array<float, 3> defaultColor(const std::string& shape, const std::string& name) {
-  if (shape == "ground") return {0.42f, 0.55f, 0.35f};  // grass
+  if (shape == "ground") return {0.42f, 0.55f, 0.35f};                    // grass
   if (shape == "patch" || shape == "ring") return {0.22f, 0.22f, 0.24f};  // asphalt
   if (shape == "box" && name.find("house") != std::string::npos) return {0.86f, 0.78f, 0.62f};
   if (shape == "mesh" || name.find("barrier") != std::string::npos) return {0.72f, 0.72f, 0.70f};  // concrete
@@ -85,14 +87,16 @@ std::array<double, 3> triple(const YAML::Node& n, std::array<double, 3> fallback
 
 struct Scene::Impl {
   RTCDevice device{nullptr};
-  RTCScene top{nullptr};
-  RTCScene car{nullptr};  // one car body, instanced per vehicle
+  RTCScene top{nullptr};    // the static world's instance and one instance per car
+  RTCScene world{nullptr};  // the static world, built once (a commit of top leaves it alone)
+  RTCScene car{nullptr};    // one car body, instanced per vehicle
   std::vector<Object> objects;
   std::vector<VehicleShape> shapes;
   std::vector<unsigned> instance_geom;  // vehicle index -> its instance's geomID
   std::vector<int32_t> geom_vehicle;    // geomID -> vehicle index (-1: static)
   std::vector<Pose> poses;
-  std::string text;  // the description it was built from
+  std::vector<std::array<float, 12>> transforms;  // what each instance was last given
+  std::string text;                               // the description it was built from
   int64_t state_ns{-1};
   int builds{0};
   mutable std::shared_mutex lock;  // casts share it; describe and update hold it alone
@@ -107,13 +111,15 @@ struct Scene::Impl {
   }
   void clear() {
     if (top) rtcReleaseScene(top);
+    if (world) rtcReleaseScene(world);
     if (car) rtcReleaseScene(car);
-    top = car = nullptr;
+    top = world = car = nullptr;
     objects.clear();
     shapes.clear();
     instance_geom.clear();
     geom_vehicle.clear();
     poses.clear();
+    transforms.clear();
     state_ns = -1;
   }
 
@@ -133,20 +139,33 @@ struct Scene::Impl {
     return id;
   }
 
-  void placeInstance(size_t i) {
+  /// sets instance i to poses[i]; false when Embree's (float) transform stays the same
+  bool placeInstance(size_t i) {
     const Pose& p = poses[i];
     // column-major 3x4: rotation columns, then translation
-    double xx = p.qx * p.qx, yy = p.qy * p.qy, zz = p.qz * p.qz, xy = p.qx * p.qy, xz = p.qx * p.qz,
-           yz = p.qy * p.qz, wx = p.qw * p.qx, wy = p.qw * p.qy, wz = p.qw * p.qz;
-    float m[12] = {static_cast<float>(1 - 2 * (yy + zz)), static_cast<float>(2 * (xy + wz)),
-                   static_cast<float>(2 * (xz - wy)),     static_cast<float>(2 * (xy - wz)),
-                   static_cast<float>(1 - 2 * (xx + zz)), static_cast<float>(2 * (yz + wx)),
-                   static_cast<float>(2 * (xz + wy)),     static_cast<float>(2 * (yz - wx)),
-                   static_cast<float>(1 - 2 * (xx + yy)), static_cast<float>(p.p.x),
-                   static_cast<float>(p.p.y),             static_cast<float>(p.p.z)};
+    double xx = p.qx * p.qx, yy = p.qy * p.qy, zz = p.qz * p.qz, xy = p.qx * p.qy, xz = p.qx * p.qz, yz = p.qy * p.qz,
+           wx = p.qw * p.qx, wy = p.qw * p.qy, wz = p.qw * p.qz;
+    std::array<float, 12> m = {static_cast<float>(1 - 2 * (yy + zz)),
+                               static_cast<float>(2 * (xy + wz)),
+                               static_cast<float>(2 * (xz - wy)),
+                               static_cast<float>(2 * (xy - wz)),
+                               static_cast<float>(1 - 2 * (xx + zz)),
+                               static_cast<float>(2 * (yz + wx)),
+                               static_cast<float>(2 * (xz + wy)),
+                               static_cast<float>(2 * (yz - wx)),
+                               static_cast<float>(1 - 2 * (xx + yy)),
+                               static_cast<float>(p.p.x),
+                               static_cast<float>(p.p.y),
+                               static_cast<float>(p.p.z)};
+    if (transforms.size() <= i)
+      transforms.resize(i + 1, {});
+    else if (transforms[i] == m)
+      return false;
+    transforms[i] = m;
     RTCGeometry g = rtcGetGeometry(top, instance_geom[i]);
-    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
     rtcCommitGeometry(g);
+    return true;
   }
 };
 
@@ -175,11 +194,16 @@ void Scene::describe(std::string_view yaml) {
   ++m.builds;
   m.top = rtcNewScene(m.device);
   rtcSetSceneFlags(m.top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-  rtcSetSceneBuildQuality(m.top, RTC_BUILD_QUALITY_LOW);
+  // medium: for a top scene of a few instances it builds in half the time low takes (measured)
+  rtcSetSceneBuildQuality(m.top, RTC_BUILD_QUALITY_MEDIUM);
 
   // the ground: a square of the drawn size
   float g = static_cast<float>(num(root["ground"]["size"], 2000)) / 2;
-  Object ground{"ground", "ground", defaultColor("ground", ""), true, {{-g, -g, 0}, {g, -g, 0}, {g, g, 0}, {-g, g, 0}},
+  Object ground{"ground",
+                "ground",
+                defaultColor("ground", ""),
+                true,
+                {{-g, -g, 0}, {g, -g, 0}, {g, g, 0}, {-g, g, 0}},
                 {{0, 1, 2}, {0, 2, 3}}};
   m.objects.push_back(ground);
   if (auto r = root["ring"]) {
@@ -211,9 +235,10 @@ void Scene::describe(std::string_view yaml) {
     Pose pose = Pose::fromRpy({at[0], at[1], at[2]}, rpy[0], rpy[1], rpy[2]);
     std::vector<V3> local;
     if (ob.shape == "box") {
-      boxTriangles({static_cast<float>(-size[0] / 2), static_cast<float>(-size[1] / 2), static_cast<float>(-size[2] / 2)},
-                   {static_cast<float>(size[0] / 2), static_cast<float>(size[1] / 2), static_cast<float>(size[2] / 2)},
-                   local, ob.triangles);
+      boxTriangles(
+          {static_cast<float>(-size[0] / 2), static_cast<float>(-size[1] / 2), static_cast<float>(-size[2] / 2)},
+          {static_cast<float>(size[0] / 2), static_cast<float>(size[1] / 2), static_cast<float>(size[2] / 2)}, local,
+          ob.triangles);
     } else if (ob.shape == "patch") {
       float hx = static_cast<float>(size[0] / 2), hy = static_cast<float>(size[1] / 2);
       local = {{-hx, -hy, 0.02f}, {hx, -hy, 0.02f}, {hx, hy, 0.02f}, {-hx, hy, 0.02f}};
@@ -255,9 +280,24 @@ void Scene::describe(std::string_view yaml) {
     }
     m.objects.push_back(std::move(ob));
   }
+  // the static world in a scene of its own, committed once and instanced in the top scene:
+  // moving the cars rebuilds a tree of a few instances, not of every triangle of the world
+  m.world = rtcNewScene(m.device);
+  rtcSetSceneFlags(m.world, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   for (auto& ob : m.objects) {
     if (!ob.collides || ob.triangles.empty()) continue;
-    unsigned id = m.addMesh(m.top, ob.vertices, ob.triangles);
+    m.addMesh(m.world, ob.vertices, ob.triangles);
+  }
+  rtcCommitScene(m.world);
+  {
+    RTCGeometry inst = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, m.world);
+    rtcSetGeometryTimeStepCount(inst, 1);
+    const float identity[12] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, identity);
+    rtcCommitGeometry(inst);
+    unsigned id = rtcAttachGeometry(m.top, inst);
+    rtcReleaseGeometry(inst);
     if (m.geom_vehicle.size() <= id) m.geom_vehicle.resize(id + 1, -1);
   }
   // the cars: one body scene, instanced once per vehicle (all cars of a world share a shape)
@@ -315,6 +355,7 @@ void Scene::update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns) {
   std::unique_lock lock(m.lock);
   if (!m.top || sim_ns <= m.state_ns) return;
   size_t n = std::min<size_t>({state.name.size(), state.pose.size()});
+  bool moved = false;
   for (size_t k = 0; k < n; ++k) {
     // /world/state lists the vehicles in the description's order; match by name all the same
     size_t i = k < m.shapes.size() && state.name[k].view() == m.shapes[k].robot ? k : m.shapes.size();
@@ -323,14 +364,13 @@ void Scene::update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns) {
         if (state.name[k].view() == m.shapes[j].robot) i = j;
     if (i == m.shapes.size()) continue;
     const auto& p = state.pose[k];
-    m.poses[i] = Pose{{p.position.x, p.position.y, p.position.z},
-                      p.orientation.x,
-                      p.orientation.y,
-                      p.orientation.z,
-                      p.orientation.w};
-    m.placeInstance(i);
+    Pose now{
+        {p.position.x, p.position.y, p.position.z}, p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w};
+    m.poses[i] = now;
+    moved |= m.placeInstance(i);  // a car at rest (to float precision) keeps its instance
   }
-  rtcCommitScene(m.top);
+  // a commit rebuilds the tree of instances (some 15 us): only when a car moved
+  if (moved) rtcCommitScene(m.top);
   m.state_ns = sim_ns;
 }
 
@@ -381,82 +421,108 @@ void skipOwn(const RTCFilterFunctionNArguments* a) {
 }
 }  // namespace
 
+namespace {
+/// one packet of up to 16 rays, each with its own origin (`same_origin`: all from origins[0..2])
+void castPacket(RTCScene top, RTCIntersectContext* ctx, const std::vector<int32_t>& geom_vehicle, const float* origins,
+                bool same_origin, const float* dirs, size_t cnt, float tmin, float tmax, float* t, int32_t* what) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  alignas(64) RTCRayHit16 rh;
+  alignas(64) int valid[16];
+  for (size_t k = 0; k < 16; ++k) {
+    size_t i = std::min(k, cnt - 1);  // lanes past the end repeat the last ray, masked off
+    size_t o = same_origin ? 0 : 3 * i;
+    valid[k] = k < cnt ? -1 : 0;
+    rh.ray.org_x[k] = origins[o];
+    rh.ray.org_y[k] = origins[o + 1];
+    rh.ray.org_z[k] = origins[o + 2];
+    rh.ray.dir_x[k] = dirs[3 * i];
+    rh.ray.dir_y[k] = dirs[3 * i + 1];
+    rh.ray.dir_z[k] = dirs[3 * i + 2];
+    rh.ray.tnear[k] = tmin;
+    rh.ray.tfar[k] = tmax;
+    rh.ray.time[k] = 0;
+    rh.ray.mask[k] = 0xFFFFFFFFu;
+    rh.ray.id[k] = static_cast<unsigned>(k);
+    rh.ray.flags[k] = 0;
+    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+  }
+  rtcIntersect16(valid, top, ctx, &rh);
+  for (size_t k = 0; k < cnt; ++k) {
+    bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+    t[k] = hit ? rh.ray.tfar[k] : kInf;
+    if (what) {
+      unsigned inst = rh.hit.instID[0][k];
+      if (!hit)
+        what[k] = static_cast<int32_t>(HitKind::kNothing);
+      else if (inst != RTC_INVALID_GEOMETRY_ID && inst < geom_vehicle.size())
+        what[k] = geom_vehicle[inst];
+      else
+        what[k] = static_cast<int32_t>(HitKind::kStatic);
+    }
+  }
+}
+}  // namespace
+
 void Scene::cast(const Vec3& origin, const float* dirs, size_t n, float tmin, float tmax, int skip, float* t,
                  int32_t* what) const {
-  float o[48];
-  for (int k = 0; k < 16; ++k) {
-    o[3 * k] = static_cast<float>(origin.x);
-    o[3 * k + 1] = static_cast<float>(origin.y);
-    o[3 * k + 2] = static_cast<float>(origin.z);
-  }
-  for (size_t b = 0; b < n; b += 16) {
-    size_t m = std::min<size_t>(16, n - b);
-    // the same origin for the whole packet: pass the 16 copies as per-ray origins
-    cast(o, dirs + 3 * b, m, tmin, tmax, skip, t + b, what ? what + b : nullptr);
-  }
+  const float o[3] = {static_cast<float>(origin.x), static_cast<float>(origin.y), static_cast<float>(origin.z)};
+  castAll(o, true, dirs, n, tmin, tmax, skip, t, what);
 }
 
 void Scene::cast(const float* origins, const float* dirs, size_t n, float tmin, float tmax, int skip, float* t,
                  int32_t* what) const {
+  castAll(origins, false, dirs, n, tmin, tmax, skip, t, what);
+}
+
+void Scene::castAll(const float* origins, bool same_origin, const float* dirs, size_t n, float tmin, float tmax,
+                    int skip, float* t, int32_t* what) const {
   auto& m = *impl_;
+  // one lock and one context for every packet of the call
   std::shared_lock lock(m.lock);
-  // Embree wants denormals flushed in the casting thread
-  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  constexpr float kInf = std::numeric_limits<float>::infinity();
   if (!m.top) {
     for (size_t i = 0; i < n; ++i) {
-      t[i] = kInf;
+      t[i] = std::numeric_limits<float>::infinity();
       if (what) what[i] = static_cast<int32_t>(HitKind::kNothing);
     }
     return;
   }
+  // Embree wants denormals flushed in the casting thread
+  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
   SkipContext ctx{};
   rtcInitIntersectContext(&ctx.base);
   ctx.skip_geom = skip >= 0 && static_cast<size_t>(skip) < m.instance_geom.size()
                       ? m.instance_geom[static_cast<size_t>(skip)]
                       : RTC_INVALID_GEOMETRY_ID;
   if (ctx.skip_geom != RTC_INVALID_GEOMETRY_ID) ctx.base.filter = &skipOwn;
-  alignas(64) RTCRayHit16 rh;
-  alignas(64) int valid[16];
   for (size_t b = 0; b < n; b += 16) {
     size_t cnt = std::min<size_t>(16, n - b);
-    for (size_t k = 0; k < 16; ++k) {
-      size_t i = b + std::min(k, cnt - 1);  // lanes past the end repeat the last ray, masked off
-      valid[k] = k < cnt ? -1 : 0;
-      rh.ray.org_x[k] = origins[3 * i];
-      rh.ray.org_y[k] = origins[3 * i + 1];
-      rh.ray.org_z[k] = origins[3 * i + 2];
-      rh.ray.dir_x[k] = dirs[3 * i];
-      rh.ray.dir_y[k] = dirs[3 * i + 1];
-      rh.ray.dir_z[k] = dirs[3 * i + 2];
-      rh.ray.tnear[k] = tmin;
-      rh.ray.tfar[k] = tmax;
-      rh.ray.time[k] = 0;
-      rh.ray.mask[k] = 0xFFFFFFFFu;
-      rh.ray.id[k] = static_cast<unsigned>(k);
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, m.top, &ctx.base, &rh);
-    for (size_t k = 0; k < cnt; ++k) {
-      bool hit = rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-      t[b + k] = hit ? rh.ray.tfar[k] : kInf;
-      if (what) {
-        unsigned inst = rh.hit.instID[0][k];
-        if (!hit)
-          what[b + k] = static_cast<int32_t>(HitKind::kNothing);
-        else if (inst != RTC_INVALID_GEOMETRY_ID && inst < m.geom_vehicle.size())
-          what[b + k] = m.geom_vehicle[inst];
-        else
-          what[b + k] = static_cast<int32_t>(HitKind::kStatic);
-      }
-    }
+    castPacket(m.top, &ctx.base, m.geom_vehicle, same_origin ? origins : origins + 3 * b, same_origin, dirs + 3 * b,
+               cnt, tmin, tmax, t + b, what ? what + b : nullptr);
   }
 }
 
 // --- the feed ------------------------------------------------------------------
+
+namespace {
+/// a lock held for microseconds: waiters spin (yielding now and then) instead of sleeping
+class SpinLock {
+ public:
+  void lock() {
+    for (unsigned polls = 1; flag_.exchange(true, std::memory_order_acquire); ++polls) {
+      while (flag_.load(std::memory_order_relaxed)) {
+        _mm_pause();
+        if ((++polls & 1023) == 0) std::this_thread::yield();
+      }
+    }
+  }
+  void unlock() { flag_.store(false, std::memory_order_release); }
+
+ private:
+  std::atomic<bool> flag_{false};
+};
+}  // namespace
 
 Feed::Feed(sdk::Context& ctx)
     : description_(ctx.subscribe<msg::std_msgs::String>("/world/description")),
@@ -464,6 +530,11 @@ Feed::Feed(sdk::Context& ctx)
 
 bool Feed::sync() {
   Scene& s = Scene::shared();
+  // sensors of one host share their subscriptions (shared: true in their manifests): the
+  // first to sync in a tick takes the news, and the others, maybe on other threads, wait for it
+  // for it (an update takes some 20 us: they spin rather than sleep and pay a wake-up)
+  static SpinLock taking;
+  std::lock_guard<SpinLock> hold(taking);
   if (auto d = description_.takeLatest()) s.describe(d->data.view());
   if (!s.described()) return false;
   if (auto st = state_.takeLatest()) {

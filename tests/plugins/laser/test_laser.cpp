@@ -97,10 +97,11 @@ TEST_CASE("laser and distance_estimator: a car 25 m ahead, lead_dist is the gap 
 
 TEST_CASE("distance_estimator: rel_vel follows a leader pulling away at 2 m/s", "[plugins][laser]") {
   double lead_x = kMountX + kRear + 25.0;
-  PluginFixture fx("distance_estimator",
-                   withPhysics("empty", {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
-                                         Fields{{"robot", "lead"}, {"X", std::to_string(lead_x)}, {"speed", "2"},
-                                                {"cmd_speed", "2"}}}));
+  PluginFixture fx(
+      "distance_estimator",
+      withPhysics("empty",
+                  {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
+                   Fields{{"robot", "lead"}, {"X", std::to_string(lead_x)}, {"speed", "2"}, {"cmd_speed", "2"}}}));
   auto rel = fx.output<msg::geometry_msgs::Twist>("/ego/rel_vel");
   fx.run(0.5);  // the default window: 10 scans, a third of a second
   while (rel.take()) {
@@ -117,11 +118,11 @@ TEST_CASE("distance_estimator: rel_vel follows a leader pulling away at 2 m/s", 
 
 TEST_CASE("distance_estimator catvehicle mode: warm-up zeros, the 64/63 bias, 100 m when empty", "[plugins][laser]") {
   double lead_x = kMountX + kRear + 25.0;
-  FixtureOptions o = withPhysics("empty",
-                                 {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
-                                  Fields{{"robot", "lead"}, {"X", std::to_string(lead_x)}, {"speed", "2"},
-                                         {"cmd_speed", "2"}}},
-                                 {{"mode", "catvehicle"}});
+  FixtureOptions o =
+      withPhysics("empty",
+                  {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
+                   Fields{{"robot", "lead"}, {"X", std::to_string(lead_x)}, {"speed", "2"}, {"cmd_speed", "2"}}},
+                  {{"mode", "catvehicle"}});
   o.extra_plugins.push_back("laser");
   o.extra_params["laser"] = {{"resolution", "0"}};  // exact ranges: the bias is 1.6 %
   {
@@ -140,7 +141,8 @@ TEST_CASE("distance_estimator catvehicle mode: warm-up zeros, the 64/63 bias, 10
     }
   }
   // nothing in view: the original's 100 m
-  FixtureOptions empty = withPhysics("empty", {Fields{{"robot", "ego"}, {"laser_sensor", "true"}}}, {{"mode", "catvehicle"}});
+  FixtureOptions empty =
+      withPhysics("empty", {Fields{{"robot", "ego"}, {"laser_sensor", "true"}}}, {{"mode", "catvehicle"}});
   PluginFixture alone("distance_estimator", empty);
   auto d = alone.output<msg::std_msgs::Float64>("/ego/lead_dist");
   alone.run(0.2);
@@ -168,10 +170,15 @@ TEST_CASE("laser: a sensor never sees its own vehicle, wherever it is mounted", 
     CHECK(seen == 0);  // an empty world, and its own car invisible
   }
   // and another car is seen all the same from inside its own
-  PluginFixture fx("laser", withPhysics("empty", {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
-                                                  Fields{{"robot", "other"}, {"X", "-20"}}},
-                                        {{"x", "0"}, {"z", "0.9"}, {"angle_min", "-3.1416"}, {"angle_max", "3.1416"},
-                                         {"samples", "720"}, {"range_min", "0"}}));
+  PluginFixture fx("laser", withPhysics("empty",
+                                        {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
+                                         Fields{{"robot", "other"}, {"X", "-20"}}},
+                                        {{"x", "0"},
+                                         {"z", "0.9"},
+                                         {"angle_min", "-3.1416"},
+                                         {"angle_max", "3.1416"},
+                                         {"samples", "720"},
+                                         {"range_min", "0"}}));
   auto scan = fx.output<msg::sensor_msgs::LaserScan>("/ego/front_laser_points");
   fx.run(0.2);
   auto s = scan.takeLatest();
@@ -185,8 +192,8 @@ TEST_CASE("laser: bad input is one line naming the field", "[plugins][laser]") {
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("laser_bad");
   auto run_with = [&](const std::string& laser) {
-    writeFile(d / "s.yaml", "vehicles:\n  - {robot: ego, laser_sensor: true}\nplugins:\n  - plugin: physics_bullet\n" +
-                                laser);
+    writeFile(d / "s.yaml",
+              "vehicles:\n  - {robot: ego, laser_sensor: true}\nplugins:\n  - plugin: physics_bullet\n" + laser);
     return run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "0.1"});
   };
   auto refused = [](const Result& r, const std::string& want) {
@@ -199,7 +206,7 @@ TEST_CASE("laser: bad input is one line naming the field", "[plugins][laser]") {
   refused(run_with("  - {plugin: laser, params: {updateRate: 0}}\n"), "params.updateRate: value 0 is out of range");
   refused(run_with("  - {plugin: laser, params: {updateRate: -5}}\n"), "params.updateRate: value -5 is out of range");
   refused(run_with("  - {plugin: laser, params: {samples: 20000}}\n"),
-          "params.samples: value 20000 is out of range [1.0, 16384.0]");
+          "params.samples: value 20000 is out of range [1.0, 16000.0]");
   refused(run_with("  - {plugin: laser, robot: ghost}\n"), "robot: 'ghost' is not a vehicle of this scenario");
   refused(run_with("  - {plugin: laser, params: {angle_min: 1, angle_max: -1}}\n"), "angle_max: is below angle_min");
 }

@@ -50,9 +50,9 @@ enum class HitKind : int32_t { kNothing = -2, kStatic = -1 };  // >= 0: the vehi
 
 /// one object of the world as /world/description lists it, as triangles in the world frame
 struct Object {
-  std::string name, shape;          ///< ground, box, cylinder, mesh, patch, ring
-  std::array<float, 3> color{};     ///< RGB 0..1
-  bool collides{true};              ///< false: drawn only (asphalt patches, the ring's paint)
+  std::string name, shape;       ///< ground, box, cylinder, mesh, patch, ring
+  std::array<float, 3> color{};  ///< RGB 0..1
+  bool collides{true};           ///< false: drawn only (asphalt patches, the ring's paint)
   std::vector<std::array<float, 3>> vertices;
   std::vector<std::array<uint32_t, 3>> triangles;
 };
@@ -108,6 +108,8 @@ class Scene {
   [[nodiscard]] int builds() const;
 
  private:
+  void castAll(const float* origins, bool same_origin, const float* dirs, size_t n, float tmin, float tmax, int skip,
+               float* t, int32_t* what) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
