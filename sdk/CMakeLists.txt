@@ -6,6 +6,11 @@ target_include_directories(catsim_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(catsim_sdk INTERFACE cxx_std_20)
 set_target_properties(catsim_sdk PROPERTIES EXPORT_NAME sdk)
+if(CATSIM_SANITIZE)
+  # a sanitized catsim makes what builds against it link the sanitizers too (their runtime
+  # must come first in a program's libraries)
+  target_link_options(catsim_sdk INTERFACE -fsanitize=address,undefined)
+endif()
 install(TARGETS catsim_sdk EXPORT catsimTargets)
 install(DIRECTORY include/catsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES MANIFEST.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
