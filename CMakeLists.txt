@@ -37,6 +37,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 # double precision: no centimetre errors far from the origin, at about the same cost
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(MUPARSERX REQUIRED IMPORTED_TARGET muparserx)  # $(eval ...) in scenarios
 
 include(cmake/CatsimPlugin.cmake)
 

@@ -1,10 +1,10 @@
-# The default scenario: the CAT Vehicle in the neighbourhood, driven by stepvel.
-doc: "catvehicle driven at a constant speed through the neighbourhood"
+# The default scenario: the CAT Vehicle tutorial's car-following experiment
+# (configs/paper_velocity_control.yaml). It ends with the leader's profile and prints
+# where its bag, CSVs and figure are.
+doc: "the tutorial's car-following experiment (paper_velocity_control.yaml)"
 args:
-  robot: {default: catvehicle, doc: "the car's name (its topic namespace)"}
-  speed: {default: 3.0, doc: "speed set-point, m/s"}
-  steer: {default: 0.0, doc: "steering angle, rad"}
-duration: 10
+  r: {default: 2.5, doc: "the velocity controller's r, m/s"}
+  out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
 include:
-  - file: neighborhood.yaml
-    args: {robot: $(arg robot), speed: $(arg speed), steer: $(arg steer)}
+  - file: paper_velocity_control.yaml
+    args: {r: $(arg r), out: $(arg out)}

@@ -4,6 +4,7 @@ add_library(catsim_core SHARED
   config/yaml_doc.cpp
   config/manifest.cpp
   config/scenario.cpp
+  config/eval.cpp
   config/msg_yaml.cpp
   bus/bus.cpp
   bus/budget.cpp
@@ -22,7 +23,7 @@ target_include_directories(catsim_core
 target_link_libraries(catsim_core
   PUBLIC catsim::sdk
   PRIVATE yaml-cpp iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
-          Boost::filesystem ${CMAKE_DL_LIBS})
+          Boost::filesystem PkgConfig::MUPARSERX ${CMAKE_DL_LIBS})
 install(TARGETS catsim_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # what tools link: the client face of the kernel

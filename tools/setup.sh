@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake ninja-build pkg-config
   iceoryx libiceoryx-posh-dev libiceoryx-hoofs-dev libiceoryx-introspection-dev libacl1-dev
   libbullet-dev libeigen3-dev libboost-dev libboost-filesystem-dev catch2 libyaml-cpp-dev
-  libbz2-dev liblz4-dev libcairo2-dev fonts-dejavu-core
+  libbz2-dev liblz4-dev libcairo2-dev libfontconfig-dev fonts-dejavu-core libmuparserx-dev
+  libembree-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs)
 
 missing=()
@@ -31,7 +32,7 @@ cmake --build build -j "$(nproc)"
 what=${1:-run}
 shift || true
 case "$what" in
-  run) exec build/bin/catsim-host configs/default.yaml --stats "$@" ;;
+  run) exec build/bin/catsim-host configs/default.yaml "$@" ;;
   test) cd build && exec ctest -j2 --output-on-failure "$@" ;;
   build) ;;
   *) echo "usage: tools/setup.sh run|test|build" >&2; exit 2 ;;

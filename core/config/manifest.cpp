@@ -211,7 +211,7 @@ Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
                   "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any", "per_vehicle",
-                  "runs_on"});
+                  "runs_on", "interposes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -307,6 +307,22 @@ Manifest loadManifest(const fs::path& file) {
     for (auto& t : m.subscribes) found |= t.name == m.runs_on;
     if (!found) root["runs_on"].fail("names '" + m.runs_on + "', which is not a topic under subscribes");
   }
+  if (root.has("interposes")) {
+    Node ip = root["interposes"];
+    ip.expectMap({"topic", "with"});
+    Manifest::Interpose x{ip["topic"].str(), ip["with"].str()};
+    const TopicSpec *in = nullptr, *out = nullptr;
+    for (auto& t : m.subscribes)
+      if (t.name == x.topic) in = &t;
+    for (auto& t : m.publishes)
+      if (t.name == x.with) out = &t;
+    if (!in) ip["topic"].fail("names '" + x.topic + "', which is not a topic under subscribes");
+    if (!out) ip["with"].fail("names '" + x.with + "', which is not a topic under publishes");
+    if (in->type != out->type)
+      ip["with"].fail("is " + out->type + " but " + x.topic + " is " + in->type + ": an interposer passes one type on");
+    if (in->per_vehicle || out->per_vehicle) ip.fail("an interposer's topics are its own robot's, not per_vehicle");
+    m.interposes = x;
+  }
   m.library_path = file.parent_path() / ("lib" + m.library + ".so");
   return m;
 }
@@ -371,6 +387,9 @@ std::string describeManifest(const Manifest& m) {
   o << "  manifest: " << m.file.string() << "\n  library:  " << m.library_path.string() << "\n";
   if (!m.rate_param.empty()) o << "  rate:     parameter " << m.rate_param << " (Hz)\n";
   if (!m.runs_on.empty()) o << "  runs on:  " << m.runs_on << " (in the ticks a message arrives there)\n";
+  if (m.interposes)
+    o << "  interposes on " << m.interposes->topic << ": what other plugins read there comes through its "
+      << m.interposes->with << "\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
   if (m.per_vehicle_instances) {
     std::vector<std::string> fields;

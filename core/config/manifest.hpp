@@ -69,6 +69,13 @@ struct Manifest {
   // a subscription (as declared) whose messages run the hook: it runs only in ticks when
   // something arrived there (like a ROS callback), on top of its rate if it has one
   std::string runs_on;
+  // interposes: the plugin sits on a channel: it subscribes `topic` and publishes `with`, and
+  // every other instance of the scenario that subscribes `topic`'s channel reads `with`'s
+  // instead (the obstacle stopper between a controller and the drive)
+  struct Interpose {
+    std::string topic, with;  // as declared
+  };
+  std::optional<Interpose> interposes;
   std::vector<ParamSpec> params;
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth

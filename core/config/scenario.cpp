@@ -1,5 +1,7 @@
 #include "scenario.hpp"
 
+#include "eval.hpp"
+
 #include "../bus/limits.hpp"
 #include "../bus/protocol.hpp"
 
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <regex>
 #include <set>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -109,57 +112,138 @@ struct Loader {
     v.s = (base / v.s).lexically_normal().string();
   }
 
-  // replaces $(arg x), $(env X), $(optenv X default), $(dirname) in every scalar
+  // replaces $(arg x), $(env X), $(optenv X default), $(dirname), $(cwd), $(eval EXPR) and, inside
+  // a repeat: entry, $(index) in every scalar; substitutions nest ($(eval $(arg n) - 1))
   void substitute(YAML::Node n, const Node& ctx, const std::map<std::string, std::string>& args, const std::string& dir,
-                  const std::map<std::string, std::string>& notes = {}) {
+                  const std::map<std::string, std::string>& notes = {}, std::optional<int64_t> index = {}) {
     if (n.IsMap()) {
-      for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir, notes);
+      for (auto it = n.begin(); it != n.end(); ++it) substitute(it->second, ctx, args, dir, notes, index);
     } else if (n.IsSequence()) {
-      for (size_t i = 0; i < n.size(); ++i) substitute(n[i], ctx, args, dir, notes);
+      for (size_t i = 0; i < n.size(); ++i) substitute(n[i], ctx, args, dir, notes, index);
     } else if (n.IsScalar()) {
       std::string s = n.Scalar();
       if (s.find("$(") == std::string::npos) return;
-      std::string out;
-      size_t i = 0;
-      while (i < s.size()) {
-        size_t a = s.find("$(", i);
-        if (a == std::string::npos) {
-          out += s.substr(i);
+      Node here{n, ctx.file, ""};
+      n = expand(s, here, ctx, args, dir, notes, index);
+    }
+  }
+
+  std::string expand(const std::string& s, const Node& here, const Node& ctx,
+                     const std::map<std::string, std::string>& args, const std::string& dir,
+                     const std::map<std::string, std::string>& notes, std::optional<int64_t> index) {
+    std::string out;
+    size_t i = 0;
+    while (i < s.size()) {
+      size_t a = s.find("$(", i);
+      if (a == std::string::npos) {
+        out += s.substr(i);
+        break;
+      }
+      out += s.substr(i, a - i);
+      // the matching ')': parentheses nest, and those inside "..." or '...' do not count
+      size_t b = a + 2;
+      int depth = 1;
+      char quote = 0;
+      for (; b < s.size(); ++b) {
+        char c = s[b];
+        if (quote) {
+          if (c == quote) quote = 0;
+        } else if (c == '"' || c == '\'') {
+          quote = c;
+        } else if (c == '(') {
+          ++depth;
+        } else if (c == ')' && --depth == 0) {
           break;
         }
-        out += s.substr(i, a - i);
-        size_t b = s.find(')', a);
-        Node here{n, ctx.file, ""};
-        if (b == std::string::npos) here.fail("unclosed '$(' in '" + s + "'");
-        std::string expr = s.substr(a + 2, b - a - 2);
-        std::string verb = expr.substr(0, expr.find(' '));
-        std::string rest = expr.size() > verb.size() ? expr.substr(verb.size() + 1) : "";
-        if (verb == "arg") {
-          auto it = args.find(rest);
-          if (it == args.end()) {
-            here.fail("$(arg " + rest + "): no such arg (declared: " + joinKeys(args, ", ", "none") + ")");
-          }
-          out += it->second;
-          if (auto nt = notes.find(rest); nt != notes.end())
-            noted.push_back({ctx.file, here.line(), here.column(), nt->second});
-        } else if (verb == "env" || verb == "optenv") {
-          std::string var = rest.substr(0, rest.find(' '));
-          const char* v = std::getenv(var.c_str());
-          if (v)
-            out += v;
-          else if (verb == "optenv")
-            out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
-          else
-            here.fail("$(env " + var + "): environment variable is not set");
-        } else if (verb == "dirname") {
-          out += dir;
-        } else {
-          here.fail("unknown substitution $(" + verb + " ...) (known: arg, env, optenv, dirname)");
-        }
-        i = b + 1;
       }
-      n = out;
+      if (b >= s.size()) here.fail("unclosed '$(' in '" + s + "'");
+      std::string expr = expand(s.substr(a + 2, b - a - 2), here, ctx, args, dir, notes, index);
+      std::string verb = expr.substr(0, expr.find(' '));
+      std::string rest = expr.size() > verb.size() ? expr.substr(verb.size() + 1) : "";
+      if (verb == "arg") {
+        auto it = args.find(rest);
+        if (it == args.end()) {
+          here.fail("$(arg " + rest + "): no such arg (declared: " + joinKeys(args, ", ", "none") + ")");
+        }
+        out += it->second;
+        if (auto nt = notes.find(rest); nt != notes.end())
+          noted.push_back({ctx.file, here.line(), here.column(), nt->second});
+      } else if (verb == "env" || verb == "optenv") {
+        std::string var = rest.substr(0, rest.find(' '));
+        const char* v = std::getenv(var.c_str());
+        if (v)
+          out += v;
+        else if (verb == "optenv")
+          out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
+        else
+          here.fail("$(env " + var + "): environment variable is not set");
+      } else if (verb == "dirname") {
+        out += dir;
+      } else if (verb == "cwd") {
+        out += fs::current_path().string();
+      } else if (verb == "index") {
+        if (!index) here.fail("$(index) is only known inside a repeat: entry");
+        out += std::to_string(*index);
+      } else if (verb == "eval") {
+        try {
+          out += evalExpression(rest, args, index);
+        } catch (const Error& e) {
+          here.fail("$(eval " + rest + "): " + e.what());
+        }
+        // an arg the expression names may come from the command line
+        for (auto& [k, note] : notes)
+          if (rest.find(k) != std::string::npos) noted.push_back({ctx.file, here.line(), here.column(), note});
+      } else {
+        here.fail("unknown substitution $(" + verb + " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");
+      }
+      i = b + 1;
     }
+    return out;
+  }
+
+  // a vehicles: or plugins: list with its repeat: entries expanded (`repeat: N` makes N
+  // copies of the entry, $(index) 0 to N-1 in each), then substituted
+  void substituteList(const std::string& key, const Node& ctx, const std::map<std::string, std::string>& args,
+                      const std::string& dir, const std::map<std::string, std::string>& notes) {
+    YAML::Node list = ctx.node[key];
+    if (!list.IsSequence()) return substitute(list, ctx, args, dir, notes);
+    bool any = false;
+    for (size_t i = 0; i < list.size(); ++i) any |= list[i].IsMap() && list[i]["repeat"];
+    if (!any) return substitute(list, ctx, args, dir, notes);
+    YAML::Node out(YAML::NodeType::Sequence);
+    size_t copies = 0;
+    for (size_t i = 0; i < list.size(); ++i) {
+      YAML::Node e = list[i];
+      if (!(e.IsMap() && e["repeat"])) {
+        substitute(e, ctx, args, dir, notes);
+        out.push_back(e);
+        continue;
+      }
+      YAML::Node count = YAML::Clone(e["repeat"]);
+      Node at{e["repeat"], ctx.file, ""};
+      if (!count.IsScalar()) at.fail("repeat: expected a count");
+      substitute(count, ctx, args, dir, notes);
+      auto n = parseInt(count.Scalar());
+      if (!n) {
+        // $(eval ...) gives whole numbers as "21"; allow "21.0" too
+        auto d = parseDouble(count.Scalar());
+        if (d && *d == std::floor(*d) && std::abs(*d) < 1e9) n = static_cast<int64_t>(*d);
+      }
+      if (!n || *n < 0 || *n > 100000)
+        at.fail("repeat: expected a count from 0 to 100000, got '" + count.Scalar() + "'");
+      copies += static_cast<size_t>(*n);
+      if (ctx.source && copies * ctx.source->size() > (size_t{1} << 28))
+        at.fail("repeat: " + std::to_string(copies) + " copies of entries of a " + std::to_string(ctx.source->size()) +
+                "-byte file are too many (a repeat parses its file once per copy)");
+      for (int64_t k = 0; k < *n; ++k) {
+        // a fresh parse of the document: the copy keeps the original's lines and columns
+        YAML::Node copy = ctx.source ? YAML::Load(*ctx.source)[key][i] : YAML::Clone(e);
+        copy.remove("repeat");
+        substitute(copy, ctx, args, dir, notes, k);
+        out.push_back(copy);
+      }
+    }
+    list = out;
   }
 
   // false when the entry has an `if:` that is false or an `unless:` that is true
@@ -180,8 +264,8 @@ struct Loader {
     if (!doc.node.IsMap())
       doc.fail(std::string("a scenario is a map of keys (doc, args, vehicles, plugins, ...), not a ") +
                (doc.node.IsSequence() ? "list" : "single value"));
-    static const std::set<std::string> kCore{"doc",     "args",     "step",    "duration", "seed", "clock_rate",
-                                             "threads", "include", "vehicles", "plugins"};
+    static const std::set<std::string> kCore{"doc",        "args",    "step",    "duration", "seed",
+                                             "clock_rate", "threads", "include", "vehicles", "plugins"};
     // a key the core does not know may be served by a plugin (record: -> the recorder)
     std::vector<std::pair<std::string, Node>> served;
     for (auto it = doc.node.begin(); it != doc.node.end(); ++it) {
@@ -224,8 +308,10 @@ struct Loader {
     std::map<std::string, std::string> notes;
     for (auto& [k, v] : given_notes)
       if (args.count(k)) notes[k] = v;
-    for (const char* key : {"step", "duration", "seed", "clock_rate", "threads", "include", "vehicles", "plugins"})
+    for (const char* key : {"step", "duration", "seed", "clock_rate", "threads", "include"})
       if (doc.has(key)) substitute(doc.node[key], doc, args, dir, notes);
+    for (const char* key : {"vehicles", "plugins"})
+      if (doc.has(key)) substituteList(key, doc, args, dir, notes);
     if (root) sc.args = args;
 
     // the top scenario's settings win; an included scenario's fill in what is still unset
@@ -329,7 +415,7 @@ struct Loader {
 
   // what the plugins on the search path offer a scenario beyond plugins:, read once
   struct PluginIndex {
-    std::map<std::string, std::string> by_key;  // top-level scenario key -> plugin
+    std::map<std::string, std::string> by_key;                                // top-level scenario key -> plugin
     std::map<std::string, std::vector<Manifest::VehicleSwitch>> per_vehicle;  // plugin -> the fields that insert it
   };
   static const PluginIndex& pluginIndex() {
@@ -622,6 +708,51 @@ void expandVehicleTopics(Scenario& sc) {
   }
 }
 
+// interposers: an instance that interposes on channel C (reads C, publishes C') takes C's
+// place for every other instance subscribing to C; several on one channel chain in phase,
+// priority and scenario order (the first reads C, the next the first's output, ...)
+void interpose(Scenario& sc) {
+  struct Hop {
+    InstanceSpec* in;
+    std::string from, to;  // channels
+  };
+  std::map<std::string, std::vector<Hop>> chains;
+  for (auto& in : sc.instances) {
+    if (!in.manifest.interposes) continue;
+    const ResolvedTopic *from = nullptr, *to = nullptr;
+    for (auto& t : in.subscribes)
+      if (t.declared == in.manifest.interposes->topic) from = &t;
+    for (auto& t : in.publishes)
+      if (t.declared == in.manifest.interposes->with) to = &t;
+    if (!from || !to) continue;  // switched off
+    if (from->name == to->name)
+      throw Error(in.origin + ": plugins: " + in.name + " interposes on " + from->name + " with the same channel");
+    chains[from->name].push_back({&in, from->name, to->name});
+  }
+  for (auto& [channel, hops] : chains) {
+    std::stable_sort(hops.begin(), hops.end(), [](const Hop& a, const Hop& b) {
+      auto key = [](const InstanceSpec* i) {
+        return std::make_tuple(static_cast<int>(i->manifest.phase), i->manifest.priority, i->order);
+      };
+      return key(a.in) < key(b.in);
+    });
+    std::string current = channel;
+    std::set<const InstanceSpec*> on_chain;
+    for (auto& h : hops) on_chain.insert(h.in);
+    auto redirect = [&](InstanceSpec& in, const std::string& to) {
+      for (auto& t : in.subscribes)
+        if (t.name == channel) t.name = to;
+      in.redirects[channel] = to;
+    };
+    for (auto& h : hops) {
+      if (current != channel) redirect(*h.in, current);
+      current = h.to;
+    }
+    for (auto& in : sc.instances)
+      if (!on_chain.count(&in)) redirect(in, current);
+  }
+}
+
 // instances that take every channel (recorders) get one subscription per published topic
 void subscribeAll(Scenario& sc) {
   static const TopicSpec kClock = [] {
@@ -690,6 +821,7 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
   l.insertPerVehicle();
   finishVehicles(l.sc, l);
   expandVehicleTopics(l.sc);
+  interpose(l.sc);
   subscribeAll(l.sc);
   checkTopicTypes(l.sc);
   return std::move(l.sc);

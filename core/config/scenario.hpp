@@ -38,6 +38,9 @@ struct InstanceSpec {
   std::string origin;  // "file:line:col" of its scenario entry
   std::string set_by;  // " (parameter x comes from name:=value on the command line)", or ""
   bool inserted{false};  // made per vehicle by a switch field, not written in the scenario
+  /// channels an interposer took over: what the instance asks for by the first name it gets
+  /// on the second (its ResolvedTopic says the second already)
+  std::map<std::string, std::string> redirects;
   size_t order{0};     // position in the scenario
 };
 

@@ -151,7 +151,7 @@ static Node parse(const std::string& text, const std::string& origin) {
                 Location{origin, e.mark.line + 1, e.mark.column + 1});
   }
   checkDocument(root, origin);
-  return Node{root, origin, ""};
+  return Node{root, origin, "", std::make_shared<const std::string>(text)};
 }
 
 Node loadYamlFile(const std::string& file, const std::string& what) {

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -20,6 +21,9 @@ struct Node {
   YAML::Node node;
   std::string file;
   std::string path;  // e.g. "plugins[2].params.constVel"
+  /// the document's text, on a document's root: a repeat: entry is parsed again from it for
+  /// each copy, so every copy keeps the lines and columns of the original
+  std::shared_ptr<const std::string> source{};
 
   [[nodiscard]] bool has(const std::string& key) const { return node.IsDefined() && node.IsMap() && node[key]; }
   [[nodiscard]] Node operator[](const std::string& key) const { return {node[key], file, join(key)}; }

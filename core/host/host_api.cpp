@@ -62,17 +62,25 @@ struct HostApi {
   static const char* instanceName(void* ctx) { return I(ctx)->spec.name.c_str(); }
   static uint64_t seed(void* ctx) { return I(ctx)->seed; }
 
-  static std::string resolveFor(Instance* in, const std::string& topic) {
+  static std::string resolveFor(Instance* in, const std::string& topic, bool subscribing = false) {
     if (topic.empty()) return topic;
-    // a remapped declared name resolves to its remapped channel
-    for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
+    // a remapped declared name resolves to its remapped channel (a subscription's first when
+    // subscribing: an interposer may have moved it)
+    auto* first = subscribing ? &in->spec.subscribes : &in->spec.publishes;
+    auto* second = subscribing ? &in->spec.publishes : &in->spec.subscribes;
+    for (auto* list : {first, second})
       for (auto& t : *list)
         if (t.declared == topic && !t.spec->per_vehicle) return t.name;
+    std::string name;
     try {
-      return resolveTopic(topic, in->spec.robot, "");
+      name = resolveTopic(topic, in->spec.robot, "");
     } catch (const Error&) {
       return topic;
     }
+    // a channel an interposer took over (/ego/cmd_vel read through /ego/cmd_vel_safe)
+    if (subscribing)
+      if (auto it = in->spec.redirects.find(name); it != in->spec.redirects.end()) return it->second;
+    return name;
   }
 
   static const char* resolve(void* ctx, const char* topic) {
@@ -177,7 +185,7 @@ struct HostApi {
   static void* subscribe(void* ctx, const char* topic, const char* type, const char* md5, char* err, size_t n) {
     auto* in = I(ctx);
     std::lock_guard<std::mutex> lock(in->host->api_mutex_);
-    std::string asked = topic ? topic : "", name = resolveFor(in, asked);
+    std::string asked = topic ? topic : "", name = resolveFor(in, asked, true);
     const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
     if (!t) return nullptr;
     if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;

@@ -14,3 +14,5 @@ params:
   chunk_duration: {type: double, default: 1, unit: s, range: [0, 3600], doc: "sim time a chunk may span (0: by size alone): a killed run loses at most this much"}
   split_size: {type: double, default: 0, unit: MiB, range: [0, 1.0e6], doc: "start a new bag past this size (0: never)"}
   split_duration: {type: double, default: 0, unit: s, range: [0, 1.0e9], doc: "start a new bag after this much sim time (0: never)"}
+  csv: {type: path, default: "", doc: "a folder: when the run ends, one CSV per topic there, as bagpy writes them (/ego/vel -> ego-vel.csv); relative to the scenario's folder"}
+  csv_topics: {type: string, default: all, doc: "the recorded topics that get a CSV: all, or a space-separated list"}

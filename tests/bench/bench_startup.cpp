@@ -30,7 +30,7 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int runs = argc > 1 ? std::stoi(argv[1]) : 7;
   std::string host = std::string(CATSIM_BIN_DIR) + "/catsim-host";
-  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml";
+  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml";
   std::vector<double> first_tick, whole, sized, deflt;
   for (int i = 0; i < runs; ++i) {
     // the real host, as a user starts it: process start to the end of tick 1, and to exit

@@ -162,14 +162,14 @@ TEST_CASE("bad input: command-line errors", "[integration][bad]") {
 
 TEST_CASE("bad input: a value set by a name:=value override names the override", "[integration][bad]") {
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
-  // speed flows from the command line through default.yaml's include into stepvel's constVel
-  Result r = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml", "speed:=fast"});
+  // r flows from the command line through default.yaml's include into velocity_control's r
+  Result r = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml", "r:=fast"});
   INFO(r.err);
   CHECK(r.code == 1);
   REQUIRE(r.errLines().size() == 1);
-  CHECK_THAT(r.err, Catch::Contains("neighborhood.yaml:28:24: plugins[1].params.constVel") &&
+  CHECK_THAT(r.err, Catch::Contains("paper_velocity_control.yaml:28:17: plugins[2].params.r") &&
                         Catch::Contains("expected double, got 'fast'") &&
-                        Catch::Contains("(the value comes from speed:=fast on the command line)"));
+                        Catch::Contains("(the value comes from r:=fast on the command line)"));
   CHECK(noSharedMemoryLeft());
 }
 

@@ -182,70 +182,10 @@ int cmdInfo(const std::string& path, bool yaml) {
   return 0;
 }
 
-/// bagpy's file name for a topic: "/ego/vel" -> "ego-vel.csv"
-std::string csvName(const std::string& topic) {
-  std::string s = topic;
-  for (char& c : s)
-    if (c == '/') c = '-';
-  while (!s.empty() && s[0] == '-') s.erase(0, 1);
-  return s + ".csv";
-}
-
 int cmdExport(const std::string& path, const std::string& dir, const std::vector<std::string>& topics) {
-  bag::Reader r(path);
-  std::map<std::string, const msg::TypeInfo*> types;
-  for (auto& c : r.info().connections) {
-    if (!topics.empty() && std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
-    const msg::TypeInfo* t = msg::findType(c.type);
-    if (!t) fail(path + ": topic " + c.topic + " has type " + c.type + ", which catsim cannot decode");
-    if (c.md5 != t->md5)
-      fail(path + ": topic " + c.topic + " has " + c.type + " with MD5 " + c.md5 + ", not " + t->md5);
-    types[c.topic] = t;
-  }
-  fs::create_directories(dir);
-  // bagpy builds a table from every row: its columns are the union over all messages, in the
-  // order they first appear (arrays grow: Path.poses), empty where a message has no such field
-  struct Table {
-    std::vector<std::string> columns;
-    std::map<std::string, size_t> index;
-    std::vector<std::pair<double, std::vector<std::pair<std::string, std::string>>>> rows;
-  };
-  std::map<std::string, Table> tables;
-  std::vector<uint64_t> buf;
-  r.forEach(
-      [&](const bag::Message& m) {
-        const msg::TypeInfo* t = types.at(m.conn->topic);
-        auto cols = msg::flatten(*t, bag::decode(*t, m, buf, path));
-        Table& tb = tables[m.conn->topic];
-        for (auto& [k, v] : cols)
-          if (tb.index.emplace(k, tb.columns.size()).second) tb.columns.push_back(k);
-        // Time as bagpy writes it: rospy's Time.to_sec()
-        double t_s = static_cast<double>(m.time_ns / 1000000000) + static_cast<double>(m.time_ns % 1000000000) / 1e9;
-        tb.rows.emplace_back(t_s, std::move(cols));
-      },
-      topics);
-  warnSkipped(path, r.skipped());
-  // each CSV is written beside its final name and renamed when complete: no half-written output
-  for (auto& [topic, tb] : tables) {
-    fs::path part = fs::path(dir) / (csvName(topic) + ".part");
-    {
-      std::ofstream f(part);
-      f << "Time";
-      for (auto& c : tb.columns) f << "," << csvCell(c);
-      f << "\n";
-      std::vector<std::string> cells(tb.columns.size());
-      for (auto& [t_s, cols] : tb.rows) {
-        std::fill(cells.begin(), cells.end(), std::string());
-        for (auto& [k, v] : cols) cells[tb.index[k]] = v;
-        f << msg::formatDouble(t_s);
-        for (auto& c : cells) f << "," << csvCell(c);
-        f << "\n";
-      }
-      if (!f) fail(part.string() + ": write failed");
-    }
-    fs::rename(part, fs::path(dir) / csvName(topic));
-    std::printf("%s\n", (fs::path(dir) / csvName(topic)).string().c_str());
-  }
+  bag::CsvExport x = bag::exportCsv(path, dir, topics);
+  warnSkipped(path, x.skipped);
+  for (auto& f : x.files) std::printf("%s\n", f.c_str());
   return 0;
 }
 

@@ -28,7 +28,8 @@ const char* kUsage =
     "       catsim-plot --live SECONDS /topic:field ... -o OUT.png   (from a running host)\n"
     "\n"
     "Plots fields of a recorded run against sim time, one line per series,\n"
-    "labelled with topic, field and unit, e.g. /ego/vel:linear.x /ego/lead_dist:data.\n";
+    "labelled with topic, field and unit, e.g. /ego/vel:linear.x /ego/lead_dist:data.\n"
+    "A | between series starts a panel below (same time axis): /ego/vel:linear.x '|' /ego/lead_dist:data\n";
 
 [[noreturn]] void fail(const std::string& m, int code = 1) {
   std::fprintf(stderr, "catsim-plot: %s\n", m.c_str());
@@ -51,7 +52,14 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
   std::map<std::string, Src> subs;
   std::vector<plot::Series> series;
   std::vector<std::pair<std::string, std::string>> parsed;
+  std::vector<std::string> named;  // the specs, without the panel breaks
+  int panel = 0;
   for (auto& s : specs) {
+    if (s == "|") {
+      if (!series.empty() && series.back().panel == panel) ++panel;
+      continue;
+    }
+    named.push_back(s);
     auto tf = plot::parseSpec(s);
     auto it = rows.find(tf.first);
     if (it == rows.end()) fail("no topic " + tf.first + " on the running host (catsim-topic list shows them)");
@@ -59,7 +67,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     if (!t) fail(tf.first + " carries " + it->second.type + ", which catsim cannot decode");
     if (!subs.count(tf.first)) subs.emplace(tf.first, Src{session->subscribe(tf.first, *t, it->second.max_size), t});
     std::string unit = plot::unitOf(t->name, tf.first, tf.second);
-    series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
+    series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}, panel});
     parsed.push_back(tf);
   }
   auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -72,7 +80,7 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
         for (size_t k = 0; k < parsed.size(); ++k) {
           if (parsed[k].first != topic) continue;
           auto y = msg::numericField(*src.type, m.data(), parsed[k].second);
-          if (!y) fail(specs[k] + ": " + src.type->name + " has no field '" + parsed[k].second + "'");
+          if (!y) fail(named[k] + ": " + src.type->name + " has no field '" + parsed[k].second + "'");
           series[k].t.push_back(m.info().simTime());
           series[k].y.push_back(*y);
         }
@@ -137,15 +145,21 @@ int main(int argc, char** argv) {
     for (auto& c : r.info().connections) conns[c.topic] = &c;
     std::vector<plot::Series> series;
     std::vector<std::pair<std::string, std::string>> parsed;
-    std::vector<std::string> topics;
+    std::vector<std::string> topics, named;
+    int panel = 0;
     for (auto& s : specs) {
+      if (s == "|") {
+        if (!series.empty() && series.back().panel == panel) ++panel;
+        continue;
+      }
+      named.push_back(s);
       auto [topic, field] = plot::parseSpec(s);
       auto it = conns.find(topic);
       if (it == conns.end()) fail(bagfile + ": no topic " + topic + " in the bag");
       if (!msg::findType(it->second->type))
         fail(bagfile + ": " + topic + " has type " + it->second->type + ", which catsim cannot decode");
       std::string unit = plot::unitOf(it->second->type, topic, field);
-      series.push_back({topic + ":" + field + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
+      series.push_back({topic + ":" + field + (unit.empty() ? "" : " [" + unit + "]"), {}, {}, panel});
       parsed.emplace_back(topic, field);
       topics.push_back(topic);
     }
@@ -163,15 +177,17 @@ int main(int argc, char** argv) {
               std::vector<std::string> known;
               for (auto& [name, v] : msg::flatten(*t, data))
                 if (known.size() < 12) known.push_back(name);
-              fail(specs[k] + ": " + m.conn->type + " has no field '" + parsed[k].second + "' (fields: " + join(known) +
+              fail(named[k] + ": " + m.conn->type + " has no field '" + parsed[k].second + "' (fields: " + join(known) +
                    ")");
             }
           }
         },
         topics);
     if (r.skipped())
-      std::fprintf(stderr, "catsim-plot: warning: %s: %llu messages left out: their record times disagree with the "
-                   "bag's index (a damaged bag)\n", bagfile.c_str(), static_cast<unsigned long long>(r.skipped()));
+      std::fprintf(stderr,
+                   "catsim-plot: warning: %s: %llu messages left out: their record times disagree with the "
+                   "bag's index (a damaged bag)\n",
+                   bagfile.c_str(), static_cast<unsigned long long>(r.skipped()));
     plot::draw(series, opt, out);
     std::printf("%s\n", out.c_str());
   } catch (const std::exception& e) {

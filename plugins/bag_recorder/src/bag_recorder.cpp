@@ -20,6 +20,11 @@ class BagRecorder {
     o.split_bytes = static_cast<uint64_t>(p.get<double>("split_size") * 1024 * 1024);
     o.split_ns = static_cast<int64_t>(p.get<double>("split_duration") * 1e9);
     o.callerid = "/catsim";
+    csv_ = p.get<std::string>("csv");
+    auto csv_wanted = catsim::bag::TopicSelection::parse(p.get<std::string>("csv_topics"));
+    if (!csv_.empty() && (o.split_bytes || o.split_ns))
+      throw catsim::Error("csv: cannot export a split recording (set split_size and split_duration to 0)");
+    ctx_ = &ctx;
     auto wanted = catsim::bag::TopicSelection::parse(p.get<std::string>("topics"));
     std::set<std::string> available;
     std::vector<std::pair<std::string, const catsim::msg::TypeInfo*>> chosen;
@@ -31,6 +36,10 @@ class BagRecorder {
       chosen.emplace_back(s.topic, t);
     }
     wanted.requireIn(available, "a channel of this scenario");
+    std::set<std::string> recorded;
+    for (auto& [topic, t] : chosen) recorded.insert(topic);
+    csv_wanted.requireIn(recorded, "a recorded topic");
+    csv_topics_ = csv_wanted.names();
     rec_ = std::make_unique<catsim::bag::Recorder>(o);
     for (auto& [topic, t] : chosen) subs_.push_back({ctx.subscribeRaw(topic, *t), rec_->topic(topic, *t)});
   }
@@ -44,7 +53,14 @@ class BagRecorder {
   }
 
   void shutdown() {
-    if (rec_) rec_->close();
+    if (!rec_) return;
+    rec_->close();
+    ctx_->logInfo("bag: " + rec_->file() + " (" + std::to_string(rec_->messages()) + " messages)");
+    if (csv_.empty()) return;
+    // the bag as bagpy users had it: one CSV per topic
+    auto x = catsim::bag::exportCsv(rec_->file(), csv_, csv_topics_);
+    ctx_->logInfo("CSVs: " + csv_ + "/ (" + std::to_string(x.files.size()) +
+                  " files, one per topic, as bagpy writes them)");
   }
 
  private:
@@ -54,6 +70,9 @@ class BagRecorder {
   };
   std::unique_ptr<catsim::bag::Recorder> rec_;
   std::vector<Sub> subs_;
+  std::string csv_;
+  std::vector<std::string> csv_topics_;  // empty: all
+  catsim::sdk::Context* ctx_{nullptr};
 };
 
 }  // namespace

@@ -20,7 +20,12 @@ class Plotter {
     std::map<std::string, std::string> types;
     for (auto& s : ctx.subscriptions()) types[s.topic] = s.type;
     std::stringstream ss(p.get<std::string>("series"));
+    int panel = 0;
     for (std::string spec; ss >> spec;) {
+      if (spec == "|") {  // the next series go in a panel below
+        if (!series_.empty() && series_.back().panel == panel) ++panel;
+        continue;
+      }
       std::pair<std::string, std::string> tf;
       try {
         tf = catsim::plot::parseSpec(spec);
@@ -33,10 +38,11 @@ class Plotter {
       if (!type) throw catsim::Error("series: " + tf.first + " has type " + it->second + ", unknown to this plugin");
       if (!subs_.count(tf.first)) subs_.emplace(tf.first, ctx.subscribeRaw(tf.first, *type));
       std::string unit = catsim::plot::unitOf(it->second, tf.first, tf.second);
-      series_.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}});
+      series_.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}, panel});
       fields_.push_back(tf);
     }
     if (series_.empty()) throw catsim::Error("series: name at least one /topic:field");
+    ctx_ = &ctx;
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
@@ -58,10 +64,14 @@ class Plotter {
     }
   }
 
-  void shutdown() { catsim::plot::draw(series_, opt_, file_); }
+  void shutdown() {
+    catsim::plot::draw(series_, opt_, file_);
+    ctx_->logInfo("figure: " + file_);
+  }
 
  private:
   std::string file_;
+  catsim::sdk::Context* ctx_{nullptr};
   catsim::plot::Options opt_;
   std::map<std::string, catsim::sdk::RawSubscriber> subs_;
   std::vector<catsim::plot::Series> series_;

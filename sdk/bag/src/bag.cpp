@@ -245,6 +245,9 @@ void checkTarget(const std::string& path) {
   }
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
+  // a folder that does not exist yet is made (runs/paper/run.bag)
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
     throw Error(path + ": cannot write in " + dir + " (" + std::strerror(errno) + ")");
 }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <limits>
 
 namespace catsim::plot {
@@ -35,125 +37,150 @@ std::string label(double v, double step) {
 const double kColors[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.50, 0.05},  {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                              {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}};
 
+void text(cairo_t* cr, double x, double y, const std::string& s, double align = 0) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, x - align * e.width, y);
+  cairo_show_text(cr, s.c_str());
+}
+
+void verticalText(cairo_t* cr, double x, double ycentre, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_save(cr);
+  cairo_move_to(cr, x, ycentre + e.width / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  cairo_show_text(cr, s.c_str());
+  cairo_restore(cr);
+}
+
+/// a plot area: its place on the page and the data range it shows
+struct Frame {
+  double left, top, w, h, x0, x1, y0, y1;
+  [[nodiscard]] double X(double x) const { return left + (x - x0) / (x1 - x0) * w; }
+  [[nodiscard]] double Y(double y) const { return top + (1 - (y - y0) / (y1 - y0)) * h; }
+};
+
+/// grid, tick labels (x ones only when `xlabels`) and the frame's border
+void axes(cairo_t* cr, const Frame& f, bool xlabels) {
+  cairo_set_font_size(cr, 12);
+  cairo_set_line_width(cr, 1);
+  double xs = tickStep(f.x1 - f.x0, 8), ys = tickStep(f.y1 - f.y0, std::max(2, static_cast<int>(f.h / 70)));
+  for (double t = std::ceil(f.x0 / xs) * xs; t <= f.x1 + 1e-9; t += xs) {
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    cairo_move_to(cr, f.X(t), f.top);
+    cairo_line_to(cr, f.X(t), f.top + f.h);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    if (xlabels) text(cr, f.X(t), f.top + f.h + 16, label(t, xs), 0.5);
+  }
+  for (double y = std::ceil(f.y0 / ys) * ys; y <= f.y1 + 1e-9; y += ys) {
+    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
+    cairo_move_to(cr, f.left, f.Y(y));
+    cairo_line_to(cr, f.left + f.w, f.Y(y));
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    text(cr, f.left - 8, f.Y(y) + 4, label(y, ys), 1);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_rectangle(cr, f.left, f.top, f.w, f.h);
+  cairo_stroke(cr);
+}
+
+std::string unitOfLabel(const std::string& l) {
+  auto a = l.rfind(" [");
+  return a == std::string::npos ? std::string() : l.substr(a + 1);
+}
+
 void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
   const double W = o.width, H = o.height;
-  const double left = 80, right = 20, top = o.title.empty() ? 20 : 45,
+  int panels = 1;
+  for (auto& s : series) {
+    if (s.panel < 0 || s.panel > 15) throw Error("a figure has panels 0 to 15");
+    panels = std::max(panels, s.panel + 1);
+  }
+  const double left = 80, right = 20, top = o.title.empty() ? 20 : 45, gap = 14,
                bottom = 60 + 18.0 * static_cast<double>(series.size());
-  const double pw = W - left - right, ph = H - top - bottom;
-  if (pw < 50 || ph < 50) throw Error("the figure is too small for its legend");
+  const double pw = W - left - right, total = H - top - bottom;
+  const double ph = (total - gap * (panels - 1)) / panels;
+  if (pw < 50 || ph < 40) throw Error("the figure is too small for its panels and legend");
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, y0 = t0, y1 = -t0;
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0;
   for (auto& s : series)
-    for (size_t i = 0; i < s.t.size(); ++i) {
-      if (!std::isfinite(s.y[i])) continue;
-      t0 = std::min(t0, s.t[i]), t1 = std::max(t1, s.t[i]);
-      y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
-    }
+    for (size_t i = 0; i < s.t.size(); ++i)
+      if (std::isfinite(s.y[i])) t0 = std::min(t0, s.t[i]), t1 = std::max(t1, s.t[i]);
   if (!std::isfinite(t0)) throw Error("no data to plot");
   if (t1 - t0 < 1e-9) t1 = t0 + 1;
-  if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
-  double pad = (y1 - y0) * 0.05;
-  y0 -= pad, y1 += pad;
-  auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * pw; };
-  auto Y = [&](double y) { return top + (1 - (y - y0) / (y1 - y0)) * ph; };
-
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 12);
-  // grid and ticks
-  cairo_set_line_width(cr, 1);
-  double xs = tickStep(t1 - t0, 8), ys = tickStep(y1 - y0, 6);
-  for (double t = std::ceil(t0 / xs) * xs; t <= t1 + 1e-9; t += xs) {
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, X(t), top);
-    cairo_line_to(cr, X(t), top + ph);
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    std::string s = label(t, xs);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    cairo_move_to(cr, X(t) - e.width / 2, top + ph + 16);
-    cairo_show_text(cr, s.c_str());
-  }
-  for (double y = std::ceil(y0 / ys) * ys; y <= y1 + 1e-9; y += ys) {
-    cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-    cairo_move_to(cr, left, Y(y));
-    cairo_line_to(cr, left + pw, Y(y));
-    cairo_stroke(cr);
-    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
-    std::string s = label(y, ys);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    cairo_move_to(cr, left - 8 - e.width, Y(y) + 4);
-    cairo_show_text(cr, s.c_str());
-  }
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_rectangle(cr, left, top, pw, ph);
-  cairo_stroke(cr);
-  // the series, clipped to the plot area
-  cairo_save(cr);
-  cairo_rectangle(cr, left, top, pw, ph);
-  cairo_clip(cr);
-  cairo_set_line_width(cr, 1.8);
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (size_t k = 0; k < series.size(); ++k) {
-    const auto& c = kColors[k % 8];
-    cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-    bool pen = false;
-    for (size_t i = 0; i < series[k].t.size(); ++i) {
-      if (!std::isfinite(series[k].y[i])) {
-        pen = false;
-        continue;
-      }
-      if (pen)
-        cairo_line_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
-      else
-        cairo_move_to(cr, X(series[k].t[i]), Y(series[k].y[i]));
-      pen = true;
+
+  for (int p = 0; p < panels; ++p) {
+    double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+    std::vector<size_t> mine;
+    for (size_t k = 0; k < series.size(); ++k) {
+      if (series[k].panel != p) continue;
+      mine.push_back(k);
+      for (size_t i = 0; i < series[k].t.size(); ++i)
+        if (std::isfinite(series[k].y[i])) y0 = std::min(y0, series[k].y[i]), y1 = std::max(y1, series[k].y[i]);
     }
-    cairo_stroke(cr);
+    if (!std::isfinite(y0)) y0 = 0, y1 = 1;
+    if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
+    double pad = (y1 - y0) * 0.05;
+    Frame f{left, top + p * (ph + gap), pw, ph, t0, t1, y0 - pad, y1 + pad};
+    axes(cr, f, p == panels - 1);
+    // the series, clipped to the panel
+    cairo_save(cr);
+    cairo_rectangle(cr, f.left, f.top, f.w, f.h);
+    cairo_clip(cr);
+    cairo_set_line_width(cr, 1.8);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (size_t k : mine) {
+      const auto& c = kColors[k % 8];
+      cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+      bool pen = false;
+      for (size_t i = 0; i < series[k].t.size(); ++i) {
+        if (!std::isfinite(series[k].y[i])) {
+          pen = false;
+          continue;
+        }
+        if (pen)
+          cairo_line_to(cr, f.X(series[k].t[i]), f.Y(series[k].y[i]));
+        else
+          cairo_move_to(cr, f.X(series[k].t[i]), f.Y(series[k].y[i]));
+        pen = true;
+      }
+      cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    // the panel's y axis: its one series' label, or the unit its series share
+    std::string ylabel = panels == 1 ? o.ylabel : "";
+    if (ylabel.empty() && !mine.empty()) {
+      if (mine.size() == 1) {
+        ylabel = panels == 1 ? series[mine[0]].label : unitOfLabel(series[mine[0]].label);
+        if (ylabel.empty()) ylabel = series[mine[0]].label;
+      } else {
+        std::string u = unitOfLabel(series[mine[0]].label);
+        for (size_t k : mine)
+          if (unitOfLabel(series[k].label) != u) u.clear();
+        ylabel = u;
+      }
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_font_size(cr, 13);
+    if (!ylabel.empty()) verticalText(cr, 18, f.top + f.h / 2, ylabel);
   }
-  cairo_restore(cr);
-  // labels, title, legend
+  // x label, title, legend
+  const double bottom_edge = top + total;
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 13);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, o.xlabel.c_str(), &e);
-  cairo_move_to(cr, left + pw / 2 - e.width / 2, top + ph + 36);
-  cairo_show_text(cr, o.xlabel.c_str());
-  // the y axis: the one series' label, or the unit the series share
-  std::string ylabel = o.ylabel;
-  if (ylabel.empty()) {
-    auto unit = [](const std::string& l) {
-      auto a = l.rfind(" [");
-      return a == std::string::npos ? std::string() : l.substr(a + 1);
-    };
-    if (series.size() == 1) {
-      ylabel = series[0].label;
-    } else {
-      std::string u = unit(series[0].label);
-      for (auto& sr : series)
-        if (unit(sr.label) != u) u.clear();
-      ylabel = u;
-    }
-  }
-  if (!ylabel.empty()) {
-    cairo_save(cr);
-    cairo_text_extents(cr, ylabel.c_str(), &e);
-    cairo_move_to(cr, 18, top + ph / 2 + e.width / 2);
-    cairo_rotate(cr, -M_PI / 2);
-    cairo_show_text(cr, ylabel.c_str());
-    cairo_restore(cr);
-  }
+  text(cr, left + pw / 2, bottom_edge + 36, o.xlabel, 0.5);
   if (!o.title.empty()) {
     cairo_set_font_size(cr, 16);
-    cairo_text_extents(cr, o.title.c_str(), &e);
-    cairo_move_to(cr, W / 2 - e.width / 2, 28);
-    cairo_show_text(cr, o.title.c_str());
+    text(cr, W / 2, 28, o.title, 0.5);
   }
   cairo_set_font_size(cr, 12);
   for (size_t k = 0; k < series.size(); ++k) {
-    double y = top + ph + 54 + 18.0 * static_cast<double>(k);
+    double y = bottom_edge + 54 + 18.0 * static_cast<double>(k);
     const auto& c = kColors[k % 8];
     cairo_set_source_rgb(cr, c[0], c[1], c[2]);
     cairo_set_line_width(cr, 3);
@@ -161,19 +188,80 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
     cairo_line_to(cr, left + 24, y - 4);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    cairo_move_to(cr, left + 32, y);
-    cairo_show_text(cr, series[k].label.c_str());
+    text(cr, left + 32, y, series[k].label);
   }
 }
 
-}  // namespace
+/// speed to colour: red (slow) through yellow to green (fast), as traffic maps colour speed
+void speedColour(double f, double& r, double& g, double& b) {
+  f = std::clamp(f, 0.0, 1.0);
+  if (f < 0.5)
+    r = 0.85, g = 0.15 + 1.4 * f, b = 0.10;
+  else
+    r = 0.85 - 1.5 * (f - 0.5), g = 0.85 - 0.2 * (f - 0.5), b = 0.10 + 0.2 * (f - 0.5);
+}
 
-void draw(const std::vector<Series>& series, const Options& o, const std::string& path) {
-  if (series.empty()) throw Error("nothing to plot");
+void renderSpaceTime(cairo_t* cr, const SpaceTime& st, const Options& o) {
+  const double W = o.width, H = o.height;
+  const double left = 80, right = 100, top = o.title.empty() ? 20 : 45, bottom = 60;
+  const double pw = W - left - right, ph = H - top - bottom;
+  if (pw < 50 || ph < 50) throw Error("the figure is too small");
+  if (st.t.empty()) throw Error("no data to plot");
+  if (st.t.size() != st.s.size() || st.t.size() != st.v.size()) throw Error("space-time: t, s and v differ in length");
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  double t0 = *std::min_element(st.t.begin(), st.t.end()), t1 = *std::max_element(st.t.begin(), st.t.end());
+  if (t1 - t0 < 1e-9) t1 = t0 + 1;
+  double vmax = st.v_max > 0 ? st.v_max : std::max(1e-3, *std::max_element(st.v.begin(), st.v.end()));
+  Frame f{left, top, pw, ph, t0, t1, 0, st.length};
+  // one dot per sample, its size about one sample's share of the area
+  double dot = std::max(1.5, std::min(4.0, pw / std::max(1.0, (t1 - t0) / std::max(st.dt, 1e-3))));
+  for (size_t i = 0; i < st.t.size(); ++i) {
+    double r, g, b;
+    speedColour(st.v[i] / vmax, r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_rectangle(cr, f.X(st.t[i]) - dot / 2,
+                    f.Y(std::fmod(std::fmod(st.s[i], st.length) + st.length, st.length)) - 1.5, dot, 3);
+    cairo_fill(cr);
+  }
+  axes(cr, f, true);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_font_size(cr, 13);
+  text(cr, left + pw / 2, top + ph + 36, o.xlabel, 0.5);
+  verticalText(cr, 18, top + ph / 2, o.ylabel.empty() ? "position on the ring [m]" : o.ylabel);
+  if (!o.title.empty()) {
+    cairo_set_font_size(cr, 16);
+    text(cr, W / 2, 28, o.title, 0.5);
+  }
+  // the colour bar
+  double bx = left + pw + 30, bw = 16;
+  for (int i = 0; i < 100; ++i) {
+    double r, g, b;
+    speedColour(i / 99.0, r, g, b);
+    cairo_set_source_rgb(cr, r, g, b);
+    cairo_rectangle(cr, bx, top + ph * (1 - (i + 1) / 100.0), bw, ph / 100.0 + 0.5);
+    cairo_fill(cr);
+  }
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, bx, top, bw, ph);
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, 12);
+  double vs = tickStep(vmax, 5);
+  for (double v = 0; v <= vmax + 1e-9; v += vs) text(cr, bx + bw + 4, top + ph * (1 - v / vmax) + 4, label(v, vs));
+  verticalText(cr, bx + bw + 44, top + ph / 2, "speed [m/s]");
+}
+
+void write(const Options& o, const std::string& path, const std::function<void(cairo_t*)>& paint) {
   if (o.width < 200 || o.height < 150 || o.width > 10000 || o.height > 10000)
     throw Error("figure size must be between 200x150 and 10000x10000 pixels");
   std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
   std::string tmp = path + ".part";  // renamed when complete
+  // a folder that does not exist yet is made (runs/paper/figure.png)
+  std::error_code ec;
+  auto dir = std::filesystem::path(path).parent_path();
+  if (!dir.empty() && !std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
   cairo_surface_t* surf = nullptr;
   if (ext == ".png")
     surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
@@ -189,7 +277,7 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
   }
   cairo_t* cr = cairo_create(surf);
   try {
-    render(cr, series, o);
+    paint(cr);
   } catch (...) {
     cairo_destroy(cr);
     cairo_surface_destroy(surf);
@@ -210,6 +298,18 @@ void draw(const std::vector<Series>& series, const Options& o, const std::string
     std::remove(tmp.c_str());
     throw Error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");
   }
+}
+
+}  // namespace
+
+void draw(const std::vector<Series>& series, const Options& o, const std::string& path) {
+  if (series.empty()) throw Error("nothing to plot");
+  write(o, path, [&](cairo_t* cr) { render(cr, series, o); });
+}
+
+void drawSpaceTime(const SpaceTime& st, const Options& o, const std::string& path) {
+  if (!(st.length > 0)) throw Error("space-time: the road's length must be positive");
+  write(o, path, [&](cairo_t* cr) { renderSpaceTime(cr, st, o); });
 }
 
 std::string unitOf(const std::string& type, const std::string& topic, const std::string& field) {

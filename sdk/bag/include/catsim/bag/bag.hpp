@@ -201,4 +201,16 @@ const void* decode(const msg::TypeInfo& t, const Message& m, std::vector<uint64_
 /// FILE) into `out`, keeping every complete chunk; returns the messages kept
 uint64_t reindex(const std::string& in, const std::string& out);
 
+/// bagpy's file name for a topic's CSV: "/ego/vel" -> "ego-vel.csv"
+std::string csvName(const std::string& topic);
+
+struct CsvExport {
+  std::vector<std::string> files;  // written, one per topic
+  uint64_t skipped{0};             // messages a damaged index left out
+};
+/// one CSV per topic of the bag (or of `topics`) in `dir`, as bagpy writes them: Time (the
+/// record time in s), then every flattened field (linear.x, ...); each file appears whole
+/// or not at all. Throws catsim::Error naming the bag or file
+CsvExport exportCsv(const std::string& bag, const std::string& dir, const std::vector<std::string>& topics = {});
+
 }  // namespace catsim::bag

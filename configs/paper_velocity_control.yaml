@@ -1,0 +1,41 @@
+# The CAT Vehicle tutorial's experiment, in one command: a leader driven by a recorded
+# stop-and-go speed profile, an ego car 30 m behind following it with the tutorial's
+# velocity controller on its front laser's headway; recorded, exported and plotted.
+#
+#   build/bin/catsim-host configs/paper_velocity_control.yaml            # r:=2.5, 10 ms step
+#   build/bin/catsim-host configs/paper_velocity_control.yaml r:=4 out:=runs/r4
+doc: "the tutorial's car-following experiment: leader from data/leader_speed.csv, ego with the velocity controller"
+args:
+  r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
+  profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile: a CSV with Time and speed"}
+  out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
+  step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
+  gap: {default: 30.0, doc: "the leader's start, m ahead of the ego"}
+  obstaclestopper: {default: true, doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
+step: $(arg step)
+duration: 3600          # an upper bound: the run ends when the profile does
+vehicles:
+  - {robot: leader, X: $(arg gap), Y: 0, yaw: 0}
+  - {robot: ego, X: 0, Y: 0, yaw: 0, laser_sensor: true, obstaclestopper: $(arg obstaclestopper)}
+plugins:
+  - plugin: physics_bullet
+    params: {world: empty}
+  - plugin: velinjector
+    robot: leader
+    params: {csvfile: $(arg profile), time_col: Time, vel_col: speed, at_end: stop, finish_run: true}
+  - plugin: velocity_control
+    robot: ego
+    params: {r: $(arg r)}
+record:
+  file: $(arg out)/paper.bag
+  # what the tutorial's rosbag record -a kept that the figures and a controller's author use
+  topics: >-
+    /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom
+    /ego/lead_dist /ego/lead_angle /ego/rel_vel /ego/front_laser_points /ego/collisions /leader/collisions
+  csv: $(arg out)/csv
+  csv_topics: /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom /ego/lead_dist /ego/rel_vel
+plot:
+  file: $(arg out)/paper.png
+  title: "car following with the tutorial's controller (r = $(arg r) m/s)"
+  height: 900
+  series: "/leader/vel:linear.x /ego/vel:linear.x /ego/cmd_vel:linear.x /ego/cmd_vel_safe:linear.x | /ego/lead_dist:data | /ego/rel_vel:linear.z"

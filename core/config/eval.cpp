@@ -1,0 +1,108 @@
+#include "eval.hpp"
+
+#include <catsim/error.hpp>
+#include <catsim/strings.hpp>
+
+#include <muparserx/mpParser.h>
+
+#include <charconv>
+#include <cmath>
+#include <vector>
+
+namespace catsim::core {
+
+namespace {
+
+/// a one-argument function muparserx lacks (floor, ceil, round)
+class Fn1 : public mup::ICallback {
+ public:
+  Fn1(const char* name, double (*f)(double)) : mup::ICallback(mup::cmFUNC, name, 1), f_(f) {}
+  void Eval(mup::ptr_val_type& ret, const mup::ptr_val_type* a, int) override { *ret = f_(a[0]->GetFloat()); }
+  const mup::char_type* GetDesc() const override { return "f(x)"; }
+  mup::IToken* Clone() const override { return new Fn1(*this); }
+
+ private:
+  double (*f_)(double);
+};
+
+/// mod(a, b): the remainder with the sign of b (as Python's %, which roslaunch's eval is)
+class Mod : public mup::ICallback {
+ public:
+  Mod() : mup::ICallback(mup::cmFUNC, "mod", 2) {}
+  void Eval(mup::ptr_val_type& ret, const mup::ptr_val_type* a, int) override {
+    double x = a[0]->GetFloat(), y = a[1]->GetFloat();
+    if (y == 0) throw mup::ParserError("mod(x, 0)");
+    double r = std::fmod(x, y);
+    if (r != 0 && (r < 0) != (y < 0)) r += y;
+    *ret = r;
+  }
+  const mup::char_type* GetDesc() const override { return "mod(x, y)"; }
+  mup::IToken* Clone() const override { return new Mod(*this); }
+};
+
+bool identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+std::string shortest(double v) {
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string evalExpression(const std::string& expr, const std::map<std::string, std::string>& args,
+                           std::optional<int64_t> index) {
+  try {
+    // not pckUNIT: its postfix units (n, m, k, ...) would take names args need
+    mup::ParserX p(mup::pckCOMMON | mup::pckNON_COMPLEX | mup::pckSTRING);
+    p.DefineFun(new Fn1("floor", [](double x) { return std::floor(x); }));
+    p.DefineFun(new Fn1("ceil", [](double x) { return std::ceil(x); }));
+    p.DefineFun(new Fn1("round", [](double x) { return std::round(x); }));
+    p.DefineFun(new Mod());
+    // args become constants: true/false, numbers, else strings (names muparserx already
+    // knows, such as pi, keep their meaning)
+    auto define = [&](const std::string& name, const mup::Value& v) {
+      if (!identifier(name) || p.IsConstDefined(name) || p.IsVarDefined(name)) return;
+      try {
+        p.DefineConst(name, v);
+      } catch (const mup::ParserError&) {
+        // a name the parser keeps for itself (an operator): the arg is not visible in eval
+      }
+    };
+    if (index) define("index", mup::Value(static_cast<double>(*index)));
+    for (auto& [k, v] : args) {
+      if (v == "true" || v == "false")
+        define(k, mup::Value(v == "true"));
+      else if (auto d = parseDouble(v))
+        define(k, mup::Value(*d));
+      else
+        define(k, mup::Value(mup::string_type(v)));
+    }
+    p.SetExpr(expr);
+    mup::Value v = p.Eval();
+    switch (v.GetType()) {
+      case 'b':
+        return v.GetBool() ? "true" : "false";
+      case 's':
+        return v.GetString();
+      case 'i':
+      case 'f':
+        return shortest(v.GetFloat());
+      default:
+        throw Error("its value is not a number, a bool or a string");
+    }
+  } catch (const mup::ParserError& e) {
+    std::string msg = e.GetMsg();
+    while (!msg.empty() && (msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
+    throw Error(printable(msg));
+  }
+}
+
+}  // namespace catsim::core

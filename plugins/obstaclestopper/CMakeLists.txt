@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME obstaclestopper SOURCES src/obstaclestopper.cpp)

@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME velocity_control SOURCES src/velocity_control.cpp)
