@@ -145,3 +145,67 @@ TEST_CASE("Manifest: runs_on names a subscription; shared is for subscriptions o
   CHECK(m.subscribes.at(0).shared);
   CHECK_THAT(describeManifest(m), Catch::Contains("runs on:  ~/in") && Catch::Contains("shared by the host"));
 }
+
+TEST_CASE("$(eval): arithmetic, comparisons, strings and args, as roslaunch's eval", "[core][config]") {
+  const char* text =
+      "args: {n: 22, model: idm, on: true, circ: 260}\n"
+      "plugins:\n"
+      "  - plugin: counter\n"
+      "    robot: a\n"
+      "    params:\n"
+      "      start: $(eval n - 1)\n"
+      "      rate: \"$(eval circ / (2 * pi) > 41 ? 7 : 3)\"\n"
+      "      label: '$(eval model == \"idm\" && on) $(eval floor(7 / 2)) $(eval mod(-1, 22)) $(eval $(arg n) * 2)'\n";
+  Scenario s = load(text);
+  CHECK(s.instances[0].params.at("start").i == 21);
+  CHECK(s.instances[0].rate.num == 7000000);
+  CHECK(s.instances[0].params.at("label").s == "true 3 21 44");
+  Scenario o = load(text, {{"model", "ovm"}, {"n", "5"}});
+  CHECK(o.instances[0].params.at("start").i == 4);
+  CHECK(o.instances[0].params.at("label").s == "false 3 21 10");
+  // a bad expression names its line and column and muparserx's reason
+  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a, params: {start: $(eval nope + 1)}}\n"),
+             Catch::Contains("s.yaml:2:49") && Catch::Contains("$(eval nope + 1)") &&
+                 Catch::Contains("Undefined token \"nope\""));
+  CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a, params: {label: $(eval (1 + 2}}\n"),
+             Catch::Contains("unclosed '$('"));
+}
+
+TEST_CASE("repeat: N copies of a vehicle or plugin entry, $(index) in each, errors at the original's line",
+          "[core][config]") {
+  const char* text =
+      "args: {n: 4}\n"
+      "vehicles:\n"
+      "  - {robot: lead, X: 0}\n"
+      "  - repeat: $(eval n - 1)\n"
+      "    robot: car$(index)\n"
+      "    X: $(eval -10 * (index + 1))\n"
+      "plugins:\n"
+      "  - plugin: physics_bullet\n"
+      "    params: {world: empty}\n"
+      "  - repeat: 2\n"
+      "    plugin: counter\n"
+      "    robot: c$(index)\n"
+      "    params: {start: $(eval 100 * index)}\n";
+  Scenario s = load(text);
+  REQUIRE(s.vehicles.size() == 4);
+  CHECK(s.vehicles[0].robot == "lead");
+  CHECK(s.vehicles[3].robot == "car2");
+  CHECK(s.vehicles[3].params.at("X").d == -30);
+  std::vector<std::string> counters;
+  for (auto& in : s.instances)
+    if (in.manifest.name == "counter") counters.push_back(in.robot + "=" + std::to_string(in.params.at("start").i));
+  CHECK(counters == std::vector<std::string>{"c0=0", "c1=100"});
+  CHECK(load(text, {{"n", "1"}}).vehicles.size() == 1);  // repeat: 0 makes none
+  // a field of a copy that is wrong names the line it has in the file
+  CHECK_THAT(errorOf("vehicles:\n  - repeat: 2\n    robot: car$(index)\n    X: '$(eval index == 1 ? \"far\" : 0)'\n"
+                     "plugins:\n  - {plugin: physics_bullet}\n"),
+             Catch::Contains("s.yaml:4:") && Catch::Contains("far"));
+  CHECK_THAT(errorOf("vehicles:\n  - repeat: 2\n    robot: car\n"
+                     "plugins:\n  - {plugin: physics_bullet}\n"),
+             Catch::Contains("s.yaml:3:") && Catch::Contains("duplicate robot name 'car'"));
+  CHECK_THAT(errorOf("vehicles:\n  - repeat: lots\n    robot: car$(index)\nplugins:\n  - {plugin: physics_bullet}\n"),
+             Catch::Contains("s.yaml:2:") && Catch::Contains("repeat: expected a count"));
+  CHECK_THAT(errorOf("vehicles:\n  - {robot: car$(index)}\nplugins:\n  - {plugin: physics_bullet}\n"),
+             Catch::Contains("$(index) is only known inside a repeat: entry"));
+}

@@ -226,6 +226,17 @@ void renderSpaceTime(cairo_t* cr, const SpaceTime& st, const Options& o) {
     cairo_fill(cr);
   }
   axes(cr, f, true);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_line_width(cr, 1.5);
+  const double dash[] = {6, 4};
+  cairo_set_dash(cr, dash, 2, 0);
+  for (double m : st.marks) {
+    if (m < t0 || m > t1) continue;
+    cairo_move_to(cr, f.X(m), top);
+    cairo_line_to(cr, f.X(m), top + ph);
+    cairo_stroke(cr);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_font_size(cr, 13);
   text(cr, left + pw / 2, top + ph + 36, o.xlabel, 0.5);

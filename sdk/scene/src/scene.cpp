@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -82,6 +83,102 @@ std::array<double, 3> triple(const YAML::Node& n, std::array<double, 3> fallback
 }
 
 }  // namespace
+
+// --- the layout ----------------------------------------------------------------
+
+int WorldLayout::vehicle(std::string_view robot) const {
+  for (size_t i = 0; i < vehicles.size(); ++i)
+    if (vehicles[i].robot == robot) return static_cast<int>(i);
+  return -1;
+}
+
+WorldLayout readLayout(std::string_view yaml) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    throw Error("/world/description is not readable YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw Error("/world/description is not a map");
+  WorldLayout w;
+  if (auto r = root["ring"]) {
+    w.ring_radius = num(r["radius"], 0);
+    w.ring_width = num(r["width"], 6);
+  }
+  for (const auto& v : root["vehicles"]) {
+    VehicleShape s;
+    s.robot = v["robot"] ? v["robot"].as<std::string>() : "";
+    double len = num(v["length"], 4.43), wid = num(v["width"], 1.84);
+    auto lo = triple(v["body_min"], {-len / 2, -wid / 2, 0.40}), hi = triple(v["body_max"], {len / 2, wid / 2, 1.50});
+    for (int k = 0; k < 3; ++k) s.body_min[k] = static_cast<float>(lo[k]), s.body_max[k] = static_cast<float>(hi[k]);
+    s.wheel_radius = static_cast<float>(num(v["wheel_radius"], 0.367));
+    s.wheelbase = static_cast<float>(num(v["wheelbase"], 2.6));
+    w.vehicles.push_back(s);
+  }
+  return w;
+}
+
+std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st) {
+  const size_t n = std::min({st.name.size(), st.pose.size(), st.twist.size()});
+  std::vector<RoadCar> cars(n);
+  for (size_t i = 0; i < n; ++i) {
+    RoadCar& c = cars[i];
+    c.robot = std::string(st.name[i].view());
+    const auto& p = st.pose[i].position;
+    const auto& q = st.pose[i].orientation;
+    c.x = p.x, c.y = p.y;
+    c.yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+    const auto& t = st.twist[i].linear;
+    c.vx = t.x, c.vy = t.y;
+    size_t k = i < layout.vehicles.size() && layout.vehicles[i].robot == c.robot
+                   ? i
+                   : static_cast<size_t>(std::max(layout.vehicle(c.robot), 0));
+    if (k < layout.vehicles.size()) {
+      c.front = layout.vehicles[k].body_max[0];
+      c.rear = -layout.vehicles[k].body_min[0];
+    }
+    if (layout.hasRing()) {
+      double th = std::atan2(c.y, c.x), C = layout.circumference();
+      c.s = std::fmod(th * layout.ring_radius + C, C);
+      c.v = -std::sin(th) * t.x + std::cos(th) * t.y;
+    } else {
+      c.v = std::cos(c.yaw) * t.x + std::sin(c.yaw) * t.y;
+    }
+  }
+  return cars;
+}
+
+std::vector<Lead> leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane) {
+  std::vector<Lead> out(cars.size());
+  const double C = layout.circumference();
+  if (layout.hasRing() && cars.size() > 1) {
+    // on the ring: sort by arc position; each car's leader is the next one round
+    std::vector<size_t> order(cars.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cars[a].s < cars[b].s; });
+    for (size_t k = 0; k < order.size(); ++k) {
+      size_t i = order[k], j = order[(k + 1) % order.size()];
+      double ds = std::fmod(cars[j].s - cars[i].s + C, C);
+      out[i] = {static_cast<int>(j), ds - cars[i].front - cars[j].rear, cars[j].v - cars[i].v};
+    }
+    return out;
+  }
+  for (size_t i = 0; i < cars.size(); ++i) {
+    const RoadCar& me = cars[i];
+    double best = 1e300;
+    for (size_t j = 0; j < cars.size(); ++j) {
+      if (j == i) continue;
+      double dx = cars[j].x - me.x, dy = cars[j].y - me.y;
+      double ahead = std::cos(me.yaw) * dx + std::sin(me.yaw) * dy;
+      double side = -std::sin(me.yaw) * dx + std::cos(me.yaw) * dy;
+      if (ahead <= 0 || std::abs(side) > lane || ahead >= best) continue;
+      best = ahead;
+      double vl = std::cos(me.yaw) * cars[j].vx + std::sin(me.yaw) * cars[j].vy;
+      out[i] = {static_cast<int>(j), ahead - me.front - cars[j].rear, vl - me.v};
+    }
+  }
+  return out;
+}
 
 // --- the scene -----------------------------------------------------------------
 

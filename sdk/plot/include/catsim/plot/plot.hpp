@@ -20,6 +20,7 @@ struct SpaceTime {
   double length{0};             // the road's length (m); positions wrap at it
   double dt{0.1};               // time between a car's samples (s), for the dots' width
   double v_max{0};              // top of the colour scale (0: the fastest sample)
+  std::vector<double> marks;    // times drawn as dashed vertical lines (a controller engaging)
 };
 
 struct Options {

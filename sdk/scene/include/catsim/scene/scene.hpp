@@ -17,6 +17,7 @@
 #include <catsim/plugin.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -64,6 +65,42 @@ struct VehicleShape {
   std::array<float, 3> color{};
   float wheel_radius{0.367f}, wheelbase{2.6f};
 };
+
+/// the road and the cars as /world/description states them, for plugins that need the
+/// layout but no rays (path followers, ground-truth gaps, ring metrics)
+struct WorldLayout {
+  double ring_radius{0};         ///< the ring road's centre line (m), centred on the origin; 0: no ring
+  double ring_width{0};          ///< its width (m)
+  std::vector<VehicleShape> vehicles;  ///< in /world/state's order
+  [[nodiscard]] bool hasRing() const { return ring_radius > 0; }
+  [[nodiscard]] double circumference() const { return 2 * M_PI * ring_radius; }
+  /// the vehicle of that robot, or -1
+  [[nodiscard]] int vehicle(std::string_view robot) const;
+};
+/// reads /world/description's text; throws catsim::Error when it is not the description's YAML
+WorldLayout readLayout(std::string_view yaml);
+
+/// one car of /world/state, seen along the road
+struct RoadCar {
+  std::string robot;
+  double x{0}, y{0}, yaw{0};
+  double s{0};                     ///< ring: arc position of base_link, counter-clockwise from +x (m)
+  double v{0};                     ///< speed along the road (ring: counter-clockwise; else along its heading)
+  double vx{0}, vy{0};             ///< world-frame velocity
+  double front{2.215}, rear{2.215};  ///< base_link to the front and rear bumpers (m)
+};
+/// the cars of a /world/state message, with their shapes from the layout
+std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& state);
+
+/// who is ahead of a car and how far
+struct Lead {
+  int index{-1};    ///< the car ahead, -1: none
+  double gap{0};    ///< bumper to bumper (m)
+  double rel{0};    ///< its speed along the road minus the car's (m/s)
+};
+/// for every car, the car ahead: the next one counter-clockwise on the ring, else the nearest
+/// in front of it within `lane_half_width` of its axis
+std::vector<Lead> leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane_half_width = 2.5);
 
 class Scene {
  public:

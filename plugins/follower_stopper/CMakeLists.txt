@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME follower_stopper SOURCES src/follower_stopper.cpp)

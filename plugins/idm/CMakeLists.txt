@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME idm SOURCES src/idm.cpp)

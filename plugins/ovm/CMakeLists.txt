@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME ovm SOURCES src/ovm.cpp)

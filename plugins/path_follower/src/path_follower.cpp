@@ -1,0 +1,91 @@
+// path_follower: pure pursuit (Coulter 1992) toward a point on the world's centre line a
+// speed-dependent distance ahead of the rear axle.
+#include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/nav_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
+#include <catsim/plugin.hpp>
+#include <catsim/scene/scene.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace msg = catsim::msg;
+
+namespace {
+
+constexpr double kMaxSteer = 0.5297;  // the CAT Vehicle's steering limit (rad)
+
+class PathFollower {
+ public:
+  void configure(catsim::sdk::Context& ctx) {
+    const auto& p = ctx.params();
+    path_ = p.get<std::string>("path");
+    line_y_ = p.get<bool>("line_from_start") ? NAN : p.get<double>("line_y");
+    ccw_ = p.get<std::string>("direction") == "ccw";
+    ld_min_ = p.get<double>("lookahead_min");
+    ld_time_ = p.get<double>("lookahead_time");
+    robot_ = ctx.robot();
+    cmd_ = ctx.subscribe<msg::geometry_msgs::Twist>("~/cmd_vel");
+    odom_ = ctx.subscribe<msg::nav_msgs::Odometry>("~/odom");
+    desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");
+    out_ = ctx.advertise<msg::geometry_msgs::Twist>("~/cmd_vel_steered");
+  }
+
+  void preStep(const catsim::sdk::StepInfo&) {
+    if (auto d = desc_.takeLatest()) {
+      auto w = catsim::scene::readLayout(d->data.view());
+      ring_r_ = w.ring_radius;
+      if (int i = w.vehicle(robot_); i >= 0) wheelbase_ = w.vehicles[static_cast<size_t>(i)].wheelbase;
+      if (path_ == "ring" && !w.hasRing()) throw catsim::Error("path: ring, but the world has no ring road");
+    }
+    if (auto o = odom_.takeLatest()) {
+      const auto& q = o->pose.pose.orientation;
+      x_ = o->pose.pose.position.x, y_ = o->pose.pose.position.y;
+      yaw_ = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+      v_ = o->twist.twist.linear.x;
+      if (std::isnan(line_y_)) line_y_ = y_;  // the line the car starts on
+      have_pose_ = true;
+    }
+    while (auto c = cmd_.take()) last_ = *c, have_cmd_ = true;
+    if (!have_cmd_) return;
+    msg::geometry_msgs::Twist out = last_;
+    out.angular.z = have_pose_ ? steer() : 0.0;
+    out_.publish(out);
+  }
+
+ private:
+  double steer() const {
+    // the rear axle, where pure pursuit's geometry holds
+    double rx = x_ - std::cos(yaw_) * wheelbase_ / 2, ry = y_ - std::sin(yaw_) * wheelbase_ / 2;
+    double ld = std::max(ld_min_, ld_time_ * std::abs(v_));
+    double tx, ty;
+    bool ring = path_ == "ring" || (path_ == "auto" && ring_r_ > 0);
+    if (ring) {
+      // the point of the circle an arc of ld ahead of the car's own angle
+      double th = std::atan2(ry, rx) + (ccw_ ? 1 : -1) * ld / ring_r_;
+      tx = ring_r_ * std::cos(th), ty = ring_r_ * std::sin(th);
+    } else {
+      tx = rx + ld, ty = line_y_;
+    }
+    double dx = tx - rx, dy = ty - ry;
+    double lx = std::cos(yaw_) * dx + std::sin(yaw_) * dy, ly = -std::sin(yaw_) * dx + std::cos(yaw_) * dy;
+    double dist = std::hypot(lx, ly);
+    if (dist < 1e-6) return 0;
+    double alpha = std::atan2(ly, lx);
+    return std::clamp(std::atan(2 * wheelbase_ * std::sin(alpha) / dist), -kMaxSteer, kMaxSteer);
+  }
+
+  std::string path_, robot_;
+  double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
+  double x_{0}, y_{0}, yaw_{0}, v_{0};
+  bool ccw_{true}, have_pose_{false}, have_cmd_{false};
+  msg::geometry_msgs::Twist last_{};
+  catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;
+  catsim::sdk::Subscriber<msg::nav_msgs::Odometry> odom_;
+  catsim::sdk::Subscriber<msg::std_msgs::String> desc_;
+  catsim::sdk::Publisher<msg::geometry_msgs::Twist> out_;
+};
+
+}  // namespace
+
+CATSIM_PLUGIN(PathFollower)

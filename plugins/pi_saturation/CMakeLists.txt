@@ -1,0 +1,1 @@
+catsim_add_plugin(NAME pi_saturation SOURCES src/pi_saturation.cpp)
