@@ -23,13 +23,15 @@ catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
 # everything that runs a broker shares one lock: iceoryx allows one per machine
 add_executable(catsim_integration_tests integration/test_host.cpp integration/test_bad_input.cpp
                                         integration/test_faults.cpp integration/test_sensors.cpp
-                                        tools/test_catsim_topic.cpp)
+                                        integration/test_experiments.cpp tools/test_catsim_topic.cpp)
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main catsim::bag)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
 add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow catsim_listener
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
-                 catsim_lidar3d catsim_camera)
+                 catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control catsim_obstaclestopper
+                 catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation catsim_path_follower catsim_gap_truth
+                 catsim_traffic_metrics catsim_plotter)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
@@ -42,12 +44,15 @@ catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_
 
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
                                    plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp
-                                   plugins/camera/test_camera.cpp plugins/lidar3d/test_lidar3d.cpp)
+                                   plugins/camera/test_camera.cpp plugins/lidar3d/test_lidar3d.cpp
+                                   plugins/velinjector/test_velinjector.cpp plugins/controllers/test_laws.cpp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
 add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim_laser
-                 catsim_distance_estimator catsim_lidar3d catsim_camera catsim-host catsim-topic)
+                 catsim_distance_estimator catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control
+                 catsim_obstaclestopper catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation
+                 catsim-host catsim-topic)
 catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 # the message types against Debian's ROS 1 message packages

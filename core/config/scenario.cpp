@@ -417,6 +417,8 @@ struct Loader {
   struct PluginIndex {
     std::map<std::string, std::string> by_key;                                // top-level scenario key -> plugin
     std::map<std::string, std::vector<Manifest::VehicleSwitch>> per_vehicle;  // plugin -> the fields that insert it
+    // the vehicle fields of those plugins: a switch set to false names a plugin the scenario need not list
+    std::map<std::string, std::pair<ParamSpec, std::string>> switch_fields;  // field -> (spec, plugin)
   };
   static const PluginIndex& pluginIndex() {
     static const PluginIndex index = [] {
@@ -425,7 +427,10 @@ struct Loader {
         try {
           Manifest man = loadManifest(mf);
           if (!man.scenario_key.empty()) ix.by_key.emplace(man.scenario_key, name);
-          if (man.per_vehicle_instances && !man.switches.empty()) ix.per_vehicle.emplace(name, man.switches);
+          if (man.per_vehicle_instances && !man.switches.empty()) {
+            ix.per_vehicle.emplace(name, man.switches);
+            for (auto& vp : man.vehicle_params) ix.switch_fields.emplace(vp.name, std::make_pair(vp, name));
+          }
         } catch (const Error&) {
           // a broken manifest is reported when a scenario uses that plugin
         }
@@ -662,6 +667,12 @@ void finishVehicles(Scenario& sc, const Loader& l) {
       }
       auto f = fields.find(k);
       if (f == fields.end()) {
+        // a field of a switched plugin the scenario does not use (switched off here)
+        auto sw = Loader::pluginIndex().switch_fields.find(k);
+        if (sw != Loader::pluginIndex().switch_fields.end()) {
+          v.params[k] = parseParamValue(sw->second.first, value);
+          continue;
+        }
         std::string known = "robot, topics";
         for (auto& [n, d] : fields) known += ", " + n;
         value.fail("unknown vehicle field '" + k + "' (fields: " + known + ")");

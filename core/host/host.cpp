@@ -306,6 +306,9 @@ StopReason Host::run(std::optional<uint64_t> max_ticks) {
     printProgress(static_cast<double>(sched_.simTimeNs()) * 1e-9,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started_).count(), sc_.duration,
                   true);
+  if (why == StopReason::kRequested && !opt_.quiet)
+    std::fprintf(stderr, "[info] %s (the run ends at %.3f s of sim time)\n", printable(stop_request_).c_str(),
+                 static_cast<double>(sched_.simTimeNs()) * 1e-9);
   return why;
 }
 

@@ -45,6 +45,7 @@ class BagRecorder {
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
+    ticked_ = true;
     for (auto& s : subs_)
       while (auto m = s.sub.take())
         // messages from outside the host carry no sim time: they are recorded now
@@ -54,6 +55,12 @@ class BagRecorder {
 
   void shutdown() {
     if (!rec_) return;
+    if (!ticked_) {
+      // the run never started (another plugin failed to configure, a signal at start-up):
+      // no empty bag, and a bag of an earlier run at this path stays as it was
+      rec_->discard();
+      return;
+    }
     rec_->close();
     ctx_->logInfo("bag: " + rec_->file() + " (" + std::to_string(rec_->messages()) + " messages)");
     if (csv_.empty()) return;
@@ -69,6 +76,7 @@ class BagRecorder {
     size_t topic;
   };
   std::unique_ptr<catsim::bag::Recorder> rec_;
+  bool ticked_{false};
   std::vector<Sub> subs_;
   std::string csv_;
   std::vector<std::string> csv_topics_;  // empty: all

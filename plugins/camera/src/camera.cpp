@@ -55,8 +55,8 @@ class Camera {
       throw Error("width: " + std::to_string(view_.width) + " x " + std::to_string(view_.height) +
                   " RGB pixels do not fit an image message (at most 1.23 megapixels)");
     if (name == "custom")
-      mount_ = scene::Pose::fromRpy({p.get<double>("x"), p.get<double>("y"), p.get<double>("z")},
-                                    p.get<double>("roll"), p.get<double>("pitch"), p.get<double>("yaw"));
+      mount_ = scene::Pose::fromRpy({p.get<double>("x"), p.get<double>("y"), p.get<double>("z")}, p.get<double>("roll"),
+                                    p.get<double>("pitch"), p.get<double>("yaw"));
     else
       mount_ = scene::Pose::fromRpy({pr.x, pr.y, pr.z}, 0, 0, pr.yaw);
     frame_ = robot_ + "/" + pr.frame;

@@ -200,11 +200,12 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   EGLConfig config = nullptr;
   EGLint n = 0;
   eglChooseConfig(m.display, config_attrs, &config, 1, &n);
-  const EGLint ctx_attrs[] = {EGL_CONTEXT_MAJOR_VERSION,       3, EGL_CONTEXT_MINOR_VERSION, 3,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint ctx_attrs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   m.context = eglCreateContext(m.display, n > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctx_attrs);
-  if (m.context == EGL_NO_CONTEXT) throw Error("camera: no OpenGL 3.3 core context (EGL error " +
-                                               std::to_string(eglGetError()) + ")");
+  if (m.context == EGL_NO_CONTEXT)
+    throw Error("camera: no OpenGL 3.3 core context (EGL error " + std::to_string(eglGetError()) + ")");
   m.current();
   GLuint vs = compile(GL_VERTEX_SHADER, kVertex), fs = compile(GL_FRAGMENT_SHADER, kFragment);
   m.program = glCreateProgram();
@@ -334,7 +335,8 @@ void Renderer::render(const scene::Scene& s, const View& v, Target* t, uint8_t* 
   for (int row = 0; row < t->height; ++row) {
     const uint8_t* src = t->rgba.data() + size_t(t->height - 1 - row) * w * 4;
     uint8_t* dst = rgb + size_t(row) * w * 3;
-    for (size_t x = 0; x < w; ++x) dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+    for (size_t x = 0; x < w; ++x)
+      dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
   }
   if (depth && t->depth) {
     glReadBuffer(GL_COLOR_ATTACHMENT1);

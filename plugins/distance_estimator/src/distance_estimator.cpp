@@ -59,8 +59,10 @@ class DistanceEstimator {
       // changes (a jump faster than max_rel_speed, or the cone empties or fills)
       if (have_last_ && seen && last_seen_) {
         double v = (d - last_d_) / (static_cast<double>(t_ns - last_ns_) * 1e-9);
-        if (std::abs(v) > max_rel_) diffs_.clear();
-        else diffs_.push_back(v);
+        if (std::abs(v) > max_rel_)
+          diffs_.clear();
+        else
+          diffs_.push_back(v);
       } else {
         diffs_.clear();
       }

@@ -161,8 +161,8 @@ class Lidar3d {
   void publish1(int64_t ns) {
     uint32_t hits = 0;
     for (float t : t_) hits += std::isfinite(t) ? 1 : 0;
-    auto m = pc_.loan(size_t{hits} * (sizeof(msg::geometry_msgs::Point32) + 4) + sizeof(msg::sensor_msgs::ChannelFloat32) +
-                      64);
+    auto m = pc_.loan(size_t{hits} * (sizeof(msg::geometry_msgs::Point32) + 4) +
+                      sizeof(msg::sensor_msgs::ChannelFloat32) + 64);
     header(m->header, ns);
     auto* pts = m.alloc(m->points, hits);
     auto* ch = m.alloc(m->channels, 1);

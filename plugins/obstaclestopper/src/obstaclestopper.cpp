@@ -40,11 +40,10 @@ class ObstacleStopper {
     }
     msg::geometry_msgs::Twist out = last_;
     if (!stale && out.linear.x > 0) {
-      double cap = out.linear.x;
-      if (h_ < stop_)
-        cap = 0;  // stop
-      else if (h_ < th_ * std::max(v_, 0.0))
-        cap = h_ / th_;  // slow to the speed at which the 3-second rule holds
+      // the 3-second rule counted from the stop distance: at most (h - stop) / time_headway,
+      // so the car closes in on a standing obstacle exponentially and comes to rest at
+      // stop_distance rather than inside it; under stop_distance, no forward speed at all
+      double cap = std::max(0.0, (h_ - stop_) / th_);
       out.linear.x = std::min(out.linear.x, cap);
     }
     // every command goes on; between commands, a change the headway makes goes on at once

@@ -20,7 +20,9 @@ class Ovm {
   void preStep(const catsim::sdk::StepInfo& info) {
     if (!io_.update(info)) return;
     double s = io_.gap();
-    double V = s <= h_st_ ? 0.0 : s >= h_go_ ? v_max_ : v_max_ / 2 * (1 - std::cos(M_PI * (s - h_st_) / (h_go_ - h_st_)));
+    double V = s <= h_st_   ? 0.0
+               : s >= h_go_ ? v_max_
+                            : v_max_ / 2 * (1 - std::cos(M_PI * (s - h_st_) / (h_go_ - h_st_)));
     double acc = alpha_ * (V - io_.speed()) + beta_ * io_.relativeSpeed();
     if (noise_ > 0) acc += noise_ * gauss_(rng_);
     io_.commandAccel(acc);

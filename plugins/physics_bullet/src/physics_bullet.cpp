@@ -81,7 +81,8 @@ class PhysicsBullet {
     double circ = p.get<double>("circumference");
     if (circ > 0) {
       if (circ < catsim::physics::kMinRing)
-        throw Error("circumference: " + num(circ) + " m is too short for a ring road (at least 20 m, or 0 for the world's)");
+        throw Error("circumference: " + num(circ) +
+                    " m is too short for a ring road (at least 20 m, or 0 for the world's)");
       if (world_.ring_circumference <= 0)
         throw Error("circumference is set but world '" + world_.name + "' has no ring");
       world_.ring_circumference = circ;
@@ -264,7 +265,8 @@ class PhysicsBullet {
         << num(ob.size[1]) << ", " << num(ob.size[2]) << "], at: [" << num(ob.pose.x) << ", " << num(ob.pose.y) << ", "
         << num(ob.pose.z) << "], rpy: [" << num(ob.pose.roll) << ", " << num(ob.pose.pitch) << ", " << num(ob.pose.yaw)
         << "], collides: " << (ob.shape == "patch" ? "false" : "true");
-      if (ob.color[0] >= 0) o << ", color: [" << num(ob.color[0]) << ", " << num(ob.color[1]) << ", " << num(ob.color[2]) << "]";
+      if (ob.color[0] >= 0)
+        o << ", color: [" << num(ob.color[0]) << ", " << num(ob.color[1]) << ", " << num(ob.color[2]) << "]";
       if (ob.shape == "mesh") {
         // the geometry itself, so a sensor in any process (or replaying a bag) can rebuild it
         o << ", vertices: [";

@@ -43,7 +43,8 @@ double number(const std::string& file, const YAML::Node& n, const std::string& f
 double ranged(const std::string& file, const YAML::Node& n, const std::string& field, double lo, double hi) {
   double v = number(file, n, field);
   if (v < lo || v > hi)
-    fail(file, n, field, "value " + n.Scalar() + " is out of range [" + formatDouble(lo) + ", " + formatDouble(hi) + "]");
+    fail(file, n, field,
+         "value " + n.Scalar() + " is out of range [" + formatDouble(lo) + ", " + formatDouble(hi) + "]");
   return v;
 }
 
@@ -150,7 +151,8 @@ WorldDesc loadWorld(const std::string& file) {
       }
       if (ob.shape != "mesh")
         for (double s : ob.size)
-          if (s < 0 || s > 1e4 || (s == 0 && ob.shape != "patch")) fail(file, o, f, "sizes must be positive, at most 1e4 m");
+          if (s < 0 || s > 1e4 || (s == 0 && ob.shape != "patch"))
+            fail(file, o, f, "sizes must be positive, at most 1e4 m");
       if (o["at"]) {
         auto v = numbers(file, o["at"], f + ".at", 3);
         ob.pose.x = v[0], ob.pose.y = v[1], ob.pose.z = v[2];

@@ -46,6 +46,7 @@ class Plotter {
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
+    ticked_ = true;
     for (auto& [topic, sub] : subs_) {
       while (auto m = sub.take()) {
         double t = m.info().hasSimTime() ? m.info().simTime() : info.simTime();
@@ -65,11 +66,13 @@ class Plotter {
   }
 
   void shutdown() {
+    if (!ticked_) return;  // the run never started: no figure, no complaint
     catsim::plot::draw(series_, opt_, file_);
     ctx_->logInfo("figure: " + file_);
   }
 
  private:
+  bool ticked_{false};
   std::string file_;
   catsim::sdk::Context* ctx_{nullptr};
   catsim::plot::Options opt_;

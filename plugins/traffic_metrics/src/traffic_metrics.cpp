@@ -40,6 +40,7 @@ class TrafficMetrics {
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
+    ticked_ = true;
     for (auto& c : collision_subs_)
       while (auto m = c.take()) {
         ++collisions_all_;
@@ -87,6 +88,7 @@ class TrafficMetrics {
   }
 
   void shutdown() {
+    if (!ticked_) return;  // the run never started: nothing measured, nothing written
     double wall = std::chrono::duration<double>(Clock::now() - started_).count();
     double n = static_cast<double>(speeds_.size()), mean = 0, var = 0;
     for (double v : speeds_) mean += v;
@@ -165,7 +167,7 @@ class TrafficMetrics {
   double warmup_{0}, dt_{0.1}, hard_{2}, mass_{1885}, cda_{0.84}, crr_{0.015};
   double min_gap_{1e300}, work_j_{0}, distance_m_{0}, t_end_{0};
   int hard_events_{0}, collisions_{0}, collisions_all_{0};
-  bool described_{false};
+  bool described_{false}, ticked_{false};
   std::vector<double> speeds_, prev_v_, jam_t_, jam_s_;
   std::vector<bool> braking_;
   catsim::plot::SpaceTime st_;

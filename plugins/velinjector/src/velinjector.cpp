@@ -57,7 +57,9 @@ class VelInjector {
     bool playing = now >= start_ns_ && (!wait_ || executing_) && !ended_;
     // the profile's own clock runs only while it plays
     if (playing) {
-      if (started_) tau_ns_ += info.dt_ns;
+      // on sim time from start_time (the first tick may come after it), or from the tick
+      // /execute said true; paused, it stands
+      tau_ns_ = started_ ? tau_ns_ + info.dt_ns : wait_ ? 0 : now - start_ns_;
       started_ = true;
     }
     bool sent = false;

@@ -240,8 +240,9 @@ void checkTarget(const std::string& path) {
   if (::lstat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory; give the bag a file name");
     if (!S_ISREG(st.st_mode))
-      throw Error(path + ": exists and is not a regular file (a device, link or pipe); catsim writes bags only "
-                         "where nothing is or over a regular file");
+      throw Error(path +
+                  ": exists and is not a regular file (a device, link or pipe); catsim writes bags only "
+                  "where nothing is or over a regular file");
   }
   std::string dir = std::filesystem::path(path).parent_path().string();
   if (dir.empty()) dir = ".";
@@ -289,6 +290,14 @@ void FileSink::writeAt(uint64_t pos, const void* p, size_t n) {
 
 void FileSink::flush() {
   if (std::fflush(f_) != 0) throw Error(active_ + ": write failed (" + std::strerror(errno) + ")");
+}
+
+void FileSink::abandon() {
+  if (!f_) return;
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(active_, ec);
 }
 
 void FileSink::close() {
@@ -430,6 +439,12 @@ void Writer::finishChunk() {
   chunks_.push_back(cur_);
   chunk_.clear();  // keeps its capacity: no reallocation per chunk
   for (auto& e : chunk_index_) e.clear();
+}
+
+void Writer::abandon() {
+  if (closed_) return;
+  closed_ = true;
+  sink_->abandon();
 }
 
 void Writer::close() {
@@ -628,8 +643,10 @@ uint64_t reindex(const std::string& in, const std::string& out) {
     std::map<uint32_t, uint32_t> remap;  // old conn id -> new
     for (auto& st : chunks) {
       for (auto& conn : st.conns)
-        remap[conn.id] = w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
-      for (auto& [id, m] : st.messages) w.write(remap.at(id), ftime(m.fields, "time", in), m.data.data(), m.data.size());
+        remap[conn.id] =
+            w.addConnection(conn.topic, conn.type, conn.md5, conn.definition, conn.callerid, conn.latching);
+      for (auto& [id, m] : st.messages)
+        w.write(remap.at(id), ftime(m.fields, "time", in), m.data.data(), m.data.size());
     }
     w.close();
     written = true;

@@ -113,6 +113,13 @@ void Recorder::flush(int64_t now_ns) {
   if (opt_.split_bytes > 0 && writer_->bytesWritten() >= opt_.split_bytes) rotate(now_ns);
 }
 
+void Recorder::discard() {
+  if (!writer_) return;
+  used_ = 0;
+  auto w = std::move(writer_);
+  w->abandon();
+}
+
 void Recorder::close() {
   if (!writer_) return;
   if (used_) {

@@ -49,6 +49,8 @@ class Sink {
   virtual void flush() {}
   /// everything is written: commit it (a file sink renames FILE.active to FILE)
   virtual void close() {}
+  /// nothing written counts: drop it (a file sink removes FILE.active, FILE stays as it was)
+  virtual void abandon() {}
   /// the name errors use (the file, "memory")
   [[nodiscard]] virtual std::string name() const = 0;
 };
@@ -64,6 +66,7 @@ class FileSink : public Sink {
   void writeAt(uint64_t pos, const void* p, size_t n) override;
   void flush() override;
   void close() override;
+  void abandon() override;
   [[nodiscard]] std::string name() const override { return path_; }
 
  private:
@@ -90,7 +93,7 @@ struct WriterOptions {
   /// record time a chunk may span before it is written (0: by size alone), so a killed
   /// writer loses at most this much: reindex recovers every finished chunk
   int64_t chunk_duration_ns{1000000000};
-  bool sync{false};                    ///< FileSink: fsync at close
+  bool sync{false};  ///< FileSink: fsync at close
 };
 
 /// Writes a bag into a Sink.
@@ -117,6 +120,9 @@ class Writer {
   [[nodiscard]] bool chunkOpen() const { return !chunk_.empty(); }
   /// finishes the chunk, writes the index, rewrites the header, commits the sink; idempotent
   void close();
+  /// drops the bag instead of committing it (Sink::abandon); idempotent, and close() after
+  /// it does nothing
+  void abandon();
   [[nodiscard]] uint64_t bytesWritten() const { return pos_; }
   [[nodiscard]] uint64_t messages() const { return messages_; }
   [[nodiscard]] std::string name() const { return sink_->name(); }

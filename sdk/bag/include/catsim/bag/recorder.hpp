@@ -61,6 +61,9 @@ class Recorder {
   void flush(int64_t now_ns);
   /// flushes and closes the bag; idempotent
   void close();
+  /// abandons the bag being written (a run that never started): removes FILE.active and
+  /// leaves FILE, if an earlier run wrote one, as it was
+  void discard();
   [[nodiscard]] uint64_t messages() const { return messages_; }
   /// the bag being written now
   [[nodiscard]] std::string file() const;

@@ -1,0 +1,282 @@
+// The experiments of configs/ as a user runs them: the real host, real Bullet, real lasers,
+// real bags, a second process where the experiment involves one. The figures each test
+// measures go to its output (ctest -V, or the test binary run by hand).
+#include "../support/process.hpp"
+
+#include <catsim/bag/bag.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <regex>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+void plugins() {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+}
+std::string config(const std::string& name) {
+  return std::string(CATSIM_SOURCE_DIR) + "/configs/" + name;
+}
+
+struct Sample {
+  double t, x;  // sim time (s), the message's first double (Twist linear.x, Float64 data)
+};
+
+/// every message of a topic: its time and first double (or, with `offset`, the double there)
+std::vector<Sample> series(const fs::path& bag, const std::string& topic, size_t offset = 0) {
+  std::vector<Sample> out;
+  catsim::bag::Reader r(bag.string());
+  r.forEach(
+      [&](const catsim::bag::Message& m) {
+        double x = 0;
+        if (m.data.size() >= offset + 8) std::memcpy(&x, m.data.data() + offset, 8);
+        out.push_back({static_cast<double>(m.time_ns) * 1e-9, x});
+      },
+      {topic});
+  return out;
+}
+
+/// the value of a zero-order-held series at time t
+double at(const std::vector<Sample>& s, double t) {
+  auto it = std::upper_bound(s.begin(), s.end(), t, [](double v, const Sample& x) { return v < x.t; });
+  return it == s.begin() ? 0.0 : std::prev(it)->x;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v[v.size() / 2];
+}
+
+/// a number from summary.json (a flat object of numbers)
+double summaryValue(const fs::path& file, const std::string& key) {
+  std::string text = readFile(file);
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex("\"" + key + "\": (-?[0-9.eE+-]+)"))) return NAN;
+  return std::stod(m[1]);
+}
+
+}  // namespace
+
+TEST_CASE("paper experiment: the ego follows the leader's profile to its end, without collision, at the law's headway",
+          "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("paper");
+  Result r = run({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=" + (d / "out").string()},
+                 std::chrono::seconds(240));
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  fs::path bag = d / "out" / "paper.bag";
+  // it says where its results are
+  CHECK_THAT(r.err + r.out, Catch::Contains("bag: " + bag.string()) &&
+                                Catch::Contains("CSVs: " + (d / "out" / "csv").string()) &&
+                                Catch::Contains("figure: " + (d / "out" / "paper.png").string()));
+  REQUIRE(fs::exists(bag));
+  CHECK(fs::file_size(d / "out" / "paper.png") > 10000);
+  CHECK(fs::exists(d / "out" / "csv" / "ego-vel.csv"));
+  CHECK(fs::exists(d / "out" / "csv" / "ego-lead_dist.csv"));
+
+  auto leader = series(bag, "/leader/vel"), ego = series(bag, "/ego/vel"), h = series(bag, "/ego/lead_dist");
+  auto hits = series(bag, "/ego/collisions");
+  REQUIRE(!leader.empty());
+  REQUIRE(!h.empty());
+  // the run ends when the profile does (data/leader_speed.csv: its last row at 302.8 s)
+  double end = leader.back().t;
+  CHECK(end == Approx(302.8).margin(0.5));
+  // no collision, ever: nothing on the ego's contact topic, and the gap never closes below
+  // the obstacle stopper's 5 m (less the laser's resolution)
+  CHECK(hits.empty());
+  double h_min = 1e9;
+  for (auto& s : h) h_min = std::min(h_min, s.x);
+  CHECK(h_min > 4.5);
+  // plausible for the law: v_cmd = r + 0.5 v_lead above 30 m, r - 0.5 v_lead below, so the
+  // headway hovers near 30 m while the leader moves: its median over the moving time within
+  // 30 m +- 5 m; the ego's speed follows the leader's (their mean speeds within 10 % when the
+  // whole profile is driven) and never exceeds the law's top, r + 0.5 max(v_lead) (+ 0.3 m/s
+  // for the drive's overshoot)
+  std::vector<double> moving;
+  double v_lead_max = 0, v_ego_max = 0, sum_l = 0, sum_e = 0;
+  for (auto& s : h)
+    if (at(leader, s.t) > 1.0 && s.t > 20) moving.push_back(s.x);
+  for (auto& s : leader) v_lead_max = std::max(v_lead_max, s.x), sum_l += s.x;
+  for (auto& s : ego) v_ego_max = std::max(v_ego_max, s.x), sum_e += s.x;
+  double mean_l = sum_l / static_cast<double>(leader.size()), mean_e = sum_e / static_cast<double>(ego.size());
+  double h_med = median(moving);
+  std::printf(
+      "paper: %.1f s; headway median %.1f m while the leader moves, minimum %.2f m; mean speeds: leader "
+      "%.2f, ego %.2f m/s; top speeds %.2f, %.2f m/s\n",
+      end, h_med, h_min, mean_l, mean_e, v_lead_max, v_ego_max);
+  CHECK(h_med == Approx(30).margin(5));
+  CHECK(mean_e == Approx(mean_l).epsilon(0.10));
+  CHECK(v_ego_max < 2.5 + 0.5 * v_lead_max + 0.3);
+
+  // Debian's rosbag opens it and reads the same messages
+  auto py = d / "read.py";
+  writeFile(py,
+            "import rosbag, sys\n"
+            "b = rosbag.Bag(sys.argv[1])\n"
+            "n = sum(1 for _ in b.read_messages(topics=['/ego/vel']))\n"
+            "last = [m.linear.x for _, m, _ in b.read_messages(topics=['/leader/cmd_vel'])][-1]\n"
+            "print(n, last)\n");
+  Result py_r = run({"/usr/bin/python3", py.string(), bag.string()});
+  INFO(py_r.err);
+  REQUIRE(py_r.code == 0);
+  CHECK(py_r.out == std::to_string(ego.size()) + " 0.0\n");  // at_end: stop
+}
+
+TEST_CASE("paper experiment: a bad speed profile is one line before the run, and nothing is written",
+          "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("paperbad");
+  writeFile(d / "bad.csv", "Time,speed\n0,1\n0.1,2\n0.2,x\n");
+  Result r = run({bin("catsim-host"), config("paper_velocity_control.yaml"), "profile:=" + (d / "bad.csv").string(),
+                  "out:=" + (d / "out").string()});
+  CHECK(r.code != 0);
+  REQUIRE(r.errLines().size() == 1);
+  CHECK_THAT(r.err, Catch::Contains((d / "bad.csv").string() + ":4:2: speed: 'x' is not a number"));
+  CHECK_FALSE(fs::exists(d / "out" / "paper.bag"));
+  CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("velinjector: /execute from a second process starts the profile", "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("execute");
+  writeFile(d / "p.csv", "Time,speed\n0,2\n0.5,3\n1.0,4\n");
+  writeFile(d / "s.yaml",
+            "step: 0.01\nduration: 120\n"
+            "vehicles:\n  - {robot: leader}\n"
+            "plugins:\n"
+            "  - {plugin: physics_bullet, params: {world: empty}}\n"
+            "  - plugin: velinjector\n    robot: leader\n"
+            "    params: {csvfile: " +
+                (d / "p.csv").string() +
+                ", wait_for_execute: true, finish_run: true}\n"
+                "record: {file: " +
+                (d / "run.bag").string() + ", topics: /leader/cmd_vel}\n");
+  Child host({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the leader waits, at 0 m/s
+  Result pub = run({bin("catsim-topic"), "pub", "/execute", "std_msgs/Bool", "{data: true}"});
+  CHECK(pub.code == 0);
+  Result r = host.wait(std::chrono::seconds(30));  // the profile lasts 1 s once it plays
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err + r.out, Catch::Contains("the speed profile ended"));
+  auto cmd = series(d / "run.bag", "/leader/cmd_vel");
+  // when it started: the first command that is not 0 m/s (the profile's first row is 2 m/s)
+  auto first = std::find_if(cmd.begin(), cmd.end(), [](const Sample& s) { return s.x != 0.0; });
+  REQUIRE(first != cmd.end());
+  double t_go = first->t;
+  CHECK(t_go > 1.0);  // it waited
+  bool zero_before = true;
+  std::vector<double> after;
+  for (auto& s : cmd) {
+    if (s.t < t_go) zero_before &= s.x == 0.0;
+    if (s.t >= t_go) after.push_back(s.x);
+  }
+  CHECK(zero_before);
+  REQUIRE(after.size() >= 3);
+  CHECK(after.front() == 2.0);  // the first row when it started
+  CHECK(after.back() == 4.0);   // ... and the last
+  CHECK(cmd.back().t - t_go == Approx(1.0).margin(0.1));
+}
+
+TEST_CASE("obstaclestopper: 10 m/s toward a parked car stops 5 m short; clear road, it drives on",
+          "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("stopper");
+  // the parked car drives off at 20 s; the ego's source commands 10 m/s throughout
+  writeFile(d / "s.yaml",
+            "step: 0.01\nduration: 40\n"
+            "vehicles:\n"
+            "  - {robot: ego, laser_sensor: true, obstaclestopper: true}\n"
+            "  - {robot: parked, X: 80}\n"
+            "plugins:\n"
+            "  - {plugin: physics_bullet, params: {world: empty}}\n"
+            "  - {plugin: stepvel, robot: ego, params: {constVel: 10}}\n"
+            "  - {plugin: stepvel, robot: parked, params: {constVel: 12, startTime: 20}}\n"
+            "record: {file: " +
+                (d / "run.bag").string() + ", topics: /ego/vel /ego/odom /parked/odom /ego/collisions}\n");
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string()});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  // nav_msgs/Odometry: header (seq 4, stamp 8, frame id 4 + n), child id (4 + n), then pose.position.x
+  auto x = [&](const std::string& topic) {
+    std::vector<Sample> out;
+    catsim::bag::Reader rd((d / "run.bag").string());
+    rd.forEach(
+        [&](const catsim::bag::Message& m) {
+          uint32_t n1, n2;
+          std::memcpy(&n1, m.data.data() + 12, 4);
+          std::memcpy(&n2, m.data.data() + 16 + n1, 4);
+          double px;
+          std::memcpy(&px, m.data.data() + 20 + n1 + n2, 8);
+          out.push_back({static_cast<double>(m.time_ns) * 1e-9, px});
+        },
+        {topic});
+    return out;
+  };
+  auto ego = x("/ego/odom"), parked = x("/parked/odom"), vel = series(d / "run.bag", "/ego/vel");
+  CHECK(series(d / "run.bag", "/ego/collisions").empty());
+  // stopped before the parked car drives off: bumper to bumper (4.6 m between base_links
+  // less the car's length, ~4.6 m) at least 5 m
+  const double kCarLength = 4.6;
+  double gap = at(parked, 19.5) - at(ego, 19.5) - kCarLength;
+  std::printf("obstaclestopper: stopped %.2f m behind the parked car at %.2f m/s; %.2f m/s at the end\n", gap,
+              at(vel, 19.5), vel.back().x);
+  CHECK(at(vel, 19.5) < 0.05);
+  CHECK(gap >= 5.0);
+  CHECK(gap < 8.0);
+  // then the road clears: it drives forward again, back at its 10 m/s
+  CHECK(vel.back().x > 9.0);
+  CHECK(ego.back().x > at(ego, 19.5) + 50);
+}
+
+TEST_CASE("ring road: 22 IDM cars make a backward-moving wave; FollowerStopper and PI each damp it",
+          "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("ring");
+  struct Run {
+    std::string av;
+    double sd, mean, jam, min_gap, collisions, hard;
+  };
+  std::vector<Run> runs;
+  for (std::string av : {"none", "follower_stopper", "pi_saturation"}) {
+    fs::path out = d / av;
+    Result r = run({bin("catsim-host"), config("ring_road.yaml"), "av_controller:=" + av, "out:=" + out.string()},
+                   std::chrono::seconds(280));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    CHECK_THAT(r.out, Catch::Contains("traffic summary (after a 200 s warm-up, 22 cars)"));
+    CHECK(fs::file_size(out / "space_time.png") > 10000);
+    fs::path s = out / "summary.json";
+    runs.push_back({av, summaryValue(s, "speed_std_mps"), summaryValue(s, "speed_mean_mps"),
+                    summaryValue(s, "jam_speed_mps"), summaryValue(s, "min_gap_m"), summaryValue(s, "collisions"),
+                    summaryValue(s, "hard_braking_events")});
+    auto& x = runs.back();
+    std::printf(
+        "ring road, %s: speed sd %.2f m/s, mean %.2f m/s, jam moving at %.2f m/s, minimum gap %.2f m, "
+        "%g hard-braking events, %g collisions\n",
+        av.c_str(), x.sd, x.mean, x.jam, x.min_gap, x.hard, x.collisions);
+  }
+  // humans only: stop-and-go (a spread of speeds beyond 2 m/s around a mean near 3.5 m/s),
+  // the jam travelling backwards (Sugiyama et al. measured about -5.5 m/s)
+  CHECK(runs[0].sd > 2.0);
+  CHECK(runs[0].jam < -2.0);
+  CHECK(runs[0].jam > -10.0);
+  for (size_t i = 1; i < runs.size(); ++i) {
+    INFO(runs[i].av);
+    CHECK(runs[i].sd <= runs[0].sd / 2);  // the spread falls by at least half
+    CHECK(runs[i].collisions == 0);
+    CHECK(runs[i].min_gap > 1.0);
+    CHECK(runs[i].hard < runs[0].hard / 2);
+  }
+}
