@@ -16,6 +16,7 @@ add_library(catsim_core SHARED
   host/host.cpp
   host/host_api.cpp
   host/report.cpp
+  host/isolate.cpp
   client/client.cpp)
 target_include_directories(catsim_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}

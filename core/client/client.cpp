@@ -1,5 +1,7 @@
 #include <catsim/client/client.hpp>
 
+#include "../host/isolate.hpp"
+
 #include "../bus/bus.hpp"
 #include "../bus/limits.hpp"
 #include "../bus/protocol.hpp"
@@ -16,6 +18,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include <thread>
 
@@ -182,6 +185,29 @@ std::vector<std::string> startTool(int argc, char** argv, const char* usage) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(usage, args.empty() ? stderr : stdout);
     std::exit(args.empty() ? 2 : 0);
+  }
+  // --host PID: join an isolated host (catsim-host --isolated) before anything attaches
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != "--host") continue;
+    auto pid = i + 1 < args.size() ? parseInt(args[i + 1]) : std::nullopt;
+    const char* tool = std::strrchr(argv[0], '/') ? std::strrchr(argv[0], '/') + 1 : argv[0];
+    if (!pid || *pid <= 0) {
+      std::fprintf(stderr, "%s: --host needs the PID an isolated catsim-host printed\n", tool);
+      std::exit(2);
+    }
+    try {
+      char cwd[4096];
+      bool have_cwd = ::getcwd(cwd, sizeof cwd) != nullptr;
+      core::joinHost(static_cast<pid_t>(*pid));
+      // joining a mount namespace moves to its root: back to where the tool was started
+      if (have_cwd && ::chdir(core::outsidePath(cwd).c_str()) != 0) {
+      }
+    } catch (const Error& e) {
+      std::fprintf(stderr, "%s: %s\n", tool, printable(e.what()).c_str());
+      std::exit(1);
+    }
+    args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+    break;
   }
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);

@@ -2,6 +2,7 @@
 // broker, create and configure every instance, schedule them, connect their
 // channels, publish the graph; then tick until the end; then shut down.
 #include "host.hpp"
+#include "isolate.hpp"
 
 #include "../bus/protocol.hpp"
 #include "report.hpp"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <thread>
 
@@ -78,6 +80,20 @@ void Host::setup() {
   startup_.libraries = since(t);
 
   if (stopped()) return;
+  if (opt_.isolated) {
+    // namespaces can only be entered by a process with one thread
+    size_t threads = 0;
+    for ([[maybe_unused]] auto& e : std::filesystem::directory_iterator("/proc/self/task")) ++threads;
+    if (threads > 1)
+      throw Error("--isolated: a plugin library started " + std::to_string(threads - 1) +
+                  " thread(s) as it loaded; the host cannot enter private namespaces");
+    isolate();
+    // the machine's /tmp is reachable under another name inside
+    for (auto& spec : sc_.instances)
+      for (auto& [k, v] : spec.params)
+        if (v.type == ParamType::kPath) v.s = outsidePath(v.s);
+    if (!opt_.quiet) std::fprintf(stderr, "[info] isolated: tools join with --host %d\n", static_cast<int>(::getpid()));
+  }
   prepareEmergencyCleanup(!opt_.external_broker, opt_.runtime_name);
   bus_ = opt_.external_broker ? Bus::attach(opt_.runtime_name) : Bus::embedded(plan_, opt_.runtime_name);
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1);

@@ -32,6 +32,7 @@ struct HostOptions {
   std::optional<int> threads;      // overrides the scenario's threads: (0: the machine's cores)
   bool stats{false};
   bool quiet{false};
+  bool isolated{false};         // a private IPC world (core/host/isolate.hpp), entered once libraries are loaded
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
   uint32_t mirror_queue{0};     // the test fixture's queue depth on every topic (0: no fixture)

@@ -2,6 +2,7 @@
 // plugin enters the kernel here. Failures are status codes plus one line in
 // `err`, never exceptions (see CONTRIBUTING.md, "errors").
 #include "host.hpp"
+#include "isolate.hpp"
 
 #include <catsim/msg/types.hpp>
 
@@ -25,7 +26,8 @@ struct HostApi {
   static void log(void* ctx, int level, const char* text) {
     static const char* kNames[] = {"debug", "info", "warn", "error"};
     if (level < CATSIM_LOG_WARN && I(ctx)->host->opt_.quiet) return;
-    std::fprintf(stderr, "[%s] %s: %s\n", kNames[std::clamp(level, 0, 3)], I(ctx)->spec.name.c_str(), text);
+    std::fprintf(stderr, "[%s] %s: %s\n", kNames[std::clamp(level, 0, 3)], I(ctx)->spec.name.c_str(),
+                 I(ctx)->host->opt_.isolated ? insideText(text).c_str() : text);
   }
 
   static int paramFrom(const std::map<std::string, ParamValue>& ps, const char* name, int type, void* out) {

@@ -1,5 +1,6 @@
 // catsim-host: runs a scenario.
 #include "host.hpp"
+#include "isolate.hpp"
 
 #include <catsim/strings.hpp>
 
@@ -35,6 +36,8 @@ const char* kUsage =
     "  --quiet            no progress line, no plugin info messages\n"
     "  --roudi embedded|external\n"
     "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
+    "  --isolated         a private IPC world (mount and user namespaces): any number of hosts\n"
+    "                     run side by side; tools join with --host PID (the host prints it)\n"
     "  --describe PLUGIN  print a plugin's manifest: parameters, topics\n"
     "  --plugins          list the plugins on the search path\n"
     "\n"
@@ -55,7 +58,7 @@ int usageError(const std::string& msg) {
 }
 
 int fail(const std::string& msg) {
-  std::fprintf(stderr, "catsim-host: error: %s\n", printable(msg).c_str());
+  std::fprintf(stderr, "catsim-host: error: %s\n", printable(insideText(msg)).c_str());
   return 1;
 }
 
@@ -108,6 +111,8 @@ int main(int argc, char** argv) {
         // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
         std::string f = value("a bag file");
         sopt.entries["record"] = {{"file", f}};
+      } else if (a == "--isolated") {
+        opt.isolated = true;
       } else if (a == "--stats") {
         opt.stats = true;
       } else if (a == "--quiet" || a == "-q") {

@@ -163,7 +163,10 @@ TEST_CASE("velinjector: /execute from a second process starts the profile", "[in
                 (d / "run.bag").string() + ", topics: /leader/cmd_vel}\n");
   Child host({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
   REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the leader waits, at 0 m/s
+  // the leader waits at 0 m/s: seen from a second process too
+  Result waiting = run({bin("catsim-topic"), "echo", "/leader/cmd_vel", "-n", "3"}, std::chrono::seconds(30));
+  REQUIRE(waiting.code == 0);
+  CHECK_THAT(waiting.out, Catch::Contains("x: 0.0"));
   Result pub = run({bin("catsim-topic"), "pub", "/execute", "std_msgs/Bool", "{data: true}"});
   CHECK(pub.code == 0);
   Result r = host.wait(std::chrono::seconds(30));  // the profile lasts 1 s once it plays
@@ -175,7 +178,7 @@ TEST_CASE("velinjector: /execute from a second process starts the profile", "[in
   auto first = std::find_if(cmd.begin(), cmd.end(), [](const Sample& s) { return s.x != 0.0; });
   REQUIRE(first != cmd.end());
   double t_go = first->t;
-  CHECK(t_go > 1.0);  // it waited
+  CHECK(t_go >= 0.1);  // it waited (three commands at 20 Hz at least)
   bool zero_before = true;
   std::vector<double> after;
   for (auto& s : cmd) {

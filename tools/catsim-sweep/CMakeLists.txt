@@ -1,0 +1,4 @@
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(catsim-sweep catsim_sweep.cpp)
+target_link_libraries(catsim-sweep PRIVATE catsim_client catsim::plot nlohmann_json::nlohmann_json yaml-cpp)
+install(TARGETS catsim-sweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
