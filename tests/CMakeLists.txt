@@ -23,7 +23,8 @@ catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
 # everything that runs a broker shares one lock: iceoryx allows one per machine
 add_executable(catsim_integration_tests integration/test_host.cpp integration/test_bad_input.cpp
                                         integration/test_faults.cpp integration/test_sensors.cpp
-                                        integration/test_experiments.cpp tools/test_catsim_topic.cpp)
+                                        integration/test_experiments.cpp tools/test_catsim_topic.cpp
+                                        tools/test_catsim_sweep.cpp)
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main catsim::bag)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
@@ -31,7 +32,7 @@ add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag ca
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
                  catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation catsim_path_follower catsim_gap_truth
-                 catsim_traffic_metrics catsim_plotter)
+                 catsim_traffic_metrics catsim_plotter catsim-sweep)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
@@ -66,6 +67,12 @@ add_test(NAME "sdk: a third-party plugin builds, tests and installs against the 
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties("sdk: a third-party plugin builds, tests and installs against the installed SDK"
                      PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
+
+# a sweep as a Slurm job array on a one-node cluster the script starts and stops
+add_test(NAME "tools: catsim-sweep --slurm on a one-node cluster gives the local sweep's results.csv"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
+set_tests_properties("tools: catsim-sweep --slurm on a one-node cluster gives the local sweep's results.csv"
+                     PROPERTIES ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}" TIMEOUT 300)
 
 add_subdirectory(bench)
 

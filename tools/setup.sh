@@ -13,6 +13,9 @@ packages=(build-essential cmake ninja-build pkg-config
   libembree-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0 libcsv-dev nlohmann-json3-dev
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs)
 
+# only the test suite needs these: a one-node Slurm cluster for the sweep's job-array test
+[ "${1:-run}" = test ] && packages+=(slurm-wlm munge)
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,7 +25,16 @@ if ((${#missing[@]})); then
   sudo_cmd=()
   [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
   "${sudo_cmd[@]}" apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # services (munge, slurm) must not start on their own: a policy-rc.d that refuses, for the install
+  policy_made=
+  if [ ! -e /usr/sbin/policy-rc.d ]; then
+    printf '#!/bin/sh\nexit 101\n' | "${sudo_cmd[@]}" tee /usr/sbin/policy-rc.d >/dev/null
+    "${sudo_cmd[@]}" chmod +x /usr/sbin/policy-rc.d
+    policy_made=1
+  fi
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq \
+    --no-install-recommends "${missing[@]}" >/dev/null
+  [ -z "$policy_made" ] || "${sudo_cmd[@]}" rm -f /usr/sbin/policy-rc.d
 fi
 
 echo "== building (build/)"

@@ -42,3 +42,10 @@ add_dependencies(bench_paper catsim_physics_bullet catsim_velinjector catsim_vel
                  catsim_path_follower catsim_traffic_metrics)
 add_test(NAME "bench: the paper's experiment and the ring road run" COMMAND bench_paper --quick)
 set_tests_properties("bench: the paper's experiment and the ring road run" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
+
+add_executable(bench_sweep bench_sweep.cpp)
+target_compile_definitions(bench_sweep PRIVATE ${test_defs})
+add_dependencies(bench_sweep catsim-host catsim-sweep catsim_physics_bullet catsim_stepvel catsim_laser)
+add_test(NAME "bench: many runs and sweeps run" COMMAND bench_sweep --quick)
+set_tests_properties("bench: many runs and sweeps run" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600
+                     ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")

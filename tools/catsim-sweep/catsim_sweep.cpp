@@ -531,7 +531,7 @@ int submitSlurm(const fs::path& dir, const Sweep& s, const std::vector<std::stri
                               "' run-task '" + fs::absolute(dir).string() + "' \"$SLURM_ARRAY_TASK_ID\" " +
                               std::to_string(chunk) + "\n");
   fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);
-  std::vector<std::string> argv{"sbatch", "--parsable", "--job-name=catsim-sweep",
+  std::vector<std::string> argv{"sbatch", "--job-name=catsim-sweep",
                                 "--array=0-" + std::to_string(tasks - 1) + (limit.empty() ? "" : "%" + limit),
                                 "--output=" + (fs::absolute(dir) / "slurm" / "%A_%a.out").string()};
   for (auto& f : sbatch_flags) argv.push_back(f);
@@ -558,7 +558,10 @@ int runTask(const fs::path& dir, size_t task, size_t chunk) {
   std::vector<size_t> which;
   for (size_t i = task * chunk; i < std::min(s.runs.size(), (task + 1) * chunk); ++i)
     if (!finished(dir, s.runs[i])) which.push_back(i);
+  // the task's share of its node: the CPUs Slurm gave it, else the node's cores
   unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (const char* c = std::getenv("SLURM_CPUS_PER_TASK"))
+    if (auto n = catsim::parseInt(c); n && *n > 0) cores = static_cast<unsigned>(*n);
   int jobs = std::max(1, static_cast<int>(cores) / std::max(1, s.threads));
   size_t failed = runAll(s, which, dir, jobs);
   return failed ? 1 : 0;
@@ -607,7 +610,7 @@ int main(int argc, char** argv) {
     Sweep s;
     std::string grid, table, seeds = "0", out;
     int jobs = 0;
-    bool slurm = false, wait = false;
+    bool slurm = false, wait = false, grid_given = false;
     std::vector<std::string> sbatch;
     size_t chunk = 0;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -618,6 +621,7 @@ int main(int argc, char** argv) {
       };
       if (a == "--grid") {
         grid = val();
+        grid_given = true;
       } else if (a == "--table") {
         table = val();
       } else if (a == "--seeds") {
@@ -660,7 +664,7 @@ int main(int argc, char** argv) {
     }
     if (s.scenario.empty()) throw Error("no scenario given");
     if (out.empty()) throw Error("--out DIR is required (where the runs go)");
-    if (grid.empty() == table.empty() && !grid.empty()) throw Error("--grid and --table: give one of them");
+    if (grid_given && !table.empty()) throw Error("--grid and --table: give one of them");
     std::set<std::string> declared = declaredArgs(s.scenario);
     auto check = [&](const std::string& name, const std::string& where) {
       if (!declared.count(name)) {
@@ -672,7 +676,7 @@ int main(int argc, char** argv) {
     for (auto& v : s.set) check(v.substr(0, v.find(":=")), "--set");
     // the runs: every combination of the grid (the last name varying fastest), or the table's rows
     std::vector<std::vector<std::pair<std::string, std::string>>> combos{{}};
-    if (!grid.empty()) {
+    if (grid_given) {
       auto g = parseGrid(grid);
       for (auto& [name, values] : g) {
         check(name, "--grid");
