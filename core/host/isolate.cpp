@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <cerrno>
 #include <cstring>
+#include <dirent.h>
 #include <fstream>
 
 namespace catsim::core {
@@ -60,6 +61,20 @@ void isolate() {
     throw Error("--isolated: cannot keep /tmp reachable (" + why() + ")");
   if (::mount("catsim-tmp", "/tmp", "tmpfs", MS_NOSUID | MS_NODEV, "mode=1777") != 0)
     throw Error("--isolated: cannot mount a private /tmp (" + why() + ")");
+  // what was in /tmp stays where it was, by symlinks into the machine's /tmp (a clone, a
+  // scenario, a plugin's data), but for the brokers' sockets and locks: those are private
+  if (DIR* d = ::opendir(kOuterTmp)) {
+    while (dirent* e = ::readdir(d)) {
+      std::string name = e->d_name;
+      if (name == "." || name == ".." || name.ends_with(".lock") || name == "roudi") continue;
+      std::string from = std::string(kOuterTmp) + "/" + name;
+      struct stat st {};
+      if (::lstat(from.c_str(), &st) != 0 || S_ISSOCK(st.st_mode)) continue;
+      if (::symlink(from.c_str(), ("/tmp/" + name).c_str()) != 0 && errno != EEXIST) {
+      }
+    }
+    ::closedir(d);
+  }
 }
 
 std::string outsidePath(const std::string& path) {

@@ -11,7 +11,8 @@ namespace catsim::core {
 inline constexpr const char* kOuterTmp = "/dev/shm/.catsim-outer-tmp";
 
 /// Enters new mount (and, without root, user) namespaces with a private tmpfs on /dev/shm
-/// and on /tmp; the machine's /tmp stays reachable at kOuterTmp. Throws catsim::Error in
+/// and on /tmp; the machine's /tmp stays reachable at kOuterTmp, and what /tmp held (but
+/// sockets and locks) is linked into the private one. Throws catsim::Error in
 /// one line where namespaces are not available. Call it while the process has one thread.
 void isolate();
 
