@@ -2,6 +2,7 @@
 
 #include <catsim/error.hpp>
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sched.h>
 #include <sys/mount.h>
@@ -9,7 +10,6 @@
 #include <unistd.h>
 #include <cerrno>
 #include <cstring>
-#include <dirent.h>
 #include <fstream>
 
 namespace catsim::core {
@@ -61,16 +61,34 @@ void isolate() {
     throw Error("--isolated: cannot keep /tmp reachable (" + why() + ")");
   if (::mount("catsim-tmp", "/tmp", "tmpfs", MS_NOSUID | MS_NODEV, "mode=1777") != 0)
     throw Error("--isolated: cannot mount a private /tmp (" + why() + ")");
-  // what was in /tmp stays where it was, by symlinks into the machine's /tmp (a clone, a
-  // scenario, a plugin's data), but for the brokers' sockets and locks: those are private
+  // what was in /tmp stays where it was, bind-mounted into the private one (a clone, a
+  // scenario, a plugin's data: the same paths, canonical ones too), but for the brokers'
+  // sockets and locks: those are private
   if (DIR* d = ::opendir(kOuterTmp)) {
     while (dirent* e = ::readdir(d)) {
       std::string name = e->d_name;
       if (name == "." || name == ".." || name.ends_with(".lock") || name == "roudi") continue;
-      std::string from = std::string(kOuterTmp) + "/" + name;
+      std::string from = std::string(kOuterTmp) + "/" + name, to = "/tmp/" + name;
       struct stat st {};
       if (::lstat(from.c_str(), &st) != 0 || S_ISSOCK(st.st_mode)) continue;
-      if (::symlink(from.c_str(), ("/tmp/" + name).c_str()) != 0 && errno != EEXIST) {
+      if (S_ISLNK(st.st_mode)) {
+        char target[4096];
+        ssize_t n = ::readlink(from.c_str(), target, sizeof target - 1);
+        if (n > 0) {
+          target[n] = '\0';
+          if (::symlink(target, to.c_str()) != 0) {
+          }
+        }
+        continue;
+      }
+      bool made = S_ISDIR(st.st_mode) ? ::mkdir(to.c_str(), 0700) == 0 : [&] {
+        int fd = ::open(to.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0600);
+        if (fd >= 0) ::close(fd);
+        return fd >= 0;
+      }();
+      if (made && ::mount(from.c_str(), to.c_str(), nullptr, MS_BIND | MS_REC, nullptr) != 0) {
+        ::rmdir(to.c_str());
+        ::unlink(to.c_str());
       }
     }
     ::closedir(d);
@@ -79,8 +97,14 @@ void isolate() {
 
 std::string outsidePath(const std::string& path) {
   if (path == "/tmp") return kOuterTmp;
-  if (path.rfind("/tmp/", 0) == 0) return std::string(kOuterTmp) + path.substr(4);
-  return path;
+  if (path.rfind("/tmp/", 0) != 0) return path;
+  // what /tmp held is mounted in as it was (the same path, the same bytes in a message);
+  // only a new top-level entry (out:=/tmp/new_folder) must be made on the machine's /tmp
+  std::string first =
+      path.substr(5, path.find('/', 5) == std::string::npos ? std::string::npos : path.find('/', 5) - 5);
+  struct stat st {};
+  if (!first.empty() && ::lstat(("/tmp/" + first).c_str(), &st) == 0) return path;
+  return std::string(kOuterTmp) + path.substr(4);
 }
 
 std::string insideText(std::string text) {

@@ -12,11 +12,12 @@ inline constexpr const char* kOuterTmp = "/dev/shm/.catsim-outer-tmp";
 
 /// Enters new mount (and, without root, user) namespaces with a private tmpfs on /dev/shm
 /// and on /tmp; the machine's /tmp stays reachable at kOuterTmp, and what /tmp held (but
-/// sockets and locks) is linked into the private one. Throws catsim::Error in
+/// sockets and locks) is bind-mounted into the private one. Throws catsim::Error in
 /// one line where namespaces are not available. Call it while the process has one thread.
 void isolate();
 
-/// a path as an isolated host reaches it: /tmp/x -> kOuterTmp/x, others unchanged
+/// a path as an isolated host reaches it (after isolate()): /tmp/x -> kOuterTmp/x when x was
+/// not in /tmp as the host started (else it is mounted in, and the path stays), others unchanged
 std::string outsidePath(const std::string& path);
 
 /// text for the user: kOuterTmp/x -> /tmp/x (what an isolated host's plugins say)
