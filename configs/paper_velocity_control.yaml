@@ -11,6 +11,7 @@ args:
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
   step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, doc: "the leader's start, m ahead of the ego"}
+  controller: {default: velocity_control, doc: "velocity_control (the plugin) or external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5)"}
   obstaclestopper: {default: true, doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
 step: $(arg step)
 duration: 3600          # an upper bound: the run ends when the profile does
@@ -26,6 +27,10 @@ plugins:
   - plugin: velocity_control
     robot: ego
     params: {r: $(arg r)}
+    if: $(eval controller == "velocity_control")
+  - plugin: external_sync
+    robot: ego
+    if: $(eval controller == "external")
 record:
   file: $(arg out)/paper.bag
   # what the tutorial's rosbag record -a kept that the figures and a controller's author use

@@ -20,17 +20,21 @@ add_library(catsim_core SHARED
   client/client.cpp)
 target_include_directories(catsim_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include>)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(catsim_core
   PUBLIC catsim::sdk
   PRIVATE yaml-cpp iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
           Boost::filesystem PkgConfig::MUPARSERX ${CMAKE_DL_LIBS})
-install(TARGETS catsim_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set_target_properties(catsim_core PROPERTIES EXPORT_NAME core)
+install(TARGETS catsim_core EXPORT catsimTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-# what tools link: the client face of the kernel
+# what tools link: the client face of the kernel (installed: external controllers, third-party tools)
 add_library(catsim_client INTERFACE)
 target_link_libraries(catsim_client INTERFACE catsim_core)
+set_target_properties(catsim_client PROPERTIES EXPORT_NAME client)
 add_library(catsim::client ALIAS catsim_client)
+install(TARGETS catsim_client EXPORT catsimTargets)
+install(FILES client/include/catsim/client/client.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catsim/client)
 
 # the kernel's insides, for its own tests and benchmarks only
 add_library(catsim_core_internal INTERFACE)

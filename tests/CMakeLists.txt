@@ -32,7 +32,7 @@ add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag ca
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
                  catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation catsim_path_follower catsim_gap_truth
-                 catsim_traffic_metrics catsim_plotter catsim-sweep)
+                 catsim_traffic_metrics catsim_plotter catsim-sweep catsim_external_sync external_velocity)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
@@ -73,6 +73,10 @@ add_test(NAME "tools: catsim-sweep --slurm on a one-node cluster gives the local
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${PROJECT_SOURCE_DIR})
 set_tests_properties("tools: catsim-sweep --slurm on a one-node cluster gives the local sweep's results.csv"
                      PROPERTIES ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}" TIMEOUT 300)
+
+# the SDK's external-controller example, built here for the lock-step test
+add_subdirectory(${PROJECT_SOURCE_DIR}/sdk/examples/external_velocity ${PROJECT_BINARY_DIR}/examples/external_velocity)
+set_target_properties(external_velocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 
 add_subdirectory(bench)
 

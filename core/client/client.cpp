@@ -173,6 +173,40 @@ std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::stri
   return core::messageFromYaml(type, core::loadYamlText(yaml, "message"), size);
 }
 
+Controller::Controller(const std::string& robot, const std::string& tool) : session_(std::make_unique<Session>(tool)) {
+  const auto& u32 = msg::Traits<msg::std_msgs::UInt32>::info();
+  // the tick keeps its newest for a late joiner: a controller started after the host waits
+  tick_.impl_ = std::make_unique<Message::Sub>(
+      Message::Sub{session_->impl_->bus->subscribe("/" + robot + "/external/tick", u32.name, 4, 1)});
+  tick_.type_ = &u32;
+  done_ = session_->advertise("/" + robot + "/external/done", u32);
+}
+
+Controller::~Controller() = default;
+
+std::optional<int64_t> Controller::next(std::chrono::milliseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  int spins = 0;
+  for (;;) {
+    while (auto m = tick_.take()) {
+      period_ = static_cast<const msg::std_msgs::UInt32*>(m.data())->data;
+      time_ns_ = m.info().sim_time_ns;
+    }
+    if (period_ >= 0) return time_ns_;
+    if (!session_->hostRunning() || stopRequested() || std::chrono::steady_clock::now() > deadline) return std::nullopt;
+    // spin briefly (the host waits for us), then sleep
+    if (++spins > 2000) std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
+void Controller::done() {
+  if (period_ < 0) return;
+  void* p = done_.loan(sizeof(msg::std_msgs::UInt32));
+  new (p) msg::std_msgs::UInt32{static_cast<uint32_t>(period_)};
+  done_.publish(p, sizeof(msg::std_msgs::UInt32));
+  period_ = -1;
+}
+
 namespace {
 std::atomic<bool> g_stop{false};
 void onStopSignal(int) {

@@ -119,10 +119,10 @@ static std::vector<TopicSpec> parseTopics(const Node& list, bool subscribes) {
     Node t = list.at(i);
     if (subscribes)
       t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle",
-                   "shared", "doc"});
+                   "shared", "external", "doc"});
     else
-      t.expectMap(
-          {"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle", "doc"});
+      t.expectMap({"topic", "type", "max_size", "queue", "history", "per_vehicle", "switch", "max_size_per_vehicle",
+                   "external", "doc"});
     TopicSpec s;
     s.name = t["topic"].str();
     s.type = t["type"].str();
@@ -158,6 +158,7 @@ static std::vector<TopicSpec> parseTopics(const Node& list, bool subscribes) {
       s.max_size_per_vehicle = static_cast<uint32_t>(m);
     }
     if (t.has("switch")) s.switch_param = t["switch"].str();
+    if (t.has("external")) s.external = t["external"].boolean();
     if (t.has("shared")) s.shared = t["shared"].boolean();
     if (t.has("doc")) s.doc = t["doc"].str();
     out.push_back(std::move(s));

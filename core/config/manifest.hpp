@@ -58,6 +58,7 @@ struct TopicSpec {
   bool per_vehicle{false};           // one channel per scenario vehicle ("~" = the vehicle's robot)
   std::string switch_param;          // a bool parameter that turns the per-vehicle channels on
   bool shared{false};                // subscribes: one subscription for every instance of the host asking
+  bool external{false};              // another process publishes it in lock step: read the broker every tick
   std::string doc;
 };
 

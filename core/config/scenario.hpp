@@ -16,8 +16,8 @@
 namespace catsim::core {
 
 /// every number of a scenario is checked against these before it becomes integer nanoseconds
-inline constexpr double kMinStepS = 1e-6, kMaxStepS = 1.0;  ///< the base tick
-inline constexpr double kMaxDurationS = 1e9;                ///< about 31 years of sim time
+inline constexpr double kMinStepS = 1e-6, kMaxStepS = 1.0;    ///< the base tick
+inline constexpr double kMaxDurationS = 1e9;                  ///< about 31 years of sim time
 inline constexpr double kMinRateHz = 1e-6, kMaxRateHz = 1e9;  ///< rates (rate_param, clock_rate)
 
 /// a topic of one instance after `~` expansion and remapping
@@ -35,13 +35,13 @@ struct InstanceSpec {
   std::map<std::string, ParamValue> params;  // every declared parameter
   std::vector<ResolvedTopic> publishes, subscribes;
   Rate rate;
-  std::string origin;  // "file:line:col" of its scenario entry
-  std::string set_by;  // " (parameter x comes from name:=value on the command line)", or ""
+  std::string origin;    // "file:line:col" of its scenario entry
+  std::string set_by;    // " (parameter x comes from name:=value on the command line)", or ""
   bool inserted{false};  // made per vehicle by a switch field, not written in the scenario
   /// channels an interposer took over: what the instance asks for by the first name it gets
   /// on the second (its ResolvedTopic says the second already)
   std::map<std::string, std::string> redirects;
-  size_t order{0};     // position in the scenario
+  size_t order{0};  // position in the scenario
 };
 
 // specs hold pointers into their manifests: moving must never copy

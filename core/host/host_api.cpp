@@ -201,13 +201,15 @@ struct HostApi {
     // late joiners get what a publisher keeps in its history (at least the newest message, for
     // publishers in other processes: a world description another host published at its start)
     uint32_t history = 1;
+    bool external = t->spec->external;
     for (auto& other : in->host->instances_)
       for (auto& p : other->spec.publishes)
-        if (p.name == t->name) history = std::max(history, p.spec->history);
+        if (p.name == t->name) history = std::max(history, p.spec->history), external |= p.spec->external;
     try {
       auto h = std::make_unique<SubHandle>(
           SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
       h->topic_published = &in->host->published_[t->name];
+      h->external = external;
       SubHandle* raw = h.get();
       in->subs[t->name] = raw;
       if (t->spec->shared) in->host->shared_subs_[shared_key] = raw;
@@ -253,7 +255,7 @@ struct HostApi {
     auto* s = static_cast<SubHandle*>(sub);
     // nothing published inside the host since the queue was last empty: skip asking the
     // broker, except every 16th tick (messages from other processes arrive that way)
-    if (*s->topic_published == s->seen && (s->host->sched_.iteration() & 15) != 0) return 0;
+    if (!s->external && *s->topic_published == s->seen && (s->host->sched_.iteration() & 15) != 0) return 0;
     ChunkMeta m;
     if (!s->sub->take(payload, &m)) {
       s->seen = *s->topic_published;

@@ -34,7 +34,8 @@ struct SubHandle {
   std::unique_ptr<Bus::Sub> sub;
   std::string topic;
   const uint64_t* topic_published{nullptr};
-  uint64_t seen{0};  // topic_published when the queue was last found empty
+  uint64_t seen{0};      // topic_published when the queue was last found empty
+  bool external{false};  // another process publishes it in lock step: ask the broker every tick
 };
 
 struct Instance {

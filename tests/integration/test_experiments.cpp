@@ -283,3 +283,82 @@ TEST_CASE("ring road: 22 IDM cars make a backward-moving wave; FollowerStopper a
     CHECK(runs[i].hard < runs[0].hard / 2);
   }
 }
+
+TEST_CASE("external controller: the tutorial's law in a process of its own, in lock step, gives the plugin's bag",
+          "[integration][experiments][external]") {
+  plugins();
+  auto d = tempDir("external");
+  Result plugin =
+      run({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=" + (d / "plugin").string(), "--quiet"},
+          std::chrono::seconds(240));
+  REQUIRE(plugin.code == 0);
+  // the host first, waiting at its first period; the controller some time later
+  Child host({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=" + (d / "external").string(),
+              "controller:=external", "--quiet"},
+             tempDir("external_host"));
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  Child controller({bin("external_velocity"), "ego", "2.5"}, tempDir("external_controller"));
+  Result h = host.wait(std::chrono::seconds(240));
+  Result c = controller.wait(std::chrono::seconds(30));
+  INFO(h.err << c.err);
+  REQUIRE(h.code == 0);
+  CHECK(c.code == 0);  // it leaves when the host ends
+  CHECK(readFile(d / "external" / "paper.bag") == readFile(d / "plugin" / "paper.bag"));
+}
+
+TEST_CASE("external controller: one that dies or stops answering is named; the run stops or goes on as configured",
+          "[integration][experiments][external]") {
+  plugins();
+  auto d = tempDir("external_faults");
+  auto scenario = [&](const std::string& on_timeout, const std::string& attach = "5") {
+    fs::path f = d / (on_timeout + ".yaml");
+    writeFile(f,
+              "step: 0.01\nduration: 3\n"
+              "vehicles:\n  - {robot: ego, laser_sensor: true}\n  - {robot: lead, X: 30, speed: 3, cmd_speed: 3}\n"
+              "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n"
+              "  - {plugin: external_sync, robot: ego, params: {timeout: 0.5, attach_timeout: " +
+                  attach + ", on_timeout: " + on_timeout + "}}\n" +
+                  "record: {file: " + (d / (on_timeout + ".bag")).string() + "}\n");
+    return f.string();
+  };
+  SECTION("killed, on_timeout: stop") {
+    Child host({bin("catsim-host"), scenario("stop"), "--rtf", "1"}, tempDir("xh"));
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    controller.signal(SIGKILL);
+    Result h = host.wait(std::chrono::seconds(30));
+    INFO(h.err);
+    CHECK(h.code == 1);
+    REQUIRE(h.errLines().size() >= 1);
+    CHECK_THAT(h.errLines().back(), Catch::Contains("plugin ego.external_sync") &&
+                                        Catch::Contains("no controller answered on /ego/external/done within 0.5 s"));
+    // the recording up to there is whole
+    catsim::bag::Reader r((d / "stop.bag").string());
+    CHECK(r.info().end_ns > 500000000);
+    CHECK(r.info().end_ns < 2500000000);
+  }
+  SECTION("suspended, on_timeout: continue") {
+    Child host({bin("catsim-host"), scenario("continue"), "--rtf", "1"}, tempDir("xh"));
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    controller.signal(SIGSTOP);
+    Result h = host.wait(std::chrono::seconds(30));
+    controller.signal(SIGCONT);
+    INFO(h.err);
+    CHECK(h.code == 0);  // the run went on to its 3 s
+    CHECK_THAT(h.err, Catch::Contains("no controller answered on /ego/external/done") &&
+                          Catch::Contains("going on without it"));
+    catsim::bag::Reader r((d / "continue.bag").string());
+    CHECK(r.info().end_ns >= 2900000000);
+  }
+  SECTION("never started") {
+    Result h = run({bin("catsim-host"), scenario("stop", "0.5"), "-q"}, std::chrono::seconds(60));
+    CHECK(h.code == 1);
+    CHECK(h.errLines().size() == 1);
+    CHECK_THAT(h.err, Catch::Contains("within 0.5 s") && Catch::Contains("is it running?"));
+    CHECK(noSharedMemoryLeft());
+  }
+}

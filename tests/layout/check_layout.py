@@ -2,8 +2,9 @@
 """The tree tells the architecture (CONTRIBUTING.md, "Layout"); this keeps it so.
 
 - core/ names no plugin;
-- plugins and SDK examples include only the SDK (<catsim/...> headers of sdk/) and
-  files of their own folder: nothing of core/ or tools/;
+- plugins include only the SDK (<catsim/...> headers of sdk/) and files of their own
+  folder: nothing of core/ or tools/; SDK examples (third-party programs) also the
+  installed client face (<catsim/client/...>: external controllers, tools of their own);
 - tools include the SDK, the libraries beside it and the client face
   (<catsim/client/...>), and files of their own folder: nothing else of core/;
 - SDK headers include no iceoryx, Bullet or Boost header;
@@ -47,7 +48,7 @@ for p in plugins:
     check_includes(p, sdk_headers, "the SDK")
 for ex in (root / "sdk" / "examples").iterdir():
     if ex.is_dir():
-        check_includes(ex, sdk_headers, "the SDK")
+        check_includes(ex, sdk_headers | client_headers, "the SDK or the client face")
 for tool in (root / "tools").iterdir():
     if tool.is_dir():
         check_includes(tool, sdk_headers | client_headers, "the SDK or the client face")

@@ -42,4 +42,9 @@ summary=$("$work/summary/bag_summary" "$work/run.bag")
 echo "$summary"
 grep -q "^/car/cmd_vel 41 .*linear.x=4 " <<<"$summary" || { echo "FAIL: the bag does not hold 41 commands at 4 m/s"; exit 1; }
 grep -q "^/car/cmd_raw 41 .*linear.x=9 " <<<"$summary" || { echo "FAIL: the bag does not hold stepvel's 9 m/s"; exit 1; }
-echo "out-of-tree: 5 passed, 0 failed"
+# a controller in a process of its own, built against the installed client face
+cmake -S "$src/sdk/examples/external_velocity" -B "$work/external" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/external" >/dev/null
+test -x "$work/external/external_velocity" || { echo "FAIL: external_velocity did not build against the install"; exit 1; }
+"$work/external/external_velocity" 2>/dev/null && { echo "FAIL: external_velocity ran without a robot"; exit 1; }
+echo "out-of-tree: 6 passed, 0 failed"

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,7 @@ class Subscriber {
 
  private:
   friend class Session;
+  friend class Controller;
   std::unique_ptr<Message::Sub> impl_;
   const msg::TypeInfo* type_{nullptr};
   uint64_t malformed_{0};
@@ -118,8 +120,43 @@ class Session {
   [[nodiscard]] bool hostRunning() const;
 
  private:
+  friend class Controller;
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+/// A controller in a process of its own, in lock step with the host: the scenario gives its
+/// robot a lock-step entry (the plugin that publishes ~/external/tick and waits on
+/// ~/external/done), and each of its periods the host waits until the controller says done
+/// (or a timeout passes).
+///
+///   catsim::client::Controller c("ego");                                  // attaches
+///   auto vel = c.session().subscribe("/ego/vel", catsim::msg::Traits<Twist>::info());
+///   auto cmd = c.session().advertise("/ego/cmd_vel", catsim::msg::Traits<Twist>::info());
+///   while (auto t = c.next()) {        // the host's period at sim time *t (ns)
+///     while (auto m = vel.take()) ...  // everything published before the period
+///     ... cmd.publish(...);
+///     c.done();                        // the host goes on
+///   }
+class Controller {
+ public:
+  /// attaches as `tool` for `robot` (the robot of its lock-step entry); throws catsim::Error
+  explicit Controller(const std::string& robot, const std::string& tool = "catsim_controller");
+  ~Controller();
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+  [[nodiscard]] Session& session() { return *session_; }
+  /// waits for the host's next period: its sim time (ns); nullopt when the host ended, a
+  /// signal arrived or `timeout` passed
+  std::optional<int64_t> next(std::chrono::milliseconds timeout = std::chrono::hours(1));
+  /// this period's outputs are published: the host may go on
+  void done();
+
+ private:
+  std::unique_ptr<Session> session_;
+  Subscriber tick_;
+  Publisher done_;
+  int64_t period_{-1}, time_ns_{0};
 };
 
 /// a message of `type` from YAML text ("{linear: {x: 1.0}}") in chunk layout (8-byte
