@@ -11,7 +11,8 @@ args:
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
   step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, doc: "the leader's start, m ahead of the ego"}
-  controller: {default: velocity_control, doc: "velocity_control (the plugin) or external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5)"}
+  controller: {default: velocity_control, doc: "velocity_control (the plugin); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
+  lockstep: {default: false, doc: "controller ros: the host waits each 50 ms period for the node's /ego/cmd_vel"}
   obstaclestopper: {default: true, doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
 step: $(arg step)
 duration: 3600          # an upper bound: the run ends when the profile does
@@ -31,6 +32,9 @@ plugins:
   - plugin: external_sync
     robot: ego
     if: $(eval controller == "external")
+  - plugin: ros1_bridge
+    params: {lockstep: $(arg lockstep)}
+    if: $(eval controller == "ros")
 record:
   file: $(arg out)/paper.bag
   # what the tutorial's rosbag record -a kept that the figures and a controller's author use

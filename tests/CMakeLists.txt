@@ -74,6 +74,19 @@ add_test(NAME "tools: catsim-sweep --slurm on a one-node cluster gives the local
 set_tests_properties("tools: catsim-sweep --slurm on a one-node cluster gives the local sweep's results.csv"
                      PROPERTIES ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}" TIMEOUT 300)
 
+# ros1_bridge against real ROS 1: a roscpp node built here (skipped where Debian's roscpp is absent)
+pkg_check_modules(ROSNODE IMPORTED_TARGET roscpp geometry_msgs std_msgs)
+if(ROSNODE_FOUND AND TARGET catsim_ros1_bridge)
+  add_executable(catsim_test_velocity_node plugins/ros1_bridge/velocity_node.cpp)
+  target_link_libraries(catsim_test_velocity_node PRIVATE PkgConfig::ROSNODE)
+  add_dependencies(catsim_test_velocity_node catsim_ros1_bridge catsim-host catsim_velocity_control)
+  add_test(NAME "plugins: ros1_bridge: a roscpp node drives the ego; rostopic sees the bridged topics; faults"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros1_bridge/ros_bridge.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:catsim_test_velocity_node>)
+  set_tests_properties("plugins: ros1_bridge: a roscpp node drives the ego; rostopic sees the bridged topics; faults"
+                       PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+endif()
+
 # the SDK's external-controller example, built here for the lock-step test
 add_subdirectory(${PROJECT_SOURCE_DIR}/sdk/examples/external_velocity ${PROJECT_BINARY_DIR}/examples/external_velocity)
 set_target_properties(external_velocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})

@@ -776,9 +776,14 @@ void subscribeAll(Scenario& sc) {
   }();
   for (auto& in : sc.instances) {
     if (!in.manifest.subscribes_all) continue;
+    // every channel: what the host's instances publish, and what they subscribe to that
+    // another process or a run-time publisher (a bridge, a player) may publish
     std::map<std::string, const ResolvedTopic*> topics;
     for (auto& other : sc.instances)
       for (auto& t : other.publishes) topics.emplace(t.name, &t);
+    for (auto& other : sc.instances)
+      if (!other.manifest.subscribes_all)
+        for (auto& t : other.subscribes) topics.emplace(t.name, &t);
     std::set<std::string> have;
     for (auto& t : in.subscribes) have.insert(t.name);
     // the specs must outlive the scenario: they live in the instance's manifest

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <sys/stat.h>
 
 #include <cstdlib>
@@ -167,9 +169,14 @@ TEST_CASE("bad input: a value set by a name:=value override names the override",
   INFO(r.err);
   CHECK(r.code == 1);
   REQUIRE(r.errLines().size() == 1);
-  CHECK_THAT(r.err, Catch::Contains("paper_velocity_control.yaml:28:17: plugins[2].params.r") &&
-                        Catch::Contains("expected double, got 'fast'") &&
-                        Catch::Contains("(the value comes from r:=fast on the command line)"));
+  // the line of velocity_control's params in the file
+  std::string cfg = readFile(std::string(CATSIM_SOURCE_DIR) + "/configs/paper_velocity_control.yaml");
+  int line = 1 + static_cast<int>(
+                     std::count(cfg.begin(), cfg.begin() + static_cast<long>(cfg.find("params: {r: $(arg r)}")), '\n'));
+  CHECK_THAT(r.err,
+             Catch::Contains("paper_velocity_control.yaml:" + std::to_string(line) + ":17: plugins[2].params.r") &&
+                 Catch::Contains("expected double, got 'fast'") &&
+                 Catch::Contains("(the value comes from r:=fast on the command line)"));
   CHECK(noSharedMemoryLeft());
 }
 
