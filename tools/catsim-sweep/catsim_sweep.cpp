@@ -285,11 +285,18 @@ bool runOne(const Sweep& s, const Run& r, const fs::path& dir, const std::string
   std::vector<char*> a;
   for (auto& x : argv) a.push_back(const_cast<char*>(x.c_str()));
   a.push_back(nullptr);
+  // a process group of its own: Ctrl-C at the terminal reaches the sweep, which starts no
+  // new run, and the runs under way end as they would (not cut short and taken for whole)
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   auto t0 = Clock::now();
   pid_t pid = -1;
   int status = 0;
-  int spawned = posix_spawn(&pid, a[0], &fa, nullptr, a.data(), environ);
+  int spawned = posix_spawn(&pid, a[0], &fa, &attr, a.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
   if (spawned == 0)
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
