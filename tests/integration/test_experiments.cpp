@@ -334,10 +334,14 @@ TEST_CASE("external controller: one that dies or stops answering is named; the r
     REQUIRE(h.errLines().size() >= 1);
     CHECK_THAT(h.errLines().back(), Catch::Contains("plugin ego.external_sync") &&
                                         Catch::Contains("no controller answered on /ego/external/done within 0.5 s"));
-    // the recording up to there is whole
+    // the recording up to where it stopped is whole
+    std::smatch at_t;
+    std::string last = h.errLines().back();
+    REQUIRE(std::regex_search(last, at_t, std::regex("at t=([0-9.]+) s")));
+    double stopped = std::stod(at_t[1]);
     catsim::bag::Reader r((d / "stop.bag").string());
-    CHECK(r.info().end_ns > 500000000);
-    CHECK(r.info().end_ns < 2500000000);
+    CHECK(stopped < 2.9);  // before the run's end
+    CHECK(static_cast<double>(r.info().end_ns) * 1e-9 == Approx(stopped).margin(0.02));
   }
   SECTION("suspended, on_timeout: continue") {
     Child host({bin("catsim-host"), scenario("continue"), "--rtf", "1"}, tempDir("xh"));
