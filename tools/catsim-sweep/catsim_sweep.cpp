@@ -1,6 +1,7 @@
 // catsim-sweep: many runs of one scenario, each an isolated host, on all cores or as a Slurm
 // job array; resumable; collected into one table and a figure.
 #include <catsim/client/client.hpp>
+#include <catsim/files.hpp>
 #include <catsim/plot/plot.hpp>
 #include <catsim/strings.hpp>
 
@@ -213,40 +214,24 @@ Sweep sweepFromJson(const json& j) {
 }
 
 void writeAtomically(const fs::path& file, const std::string& text) {
-  fs::path part = file;
-  part += ".part";
-  {
-    std::ofstream o(part);
-    o << text;
-    if (!o) throw Error(file.string() + ": cannot write");
-  }
-  fs::rename(part, file);
+  catsim::writeTextFileAtomically(file.string(), text);
 }
 
 std::string readText(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  return catsim::readTextFile(p.string(), "sweep file");
 }
 
-/// the catsim-host next to this program (or on PATH)
-std::string hostProgram(const char* argv0) {
-  char self[4096];
-  ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n > 0) {
-    self[n] = '\0';
-    fs::path p = fs::path(self).parent_path() / "catsim-host";
-    if (fs::exists(p)) return p.string();
-  }
-  (void)argv0;
-  return "catsim-host";
-}
-
+/// this program's path
 std::string selfProgram() {
   char self[4096];
   ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
   return n > 0 ? std::string(self, static_cast<size_t>(n)) : "catsim-sweep";
+}
+
+/// the catsim-host next to this program (or on PATH)
+std::string hostProgram() {
+  fs::path p = fs::path(selfProgram()).parent_path() / "catsim-host";
+  return fs::exists(p) ? p.string() : "catsim-host";
 }
 
 /// one run: an isolated host, its outputs into DIR/.<id>.part, renamed to DIR/<id> at the end
@@ -354,7 +339,7 @@ struct Progress {
 
 /// runs the given runs (indices into s.runs) `jobs` at a time; returns the number that failed
 size_t runAll(const Sweep& s, const std::vector<size_t>& which, const fs::path& dir, int jobs) {
-  std::string host = hostProgram(nullptr);
+  std::string host = hostProgram();
   bool has_out = declaredArgs(s.scenario).count("out") > 0;
   Progress p;
   p.total = which.size();
@@ -375,13 +360,6 @@ size_t runAll(const Sweep& s, const std::vector<size_t>& which, const fs::path& 
 }
 
 // --- collect -------------------------------------------------------------------------------
-
-std::string csvCell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
 
 /// every number of the first summary.json under the run's folder
 std::map<std::string, double> summaryOf(const fs::path& run) {
@@ -433,13 +411,13 @@ std::vector<Row> collect(const fs::path& dir) {
   }
   std::ostringstream csv;
   csv << "run";
-  for (auto& a : arg_names) csv << "," << csvCell(a);
+  for (auto& a : arg_names) csv << "," << catsim::csvCell(a);
   csv << ",seed,status,exit,run_wall_s";
-  for (auto& m : metric_names) csv << "," << csvCell(m);
+  for (auto& m : metric_names) csv << "," << catsim::csvCell(m);
   csv << ",error\n";
   for (auto& r : rows) {
-    csv << csvCell(r.run.id);
-    for (auto& a : arg_names) csv << "," << csvCell(r.run.args.count(a) ? r.run.args.at(a) : "");
+    csv << catsim::csvCell(r.run.id);
+    for (auto& a : arg_names) csv << "," << catsim::csvCell(r.run.args.count(a) ? r.run.args.at(a) : "");
     csv << "," << r.run.seed << ","
         << (r.exit < 0    ? "missing"
             : r.exit == 0 ? "ok"
@@ -449,7 +427,7 @@ std::vector<Row> collect(const fs::path& dir) {
       csv << ",";
       if (r.metrics.count(m)) csv << r.metrics.at(m);
     }
-    csv << "," << csvCell(r.error) << "\n";
+    csv << "," << catsim::csvCell(r.error) << "\n";
   }
   writeAtomically(dir / "results.csv", csv.str());
   return rows;

@@ -38,10 +38,7 @@ class Camera {
  public:
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
-    robot_ = ctx.robot();
-    bool known = false;
-    for (auto& v : ctx.vehicles()) known |= v.robot() == robot_;
-    if (!known) throw Error("robot: '" + robot_ + "' is not a vehicle of this scenario");
+    robot_ = ctx.vehicleRobot();
     std::string name = p.get<std::string>("preset");
     Preset pr = preset(name);
     view_.width = p.get<int>("width") ? p.get<int>("width") : pr.width;

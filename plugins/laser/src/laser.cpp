@@ -19,10 +19,7 @@ class Laser {
  public:
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
-    robot_ = ctx.robot();
-    bool known = false;
-    for (auto& v : ctx.vehicles()) known |= v.robot() == robot_;
-    if (!known) throw Error("robot: '" + robot_ + "' is not a vehicle of this scenario");
+    robot_ = ctx.vehicleRobot();
     n_ = static_cast<uint32_t>(p.get<int64_t>("samples"));
     amin_ = p.get<double>("angle_min");
     amax_ = p.get<double>("angle_max");

@@ -35,10 +35,7 @@ class Lidar3d {
  public:
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
-    robot_ = ctx.robot();
-    bool known = false;
-    for (auto& v : ctx.vehicles()) known |= v.robot() == robot_;
-    if (!known) throw Error("robot: '" + robot_ + "' is not a vehicle of this scenario");
+    robot_ = ctx.vehicleRobot();
     std::string name = p.get<std::string>("preset");
     g_ = preset(name);
     if (name == "custom") {

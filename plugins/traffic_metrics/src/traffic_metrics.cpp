@@ -1,4 +1,5 @@
 // traffic_metrics: what a ring-road paper reports, measured on the run itself.
+#include <catsim/files.hpp>
 #include <catsim/msg/gazebo_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/plot/plot.hpp>
@@ -137,14 +138,7 @@ class TrafficMetrics {
       std::filesystem::path f(file_);
       std::error_code ec;
       if (f.has_parent_path()) std::filesystem::create_directories(f.parent_path(), ec);
-      std::string part = file_ + ".part";
-      {
-        std::ofstream o(part);
-        o << j.dump(2) << "\n";
-        if (!o) throw catsim::Error(file_ + ": cannot write the summary");
-      }
-      std::filesystem::rename(part, file_, ec);
-      if (ec) throw catsim::Error(file_ + ": cannot write the summary (" + ec.message() + ")");
+      catsim::writeTextFileAtomically(file_, j.dump(2) + "\n");
       ctx_->logInfo("summary: " + file_);
     }
     if (!figure_.empty() && !st_.t.empty()) {

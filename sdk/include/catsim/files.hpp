@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 namespace catsim {
@@ -22,8 +24,7 @@ inline constexpr size_t kMaxTextFileBytes = size_t{16} << 20;
 /// socket or directory); `what` names it in the error ("scenario", "world file")
 inline void requireRegularFile(const std::string& path, const std::string& what) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw Error(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
+  if (::stat(path.c_str(), &st) != 0) throw Error(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
   if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory, not a " + what);
   if (!S_ISREG(st.st_mode)) throw Error(path + ": is not a regular file (a device, pipe or socket), not a " + what);
 }
@@ -56,6 +57,26 @@ inline std::string readTextFile(const std::string& path, const std::string& what
   ::close(fd);
   text.resize(got);
   return text;
+}
+
+/// writes `text` to `path` whole or not at all (PATH.part, renamed when complete); throws
+/// catsim::Error naming the file
+inline void writeTextFileAtomically(const std::string& path, const std::string& text) {
+  std::string part = path + ".part";
+  {
+    std::ofstream o(part, std::ios::binary | std::ios::trunc);
+    o << text;
+    o.close();
+    if (!o) {
+      std::remove(part.c_str());
+      throw Error(path + ": cannot write (" + std::strerror(errno) + ")");
+    }
+  }
+  if (std::rename(part.c_str(), path.c_str()) != 0) {
+    std::string why = std::strerror(errno);
+    std::remove(part.c_str());
+    throw Error(path + ": cannot write (" + why + ")");
+  }
 }
 
 }  // namespace catsim

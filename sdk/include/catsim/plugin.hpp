@@ -90,6 +90,15 @@ class Context {
     return out;
   }
 
+  /// the instance's robot, which must be a vehicle of the scenario (a sensor on a car);
+  /// throws Error ("robot: 'x' is not a vehicle of this scenario") otherwise
+  [[nodiscard]] std::string vehicleRobot() const {
+    std::string r = robot();
+    for (auto& v : vehicles())
+      if (v.robot() == r) return r;
+    throw Error("robot: '" + r + "' is not a vehicle of this scenario");
+  }
+
   void logInfo(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_INFO, s.c_str()); }
   void logWarn(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_WARN, s.c_str()); }
   void logError(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_ERROR, s.c_str()); }
