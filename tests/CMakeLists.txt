@@ -84,7 +84,7 @@ if(ROSNODE_FOUND AND TARGET catsim_ros1_bridge)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros1_bridge/ros_bridge.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:catsim_test_velocity_node>)
   set_tests_properties("plugins: ros1_bridge: a roscpp node drives the ego; rostopic sees the bridged topics; faults"
-                       PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
 endif()
 
 # the SDK's external-controller example, built here for the lock-step test

@@ -1,13 +1,16 @@
 // ros1_bridge: catsim channels <-> a ROS 1 master, in ROS 1 serialisation (roscpp's
 // ShapeShifter carries any type by its name, MD5 and definition, which every catsim type has).
+#include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/strings.hpp>
 
 #include <ros/callback_queue.h>
+#include <ros/network.h>
 #include <ros/ros.h>
 #include <topic_tools/shape_shifter.h>
+#include <xmlrpcpp/XmlRpc.h>
 
 #include <chrono>
 #include <cstdio>
@@ -32,20 +35,94 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
+// the nodes the master lists on each side of each topic, but this process
+struct Graph {
+  std::map<std::string, std::set<std::string>> publishers, subscribers;
+};
+
+bool systemState(Graph& g) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getSystemState", args, result, payload, false)) return false;
+  const std::string self = ros::this_node::getName();
+  for (int side = 0; side < 2 && side < payload.size(); ++side)
+    for (int i = 0; i < payload[side].size(); ++i) {
+      auto& entry = payload[side][i];
+      auto& nodes = (side == 0 ? g.publishers : g.subscribers)[static_cast<std::string>(entry[0])];
+      for (int j = 0; j < entry[1].size(); ++j)
+        if (static_cast<std::string>(entry[1][j]) != self) nodes.insert(static_cast<std::string>(entry[1][j]));
+    }
+  return true;
+}
+
+bool nodeAddress(const std::string& node, std::string& host, uint32_t& port) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return false;
+  return ros::network::splitURI(static_cast<std::string>(payload), host, port);
+}
+
+// a node the master still lists after it died (SIGKILL) answers nothing at its XML-RPC address
+bool nodeAnswers(const std::string& node) {
+  std::string host;
+  uint32_t port = 0;
+  if (!nodeAddress(node, host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue a, r;
+  a[0] = ros::this_node::getName();
+  bool ok = client.execute("getPid", a, r);
+  client.close();
+  return ok && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 1 && static_cast<int>(r[0]) == 1;
+}
+
+// the type a node says it publishes on a topic ("" if it does not answer or does not say)
+std::string publishedType(const std::string& node, const std::string& topic) {
+  std::string host;
+  uint32_t port = 0;
+  if (!nodeAddress(node, host, port)) return "";
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue a, r;
+  a[0] = ros::this_node::getName();
+  std::string type;
+  try {
+    if (client.execute("getPublications", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 3)
+      for (int i = 0; i < r[2].size(); ++i)
+        if (static_cast<std::string>(r[2][i][0]) == topic) type = static_cast<std::string>(r[2][i][1]);
+  } catch (const XmlRpc::XmlRpcException&) {
+  }
+  client.close();
+  return type;
+}
+
+// the manifest's publishes_any max_size: commands and small messages (the broker's pools are
+// sized for it at start, so a larger bound costs start-up time for every run)
+constexpr size_t kMaxFromRos = 65536;
+
+std::string seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
+}
+
 class Ros1Bridge {
  public:
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
     ctx_ = &ctx;
-    std::string uri = p.get<std::string>("master_uri");
-    if (uri.empty()) {
+    uri_ = p.get<std::string>("master_uri");
+    if (uri_.empty()) {
       const char* env = std::getenv("ROS_MASTER_URI");
-      uri = env && *env ? env : "http://localhost:11311";
+      uri_ = env && *env ? env : "http://localhost:11311";
     }
     lockstep_ = p.get<bool>("lockstep");
     period_ns_ = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
     next_period_ns_ = period_ns_;
-    timeout_ = std::chrono::duration<double>(p.get<double>("lockstep_timeout"));
+    timeout_ = p.get<double>("lockstep_timeout");
+    attach_ = p.get<double>("attach_timeout");
+    stop_on_timeout_ = p.get<std::string>("on_timeout") == "stop";
+    stop_on_master_lost_ = p.get<std::string>("on_master_lost") == "stop";
+    auto queue = static_cast<uint32_t>(p.get<int>("queue_size"));
 
     // the channels: what the scenario has (subscribes_all lists every channel with its type)
     std::map<std::string, const msg::TypeInfo*> channels;
@@ -66,14 +143,14 @@ class Ros1Bridge {
         throw Error("from_ros: " + t + " is not a channel of this scenario (its type comes from the channel)");
 
     // roscpp: one node per process, its callbacks run here, in lock step with the host
-    ros::M_string remap{{"__master", uri}};
+    ros::M_string remap{{"__master", uri_}};
     ros::init(remap, p.get<std::string>("node_name"),
               ros::init_options::NoSigintHandler | ros::init_options::NoRosout | ros::init_options::AnonymousName);
     auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(p.get<double>("wait_for_master")));
     while (!ros::master::check()) {
       if (Clock::now() >= deadline)
-        throw Error("master_uri: no ROS master answers at " + uri + " (start roscore, or set wait_for_master)");
+        throw Error("master_uri: no ROS master answers at " + uri_ + " (start roscore, or set wait_for_master)");
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
     nh_ = std::make_unique<ros::NodeHandle>();
@@ -81,13 +158,24 @@ class Ros1Bridge {
     if (p.get<bool>("use_sim_time")) ros::param::set("/use_sim_time", true);
 
     for (auto& t : out_topics) {
-      Out o;
-      o.type = channels[t];
-      o.sub = ctx.subscribeRaw(t, *o.type);
-      o.ss.morph(o.type->md5, o.type->name, o.type->definition, "false");
+      auto o = std::make_unique<Out>();
+      o->topic = t;
+      o->type = channels[t];
+      o->sub = ctx.subscribeRaw(t, *o->type);
+      o->ss.morph(o->type->md5, o->type->name, o->type->definition, "false");
+      Out* raw = o.get();
+      ros::AdvertiseOptions opts(
+          t, queue, o->type->md5, o->type->name, o->type->definition,
+          [raw](const ros::SingleSubscriberPublisher& s) { raw->connected.insert(s.getSubscriberName()); },
+          [raw](const ros::SingleSubscriberPublisher& s) { raw->connected.erase(s.getSubscriberName()); });
       // latched: a node that connects late still gets the newest clock and world
-      o.pub = o.ss.advertise(*nh_, t, 16, t == "/clock" || t == "/world/description");
-      outs_.push_back(std::move(o));
+      opts.latch = t == "/clock" || t == "/world/description";
+      opts.callback_queue = &queue_;
+      o->pub = nh_->advertise(opts);
+      if (t == "/clock")
+        clock_ = std::move(o);
+      else
+        outs_.push_back(std::move(o));
     }
     for (auto& t : in_topics) {
       auto in = std::make_unique<In>();
@@ -95,58 +183,58 @@ class Ros1Bridge {
       in->type = channels[t];
       in->pub = ctx.advertiseRaw(t, *in->type);
       In* raw = in.get();
-      in->sub = nh_->subscribe<topic_tools::ShapeShifter>(
-          t, 16, [this, raw](const topic_tools::ShapeShifter::ConstPtr& m) { received(*raw, *m); });
+      // the channel's type in the connection header, so a publisher of another type is refused
+      // (a "*" subscriber would take the first publisher's type and refuse the right one after)
+      ros::SubscribeOptions opts;
+      opts.initByFullCallbackType<const ros::MessageEvent<topic_tools::ShapeShifter const>&>(
+          t, queue, [this, raw](const ros::MessageEvent<topic_tools::ShapeShifter const>& e) { received(*raw, e); });
+      opts.md5sum = in->type->md5;
+      opts.datatype = in->type->name;
+      opts.transport_hints = ros::TransportHints().tcpNoDelay();
+      in->sub = nh_->subscribe(opts);
       ins_.push_back(std::move(in));
     }
-    ctx.logInfo("ROS master " + uri + ": " + std::to_string(outs_.size()) + " topics to ROS, " +
+    ctx.logInfo("ROS master " + uri_ + ": " + std::to_string(outs_.size() + (clock_ ? 1 : 0)) + " topics to ROS, " +
                 std::to_string(ins_.size()) + " from ROS" + (lockstep_ ? ", in lock step" : ""));
+    master_checked_ = Clock::now();
   }
 
   void preStep(const catsim::sdk::StepInfo& info) {
-    // catsim -> ROS: every message since the last tick, as ROS 1 bytes
-    for (auto& o : outs_)
-      while (auto m = o.sub.take()) {
-        wire_.clear();
-        msg::serialize(*o.type, m.data(), wire_);
-        ros::serialization::IStream s(reinterpret_cast<uint8_t*>(wire_.data()), static_cast<uint32_t>(wire_.size()));
-        o.ss.read(s);
-        o.pub.publish(o.ss);
-      }
-    // ROS -> catsim: what has arrived; in lock step, at each period, until every input came
+    watchMaster();
+    // in lock step the run starts once every ROS node on a bridged topic is connected, so
+    // none misses a message of the run
+    if (lockstep_ && !attached_) waitForNodes();
+    // ROS -> catsim: what has arrived (late answers, or every message when not in lock step)
     queue_.callAvailable(ros::WallDuration(0));
-    // the periods fall on multiples of the period, as a node's timer on /clock does
-    if (!lockstep_ || info.sim_time_ns < next_period_ns_) return;
-    next_period_ns_ = (info.sim_time_ns / period_ns_ + 1) * period_ns_;
-    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(timeout_);
-    for (;;) {
-      // the first period waits for the nodes to be there (a node's timer on /clock starts
-      // with the first clock it sees, so its first command comes a period later); every
-      // later one for a message on each input since the period before
-      bool all = true;
-      for (auto& in : ins_) all &= first_period_ ? in->sub.getNumPublishers() > 0 : in->arrived > in->used;
-      if (all) break;
-      if (Clock::now() > deadline) {
-        std::string missing;
-        for (auto& in : ins_)
-          if (first_period_ ? in->sub.getNumPublishers() == 0 : in->arrived <= in->used)
-            missing += (missing.empty() ? "" : ", ") + in->topic;
-        if (first_period_)
-          throw Error("lockstep: no ROS node publishes " + missing + " (waited " + std::to_string(timeout_.count()) +
-                      " s of wall time for one to connect)");
-        char secs[32];
-        std::snprintf(secs, sizeof secs, "%g", timeout_.count());
-        throw Error("lockstep: no message on " + missing + " from ROS within " + secs +
-                    " s of wall time (is the ROS node running?)");
-      }
-      queue_.callAvailable(ros::WallDuration(0.0005));
+    bool period = lockstep_ && info.sim_time_ns >= next_period_ns_;
+    // catsim -> ROS: every message since the last tick, as ROS 1 bytes, and /clock last, so
+    // a node's timer on /clock fires with this tick's inputs already received
+    for (auto& o : outs_)
+      while (auto m = o->sub.take()) forward(*o, m.data());
+    if (period) {
+      next_period_ns_ = (info.sim_time_ns / period_ns_ + 1) * period_ns_;
+      for (auto& in : ins_) in->used = in->arrived;
     }
-    for (auto& in : ins_) in->used = in->arrived;
-    first_period_ = false;
+    if (period) waitForDelivery();
+    if (clock_) {
+      bool tick = period;
+      while (auto m = clock_->sub.take()) tick = true;
+      if (tick) {
+        msg::rosgraph_msgs::Clock c{msg::Time::fromNs(info.sim_time_ns)};
+        forward(*clock_, &c);
+      }
+    }
+    if (period) waitForInputs(info);
   }
 
   void shutdown() {
-    for (auto& o : outs_) o.pub.shutdown();
+    // the last tick's messages (published after this tick's pre_step) go out too, and what
+    // roscpp still queues for subscribers leaves before the links close
+    for (auto& o : outs_)
+      while (auto m = o->sub.take()) forward(*o, m.data());
+    if (ros::isStarted()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    for (auto& o : outs_) o->pub.shutdown();
+    if (clock_) clock_->pub.shutdown();
     for (auto& in : ins_) in->sub.shutdown();
     nh_.reset();
     ros::shutdown();
@@ -154,10 +242,23 @@ class Ros1Bridge {
 
  private:
   struct Out {
+    std::string topic;
     const msg::TypeInfo* type{nullptr};
     catsim::sdk::RawSubscriber sub;
     topic_tools::ShapeShifter ss;
     ros::Publisher pub;
+    std::set<std::string> connected;  // subscriber nodes with a link up
+    int64_t sent{0};                  // messages published (a latched one counts again for a new link)
+  };
+  // a node that publishes a from_ros topic (a controller): before a period's /clock goes out,
+  // the bridge asks it (getBusStats) until it has received every input message forwarded so
+  // far, so its timer on /clock always computes with the period's inputs
+  struct Peer {
+    std::string name;
+    std::unique_ptr<XmlRpc::XmlRpcClient> rpc;
+    std::map<std::string, Out*> topics;   // the bridged topics it subscribes to
+    std::map<std::string, int64_t> base;  // sent - received as it joined (a latched message)
+    bool gone{false};
   };
   struct In {
     std::string topic;
@@ -165,15 +266,204 @@ class Ros1Bridge {
     catsim::sdk::RawPublisher pub;
     ros::Subscriber sub;
     uint64_t arrived{0}, used{0};
-    bool warned{false};
+    bool skipping{false};                      // missed a period (on_timeout: continue) until it answers again
+    std::set<std::string> wrong;               // nodes already warned about
+    std::map<std::string, std::string> types;  // publisher node -> the type it says it publishes
+    std::string from;                          // the node of the last message
   };
 
-  void received(In& in, const topic_tools::ShapeShifter& m) {
+  void forward(Out& o, const void* data) {
+    wire_.clear();
+    msg::serialize(*o.type, data, wire_);
+    ros::serialization::IStream s(reinterpret_cast<uint8_t*>(wire_.data()), static_cast<uint32_t>(wire_.size()));
+    o.ss.read(s);
+    o.pub.publish(o.ss);
+    ++o.sent;
+  }
+
+  // what a peer has received of each bridged topic, as roscpp counts it (just before it queues
+  // the callback); false if it does not answer or does not count messages (rospy)
+  static bool peerReceived(Peer& peer, std::map<std::string, int64_t>& received) {
+    XmlRpc::XmlRpcValue a, r;
+    a[0] = ros::this_node::getName();
+    try {
+      if (!peer.rpc->execute("getBusStats", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() < 2)
+        return false;
+      // roscpp answers [publications, subscriptions, services] (its status code is
+      // overwritten by the payload); the protocol says [code, status, payload]
+      XmlRpc::XmlRpcValue* stats = &r;
+      if (r[0].getType() == XmlRpc::XmlRpcValue::TypeInt) {
+        if (static_cast<int>(r[0]) != 1 || r.size() < 3) return false;
+        stats = &r[2];
+      }
+      auto& subs = (*stats)[1];
+      for (int i = 0; i < subs.size(); ++i) {
+        auto& links = subs[i][1];
+        int64_t n = 0;
+        for (int j = 0; j < links.size(); ++j) {
+          if (links[j].size() < 5) return false;  // [id, bytes, drops, connected]: no message count
+          n += static_cast<int>(links[j][2]);
+        }
+        received[static_cast<std::string>(subs[i][0])] += n;
+      }
+      return true;
+    } catch (const XmlRpc::XmlRpcException&) {
+      return false;
+    }
+  }
+
+  // every controller has received what was sent so far, before the period's /clock goes out
+  void waitForDelivery() {
+    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_));
+    for (auto& peer : peers_) {
+      while (!peer.gone) {
+        std::map<std::string, int64_t> received;
+        if (!peerReceived(peer, received)) {
+          peer.gone = true;  // it stopped (waitForInputs says so) or cannot tell: no wait for it
+          break;
+        }
+        bool all = true;
+        for (auto& [topic, out] : peer.topics) all &= received[topic] + peer.base[topic] >= out->sent;
+        if (all || Clock::now() > deadline) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
+      }
+    }
+  }
+
+  void waitForNodes() {
+    auto start = Clock::now();
+    auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(attach_));
+    std::set<std::string> dead;
+    std::string missing;
+    for (auto asked = start - std::chrono::seconds(1);;) {
+      queue_.callAvailable(ros::WallDuration(0.001));
+      if (Clock::now() - asked < std::chrono::milliseconds(50)) continue;
+      asked = Clock::now();
+      Graph g;
+      if (!systemState(g)) throw Error("master_uri: the ROS master at " + uri_ + " stopped answering");
+      missing.clear();
+      auto note = [&](const std::string& what) { missing += (missing.empty() ? "" : "; ") + what; };
+      for (auto& in : ins_) {
+        size_t right = checkTypes(*in, g);
+        if (right == 0 || in->sub.getNumPublishers() < right) note("no ROS node publishes " + in->topic);
+      }
+      bool late = Clock::now() - start > std::chrono::seconds(1);
+      auto check = [&](Out& o) {
+        for (auto& node : g.subscribers[o.topic])
+          if (!o.connected.count(node) && !dead.count(node)) {
+            if (late && !nodeAnswers(node)) {
+              dead.insert(node);  // registered, but gone: the master has not noticed
+              continue;
+            }
+            note(node + " is not connected to " + o.topic);
+          }
+      };
+      for (auto& o : outs_) check(*o);
+      if (clock_) check(*clock_);
+      if (missing.empty()) break;
+      if (Clock::now() > deadline)
+        throw Error("lockstep: " + missing + " (waited " + seconds(attach_) + " s of wall time; attach_timeout)");
+    }
+    // the links just made finish their handshakes (a node's first command must not be lost)
+    for (auto settle = Clock::now() + std::chrono::milliseconds(100); Clock::now() < settle;)
+      queue_.callAvailable(ros::WallDuration(0.005));
+    // the controllers: the nodes that publish a from_ros topic, with what they take from us
+    Graph g;
+    systemState(g);
+    std::set<std::string> controllers;
+    for (auto& in : ins_)
+      for (auto& node : g.publishers[in->topic])
+        if (!dead.count(node)) controllers.insert(node);
+    for (auto& node : controllers) {
+      Peer peer;
+      peer.name = node;
+      std::string host;
+      uint32_t port = 0;
+      if (!nodeAddress(node, host, port)) continue;
+      peer.rpc = std::make_unique<XmlRpc::XmlRpcClient>(host.c_str(), static_cast<int>(port), "/");
+      for (auto& o : outs_)
+        if (g.subscribers[o->topic].count(node)) peer.topics[o->topic] = o.get();
+      std::map<std::string, int64_t> received;
+      if (peer.topics.empty() || !peerReceived(peer, received)) continue;
+      for (auto& [topic, out] : peer.topics) peer.base[topic] = out->sent - received[topic];
+      peers_.push_back(std::move(peer));
+    }
+    attached_ = true;
+  }
+
+  void waitForInputs(const catsim::sdk::StepInfo& info) {
+    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_));
+    for (;;) {
+      bool all = true;
+      for (auto& in : ins_) all &= in->arrived > in->used || in->skipping;
+      if (all) break;
+      if (Clock::now() > deadline) {
+        std::string missing;
+        for (auto& in : ins_)
+          if (in->arrived <= in->used && !in->skipping) {
+            missing += (missing.empty() ? "" : ", ") + in->topic;
+            if (!in->from.empty()) missing += " (last from " + in->from + ")";
+          }
+        char what[512];
+        std::snprintf(what, sizeof what,
+                      "lockstep: no message on %s from ROS within %s s of wall time (period at %.3f s of sim time; did "
+                      "the node stop?)",
+                      missing.c_str(), seconds(timeout_).c_str(), info.simTime());
+        if (stop_on_timeout_) throw Error(what);
+        ctx_->logWarn(std::string(what) + "; going on without it");
+        for (auto& in : ins_)
+          if (in->arrived <= in->used) in->skipping = true;
+        break;
+      }
+      queue_.callAvailable(ros::WallDuration(0.0005));
+    }
+  }
+
+  void watchMaster() {
+    // once a second of wall time: a master that went away leaves the nodes' links up, but no
+    // node can join (or leave) any more; a node that publishes another type on a from_ros
+    // topic is refused by roscpp's handshake, so it is found here and named
+    if (master_lost_ || Clock::now() - master_checked_ < std::chrono::seconds(1)) return;
+    master_checked_ = Clock::now();
+    Graph g;
+    if (systemState(g)) {
+      for (auto& in : ins_) checkTypes(*in, g);
+      return;
+    }
+    master_lost_ = true;
+    std::string what = "the ROS master at " + uri_ + " stopped answering";
+    if (stop_on_master_lost_) throw Error(what + " (on_master_lost: stop)");
+    ctx_->logWarn(what + "; connected nodes go on, new ones cannot join (on_master_lost: continue)");
+  }
+
+  // the publishers of `in` that publish its type (each node asked once; others warned about)
+  size_t checkTypes(In& in, Graph& g) {
+    size_t right = 0;
+    for (auto& node : g.publishers[in.topic]) {
+      auto it = in.types.find(node);
+      if (it == in.types.end()) {
+        std::string type = publishedType(node, in.topic);
+        if (type.empty()) continue;  // gone (the master has not noticed), or not yet there
+        it = in.types.emplace(node, type).first;
+      }
+      if (it->second == in.type->name) {
+        ++right;
+        continue;
+      }
+      if (in.wrong.insert(node).second)
+        ctx_->logWarn(in.topic + ": " + node + " publishes " + it->second + "; catsim's channel carries " +
+                      in.type->name + " (its messages are refused)");
+    }
+    return right;
+  }
+
+  void received(In& in, const ros::MessageEvent<topic_tools::ShapeShifter const>& e) {
+    const auto& m = *e.getConstMessage();
+    std::string node = e.getPublisherName();
     if (m.getMD5Sum() != in.type->md5 && m.getMD5Sum() != "*") {
-      if (!in.warned)
-        ctx_->logWarn(in.topic + ": a ROS node publishes " + m.getDataType() + "; catsim's channel carries " +
-                      in.type->name + " (dropped)");
-      in.warned = true;
+      if (in.wrong.insert(node).second)
+        ctx_->logWarn(in.topic + ": " + node + " publishes " + m.getDataType() + "; catsim's channel carries " +
+                      in.type->name + " (its messages are refused)");
       return;
     }
     bytes_.resize(m.size());
@@ -182,23 +472,36 @@ class Ros1Bridge {
     std::string err;
     auto need = msg::decodedSize(*in.type, bytes_.data(), bytes_.size(), &err);
     if (!need) {
-      ctx_->logWarn(in.topic + ": a malformed message from ROS (" + err + ")");
+      ctx_->logWarn(in.topic + ": a malformed message from " + node + " (" + err + ")");
+      return;
+    }
+    if (*need > kMaxFromRos) {
+      if (in.wrong.insert(node + " size").second)
+        ctx_->logWarn(in.topic + ": " + node + " sent a message of " + std::to_string(*need) +
+                      " B; messages from ROS hold up to " + std::to_string(kMaxFromRos) +
+                      " B (publishes_any in the manifest; dropped)");
       return;
     }
     auto loan = in.pub.loan(*need);
     if (!msg::deserialize(*in.type, bytes_.data(), bytes_.size(), loan.data(), *need, &err)) return;
     in.pub.publish(std::move(loan), *need);
     ++in.arrived;
+    in.from = node;
+    in.skipping = false;  // it answers again
   }
 
   catsim::sdk::Context* ctx_{nullptr};
-  bool lockstep_{false}, first_period_{true};
+  std::string uri_;
+  bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, stop_on_master_lost_{false}, master_lost_{false};
   int64_t period_ns_{50000000}, next_period_ns_{50000000};
-  std::chrono::duration<double> timeout_{5};
+  double timeout_{5}, attach_{30};
+  Clock::time_point master_checked_;
   ros::CallbackQueue queue_;
   std::unique_ptr<ros::NodeHandle> nh_;
-  std::vector<Out> outs_;
+  std::vector<std::unique_ptr<Out>> outs_;
+  std::unique_ptr<Out> clock_;
   std::vector<std::unique_ptr<In>> ins_;
+  std::vector<Peer> peers_;
   std::string wire_;
   std::vector<uint8_t> bytes_;
 };

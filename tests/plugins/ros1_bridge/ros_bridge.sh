@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # ros1_bridge against real ROS 1 (Debian's ros-core and roscpp), started here:
-#  1. a roscpp node (velocity_node, the tutorial's law) drives the ego through the bridge in
-#     lock step: the run matches the velocity_control plugin's within a stated tolerance;
+#  1. a roscpp node (velocity_node, the tutorial's law on a ROS timer), started after the host
+#     as a user would, drives the ego through the bridge in lock step: the run is exactly the
+#     velocity_control plugin's; `rosbag record` on the ROS side captures what catsim records;
 #  2. rostopic echo and rostopic hz see the bridged topics with their types and rates;
-#  3. faults: no master at start is one line before the run.
+#  3. faults: no master at start is one line before the run; a node publishing the wrong type
+#     is one warning naming it; the node killed mid-run in lock step stops the run with one
+#     line naming the topic and the node, the bag kept; the master killed mid-run is one
+#     warning and the run goes on, exactly as before.
+# Every host is --isolated (an iceoryx of its own), so this test takes no lock.
 #   tests/plugins/ros1_bridge/ros_bridge.sh BIN_DIR SOURCE_DIR NODE
 set -euo pipefail
 bin=$1 src=$2 node=$3
@@ -22,7 +27,39 @@ cleanup() {
 trap cleanup EXIT
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1",0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
-fail() { echo "ros_bridge: FAIL: $*"; exit 1; }
+fail() {
+  echo "ros_bridge: FAIL: $*"
+  exit 1
+}
+host() { "$bin/catsim-host" --isolated "$@"; }
+ros_host() { host "$src/configs/paper_velocity_control_ros.yaml" profile:="$w/profile.csv" "$@"; }
+# a node as a user starts one: after the host (which sets /use_sim_time), under its own name
+start_node() {
+  for i in $(seq 100); do
+    [ "$(rosparam get /use_sim_time 2>/dev/null)" = true ] && break
+    sleep 0.1
+  done
+  "$node" 2.5 __name:="$1" </dev/null >"$w/$1.log" 2>&1 &
+  nodepid=$!
+  pids+=($nodepid)
+}
+# the run against the plugin's: every /ego/vel, /ego/odom, /ego/lead_dist, /ego/rel_vel message
+# the same (time and bytes), and every command; the plugin's first command, at the first tick,
+# comes before the node's first (a ROS timer on /clock first fires one period in)
+exact() {
+  /usr/bin/python3 - "$w/plugin/paper.bag" "$1" <<'PY'
+import sys, rosbag
+def msgs(path, topic):
+    return [(t.to_nsec(), raw[1]) for _, raw, t in rosbag.Bag(path).read_messages(topics=[topic], raw=True)]
+for topic in ["/ego/vel", "/ego/odom", "/ego/lead_dist", "/ego/rel_vel", "/ego/cmd_vel"]:
+    a, b = msgs(sys.argv[1], topic), msgs(sys.argv[2], topic)
+    if topic == "/ego/cmd_vel":
+        a = a[1:]
+    first = next((x[0] / 1e9 for x, y in zip(a, b) if x != y), None)
+    assert a == b, f"{topic}: {len(a)} and {len(b)} messages, first difference at {first} s"
+    print(f"ros_bridge: {topic}: {len(b)} messages, each the plugin's (time and bytes)")
+PY
+}
 
 # a short stop-and-go profile: 40 s
 /usr/bin/python3 - "$w/profile.csv" <<'PY'
@@ -37,7 +74,7 @@ PY
 
 # 3a. no master: one line, before the run
 set +e
-out=$("$bin/catsim-host" "$src/configs/paper_velocity_control_ros.yaml" profile:="$w/profile.csv" out:="$w/nomaster" --quiet 2>&1)
+out=$(ros_host out:="$w/nomaster" --quiet 2>&1)
 rc=$?
 set -e
 [ $rc -ne 0 ] || fail "the host ran without a ROS master"
@@ -46,48 +83,54 @@ grep -q "no ROS master answers at $ROS_MASTER_URI" <<<"$out" || fail "no master:
 
 roscore -p "$port" </dev/null >"$w/roscore.log" 2>&1 &
 pids+=($!)
-for i in $(seq 100); do rostopic list >/dev/null 2>&1 && break; sleep 0.2; done
+for i in $(seq 100); do
+  rostopic list >/dev/null 2>&1 && break
+  sleep 0.2
+done
 rostopic list >/dev/null 2>&1 || fail "roscore did not start"
 
 # the reference: the same experiment with the plugin
-"$bin/catsim-host" "$src/configs/paper_velocity_control.yaml" profile:="$w/profile.csv" out:="$w/plugin" --quiet >/dev/null
+host "$src/configs/paper_velocity_control.yaml" profile:="$w/profile.csv" out:="$w/plugin" --quiet >/dev/null
 
-# 1. the node in lock step (--rtf max: the host waits for it each period)
-"$node" 2.5 __name:=velocity_node </dev/null >"$w/node.log" 2>&1 &
-nodepid=$!
-pids+=($nodepid)
-"$bin/catsim-host" "$src/configs/paper_velocity_control_ros.yaml" profile:="$w/profile.csv" out:="$w/ros" lockstep:=true \
-  --quiet >"$w/ros_host.log" 2>&1 || { cat "$w/ros_host.log"; fail "the lock-step run failed"; }
-/usr/bin/python3 - "$w/plugin/paper.bag" "$w/ros/paper.bag" <<'PY' || fail "the ROS run does not match the plugin's"
-import sys, rosbag, bisect
-def series(path, topic, field):
-    out = []
-    for _, m, t in rosbag.Bag(path).read_messages(topics=[topic]):
-        out.append((t.to_sec(), eval("m." + field)))
-    return out
-def at(s, t):
-    i = bisect.bisect_right([x[0] for x in s], t) - 1
-    return s[max(i, 0)][1]
-# the bang-bang law turns a period's latency into a switch one period later: the
-# tolerance is on the mean difference over the run, and on the largest for the headway
-for topic, field, mean_tol, max_tol in [("/ego/vel", "linear.x", 0.15, 1.5), ("/ego/lead_dist", "data", 0.5, 2.0)]:
-    a, b = series(sys.argv[1], topic, field), series(sys.argv[2], topic, field)
-    assert a and b, topic
-    diffs = [abs(at(b, t) - v) for t, v in a if t > 1.0]
-    mean, big = sum(diffs) / len(diffs), max(diffs)
-    print(f"ros_bridge: {topic} {field}: difference to the plugin's run: mean {mean:.4f} (tolerance {mean_tol}), "
-          f"largest {big:.4f} (tolerance {max_tol})")
-    assert mean <= mean_tol and big <= max_tol, topic
-hits = list(rosbag.Bag(sys.argv[2]).read_messages(topics=["/ego/collisions"]))
-assert not hits, "collision"
+# 1. lock step, in a user's order: `rosbag record` waiting, the host, then the node (the
+#    recorder that `rosbag record` runs: Debian's Python 3.11 wrapper fails on SIGINT)
+/usr/lib/rosbag/record -O "$w/rosside.bag" /ego/vel /ego/lead_dist /ego/rel_vel /ego/cmd_vel __name:=recorder \
+  </dev/null >"$w/rosbag.log" 2>&1 &
+rb=$!
+pids+=($rb)
+for i in $(seq 100); do
+  rostopic info /ego/vel 2>/dev/null | grep -q /recorder && break
+  sleep 0.1
+done
+ros_host out:="$w/ros" lockstep:=true --quiet >"$w/ros_host.log" 2>&1 &
+hostpid=$!
+start_node velocity_node
+wait $hostpid || {
+  cat "$w/ros_host.log"
+  fail "the lock-step run failed"
+}
+exact "$w/ros/paper.bag" || fail "the lock-step run is not the plugin's"
+kill -INT $rb
+wait $rb || true
+[ -f "$w/rosside.bag" ] || fail "rosbag record wrote no bag: $(cat "$w/rosbag.log")"
+/usr/bin/python3 - "$w/ros/paper.bag" "$w/rosside.bag" <<'PY' || fail "rosbag record on the ROS side differs from catsim's recording"
+import sys, rosbag
+for topic in ["/ego/vel", "/ego/lead_dist", "/ego/rel_vel", "/ego/cmd_vel"]:
+    a = [raw[1] for _, raw, _ in rosbag.Bag(sys.argv[1]).read_messages(topics=[topic], raw=True)]
+    b = [raw[1] for _, raw, _ in rosbag.Bag(sys.argv[2]).read_messages(topics=[topic], raw=True)]
+    assert a == b, f"{topic}: catsim recorded {len(a)} messages, rosbag record {len(b)}"
+    print(f"ros_bridge: rosbag record {topic}: the same {len(b)} messages as catsim's recorder")
 PY
 
-# 2. rostopic sees the bridged topics, their types and rates (a real-time run in the background)
-"$bin/catsim-host" "$src/configs/paper_velocity_control_ros.yaml" profile:="$w/profile.csv" out:="$w/live" --rtf 1 \
-  --duration 15 --quiet >"$w/live.log" 2>&1 &
+# 2. rostopic sees the bridged topics, their types and rates (a real-time run in the
+#    background); 3b. meanwhile a node publishes the wrong type on /ego/cmd_vel
+ros_host out:="$w/live" --rtf 1 --duration 15 --quiet >"$w/live.log" 2>&1 &
 live=$!
 pids+=($live)
 sleep 3
+rostopic pub -r 10 /ego/cmd_vel std_msgs/Float64 "data: 1.0" __name:=wrong_type </dev/null >"$w/wrong.log" 2>&1 &
+wrong=$!
+pids+=($wrong)
 echo_out=$(timeout 20 rostopic echo -n 1 /ego/vel 2>&1) || fail "rostopic echo /ego/vel: $echo_out"
 grep -q "linear:" <<<"$echo_out" || fail "rostopic echo /ego/vel printed: $echo_out"
 type=$(rostopic type /ego/front_laser_points)
@@ -97,6 +140,47 @@ rate=$(grep -o "average rate: [0-9.]*" <<<"$hz" | tail -1 | awk '{print $3}')
 [ -n "$rate" ] || fail "rostopic hz printed: $hz"
 /usr/bin/python3 -c "import sys; r=float('$rate'); sys.exit(0 if 25 <= r <= 35 else 1)" || fail "laser at $rate Hz, not ~30"
 echo "ros_bridge: rostopic hz /ego/front_laser_points: $rate Hz (the laser's 30 Hz)"
+kill $wrong 2>/dev/null || true
 wait $live || fail "the live run failed: $(cat "$w/live.log")"
+n=$(grep -c "publishes std_msgs/Float64" "$w/live.log" || true)
+[ "$n" = 1 ] || fail "wrong type: $n warnings: $(cat "$w/live.log")"
+grep -q "/ego/cmd_vel: /wrong_type publishes std_msgs/Float64; catsim's channel carries geometry_msgs/Twist" \
+  "$w/live.log" || fail "wrong type: $(cat "$w/live.log")"
+echo "ros_bridge: a node publishing the wrong type: one warning naming it"
+
+# 3c. the node killed mid-run in lock step: one line naming the topic and the node, the bag kept
+kill $nodepid 2>/dev/null || true
+wait $nodepid 2>/dev/null || true
+ros_host out:="$w/killed" lockstep:=true --rtf 8 >"$w/killed.log" 2>&1 &
+hostpid=$!
+start_node node_killed
+sleep 2.5
+kill -9 $nodepid
+set +e
+wait $hostpid
+rc=$?
+set -e
+[ $rc = 1 ] || fail "node killed: exit $rc: $(cat "$w/killed.log")"
+last=$(tail -1 "$w/killed.log")
+grep -q "ros1_bridge.*lockstep: no message on /ego/cmd_vel (last from /node_killed) from ROS within 5 s" <<<"$last" ||
+  fail "node killed: $last"
+/usr/bin/python3 - "$w/killed/paper.bag" <<'PY' || fail "node killed: the bag"
+import sys, rosbag
+n = rosbag.Bag(sys.argv[1]).get_message_count(topic_filters=["/ego/vel"])
+assert 40 <= n < 801, n   # more than the first seconds, less than the whole run
+print(f"ros_bridge: node killed mid-run: exit 1, one line, the bag holds the run's first {n / 20:.1f} s")
+PY
+
+# 3d. the master killed mid-run: one warning, the node keeps its links, the run is exact
+ros_host out:="$w/master_killed" lockstep:=true --rtf 8 >"$w/master.log" 2>&1 &
+hostpid=$!
+start_node node_master
+sleep 2.5
+pkill -f "rosmaster.*$port" || true
+wait $hostpid || fail "master killed: the run failed: $(cat "$w/master.log")"
+n=$(grep -c "the ROS master at $ROS_MASTER_URI stopped answering; connected nodes go on" "$w/master.log" || true)
+[ "$n" = 1 ] || fail "master killed: $(cat "$w/master.log")"
+exact "$w/master_killed/paper.bag" || fail "master killed: the run is not the plugin's"
+echo "ros_bridge: the master killed mid-run: one warning, the run completes as before"
 
 echo "ros_bridge: all passed"
