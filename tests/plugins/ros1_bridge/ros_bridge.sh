@@ -4,7 +4,7 @@
 #     as a user would, drives the ego through the bridge in lock step: the run is exactly the
 #     velocity_control plugin's; `rosbag record` on the ROS side captures what catsim records;
 #  2. rostopic echo and rostopic hz see the bridged topics with their types and rates;
-#  3. faults: no master at start is one line before the run; a node publishing the wrong type
+#  3. faults: no master at start is one line before the run, or waited for; a node publishing the wrong type
 #     is one warning naming it; the node killed mid-run in lock step stops the run with one
 #     line naming the topic and the node, the bag kept; the master killed mid-run is one
 #     warning and the run goes on, exactly as before.
@@ -81,8 +81,15 @@ set -e
 [ "$(wc -l <<<"$out")" = 1 ] || fail "no master: more than one line: $out"
 grep -q "no ROS master answers at $ROS_MASTER_URI" <<<"$out" || fail "no master: $out"
 
+# 3b. wait_for_master: a host started before its master waits for it
+host "$src/tests/plugins/ros1_bridge/wait_for_master.yaml" --quiet >"$w/wait.log" 2>&1 &
+waiting=$!
+sleep 1.5
+kill -0 $waiting 2>/dev/null || fail "wait_for_master: the host did not wait: $(cat "$w/wait.log")"
 roscore -p "$port" </dev/null >"$w/roscore.log" 2>&1 &
 pids+=($!)
+wait $waiting || fail "wait_for_master: the host failed once the master came: $(cat "$w/wait.log")"
+echo "ros_bridge: no master at start: one line, or (wait_for_master) the host waits for it"
 for i in $(seq 100); do
   rostopic list >/dev/null 2>&1 && break
   sleep 0.2
