@@ -21,6 +21,7 @@ args:
   step: {default: 0.01, doc: "physics step, s"}
   seed: {default: 1, doc: "the humans' noise"}
   out: {default: $(cwd)/runs/ring_road, doc: "where the bag, summary.json and the space-time figure go"}
+  record_topics: {default: /world/state /car0/cmd_vel /car0/vel /car0/lead_dist /car0/rel_vel /car1/vel /car1/lead_dist, doc: "what ring_road.bag keeps: a list, or all (every car's every topic)"}
 step: $(arg step)
 duration: $(arg duration)
 seed: $(arg seed)
@@ -68,7 +69,7 @@ plugins:
     if: $(eval av_controller == "pi_saturation")
 record:
   file: $(arg out)/ring_road.bag
-  topics: /world/state /car0/cmd_vel /car0/vel /car0/lead_dist /car0/rel_vel /car1/vel /car1/lead_dist
+  topics: $(arg record_topics)
 metrics:
   file: $(arg out)/summary.json
   figure: $(arg out)/space_time.png

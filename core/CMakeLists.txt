@@ -7,6 +7,7 @@ add_library(catsim_core SHARED
   config/eval.cpp
   config/msg_yaml.cpp
   bus/bus.cpp
+  bus/channels.cpp
   bus/budget.cpp
   bus/protocol.cpp
   bus/watch.cpp

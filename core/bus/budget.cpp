@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 
 namespace catsim::core {
 
@@ -37,42 +38,64 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
 }
 
 PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
-  // ports: every declared publisher and subscriber, plus the host's own
-  uint64_t pubs = 2, subs = 0;
-  std::map<std::string, ChannelDemand> demand;
-  demand[kClockTopic] = {msg::Traits<msg::rosgraph_msgs::Clock>::info().size, 0, opt.mirror_queue};
-  demand[kGraphTopic] = {kGraphMaxBytes, 1, 0};
+  // every channel between instances is local to the host (no broker port, no pool): the
+  // broker holds the host's /clock and /catsim/graph, its request channel, the topics other
+  // processes take part in (external: true), and room for channels offered when a tool asks
+  std::map<std::string, ChannelDemand> demand, external;
+  demand[kClockTopic] = {msg::Traits<msg::rosgraph_msgs::Clock>::info().size, 1, 0};
+  // the graph names every channel with its publishers and subscribers: its chunk grows with
+  // the scenario (a ring of 1000 cars is about a megabyte)
+  uint64_t graph = 4096;
+  std::set<std::string> seen;
+  for (auto& in : sc.instances)
+    for (auto* list : {&in.publishes, &in.subscribes})
+      for (auto& t : *list) {
+        graph += in.name.size() + 8;
+        if (seen.insert(t.name).second) graph += t.name.size() + t.spec->type.size() + 64;
+      }
+  uint32_t graph_bytes = static_cast<uint32_t>(std::max<uint64_t>(kGraphMaxBytes, graph + graph / 2));
+  demand[kGraphTopic] = {graph_bytes, 1, 0};
+  demand[kRequestTopic] = {kRequestMaxBytes, kMaxHistory, kMaxQueue};
+  std::map<uint32_t, std::vector<ChannelDemand>> by_class;
+  std::map<std::string, ChannelDemand> local;
   for (auto& in : sc.instances) {
-    pubs += in.publishes.size() + in.manifest.any_topics;
-    subs += in.subscribes.size();
     for (uint32_t k = 0; k < in.manifest.any_topics; ++k)
-      demand["(any " + in.name + " " + std::to_string(k) + ")"] = {in.manifest.any_max_size, 0, 8};
-    for (auto& t : in.publishes) {
-      auto& d = demand[t.name];
-      d.max_size = std::max(d.max_size, t.max_size);
-      d.history += t.spec->history;
-      d.queued += 8 + fixtureQueue(opt.mirror_queue, t.max_size);  // a fixture holds up to its queue of outputs
-    }
-    for (auto& t : in.subscribes) {
-      auto& d = demand[t.name];
-      d.max_size = std::max(d.max_size, t.max_size);
-      d.queued += t.spec->queue + 2;
-    }
+      by_class[chunkClass(in.manifest.any_max_size)].push_back({in.manifest.any_max_size, 0, 0});
+    for (auto* list : {&in.publishes, &in.subscribes})
+      for (auto& t : *list) {
+        auto& d = (t.spec->external ? external : local)[t.name];
+        d.max_size = std::max(d.max_size, t.max_size);
+        if (list == &in.publishes) d.history = std::max(d.history, t.spec->history);
+        if (t.spec->external && list == &in.subscribes) d.queued = kMaxQueue;  // the host's broker subscriber
+      }
   }
+  for (auto& [name, d] : external) demand[name] = d;
+  for (auto& [name, d] : local)
+    if (!external.count(name)) by_class[chunkClass(d.max_size)].push_back(d);
+  PoolPlan room;
+  for (auto& [cls, list] : by_class) {
+    uint32_t k = std::min<uint32_t>(static_cast<uint32_t>(list.size()),
+                                    cls >= kLargeChunk ? kOfferRoomLarge : kOfferRoomSmall);
+    std::sort(list.begin(), list.end(), [](auto& a, auto& b) { return a.history > b.history; });
+    for (uint32_t i = 0; i < k; ++i) demand["(offer " + std::to_string(cls) + " " + std::to_string(i) + ")"] = list[i];
+    room.offer_room[cls] = k;
+  }
+  // the host's own channels and the external ones have their pools above: room for each
+  ++room.offer_room[chunkClass(graph_bytes)];
+  ++room.offer_room[chunkClass(msg::Traits<msg::rosgraph_msgs::Clock>::info().size)];
+  for (auto& [name, d] : external) ++room.offer_room[chunkClass(d.max_size)];
   const std::string at = sc.file + ": ";
-  if (pubs > kMaxPublishers - kReservedPublishers)
-    throw Error(at + "plugins: the scenario declares " + std::to_string(pubs) +
-                " publishers; the iceoryx broker allows " + std::to_string(kMaxPublishers) +
-                " machine-wide, of which catsim keeps " + std::to_string(kReservedPublishers) +
-                " for the broker and tools (switch off per-robot topics you do not need)");
-  if (subs > kMaxSubscribers - kReservedSubscribers)
-    throw Error(at + "plugins: the scenario declares " + std::to_string(subs) +
-                " subscribers; the iceoryx broker allows " + std::to_string(kMaxSubscribers) +
-                " machine-wide, of which catsim keeps " + std::to_string(kReservedSubscribers) +
-                " for the broker and tools");
+  if (external.size() + 8 > kMaxPublishers - kReservedPublishers)
+    throw Error(at + "plugins: " + std::to_string(external.size()) +
+                " topics are shared with other processes (external: true); the iceoryx broker allows " +
+                std::to_string(kMaxPublishers) + " publishers machine-wide");
   std::vector<ChannelDemand> list;
   for (auto& [k, v] : demand) list.push_back(v);
   PoolPlan plan = planPools(list);
+  plan.graph_bytes = graph_bytes;
+  plan.offer_room = room.offer_room;
+  plan.offer_publishers = kMaxPublishers - kReservedPublishers - 8 - static_cast<uint32_t>(external.size());
+  plan.listen_subscribers = kMaxSubscribers - kReservedSubscribers - 8 - static_cast<uint32_t>(external.size());
   if (plan.pools.size() > kMaxMemPools)
     throw Error(at + "the scenario's channels need " + std::to_string(plan.pools.size()) +
                 " memory pools; iceoryx allows " + std::to_string(kMaxMemPools));

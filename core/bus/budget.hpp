@@ -6,6 +6,7 @@
 #include "limits.hpp"
 
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -23,7 +24,15 @@ struct ChannelDemand {
 struct PoolPlan {
   std::vector<std::pair<uint32_t, uint32_t>> pools;  ///< (payload bytes, chunk count), ascending
   uint64_t bytes{0};                                 ///< total payload memory
+  /// the host's channels offered to other processes the pools keep room for, per chunk class
+  std::map<uint32_t, uint32_t> offer_room;
+  uint32_t offer_publishers{0}, listen_subscribers{0};  ///< broker ports offers and listens may take
+  uint32_t graph_bytes{64 * 1024};                      ///< the largest /catsim/graph message
 };
+
+/// channels of one chunk class the pools keep room for at once, offered to other processes
+inline constexpr uint32_t kOfferRoomSmall = 64;
+inline constexpr uint32_t kOfferRoomLarge = 4;
 
 /// sizes iceoryx memory pools from what the channels declare
 PoolPlan planPools(const std::vector<ChannelDemand>& channels);

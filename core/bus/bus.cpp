@@ -1,5 +1,7 @@
 #include "bus.hpp"
 
+#include "bus_impl.hpp"
+
 #include "../config/error.hpp"
 #include "limits.hpp"
 
@@ -64,8 +66,13 @@ class IceoryxLineFilter : public std::streambuf {
 
  private:
   void emit() {
-    bool iceoryx =
-        line_.find(":::  [") != std::string::npos || line_.rfind("internal logic error in unix domain socket", 0) == 0;
+    // and the broker's start-up chatter, which it writes past its log level too (the broker
+    // starts on a thread while plugins print, so the streams cannot be muted around it)
+    bool iceoryx = line_.find(":::  [") != std::string::npos ||
+                   line_.rfind("internal logic error in unix domain socket", 0) == 0 ||
+                   (line_.rfind("Reserving ", 0) == 0 && line_.find(" bytes in the shared memory [") != std::string::npos) ||
+                   line_.rfind("[ Reserving shared memory successful ]", 0) == 0 ||
+                   line_.rfind("RouDi is ready for clients", 0) == 0;
     if (!iceoryx) out_->sputn(line_.data(), static_cast<std::streamsize>(line_.size()));
     line_.clear();
   }
@@ -83,6 +90,10 @@ void quietIceoryx() {
     // never destroyed: std::cerr is flushed at exit after function statics are gone
     static auto* filter = new IceoryxLineFilter(std::cerr.rdbuf());
     std::cerr.rdbuf(filter);
+    static auto* out_filter = new IceoryxLineFilter(std::cout.rdbuf());
+    std::cout.rdbuf(out_filter);
+    static auto* log_filter = new IceoryxLineFilter(std::clog.rdbuf());
+    std::clog.rdbuf(log_filter);
   }
   if (const char* e = std::getenv("CATSIM_IOX_LOG")) {
     std::string v = e;
@@ -188,100 +199,63 @@ bool brokerRunning() {
   return held;
 }
 
-struct Bus::Impl {
-  std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
-  std::unique_ptr<iox::roudi::RouDi> roudi;
-  std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> single;
-  std::unique_ptr<iox::runtime::ServiceDiscovery> discovery;  // one for the bus's life: its port is made once
-  bool embedded{false};
-  ~Impl() {
-    // ports are gone by now; the runtime goes before the broker, the broker before its memory
-    discovery.reset();
-    single.reset();
-    roudi.reset();
-    components.reset();
-  }
-};
-
-struct Bus::Pub::Impl {
-  iox::popo::UntypedPublisher pub;
-  explicit Impl(const iox::capro::ServiceDescription& d, const iox::popo::PublisherOptions& o) : pub(d, o) {}
-};
-
-struct Bus::Sub::Impl {
-  iox::popo::UntypedSubscriber sub;
-  explicit Impl(const iox::capro::ServiceDescription& d, const iox::popo::SubscriberOptions& o) : sub(d, o) {}
-};
-
 Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Bus::~Bus() = default;
 bool Bus::isEmbedded() const {
   return impl_->embedded;
 }
 
-namespace {
-class StdoutMute {
- public:
-  explicit StdoutMute(bool on) {
-    if (!on) return;
-    std::fflush(stdout);
-    std::fflush(stderr);
-    int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
-    if (null < 0) return;
-    for (int i = 0; i < 2; ++i) {
-      saved_[i] = ::dup(i + 1);
-      if (saved_[i] >= 0) ::dup2(null, i + 1);
-    }
-    ::close(null);
-  }
-  ~StdoutMute() {
-    std::cout.flush();
-    std::cerr.flush();
-    std::fflush(stdout);
-    std::fflush(stderr);
-    for (int i = 0; i < 2; ++i)
-      if (saved_[i] >= 0) {
-        ::dup2(saved_[i], i + 1);
-        ::close(saved_[i]);
-      }
-  }
-  StdoutMute(const StdoutMute&) = delete;
-  StdoutMute& operator=(const StdoutMute&) = delete;
-
- private:
-  int saved_[2]{-1, -1};
-};
-}  // namespace
 
 static void checkRuntimeName(const std::string& name) {
   if (name.empty() || name.size() > kMaxNameLength || name.find('/') != std::string::npos)
     throw Error("invalid iceoryx runtime name '" + name + "'");
 }
 
-std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runtime_name) {
-  checkRuntimeName(runtime_name);
+std::unique_ptr<Bus> Bus::host() {
   quietIceoryx();
+  auto impl = std::make_unique<Impl>();
+  impl->host = true;
+  return std::unique_ptr<Bus>(new Bus(std::move(impl)));
+}
+
+std::unique_ptr<Bus> Bus::embedded(const PoolPlan& plan, const std::string& runtime_name) {
+  quietIceoryx();
+  auto b = std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
+  b->startBroker(plan, runtime_name);
+  return b;
+}
+
+void Bus::checkNoBroker() {
   removeStaleRuntimeFiles();
   if (brokerRunning())
     throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
                 " is locked; stop it, or attach to it with --roudi external");
+}
+
+void Bus::startBroker(const PoolPlan& plan, const std::string& runtime_name) {
+  checkRuntimeName(runtime_name);
+  checkNoBroker();
   iox::RouDiConfig_t config;
   iox::mepoo::MePooConfig mempools;
   for (auto& [size, count] : plan.pools) mempools.addMemPool({size, count});
   auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
   config.m_sharedMemorySegments.push_back({group, group, mempools});
-  auto impl = std::make_unique<Impl>();
-  impl->embedded = true;
-  // the broker prints its start-up chatter on stdout and stderr; it is muted
-  // until the broker has registered this process (CATSIM_IOX_LOG=info shows it)
-  StdoutMute mute(std::getenv("CATSIM_IOX_LOG") == nullptr);
-  impl->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
-  impl->roudi = std::make_unique<iox::roudi::RouDi>(
-      impl->components->rouDiMemoryManager, impl->components->portManager,
+  impl_->embedded = true;
+  // the broker's start-up chatter on std::cout and std::cerr is dropped by quietIceoryx's
+  // line filters (CATSIM_IOX_LOG=info shows it)
+  impl_->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
+  impl_->roudi = std::make_unique<iox::roudi::RouDi>(
+      impl_->components->rouDiMemoryManager, impl_->components->portManager,
       iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::ON, false});
-  impl->single = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(
+  impl_->single = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(
       iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
-  return std::unique_ptr<Bus>(new Bus(std::move(impl)));
+}
+
+void Bus::attachBroker(const std::string& runtime_name) {
+  checkRuntimeName(runtime_name);
+  if (!brokerRunning())
+    throw Error(std::string("no iox-roudi is running (nothing holds ") + brokerLockFile() + ")");
+  iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
 }
 
 std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
@@ -296,30 +270,30 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
   return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
 }
 
-std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history) {
+iox::capro::ServiceDescription serviceOf(const std::string& topic, const std::string& type) {
   ServiceName n;
   std::string bad = toServiceName(topic, type, n);
   if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+  return iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event));
+}
+
+std::unique_ptr<iox::popo::UntypedPublisher> brokerPublisher(const std::string& topic, const std::string& type,
+                                                             uint32_t history) {
+  auto d = serviceOf(topic, type);
   iox::popo::PublisherOptions o;
   o.historyCapacity = std::min<uint64_t>(history, kMaxHistory);
   o.subscriberTooSlowPolicy = iox::popo::ConsumerTooSlowPolicy::DISCARD_OLDEST_DATA;
-  auto p = std::unique_ptr<Pub>(new Pub());
-  p->impl_ = std::make_unique<Pub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);
-  return p;
+  return std::make_unique<iox::popo::UntypedPublisher>(d, o);
 }
 
-std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::string& type, uint32_t queue,
-                                         uint32_t history_request) {
-  ServiceName n;
-  std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+std::unique_ptr<iox::popo::UntypedSubscriber> brokerSubscriber(const std::string& topic, const std::string& type,
+                                                               uint32_t queue, uint32_t history_request) {
+  auto d = serviceOf(topic, type);
   iox::popo::SubscriberOptions o;
   o.queueCapacity = std::clamp<uint64_t>(queue, 1, kMaxQueue);
   o.historyRequest = std::min<uint64_t>(history_request, kMaxHistory);
   o.queueFullPolicy = iox::popo::QueueFullPolicy::DISCARD_OLDEST_DATA;
-  auto s = std::unique_ptr<Sub>(new Sub());
-  s->impl_ = std::make_unique<Sub::Impl>(iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event)), o);
-  return s;
+  return std::make_unique<iox::popo::UntypedSubscriber>(d, o);
 }
 
 std::vector<Bus::Offered> Bus::discover() {
@@ -337,58 +311,6 @@ std::vector<Bus::Offered> Bus::discover() {
       std::unique(out.begin(), out.end(), [](auto& a, auto& b) { return a.topic == b.topic && a.type == b.type; }),
       out.end());
   return out;
-}
-
-Bus::Pub::~Pub() = default;
-
-void* Bus::Pub::loan(uint32_t size, std::string& err) {
-  auto r = impl_->pub.loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
-  if (r.has_error()) {
-    err = "no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)";
-    return nullptr;
-  }
-  return r.value();
-}
-
-void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
-  auto* meta = static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->userHeader());
-  *meta = ChunkMeta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
-  impl_->pub.publish(payload);
-}
-
-void Bus::Pub::discard(void* payload) {
-  impl_->pub.release(payload);
-}
-bool Bus::Pub::hasSubscribers() const {
-  return impl_->pub.hasSubscribers();
-}
-
-Bus::Sub::~Sub() = default;
-
-bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
-  auto r = impl_->sub.take();
-  if (r.has_error()) return false;
-  *payload = r.value();
-  const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(*payload);
-  const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
-  if (h->userHeaderSize() >= sizeof(ChunkMeta) && m->magic == ChunkMeta::kMagic) {
-    *meta = *m;
-  } else {
-    // a chunk from a non-catsim publisher: no sim time known
-    *meta = ChunkMeta{-1, 0, h->userPayloadSize(), 0};
-  }
-  return true;
-}
-
-void Bus::Sub::release(const void* payload) {
-  impl_->sub.release(payload);
-}
-bool Bus::Sub::connected() const {
-  return impl_->sub.getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
-}
-bool Bus::Sub::requestSettled() const {
-  auto s = impl_->sub.getSubscriptionState();
-  return s == iox::SubscribeState::SUBSCRIBED || s == iox::SubscribeState::WAIT_FOR_OFFER;
 }
 
 }  // namespace catsim::core

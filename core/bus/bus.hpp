@@ -5,6 +5,7 @@
 #include "budget.hpp"
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,20 +33,52 @@ bool brokerRunning();
 /// the lock file the broker holds
 const char* brokerLockFile();
 
+/// A bus is of a tool (attach: every channel is an iceoryx port) or of the host (host: every
+/// channel is a local one, zero-copy inside the process and no broker port; the broker starts
+/// beside it, and a channel goes to the broker only when another process asks: offer/listen).
 class Bus {
  public:
   class Pub;
   class Sub;
 
-  /// starts a broker inside this process (throws Error when one already runs)
-  static std::unique_ptr<Bus> embedded(const PoolPlan& plan, const std::string& runtime_name);
-  /// attaches to a running broker (throws Error when none runs)
+  /// the host's bus: local channels at once, no broker yet (startBroker / attachBroker)
+  static std::unique_ptr<Bus> host();
+  /// throws Error when a broker already runs (checked before a host starts its own)
+  static void checkNoBroker();
+  /// starts a broker inside this process for a host bus; may run on another thread while
+  /// instances advertise and subscribe local channels (throws Error)
+  void startBroker(const PoolPlan& plan, const std::string& runtime_name);
+  /// a host bus on a running iox-roudi (--roudi external)
+  void attachBroker(const std::string& runtime_name);
+  /// attaches to a running broker (throws Error when none runs): a tool's bus
   static std::unique_ptr<Bus> attach(const std::string& runtime_name);
+  /// a tool's bus with a broker inside this process (benchmarks: raw iceoryx ports)
+  static std::unique_ptr<Bus> embedded(const PoolPlan& plan, const std::string& runtime_name);
   ~Bus();
 
-  std::unique_ptr<Pub> advertise(const std::string& topic, const std::string& type, uint32_t history);
+  /// `max_size`: the largest message (the host's channels size their broker copies by it)
+  std::unique_ptr<Pub> advertise(const std::string& topic, const std::string& type, uint32_t history,
+                                 uint32_t max_size = 0);
   std::unique_ptr<Sub> subscribe(const std::string& topic, const std::string& type, uint32_t queue,
                                  uint32_t history_request);
+  /// an iceoryx publisher even on the host's bus (the host's requests to other hosts)
+  std::unique_ptr<Pub> advertiseBroker(const std::string& topic, const std::string& type, uint32_t history);
+  /// an iceoryx subscriber even on the host's bus (the host's request channel)
+  std::unique_ptr<Sub> subscribeBroker(const std::string& topic, const std::string& type, uint32_t queue,
+                                       uint32_t history_request);
+
+  /// host: the local channel (topic, type) gets a broker publisher (its history first, then a
+  /// copy of every message) for subscribers in other processes; false and `why` when it has
+  /// no such channel or the broker's budget has no room (ports, pools: setOfferRoom)
+  bool offer(const std::string& topic, const std::string& type, std::string& why);
+  /// host: the local channel gets a broker subscriber; what other processes publish reaches
+  /// the channel's subscribers when they take
+  bool listen(const std::string& topic, const std::string& type, std::string& why);
+  /// host: how many channels of each chunk class (limits.hpp chunkClass) the pools keep
+  /// room for at the broker, and how many broker ports offers and listens may take
+  void setOfferRoom(std::map<uint32_t, uint32_t> per_class, uint32_t publishers, uint32_t subscribers);
+  /// host: the channels offered to the broker so far
+  [[nodiscard]] size_t offeredCount() const;
 
   struct Offered {
     std::string topic, type;
@@ -55,8 +88,9 @@ class Bus {
 
   [[nodiscard]] bool isEmbedded() const;
 
- private:
   struct Impl;
+
+ private:
   explicit Bus(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
@@ -71,9 +105,10 @@ class Bus::Pub {
   [[nodiscard]] bool hasSubscribers() const;
   [[nodiscard]] uint64_t published() const { return seq_; }
 
+  struct Impl;
+
  private:
   friend class Bus;
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   uint64_t seq_{0};
 };
@@ -89,9 +124,10 @@ class Bus::Sub {
   /// true when the subscription was accepted (even with no publisher yet)
   [[nodiscard]] bool requestSettled() const;
 
+  struct Impl;
+
  private:
   friend class Bus;
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

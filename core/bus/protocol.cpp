@@ -1,11 +1,40 @@
 #include "protocol.hpp"
 
+#include <catsim/msg/std_msgs.hpp>
+
 #include <yaml-cpp/yaml.h>
+
+#include <cstring>
+#include <new>
+#include <sstream>
 
 namespace catsim::core {
 
 bool isReservedTopic(const std::string& name) {
-  return name == kClockTopic || name == kGraphTopic;
+  return name == kClockTopic || name == kGraphTopic || name == kRequestTopic;
+}
+
+bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
+                 const std::string& runtime) {
+  std::string text = op + " " + topic + " " + type + " " + runtime;
+  size_t size = sizeof(msg::std_msgs::String) + text.size();
+  if (size > kRequestMaxBytes) return false;
+  std::string err;
+  void* p = requests.loan(static_cast<uint32_t>(size), err);
+  if (!p) return false;
+  auto* m = new (p) msg::std_msgs::String{};
+  char* tail = static_cast<char*>(p) + sizeof(msg::std_msgs::String);
+  std::memcpy(tail, text.data(), text.size());
+  m->data.bind(tail, static_cast<uint32_t>(text.size()));
+  requests.publish(p, static_cast<uint32_t>(size), -1);
+  return true;
+}
+
+bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
+                  std::string& runtime) {
+  std::istringstream in(text);
+  if (!(in >> op >> topic >> type >> runtime)) return false;
+  return op == "offer" || op == "listen";
 }
 
 std::string writeGraph(const Graph& g, size_t max_bytes) {

@@ -3,6 +3,8 @@
 // writer (the host) and its reader (the tools).
 #pragma once
 
+#include "bus.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,9 +20,22 @@ inline constexpr const char* kGraphTopic = "/catsim/graph";
 inline constexpr const char* kGraphType = "std_msgs/String";
 /// the most the graph may take (longer graphs are cut, marked "# (truncated)")
 inline constexpr uint32_t kGraphMaxBytes = 64 * 1024;
+/// tools ask the host here to offer a local channel to the broker ("offer TOPIC TYPE RUNTIME":
+/// the tool subscribes) or to listen on it ("listen TOPIC TYPE RUNTIME": the tool publishes)
+inline constexpr const char* kRequestTopic = "/catsim/request";
+inline constexpr const char* kRequestType = "std_msgs/String";
+inline constexpr uint32_t kRequestMaxBytes = 512;
+
+/// publishes one request on `requests` (a broker publisher of kRequestTopic); false when it
+/// does not fit or the pool is dry
+bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
+                 const std::string& runtime);
+/// the fields of a request's text; false when it is none
+bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
+                  std::string& runtime);
 
 /// true for a topic only the host may publish
-bool isReservedTopic(const std::string& name);
+bool isReservedTopic(const std::string& name);  // /clock, /catsim/graph, /catsim/request
 
 /// one topic of the graph
 struct GraphTopic {

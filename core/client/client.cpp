@@ -15,6 +15,8 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -81,8 +83,25 @@ bool Publisher::hasSubscribers() const {
 
 struct Session::Impl {
   std::unique_ptr<core::Bus> bus;
-  std::unique_ptr<core::Bus::Sub> graph;  // made once: every new port is a request to the broker
-  std::string graph_text;                 // the newest graph seen
+  std::unique_ptr<core::Bus::Sub> graph;      // made once: every new port is a request to the broker
+  std::unique_ptr<core::Bus::Pub> requests;   // asks the host to offer or listen on a channel
+  std::string runtime;
+  std::map<int64_t, core::Graph> graphs;      // the newest graph of each host on the broker
+  /// the host's channels are local until a process asks: "offer" (this one subscribes) or
+  /// "listen" (it publishes); the host answers within a millisecond, the broker connects
+  /// the ports within its discovery period
+  void request(const char* op, const std::string& topic, const std::string& type) {
+    // the first waits (up to a second) for the hosts to connect to this tool's requests, so
+    // none is lost; later ones go straight out
+    if (!requests_heard) {
+      auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      while (!requests->hasSubscribers() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      requests_heard = true;
+    }
+    core::sendRequest(*requests, op, topic, type, runtime);
+  }
+  bool requests_heard{false};
 };
 
 namespace {
@@ -111,8 +130,11 @@ Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
   std::string runtime = tool;
   for (char& c : runtime)
     if (c == '-') c = '_';
-  impl_->bus = core::Bus::attach(runtime + "_" + std::to_string(::getpid()));
-  impl_->graph = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 1, 1);
+  impl_->runtime = runtime + "_" + std::to_string(::getpid());
+  impl_->bus = core::Bus::attach(impl_->runtime);
+  // every host on the broker keeps its graph for late joiners: room for several
+  impl_->graph = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 8, 1);
+  impl_->requests = impl_->bus->advertise(core::kRequestTopic, core::kRequestType, core::kMaxHistory);
 }
 
 Session::~Session() {
@@ -127,6 +149,7 @@ bool Session::hostRunning() const {
 Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size) {
   Subscriber s;
   uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
+  impl_->request("offer", topic, type.name);
   s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, 0)});
   s.type_ = &type;
   return s;
@@ -134,6 +157,7 @@ Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& typ
 
 Publisher Session::advertise(const std::string& topic, const msg::TypeInfo& type) {
   Publisher p;
+  impl_->request("listen", topic, type.name);
   p.impl_ = std::make_unique<Publisher::Impl>(Publisher::Impl{impl_->bus->advertise(topic, type.name, 1)});
   p.topic_ = topic;
   return p;
@@ -141,7 +165,7 @@ Publisher Session::advertise(const std::string& topic, const msg::TypeInfo& type
 
 std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
   std::map<std::string, Topic> rows;
-  // the newest graph: wait for the first one, then take whatever is newer
+  // the newest graph of each host: wait for the first one, then take whatever is newer
   auto deadline = std::chrono::steady_clock::now() + wait;
   for (;;) {
     const void* p = nullptr;
@@ -149,16 +173,33 @@ std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
     while (impl_->graph->take(&p, &meta)) {
       const auto& ti = msg::Traits<msg::std_msgs::String>::info();
       if (msg::validateLayout(ti, p, meta.used))
-        impl_->graph_text = std::string(static_cast<const msg::std_msgs::String*>(p)->data.view());
+        if (auto g = core::readGraph(std::string(static_cast<const msg::std_msgs::String*>(p)->data.view())))
+          impl_->graphs[g->host_pid] = std::move(*g);
       impl_->graph->release(p);
     }
-    if (!impl_->graph_text.empty() || std::chrono::steady_clock::now() >= deadline) break;
+    if (!impl_->graphs.empty() || std::chrono::steady_clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  if (auto g = core::readGraph(impl_->graph_text))
-    for (auto& t : g->topics) rows[t.name] = Topic{t.name, t.type, t.max_size, t.publishers, t.subscribers, true};
+  for (auto it = impl_->graphs.begin(); it != impl_->graphs.end();) {
+    // a host that has ended leaves its graph behind
+    if (impl_->graphs.size() > 1 && ::kill(static_cast<pid_t>(it->first), 0) != 0 && errno == ESRCH)
+      it = impl_->graphs.erase(it);
+    else
+      ++it;
+  }
+  for (auto& [pid, g] : impl_->graphs)
+    for (auto& t : g.topics) {
+      auto& r = rows[t.name];
+      if (r.name.empty()) r = Topic{t.name, t.type, t.max_size, {}, {}, true};
+      r.max_size = std::max(r.max_size, t.max_size);
+      for (auto* side : {&t.publishers, &t.subscribers})
+        for (auto& who : *side) {
+          auto& list = side == &t.publishers ? r.publishers : r.subscribers;
+          if (std::find(list.begin(), list.end(), who) == list.end()) list.push_back(who);
+        }
+    }
   for (auto& o : impl_->bus->discover()) {
-    if (o.topic == core::kGraphTopic) continue;
+    if (o.topic == core::kGraphTopic || o.topic == core::kRequestTopic) continue;
     auto& r = rows[o.topic];
     if (r.name.empty()) {
       r.name = o.topic;
@@ -176,6 +217,7 @@ std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::stri
 Controller::Controller(const std::string& robot, const std::string& tool) : session_(std::make_unique<Session>(tool)) {
   const auto& u32 = msg::Traits<msg::std_msgs::UInt32>::info();
   // the tick keeps its newest for a late joiner: a controller started after the host waits
+  session_->impl_->request("offer", "/" + robot + "/external/tick", u32.name);
   tick_.impl_ = std::make_unique<Message::Sub>(
       Message::Sub{session_->impl_->bus->subscribe("/" + robot + "/external/tick", u32.name, 4, 1)});
   tick_.type_ = &u32;

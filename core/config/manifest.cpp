@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -473,7 +475,20 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
                   "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
     }
   }
-  Manifest m = loadManifest(file);
+  // a plugin per vehicle asks for the same manifest a thousand times: it is read once
+  static std::mutex cache_m;
+  static std::map<std::string, Manifest> cache;
+  Manifest m;
+  {
+    std::lock_guard<std::mutex> lock(cache_m);
+    auto it = cache.find(file.string());
+    if (it != cache.end()) m = it->second;
+  }
+  if (m.file.empty()) {
+    m = loadManifest(file);
+    std::lock_guard<std::mutex> lock(cache_m);
+    cache.emplace(file.string(), m);
+  }
   if (name[0] != '/' && m.name != name)
     throw Error(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
   return m;

@@ -96,8 +96,9 @@ struct Manifest {
   uint32_t any_topics{0}, any_max_size{0};
   std::vector<TopicSpec> publishes, subscribes;
   // subscribes_all: the specs made for every channel; owned by pointer so their addresses
-  // survive moves (a deque's move is not noexcept, so a vector would copy manifests)
-  std::vector<std::unique_ptr<TopicSpec>> all_specs;
+  // survive moves (a deque's move is not noexcept, so a vector would copy manifests); made
+  // per instance after loading, so the copies of a manifest (findPlugin's cache) share none
+  std::vector<std::shared_ptr<TopicSpec>> all_specs;
   std::filesystem::path file;  // manifest.yaml
   std::filesystem::path library_path;
 

@@ -728,6 +728,10 @@ void interpose(Scenario& sc) {
     std::string from, to;  // channels
   };
   std::map<std::string, std::vector<Hop>> chains;
+  std::map<std::string, std::vector<std::pair<InstanceSpec*, ResolvedTopic*>>> subs_by;
+  for (auto& in : sc.instances)
+    for (auto& t : in.subscribes) subs_by[t.name].emplace_back(&in, &t);
+  auto shared = std::make_shared<std::map<std::string, std::string>>();
   for (auto& in : sc.instances) {
     if (!in.manifest.interposes) continue;
     const ResolvedTopic *from = nullptr, *to = nullptr;
@@ -750,18 +754,31 @@ void interpose(Scenario& sc) {
     std::string current = channel;
     std::set<const InstanceSpec*> on_chain;
     for (auto& h : hops) on_chain.insert(h.in);
-    auto redirect = [&](InstanceSpec& in, const std::string& to) {
-      for (auto& t : in.subscribes)
-        if (t.name == channel) t.name = to;
-      in.redirects[channel] = to;
+    // the subscriptions of `channel` move to `to` (an index by channel: a ring of 1000 cars
+    // has 1000 chains and 3000 instances)
+    auto move = [&](InstanceSpec* only, const std::string& to) {
+      auto& list = subs_by[channel];
+      std::vector<std::pair<InstanceSpec*, ResolvedTopic*>> keep;
+      for (auto& e : list) {
+        bool chain = on_chain.count(e.first) > 0;
+        if (only ? e.first != only : chain) {
+          keep.push_back(e);
+          continue;
+        }
+        e.second->name = to;
+        subs_by[to].push_back(e);
+      }
+      subs_by[channel] = std::move(keep);
     };
     for (auto& h : hops) {
-      if (current != channel) redirect(*h.in, current);
+      if (current != channel) move(h.in, current);
+      h.in->redirects[channel] = current;  // a chain member asks by the first name for its own hop
       current = h.to;
     }
-    for (auto& in : sc.instances)
-      if (!on_chain.count(&in)) redirect(in, current);
+    move(nullptr, current);
+    (*shared)[channel] = current;
   }
+  for (auto& in : sc.instances) in.shared_redirects = shared;
 }
 
 // instances that take every channel (recorders) get one subscription per published topic
@@ -794,7 +811,7 @@ void subscribeAll(Scenario& sc) {
       copy.queue = in.manifest.subscribes_all;
       copy.per_vehicle = false;
       copy.switch_param.clear();
-      in.manifest.all_specs.push_back(std::make_unique<TopicSpec>(copy));
+      in.manifest.all_specs.push_back(std::make_shared<TopicSpec>(copy));
       in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
       have.insert(name);
     };

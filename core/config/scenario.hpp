@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -41,6 +42,8 @@ struct InstanceSpec {
   /// channels an interposer took over: what the instance asks for by the first name it gets
   /// on the second (its ResolvedTopic says the second already)
   std::map<std::string, std::string> redirects;
+  /// the same for every instance off the chains (one map for the scenario)
+  std::shared_ptr<const std::map<std::string, std::string>> shared_redirects;
   size_t order{0};  // position in the scenario
 };
 

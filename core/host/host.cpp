@@ -11,6 +11,7 @@
 
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/wire.hpp>
 
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include <cstring>
 #include <filesystem>
 #include <set>
+#include <sstream>
 #include <thread>
 
 namespace catsim::core {
@@ -95,18 +97,37 @@ void Host::setup() {
     if (!opt_.quiet) std::fprintf(stderr, "[info] isolated: tools join with --host %d\n", static_cast<int>(::getpid()));
   }
   prepareEmergencyCleanup(!opt_.external_broker, opt_.runtime_name);
-  bus_ = opt_.external_broker ? Bus::attach(opt_.runtime_name) : Bus::embedded(plan_, opt_.runtime_name);
-  clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1);
+  // channels between instances are local: the broker starts on a thread of its own while
+  // instances configure, and only what other processes take part in goes to it
+  if (!opt_.external_broker) Bus::checkNoBroker();
+  bus_ = Bus::host();
+  bus_->setOfferRoom(plan_.offer_room, plan_.offer_publishers, plan_.listen_subscribers);
+  clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1, sizeof(msg::rosgraph_msgs::Clock));
   clock_published_ = &published_[kClockTopic];
-  graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1);
-  if (!opt_.mirror_queue) watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
-  startup_.broker = since(t);
-
-  if (!createInstances(std::move(loaded))) return;
+  graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1, plan_.graph_bytes);
+  broker_thread_ = std::thread([this] { brokerThread(); });
+  bool created = createInstances(std::move(loaded));
   startup_.configure = since(t);
+  if (!created) return;
   schedule();
-  waitForConnections();
   publishGraph();
+  {
+    std::lock_guard<std::mutex> lock(outside_m_);
+    configured_ = true;
+  }
+  outside_cv_.notify_all();
+  // the first tick needs the broker only when a process of its own takes part from the start
+  // (an external controller, a bridge's peer): then the host waits for it
+  bool external = false;
+  for (auto& in : instances_)
+    for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
+      for (auto& t : *list) external |= t.spec->external;
+  if (external) {
+    std::unique_lock<std::mutex> lock(outside_m_);
+    outside_cv_.wait(lock, [&] { return broker_up_.load() || !broker_error_.empty(); });
+    if (!broker_error_.empty()) throw Error(broker_error_);
+    startup_.broker = since(t);
+  }
   startup_.connect = since(t);
 }
 
@@ -167,20 +188,93 @@ void Host::schedule() {
   sched_.setThreads(threads);
 }
 
-void Host::waitForConnections() {
-  // iceoryx connects ports in the broker's discovery loop (every 100 ms): lock
-  // step needs every channel between instances live before the first tick
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-  std::set<std::string> offered{kClockTopic};
-  for (auto& p : pubs_) offered.insert(p->topic);
-  for (;;) {
-    std::vector<std::string> pending;
+void Host::brokerThread() {
+  // the broker starts while instances configure (and, but for external topics, while the
+  // first ticks run); then what other processes take part in goes to it: the graph for every
+  // tool, the topics declared external (a controller in its own process publishes or
+  // subscribes them), and the request channel through which tools ask for the rest
+  try {
+    if (opt_.external_broker)
+      bus_->attachBroker(opt_.runtime_name);
+    else
+      bus_->startBroker(plan_, opt_.runtime_name);
+    {
+      std::unique_lock<std::mutex> lock(outside_m_);
+      outside_cv_.wait(lock, [&] { return configured_ || requests_stop_.load(); });
+    }
+    if (requests_stop_) return;
+    std::string why;
+    if (!bus_->offer(kGraphTopic, kGraphType, why)) throw Error(std::string(kGraphTopic) + ": " + why);
+    std::set<std::pair<std::string, std::string>> external;
+    for (auto& in : instances_)
+      for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
+        for (auto& t : *list)
+          if (t.spec->external) external.emplace(t.name, t.spec->type);
+    for (auto& [topic, type] : external) {
+      bool published = false;
+      for (auto& p : pubs_) published |= p->topic == topic;
+      if (published && !bus_->offer(topic, type, why)) throw Error(topic + ": " + why);
+      bool subscribed = false;
+      for (auto& s : subs_) subscribed |= s->topic == topic;
+      if (subscribed && !bus_->listen(topic, type, why)) throw Error(topic + ": " + why);
+    }
+    requests_ = bus_->subscribeBroker(kRequestTopic, kRequestType, kMaxQueue, kMaxHistory);
+    // channels the host subscribes that nothing in it publishes come from other processes (a
+    // second host with the world, a tool): listened to, and asked for from other hosts
+    std::set<std::pair<std::string, std::string>> published, wanted;
+    for (auto& p : pubs_) published.emplace(p->topic, p->type);
     for (auto& s : subs_)
-      if (offered.count(s->topic) && !s->sub->connected()) pending.push_back(s->topic);
-    if (pending.empty()) return;
-    if (std::chrono::steady_clock::now() > deadline)
-      throw Error("channels did not connect within 5 s: " + join(pending) + " (is the broker overloaded?)");
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (!published.count({s->topic, s->type}) && !external.count({s->topic, s->type}) && !isReservedTopic(s->topic))
+        wanted.emplace(s->topic, s->type);
+    if (!wanted.empty()) {
+      asks_ = bus_->advertiseBroker(kRequestTopic, kRequestType, kMaxHistory);
+      for (auto& [topic, type] : wanted)
+        if (!bus_->listen(topic, type, why)) throw Error(topic + ": " + why);
+      wanted_.assign(wanted.begin(), wanted.end());
+    }
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(outside_m_);
+    broker_error_ = std::string("the broker: ") + e.what();
+    outside_cv_.notify_all();
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(outside_m_);
+    broker_up_ = true;
+  }
+  outside_cv_.notify_all();
+  serveRequests();
+}
+
+void Host::serveRequests() {
+  // a tool's request: "offer TOPIC TYPE RUNTIME" (it subscribes) or "listen TOPIC TYPE RUNTIME"
+  // (it publishes); refusals are one line each, once per tool and topic
+  std::set<std::string> refused;
+  auto next_ask = std::chrono::steady_clock::now();
+  while (!requests_stop_) {
+    // asked again each second: a host that starts later, or connects after the first ask
+    if (asks_ && std::chrono::steady_clock::now() >= next_ask) {
+      next_ask = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+      for (auto& [topic, type] : wanted_) sendRequest(*asks_, "offer", topic, type, opt_.runtime_name);
+    }
+    const void* p = nullptr;
+    ChunkMeta meta;
+    bool any = false;
+    while (requests_->take(&p, &meta)) {
+      any = true;
+      std::string text;
+      const auto& ti = msg::Traits<msg::std_msgs::String>::info();
+      if (msg::validateLayout(ti, p, meta.used))
+        text = std::string(static_cast<const msg::std_msgs::String*>(p)->data.view());
+      requests_->release(p);
+      std::string op, topic, type, runtime, why;
+      if (!parseRequest(text, op, topic, type, runtime) || runtime == opt_.runtime_name) continue;
+      bool ok = op == "offer" ? bus_->offer(topic, type, why) : bus_->listen(topic, type, why);
+      if (!ok && !why.starts_with("no ") && refused.insert(runtime + " " + op + " " + topic).second)
+        std::fprintf(stderr, "catsim-host: warning: %s asked for %s: refused: %s (the run goes on)\n",
+                     printable(describeRuntime(runtime)).c_str(), printable(topic).c_str(), printable(why).c_str());
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
 }
 
@@ -202,7 +296,7 @@ void Host::publishGraph() {
         (pub ? e.publishers : e.subscribers).push_back(in->spec.name);
       }
   for (auto& [name, t] : topics) g.topics.push_back(t);
-  std::string text = writeGraph(g, kGraphMaxBytes - sizeof(msg::std_msgs::String));
+  std::string text = writeGraph(g, plan_.graph_bytes - sizeof(msg::std_msgs::String));
   size_t size = sizeof(msg::std_msgs::String) + text.size();
   std::string err;
   void* p = graph_pub_->loan(static_cast<uint32_t>(size), err);
@@ -254,6 +348,10 @@ void Host::beforePhases(int64_t sim_ns) {
 bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
+  if (!watch_ && broker_up_ && !opt_.mirror_queue && (iteration & 1023) == 0) {
+    watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
+    if (!broker_error_.empty()) std::fprintf(stderr, "catsim-host: warning: %s\n", printable(broker_error_).c_str());
+  }
   if (watch_ && (iteration & 1023) == 0) {
     auto now = std::chrono::steady_clock::now();
     if (now >= next_watch_) {
@@ -305,10 +403,7 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
 StopReason Host::run(std::optional<uint64_t> max_ticks) {
   setup();
   if (stop_signal || !bus_ || sched_.size() < instances_.size()) return StopReason::kSignal;  // stopped in start-up
-  if (connections_pending_) {
-    waitForConnections();
-    connections_pending_ = false;
-  }
+  connections_pending_ = false;
   RunLimits lim;
   lim.end_ns = sc_.duration ? std::llround(*sc_.duration * 1e9) : INT64_MAX;
   lim.max_ticks = max_ticks;
@@ -350,6 +445,14 @@ void Host::shutdown() {
       in->plugin.api->destroy(in->self);
       in->self = nullptr;
     }
+  {
+    std::lock_guard<std::mutex> lock(outside_m_);
+    requests_stop_ = true;
+  }
+  outside_cv_.notify_all();
+  if (broker_thread_.joinable()) broker_thread_.join();
+  requests_.reset();
+  asks_.reset();
   pubs_.clear();
   shared_subs_.clear();
   subs_.clear();

@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -21,6 +22,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace catsim::core {
@@ -83,7 +85,10 @@ class Host : private TickObserver {
   friend struct HostApi;
   bool createInstances(std::vector<LoadedPlugin> loaded);  // false: stopped by a signal
   void schedule();
-  void waitForConnections();
+  /// starts the broker, then (once instances are configured) puts the graph, the external
+  /// topics and the request channel there, and serves tools' requests until shutdown
+  void brokerThread();
+  void serveRequests();
   void publishGraph();
   void publishClock(int64_t sim_ns);
   /// the pool of a channel is empty: more outside subscribers stopped than the pools keep room
@@ -107,6 +112,15 @@ class Host : private TickObserver {
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
   std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
+  std::unique_ptr<Bus::Sub> requests_;  // tools' requests to offer or listen
+  std::unique_ptr<Bus::Pub> asks_;      // this host's requests to other hosts
+  std::vector<std::pair<std::string, std::string>> wanted_;  // (topic, type) it subscribes, others publish
+  std::thread broker_thread_;
+  std::mutex outside_m_;
+  std::condition_variable outside_cv_;
+  bool configured_{false};
+  std::atomic<bool> requests_stop_{false}, broker_up_{false};
+  std::string broker_error_;
   std::unique_ptr<ToolWatch> watch_;  // outside subscribers that stop taking messages
   std::chrono::steady_clock::time_point next_watch_;
   std::set<std::string> waited_for_;  // topics whose pool ran dry (warned once)

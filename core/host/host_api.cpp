@@ -80,8 +80,11 @@ struct HostApi {
       return topic;
     }
     // a channel an interposer took over (/ego/cmd_vel read through /ego/cmd_vel_safe)
-    if (subscribing)
+    if (subscribing) {
       if (auto it = in->spec.redirects.find(name); it != in->spec.redirects.end()) return it->second;
+      if (auto& sh = in->spec.shared_redirects)
+        if (auto it = sh->find(name); it != sh->end()) return it->second;
+    }
     return name;
   }
 
@@ -123,7 +126,7 @@ struct HostApi {
   static PubHandle* addPub(Instance* in, const std::string& name, const std::string& type, uint32_t history,
                            uint32_t max_size) {
     auto h = std::make_unique<PubHandle>(
-        PubHandle{in->host, in->host->bus_->advertise(name, type, history), name, max_size, 0});
+        PubHandle{in->host, in->host->bus_->advertise(name, type, history, max_size), name, max_size, 0, nullptr, type});
     h->topic_published = &in->host->published_[name];
     PubHandle* raw = h.get();
     in->pubs[name] = raw;
@@ -207,9 +210,14 @@ struct HostApi {
         if (p.name == t->name) history = std::max(history, p.spec->history), external |= p.spec->external;
     try {
       auto h = std::make_unique<SubHandle>(
-          SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name});
+          SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name,
+                    nullptr, 0, false, t->spec->type});
       h->topic_published = &in->host->published_[t->name];
       h->external = external;
+      // a subscription made while the run goes on: what other processes publish reaches it
+      std::string why;
+      if (external && in->host->broker_up_ && !in->host->bus_->listen(t->name, t->spec->type, why))
+        throw Error(t->name + ": " + why);
       SubHandle* raw = h.get();
       in->subs[t->name] = raw;
       if (t->spec->shared) in->host->shared_subs_[shared_key] = raw;

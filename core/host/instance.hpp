@@ -26,6 +26,7 @@ struct PubHandle {
   uint32_t max_size;
   uint64_t count{0};
   uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
+  std::string type;
 };
 
 /// a subscriber as a plugin holds it
@@ -36,6 +37,7 @@ struct SubHandle {
   const uint64_t* topic_published{nullptr};
   uint64_t seen{0};      // topic_published when the queue was last found empty
   bool external{false};  // another process publishes it in lock step: ask the broker every tick
+  std::string type;
 };
 
 struct Instance {

@@ -119,12 +119,6 @@ TEST_CASE("bad input: a second host while one runs", "[integration][bad]") {
   CHECK(noSharedMemoryLeft());
 }
 
-TEST_CASE("bad input: more publishers than the broker can hold, refused at validation", "[integration][bad]") {
-  std::string s = "plugins:\n";
-  for (int i = 0; i < 520; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
-  refused(hostWith(s), "declares 522 publishers; the iceoryx broker allows 512");
-}
-
 TEST_CASE("bad input: more shared memory than /dev/shm has, refused at validation", "[integration][bad]") {
   auto d = tempDir("huge");
   writeFile(d / "huge" / "manifest.yaml",

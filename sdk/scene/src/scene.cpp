@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
+#include <string>
 #include <shared_mutex>
 #include <thread>
 
@@ -92,7 +94,29 @@ int WorldLayout::vehicle(std::string_view robot) const {
   return -1;
 }
 
+namespace {
+WorldLayout parseLayout(std::string_view yaml);
+}  // namespace
+
 WorldLayout readLayout(std::string_view yaml) {
+  // every sensor and controller of a process reads the same description: it is parsed once
+  // (a ring of 1000 cars is ~0.1 MB of YAML; 2000 plugins parsing it took a minute)
+  static std::mutex m;
+  static std::string last_text;
+  static std::shared_ptr<const WorldLayout> last;
+  {
+    std::lock_guard<std::mutex> lock(m);
+    if (last && last_text == yaml) return *last;
+  }
+  auto parsed = std::make_shared<const WorldLayout>(parseLayout(yaml));
+  std::lock_guard<std::mutex> lock(m);
+  last_text = std::string(yaml);
+  last = parsed;
+  return *parsed;
+}
+
+namespace {
+WorldLayout parseLayout(std::string_view yaml) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(yaml));
@@ -117,6 +141,7 @@ WorldLayout readLayout(std::string_view yaml) {
   }
   return w;
 }
+}  // namespace
 
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st) {
   const size_t n = std::min({st.name.size(), st.pose.size(), st.twist.size()});

@@ -1,0 +1,94 @@
+// Inside core/bus: the iceoryx ports and the host's local channels behind Bus, Bus::Pub and
+// Bus::Sub. Only bus.cpp and local.cpp include it.
+#pragma once
+
+#include "bus.hpp"
+
+#include <iceoryx_posh/popo/untyped_publisher.hpp>
+#include <iceoryx_posh/popo/untyped_subscriber.hpp>
+#include <iceoryx_posh/roudi/iceoryx_roudi_components.hpp>
+#include <iceoryx_posh/internal/roudi/roudi.hpp>
+#include <iceoryx_posh/runtime/posh_runtime_single_process.hpp>
+#include <iceoryx_posh/runtime/service_discovery.hpp>
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace catsim::core {
+
+iox::capro::ServiceDescription serviceOf(const std::string& topic, const std::string& type);
+std::unique_ptr<iox::popo::UntypedPublisher> brokerPublisher(const std::string& topic, const std::string& type,
+                                                             uint32_t history);
+std::unique_ptr<iox::popo::UntypedSubscriber> brokerSubscriber(const std::string& topic, const std::string& type,
+                                                               uint32_t queue, uint32_t history_request);
+
+/// a message of a local channel: the header, then the payload (64-byte aligned)
+struct alignas(64) LocalChunk {
+  ChunkMeta meta;
+  uint32_t refs{0};      // queues and the history holding it, and takers not yet released
+  uint32_t capacity{0};  // payload bytes
+  [[nodiscard]] void* payload() { return reinterpret_cast<char*>(this) + sizeof(LocalChunk); }
+  static LocalChunk* of(const void* payload) {
+    return reinterpret_cast<LocalChunk*>(const_cast<char*>(static_cast<const char*>(payload)) - sizeof(LocalChunk));
+  }
+};
+static_assert(sizeof(LocalChunk) == 64);
+
+struct LocalQueue;
+
+/// a channel inside the host: every publisher and subscriber of (topic, type) in the process
+struct LocalChannel {
+  std::string topic, type;
+  std::mutex m;
+  uint32_t history{0};          // the largest history of its publishers
+  uint32_t max_size{0};         // the largest max_size of its publishers
+  uint32_t publishers{0};       // publishers in the host (none: it comes from other processes, if any)
+  std::deque<LocalChunk*> kept;  // the newest `history` messages, for late subscribers
+  std::vector<LocalQueue*> queues;
+  std::vector<LocalChunk*> spare;  // chunks to loan again
+  std::unique_ptr<iox::popo::UntypedPublisher> out;  // offered: subscribers in other processes
+  std::unique_ptr<iox::popo::UntypedSubscriber> in;  // listened: publishers in other processes
+  uint32_t out_class{0};
+  bool out_short{false};  // the broker's pool ran dry once (warned)
+  ~LocalChannel();
+};
+
+struct LocalQueue {
+  std::shared_ptr<LocalChannel> ch;
+  std::deque<LocalChunk*> q;
+  uint32_t capacity{1};
+};
+
+struct Bus::Impl {
+  std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
+  std::unique_ptr<iox::roudi::RouDi> roudi;
+  std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> single;
+  std::unique_ptr<iox::runtime::ServiceDiscovery> discovery;  // one for the bus's life: its port is made once
+  bool embedded{false};
+  bool host{false};  // channels are local
+  // the host's channels, by "topic type"
+  std::mutex m;
+  std::map<std::string, std::shared_ptr<LocalChannel>> channels;
+  std::map<uint32_t, uint32_t> room;  // offers the pools keep room for, per chunk class
+  std::map<uint32_t, uint32_t> offered_per_class;
+  uint32_t pub_room{0}, sub_room{0}, offered{0}, listened{0};
+  std::shared_ptr<LocalChannel> channel(const std::string& topic, const std::string& type);
+  ~Impl();
+};
+
+struct Bus::Pub::Impl {
+  std::unique_ptr<iox::popo::UntypedPublisher> pub;  // a tool's
+  std::shared_ptr<LocalChannel> ch;                  // the host's
+};
+
+struct Bus::Sub::Impl {
+  std::unique_ptr<iox::popo::UntypedSubscriber> sub;  // a tool's
+  std::unique_ptr<LocalQueue> local;                  // the host's
+  ~Impl();
+};
+
+}  // namespace catsim::core

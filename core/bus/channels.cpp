@@ -1,0 +1,392 @@
+// Channels: a tool's are iceoryx ports; the host's are local (a mutex, bounded queues that drop
+// the oldest as iceoryx's do, a history for late subscribers, chunks reused from a free list),
+// offered to the broker or listened to there only when another process asks.
+#include "../config/error.hpp"
+#include "bus_impl.hpp"
+#include "limits.hpp"
+
+#include <iceoryx_posh/mepoo/chunk_header.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+namespace catsim::core {
+
+namespace {
+
+LocalChunk* newChunk(uint32_t capacity) {
+  void* mem = ::operator new(sizeof(LocalChunk) + capacity, std::align_val_t{alignof(LocalChunk)});
+  auto* c = new (mem) LocalChunk{};
+  c->capacity = capacity;
+  return c;
+}
+
+void freeChunk(LocalChunk* c) {
+  c->~LocalChunk();
+  ::operator delete(static_cast<void*>(c), std::align_val_t{alignof(LocalChunk)});
+}
+
+// under ch.m
+void unref(LocalChannel& ch, LocalChunk* c) {
+  if (--c->refs == 0) ch.spare.push_back(c);
+}
+
+LocalChunk* loanLocked(LocalChannel& ch, uint32_t size) {
+  for (size_t i = ch.spare.size(); i-- > 0;)
+    if (ch.spare[i]->capacity >= size) {
+      LocalChunk* c = ch.spare[i];
+      ch.spare[i] = ch.spare.back();
+      ch.spare.pop_back();
+      return c;
+    }
+  return newChunk(size);
+}
+
+// a copy for the broker's subscribers (under ch.m); a dry pool costs them messages, never the run
+void toBroker(LocalChannel& ch, const LocalChunk& c) {
+  uint32_t size = std::max(c.capacity, c.meta.used);
+  auto r = ch.out->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
+  if (r.has_error()) {
+    if (!ch.out_short)
+      std::fprintf(stderr,
+                   "catsim-host: warning: %s: the broker's pool for other processes is exhausted; they miss "
+                   "messages (the run goes on)\n",
+                   ch.topic.c_str());
+    ch.out_short = true;
+    return;
+  }
+  void* p = r.value();
+  std::memcpy(p, const_cast<LocalChunk&>(c).payload(), c.meta.used);
+  *static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(p)->userHeader()) = c.meta;
+  ch.out->publish(p);
+}
+
+// a message into every queue and the history (under ch.m); `broker`: copy it out when offered
+void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
+  c->refs = static_cast<uint32_t>(ch.queues.size()) + (ch.history ? 1 : 0);
+  for (auto* q : ch.queues) {
+    if (q->q.size() >= q->capacity) {
+      unref(ch, q->q.front());
+      q->q.pop_front();
+    }
+    q->q.push_back(c);
+  }
+  if (ch.history) {
+    ch.kept.push_back(c);
+    if (ch.kept.size() > ch.history) {
+      unref(ch, ch.kept.front());
+      ch.kept.pop_front();
+    }
+  }
+  if (broker && ch.out) toBroker(ch, *c);
+  if (c->refs == 0) ch.spare.push_back(c);
+}
+
+// what other processes published on a listened channel, into its queues (under ch.m)
+void pull(LocalChannel& ch) {
+  while (true) {
+    auto r = ch.in->take();
+    if (r.has_error()) return;
+    const void* p = r.value();
+    const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(p);
+    const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
+    ChunkMeta meta = h->userHeaderSize() >= sizeof(ChunkMeta) && m->magic == ChunkMeta::kMagic
+                         ? *m
+                         : ChunkMeta{-1, 0, h->userPayloadSize(), 0};
+    meta.used = std::min(meta.used, h->userPayloadSize());
+    LocalChunk* c = loanLocked(ch, meta.used);
+    std::memcpy(c->payload(), p, meta.used);
+    c->meta = meta;
+    ch.in->release(p);
+    deliver(ch, c, false);  // its subscribers elsewhere have it from the publisher itself
+  }
+}
+
+}  // namespace
+
+LocalChannel::~LocalChannel() {
+  std::vector<LocalChunk*> all(spare.begin(), spare.end());
+  for (auto* c : kept)
+    if (--c->refs == 0) all.push_back(c);
+  kept.clear();
+  for (auto* c : all) freeChunk(c);
+  out.reset();
+  in.reset();
+}
+
+Bus::Sub::Impl::~Impl() {
+  if (!local) return;
+  auto& ch = *local->ch;
+  std::lock_guard<std::mutex> lock(ch.m);
+  for (auto* c : local->q) unref(ch, c);
+  local->q.clear();
+  ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
+}
+
+Bus::Impl::~Impl() {
+  // local channels (and the broker ports they hold) go first, then the runtime, the broker,
+  // its memory
+  channels.clear();
+  discovery.reset();
+  single.reset();
+  roudi.reset();
+  components.reset();
+}
+
+std::shared_ptr<LocalChannel> Bus::Impl::channel(const std::string& topic, const std::string& type) {
+  std::lock_guard<std::mutex> lock(m);
+  auto& ch = channels[topic + " " + type];
+  if (!ch) {
+    ch = std::make_shared<LocalChannel>();
+    ch->topic = topic;
+    ch->type = type;
+  }
+  return ch;
+}
+
+std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history,
+                                         uint32_t max_size) {
+  ServiceName n;
+  std::string bad = toServiceName(topic, type, n);
+  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+  auto p = std::unique_ptr<Pub>(new Pub());
+  p->impl_ = std::make_unique<Pub::Impl>();
+  if (!impl_->host) {
+    p->impl_->pub = brokerPublisher(topic, type, history);
+    return p;
+  }
+  p->impl_->ch = impl_->channel(topic, type);
+  std::lock_guard<std::mutex> lock(p->impl_->ch->m);
+  p->impl_->ch->history = std::max(p->impl_->ch->history, std::min<uint32_t>(history, kMaxHistory));
+  p->impl_->ch->max_size = std::max(p->impl_->ch->max_size, max_size);
+  ++p->impl_->ch->publishers;
+  return p;
+}
+
+std::unique_ptr<Bus::Pub> Bus::advertiseBroker(const std::string& topic, const std::string& type, uint32_t history) {
+  auto p = std::unique_ptr<Pub>(new Pub());
+  p->impl_ = std::make_unique<Pub::Impl>();
+  p->impl_->pub = brokerPublisher(topic, type, history);
+  return p;
+}
+
+std::unique_ptr<Bus::Sub> Bus::subscribeBroker(const std::string& topic, const std::string& type, uint32_t queue,
+                                               uint32_t history_request) {
+  auto s = std::unique_ptr<Sub>(new Sub());
+  s->impl_ = std::make_unique<Sub::Impl>();
+  s->impl_->sub = brokerSubscriber(topic, type, queue, history_request);
+  return s;
+}
+
+std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::string& type, uint32_t queue,
+                                         uint32_t history_request) {
+  ServiceName n;
+  std::string bad = toServiceName(topic, type, n);
+  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+  auto s = std::unique_ptr<Sub>(new Sub());
+  s->impl_ = std::make_unique<Sub::Impl>();
+  if (!impl_->host) {
+    s->impl_->sub = brokerSubscriber(topic, type, queue, history_request);
+    return s;
+  }
+  auto q = std::make_unique<LocalQueue>();
+  q->ch = impl_->channel(topic, type);
+  q->capacity = std::clamp<uint32_t>(queue, 1, kMaxQueue);
+  auto& ch = *q->ch;
+  std::lock_guard<std::mutex> lock(ch.m);
+  // a late subscriber gets the newest of what the channel keeps, as iceoryx's history request
+  size_t n_hist = std::min<size_t>({history_request, kMaxHistory, ch.kept.size(), q->capacity});
+  for (size_t i = ch.kept.size() - n_hist; i < ch.kept.size(); ++i) {
+    ++ch.kept[i]->refs;
+    q->q.push_back(ch.kept[i]);
+  }
+  ch.queues.push_back(q.get());
+  s->impl_->local = std::move(q);
+  return s;
+}
+
+void Bus::setOfferRoom(std::map<uint32_t, uint32_t> per_class, uint32_t publishers, uint32_t subscribers) {
+  std::lock_guard<std::mutex> lock(impl_->m);
+  impl_->room = std::move(per_class);
+  impl_->pub_room = publishers;
+  impl_->sub_room = subscribers;
+}
+
+size_t Bus::offeredCount() const {
+  std::lock_guard<std::mutex> lock(impl_->m);
+  return impl_->offered;
+}
+
+bool Bus::offer(const std::string& topic, const std::string& type, std::string& why) {
+  std::shared_ptr<LocalChannel> ch;
+  {
+    std::lock_guard<std::mutex> lock(impl_->m);
+    auto it = impl_->channels.find(topic + " " + type);
+    if (it == impl_->channels.end()) {
+      why = "no channel " + topic + " of type " + type + " in this host";
+      return false;
+    }
+    ch = it->second;
+  }
+  std::lock_guard<std::mutex> lock(ch->m);
+  if (ch->out) return true;
+  if (ch->publishers == 0) {
+    why = "no publisher of " + topic + " in this host";
+    return false;
+  }
+  // the chunk class its messages need: the largest chunk loaned or kept so far, else the smallest
+  uint32_t biggest = ch->max_size;
+  for (auto* c : ch->spare) biggest = std::max(biggest, c->capacity);
+  for (auto* c : ch->kept) biggest = std::max(biggest, c->capacity);
+  for (auto* q : ch->queues)
+    for (auto* c : q->q) biggest = std::max(biggest, c->capacity);
+  uint32_t cls = chunkClass(biggest);
+  {
+    std::lock_guard<std::mutex> lock2(impl_->m);
+    if (impl_->offered >= impl_->pub_room) {
+      why = "the broker's " + std::to_string(kMaxPublishers) + " publisher ports leave room for " +
+            std::to_string(impl_->pub_room) + " channels offered to other processes, all taken";
+      return false;
+    }
+    auto room = impl_->room.lower_bound(cls);
+    if (room == impl_->room.end() || impl_->offered_per_class[room->first] >= room->second) {
+      why = "the broker's pools keep room for " +
+            std::to_string(room == impl_->room.end() ? 0u : room->second) + " channels of " +
+            std::to_string(cls) + "-byte chunks offered to other processes, all taken";
+      return false;
+    }
+    ++impl_->offered;
+    ++impl_->offered_per_class[room->first];
+    ch->out_class = room->first;
+  }
+  ch->out = brokerPublisher(topic, type, std::max<uint32_t>(ch->history, 1));
+  // what a late joiner would have had: the newest messages the channel keeps
+  for (auto* c : ch->kept) toBroker(*ch, *c);
+  return true;
+}
+
+bool Bus::listen(const std::string& topic, const std::string& type, std::string& why) {
+  std::shared_ptr<LocalChannel> ch;
+  {
+    std::lock_guard<std::mutex> lock(impl_->m);
+    auto it = impl_->channels.find(topic + " " + type);
+    if (it == impl_->channels.end()) {
+      why = "no channel " + topic + " of type " + type + " in this host";
+      return false;
+    }
+    ch = it->second;
+    if (!ch->in && impl_->listened >= impl_->sub_room) {
+      why = "the broker's subscriber ports leave room for " + std::to_string(impl_->sub_room) +
+            " channels other processes publish on, all taken";
+      return false;
+    }
+  }
+  std::lock_guard<std::mutex> lock(ch->m);
+  if (ch->in) return true;
+  ch->in = brokerSubscriber(topic, type, kMaxQueue, 1);
+  std::lock_guard<std::mutex> lock2(impl_->m);
+  ++impl_->listened;
+  return true;
+}
+
+Bus::Pub::~Pub() {
+  if (impl_ && impl_->ch) {
+    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    --impl_->ch->publishers;  // the channel keeps its history for later subscribers
+  }
+}
+
+void* Bus::Pub::loan(uint32_t size, std::string& err) {
+  if (impl_->ch) {
+    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    return loanLocked(*impl_->ch, size)->payload();
+  }
+  auto r = impl_->pub->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
+  if (r.has_error()) {
+    err = "no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)";
+    return nullptr;
+  }
+  return r.value();
+}
+
+void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
+  ChunkMeta meta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
+  if (impl_->ch) {
+    LocalChunk* c = LocalChunk::of(payload);
+    c->meta = meta;
+    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    deliver(*impl_->ch, c, true);
+    return;
+  }
+  *static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->userHeader()) = meta;
+  impl_->pub->publish(payload);
+}
+
+void Bus::Pub::discard(void* payload) {
+  if (impl_->ch) {
+    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    impl_->ch->spare.push_back(LocalChunk::of(payload));
+    return;
+  }
+  impl_->pub->release(payload);
+}
+
+bool Bus::Pub::hasSubscribers() const {
+  if (impl_->ch) {
+    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    return !impl_->ch->queues.empty() || (impl_->ch->out && impl_->ch->out->hasSubscribers());
+  }
+  return impl_->pub->hasSubscribers();
+}
+
+Bus::Sub::~Sub() = default;
+
+bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
+  if (auto* q = impl_->local.get()) {
+    auto& ch = *q->ch;
+    std::lock_guard<std::mutex> lock(ch.m);
+    if (q->q.empty() && ch.in) pull(ch);
+    if (q->q.empty()) return false;
+    LocalChunk* c = q->q.front();
+    q->q.pop_front();
+    *payload = c->payload();
+    *meta = c->meta;
+    return true;  // its reference passes to the taker until release
+  }
+  auto r = impl_->sub->take();
+  if (r.has_error()) return false;
+  *payload = r.value();
+  const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(*payload);
+  const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
+  if (h->userHeaderSize() >= sizeof(ChunkMeta) && m->magic == ChunkMeta::kMagic) {
+    *meta = *m;
+  } else {
+    // a chunk from a non-catsim publisher: no sim time known
+    *meta = ChunkMeta{-1, 0, h->userPayloadSize(), 0};
+  }
+  return true;
+}
+
+void Bus::Sub::release(const void* payload) {
+  if (auto* q = impl_->local.get()) {
+    std::lock_guard<std::mutex> lock(q->ch->m);
+    unref(*q->ch, LocalChunk::of(payload));
+    return;
+  }
+  impl_->sub->release(payload);
+}
+
+bool Bus::Sub::connected() const {
+  if (impl_->local) return true;
+  return impl_->sub->getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
+}
+
+bool Bus::Sub::requestSettled() const {
+  if (impl_->local) return true;
+  auto s = impl_->sub->getSubscriptionState();
+  return s == iox::SubscribeState::SUBSCRIBED || s == iox::SubscribeState::WAIT_FOR_OFFER;
+}
+
+}  // namespace catsim::core

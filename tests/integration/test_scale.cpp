@@ -1,0 +1,131 @@
+// Scale: channels inside the host spend no broker port; other processes get a channel when
+// they ask (within the broker's room, one line beyond it); a 1000-car ring runs with every
+// per-vehicle topic recorded, a tool attaches to one car, and the bag does not change.
+#include "../support/process.hpp"
+
+#include <catsim/bag/bag.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <set>
+#include <sstream>
+#include <thread>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string config(const std::string& name) {
+  return std::string(CATSIM_SOURCE_DIR) + "/configs/" + name;
+}
+
+size_t countOf(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+/// the isolated host's PID once tools can join it (its broker is up)
+bool joinable(pid_t host) {
+  Result r = run({bin("catsim-topic"), "--host", std::to_string(host), "list"}, std::chrono::seconds(10));
+  return r.code == 0 && r.out.find("/clock") != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("scale: 520 robots' channels stay in the host and spend none of the broker's 512 publishers",
+          "[integration][scale]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir("many");
+  std::string s = "plugins:\n";
+  for (int i = 0; i < 520; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
+  writeFile(d / "many.yaml", s);
+  Result r = run({bin("catsim-host"), (d / "many.yaml").string(), "--duration", "0.2", "--stats"});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("/r519/count") && Catch::Contains("r519.counter"));
+  CHECK(noSharedMemoryLeft());
+}
+
+TEST_CASE("scale: a tool gets the channels it asks for within the broker's room, one line for each beyond it",
+          "[integration][scale]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir("offers");
+  // 70 channels of one chunk class: the pools keep room for 64 of them (and /clock) at once
+  std::string s = "plugins:\n";
+  for (int i = 0; i < 70; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
+  writeFile(d / "s.yaml", s);
+  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "30"},
+             tempDir("offers_host"));
+  REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(20)));
+  Child rec({bin("catsim-bag"), "--host", std::to_string(host.pid()), "record", "-a", "-O", (d / "all.bag").string()},
+            tempDir("offers_rec"));
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  rec.signal(SIGINT);
+  Result rr = rec.wait(std::chrono::seconds(20));
+  INFO(rr.err);
+  CHECK(rr.code == 0);
+  host.signal(SIGINT);
+  Result rh = host.wait(std::chrono::seconds(20));
+  INFO(rh.err);
+  CHECK(rh.code == 0);
+  // 71 asked for (70 counters and /clock), 65 given, 6 refused in one line each
+  CHECK(countOf(rh.err, "refused: the broker's pools keep room for 65 channels of 256-byte chunks") == 6);
+  CHECK(countOf(rh.err, "catsim-bag (pid " + std::to_string(rec.pid() > 0 ? rec.pid() : 0)) <= 6);
+  catsim::bag::Reader bag((d / "all.bag").string());
+  std::set<std::string> got;
+  for (auto& c : bag.info().connections)
+    if (bag.info().counts.count(c.id) && bag.info().counts.at(c.id) > 0) got.insert(c.topic);
+  CHECK(got.size() == 65);
+  for (int i = 0; i < 70; ++i) {
+    std::string topic = "/r" + std::to_string(i) + "/count";
+    bool refused = rh.err.find("asked for " + topic + ": refused") != std::string::npos;
+    CHECK(got.count(topic) == (refused ? 0u : 1u));
+  }
+}
+
+TEST_CASE("scale: 1000 cars on the ring, every topic recorded, a tool on /car999/odom, the same bag without it",
+          "[integration][scale]") {
+  auto d = tempDir("ring1000");
+  auto ring = [&](const std::string& tag, bool with_tool) {
+    auto out = d / tag;
+    fs::create_directories(out);
+    Child host({bin("catsim-host"), "--isolated", config("ring_road.yaml"), "n_vehicles:=1000", "circumference:=11818",
+                "duration:=3", "warmup:=1", "out:=" + out.string(), "record_topics:=all", "--quiet"},
+               tempDir("ring_host"));
+    if (with_tool) {
+      // the tool joins while the run goes on (start-up of 1000 cars takes a few seconds)
+      Result echo;
+      bool ok = eventually(
+          [&] {
+            echo = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "echo", "/car999/odom", "-n", "1"},
+                       std::chrono::seconds(20));
+            return echo.code == 0;
+          },
+          std::chrono::seconds(60));
+      INFO(echo.err);
+      CHECK(ok);
+      CHECK_THAT(echo.out, Catch::Contains("pose:") && Catch::Contains("twist:"));
+    }
+    Result r = host.wait(std::chrono::seconds(240));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    return out / "ring_road.bag";
+  };
+  auto with = ring("with", true);
+  auto without = ring("without", false);
+  CHECK(readFile(with) == readFile(without));
+  catsim::bag::Reader bag(with.string());
+  std::set<std::string> topics;
+  for (auto& c : bag.info().connections)
+    if (bag.info().counts.count(c.id) && bag.info().counts.at(c.id) > 0) topics.insert(c.topic);
+  for (int i = 0; i < 1000; ++i)
+    for (const char* t : {"odom", "vel", "cmd_vel", "steering", "lead_dist", "rel_vel"}) {
+      std::string name = "/car" + std::to_string(i) + "/" + t;
+      if (!topics.count(name)) FAIL(name << " is not in the bag (" << topics.size() << " topics are)");
+    }
+  CHECK(topics.count("/world/state") == 1);
+  INFO(topics.size() << " topics recorded");
+  CHECK(topics.size() > 6000);
+}
