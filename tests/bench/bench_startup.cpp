@@ -1,5 +1,7 @@
-// Host start to first tick for the default scenario, vs the iceoryx default
-// memory configuration (the "200 MiB grab"), measured in one run.
+// Host start to first tick for the default scenario and for a ring of 1000 cars (the
+// broker starts beside configuration and the first tick does not wait for it), vs the
+// broker's own start with pools sized from manifests and with iceoryx's default memory
+// configuration (the "200 MiB grab"), measured in one run.
 //   build/bin/bench_startup [runs]
 #include "bus/bus.hpp"
 
@@ -30,12 +32,19 @@ static double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int runs = argc > 1 ? std::stoi(argv[1]) : 7;
   std::string host = std::string(CATSIM_BIN_DIR) + "/catsim-host";
-  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml";
-  std::vector<double> first_tick, whole, sized, deflt;
-  for (int i = 0; i < runs; ++i) {
-    // the real host, as a user starts it: process start to the end of tick 1, and to exit
+  std::string scenario = std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml";
+  std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
+  std::vector<double> first_tick, whole, sized, deflt, ring_first;
+  int ring_runs = std::max(1, runs / 3);
+  for (int i = 0; i < runs + ring_runs; ++i) {
+    // the real host, as a user starts it: process start to the end of tick 1, and to exit;
+    // then a ring of 1000 cars
+    bool big = i >= runs;
     std::string out = "/tmp/bench_startup_" + std::to_string(::getpid()) + ".txt";
-    std::vector<std::string> args{host, scenario, "--duration", "0.001", "--stats", "--quiet"};
+    std::string outdir = "out:=/tmp/bench_startup_" + std::to_string(::getpid());
+    std::vector<std::string> args{host, scenario, outdir, "--duration", "0.01", "--stats", "--quiet"};
+    if (big)
+      args = {host, ring, "n_vehicles:=1000", "circumference:=11818", outdir, "--duration", "0.01", "--stats", "--quiet"};
     std::vector<char*> a;
     for (auto& s : args) a.push_back(s.data());
     a.push_back(nullptr);
@@ -55,8 +64,12 @@ int main(int argc, char** argv) {
     std::smatch m;
     std::string text = ss.str();
     if (std::regex_search(text, m, std::regex("start to first tick ([0-9.]+) s")))
-      first_tick.push_back(std::stod(m[1]));
+      (big ? ring_first : first_tick).push_back(std::stod(m[1]));
     std::remove(out.c_str());
+    if (big) {
+      whole.pop_back();
+      continue;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
 
     // the broker alone: pools sized like the default scenario's, vs iceoryx's defaults
@@ -72,9 +85,11 @@ int main(int argc, char** argv) {
     deflt.push_back(std::chrono::duration<double>(Clock::now() - t2).count());
   }
   double ft = first_tick.empty() ? -1 : median(first_tick);
-  std::printf("host start, median of %d runs (seconds)\n", runs);
-  std::printf("  catsim-host default scenario: start to first tick %.3f s (target < 0.3), whole run %.3f s\n", ft,
+  std::printf("host start, median of the runs (seconds)\n");
+  std::printf("  catsim-host configs/default.yaml: start to first tick %.3f s (target < 0.1), whole run %.3f s\n", ft,
               median(whole));
+  std::printf("  catsim-host ring_road.yaml, 1000 cars: start to first tick %.3f s\n",
+              ring_first.empty() ? -1 : median(ring_first));
   std::printf("  broker start+stop, pools sized from manifests: %.3f s\n", median(sized));
   std::printf("  broker start+stop, iceoryx default pools:      %.3f s\n", median(deflt));
   std::printf("  ratio default/sized broker start: %.1fx\n", median(deflt) / median(sized));

@@ -99,5 +99,14 @@ int main(int argc, char** argv) {
   }
   double topics = hosted(22, 0.001, quick ? 0.5 : 5, true);
   std::printf("22 cars at 1 ms with every per-vehicle topic on: %.1fx real time\n", topics);
+  // every car's topics are local channels (no broker port): 1000 cars with all of them on
+  // (5000 channels; the broker allows 512 publishers) against the same cars with none
+  double on = 0, off = 0;
+  for (int rep = 0; rep < (quick ? 1 : 2); ++rep) {
+    on = std::max(on, hosted(1000, 0.01, quick ? 0.4 : 4, true));
+    off = std::max(off, hosted(1000, 0.01, quick ? 0.4 : 4, false));
+  }
+  std::printf("1000 cars at 10 ms: every per-vehicle topic on %.2fx real time, none %.2fx: ratio %.2f (target >= 0.8)\n",
+              on, off, on / off);
   return 0;
 }

@@ -55,6 +55,7 @@ std::string num(double v) {
 
 struct Vehicle {
   std::string robot;
+  std::string odom_frame, base_frame;  // <robot>/odom, <robot>/base_link (made once, not per tick)
   int car = -1;
   bool topics = false;
   double rate = 20;
@@ -110,6 +111,8 @@ class PhysicsBullet {
     for (const auto& v : ctx.vehicles()) {
       Vehicle veh;
       veh.robot = v.robot();
+      veh.odom_frame = veh.robot + "/odom";
+      veh.base_frame = veh.robot + "/base_link";
       catsim::physics::Pose pose{v.get<double>("X"),    v.get<double>("Y"),     v.get<double>("Z"),
                                  v.get<double>("roll"), v.get<double>("pitch"), v.get<double>("yaw")};
       veh.car = sim_->addCar(veh.robot, pose, v.get<double>("speed"));
@@ -194,8 +197,8 @@ class PhysicsBullet {
     auto o = v.odom.loan();
     o->header.seq = v.seq++;
     o->header.stamp = msg::Time::fromNs(now);
-    o->header.frame_id.assign(v.robot + "/odom");
-    o->child_frame_id.assign(v.robot + "/base_link");
+    o->header.frame_id.assign(v.odom_frame);
+    o->child_frame_id.assign(v.base_frame);
     o->pose.pose.position = {s.position[0], s.position[1], s.position[2]};
     o->pose.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
     o->twist.twist = vel;
@@ -218,14 +221,17 @@ class PhysicsBullet {
     if (moved) {
       msg::geometry_msgs::PoseStamped ps;
       ps.header.stamp = msg::Time::fromNs(now);
-      ps.header.frame_id.assign(v.robot + "/odom");
+      ps.header.frame_id.assign(v.odom_frame);
       ps.pose.position = {s.position[0], s.position[1], s.position[2]};
       ps.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
       v.trail.push_back(ps);
       if (v.trail.size() > kPathPoses) v.trail.pop_front();
+      // the trail (up to 400 poses, ~40 kB) is copied out only for someone who reads it: a
+      // subscriber that comes later still gets the whole trail
+      if (!v.path.hasSubscribers()) return;
       auto p = v.path.loan(v.trail.size() * sizeof(msg::geometry_msgs::PoseStamped) + 8);
       p->header.stamp = msg::Time::fromNs(now);
-      p->header.frame_id.assign(v.robot + "/odom");
+      p->header.frame_id.assign(v.odom_frame);
       auto* poses = p.alloc(p->poses, static_cast<uint32_t>(v.trail.size()));
       for (size_t i = 0; i < v.trail.size(); ++i) poses[i] = v.trail[i];
       v.path.publish(std::move(p));

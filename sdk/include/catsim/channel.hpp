@@ -111,7 +111,8 @@ class Loaned {
 
 /// a chunk of `size` bytes from a publisher; throws Error with the host's reason
 inline void* loanChunk(const catsim_host_api_t* host, void* pub, size_t size) {
-  char err[CATSIM_ERROR_LENGTH] = {0};
+  char err[CATSIM_ERROR_LENGTH];  // not zeroed: a loan is on every message's path
+  err[0] = '\0';
   void* p = host->loan(pub, size, err, sizeof err);
   if (!p) throw Error(err);
   return p;
