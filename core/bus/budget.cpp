@@ -74,8 +74,8 @@ PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
     if (!external.count(name)) by_class[chunkClass(d.max_size)].push_back(d);
   PoolPlan room;
   for (auto& [cls, list] : by_class) {
-    uint32_t k = std::min<uint32_t>(static_cast<uint32_t>(list.size()),
-                                    cls >= kLargeChunk ? kOfferRoomLarge : kOfferRoomSmall);
+    uint32_t k =
+        std::min<uint32_t>(static_cast<uint32_t>(list.size()), cls >= kLargeChunk ? kOfferRoomLarge : kOfferRoomSmall);
     std::sort(list.begin(), list.end(), [](auto& a, auto& b) { return a.history > b.history; });
     for (uint32_t i = 0; i < k; ++i) demand["(offer " + std::to_string(cls) + " " + std::to_string(i) + ")"] = list[i];
     room.offer_room[cls] = k;

@@ -68,11 +68,12 @@ class IceoryxLineFilter : public std::streambuf {
   void emit() {
     // and the broker's start-up chatter, which it writes past its log level too (the broker
     // starts on a thread while plugins print, so the streams cannot be muted around it)
-    bool iceoryx = line_.find(":::  [") != std::string::npos ||
-                   line_.rfind("internal logic error in unix domain socket", 0) == 0 ||
-                   (line_.rfind("Reserving ", 0) == 0 && line_.find(" bytes in the shared memory [") != std::string::npos) ||
-                   line_.rfind("[ Reserving shared memory successful ]", 0) == 0 ||
-                   line_.rfind("RouDi is ready for clients", 0) == 0;
+    bool iceoryx =
+        line_.find(":::  [") != std::string::npos ||
+        line_.rfind("internal logic error in unix domain socket", 0) == 0 ||
+        (line_.rfind("Reserving ", 0) == 0 && line_.find(" bytes in the shared memory [") != std::string::npos) ||
+        line_.rfind("[ Reserving shared memory successful ]", 0) == 0 ||
+        line_.rfind("RouDi is ready for clients", 0) == 0;
     if (!iceoryx) out_->sputn(line_.data(), static_cast<std::streamsize>(line_.size()));
     line_.clear();
   }
@@ -205,7 +206,6 @@ bool Bus::isEmbedded() const {
   return impl_->embedded;
 }
 
-
 static void checkRuntimeName(const std::string& name) {
   if (name.empty() || name.size() > kMaxNameLength || name.find('/') != std::string::npos)
     throw Error("invalid iceoryx runtime name '" + name + "'");
@@ -253,8 +253,7 @@ void Bus::startBroker(const PoolPlan& plan, const std::string& runtime_name) {
 
 void Bus::attachBroker(const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
-  if (!brokerRunning())
-    throw Error(std::string("no iox-roudi is running (nothing holds ") + brokerLockFile() + ")");
+  if (!brokerRunning()) throw Error(std::string("no iox-roudi is running (nothing holds ") + brokerLockFile() + ")");
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
 }
 

@@ -4,10 +4,10 @@
 
 #include "bus.hpp"
 
+#include <iceoryx_posh/internal/roudi/roudi.hpp>
 #include <iceoryx_posh/popo/untyped_publisher.hpp>
 #include <iceoryx_posh/popo/untyped_subscriber.hpp>
 #include <iceoryx_posh/roudi/iceoryx_roudi_components.hpp>
-#include <iceoryx_posh/internal/roudi/roudi.hpp>
 #include <iceoryx_posh/runtime/posh_runtime_single_process.hpp>
 #include <iceoryx_posh/runtime/service_discovery.hpp>
 
@@ -44,12 +44,12 @@ struct LocalQueue;
 struct LocalChannel {
   std::string topic, type;
   std::mutex m;
-  uint32_t history{0};          // the largest history of its publishers
-  uint32_t max_size{0};         // the largest max_size of its publishers
-  uint32_t publishers{0};       // publishers in the host (none: it comes from other processes, if any)
+  uint32_t history{0};           // the largest history of its publishers
+  uint32_t max_size{0};          // the largest max_size of its publishers
+  uint32_t publishers{0};        // publishers in the host (none: it comes from other processes, if any)
   std::deque<LocalChunk*> kept;  // the newest `history` messages, for late subscribers
   std::vector<LocalQueue*> queues;
-  std::vector<LocalChunk*> spare;  // chunks to loan again
+  std::vector<LocalChunk*> spare;                    // chunks to loan again
   std::unique_ptr<iox::popo::UntypedPublisher> out;  // offered: subscribers in other processes
   std::unique_ptr<iox::popo::UntypedSubscriber> in;  // listened: publishers in other processes
   uint32_t out_class{0};

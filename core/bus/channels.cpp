@@ -17,7 +17,7 @@ namespace catsim::core {
 namespace {
 
 LocalChunk* newChunk(uint32_t capacity) {
-  void* mem = ::operator new(sizeof(LocalChunk) + capacity, std::align_val_t{alignof(LocalChunk)});
+  void* mem = ::operator new (sizeof(LocalChunk) + capacity, std::align_val_t{alignof(LocalChunk)});
   auto* c = new (mem) LocalChunk{};
   c->capacity = capacity;
   return c;
@@ -25,7 +25,7 @@ LocalChunk* newChunk(uint32_t capacity) {
 
 void freeChunk(LocalChunk* c) {
   c->~LocalChunk();
-  ::operator delete(static_cast<void*>(c), std::align_val_t{alignof(LocalChunk)});
+  ::operator delete (static_cast<void*>(c), std::align_val_t{alignof(LocalChunk)});
 }
 
 // under ch.m
@@ -252,9 +252,8 @@ bool Bus::offer(const std::string& topic, const std::string& type, std::string& 
     }
     auto room = impl_->room.lower_bound(cls);
     if (room == impl_->room.end() || impl_->offered_per_class[room->first] >= room->second) {
-      why = "the broker's pools keep room for " +
-            std::to_string(room == impl_->room.end() ? 0u : room->second) + " channels of " +
-            std::to_string(cls) + "-byte chunks offered to other processes, all taken";
+      why = "the broker's pools keep room for " + std::to_string(room == impl_->room.end() ? 0u : room->second) +
+            " channels of " + std::to_string(cls) + "-byte chunks offered to other processes, all taken";
       return false;
     }
     ++impl_->offered;

@@ -28,8 +28,7 @@ std::string describeRuntime(const std::string& name) {
 
 struct ToolWatch::Impl {
   std::string own;
-  iox::popo::Subscriber<iox::roudi::PortIntrospectionFieldTopic> ports{iox::roudi::IntrospectionPortService,
-                                                                       {1, 1}};
+  iox::popo::Subscriber<iox::roudi::PortIntrospectionFieldTopic> ports{iox::roudi::IntrospectionPortService, {1, 1}};
   iox::popo::Subscriber<iox::roudi::SubscriberPortChangingIntrospectionFieldTopic> changing{
       iox::roudi::IntrospectionSubscriberPortChangingDataService, {1, 1}};
   // the newest port list: runtime and topic of each subscriber, by index

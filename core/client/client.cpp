@@ -14,8 +14,8 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -83,10 +83,10 @@ bool Publisher::hasSubscribers() const {
 
 struct Session::Impl {
   std::unique_ptr<core::Bus> bus;
-  std::unique_ptr<core::Bus::Sub> graph;      // made once: every new port is a request to the broker
-  std::unique_ptr<core::Bus::Pub> requests;   // asks the host to offer or listen on a channel
+  std::unique_ptr<core::Bus::Sub> graph;     // made once: every new port is a request to the broker
+  std::unique_ptr<core::Bus::Pub> requests;  // asks the host to offer or listen on a channel
   std::string runtime;
-  std::map<int64_t, core::Graph> graphs;      // the newest graph of each host on the broker
+  std::map<int64_t, core::Graph> graphs;  // the newest graph of each host on the broker
   /// the host's channels are local until a process asks: "offer" (this one subscribes) or
   /// "listen" (it publishes); the host answers within a millisecond, the broker connects
   /// the ports within its discovery period

@@ -112,8 +112,8 @@ class Host : private TickObserver {
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
   std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
-  std::unique_ptr<Bus::Sub> requests_;  // tools' requests to offer or listen
-  std::unique_ptr<Bus::Pub> asks_;      // this host's requests to other hosts
+  std::unique_ptr<Bus::Sub> requests_;                       // tools' requests to offer or listen
+  std::unique_ptr<Bus::Pub> asks_;                           // this host's requests to other hosts
   std::vector<std::pair<std::string, std::string>> wanted_;  // (topic, type) it subscribes, others publish
   std::thread broker_thread_;
   std::mutex outside_m_;

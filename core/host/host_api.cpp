@@ -125,8 +125,8 @@ struct HostApi {
   // a publisher port for an instance, counted for the take() fast path; throws catsim::Error
   static PubHandle* addPub(Instance* in, const std::string& name, const std::string& type, uint32_t history,
                            uint32_t max_size) {
-    auto h = std::make_unique<PubHandle>(
-        PubHandle{in->host, in->host->bus_->advertise(name, type, history, max_size), name, max_size, 0, nullptr, type});
+    auto h = std::make_unique<PubHandle>(PubHandle{in->host, in->host->bus_->advertise(name, type, history, max_size),
+                                                   name, max_size, 0, nullptr, type});
     h->topic_published = &in->host->published_[name];
     PubHandle* raw = h.get();
     in->pubs[name] = raw;

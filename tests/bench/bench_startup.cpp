@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
     std::string outdir = "out:=/tmp/bench_startup_" + std::to_string(::getpid());
     std::vector<std::string> args{host, scenario, outdir, "--duration", "0.01", "--stats", "--quiet"};
     if (big)
-      args = {host, ring, "n_vehicles:=1000", "circumference:=11818", outdir, "--duration", "0.01", "--stats", "--quiet"};
+      args = {host,   ring,      "n_vehicles:=1000", "circumference:=11818", outdir, "--duration",
+              "0.01", "--stats", "--quiet"};
     std::vector<char*> a;
     for (auto& s : args) a.push_back(s.data());
     a.push_back(nullptr);

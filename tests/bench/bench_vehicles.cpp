@@ -106,7 +106,8 @@ int main(int argc, char** argv) {
     on = std::max(on, hosted(1000, 0.01, quick ? 0.4 : 4, true));
     off = std::max(off, hosted(1000, 0.01, quick ? 0.4 : 4, false));
   }
-  std::printf("1000 cars at 10 ms: every per-vehicle topic on %.2fx real time, none %.2fx: ratio %.2f (target >= 0.8)\n",
-              on, off, on / off);
+  std::printf(
+      "1000 cars at 10 ms: every per-vehicle topic on %.2fx real time, none %.2fx: ratio %.2f (target >= 0.8)\n", on,
+      off, on / off);
   return 0;
 }

@@ -7,14 +7,14 @@
 #include <xmmintrin.h>
 #include <yaml-cpp/yaml.h>
 
-#include <atomic>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <shared_mutex>
+#include <string>
 #include <thread>
 
 namespace catsim::scene {
