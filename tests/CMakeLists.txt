@@ -23,7 +23,8 @@ catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")
 # everything that runs a broker shares one lock: iceoryx allows one per machine
 add_executable(catsim_integration_tests integration/test_host.cpp integration/test_bad_input.cpp
                                         integration/test_faults.cpp integration/test_sensors.cpp
-                                        integration/test_experiments.cpp integration/test_scale.cpp tools/test_catsim_topic.cpp
+                                        integration/test_experiments.cpp integration/test_scale.cpp integration/test_control.cpp
+                                        tools/test_catsim_topic.cpp
                                         tools/test_catsim_sweep.cpp)
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main catsim::bag)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)

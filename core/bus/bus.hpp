@@ -103,6 +103,8 @@ class Bus::Pub {
   void publish(void* payload, uint32_t used, int64_t sim_time_ns);
   void discard(void* payload);
   [[nodiscard]] bool hasSubscribers() const;
+  /// host: the channel has gone to the broker (another process asked for it)
+  [[nodiscard]] bool offered() const;
   [[nodiscard]] uint64_t published() const { return seq_; }
 
   struct Impl;

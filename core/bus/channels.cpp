@@ -340,6 +340,12 @@ bool Bus::Pub::hasSubscribers() const {
   return impl_->pub->hasSubscribers();
 }
 
+bool Bus::Pub::offered() const {
+  if (!impl_->ch) return true;
+  std::lock_guard<std::mutex> lock(impl_->ch->m);
+  return impl_->ch->out != nullptr;
+}
+
 Bus::Sub::~Sub() = default;
 
 bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {

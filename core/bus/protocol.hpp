@@ -25,6 +25,9 @@ inline constexpr uint32_t kGraphMaxBytes = 64 * 1024;
 inline constexpr const char* kRequestTopic = "/catsim/request";
 inline constexpr const char* kRequestType = "std_msgs/String";
 inline constexpr uint32_t kRequestMaxBytes = 512;
+/// what the host takes from anyone: pause, resume, step, rtf (catsim_msgs/Control)
+inline constexpr const char* kControlTopic = "/catsim/control";
+inline constexpr const char* kControlType = "catsim_msgs/Control";
 
 /// publishes one request on `requests` (a broker publisher of kRequestTopic); false when it
 /// does not fit or the pool is dry

@@ -146,11 +146,12 @@ bool Session::hostRunning() const {
   return core::brokerRunning();
 }
 
-Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size) {
+Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size,
+                              uint32_t history) {
   Subscriber s;
   uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
   impl_->request("offer", topic, type.name);
-  s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, 0)});
+  s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, history)});
   s.type_ = &type;
   return s;
 }

@@ -9,6 +9,7 @@
 
 #include <catsim/strings.hpp>
 
+#include <catsim/msg/catsim_msgs.hpp>
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/wire.hpp>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -105,6 +107,7 @@ void Host::setup() {
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1, sizeof(msg::rosgraph_msgs::Clock));
   clock_published_ = &published_[kClockTopic];
   graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1, plan_.graph_bytes);
+  control_ = bus_->subscribe(kControlTopic, kControlType, 16, 0);
   broker_thread_ = std::thread([this] { brokerThread(); });
   bool created = createInstances(std::move(loaded));
   startup_.configure = since(t);
@@ -286,6 +289,8 @@ void Host::publishGraph() {
   std::map<std::string, GraphTopic> topics;
   topics[kClockTopic] = {
       kClockTopic, kClockType, msg::Traits<msg::rosgraph_msgs::Clock>::info().size, {"catsim-host"}, {}};
+  topics[kControlTopic] = {
+      kControlTopic, kControlType, msg::Traits<msg::catsim_msgs::Control>::info().size, {}, {"catsim-host"}};
   for (auto& in : instances_)
     for (bool pub : {true, false})
       for (auto& t : pub ? in->spec.publishes : in->spec.subscribes) {
@@ -339,15 +344,79 @@ void Host::beforePhases(int64_t sim_ns) {
   // every plugin of the tick (a recorder too) sees it; it goes out only while someone
   // listens: its values depend on sim time alone, so listeners see the same stream either way
   if (!clock_rate_.everyTick() && sim_ns < dueTime(clock_rate_, clock_k_)) return;
-  if (!clock_pub_->hasSubscribers()) return;
+  // (once a tool has asked for it, it keeps going, so the next tool's first message, from
+  // the history, is the time now and not when the last tool left)
+  if (!clock_pub_->hasSubscribers() && !clock_pub_->offered()) return;
   publishClock(sim_ns);
   if (!clock_rate_.everyTick())
     while (dueTime(clock_rate_, clock_k_) <= sim_ns) ++clock_k_;
 }
 
+void Host::control(int64_t sim_ns) {
+  auto apply = [&] {
+    const void* p = nullptr;
+    ChunkMeta meta;
+    while (control_->take(&p, &meta)) {
+      msg::catsim_msgs::Control c{};
+      if (meta.used >= sizeof c) std::memcpy(&c, p, sizeof c);
+      control_->release(p);
+      const char* what = nullptr;
+      char line[96];
+      switch (c.command) {
+        case msg::catsim_msgs::Control::kPause:
+          if (!paused_) what = "paused";
+          paused_ = true;
+          steps_left_ = 0;
+          break;
+        case msg::catsim_msgs::Control::kResume:
+          if (paused_) what = "resumed";
+          paused_ = false;
+          steps_left_ = 0;
+          break;
+        case msg::catsim_msgs::Control::kStep:
+          paused_ = false;
+          steps_left_ = std::max<uint32_t>(c.steps, 1);
+          break;
+        case msg::catsim_msgs::Control::kRtf:
+          if (std::isfinite(c.rtf) && c.rtf >= 0) {
+            new_rtf_ = c.rtf > 0 ? std::optional<double>(c.rtf) : std::nullopt;
+            std::snprintf(line, sizeof line, "real-time factor %s", c.rtf > 0 ? std::to_string(c.rtf).c_str() : "max");
+            what = line;
+          }
+          break;
+        default:
+          break;
+      }
+      if (what && !opt_.quiet)
+        std::fprintf(stderr, "[info] %s at %.3f s of sim time (%s)\n", what, static_cast<double>(sim_ns) * 1e-9,
+                     kControlTopic);
+    }
+  };
+  apply();
+  if (steps_left_ > 0 && --steps_left_ == 0) paused_ = true;
+  if (!paused_) return;
+  repace_ = true;
+  while (paused_ && !stop_signal) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    apply();
+  }
+}
+
+bool Host::repace(std::optional<double>& rtf) {
+  bool again = repace_;
+  repace_ = false;
+  if (new_rtf_) {
+    rtf = *new_rtf_;
+    new_rtf_.reset();
+    again = true;
+  }
+  return again;
+}
+
 bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
+  control(sim_ns);
   if (!watch_ && broker_up_ && !opt_.mirror_queue && (iteration & 1023) == 0) {
     watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
     if (!broker_error_.empty()) std::fprintf(stderr, "catsim-host: warning: %s\n", printable(broker_error_).c_str());
@@ -453,6 +522,7 @@ void Host::shutdown() {
   if (broker_thread_.joinable()) broker_thread_.join();
   requests_.reset();
   asks_.reset();
+  control_.reset();
   pubs_.clear();
   shared_subs_.clear();
   subs_.clear();

@@ -99,6 +99,9 @@ class Host : private TickObserver {
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;
+  bool repace(std::optional<double>& rtf) override;
+  /// what arrived on /catsim/control; while paused, waits here (a signal ends the wait)
+  void control(int64_t sim_ns);
 
   Scenario sc_;
   HostOptions opt_;
@@ -112,7 +115,11 @@ class Host : private TickObserver {
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
   std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
-  std::unique_ptr<Bus::Sub> requests_;                       // tools' requests to offer or listen
+  std::unique_ptr<Bus::Sub> requests_;  // tools' requests to offer or listen
+  std::unique_ptr<Bus::Sub> control_;   // /catsim/control: pause, resume, step, rtf
+  bool paused_{false}, repace_{false};
+  uint64_t steps_left_{0};  // step N: ticks to run before pausing again
+  std::optional<std::optional<double>> new_rtf_;
   std::unique_ptr<Bus::Pub> asks_;                           // this host's requests to other hosts
   std::vector<std::pair<std::string, std::string>> wanted_;  // (topic, type) it subscribes, others publish
   std::thread broker_thread_;

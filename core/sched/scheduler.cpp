@@ -152,6 +152,9 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
   using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   const int64_t sim_start = sim_ns_;
+  auto pace_wall = started;
+  int64_t pace_sim = sim_ns_;
+  std::optional<double> rtf = lim.rtf;
   uint64_t ticks = 0;
   StopReason why = StopReason::kDuration;
   for (;;) {
@@ -179,9 +182,13 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
       why = StopReason::kRequested;
       break;
     }
-    if (lim.rtf) {
+    if (obs.repace(rtf)) {
+      pace_wall = Clock::now();
+      pace_sim = sim_ns_;
+    }
+    if (rtf) {
       auto target =
-          started + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(sim_ns_ - sim_start) / *lim.rtf));
+          pace_wall + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(sim_ns_ - pace_sim) / *rtf));
       if (target > Clock::now()) std::this_thread::sleep_until(target);
     }
   }

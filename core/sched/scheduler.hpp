@@ -67,6 +67,12 @@ class TickObserver {
   virtual void beforePhases(int64_t sim_ns) = 0;
   /// after the tick; return false to end the run (a plugin asked to stop)
   virtual bool afterTick(int64_t sim_ns, uint64_t iteration) = 0;
+  /// after afterTick: true when the pacing starts afresh from now (after a pause), with
+  /// `rtf` (changed or not; nullopt: as fast as possible)
+  virtual bool repace(std::optional<double>& rtf) {
+    (void)rtf;
+    return false;
+  }
 };
 
 struct RunLimits {

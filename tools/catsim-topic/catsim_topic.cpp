@@ -136,7 +136,8 @@ int cmdInfo(Session& s, const std::string& topic) {
 int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
   Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  auto sub = s.client().subscribe(topic, t, r.max_size);
+  // the newest message a channel keeps comes first (as rostopic echo of a latched topic)
+  auto sub = s.client().subscribe(topic, t, r.max_size, 1);
   long seen = 0;
   uint64_t malformed = 0;
   bool header = false;

@@ -4,6 +4,7 @@
 // (catsim/msg/geometry_msgs.hpp, ...).
 #pragma once
 
+#include <catsim/msg/catsim_msgs.hpp>
 #include <catsim/msg/gazebo_msgs.hpp>
 #include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/msg/nav_msgs.hpp>
@@ -47,6 +48,7 @@ inline std::span<const TypeInfo* const> allTypes() {
       &Traits<sensor_msgs::CameraInfo>::info(),
       &Traits<rosgraph_msgs::Clock>::info(),
       &Traits<gazebo_msgs::ModelStates>::info(),
+      &Traits<catsim_msgs::Control>::info(),
   };
   return kAll;
 }

@@ -112,8 +112,11 @@ class Session {
   std::map<std::string, Topic> topics(std::chrono::milliseconds wait = std::chrono::milliseconds(1500));
   /// a subscriber keeping the newest few messages (16; 4 of messages above 64 KiB; the
   /// oldest are dropped beyond): what the host keeps room for, so a tool that stops reading
-  /// never starves it. `max_size` (from topics()) picks the queue; 0: the type's fixed size
-  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size = 0);
+  /// never starves it. `max_size` (from topics()) picks the queue; 0: the type's fixed size.
+  /// `history`: up to that many of the newest messages the channel keeps for late joiners
+  /// (/clock keeps one: a tool sees the time at once, also while the host is paused)
+  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size = 0,
+                       uint32_t history = 0);
   /// a publisher; throws catsim::Error for a name or type iceoryx cannot take
   Publisher advertise(const std::string& topic, const msg::TypeInfo& type);
   /// true while the host (its broker) runs

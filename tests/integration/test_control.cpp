@@ -1,0 +1,97 @@
+// /catsim/control: pause, resume, single steps and the real-time factor of a running host,
+// driven from another process with catsim-topic pub (what the viewer's buttons send).
+#include "../support/process.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sstream>
+#include <thread>
+
+using namespace catsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Isolated {
+  Child host;
+  std::string pid;
+  Result topic(std::vector<std::string> args) {
+    std::vector<std::string> argv{bin("catsim-topic"), "--host", pid};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return run(argv, std::chrono::seconds(20));
+  }
+  /// the host's sim time now, from /clock
+  double simTime() {
+    Result r = topic({"echo", "/clock", "-n", "1", "--csv"});
+    std::stringstream ss(r.out);
+    std::string header, row;
+    std::getline(ss, header);
+    std::getline(ss, row);
+    return row.empty() ? -1 : std::stod(row);
+  }
+  Result send(const std::string& yaml) { return topic({"pub", "/catsim/control", "catsim_msgs/Control", yaml}); }
+};
+
+}  // namespace
+
+TEST_CASE("control: /catsim/control pauses, resumes, single-steps and changes the rtf of a running host",
+          "[integration][control]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir("control");
+  writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
+  Isolated h{Child({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
+                   tempDir("control_host")),
+             ""};
+  h.pid = std::to_string(h.host.pid());
+  REQUIRE(eventually([&] { return h.simTime() > 0; }, std::chrono::seconds(20)));
+
+  // pause: sim time stops
+  REQUIRE(h.send("{command: 1}").code == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  double paused = h.simTime();
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  CHECK(h.simTime() == Approx(paused));
+
+  // step 5: exactly five ticks of 10 ms, then paused again
+  REQUIRE(h.send("{command: 3, steps: 5}").code == 0);
+  REQUIRE(eventually([&] { return h.simTime() > paused + 0.001; }, std::chrono::seconds(10)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  CHECK(h.simTime() == Approx(paused + 0.05).margin(1e-6));
+
+  // resume at 5x real time: sim time advances about five times faster than the wall clock
+  REQUIRE(h.send("{command: 4, rtf: 5}").code == 0);
+  REQUIRE(h.send("{command: 2}").code == 0);
+  double a = h.simTime();
+  auto t0 = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  double b = h.simTime();
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO("sim " << a << " -> " << b << " in " << wall << " s of wall time");
+  CHECK((b - a) / wall > 3.0);
+  CHECK((b - a) / wall < 6.0);
+
+  h.host.signal(SIGINT);
+  Result r = h.host.wait(std::chrono::seconds(20));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("[info] paused at ") && Catch::Contains("(/catsim/control)") &&
+                        Catch::Contains("[info] resumed at ") && Catch::Contains("[info] real-time factor 5"));
+}
+
+TEST_CASE("control: a paused host still stops at once on a signal", "[integration][control]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir("control_stop");
+  writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
+  Isolated h{Child({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
+                   tempDir("control_stop_host")),
+             ""};
+  h.pid = std::to_string(h.host.pid());
+  REQUIRE(eventually([&] { return h.simTime() > 0; }, std::chrono::seconds(20)));
+  REQUIRE(h.send("{command: 1}").code == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto t0 = std::chrono::steady_clock::now();
+  h.host.signal(SIGTERM);
+  Result r = h.host.wait(std::chrono::seconds(20));
+  CHECK(r.code == 0);
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));
+}
