@@ -96,19 +96,26 @@ void Host::setup() {
     for (auto& spec : sc_.instances)
       for (auto& [k, v] : spec.params)
         if (v.type == ParamType::kPath) v.s = outsidePath(v.s);
-    if (!opt_.quiet) std::fprintf(stderr, "[info] isolated: tools join with --host %d\n", static_cast<int>(::getpid()));
+    if (!opt_.quiet && !opt_.no_broker)
+      std::fprintf(stderr, "[info] isolated: tools join with --host %d\n", static_cast<int>(::getpid()));
   }
-  prepareEmergencyCleanup(!opt_.external_broker, opt_.runtime_name);
+  // external topics (a controller in a process of its own) need the broker from the start
+  bool external = false;
+  for (auto& in : sc_.instances)
+    for (auto* list : {&in.publishes, &in.subscribes})
+      for (auto& tp : *list) external |= tp.spec->external;
+  const bool broker = !opt_.no_broker || external;
+  prepareEmergencyCleanup(broker && !opt_.external_broker, opt_.runtime_name);
   // channels between instances are local: the broker starts on a thread of its own while
   // instances configure, and only what other processes take part in goes to it
-  if (!opt_.external_broker) Bus::checkNoBroker();
+  if (broker && !opt_.external_broker) Bus::checkNoBroker();
   bus_ = Bus::host();
   bus_->setOfferRoom(plan_.offer_room, plan_.offer_publishers, plan_.listen_subscribers);
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1, sizeof(msg::rosgraph_msgs::Clock));
   clock_published_ = &published_[kClockTopic];
   graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1, plan_.graph_bytes);
   control_ = bus_->subscribe(kControlTopic, kControlType, 16, 0);
-  broker_thread_ = std::thread([this] { brokerThread(); });
+  if (broker) broker_thread_ = std::thread([this] { brokerThread(); });
   bool created = createInstances(std::move(loaded));
   startup_.configure = since(t);
   if (!created) return;
@@ -121,10 +128,6 @@ void Host::setup() {
   outside_cv_.notify_all();
   // the first tick needs the broker only when a process of its own takes part from the start
   // (an external controller, a bridge's peer): then the host waits for it
-  bool external = false;
-  for (auto& in : instances_)
-    for (auto* list : {&in->spec.publishes, &in->spec.subscribes})
-      for (auto& t : *list) external |= t.spec->external;
   if (external) {
     std::unique_lock<std::mutex> lock(outside_m_);
     outside_cv_.wait(lock, [&] { return broker_up_.load() || !broker_error_.empty(); });

@@ -37,6 +37,7 @@ struct HostOptions {
   bool isolated{false};         // a private IPC world (core/host/isolate.hpp), entered once libraries are loaded
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
+  bool no_broker{false};        // no broker at all (no tool can attach; sweeps), unless external topics need it
   uint32_t mirror_queue{0};     // the test fixture's queue depth on every topic (0: no fixture)
   std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};

@@ -38,6 +38,8 @@ const char* kUsage =
     "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
     "  --isolated         a private IPC world (mount and user namespaces): any number of hosts\n"
     "                     run side by side; tools join with --host PID (the host prints it)\n"
+    "  --no-broker        start no iceoryx broker: no tool can attach (a sweep's runs; topics\n"
+    "                     declared external still get one)\n"
     "  --describe PLUGIN  print a plugin's manifest: parameters, topics\n"
     "  --plugins          list the plugins on the search path\n"
     "\n"
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
         sopt.entries["record"] = {{"file", f}};
       } else if (a == "--isolated") {
         opt.isolated = true;
+      } else if (a == "--no-broker") {
+        opt.no_broker = true;
       } else if (a == "--stats") {
         opt.stats = true;
       } else if (a == "--quiet" || a == "-q") {

@@ -44,14 +44,17 @@ int main(int argc, char** argv) {
   }
   int n = quick ? 2 : 10;
   std::string tick = bin + "/catsim-host " + (d / "tick.yaml").string() + " --quiet";
-  double plain = 0, isolated = 0;
+  double plain = 0, isolated = 0, sweep_run = 0;
   for (int i = 0; i < n; ++i) {
     plain += timed(tick);
     isolated += timed(tick + " --isolated");
+    sweep_run += timed(tick + " --isolated --no-broker");
   }
   std::printf("one run of one tick, start to exit (mean of %d):\n", n);
   std::printf("  plain catsim-host     %.3f s\n  catsim-host --isolated %.3f s  (%.2f of plain; target < 0.5 s)\n",
               plain / n, isolated / n, isolated / plain);
+  std::printf("  catsim-host --isolated --no-broker (a sweep's run) %.3f s  (%.2f of plain)\n", sweep_run / n,
+              sweep_run / plain);
 
   std::string grid = quick ? "speed=[1,2]" : "speed=[1,2,3]";
   std::string seeds = quick ? "1..2" : "1..4";

@@ -129,3 +129,23 @@ TEST_CASE("scale: 1000 cars on the ring, every topic recorded, a tool on /car999
   INFO(topics.size() << " topics recorded");
   CHECK(topics.size() > 6000);
 }
+
+TEST_CASE("scale: --no-broker runs without a broker (a sweep's runs): tools are told in one line",
+          "[integration][scale]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir("nobroker");
+  writeFile(d / "s.yaml", "plugins:\n  - {plugin: counter, robot: a}\n");
+  Child host(
+      {bin("catsim-host"), "--isolated", "--no-broker", (d / "s.yaml").string(), "--rtf", "1", "--duration", "3"},
+      tempDir("nobroker_host"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  Result t = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "list"});
+  CHECK(t.code != 0);
+  CHECK(t.code < 128);
+  CHECK(t.errLines().size() == 1);
+  CHECK_THAT(t.err, Catch::Contains("no catsim-host is running"));
+  Result r = host.wait(std::chrono::seconds(20));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(noSharedMemoryLeft());
+}

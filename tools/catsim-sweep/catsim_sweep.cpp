@@ -245,7 +245,7 @@ bool runOne(const Sweep& s, const Run& r, const fs::path& dir, const std::string
   if (has_out) argv.push_back("out:=" + done.string());
   for (const std::string& a :
        {std::string("--seed"), std::to_string(r.seed), std::string("--threads"), std::to_string(s.threads),
-        std::string("--isolated"), std::string("--quiet"), std::string("--stats")})
+        std::string("--isolated"), std::string("--no-broker"), std::string("--quiet"), std::string("--stats")})
     argv.push_back(a);
   json args;
   args["scenario"] = s.scenario;
