@@ -76,7 +76,10 @@ struct Bus::Impl {
   std::map<uint32_t, uint32_t> room;  // offers the pools keep room for, per chunk class
   std::map<uint32_t, uint32_t> offered_per_class;
   uint32_t pub_room{0}, sub_room{0}, offered{0}, listened{0};
+  /// the channel (topic, type), made on first use
   std::shared_ptr<LocalChannel> channel(const std::string& topic, const std::string& type);
+  /// the channel if the host has it, else nullptr and `why`
+  std::shared_ptr<LocalChannel> find(const std::string& topic, const std::string& type, std::string& why);
   ~Impl();
 };
 

@@ -146,17 +146,23 @@ std::shared_ptr<LocalChannel> Bus::Impl::channel(const std::string& topic, const
   return ch;
 }
 
+std::shared_ptr<LocalChannel> Bus::Impl::find(const std::string& topic, const std::string& type, std::string& why) {
+  std::lock_guard<std::mutex> lock(m);
+  auto it = channels.find(topic + " " + type);
+  if (it != channels.end()) return it->second;
+  why = "no channel " + topic + " of type " + type + " in this host";
+  return nullptr;
+}
+
 std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history,
                                          uint32_t max_size) {
+  if (!impl_->host) return advertiseBroker(topic, type, history);
+  // a local channel takes the names the broker would (it may be offered there later)
   ServiceName n;
   std::string bad = toServiceName(topic, type, n);
   if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
   auto p = std::unique_ptr<Pub>(new Pub());
   p->impl_ = std::make_unique<Pub::Impl>();
-  if (!impl_->host) {
-    p->impl_->pub = brokerPublisher(topic, type, history);
-    return p;
-  }
   p->impl_->ch = impl_->channel(topic, type);
   std::lock_guard<std::mutex> lock(p->impl_->ch->m);
   p->impl_->ch->history = std::max(p->impl_->ch->history, std::min<uint32_t>(history, kMaxHistory));
@@ -182,15 +188,12 @@ std::unique_ptr<Bus::Sub> Bus::subscribeBroker(const std::string& topic, const s
 
 std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::string& type, uint32_t queue,
                                          uint32_t history_request) {
+  if (!impl_->host) return subscribeBroker(topic, type, queue, history_request);
   ServiceName n;
   std::string bad = toServiceName(topic, type, n);
   if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
   auto s = std::unique_ptr<Sub>(new Sub());
   s->impl_ = std::make_unique<Sub::Impl>();
-  if (!impl_->host) {
-    s->impl_->sub = brokerSubscriber(topic, type, queue, history_request);
-    return s;
-  }
   auto q = std::make_unique<LocalQueue>();
   q->ch = impl_->channel(topic, type);
   q->capacity = std::clamp<uint32_t>(queue, 1, kMaxQueue);
@@ -220,29 +223,16 @@ size_t Bus::offeredCount() const {
 }
 
 bool Bus::offer(const std::string& topic, const std::string& type, std::string& why) {
-  std::shared_ptr<LocalChannel> ch;
-  {
-    std::lock_guard<std::mutex> lock(impl_->m);
-    auto it = impl_->channels.find(topic + " " + type);
-    if (it == impl_->channels.end()) {
-      why = "no channel " + topic + " of type " + type + " in this host";
-      return false;
-    }
-    ch = it->second;
-  }
+  auto ch = impl_->find(topic, type, why);
+  if (!ch) return false;
   std::lock_guard<std::mutex> lock(ch->m);
   if (ch->out) return true;
   if (ch->publishers == 0) {
     why = "no publisher of " + topic + " in this host";
     return false;
   }
-  // the chunk class its messages need: the largest chunk loaned or kept so far, else the smallest
-  uint32_t biggest = ch->max_size;
-  for (auto* c : ch->spare) biggest = std::max(biggest, c->capacity);
-  for (auto* c : ch->kept) biggest = std::max(biggest, c->capacity);
-  for (auto* q : ch->queues)
-    for (auto* c : q->q) biggest = std::max(biggest, c->capacity);
-  uint32_t cls = chunkClass(biggest);
+  // the chunk class of its messages (the host loans every chunk at the channel's max_size)
+  uint32_t cls = chunkClass(ch->max_size);
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
     if (impl_->offered >= impl_->pub_room) {
@@ -267,26 +257,20 @@ bool Bus::offer(const std::string& topic, const std::string& type, std::string& 
 }
 
 bool Bus::listen(const std::string& topic, const std::string& type, std::string& why) {
-  std::shared_ptr<LocalChannel> ch;
+  auto ch = impl_->find(topic, type, why);
+  if (!ch) return false;
+  std::lock_guard<std::mutex> lock(ch->m);
+  if (ch->in) return true;
   {
-    std::lock_guard<std::mutex> lock(impl_->m);
-    auto it = impl_->channels.find(topic + " " + type);
-    if (it == impl_->channels.end()) {
-      why = "no channel " + topic + " of type " + type + " in this host";
-      return false;
-    }
-    ch = it->second;
-    if (!ch->in && impl_->listened >= impl_->sub_room) {
+    std::lock_guard<std::mutex> lock2(impl_->m);
+    if (impl_->listened >= impl_->sub_room) {
       why = "the broker's subscriber ports leave room for " + std::to_string(impl_->sub_room) +
             " channels other processes publish on, all taken";
       return false;
     }
+    ++impl_->listened;
   }
-  std::lock_guard<std::mutex> lock(ch->m);
-  if (ch->in) return true;
   ch->in = brokerSubscriber(topic, type, kMaxQueue, 1);
-  std::lock_guard<std::mutex> lock2(impl_->m);
-  ++impl_->listened;
   return true;
 }
 
