@@ -123,8 +123,6 @@ class Bus::Sub {
   void release(const void* payload);
   /// true once connected to a publisher
   [[nodiscard]] bool connected() const;
-  /// true when the subscription was accepted (even with no publisher yet)
-  [[nodiscard]] bool requestSettled() const;
 
   struct Impl;
 

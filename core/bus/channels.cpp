@@ -372,10 +372,4 @@ bool Bus::Sub::connected() const {
   return impl_->sub->getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
 }
 
-bool Bus::Sub::requestSettled() const {
-  if (impl_->local) return true;
-  auto s = impl_->sub->getSubscriptionState();
-  return s == iox::SubscribeState::SUBSCRIBED || s == iox::SubscribeState::WAIT_FOR_OFFER;
-}
-
 }  // namespace catsim::core

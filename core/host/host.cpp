@@ -325,23 +325,6 @@ void Host::publishClock(int64_t sim_ns) {
   ++*clock_published_;
 }
 
-void* Host::waitForChunk(PubHandle& p, std::string& why) {
-  constexpr auto kChunkWait = std::chrono::seconds(4);
-  auto deadline = std::chrono::steady_clock::now() + kChunkWait;
-  if (waited_for_.insert(p.topic).second)
-    std::fprintf(stderr,
-                 "catsim-host: warning: %s: outside subscribers hold every chunk; the run waits while the broker "
-                 "takes back what stopped processes hold\n",
-                 p.topic.c_str());
-  while (std::chrono::steady_clock::now() < deadline && !stop_signal) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    if (watch_) watch_->poll();
-    if (void* chunk = p.pub->loan(p.max_size, why)) return chunk;
-  }
-  why += "; outside subscribers still held every chunk after 4 s (catsim-host --stats names the topic)";
-  return nullptr;
-}
-
 void Host::beforePhases(int64_t sim_ns) {
   // /clock carries the time this tick reaches (the StepInfo rule), before any phase, so
   // every plugin of the tick (a recorder too) sees it; it goes out only while someone
@@ -468,14 +451,12 @@ std::pair<const catsim_host_api_t*, void*> Host::addMirrorInstance() {
   in->spec.subscribes.push_back({kClockTopic, kClockTopic, &clock, clock.max_size});
   void* ctx = in.get();
   mirrors_.push_back(std::move(in));
-  connections_pending_ = true;
   return {hostApiTable(), ctx};
 }
 
 StopReason Host::run(std::optional<uint64_t> max_ticks) {
   setup();
   if (stop_signal || !bus_ || sched_.size() < instances_.size()) return StopReason::kSignal;  // stopped in start-up
-  connections_pending_ = false;
   RunLimits lim;
   lim.end_ns = sc_.duration ? std::llround(*sc_.duration * 1e9) : INT64_MAX;
   lim.max_ticks = max_ticks;

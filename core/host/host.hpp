@@ -92,10 +92,6 @@ class Host : private TickObserver {
   void serveRequests();
   void publishGraph();
   void publishClock(int64_t sim_ns);
-  /// the pool of a channel is empty: more outside subscribers stopped than the pools keep room
-  /// for. The broker takes back what unresponsive or dead processes hold within ~1.5 s, so
-  /// the tick waits (up to kChunkWait of wall time) instead of failing
-  void* waitForChunk(PubHandle& p, std::string& why);
   std::mutex api_mutex_;  // host services plugins may call from parallel waves (advertise, stop, ...)
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
@@ -131,12 +127,10 @@ class Host : private TickObserver {
   std::string broker_error_;
   std::unique_ptr<ToolWatch> watch_;  // outside subscribers that stop taking messages
   std::chrono::steady_clock::time_point next_watch_;
-  std::set<std::string> waited_for_;  // topics whose pool ran dry (warned once)
   uint64_t* clock_published_{nullptr};
   Rate clock_rate_;
   int64_t clock_k_{0};
   bool shut_down_{false};
-  bool connections_pending_{false};
   bool set_up_{false};
   std::string failure_;
   std::string stop_request_;

@@ -238,13 +238,9 @@ struct HostApi {
       return nullptr;
     }
     std::string why;
-    // always a chunk of the channel's own class (its max_size): the pools are planned per
-    // class, and a short message in a smaller class would eat another channel's budget
+    // always a chunk of the channel's own max_size: a local channel reuses its chunks, and
+    // an offered one copies into the broker's pool of that class
     void* chunk = p->pub->loan(p->max_size, why);
-    if (!chunk) {
-      std::lock_guard<std::mutex> lock(p->host->api_mutex_);
-      chunk = p->host->waitForChunk(*p, why);
-    }
     if (!chunk) copyErr(err, n, p->topic + ": " + why);
     return chunk;
   }

@@ -12,9 +12,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// an isolated host of one counter at 10 ms, running at real time, once its /clock is seen
 struct Isolated {
   Child host;
   std::string pid;
+  explicit Isolated(const std::string& tag)
+      : host(
+            [&] {
+              ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+              auto d = tempDir(tag);
+              writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
+              return std::vector<std::string>{bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1",
+                                              "--duration",       "120"};
+            }(),
+            tempDir(tag + "_host")),
+        pid(std::to_string(host.pid())) {}
+  bool started() {
+    return eventually([&] { return simTime() > 0; }, std::chrono::seconds(20));
+  }
   Result topic(std::vector<std::string> args) {
     std::vector<std::string> argv{bin("catsim-topic"), "--host", pid};
     argv.insert(argv.end(), args.begin(), args.end());
@@ -36,14 +51,8 @@ struct Isolated {
 
 TEST_CASE("control: /catsim/control pauses, resumes, single-steps and changes the rtf of a running host",
           "[integration][control]") {
-  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
-  auto d = tempDir("control");
-  writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
-  Isolated h{Child({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
-                   tempDir("control_host")),
-             ""};
-  h.pid = std::to_string(h.host.pid());
-  REQUIRE(eventually([&] { return h.simTime() > 0; }, std::chrono::seconds(20)));
+  Isolated h("control");
+  REQUIRE(h.started());
 
   // pause: sim time stops
   REQUIRE(h.send("{command: 1}").code == 0);
@@ -79,14 +88,8 @@ TEST_CASE("control: /catsim/control pauses, resumes, single-steps and changes th
 }
 
 TEST_CASE("control: a paused host still stops at once on a signal", "[integration][control]") {
-  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
-  auto d = tempDir("control_stop");
-  writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
-  Isolated h{Child({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
-                   tempDir("control_stop_host")),
-             ""};
-  h.pid = std::to_string(h.host.pid());
-  REQUIRE(eventually([&] { return h.simTime() > 0; }, std::chrono::seconds(20)));
+  Isolated h("control_stop");
+  REQUIRE(h.started());
   REQUIRE(h.send("{command: 1}").code == 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   auto t0 = std::chrono::steady_clock::now();

@@ -32,16 +32,22 @@ bool joinable(pid_t host) {
   return r.code == 0 && r.out.find("/clock") != std::string::npos;
 }
 
+/// a scenario of n counters (robots r0 ... r<n-1>), each publishing /r<i>/count
+fs::path counters(const std::string& tag, int n) {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
+  auto d = tempDir(tag);
+  std::string s = "plugins:\n";
+  for (int i = 0; i < n; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
+  writeFile(d / "s.yaml", s);
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("scale: 520 robots' channels stay in the host and spend none of the broker's 512 publishers",
           "[integration][scale]") {
-  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
-  auto d = tempDir("many");
-  std::string s = "plugins:\n";
-  for (int i = 0; i < 520; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
-  writeFile(d / "many.yaml", s);
-  Result r = run({bin("catsim-host"), (d / "many.yaml").string(), "--duration", "0.2", "--stats"});
+  auto d = counters("many", 520);
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "0.2", "--stats"});
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("/r519/count") && Catch::Contains("r519.counter"));
@@ -50,12 +56,8 @@ TEST_CASE("scale: 520 robots' channels stay in the host and spend none of the br
 
 TEST_CASE("scale: a tool gets the channels it asks for within the broker's room, one line for each beyond it",
           "[integration][scale]") {
-  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR, 1);
-  auto d = tempDir("offers");
   // 70 channels of one chunk class: the pools keep room for 64 of them (and /clock) at once
-  std::string s = "plugins:\n";
-  for (int i = 0; i < 70; ++i) s += "  - {plugin: counter, robot: r" + std::to_string(i) + "}\n";
-  writeFile(d / "s.yaml", s);
+  auto d = counters("offers", 70);
   Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "30"},
              tempDir("offers_host"));
   REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(20)));
