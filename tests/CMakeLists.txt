@@ -92,6 +92,16 @@ endif()
 add_subdirectory(${PROJECT_SOURCE_DIR}/sdk/examples/external_velocity ${PROJECT_BINARY_DIR}/examples/external_velocity)
 set_target_properties(external_velocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 
+# catsim-view through real processes: a Foxglove client in node, headless Chromium (Playwright)
+if(CATSIM_VIEW_PAGE_BUILT)
+  function(catsim_viewer_test name script)
+    add_test(NAME "tools: catsim-view: ${name}" COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/viewer/${script} ${ARGN})
+    set_tests_properties("tools: catsim-view: ${name}" PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR};CATSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};CATSIM_SOURCE=${PROJECT_SOURCE_DIR};CATSIM_VIEW_WEB=${PROJECT_SOURCE_DIR}/tools/catsim-view/web;CATSIM_BUILD=${PROJECT_BINARY_DIR}")
+  endfunction()
+  catsim_viewer_test("a Foxglove client decodes /ego/odom as catsim-topic echo shows it" protocol.mjs)
+endif()
+
 add_subdirectory(bench)
 
 # the tree tells the architecture: what may include what (CONTRIBUTING.md, "Layout")

@@ -123,6 +123,9 @@ void onIceoryxError(const iox::Error e, std::function<void()>, const iox::ErrorL
 }
 }  // namespace
 
+const char* const kClockTopic = core::kClockTopic;
+const char* const kControlTopic = core::kControlTopic;
+
 Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
   g_tool = tool;
   static auto* handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));

@@ -24,6 +24,11 @@
 
 namespace catsim::client {
 
+/// the host's reserved topics a tool may use: simulation time, and the host's control
+/// (catsim_msgs/Control: pause, resume, step, rtf)
+extern const char* const kClockTopic;
+extern const char* const kControlTopic;
+
 /// one topic of the running host: from its graph, or offered by another process
 struct Topic {
   std::string name, type;

@@ -1,0 +1,173 @@
+// catsim-view: the browser viewer's server. Attaches to a running host (or starts
+// one for a scenario, or opens a bag) and serves catsim's page and the Foxglove
+// WebSocket protocol on one port.
+#include "sources.hpp"
+
+#include <catsim/strings.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace catsim;
+
+namespace {
+
+const char* kUsage =
+    "usage: catsim-view [--port PORT] [--bind ADDR] [--max-clients N] [--page DIR] [--host PID]\n"
+    "                   [BAG | SCENARIO [name:=value ...] [--rtf X] [--duration S]]\n"
+    "  no argument:  attach to the running catsim-host\n"
+    "  BAG:          play a recording (a timeline to scrub, pause, step, change speed)\n"
+    "  SCENARIO:     start catsim-host SCENARIO at real time (--rtf 1 unless given) and attach\n"
+    "  --port PORT   default 8765 (Foxglove's); 0 picks a free one\n"
+    "  --bind ADDR   default 127.0.0.1 (this machine only); 0.0.0.0 serves every network\n"
+    "  --max-clients WebSocket clients at once (default 8)\n"
+    "It prints the page's address; Foxglove and Lichtblick open ws://ADDR:PORT.\n";
+
+[[noreturn]] void fail(const std::string& what) {
+  std::fprintf(stderr, "catsim-view: %s\n", printable(what).c_str());
+  client::exit(1);
+}
+
+fs::path selfDir() {
+  std::error_code ec;
+  auto p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path(".") : p.parent_path();
+}
+
+bool endsWith(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+pid_t g_child = -1;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto args = client::startTool(argc, argv, kUsage);
+  view::ServerOptions opt;
+  opt.assets = (selfDir() / ".." / "share" / "catsim" / "view").lexically_normal().string();
+  std::string input;
+  std::vector<std::string> host_args;
+  bool rtf_given = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* what) -> std::string {
+      if (i + 1 >= args.size()) fail(a + " needs " + what);
+      return args[++i];
+    };
+    if (a == "--port") {
+      auto v = value("a port number");
+      auto n = parseInt(v);
+      if (!n || *n < 0 || *n > 65535) fail("--port " + v + ": not a port (0..65535)");
+      opt.port = static_cast<uint16_t>(*n);
+    } else if (a == "--bind") {
+      opt.bind = value("an IP address");
+    } else if (a == "--max-clients") {
+      auto v = value("a number");
+      auto n = parseInt(v);
+      if (!n || *n < 1 || *n > 1000) fail("--max-clients " + v + ": not a number in 1..1000");
+      opt.max_clients = static_cast<unsigned>(*n);
+    } else if (a == "--page") {
+      opt.assets = value("a folder");
+    } else if ((a == "--rtf" || a == "--duration") && !input.empty() && !endsWith(input, ".bag")) {
+      rtf_given |= a == "--rtf";
+      host_args.push_back(a);
+      host_args.push_back(value("a value"));
+    } else if (a.find(":=") != std::string::npos && !input.empty()) {
+      host_args.push_back(a);
+    } else if (a.rfind("--", 0) == 0 || !input.empty()) {
+      fail("unknown argument " + a + " (catsim-view --help)");
+    } else {
+      input = a;
+    }
+  }
+  bool bag_mode = endsWith(input, ".bag");
+  if (!input.empty() && !bag_mode && !fs::is_regular_file(input)) fail(input + ": no such bag or scenario");
+  if (!fs::is_regular_file(fs::path(opt.assets) / "index.html")) {
+    std::fprintf(stderr, "catsim-view: warning: no page in %s (it is built with npm; see tools/catsim-view/README.md); "
+                 "Foxglove clients still connect\n", opt.assets.c_str());
+    opt.assets.clear();
+  }
+
+  try {
+    std::unique_ptr<client::Session> session;
+    std::unique_ptr<view::Source> src;
+    if (bag_mode) {
+      src = std::make_unique<view::BagSource>(input);
+    } else {
+      if (!input.empty()) {
+        // the scenario's own host, at real time unless told otherwise
+        std::vector<std::string> cmd{(selfDir() / "catsim-host").string(), input};
+        cmd.insert(cmd.end(), host_args.begin(), host_args.end());
+        if (!rtf_given) cmd.insert(cmd.end(), {"--rtf", "1"});
+        g_child = ::fork();
+        if (g_child == 0) {
+          std::vector<char*> cargv;
+          for (auto& c : cmd) cargv.push_back(c.data());
+          cargv.push_back(nullptr);
+          ::execv(cargv[0], cargv.data());
+          std::fprintf(stderr, "catsim-view: cannot start %s\n", cargv[0]);
+          ::_exit(127);
+        }
+        for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);;) {
+          int st = 0;
+          if (::waitpid(g_child, &st, WNOHANG) == g_child) {
+            g_child = -1;
+            fail("catsim-host ended before it ran (its message is above)");
+          }
+          try {
+            session = std::make_unique<client::Session>("catsim-view");
+            break;
+          } catch (const Error&) {
+            if (std::chrono::steady_clock::now() > until || client::stopRequested()) {
+              ::kill(g_child, SIGTERM);
+              fail("catsim-host did not start within 30 s");
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          }
+        }
+      } else {
+        session = std::make_unique<client::Session>("catsim-view");
+      }
+      src = std::make_unique<view::LiveSource>(*session);
+    }
+    view::Server server(opt, *src);
+    server.start();
+    if (!bag_mode) static_cast<view::LiveSource&>(*src).refresh(server.sink());
+    else static_cast<view::BagSource&>(*src).announce(server.sink());
+    std::string shown = opt.bind.find(':') != std::string::npos ? "[" + opt.bind + "]" : opt.bind;
+    if (shown == "0.0.0.0" || shown == "[::]") shown = "127.0.0.1";
+    std::printf("catsim-view: http://%s:%u/ (Foxglove, Lichtblick: ws://%s:%u)\n", shown.c_str(), server.port(),
+                shown.c_str(), server.port());
+    if (bag_mode)
+      std::printf("catsim-view: %s: %zu messages\n", input.c_str(), static_cast<view::BagSource&>(*src).messages());
+    std::fflush(stdout);
+    auto stop = [] {
+      if (client::stopRequested()) return true;
+      int st = 0;
+      if (g_child > 0 && ::waitpid(g_child, &st, WNOHANG) == g_child) g_child = -1;
+      return false;
+    };
+    int rc = bag_mode ? static_cast<view::BagSource&>(*src).run(server.sink(), stop)
+                      : static_cast<view::LiveSource&>(*src).run(server.sink(), stop);
+    server.stop();
+    if (g_child > 0) {
+      ::kill(g_child, SIGTERM);
+      int st = 0;
+      ::waitpid(g_child, &st, 0);
+    }
+    if (!bag_mode && !client::stopRequested()) std::printf("catsim-view: the host has ended\n");
+    client::exit(rc);
+  } catch (const Error& e) {
+    if (g_child > 0) ::kill(g_child, SIGTERM);
+    fail(e.what());
+  }
+}

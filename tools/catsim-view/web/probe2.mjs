@@ -1,0 +1,10 @@
+import { chromium } from "playwright-core";
+const b = await chromium.launch({ executablePath: "/usr/bin/chromium", args: ["--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"] });
+const p = await b.newPage({ viewport: { width: 1280, height: 720 } });
+p.on("console", (m) => console.log("console:", m.text()));
+p.on("pageerror", (e) => console.log("pageerror:", e.message));
+await p.goto(process.argv[2]);
+await p.waitForTimeout(3000);
+console.log(JSON.stringify(await p.evaluate(() => { const s = window.catsimView.state; return { ...s, statuses: s.statuses.slice(-3) }; })));
+await p.screenshot({ path: "/tmp/view.png" });
+await b.close();

@@ -1,0 +1,263 @@
+// catsim-view's page: the scene, the plots and the controls of a live run or a bag,
+// all through the Foxglove WebSocket protocol of the server it came from.
+// window.catsimView exposes its state (the browser tests read it).
+import { parse as parseYaml } from "yaml";
+import { Connection } from "./connection.js";
+import { Plot } from "./plots.js";
+import { Scene, carColor } from "./scene.js";
+import "./style.css";
+
+const $ = (id) => document.getElementById(id);
+const CONTROL = { topic: "/catsim/control", type: "catsim_msgs/Control" };
+const CONTROL_DEF = "uint8 PAUSE=1\nuint8 RESUME=2\nuint8 STEP=3\nuint8 RTF=4\nuint8 command\nuint32 steps\nfloat64 rtf\n";
+
+const state = {
+  connected: false,
+  ended: false,
+  mode: null,
+  simTime: null, // s
+  rtf: null,
+  paused: false, // as last asked
+  vehicles: {}, // name -> {x, y, z, yaw, speed}
+  stateTime: null, // ns of the /world/state drawn
+  stateFrames: 0,
+  world: null, // {name, objects, ring}
+  selected: null,
+  laserRays: 0,
+  cloudPoints: 0,
+  frames: 0,
+  fps: 0,
+  bag: null, // {start, end}
+  statuses: [],
+};
+
+const scene = new Scene($("scene"));
+const plots = {
+  speed: new Plot($("plot-speed")),
+  lead: new Plot($("plot-lead"), [{ name: "lead_dist", color: "#1f77b4" }]),
+  rel: new Plot($("plot-rel"), [{ name: "rel_vel", color: "#d62728" }]),
+  field: new Plot($("plot-field")),
+};
+const conn = new Connection(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`);
+const carIndex = new Map();
+let lastSpeedSample = -Infinity;
+let framed = false;
+
+conn.onState = (s) => {
+  state.connected = s === "connected";
+  if (s === "closed" && state.mode === "live") {
+    state.ended = true;
+    $("ended").hidden = false;
+  }
+  $("conn").textContent = s === "connected" ? state.mode ?? "connected" : s === "closed" ? "disconnected" : s;
+  $("conn").className = "pill " + (state.connected ? "ok" : "bad");
+};
+conn.onStatus = (s) => {
+  state.statuses.push(s.message);
+  if (state.statuses.length > 50) state.statuses.shift();
+  if (s.level >= 1) console.warn("catsim-view:", s.message);
+};
+conn.onInfo = (info) => {
+  state.mode = info.metadata?.mode ?? "live";
+  $("conn").textContent = state.mode;
+  if (state.mode === "bag") {
+    state.bag = { start: Number(info.metadata.start), end: Number(info.metadata.end) };
+    $("timeline").hidden = false;
+    $("tl-slider").min = state.bag.start;
+    $("tl-slider").max = state.bag.end;
+    document.title = `catsim-view: ${info.metadata.bag}`;
+  }
+};
+
+// sim time and the real-time factor over the last second of wall time
+const timeSamples = [];
+conn.onTime = (ns) => {
+  const t = ns * 1e-9;
+  if (state.simTime !== null && t < state.simTime - 1e-9) onRewind();
+  state.simTime = t;
+  const now = performance.now();
+  timeSamples.push([now, t]);
+  while (timeSamples.length > 2 && timeSamples[0][0] < now - 1000) timeSamples.shift();
+  const [w0, t0] = timeSamples[0];
+  state.rtf = now - w0 > 200 ? (t - t0) / ((now - w0) / 1000) : state.rtf;
+  $("simtime").textContent = `${t.toFixed(2)} s`;
+  $("rtf").textContent = state.rtf === null ? "–" : `${state.rtf.toFixed(2)}×`;
+  if (state.bag && !sliding) {
+    $("tl-slider").value = t;
+    $("tl-label").textContent = `${t.toFixed(1)} / ${state.bag.end.toFixed(1)} s`;
+  }
+};
+
+function onRewind() {
+  scene.clearTrails();
+  for (const p of Object.values(plots)) p.clear();
+  lastSpeedSample = -Infinity;
+}
+
+conn.subscribe("/world/description", "scene", (m) => {
+  let d;
+  try {
+    d = parseYaml(m.data);
+  } catch (e) {
+    console.warn("catsim-view: /world/description is not YAML:", e.message);
+    return;
+  }
+  scene.setWorld(d);
+  state.world = { name: d.world ?? d.name, objects: (d.objects ?? []).length, ring: !!d.ring };
+});
+
+conn.subscribe("/world/state", "scene", (m, t) => {
+  const names = new Set(m.name);
+  const vehicles = {};
+  const speeds = {};
+  m.name.forEach((name, i) => {
+    if (!carIndex.has(name)) {
+      carIndex.set(name, carIndex.size);
+      addCarOption(name);
+    }
+    const p = m.pose[i].position, q = m.pose[i].orientation, v = m.twist[i].linear;
+    scene.setPose(name, carIndex.get(name), p, q);
+    const yaw = Math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+    const speed = Math.hypot(v.x, v.y, v.z);
+    vehicles[name] = { x: p.x, y: p.y, z: p.z, yaw, speed };
+    speeds[name] = speed;
+  });
+  scene.removeCarsExcept(names);
+  if (!framed) framed = scene.frameCars();
+  state.vehicles = vehicles;
+  state.stateTime = t;
+  state.stateFrames += 1;
+  const ts = t * 1e-9;
+  if (ts < lastSpeedSample) lastSpeedSample = -Infinity;
+  if (ts - lastSpeedSample >= 0.1) {
+    for (const name of m.name) plots.speed.series(name, "#" + carColor(carIndex.get(name)).toString(16).padStart(6, "0"));
+    plots.speed.add(ts, speeds);
+    lastSpeedSample = ts;
+  }
+});
+
+function addCarOption(name) {
+  const o = document.createElement("option");
+  o.value = o.textContent = name;
+  $("car").appendChild(o);
+  // the first car, or the ego (the car a controller drives) once it appears
+  if (!state.selected || (name === "ego" && !userSelected)) select(name);
+}
+
+// the selected car: its lead distance, relative speed, laser rays and point clouds
+let selectedTopics = [];
+function select(name) {
+  for (const t of selectedTopics) conn.unsubscribe(t, "selected");
+  selectedTopics = [];
+  scene.clearSensors();
+  plots.lead.clear();
+  plots.rel.clear();
+  state.selected = scene.selected = name;
+  state.laserRays = state.cloudPoints = 0;
+  $("car").value = name;
+  for (const el of document.querySelectorAll(".selname")) el.textContent = name;
+  const sub = (topic, fn) => {
+    selectedTopics.push(topic);
+    conn.subscribe(topic, "selected", fn);
+  };
+  sub(`/${name}/lead_dist`, (m, t) => plots.lead.add(t * 1e-9, { lead_dist: m.data }));
+  sub(`/${name}/rel_vel`, (m, t) => plots.rel.add(t * 1e-9, { rel_vel: m.linear.x }));
+  subscribeSensors();
+}
+
+function subscribeSensors() {
+  const name = state.selected;
+  if (!name) return;
+  for (const [topic, c] of conn.channels) {
+    if (!topic.startsWith(`/${name}/`) || selectedTopics.includes(topic)) continue;
+    if (c.schemaName === "sensor_msgs/LaserScan") {
+      selectedTopics.push(topic);
+      conn.subscribe(topic, "selected", (m) => (state.laserRays = scene.setLaser(name, m)));
+    } else if (c.schemaName === "sensor_msgs/PointCloud2") {
+      selectedTopics.push(topic);
+      conn.subscribe(topic, "selected", (m) => (state.cloudPoints = scene.setCloud(name, m)));
+    }
+  }
+}
+
+// any topic's numeric field
+let fieldTopic = null;
+function fieldValue(m, path) {
+  let v = m;
+  for (const k of path.split(".").filter(Boolean)) v = v?.[k];
+  return typeof v === "number" ? v : typeof v === "bigint" ? Number(v) : typeof v === "boolean" ? Number(v) : null;
+}
+function pickField() {
+  if (fieldTopic) conn.unsubscribe(fieldTopic, "field");
+  plots.field.reset();
+  fieldTopic = $("field-topic").value || null;
+  const path = $("field-path").value.trim();
+  if (!fieldTopic || !path) return;
+  plots.field.series(path, "#2ca02c");
+  conn.subscribe(fieldTopic, "field", (m, t) => {
+    const v = fieldValue(m, path);
+    if (v !== null) plots.field.add(t * 1e-9, { [path]: v });
+  });
+}
+conn.onChannels = () => {
+  const sel = $("field-topic"), keep = sel.value;
+  sel.replaceChildren(new Option("topic…", ""));
+  for (const topic of [...conn.channels.keys()].sort()) sel.appendChild(new Option(topic, topic));
+  sel.value = keep;
+  subscribeSensors();
+};
+$("field-topic").onchange = pickField;
+$("field-path").onchange = pickField;
+let userSelected = false;
+$("car").onchange = () => {
+  userSelected = true;
+  select($("car").value);
+};
+$("camera").onchange = () => (scene.follow = $("camera").value === "follow");
+
+// pause / resume / step / speed: /catsim/control (the host, or the bag's player)
+function control(command, extra = {}) {
+  conn.publish(CONTROL.topic, CONTROL.type, { command, steps: 0, rtf: 0, ...extra }, CONTROL_DEF);
+  if (command === 1 || command === 3) state.paused = true;
+  if (command === 2) state.paused = false;
+  $("tl-play").textContent = state.paused ? "Play" : "Pause";
+}
+$("pause").onclick = () => control(1);
+$("resume").onclick = () => control(2);
+$("step").onclick = () => control(3, { steps: 1 });
+$("speed").onchange = () => control(4, { rtf: Number($("speed").value) });
+$("tl-play").onclick = () => control(state.paused ? 2 : 1);
+let sliding = false;
+$("tl-slider").oninput = () => {
+  sliding = true;
+  seek(Number($("tl-slider").value));
+};
+$("tl-slider").onchange = () => (sliding = false);
+function seek(t) {
+  conn.setParameters([{ name: "catsim.playback.time", value: t, type: "float64" }]);
+}
+document.addEventListener("keydown", (e) => {
+  if (e.target.tagName === "INPUT" || e.target.tagName === "SELECT") return;
+  if (e.key === " ") control(state.paused ? 2 : 1), e.preventDefault();
+  if (e.key === ".") control(3, { steps: 1 });
+});
+
+// drawing: every animation frame; plots four times a second
+let fpsFrames = 0, fpsSince = performance.now();
+function frame() {
+  scene.render();
+  state.frames += 1;
+  fpsFrames += 1;
+  const now = performance.now();
+  if (now - fpsSince >= 1000) {
+    state.fps = (fpsFrames * 1000) / (now - fpsSince);
+    fpsFrames = 0;
+    fpsSince = now;
+    $("fps").textContent = `${state.fps.toFixed(0)} fps`;
+  }
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+setInterval(() => Object.values(plots).forEach((p) => p.draw()), 250);
+
+window.catsimView = { state, select, control, seek, screenPositions: () => scene.screenPositions(), scene, conn };

@@ -1,0 +1,317 @@
+// The 3-D view (three.js, z up as in ROS): the world of /world/description, every
+// car of /world/state with its trail, the selected car's laser rays and point
+// clouds; an orbit camera and a top-down camera that follows the selected car.
+import * as THREE from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+
+const CAR_COLORS = [0xd62728, 0x1f77b4, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf, 0xbcbd22];
+const TRAIL_POINTS = 4000;
+// sensor mounts on base_link by frame (the plugins' defaults: the CAT Vehicle's)
+const MOUNTS = { front_laser_link: [2.466, 0, 0.927], velodyne: [-0.75, 0, 2.185] };
+
+export function carColor(i) {
+  return CAR_COLORS[i % CAR_COLORS.length];
+}
+
+export class Scene {
+  constructor(el) {
+    this.el = el;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    el.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xbfd8ee);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667755, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(-40, -60, 100);
+    this.scene.add(sun);
+    this.camera = new THREE.PerspectiveCamera(50, 1, 0.1, 5000);
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.set(-25, -35, 28);
+    this.top = new THREE.PerspectiveCamera(50, 1, 1, 5000);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.set(10, 0, 0);
+    this.controls.enableDamping = true;
+    this.world = new THREE.Group();
+    this.scene.add(this.world);
+    this.cars = new Map(); // name -> {group, trail, trailPos, n, last}
+    this.dims = new Map(); // name -> description entry
+    this.follow = false;
+    this.chase = true;
+    this.selected = null;
+    this.laser = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xff2020 }));
+    this.laser.frustumCulled = false;
+    this.cloud = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: 0x202080, size: 0.08 }));
+    this.cloud.frustumCulled = false;
+    this.scene.add(this.laser, this.cloud);
+    this.ground(400);
+    new ResizeObserver(() => this.resize()).observe(el);
+    this.resize();
+  }
+
+  resize() {
+    const w = this.el.clientWidth || 1, h = this.el.clientHeight || 1;
+    this.renderer.setSize(w, h);
+    for (const c of [this.camera, this.top]) {
+      c.aspect = w / h;
+      c.updateProjectionMatrix();
+    }
+  }
+
+  ground(size) {
+    this.world.clear();
+    const g = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshLambertMaterial({ color: 0x8fae7a }));
+    this.world.add(g);
+    const grid = new THREE.GridHelper(size, Math.min(200, Math.round(size / 10)), 0x6d8a5c, 0x7e9c6b);
+    grid.rotation.x = Math.PI / 2;
+    grid.position.z = 0.005;
+    this.world.add(grid);
+  }
+
+  /// the parsed YAML of /world/description
+  setWorld(d) {
+    this.chase = !d.ring; // a ring is watched whole
+    this.ground(Math.min(d.ground?.size ?? 400, 4000));
+    for (const o of d.objects ?? []) this.world.add(objectMesh(o));
+    if (d.ring) {
+      const r = d.ring.circumference / (2 * Math.PI), w = d.ring.width ?? 6;
+      const m = new THREE.Mesh(new THREE.RingGeometry(r - w / 2, r + w / 2, 256), asphalt());
+      m.position.z = 0.01;
+      this.world.add(m);
+    }
+    for (const v of d.vehicles ?? []) {
+      this.dims.set(v.robot, v);
+      const c = this.cars.get(v.robot);
+      if (c) c.group.remove(...c.group.children), carBody(c.group, v, c.color);
+    }
+  }
+
+  car(name, index) {
+    let c = this.cars.get(name);
+    if (c) return c;
+    const color = carColor(index);
+    const group = new THREE.Group();
+    carBody(group, this.dims.get(name), color);
+    const trailPos = new Float32Array(TRAIL_POINTS * 3);
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.BufferAttribute(trailPos, 3));
+    geo.setDrawRange(0, 0);
+    const trail = new THREE.Line(geo, new THREE.LineBasicMaterial({ color }));
+    trail.frustumCulled = false;
+    this.scene.add(group, trail);
+    c = { group, trail, trailPos, n: 0, last: null, color };
+    this.cars.set(name, c);
+    return c;
+  }
+
+  /// one car's pose (ROS position and quaternion)
+  setPose(name, index, p, q) {
+    const c = this.car(name, index);
+    c.group.position.set(p.x, p.y, p.z);
+    c.group.quaternion.set(q.x, q.y, q.z, q.w);
+    if (!c.last || Math.hypot(p.x - c.last.x, p.y - c.last.y) > 0.25) {
+      if (c.n === TRAIL_POINTS) {
+        c.trailPos.copyWithin(0, 3 * (TRAIL_POINTS / 2));
+        c.n = TRAIL_POINTS / 2;
+      }
+      c.trailPos.set([p.x, p.y, 0.05], 3 * c.n);
+      c.n += 1;
+      c.trail.geometry.setDrawRange(0, c.n);
+      c.trail.geometry.attributes.position.needsUpdate = true;
+      c.last = { x: p.x, y: p.y };
+    }
+  }
+
+  clearTrails() {
+    for (const c of this.cars.values()) {
+      c.n = 0;
+      c.last = null;
+      c.trail.geometry.setDrawRange(0, 0);
+    }
+  }
+
+  removeCarsExcept(names) {
+    for (const [name, c] of this.cars)
+      if (!names.has(name)) {
+        this.scene.remove(c.group, c.trail);
+        this.cars.delete(name);
+      }
+  }
+
+  sensorPose(name, frameId) {
+    const c = this.cars.get(name);
+    if (!c) return null;
+    const frame = frameId.split("/").pop();
+    const m = MOUNTS[frame] ?? [0, 0, 1];
+    const o = new THREE.Object3D();
+    o.position.set(...m);
+    c.group.add(o);
+    c.group.updateMatrixWorld(true);
+    const mat = o.matrixWorld.clone();
+    c.group.remove(o);
+    return mat;
+  }
+
+  /// the selected car's LaserScan: a ray from the sensor to each return
+  setLaser(name, scan) {
+    const mat = this.sensorPose(name, scan.header.frame_id);
+    if (!mat) return 0;
+    const pts = [];
+    const o = new THREE.Vector3().applyMatrix4(mat);
+    for (let i = 0; i < scan.ranges.length; i++) {
+      const r = scan.ranges[i];
+      if (!Number.isFinite(r) || r < scan.range_min || r > scan.range_max) continue;
+      const a = scan.angle_min + i * scan.angle_increment;
+      const v = new THREE.Vector3(r * Math.cos(a), r * Math.sin(a), 0).applyMatrix4(mat);
+      pts.push(o.x, o.y, o.z, v.x, v.y, v.z);
+    }
+    this.laser.geometry.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+    return pts.length / 6;
+  }
+
+  /// the selected car's PointCloud2 (x, y, z float32 fields)
+  setCloud(name, cloud) {
+    const mat = this.sensorPose(name, cloud.header.frame_id);
+    if (!mat) return 0;
+    const f = Object.fromEntries(cloud.fields.map((x) => [x.name, x.offset]));
+    if (f.x === undefined || f.y === undefined || f.z === undefined) return 0;
+    const dv = new DataView(cloud.data.buffer, cloud.data.byteOffset, cloud.data.byteLength);
+    const n = cloud.width * cloud.height, le = !cloud.is_bigendian;
+    const out = new Float32Array(n * 3);
+    let k = 0;
+    const v = new THREE.Vector3();
+    for (let i = 0; i < n; i++) {
+      const b = i * cloud.point_step;
+      if (b + cloud.point_step > dv.byteLength) break;
+      v.set(dv.getFloat32(b + f.x, le), dv.getFloat32(b + f.y, le), dv.getFloat32(b + f.z, le));
+      if (!Number.isFinite(v.x)) continue;
+      v.applyMatrix4(mat);
+      out[k++] = v.x;
+      out[k++] = v.y;
+      out[k++] = v.z;
+    }
+    this.cloud.geometry.setAttribute("position", new THREE.BufferAttribute(out.subarray(0, k), 3));
+    return k / 3;
+  }
+
+  clearSensors() {
+    this.laser.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
+    this.cloud.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
+  }
+
+  activeCamera() {
+    const c = this.selected && this.cars.get(this.selected);
+    if (!this.follow || !c) return this.camera;
+    const p = c.group.position;
+    const fwd = new THREE.Vector3(1, 0, 0).applyQuaternion(c.group.quaternion);
+    this.top.position.set(p.x, p.y, p.z + 60);
+    this.top.up.set(fwd.x, fwd.y, 0).normalize();
+    this.top.lookAt(p.x, p.y, p.z);
+    return this.top;
+  }
+
+  /// points the orbit camera at every car (true once there are cars)
+  frameCars() {
+    if (!this.cars.size) return false;
+    const box = new THREE.Box3();
+    for (const c of this.cars.values()) box.expandByPoint(c.group.position);
+    const centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3());
+    const d = Math.max(25, Math.max(size.x, size.y) * 0.9);
+    this.controls.target.copy(centre);
+    this.camera.position.set(centre.x - 0.55 * d, centre.y - 0.75 * d, centre.z + 0.6 * d);
+    return true;
+  }
+
+  render() {
+    this.controls.enabled = !this.follow;
+    // the orbit camera travels with the selected car (the user still orbits around it)
+    const c = this.selected && this.cars.get(this.selected);
+    if (c && this.chase) {
+      const p = c.group.position;
+      if (this.chased) {
+        const dx = p.x - this.chased.x, dy = p.y - this.chased.y;
+        if (Math.hypot(dx, dy) < 50) {
+          this.camera.position.x += dx;
+          this.camera.position.y += dy;
+          this.controls.target.x += dx;
+          this.controls.target.y += dy;
+        }
+      }
+      this.chased = { x: p.x, y: p.y };
+    }
+    this.controls.update();
+    this.renderer.render(this.scene, this.activeCamera());
+  }
+
+  /// where each car's centre is drawn, in CSS pixels of the canvas
+  screenPositions() {
+    const cam = this.activeCamera();
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const out = {};
+    for (const [name, c] of this.cars) {
+      const v = c.group.position.clone();
+      v.z += 0.9;
+      v.project(cam);
+      out[name] = [rect.left + ((v.x + 1) / 2) * rect.width, rect.top + ((1 - v.y) / 2) * rect.height];
+    }
+    return out;
+  }
+}
+
+function asphalt() {
+  return new THREE.MeshLambertMaterial({ color: 0x4a4a4e, side: THREE.DoubleSide });
+}
+
+function place(mesh, o) {
+  const at = o.at ?? [0, 0, 0];
+  mesh.position.set(at[0], at[1], at[2]);
+  mesh.rotation.z = o.yaw ?? 0;
+  return mesh;
+}
+
+function objectMesh(o) {
+  const solid = new THREE.MeshLambertMaterial({ color: o.name?.startsWith("barrier") ? 0xcfcfc6 : 0xd8c8a8 });
+  if (o.box) return place(new THREE.Mesh(new THREE.BoxGeometry(o.box[0], o.box[1], o.box[2]), solid), o);
+  if (o.cylinder) {
+    const m = new THREE.Mesh(new THREE.CylinderGeometry(o.cylinder[0], o.cylinder[0], o.cylinder[1], 32), solid);
+    m.geometry.rotateX(Math.PI / 2);
+    return place(m, o);
+  }
+  if (o.patch) {
+    const m = new THREE.Mesh(new THREE.PlaneGeometry(o.patch[0], o.patch[1]), asphalt());
+    place(m, o);
+    m.position.z += 0.01;
+    return m;
+  }
+  if (o.mesh) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute("position", new THREE.Float32BufferAttribute(o.mesh.vertices.flat(), 3));
+    g.setIndex(o.mesh.triangles.flat());
+    g.computeVertexNormals();
+    return place(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0xcfcfc6, side: THREE.DoubleSide })), o);
+  }
+  return new THREE.Group();
+}
+
+function carBody(group, d, color) {
+  const min = d?.body_min ?? [-2.215, -0.92, 0.4], max = d?.body_max ?? [2.215, 0.92, 1.5];
+  const body = new THREE.Mesh(
+    new THREE.BoxGeometry(max[0] - min[0], max[1] - min[1], max[2] - min[2]),
+    new THREE.MeshLambertMaterial({ color }),
+  );
+  body.position.set((max[0] + min[0]) / 2, (max[1] + min[1]) / 2, (max[2] + min[2]) / 2);
+  const cabin = new THREE.Mesh(
+    new THREE.BoxGeometry((max[0] - min[0]) * 0.5, (max[1] - min[1]) * 0.85, 0.45),
+    new THREE.MeshLambertMaterial({ color: 0x223344 }),
+  );
+  cabin.position.set(body.position.x - 0.2, body.position.y, max[2] + 0.2);
+  group.add(body, cabin);
+  const r = d?.wheel_radius ?? 0.367, wb = d?.wheelbase ?? 2.6, w = (max[1] - min[1]) / 2;
+  const wheel = new THREE.CylinderGeometry(r, r, 0.25, 16);
+  const tyre = new THREE.MeshLambertMaterial({ color: 0x111111 });
+  for (const [x, y] of [[wb / 2, w], [wb / 2, -w], [-wb / 2, w], [-wb / 2, -w]]) {
+    const m = new THREE.Mesh(wheel, tyre);
+    m.position.set(x, y, r);
+    group.add(m);
+  }
+}
