@@ -33,6 +33,11 @@ BagSource::BagSource(const std::string& path) : path_(path) {
     if (m.conn->topic == client::kClockTopic) clock_times_.push_back(m.time_ns);
   });
   if (recs_.empty()) throw Error(path + ": the bag holds no messages");
+  // the player takes the host's controls: clients see the channel and its schema
+  if (!ids.count(client::kControlTopic)) {
+    const auto& c = msg::Traits<msg::catsim_msgs::Control>::info();
+    channels_.push_back(Channel{static_cast<uint32_t>(ids.size() + 1), client::kControlTopic, c.name, c.definition});
+  }
   start_ = recs_.front().t;
   end_ = recs_.back().t;
   t_ = start_;

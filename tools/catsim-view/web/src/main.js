@@ -69,24 +69,29 @@ conn.onInfo = (info) => {
   }
 };
 
-// sim time and the real-time factor over the last second of wall time
+// sim time; the real-time factor over the last second of wall time (0 while nothing moves)
 const timeSamples = [];
 conn.onTime = (ns) => {
   const t = ns * 1e-9;
   if (state.simTime !== null && t < state.simTime - 1e-9) onRewind();
   state.simTime = t;
-  const now = performance.now();
-  timeSamples.push([now, t]);
-  while (timeSamples.length > 2 && timeSamples[0][0] < now - 1000) timeSamples.shift();
-  const [w0, t0] = timeSamples[0];
-  state.rtf = now - w0 > 200 ? (t - t0) / ((now - w0) / 1000) : state.rtf;
+  timeSamples.push([performance.now(), t]);
   $("simtime").textContent = `${t.toFixed(2)} s`;
-  $("rtf").textContent = state.rtf === null ? "–" : `${state.rtf.toFixed(2)}×`;
   if (state.bag && !sliding) {
     $("tl-slider").value = t;
     $("tl-label").textContent = `${t.toFixed(1)} / ${state.bag.end.toFixed(1)} s`;
   }
 };
+setInterval(() => {
+  const now = performance.now();
+  while (timeSamples.length > 1 && timeSamples[1][0] < now - 1000) timeSamples.shift();
+  if (!timeSamples.length || state.simTime === null) return;
+  const [w0, t0] = timeSamples[0];
+  const wall = (now - Math.max(w0, now - 1000)) / 1000;
+  // the oldest sample may be older than the window: count from where time stood then
+  state.rtf = wall > 0.2 ? (state.simTime - t0) / ((now - w0) / 1000) : state.rtf;
+  $("rtf").textContent = state.rtf === null ? "–" : `${state.rtf.toFixed(2)}×`;
+}, 250);
 
 function onRewind() {
   scene.clearTrails();

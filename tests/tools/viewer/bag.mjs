@@ -1,0 +1,78 @@
+// A bag opened in catsim-view shows the same frames as the live run that recorded
+// it: /world/state through the Foxglove protocol, byte for byte, live and played;
+// the page in bag mode seeks (the timeline), pauses and steps, and draws the frame
+// of the time it shows.
+import assert from "node:assert/strict";
+import { join } from "node:path";
+import { SRC, browser, foxglove, host, sleep, tempDir, until, viewer } from "./lib.mjs";
+
+const dir = tempDir();
+const h = await host(join(SRC, "configs/paper_velocity_control.yaml"), ["--rtf", "2", "--duration", "5", `out:=${dir}`]);
+const live = await viewer(["--host", h.pid_]);
+const lc = await foxglove(live.ws);
+lc.sub("/world/state");
+assert.equal((await h.done).code, 0, h.err);
+assert.equal((await live.done).code, 0, live.err);
+const liveFrames = new Map(lc.got.get("/world/state").map((f) => [f.t, f]));
+assert.ok(liveFrames.size > 300, `live: ${liveFrames.size} frames`);
+
+// the bag, played at 20x through the protocol
+const bag = join(dir, "paper.bag");
+const pv = await viewer([bag]);
+assert.match(pv.out, /paper\.bag: \d+ messages/);
+const bc = await foxglove(pv.ws);
+assert.equal(bc.info.metadata.mode, "bag");
+assert.ok(Number(bc.info.metadata.end) > 4.9, `bag end ${bc.info.metadata.end}`);
+bc.control(1); // pause, then start over at 20x from the beginning
+bc.setParameters([{ name: "catsim.playback.time", value: 0, type: "float64" }]);
+await sleep(200);
+bc.sub("/world/state");
+bc.control(4, { rtf: 20 });
+bc.control(2);
+await until("the bag played to its end", () => bc.time !== null && bc.time >= Number(bc.info.metadata.end) * 1e9 - 1, 20000);
+await sleep(300);
+const played = bc.got.get("/world/state");
+let same = 0;
+for (const f of played) {
+  const l = liveFrames.get(f.t);
+  if (!l) continue;
+  assert.ok(l.bytes.equals(f.bytes), `frame at ${f.t} ns differs between the live run and its bag`);
+  same += 1;
+}
+assert.ok(same >= 0.95 * liveFrames.size, `only ${same} of ${liveFrames.size} live frames were played from the bag`);
+
+// the page on the bag: pause, seek to 2.5 s, the cars of that frame; a step
+const b = await browser();
+const page = await b.newPage({ viewport: { width: 1280, height: 720 } });
+const errors = [];
+page.on("pageerror", (e) => errors.push(e.message));
+await page.goto(pv.http);
+const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+await until("the page on the bag", async () => (await st()).mode === "bag" && (await st()).stateFrames > 0);
+assert.ok(await page.isVisible("#timeline"), "a bag has a timeline");
+await page.click("#tl-play"); // it is paused at the end: plays from the start
+await until("playing", async () => (await st()).simTime < 4);
+await page.click("#tl-play"); // pause
+await page.$eval("#tl-slider", (el) => {
+  el.value = "2.5";
+  el.dispatchEvent(new Event("input"));
+  el.dispatchEvent(new Event("change"));
+});
+const at = Math.max(...[...liveFrames.keys()].filter((t) => t <= 2.5e9));
+await until(`the frame at ${at} ns`, async () => (await st()).stateTime === at, 10000);
+const s = await st();
+const want = liveFrames.get(at).msg;
+want.name.forEach((name, i) => {
+  assert.equal(s.vehicles[name].x, want.pose[i].position.x, `${name} x at 2.5 s`);
+  assert.equal(s.vehicles[name].y, want.pose[i].position.y, `${name} y at 2.5 s`);
+});
+assert.ok(Math.abs(s.simTime - 2.5) < 1e-9, `time ${s.simTime}`);
+await page.click("#step");
+await until("a step of the bag", async () => Math.abs((await st()).simTime - 2.51) < 1e-6, 5000);
+await sleep(300);
+assert.ok(Math.abs((await st()).simTime - 2.51) < 1e-6, "a step moves to the next tick and stays");
+assert.deepEqual(errors, []);
+await b.close();
+pv.kill("SIGINT");
+assert.equal((await pv.done).code, 0, pv.err);
+console.log(`bag: ${same} of ${liveFrames.size} live frames played byte-identical; the page seeks to 2.5 s and steps`);
