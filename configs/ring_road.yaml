@@ -13,6 +13,7 @@ args:
   av_controller: {default: none, doc: "car0 after the warm-up: none | follower_stopper | pi_saturation"}
   human_model: {default: idm, doc: "the human drivers: idm | ovm"}
   noise: {default: 0.2, doc: "the humans' acceleration noise, m/s^2 (standard deviation)"}
+  lidar: {default: false, doc: "car0's 3-D lidar (velodyne_points: its point cloud in catsim-view)"}
   sensing: {default: ground_truth, doc: "gaps from ground_truth (/world/state) or from each car's laser (laser)"}
   warmup: {default: 200, doc: "s before the AV engages and the measures start (from uniform spacing at rest, the wave has formed by about 190 s)"}
   duration: {default: 600, doc: "s of sim time"}
@@ -21,7 +22,7 @@ args:
   step: {default: 0.01, doc: "physics step, s"}
   seed: {default: 1, doc: "the humans' noise"}
   out: {default: $(cwd)/runs/ring_road, doc: "where the bag, summary.json and the space-time figure go"}
-  record_topics: {default: /world/state /car0/cmd_vel /car0/vel /car0/lead_dist /car0/rel_vel /car1/vel /car1/lead_dist, doc: "what ring_road.bag keeps: a list, or all (every car's every topic)"}
+  record_topics: {default: /world/description /world/state /car0/cmd_vel /car0/vel /car0/lead_dist /car0/rel_vel /car1/vel /car1/lead_dist, doc: "what ring_road.bag keeps: a list, or all (every car's every topic)"}
 step: $(arg step)
 duration: $(arg duration)
 seed: $(arg seed)
@@ -37,6 +38,7 @@ vehicles:
     follower_stopper: $(eval index == 0 && av_controller == "follower_stopper")
     pi_saturation: $(eval index == 0 && av_controller == "pi_saturation")
     laser_sensor: $(eval sensing == "laser")
+    velodyne_points: $(eval index == 0 && lidar)
     path_follower: true
 plugins:
   - plugin: physics_bullet

@@ -14,8 +14,11 @@ packages=(build-essential cmake ninja-build pkg-config
   libroscpp-dev libtopic-tools-dev libgeometry-msgs-dev libstd-msgs-dev ros-core python3-geometry-msgs python3-std-msgs
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs)
 
-# only the test suite needs these: a one-node Slurm cluster for the sweep's job-array test
-[ "${1:-run}" = test ] && packages+=(slurm-wlm munge)
+# only the test suite needs these: a one-node Slurm cluster for the sweep's job-array test,
+# Debian's Chromium for the viewer's browser tests
+[ "${1:-run}" = test ] && packages+=(slurm-wlm munge chromium)
+# Node.js and npm build the viewer's page (a machine may have them from elsewhere)
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -36,6 +39,13 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get -o DPkg::Lock::Timeout=600 install -y -qq \
     --no-install-recommends "${missing[@]}" >/dev/null
   [ -z "$policy_made" ] || "${sudo_cmd[@]}" rm -f /usr/sbin/policy-rc.d
+fi
+
+# the viewer's page and its tests: the npm packages package-lock.json pins
+web=tools/catsim-view/web
+if [ ! -e $web/node_modules/.package-lock.json ] || [ $web/package-lock.json -nt $web/node_modules/.package-lock.json ]; then
+  echo "== npm packages for the viewer's page ($web)"
+  (cd $web && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
 fi
 
 echo "== building (build/)"

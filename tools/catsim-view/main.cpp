@@ -6,6 +6,7 @@
 #include <catsim/strings.hpp>
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -108,8 +109,19 @@ int main(int argc, char** argv) {
         std::vector<std::string> cmd{(selfDir() / "catsim-host").string(), input};
         cmd.insert(cmd.end(), host_args.begin(), host_args.end());
         if (!rtf_given) cmd.insert(cmd.end(), {"--rtf", "1"});
+        // a host already running would take our tools instead of the scenario's host
+        bool other = false;
+        try {
+          client::Session probe("catsim-view");
+          other = true;
+        } catch (const Error&) {
+        }
+        if (other)
+          fail("another catsim-host is running; stop it, or watch it with catsim-view (no scenario)");
         g_child = ::fork();
         if (g_child == 0) {
+          ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // the host ends with its viewer, however it ends
+          if (::getppid() == 1) ::_exit(1);
           std::vector<char*> cargv;
           for (auto& c : cmd) cargv.push_back(c.data());
           cargv.push_back(nullptr);

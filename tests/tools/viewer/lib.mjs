@@ -143,7 +143,9 @@ export async function browser() {
   const { chromium } = require("playwright-core");
   return chromium.launch({
     executablePath: "/usr/bin/chromium",
-    args: ["--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-sandbox"],
+    // WebGL in software (SwiftShader); no background connections (the machine's network is closed)
+    args: [...(process.env.CATSIM_GL_ARGS ?? "--use-gl=angle --use-angle=swiftshader --enable-unsafe-swiftshader").split(" "), "--no-sandbox",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
   });
 }
 

@@ -27,6 +27,8 @@ const state = {
   cloudPoints: 0,
   frames: 0,
   fps: 0,
+  renderScale: 1, // of the device's pixels: lowered (to 0.6) while frames come slower than 30/s
+
   bag: null, // {start, end}
   statuses: [],
 };
@@ -166,7 +168,8 @@ function select(name) {
     conn.subscribe(topic, "selected", fn);
   };
   sub(`/${name}/lead_dist`, (m, t) => plots.lead.add(t * 1e-9, { lead_dist: m.data }));
-  sub(`/${name}/rel_vel`, (m, t) => plots.rel.add(t * 1e-9, { rel_vel: m.linear.x }));
+  // the estimator's rel_vel is linear.z: d(lead_dist)/dt, > 0 opening
+  sub(`/${name}/rel_vel`, (m, t) => plots.rel.add(t * 1e-9, { rel_vel: m.linear.z }));
   subscribeSensors();
 }
 
@@ -247,6 +250,22 @@ document.addEventListener("keydown", (e) => {
   if (e.key === ".") control(3, { steps: 1 });
 });
 
+// software GL (a machine without a GPU) is bound by pixels: below 30 fps the scene is drawn
+// at fewer pixels (down to 60 %), and back up when there is room; ?scale=1 pins it
+const pinned = new URLSearchParams(location.search).get("scale");
+if (pinned) state.renderScale = Math.min(1, Math.max(0.25, Number(pinned) || 1));
+scene.setScale(state.renderScale);
+let slowSeconds = 0, fastSeconds = 0;
+function adaptResolution() {
+  if (pinned || document.hidden) return;
+  slowSeconds = state.fps < 30 ? slowSeconds + 1 : 0;
+  fastSeconds = state.fps > 50 ? fastSeconds + 1 : 0;
+  let s = state.renderScale;
+  if (slowSeconds >= 2 && s > 0.6) (s = Math.max(0.6, s - 0.1)), (slowSeconds = 0);
+  if (fastSeconds >= 3 && s < 1) (s = Math.min(1, s + 0.1)), (fastSeconds = 0);
+  if (s !== state.renderScale) scene.setScale((state.renderScale = Math.round(s * 10) / 10));
+}
+
 // drawing: every animation frame; plots four times a second
 let fpsFrames = 0, fpsSince = performance.now();
 function frame() {
@@ -258,7 +277,8 @@ function frame() {
     state.fps = (fpsFrames * 1000) / (now - fpsSince);
     fpsFrames = 0;
     fpsSince = now;
-    $("fps").textContent = `${state.fps.toFixed(0)} fps`;
+    adaptResolution();
+    $("fps").textContent = `${state.fps.toFixed(0)} fps` + (state.renderScale < 1 ? ` at ${Math.round(state.renderScale * 100)} %` : "");
   }
   requestAnimationFrame(frame);
 }

@@ -3,6 +3,7 @@
 // clouds; an orbit camera and a top-down camera that follows the selected car.
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 
 const CAR_COLORS = [0xd62728, 0x1f77b4, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf, 0xbcbd22];
 const TRAIL_POINTS = 4000;
@@ -16,7 +17,7 @@ export function carColor(i) {
 export class Scene {
   constructor(el) {
     this.el = el;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ antialias: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     el.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -25,7 +26,7 @@ export class Scene {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(-40, -60, 100);
     this.scene.add(sun);
-    this.camera = new THREE.PerspectiveCamera(50, 1, 0.1, 5000);
+    this.camera = new THREE.PerspectiveCamera(50, 1, 0.5, 5000);
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(-25, -35, 28);
     this.top = new THREE.PerspectiveCamera(50, 1, 1, 5000);
@@ -49,6 +50,12 @@ export class Scene {
     this.resize();
   }
 
+  /// draws at `s` times the device's pixels (the canvas keeps its size)
+  setScale(s) {
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2) * s);
+    this.resize();
+  }
+
   resize() {
     const w = this.el.clientWidth || 1, h = this.el.clientHeight || 1;
     this.renderer.setSize(w, h);
@@ -60,7 +67,8 @@ export class Scene {
 
   ground(size) {
     this.world.clear();
-    const g = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshLambertMaterial({ color: 0x8fae7a }));
+    // flat and evenly lit: unlit materials for what covers most pixels (software GL is fill-bound)
+    const g = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshBasicMaterial({ color: 0x86a872 }));
     this.world.add(g);
     const grid = new THREE.GridHelper(size, Math.min(200, Math.round(size / 10)), 0x6d8a5c, 0x7e9c6b);
     grid.rotation.x = Math.PI / 2;
@@ -76,7 +84,7 @@ export class Scene {
     if (d.ring) {
       const r = d.ring.circumference / (2 * Math.PI), w = d.ring.width ?? 6;
       const m = new THREE.Mesh(new THREE.RingGeometry(r - w / 2, r + w / 2, 256), asphalt());
-      m.position.z = 0.01;
+      m.position.z = 0.02;
       this.world.add(m);
     }
     for (const v of d.vehicles ?? []) {
@@ -169,28 +177,29 @@ export class Scene {
     return pts.length / 6;
   }
 
-  /// the selected car's PointCloud2 (x, y, z float32 fields)
+  /// the selected car's PointCloud2 (x, y, z float32 fields): the points in the sensor's
+  /// frame, the sensor's pose on the object (the GPU transforms them)
   setCloud(name, cloud) {
     const mat = this.sensorPose(name, cloud.header.frame_id);
     if (!mat) return 0;
     const f = Object.fromEntries(cloud.fields.map((x) => [x.name, x.offset]));
     if (f.x === undefined || f.y === undefined || f.z === undefined) return 0;
     const dv = new DataView(cloud.data.buffer, cloud.data.byteOffset, cloud.data.byteLength);
-    const n = cloud.width * cloud.height, le = !cloud.is_bigendian;
+    const n = Math.min(cloud.width * cloud.height, Math.floor(dv.byteLength / cloud.point_step));
+    const le = !cloud.is_bigendian, step = cloud.point_step;
     const out = new Float32Array(n * 3);
     let k = 0;
-    const v = new THREE.Vector3();
-    for (let i = 0; i < n; i++) {
-      const b = i * cloud.point_step;
-      if (b + cloud.point_step > dv.byteLength) break;
-      v.set(dv.getFloat32(b + f.x, le), dv.getFloat32(b + f.y, le), dv.getFloat32(b + f.z, le));
-      if (!Number.isFinite(v.x)) continue;
-      v.applyMatrix4(mat);
-      out[k++] = v.x;
-      out[k++] = v.y;
-      out[k++] = v.z;
+    for (let b = 0, i = 0; i < n; i++, b += step) {
+      const x = dv.getFloat32(b + f.x, le);
+      if (x !== x) continue; // NaN: no return
+      out[k++] = x;
+      out[k++] = dv.getFloat32(b + f.y, le);
+      out[k++] = dv.getFloat32(b + f.z, le);
     }
     this.cloud.geometry.setAttribute("position", new THREE.BufferAttribute(out.subarray(0, k), 3));
+    this.cloud.matrixAutoUpdate = false;
+    this.cloud.matrix.copy(mat);
+    this.cloud.matrixWorldNeedsUpdate = true;
     return k / 3;
   }
 
@@ -259,7 +268,14 @@ export class Scene {
 }
 
 function asphalt() {
-  return new THREE.MeshLambertMaterial({ color: 0x4a4a4e, side: THREE.DoubleSide });
+  // drawn on the ground: pulled towards the camera in depth so the ground never shows through
+  return new THREE.MeshBasicMaterial({
+    color: 0x55555a,
+    side: THREE.DoubleSide,
+    polygonOffset: true,
+    polygonOffsetFactor: -4,
+    polygonOffsetUnits: -4,
+  });
 }
 
 function place(mesh, o) {
@@ -293,25 +309,33 @@ function objectMesh(o) {
   return new THREE.Group();
 }
 
-function carBody(group, d, color) {
+// one car: body, cabin and wheels merged into one mesh (one draw call), the car's colour
+// on the body and dark glass and tyres (vertex colours times the material's colour)
+const carGeometries = new Map();
+function carGeometry(d) {
   const min = d?.body_min ?? [-2.215, -0.92, 0.4], max = d?.body_max ?? [2.215, 0.92, 1.5];
-  const body = new THREE.Mesh(
-    new THREE.BoxGeometry(max[0] - min[0], max[1] - min[1], max[2] - min[2]),
-    new THREE.MeshLambertMaterial({ color }),
-  );
-  body.position.set((max[0] + min[0]) / 2, (max[1] + min[1]) / 2, (max[2] + min[2]) / 2);
-  const cabin = new THREE.Mesh(
-    new THREE.BoxGeometry((max[0] - min[0]) * 0.5, (max[1] - min[1]) * 0.85, 0.45),
-    new THREE.MeshLambertMaterial({ color: 0x223344 }),
-  );
-  cabin.position.set(body.position.x - 0.2, body.position.y, max[2] + 0.2);
-  group.add(body, cabin);
   const r = d?.wheel_radius ?? 0.367, wb = d?.wheelbase ?? 2.6, w = (max[1] - min[1]) / 2;
-  const wheel = new THREE.CylinderGeometry(r, r, 0.25, 16);
-  const tyre = new THREE.MeshLambertMaterial({ color: 0x111111 });
-  for (const [x, y] of [[wb / 2, w], [wb / 2, -w], [-wb / 2, w], [-wb / 2, -w]]) {
-    const m = new THREE.Mesh(wheel, tyre);
-    m.position.set(x, y, r);
-    group.add(m);
-  }
+  const key = [...min, ...max, r, wb].join(",");
+  if (carGeometries.has(key)) return carGeometries.get(key);
+  const part = (g, x, y, z, shade) => {
+    g.translate(x, y, z);
+    const c = new Float32Array(g.attributes.position.count * 3).fill(shade);
+    g.setAttribute("color", new THREE.BufferAttribute(c, 3));
+    return g.index ? g.toNonIndexed() : g;
+  };
+  const parts = [
+    part(new THREE.BoxGeometry(max[0] - min[0], max[1] - min[1], max[2] - min[2]),
+      (max[0] + min[0]) / 2, (max[1] + min[1]) / 2, (max[2] + min[2]) / 2, 1),
+    part(new THREE.BoxGeometry((max[0] - min[0]) * 0.5, (max[1] - min[1]) * 0.85, 0.45),
+      (max[0] + min[0]) / 2 - 0.2, (max[1] + min[1]) / 2, max[2] + 0.2, 0.12),
+  ];
+  for (const [x, y] of [[wb / 2, w], [wb / 2, -w], [-wb / 2, w], [-wb / 2, -w]])
+    parts.push(part(new THREE.CylinderGeometry(r, r, 0.25, 12), x, y, r, 0.05));
+  const g = mergeGeometries(parts);
+  carGeometries.set(key, g);
+  return g;
+}
+
+function carBody(group, d, color) {
+  group.add(new THREE.Mesh(carGeometry(d), new THREE.MeshLambertMaterial({ color, vertexColors: true })));
 }

@@ -1,0 +1,70 @@
+// bench_viewer: the page's frames per second in headless Chromium with the ring
+// road's 22 cars and car0's 3-D lidar selected, and the host's real-time factor
+// with and without a viewer (and the page) attached, measured in the same run.
+//   build/bin/bench_viewer [--quick]      (targets: >= 30 fps; the host slowed by < 5 %)
+import { join } from "node:path";
+import { BIN, SRC, browser, host, run, sleep, tempDir, until, viewer } from "../tools/viewer/lib.mjs";
+
+const quick = process.argv.includes("--quick");
+const dir = tempDir();
+const ring = join(SRC, "configs/ring_road.yaml");
+const simSeconds = quick ? 60 : 300;
+
+// 1. fps: the ring at real time, car0 (with its lidar) selected
+const h = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
+const v = await viewer(["--host", h.pid_]);
+const b = await browser();
+const page = await b.newPage({ viewport: { width: 1280, height: 720 } });
+await page.goto(v.http);
+const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+await until("22 cars and a point cloud", async () => {
+  const s = await st();
+  return Object.keys(s.vehicles).length === 22 && s.cloudPoints > 1000;
+}, 30000);
+const f0 = await st(), w0 = Date.now();
+await sleep(quick ? 3000 : 10000);
+const f1 = await st(), wall = (Date.now() - w0) / 1000;
+const fps = (f1.frames - f0.frames) / wall;
+console.log(`page: ${fps.toFixed(1)} fps over ${wall.toFixed(1)} s (22 cars, car0's lidar: ${f1.cloudPoints} points, ` +
+  `${f1.stateFrames - f0.stateFrames} states drawn; target >= 30)`);
+await b.close();
+v.kill("SIGINT");
+await v.done;
+h.kill("SIGTERM");
+await h.done;
+
+// 2. the host as fast as it goes: alone, then watched (viewer + page), alternating
+async function hostRun(watched) {
+  const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", `out:=${join(dir, "rtf")}`]);
+  let vv, bb;
+  if (watched) {
+    vv = await viewer(["--host", hh.pid_]);
+    bb = await browser();
+    const p = await bb.newPage({ viewport: { width: 1280, height: 720 } });
+    await p.goto(vv.http);
+  }
+  await hh.done;
+  if (bb) await bb.close();
+  if (vv) await vv.done;
+  return Number((hh.err + hh.out).match(/real-time factor ([\d.]+)x/)[1]);
+}
+const alone = [], watched = [];
+for (let i = 0; i < (quick ? 1 : 3); i++) {
+  alone.push(await hostRun(false));
+  watched.push(await hostRun(true));
+}
+const med = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
+console.log(`host, rtf max, ${simSeconds} s of the ring: alone ${alone.map((x) => x.toFixed(1)).join(" ")}x, ` +
+  `watched ${watched.map((x) => x.toFixed(1)).join(" ")}x real time: watched/alone ${(med(watched) / med(alone)).toFixed(2)}`);
+
+// 3. at real time (what a watched run is): the rtf the host holds with the viewer
+const hr = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", quick ? "5" : "20", "--stats", `out:=${join(dir, "rt")}`]);
+const vr = await viewer(["--host", hr.pid_]);
+const br = await browser();
+const pr = await br.newPage({ viewport: { width: 1280, height: 720 } });
+await pr.goto(vr.http);
+await hr.done;
+await br.close();
+await vr.done;
+const mr = (hr.err + hr.out).match(/real-time factor ([\d.]+)x/);
+console.log(`host, rtf 1, watched: ${mr[1]}x real time (target: 1.0, i.e. not slowed)`);
