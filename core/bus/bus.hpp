@@ -70,7 +70,9 @@ class Bus {
   /// host: the local channel (topic, type) gets a broker publisher (its history first, then a
   /// copy of every message) for subscribers in other processes; false and `why` when it has
   /// no such channel or the broker's budget has no room (ports, pools: setOfferRoom)
-  bool offer(const std::string& topic, const std::string& type, std::string& why);
+  /// `max_hz` > 0: the asker wants at most that many messages per second of wall time (a
+  /// viewer); one asker of every message (0) makes the channel carry every message
+  bool offer(const std::string& topic, const std::string& type, std::string& why, uint32_t max_hz = 0);
   /// host: the local channel gets a broker subscriber; what other processes publish reaches
   /// the channel's subscribers when they take
   bool listen(const std::string& topic, const std::string& type, std::string& why);

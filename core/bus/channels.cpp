@@ -8,6 +8,7 @@
 #include <iceoryx_posh/mepoo/chunk_header.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -46,6 +47,15 @@ LocalChunk* loanLocked(LocalChannel& ch, uint32_t size) {
 
 // a copy for the broker's subscribers (under ch.m); a dry pool costs them messages, never the run
 void toBroker(LocalChannel& ch, const LocalChunk& c) {
+  // nobody there (the tool left) and no history to keep current: no copy
+  if (!ch.history && !ch.out->hasSubscribers()) return;
+  if (ch.out_interval_ns > 0) {
+    int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                      std::chrono::steady_clock::now().time_since_epoch())
+                      .count();
+    if (now - ch.out_last_ns < ch.out_interval_ns) return;
+    ch.out_last_ns = now;
+  }
   uint32_t size = std::max(c.capacity, c.meta.used);
   auto r = ch.out->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
   if (r.has_error()) {
@@ -222,11 +232,17 @@ size_t Bus::offeredCount() const {
   return impl_->offered;
 }
 
-bool Bus::offer(const std::string& topic, const std::string& type, std::string& why) {
+bool Bus::offer(const std::string& topic, const std::string& type, std::string& why, uint32_t max_hz) {
   auto ch = impl_->find(topic, type, why);
   if (!ch) return false;
   std::lock_guard<std::mutex> lock(ch->m);
-  if (ch->out) return true;
+  int64_t interval = max_hz ? 1000000000LL / max_hz : 0;
+  if (ch->out) {
+    // the most any asker wants: one that wants every message has them all from now on
+    ch->out_interval_ns = std::min(ch->out_interval_ns, interval);
+    return true;
+  }
+  ch->out_interval_ns = interval;
   if (ch->publishers == 0) {
     why = "no publisher of " + topic + " in this host";
     return false;

@@ -1,6 +1,7 @@
 #include "protocol.hpp"
 
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/strings.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,8 +16,9 @@ bool isReservedTopic(const std::string& name) {
 }
 
 bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
-                 const std::string& runtime) {
+                 const std::string& runtime, uint32_t max_hz) {
   std::string text = op + " " + topic + " " + type + " " + runtime;
+  if (max_hz) text += " hz=" + std::to_string(max_hz);
   size_t size = sizeof(msg::std_msgs::String) + text.size();
   if (size > kRequestMaxBytes) return false;
   std::string err;
@@ -31,9 +33,17 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
 }
 
 bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
-                  std::string& runtime) {
+                  std::string& runtime, uint32_t* max_hz) {
   std::istringstream in(text);
   if (!(in >> op >> topic >> type >> runtime)) return false;
+  if (max_hz) {
+    *max_hz = 0;
+    std::string extra;
+    if (in >> extra && extra.starts_with("hz=")) {
+      auto n = parseInt(extra.substr(3));
+      if (n && *n > 0 && *n <= 100000) *max_hz = static_cast<uint32_t>(*n);
+    }
+  }
   return op == "offer" || op == "listen";
 }
 

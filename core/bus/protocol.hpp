@@ -32,10 +32,11 @@ inline constexpr const char* kControlType = "catsim_msgs/Control";
 /// publishes one request on `requests` (a broker publisher of kRequestTopic); false when it
 /// does not fit or the pool is dry
 bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
-                 const std::string& runtime);
+                 const std::string& runtime, uint32_t max_hz = 0);
 /// the fields of a request's text; false when it is none
+/// (an offer may end in "hz=N": the asker wants at most N messages per second of wall time)
 bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
-                  std::string& runtime);
+                  std::string& runtime, uint32_t* max_hz = nullptr);
 
 /// true for a topic only the host may publish
 bool isReservedTopic(const std::string& name);  // /clock, /catsim/graph, /catsim/request

@@ -90,7 +90,7 @@ struct Session::Impl {
   /// the host's channels are local until a process asks: "offer" (this one subscribes) or
   /// "listen" (it publishes); the host answers within a millisecond, the broker connects
   /// the ports within its discovery period
-  void request(const char* op, const std::string& topic, const std::string& type) {
+  void request(const char* op, const std::string& topic, const std::string& type, uint32_t max_hz = 0) {
     // the first waits (up to a second) for the hosts to connect to this tool's requests, so
     // none is lost; later ones go straight out
     if (!requests_heard) {
@@ -99,7 +99,7 @@ struct Session::Impl {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       requests_heard = true;
     }
-    core::sendRequest(*requests, op, topic, type, runtime);
+    core::sendRequest(*requests, op, topic, type, runtime, max_hz);
   }
   bool requests_heard{false};
 };
@@ -150,10 +150,10 @@ bool Session::hostRunning() const {
 }
 
 Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size,
-                              uint32_t history) {
+                              uint32_t history, uint32_t max_hz) {
   Subscriber s;
   uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
-  impl_->request("offer", topic, type.name);
+  impl_->request("offer", topic, type.name, max_hz);
   s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, history)});
   s.type_ = &type;
   return s;

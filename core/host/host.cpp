@@ -274,8 +274,9 @@ void Host::serveRequests() {
         text = std::string(static_cast<const msg::std_msgs::String*>(p)->data.view());
       requests_->release(p);
       std::string op, topic, type, runtime, why;
-      if (!parseRequest(text, op, topic, type, runtime) || runtime == opt_.runtime_name) continue;
-      bool ok = op == "offer" ? bus_->offer(topic, type, why) : bus_->listen(topic, type, why);
+      uint32_t max_hz = 0;
+      if (!parseRequest(text, op, topic, type, runtime, &max_hz) || runtime == opt_.runtime_name) continue;
+      bool ok = op == "offer" ? bus_->offer(topic, type, why, max_hz) : bus_->listen(topic, type, why);
       if (!ok && !why.starts_with("no ") && refused.insert(runtime + " " + op + " " + topic).second)
         std::fprintf(stderr, "catsim-host: warning: %s asked for %s: refused: %s (the run goes on)\n",
                      printable(describeRuntime(runtime)).c_str(), printable(topic).c_str(), printable(why).c_str());

@@ -49,3 +49,16 @@ add_dependencies(bench_sweep catsim-host catsim-sweep catsim_physics_bullet cats
 add_test(NAME "bench: many runs and sweeps run" COMMAND bench_sweep --quick)
 set_tests_properties("bench: many runs and sweeps run" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600
                      ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+
+# the viewer's page in headless Chromium, and the host with and without it (a node script)
+if(CATSIM_VIEW_PAGE_BUILT)
+  file(GENERATE OUTPUT ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_viewer CONTENT
+"#!/bin/sh
+# build/bin/bench_viewer [--quick]: fps of catsim-view's page, the host's rtf with and without it
+export CATSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY} CATSIM_SOURCE=${PROJECT_SOURCE_DIR}
+export CATSIM_VIEW_WEB=${PROJECT_SOURCE_DIR}/tools/catsim-view/web CATSIM_PLUGIN_PATH=\${CATSIM_PLUGIN_PATH:-${CATSIM_PLUGIN_BUILD_DIR}}
+exec ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_viewer.mjs \"$@\"
+" FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  add_test(NAME "bench: viewer fps and host rtf runs" COMMAND ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_viewer --quick)
+  set_tests_properties("bench: viewer fps and host rtf runs" PROPERTIES TIMEOUT 300)
+endif()

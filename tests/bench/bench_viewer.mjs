@@ -3,12 +3,12 @@
 // with and without a viewer (and the page) attached, measured in the same run.
 //   build/bin/bench_viewer [--quick]      (targets: >= 30 fps; the host slowed by < 5 %)
 import { join } from "node:path";
-import { BIN, SRC, browser, host, run, sleep, tempDir, until, viewer } from "../tools/viewer/lib.mjs";
+import { SRC, browser, foxglove, host, sleep, tempDir, until, viewer } from "../tools/viewer/lib.mjs";
 
 const quick = process.argv.includes("--quick");
 const dir = tempDir();
 const ring = join(SRC, "configs/ring_road.yaml");
-const simSeconds = quick ? 60 : 300;
+const simSeconds = quick ? 400 : 900;
 
 // 1. fps: the ring at real time, car0 (with its lidar) selected
 const h = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
@@ -37,25 +37,36 @@ await h.done;
 async function hostRun(watched) {
   const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", `out:=${join(dir, "rtf")}`]);
   let vv, bb;
-  if (watched) {
+  if (watched === "server") {
+    // the viewer's server alone: a protocol client takes what the page takes
+    vv = await viewer(["--host", hh.pid_]);
+    const c = await foxglove(vv.ws);
+    for (const t of ["/world/state", "/world/description", "/car0/velodyne_points", "/car0/lead_dist", "/car0/rel_vel"])
+      if (c.channels.has(t)) c.sub(t);
+  } else if (watched) {
     vv = await viewer(["--host", hh.pid_]);
     bb = await browser();
     const p = await bb.newPage({ viewport: { width: 1280, height: 720 } });
-    await p.goto(vv.http);
+    await p.goto(vv.http).catch((e) => {
+      throw new Error(`${e.message}\nviewer: ${vv.out}${vv.err}\nhost: ${hh.err.slice(-500)}`);
+    });
   }
   await hh.done;
   if (bb) await bb.close();
   if (vv) await vv.done;
   return Number((hh.err + hh.out).match(/real-time factor ([\d.]+)x/)[1]);
 }
-const alone = [], watched = [];
+const alone = [], served = [], watched = [];
 for (let i = 0; i < (quick ? 1 : 3); i++) {
   alone.push(await hostRun(false));
+  served.push(await hostRun("server"));
   watched.push(await hostRun(true));
 }
 const med = (a) => [...a].sort((x, y) => x - y)[Math.floor(a.length / 2)];
-console.log(`host, rtf max, ${simSeconds} s of the ring: alone ${alone.map((x) => x.toFixed(1)).join(" ")}x, ` +
-  `watched ${watched.map((x) => x.toFixed(1)).join(" ")}x real time: watched/alone ${(med(watched) / med(alone)).toFixed(2)}`);
+const show = (a) => a.map((x) => x.toFixed(1)).join(" ") + "x";
+console.log(`host, rtf max, ${simSeconds} s of the ring with car0's lidar: alone ${show(alone)}; ` +
+  `a client through catsim-view ${show(served)} (${(med(served) / med(alone)).toFixed(2)} of alone); ` +
+  `the page in Chromium ${show(watched)} (${(med(watched) / med(alone)).toFixed(2)}; it shares the machine's cores)`);
 
 // 3. at real time (what a watched run is): the rtf the host holds with the viewer
 const hr = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", quick ? "5" : "20", "--stats", `out:=${join(dir, "rt")}`]);

@@ -17,7 +17,8 @@ namespace catsim::view {
 
 using Clock = std::chrono::steady_clock;
 
-LiveSource::LiveSource(client::Session& s) : session_(s) {}
+LiveSource::LiveSource(client::Session& s, uint32_t max_rate, uint32_t max_rate_large)
+    : session_(s), max_rate_(max_rate), max_rate_large_(max_rate_large) {}
 
 nlohmann::json LiveSource::metadata() {
   return {{"mode", "live"}};
@@ -100,7 +101,11 @@ int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
     for (auto& [id, c] : chans_) {
       bool want = wanted.count(id) > 0;
       if (want && !c.subscribed) {
-        c.sub = session_.subscribe(c.channel.topic, *c.type, c.max_size, 1);
+        // at most so many messages per second of wall time (fewer of large ones: point clouds,
+        // images): every message the host offers is a copy, and at 40x real time a viewer of
+        // every one would take what the run needs; at real time every message comes
+        c.sub = session_.subscribe(c.channel.topic, *c.type, c.max_size, 1,
+                                   c.max_size > 64 * 1024 ? max_rate_large_ : max_rate_);
         c.subscribed = true;
       } else if (!want && c.subscribed) {
         c.sub = client::Subscriber();

@@ -22,7 +22,8 @@ using namespace catsim;
 namespace {
 
 const char* kUsage =
-    "usage: catsim-view [--port PORT] [--bind ADDR] [--max-clients N] [--page DIR] [--host PID]\n"
+    "usage: catsim-view [--port PORT] [--bind ADDR] [--max-clients N] [--max-rate N] [--max-rate-large N]\n"
+    "                   [--page DIR] [--host PID]\n"
     "                   [BAG | SCENARIO [name:=value ...] [--rtf X] [--duration S]]\n"
     "  no argument:  attach to the running catsim-host\n"
     "  BAG:          play a recording (a timeline to scrub, pause, step, change speed)\n"
@@ -30,6 +31,9 @@ const char* kUsage =
     "  --port PORT   default 8765 (Foxglove's); 0 picks a free one\n"
     "  --bind ADDR   default 127.0.0.1 (this machine only); 0.0.0.0 serves every network\n"
     "  --max-clients WebSocket clients at once (default 8)\n"
+    "  --max-rate N  messages per second (wall time) of a channel, at most (default 500; 0: all)\n"
+    "  --max-rate-large N  the same for channels above 64 KiB, such as point clouds (default 30)\n"
+    "                (at real time every message of a channel up to 500 Hz comes)\n"
     "It prints the page's address; Foxglove and Lichtblick open ws://ADDR:PORT.\n";
 
 [[noreturn]] void fail(const std::string& what) {
@@ -58,6 +62,7 @@ int main(int argc, char** argv) {
   std::string input;
   std::vector<std::string> host_args;
   bool rtf_given = false;
+  uint32_t max_rate = 500, max_rate_large = 30;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* what) -> std::string {
@@ -76,6 +81,16 @@ int main(int argc, char** argv) {
       auto n = parseInt(v);
       if (!n || *n < 1 || *n > 1000) fail("--max-clients " + v + ": not a number in 1..1000");
       opt.max_clients = static_cast<unsigned>(*n);
+    } else if (a == "--max-rate") {
+      auto v = value("a number of messages per second");
+      auto n = parseInt(v);
+      if (!n || *n < 0 || *n > 100000) fail("--max-rate " + v + ": not a number in 0..100000");
+      max_rate = static_cast<uint32_t>(*n);
+    } else if (a == "--max-rate-large") {
+      auto v = value("a number of messages per second");
+      auto n = parseInt(v);
+      if (!n || *n < 0 || *n > 10000) fail("--max-rate-large " + v + ": not a number in 0..10000");
+      max_rate_large = static_cast<uint32_t>(*n);
     } else if (a == "--page") {
       opt.assets = value("a folder");
     } else if ((a == "--rtf" || a == "--duration") && !input.empty() && !endsWith(input, ".bag")) {
@@ -149,7 +164,7 @@ int main(int argc, char** argv) {
       } else {
         session = std::make_unique<client::Session>("catsim-view");
       }
-      src = std::make_unique<view::LiveSource>(*session);
+      src = std::make_unique<view::LiveSource>(*session, max_rate, max_rate_large);
     }
     view::Server server(opt, *src);
     server.start();

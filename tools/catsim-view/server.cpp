@@ -94,6 +94,7 @@ struct Out {
   bool binary;
   std::string head;                          // op + ids (or a whole JSON text)
   std::shared_ptr<const std::string> body;   // shared payload, may be null
+  uint32_t sub{UINT32_MAX};                  // the subscription of message data
   [[nodiscard]] size_t size() const { return head.size() + (body ? body->size() : 0); }
 };
 
@@ -147,11 +148,19 @@ class Client : public std::enable_shared_from_this<Client> {
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) { self->onAccept(ec); });
   }
 
+  /// queues a frame. A subscription keeps at most a few messages waiting (2 above 64 KiB,
+  /// 32 below): a client slower than a channel gets its newest messages late rather than
+  /// every message ever later, and one heavy channel (a point cloud) never holds back the rest
   void send(Out o) {
     if (closed_) return;
-    if (queued_ + o.size() > srv_.opt.max_queue && !queue_.empty()) {
-      ++dropped_;
-      return;
+    if (o.sub != UINT32_MAX) {
+      size_t limit = o.size() > 64 * 1024 ? 2 : 32;
+      auto& n = pending_[o.sub];
+      if (n >= limit || queued_ + o.size() > srv_.opt.max_queue) {
+        ++dropped_;
+        return;
+      }
+      ++n;
     }
     queued_ += o.size();
     queue_.push_back(std::move(o));
@@ -283,15 +292,16 @@ class Client : public std::enable_shared_from_this<Client> {
     std::array<net::const_buffer, 2> bufs{net::buffer(o.head), o.body ? net::buffer(*o.body) : net::const_buffer()};
     ws_.async_write(bufs, [self = shared_from_this()](beast::error_code ec, size_t) {
       if (ec) return self->gone();
-      self->queued_ -= self->queue_.front().size();
+      auto& done = self->queue_.front();
+      self->queued_ -= done.size();
+      if (done.sub != UINT32_MAX) --self->pending_[done.sub];
       self->queue_.pop_front();
       if (!self->queue_.empty()) self->write();
     });
   }
 
   void gone() {
-    closed_ = true;
-    queue_.clear();
+    closed_ = true;  // a write in flight still owns queue_.front(): the queue goes with the client
     auto self = shared_from_this();
     if (srv_.clients.erase(self)) srv_.wantedChanged();
   }
@@ -301,6 +311,7 @@ class Client : public std::enable_shared_from_this<Client> {
   beast::flat_buffer buf_;
   std::deque<Out> queue_;
   size_t queued_{0};
+  std::map<uint32_t, size_t> pending_;  ///< subscription -> its messages in queue_
   uint64_t dropped_{0};
   bool closed_{false};
 };
@@ -344,6 +355,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                        false);
       ++srv_.pending_upgrades;
       stream_.expires_never();
+      // a small send buffer: what a slow client has not read yet waits in our queue, where a
+      // subscription keeps only its newest few, not in megabytes of the kernel's
+      beast::error_code ignored;
+      stream_.socket().set_option(net::socket_base::send_buffer_size(256 * 1024), ignored);
       auto c = std::make_shared<Client>(srv_, stream_.release_socket());
       c->start(std::move(req));
       return;
@@ -437,7 +452,7 @@ void Server::Impl::subscribed(Client& c, uint32_t sub, uint32_t channel) {
   head += '\x01';
   putLe(head, sub, 4);
   putLe(head, static_cast<uint64_t>(it->second.first), 8);
-  c.send(Out{true, head, it->second.second});
+  c.send(Out{true, head, it->second.second, sub});
 }
 
 void Server::Impl::channels(std::vector<Channel> all) {
@@ -476,7 +491,7 @@ void Server::Impl::message(uint32_t channel, int64_t t, std::shared_ptr<const st
           head += '\x01';
           putLe(head, sid, 4);
           putLe(head, static_cast<uint64_t>(t), 8);
-          c->send(Out{true, std::move(head), bytes});
+          c->send(Out{true, std::move(head), bytes, sid});
         }
   });
 }

@@ -12,7 +12,9 @@ namespace catsim::view {
 /// a running host's channels
 class LiveSource final : public Source {
  public:
-  explicit LiveSource(client::Session& s);
+  /// `max_rate`, `max_rate_large`: messages per second of wall time of a channel, of one above
+  /// 64 KiB (0: all)
+  LiveSource(client::Session& s, uint32_t max_rate, uint32_t max_rate_large);
   nlohmann::json metadata() override;
   void want(const std::set<uint32_t>& channels) override;
   void publish(ClientPublish p) override;
@@ -32,6 +34,7 @@ class LiveSource final : public Source {
     bool subscribed{false};
   };
   client::Session& session_;
+  uint32_t max_rate_, max_rate_large_;
   std::map<uint32_t, Ch> chans_;
   std::map<std::string, uint32_t> by_topic_;
   uint32_t next_id_{1};

@@ -143,8 +143,9 @@ export async function browser() {
   const { chromium } = require("playwright-core");
   return chromium.launch({
     executablePath: "/usr/bin/chromium",
-    // WebGL in software (SwiftShader); no background connections (the machine's network is closed)
-    args: [...(process.env.CATSIM_GL_ARGS ?? "--use-gl=angle --use-angle=swiftshader --enable-unsafe-swiftshader").split(" "), "--no-sandbox",
+    // WebGL in software (SwiftShader behind --use-gl=egl: 2-4x the frames of ANGLE's Vulkan path
+    // here); no background connections (the machine's network is closed)
+    args: [...(process.env.CATSIM_GL_ARGS ?? "--use-gl=egl").split(" "), "--no-sandbox",
       "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
   });
 }

@@ -40,7 +40,15 @@ const plots = {
   rel: new Plot($("plot-rel"), [{ name: "rel_vel", color: "#d62728" }]),
   field: new Plot($("plot-field")),
 };
-const conn = new Connection(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`);
+const url = `${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/`;
+const conn = new Connection(url);
+// point clouds (up to a megabyte each) on a connection of their own: on one socket the cars'
+// states would wait behind each cloud and arrive in bursts
+let bulkConn = null;
+function bulk() {
+  if (!bulkConn) bulkConn = new Connection(url);
+  return bulkConn;
+}
 const carIndex = new Map();
 let lastSpeedSample = -Infinity;
 let framed = false;
@@ -78,12 +86,17 @@ conn.onTime = (ns) => {
   if (state.simTime !== null && t < state.simTime - 1e-9) onRewind();
   state.simTime = t;
   timeSamples.push([performance.now(), t]);
+};
+// the bar's text four times a second, not per message: each change repaints part of the page
+function showTime() {
+  const t = state.simTime;
+  if (t === null) return;
   $("simtime").textContent = `${t.toFixed(2)} s`;
   if (state.bag && !sliding) {
     $("tl-slider").value = t;
     $("tl-label").textContent = `${t.toFixed(1)} / ${state.bag.end.toFixed(1)} s`;
   }
-};
+}
 setInterval(() => {
   const now = performance.now();
   while (timeSamples.length > 1 && timeSamples[1][0] < now - 1000) timeSamples.shift();
@@ -92,6 +105,7 @@ setInterval(() => {
   const wall = (now - Math.max(w0, now - 1000)) / 1000;
   // the oldest sample may be older than the window: count from where time stood then
   state.rtf = wall > 0.2 ? (state.simTime - t0) / ((now - w0) / 1000) : state.rtf;
+  showTime();
   $("rtf").textContent = state.rtf === null ? "–" : `${state.rtf.toFixed(2)}×`;
 }, 250);
 
@@ -154,12 +168,16 @@ function addCarOption(name) {
 // the selected car: its lead distance, relative speed, laser rays and point clouds
 let selectedTopics = [];
 function select(name) {
-  for (const t of selectedTopics) conn.unsubscribe(t, "selected");
+  for (const t of selectedTopics) {
+    conn.unsubscribe(t, "selected");
+    bulkConn?.unsubscribe(t, "selected");
+  }
   selectedTopics = [];
   scene.clearSensors();
   plots.lead.clear();
   plots.rel.clear();
   state.selected = scene.selected = name;
+  scene.dirty = true;
   state.laserRays = state.cloudPoints = 0;
   $("car").value = name;
   for (const el of document.querySelectorAll(".selname")) el.textContent = name;
@@ -183,7 +201,7 @@ function subscribeSensors() {
       conn.subscribe(topic, "selected", (m) => (state.laserRays = scene.setLaser(name, m)));
     } else if (c.schemaName === "sensor_msgs/PointCloud2") {
       selectedTopics.push(topic);
-      conn.subscribe(topic, "selected", (m) => (state.cloudPoints = scene.setCloud(name, m)));
+      bulk().subscribe(topic, "selected", (m) => (state.cloudPoints = scene.setCloud(name, m)));
     }
   }
 }
@@ -221,7 +239,10 @@ $("car").onchange = () => {
   userSelected = true;
   select($("car").value);
 };
-$("camera").onchange = () => (scene.follow = $("camera").value === "follow");
+$("camera").onchange = () => {
+  scene.follow = $("camera").value === "follow";
+  scene.dirty = true;
+};
 
 // pause / resume / step / speed: /catsim/control (the host, or the bag's player)
 function control(command, extra = {}) {
@@ -269,9 +290,10 @@ function adaptResolution() {
 // drawing: every animation frame; plots four times a second
 let fpsFrames = 0, fpsSince = performance.now();
 function frame() {
-  scene.render();
-  state.frames += 1;
-  fpsFrames += 1;
+  if (scene.render()) {
+    state.frames += 1;
+    fpsFrames += 1;
+  }
   const now = performance.now();
   if (now - fpsSince >= 1000) {
     state.fps = (fpsFrames * 1000) / (now - fpsSince);
@@ -285,4 +307,4 @@ function frame() {
 requestAnimationFrame(frame);
 setInterval(() => Object.values(plots).forEach((p) => p.draw()), 250);
 
-window.catsimView = { state, select, control, seek, screenPositions: () => scene.screenPositions(), scene, conn };
+window.catsimView = { state, select, control, seek, screenPositions: () => scene.screenPositions(), scene, conn, bulk: () => bulkConn };

@@ -17,7 +17,11 @@ export function carColor(i) {
 export class Scene {
   constructor(el) {
     this.el = el;
-    this.renderer = new THREE.WebGLRenderer({ antialias: false });
+    // an opaque context without MSAA or stencil: cheaper for the compositor and software GL
+    const canvas = document.createElement("canvas");
+    const attrs = { alpha: false, antialias: false, stencil: false, depth: true, powerPreference: "high-performance" };
+    const context = canvas.getContext("webgl2", attrs);
+    this.renderer = new THREE.WebGLRenderer({ canvas, context, antialias: false });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     el.appendChild(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -38,6 +42,7 @@ export class Scene {
     this.cars = new Map(); // name -> {group, trail, trailPos, n, last}
     this.dims = new Map(); // name -> description entry
     this.follow = false;
+    this.dirty = true;
     this.chase = true;
     this.selected = null;
     this.laser = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xff2020 }));
@@ -57,6 +62,7 @@ export class Scene {
   }
 
   resize() {
+    this.dirty = true;
     const w = this.el.clientWidth || 1, h = this.el.clientHeight || 1;
     this.renderer.setSize(w, h);
     for (const c of [this.camera, this.top]) {
@@ -78,6 +84,7 @@ export class Scene {
 
   /// the parsed YAML of /world/description
   setWorld(d) {
+    this.dirty = true;
     this.chase = !d.ring; // a ring is watched whole
     this.ground(Math.min(d.ground?.size ?? 400, 4000));
     for (const o of d.objects ?? []) this.world.add(objectMesh(o));
@@ -114,6 +121,7 @@ export class Scene {
 
   /// one car's pose (ROS position and quaternion)
   setPose(name, index, p, q) {
+    this.dirty = true;
     const c = this.car(name, index);
     c.group.position.set(p.x, p.y, p.z);
     c.group.quaternion.set(q.x, q.y, q.z, q.w);
@@ -131,6 +139,7 @@ export class Scene {
   }
 
   clearTrails() {
+    this.dirty = true;
     for (const c of this.cars.values()) {
       c.n = 0;
       c.last = null;
@@ -139,6 +148,7 @@ export class Scene {
   }
 
   removeCarsExcept(names) {
+    this.dirty = true;
     for (const [name, c] of this.cars)
       if (!names.has(name)) {
         this.scene.remove(c.group, c.trail);
@@ -162,6 +172,7 @@ export class Scene {
 
   /// the selected car's LaserScan: a ray from the sensor to each return
   setLaser(name, scan) {
+    this.dirty = true;
     const mat = this.sensorPose(name, scan.header.frame_id);
     if (!mat) return 0;
     const pts = [];
@@ -180,6 +191,7 @@ export class Scene {
   /// the selected car's PointCloud2 (x, y, z float32 fields): the points in the sensor's
   /// frame, the sensor's pose on the object (the GPU transforms them)
   setCloud(name, cloud) {
+    this.dirty = true;
     const mat = this.sensorPose(name, cloud.header.frame_id);
     if (!mat) return 0;
     const f = Object.fromEntries(cloud.fields.map((x) => [x.name, x.offset]));
@@ -204,6 +216,7 @@ export class Scene {
   }
 
   clearSensors() {
+    this.dirty = true;
     this.laser.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
     this.cloud.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
   }
@@ -221,6 +234,7 @@ export class Scene {
 
   /// points the orbit camera at every car (true once there are cars)
   frameCars() {
+    this.dirty = true;
     if (!this.cars.size) return false;
     const box = new THREE.Box3();
     for (const c of this.cars.values()) box.expandByPoint(c.group.position);
@@ -231,8 +245,12 @@ export class Scene {
     return true;
   }
 
+  /// draws when something changed (a message, the camera, the size); true when it drew
   render() {
     this.controls.enabled = !this.follow;
+    const moved = this.controls.update();
+    if (!this.dirty && !moved) return false;
+    this.dirty = false;
     // the orbit camera travels with the selected car (the user still orbits around it)
     const c = this.selected && this.cars.get(this.selected);
     if (c && this.chase) {
@@ -248,8 +266,8 @@ export class Scene {
       }
       this.chased = { x: p.x, y: p.y };
     }
-    this.controls.update();
     this.renderer.render(this.scene, this.activeCamera());
+    return true;
   }
 
   /// where each car's centre is drawn, in CSS pixels of the canvas
