@@ -99,10 +99,15 @@ if(CATSIM_VIEW_PAGE_BUILT)
     set_tests_properties("tools: catsim-view: ${name}" PROPERTIES TIMEOUT 300 ENVIRONMENT
       "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR};CATSIM_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};CATSIM_SOURCE=${PROJECT_SOURCE_DIR};CATSIM_VIEW_WEB=${PROJECT_SOURCE_DIR}/tools/catsim-view/web;CATSIM_BUILD=${PROJECT_BINARY_DIR}")
   endfunction()
-  catsim_viewer_test("a Foxglove client decodes /ego/odom as catsim-topic echo shows it" protocol.mjs)
+  catsim_viewer_test("a Foxglove client decodes /ego/odom as catsim-topic echo shows it; rate caps" protocol.mjs)
   catsim_viewer_test("headless Chromium draws two cars at the host's poses; pause, step, resume the host" browser.mjs)
   catsim_viewer_test("a bag plays the live run's frames byte for byte; the page seeks and steps it" bag.mjs)
   catsim_viewer_test("refuses paths, frames, subprotocols and clients beyond its limits; loopback unless --bind" security.mjs)
+  catsim_viewer_test("a run's bag is byte-identical alone, watched and with a killed viewer" identical.mjs)
+  # the README's own commands start plain (not isolated) hosts: one broker on the machine
+  catsim_viewer_test("the README's commands: the paper and the ring road at real time, screenshots" docs.mjs)
+  set_tests_properties("tools: catsim-view: the README's commands: the paper and the ring road at real time, screenshots"
+                       PROPERTIES RESOURCE_LOCK iceoryx)
 endif()
 
 add_subdirectory(bench)

@@ -55,3 +55,29 @@ assert.ok(matched >= 40, `only ${matched} of ${got.length} messages matched cats
 const moving = got.filter((g) => g.msg.twist.twist.linear.x > 1).length;
 assert.ok(moving > 10, "the ego drives");
 console.log(`protocol: ${matched} /ego/odom messages decoded as catsim-topic echo shows them`);
+
+// what the viewer asks of the host: at most --max-rate messages per second of wall time of a
+// channel, unless another tool wants every one (then all come)
+{
+  const dir2 = tempDir();
+  const h2 = await host(join(SRC, "configs/paper_velocity_control.yaml"), ["--rtf", "4", "--duration", "40", `out:=${dir2}`]);
+  const v2 = await viewer(["--host", h2.pid_, "--max-rate", "10"]);
+  const c2 = await foxglove(v2.ws);
+  c2.sub("/world/state"); // 100 Hz of sim time, 400 Hz of wall time at --rtf 4
+  await new Promise((r) => setTimeout(r, 500));
+  const n0 = c2.got.get("/world/state").length;
+  await new Promise((r) => setTimeout(r, 2000));
+  const capped = c2.got.get("/world/state").length - n0;
+  assert.ok(capped >= 10 && capped <= 24, `--max-rate 10: ${capped} messages in 2 s`);
+  const all = run(join(BIN, "catsim-topic"), ["--host", h2.pid_, "hz", "/world/state"]);
+  await new Promise((r) => setTimeout(r, 1000));
+  const n1 = c2.got.get("/world/state").length;
+  await new Promise((r) => setTimeout(r, 1000));
+  const uncapped = c2.got.get("/world/state").length - n1;
+  assert.ok(uncapped > 150, `with catsim-topic taking every message: ${uncapped} in 1 s`);
+  all.kill("SIGINT");
+  h2.kill("SIGTERM");
+  assert.equal((await h2.done).code, 0, h2.err);
+  await v2.done;
+  console.log(`protocol: --max-rate 10 gave ${capped} messages in 2 s; with a tool taking all, ${uncapped} in 1 s`);
+}
