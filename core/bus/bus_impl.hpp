@@ -55,7 +55,7 @@ struct LocalChannel {
   uint32_t out_class{0};
   int64_t out_interval_ns{0};  // offered: the least wall time between copies (0: every message)
   int64_t out_last_ns{0};      // wall time of the last copy
-  bool out_short{false};  // the broker's pool ran dry once (warned)
+  bool out_short{false};       // the broker's pool ran dry once (warned)
   ~LocalChannel();
 };
 

@@ -50,9 +50,9 @@ void toBroker(LocalChannel& ch, const LocalChunk& c) {
   // nobody there (the tool left) and no history to keep current: no copy
   if (!ch.history && !ch.out->hasSubscribers()) return;
   if (ch.out_interval_ns > 0) {
-    int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::steady_clock::now().time_since_epoch())
-                      .count();
+    int64_t now =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+            .count();
     if (now - ch.out_last_ns < ch.out_interval_ns) return;
     ch.out_last_ns = now;
   }

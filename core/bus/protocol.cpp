@@ -32,8 +32,8 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
   return true;
 }
 
-bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
-                  std::string& runtime, uint32_t* max_hz) {
+bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
+                  uint32_t* max_hz) {
   std::istringstream in(text);
   if (!(in >> op >> topic >> type >> runtime)) return false;
   if (max_hz) {

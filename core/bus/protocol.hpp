@@ -35,8 +35,8 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
                  const std::string& runtime, uint32_t max_hz = 0);
 /// the fields of a request's text; false when it is none
 /// (an offer may end in "hz=N": the asker wants at most N messages per second of wall time)
-bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type,
-                  std::string& runtime, uint32_t* max_hz = nullptr);
+bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
+                  uint32_t* max_hz = nullptr);
 
 /// true for a topic only the host may publish
 bool isReservedTopic(const std::string& name);  // /clock, /catsim/graph, /catsim/request

@@ -149,8 +149,8 @@ bool Session::hostRunning() const {
   return core::brokerRunning();
 }
 
-Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size,
-                              uint32_t history, uint32_t max_hz) {
+Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size, uint32_t history,
+                              uint32_t max_hz) {
   Subscriber s;
   uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
   impl_->request("offer", topic, type.name, max_hz);

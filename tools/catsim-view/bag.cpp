@@ -97,12 +97,12 @@ void BagSource::publish(ClientPublish p) {
 
 json BagSource::getParameters(const std::vector<std::string>& names) {
   std::lock_guard lk(mu_);
-  json all = json::array(
-      {{{"name", "catsim.bag.start"}, {"value", static_cast<double>(start_) * 1e-9}, {"type", "float64"}},
-       {{"name", "catsim.bag.end"}, {"value", static_cast<double>(end_) * 1e-9}, {"type", "float64"}},
-       {{"name", "catsim.playback.time"}, {"value", static_cast<double>(t_) * 1e-9}, {"type", "float64"}},
-       {{"name", "catsim.playback.rate"}, {"value", rate_}, {"type", "float64"}},
-       {{"name", "catsim.playback.paused"}, {"value", paused_}}});
+  json all =
+      json::array({{{"name", "catsim.bag.start"}, {"value", static_cast<double>(start_) * 1e-9}, {"type", "float64"}},
+                   {{"name", "catsim.bag.end"}, {"value", static_cast<double>(end_) * 1e-9}, {"type", "float64"}},
+                   {{"name", "catsim.playback.time"}, {"value", static_cast<double>(t_) * 1e-9}, {"type", "float64"}},
+                   {{"name", "catsim.playback.rate"}, {"value", rate_}, {"type", "float64"}},
+                   {{"name", "catsim.playback.paused"}, {"value", paused_}}});
   if (names.empty()) return all;
   json some = json::array();
   for (auto& p : all)
@@ -121,7 +121,8 @@ std::string BagSource::setParameters(const json& params) {
       if (!std::isfinite(s)) return name + " must be finite";
       seekLocked(std::clamp(static_cast<int64_t>(std::llround(s * 1e9)), start_, end_));
     } else if (name == "catsim.playback.rate") {
-      if (!v.is_number() || !(v.get<double>() >= 0) || !std::isfinite(v.get<double>())) return name + " must be a number >= 0";
+      if (!v.is_number() || !(v.get<double>() >= 0) || !std::isfinite(v.get<double>()))
+        return name + " must be a number >= 0";
       rate_ = v.get<double>();
     } else if (name == "catsim.playback.paused") {
       if (!v.is_boolean()) return name + " must be true or false";

@@ -136,7 +136,8 @@ int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
       }
       auto known = by_topic_.find(p.topic);
       if (known != by_topic_.end() && chans_[known->second].channel.type != p.type) {
-        p.refuse("publish " + p.topic + ": the topic's type is " + chans_[known->second].channel.type + ", not " + p.type);
+        p.refuse("publish " + p.topic + ": the topic's type is " + chans_[known->second].channel.type + ", not " +
+                 p.type);
         continue;
       }
       std::string err;

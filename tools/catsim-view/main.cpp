@@ -108,8 +108,10 @@ int main(int argc, char** argv) {
   bool bag_mode = endsWith(input, ".bag");
   if (!input.empty() && !bag_mode && !fs::is_regular_file(input)) fail(input + ": no such bag or scenario");
   if (!fs::is_regular_file(fs::path(opt.assets) / "index.html")) {
-    std::fprintf(stderr, "catsim-view: warning: no page in %s (it is built with npm; see tools/catsim-view/README.md); "
-                 "Foxglove clients still connect\n", opt.assets.c_str());
+    std::fprintf(stderr,
+                 "catsim-view: warning: no page in %s (it is built with npm; see tools/catsim-view/README.md); "
+                 "Foxglove clients still connect\n",
+                 opt.assets.c_str());
     opt.assets.clear();
   }
 
@@ -131,8 +133,7 @@ int main(int argc, char** argv) {
           other = true;
         } catch (const Error&) {
         }
-        if (other)
-          fail("another catsim-host is running; stop it, or watch it with catsim-view (no scenario)");
+        if (other) fail("another catsim-host is running; stop it, or watch it with catsim-view (no scenario)");
         g_child = ::fork();
         if (g_child == 0) {
           ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // the host ends with its viewer, however it ends
@@ -168,8 +169,10 @@ int main(int argc, char** argv) {
     }
     view::Server server(opt, *src);
     server.start();
-    if (!bag_mode) static_cast<view::LiveSource&>(*src).refresh(server.sink());
-    else static_cast<view::BagSource&>(*src).announce(server.sink());
+    if (!bag_mode)
+      static_cast<view::LiveSource&>(*src).refresh(server.sink());
+    else
+      static_cast<view::BagSource&>(*src).announce(server.sink());
     std::string shown = opt.bind.find(':') != std::string::npos ? "[" + opt.bind + "]" : opt.bind;
     if (shown == "0.0.0.0" || shown == "[::]") shown = "127.0.0.1";
     std::printf("catsim-view: http://%s:%u/ (Foxglove, Lichtblick: ws://%s:%u)\n", shown.c_str(), server.port(),

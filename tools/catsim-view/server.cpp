@@ -92,9 +92,9 @@ uint32_t getLe32(const char* p) {
 
 struct Out {
   bool binary;
-  std::string head;                          // op + ids (or a whole JSON text)
-  std::shared_ptr<const std::string> body;   // shared payload, may be null
-  uint32_t sub{UINT32_MAX};                  // the subscription of message data
+  std::string head;                         // op + ids (or a whole JSON text)
+  std::shared_ptr<const std::string> body;  // shared payload, may be null
+  uint32_t sub{UINT32_MAX};                 // the subscription of message data
   [[nodiscard]] size_t size() const { return head.size() + (body ? body->size() : 0); }
 };
 
@@ -276,14 +276,16 @@ class Client : public std::enable_shared_from_this<Client> {
     if (data.size() < 5 || data[0] != 1) return status(2, "binary message: only client message data (op 1) is taken");
     uint32_t id = getLe32(data.data() + 1);
     auto it = advertised.find(id);
-    if (it == advertised.end()) return status(2, "message data on channel " + std::to_string(id) + ", never advertised");
+    if (it == advertised.end())
+      return status(2, "message data on channel " + std::to_string(id) + ", never advertised");
     std::weak_ptr<Client> me = shared_from_this();
     auto& ioc = srv_.ioc;
-    srv_.src.publish(ClientPublish{it->second.first, it->second.second, data.substr(5), [me, &ioc](const std::string& why) {
-                                     net::post(ioc, [me, why] {
-                                       if (auto c = me.lock()) c->status(2, why);
-                                     });
-                                   }});
+    srv_.src.publish(
+        ClientPublish{it->second.first, it->second.second, data.substr(5), [me, &ioc](const std::string& why) {
+                        net::post(ioc, [me, why] {
+                          if (auto c = me.lock()) c->status(2, why);
+                        });
+                      }});
   }
 
   void write() {
@@ -325,9 +327,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     parser_->header_limit(16 * 1024);
     parser_->body_limit(4 * 1024);
     stream_.expires_after(std::chrono::seconds(30));
-    http::async_read(stream_, buf_, *parser_, [self = shared_from_this()](beast::error_code ec, size_t) {
-      self->onRead(ec);
-    });
+    http::async_read(stream_, buf_, *parser_,
+                     [self = shared_from_this()](beast::error_code ec, size_t) { self->onRead(ec); });
   }
 
  private:
@@ -370,8 +371,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     std::error_code fe;
     fs::path p = fs::weakly_canonical(srv_.root / rel, fe);
     auto rs = srv_.root.string(), ps = p.string();
-    if (fe || srv_.root.empty() || ps.compare(0, rs.size(), rs) != 0 || (ps.size() > rs.size() && ps[rs.size()] != '/') ||
-        !fs::is_regular_file(p, fe))
+    if (fe || srv_.root.empty() || ps.compare(0, rs.size(), rs) != 0 ||
+        (ps.size() > rs.size() && ps[rs.size()] != '/') || !fs::is_regular_file(p, fe))
       return respond(http::status::not_found, "catsim-view: no such file\n", req.keep_alive());
     std::ifstream in(p, std::ios::binary);
     std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -433,7 +434,8 @@ void Server::Impl::accept() {
 json Server::Impl::advertiseJson(const std::vector<Channel>& list) const {
   json chans = json::array();
   for (auto& c : list)
-    chans.push_back({{"id", c.id}, {"topic", c.topic}, {"encoding", "ros1"}, {"schemaName", c.type}, {"schema", c.schema}});
+    chans.push_back(
+        {{"id", c.id}, {"topic", c.topic}, {"encoding", "ros1"}, {"schemaName", c.type}, {"schema", c.schema}});
   return {{"op", "advertise"}, {"channels", chans}};
 }
 
@@ -527,7 +529,9 @@ void Server::start() {
   if (!ec) i.acceptor.set_option(net::socket_base::reuse_address(true), ec);
   if (!ec) i.acceptor.bind(ep, ec);
   if (!ec) i.acceptor.listen(net::socket_base::max_listen_connections, ec);
-  if (ec) throw Error("cannot listen on " + where + ": " + ec.message() + (ec == net::error::address_in_use ? " (another --port?)" : ""));
+  if (ec)
+    throw Error("cannot listen on " + where + ": " + ec.message() +
+                (ec == net::error::address_in_use ? " (another --port?)" : ""));
   if (!i.opt.assets.empty()) {
     std::error_code fe;
     i.root = fs::canonical(i.opt.assets, fe);

@@ -29,7 +29,7 @@ struct Channel {
 /// a message a client publishes (Foxglove "client message data"), for the source
 struct ClientPublish {
   std::string topic, type;
-  std::string bytes;  ///< ROS 1 serialised
+  std::string bytes;                               ///< ROS 1 serialised
   std::function<void(const std::string&)> refuse;  ///< tells the client why, in one line (any thread)
 };
 
@@ -65,10 +65,10 @@ class Sink {
 struct ServerOptions {
   std::string bind{"127.0.0.1"};
   uint16_t port{8765};
-  std::string assets;         ///< folder of the page; "" serves none
-  unsigned max_clients{8};    ///< WebSocket clients at once; more get HTTP 503
-  size_t max_frame{1 << 20};  ///< largest message a client may send (bytes)
-  size_t max_queue{16 << 20}; ///< bytes queued for one slow client before messages are dropped
+  std::string assets;          ///< folder of the page; "" serves none
+  unsigned max_clients{8};     ///< WebSocket clients at once; more get HTTP 503
+  size_t max_frame{1 << 20};   ///< largest message a client may send (bytes)
+  size_t max_queue{16 << 20};  ///< bytes queued for one slow client before messages are dropped
 };
 
 /// the HTTP + WebSocket server, its io thread started by start()

@@ -122,8 +122,8 @@ class Session {
   /// (/clock keeps one: a tool sees the time at once, also while the host is paused)
   /// `max_hz` > 0: at most that many messages per second of wall time are copied out of the host
   /// for this channel (a viewer of point clouds at 40x real time), unless another tool wants them all
-  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size = 0,
-                       uint32_t history = 0, uint32_t max_hz = 0);
+  Subscriber subscribe(const std::string& topic, const msg::TypeInfo& type, uint32_t max_size = 0, uint32_t history = 0,
+                       uint32_t max_hz = 0);
   /// a publisher; throws catsim::Error for a name or type iceoryx cannot take
   Publisher advertise(const std::string& topic, const msg::TypeInfo& type);
   /// true while the host (its broker) runs
