@@ -34,8 +34,8 @@ h.kill("SIGTERM");
 await h.done;
 
 // 2. the host as fast as it goes: alone, then watched (viewer + page), alternating
-async function hostRun(watched) {
-  const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", `out:=${join(dir, "rtf")}`]);
+async function hostRun(watched, threads = []) {
+  const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", ...threads, `out:=${join(dir, "rtf")}`]);
   let vv, bb;
   if (watched === "server") {
     // the viewer's server alone: a protocol client takes what the page takes
@@ -67,6 +67,14 @@ const show = (a) => a.map((x) => x.toFixed(1)).join(" ") + "x";
 console.log(`host, rtf max, ${simSeconds} s of the ring with car0's lidar: alone ${show(alone)}; ` +
   `a client through catsim-view ${show(served)} (${(med(served) / med(alone)).toFixed(2)} of alone); ` +
   `the page in Chromium ${show(watched)} (${(med(watched) / med(alone)).toFixed(2)}; it shares the machine's cores)`);
+// the host on one thread: a core left for the viewer (the host takes every core by default)
+const alone1 = [], served1 = [];
+for (let i = 0; i < (quick ? 1 : 3); i++) {
+  alone1.push(await hostRun(false, ["--threads", "1"]));
+  served1.push(await hostRun("server", ["--threads", "1"]));
+}
+console.log(`host --threads 1: alone ${show(alone1)}; a client through catsim-view ${show(served1)} ` +
+  `(${(med(served1) / med(alone1)).toFixed(2)} of alone; target >= 0.95)`);
 
 // 3. at real time (what a watched run is): the rtf the host holds with the viewer
 const hr = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", quick ? "5" : "20", "--stats", `out:=${join(dir, "rt")}`]);

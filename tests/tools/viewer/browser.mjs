@@ -27,6 +27,10 @@ await until("both cars on the page", async () => {
 }, 30000);
 assert.equal((await st()).mode, "live");
 assert.equal((await st()).selected, "ego", "the controlled car is selected");
+// the ego's laser (30 scans a second) is drawn without a GPU buffer left behind per scan
+await until("laser rays", async () => (await st()).laserRays > 0);
+const gpu = await page.evaluate(() => window.catsimView.scene.renderer.info.memory);
+assert.ok(gpu.geometries < 30, `${gpu.geometries} geometries on the GPU`);
 
 // Pause: the host's sim time stops
 await page.click("#pause");

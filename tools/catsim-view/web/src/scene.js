@@ -184,7 +184,7 @@ export class Scene {
       const v = new THREE.Vector3(r * Math.cos(a), r * Math.sin(a), 0).applyMatrix4(mat);
       pts.push(o.x, o.y, o.z, v.x, v.y, v.z);
     }
-    this.laser.geometry.setAttribute("position", new THREE.Float32BufferAttribute(pts, 3));
+    replacePositions(this.laser, new THREE.Float32BufferAttribute(pts, 3));
     return pts.length / 6;
   }
 
@@ -208,7 +208,7 @@ export class Scene {
       out[k++] = dv.getFloat32(b + f.y, le);
       out[k++] = dv.getFloat32(b + f.z, le);
     }
-    this.cloud.geometry.setAttribute("position", new THREE.BufferAttribute(out.subarray(0, k), 3));
+    replacePositions(this.cloud, new THREE.BufferAttribute(out.subarray(0, k), 3));
     this.cloud.matrixAutoUpdate = false;
     this.cloud.matrix.copy(mat);
     this.cloud.matrixWorldNeedsUpdate = true;
@@ -217,8 +217,8 @@ export class Scene {
 
   clearSensors() {
     this.dirty = true;
-    this.laser.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
-    this.cloud.geometry.setAttribute("position", new THREE.Float32BufferAttribute([], 3));
+    replacePositions(this.laser, new THREE.Float32BufferAttribute([], 3));
+    replacePositions(this.cloud, new THREE.Float32BufferAttribute([], 3));
   }
 
   activeCamera() {
@@ -283,6 +283,15 @@ export class Scene {
     }
     return out;
   }
+}
+
+/// new points for a scan or a cloud; the old geometry's GPU buffer is freed (a new attribute
+/// on the same geometry would leave one buffer behind per message)
+function replacePositions(obj, attr) {
+  const old = obj.geometry;
+  obj.geometry = new THREE.BufferGeometry();
+  obj.geometry.setAttribute("position", attr);
+  old.dispose();
 }
 
 function asphalt() {
