@@ -84,6 +84,13 @@ const char* mimeType(const std::string& path) {
 void putLe(std::string& s, uint64_t v, int bytes) {
   for (int i = 0; i < bytes; ++i) s += static_cast<char>((v >> (8 * i)) & 0xff);
 }
+/// message data's head: opcode 1, the subscription, the time (ns); the ROS 1 bytes follow
+std::string dataHead(uint32_t sub, int64_t t_ns) {
+  std::string head(1, '\x01');
+  putLe(head, sub, 4);
+  putLe(head, static_cast<uint64_t>(t_ns), 8);
+  return head;
+}
 uint32_t getLe32(const char* p) {
   uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(static_cast<uint8_t>(p[i])) << (8 * i);
@@ -153,11 +160,23 @@ class Client : public std::enable_shared_from_this<Client> {
   /// every message ever later, and one heavy channel (a point cloud) never holds back the rest
   void send(Out o) {
     if (closed_) return;
+    if (queued_ + o.size() > srv_.opt.max_queue && !queue_.empty()) {
+      ++dropped_;  // times and statuses too: a client that reads nothing holds 16 MiB at most
+      return;
+    }
     if (o.sub != UINT32_MAX) {
       size_t limit = o.size() > 64 * 1024 ? 2 : 32;
       auto& n = pending_[o.sub];
-      if (n >= limit || queued_ + o.size() > srv_.opt.max_queue) {
+      if (n >= limit) {
         ++dropped_;
+        // said to the client (Foxglove shows it among its problems), at most every 5 s
+        auto now = std::chrono::steady_clock::now();
+        if (now - said_dropped_ > std::chrono::seconds(5)) {
+          said_dropped_ = now;
+          status(1, std::to_string(dropped_) +
+                        " messages dropped so far: this client reads slower than they come "
+                        "(each subscription keeps its newest)");
+        }
         return;
       }
       ++n;
@@ -315,6 +334,7 @@ class Client : public std::enable_shared_from_this<Client> {
   size_t queued_{0};
   std::map<uint32_t, size_t> pending_;  ///< subscription -> its messages in queue_
   uint64_t dropped_{0};
+  std::chrono::steady_clock::time_point said_dropped_{};
   bool closed_{false};
 };
 
@@ -450,11 +470,7 @@ void Server::Impl::subscribed(Client& c, uint32_t sub, uint32_t channel) {
   // what was last sent on it: a late subscriber sees the world and the cars at once
   auto it = latest.find(channel);
   if (it == latest.end()) return;
-  std::string head;
-  head += '\x01';
-  putLe(head, sub, 4);
-  putLe(head, static_cast<uint64_t>(it->second.first), 8);
-  c.send(Out{true, head, it->second.second, sub});
+  c.send(Out{true, dataHead(sub, it->second.first), it->second.second, sub});
 }
 
 void Server::Impl::channels(std::vector<Channel> all) {
@@ -488,13 +504,7 @@ void Server::Impl::message(uint32_t channel, int64_t t, std::shared_ptr<const st
     latest[channel] = {t, bytes};
     for (auto& c : clients)
       for (auto& [sid, ch] : c->subs)
-        if (ch == channel) {
-          std::string head;
-          head += '\x01';
-          putLe(head, sid, 4);
-          putLe(head, static_cast<uint64_t>(t), 8);
-          c->send(Out{true, std::move(head), bytes, sid});
-        }
+        if (ch == channel) c->send(Out{true, dataHead(sid, t), bytes, sid});
   });
 }
 
