@@ -67,7 +67,7 @@ void LiveSource::refresh(Sink& sink) {
 
 int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
   if (first_refresh_) refresh(sink);
-  auto clock_sub = session_.subscribe(client::kClockTopic, msg::Traits<msg::rosgraph_msgs::Clock>::info(), 0, 1);
+  auto clock_sub = session_.subscribe(client::kClockTopic, msg::Traits<msg::rosgraph_msgs::Clock>::info(), 0, 1, max_rate_);
   auto last_refresh = Clock::now();
   std::map<std::string, client::Publisher> pubs;
   // a new publisher's first message waits (up to 1 s) until the host listens: the control
