@@ -145,6 +145,21 @@ const busy = run(join(BIN, "catsim-view"), ["--host", h.pid_, "--port", String(v
 assert.equal((await busy.done).code, 1);
 assert.match(busy.err, /^catsim-view: cannot listen on 127\.0\.0\.1:\d+: .*\n$/);
 
+// bad input on the command line: one line, exit 1
+const junk = join(dir, "junk.bag");
+(await import("node:fs")).writeFileSync(junk, "not a bag\n");
+for (const [args, re] of [
+  [[join(dir, "missing.bag")], /^catsim-view: .*missing\.bag: cannot open bag \(No such file or directory\)\n$/],
+  [[junk], /^catsim-view: .*junk\.bag: not a ROS bag .*\n$/],
+  [[join(dir, "nope.yaml")], /^catsim-view: .*nope\.yaml: no such bag or scenario\n$/],
+  [["--port", "70000"], /^catsim-view: --port 70000: not a port \(0\.\.65535\)\n$/],
+  [["--frobnicate"], /^catsim-view: unknown argument --frobnicate \(catsim-view --help\)\n$/],
+]) {
+  const p = run(join(BIN, "catsim-view"), args);
+  assert.equal((await p.done).code, 1, args.join(" "));
+  assert.match(p.err, re);
+}
+
 // the host never noticed
 stuck.terminate();
 v.kill("SIGINT");
