@@ -4,15 +4,18 @@
 // of the time it shows.
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { SRC, browser, foxglove, host, sleep, tempDir, until, viewer } from "./lib.mjs";
+import { BIN, SRC, browser, foxglove, host, run, sleep, tempDir, until, viewer } from "./lib.mjs";
 
 const dir = tempDir();
 const h = await host(join(SRC, "configs/paper_velocity_control.yaml"), ["--rtf", "2", "--duration", "5", `out:=${dir}`]);
+const odomBag = join(dir, "odom.bag");
+const rec = run(join(BIN, "catsim-bag"), ["--host", h.pid_, "record", "/leader/odom", "/ego/odom", "-O", odomBag]);
 const live = await viewer(["--host", h.pid_]);
 const lc = await foxglove(live.ws);
 lc.sub("/world/state");
 assert.equal((await h.done).code, 0, h.err);
 assert.equal((await live.done).code, 0, live.err);
+await rec.done;
 const liveFrames = new Map(lc.got.get("/world/state").map((f) => [f.t, f]));
 assert.ok(liveFrames.size > 300, `live: ${liveFrames.size} frames`);
 
@@ -71,8 +74,26 @@ await page.click("#step");
 await until("a step of the bag", async () => Math.abs((await st()).simTime - 2.51) < 1e-6, 5000);
 await sleep(300);
 assert.ok(Math.abs((await st()).simTime - 2.51) < 1e-6, "a step moves to the next tick and stays");
-assert.deepEqual(errors, []);
-await b.close();
 pv.kill("SIGINT");
 assert.equal((await pv.done).code, 0, pv.err);
-console.log(`bag: ${same} of ${liveFrames.size} live frames played byte-identical; the page seeks to 2.5 s and steps`);
+
+// a bag of odometry only (no /world/state): a car per /<robot>/odom, at the same poses
+const ov = await viewer([odomBag]);
+await page.goto(ov.http);
+await until("the cars of the odometry", async () => Object.keys((await st()).vehicles).length === 2);
+await page.click("#tl-play");
+await page.$eval("#tl-slider", (el) => {
+  el.value = "2.5";
+  el.dispatchEvent(new Event("input"));
+  el.dispatchEvent(new Event("change"));
+});
+await until("the odometry at 2.5 s", async () => (await st()).stateTime === 2.5e9, 10000);
+const so = await st();
+want.name.forEach((name, i) => {
+  assert.ok(Math.abs(so.vehicles[name].x - want.pose[i].position.x) < 1e-9, `${name} x from its odometry`);
+});
+assert.deepEqual(errors, []);
+await b.close();
+ov.kill("SIGINT");
+assert.equal((await ov.done).code, 0, ov.err);
+console.log(`bag: ${same} of ${liveFrames.size} live frames played byte-identical; the page seeks to 2.5 s and steps; a bag of odometry only draws both cars`);

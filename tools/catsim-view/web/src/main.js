@@ -127,35 +127,55 @@ conn.subscribe("/world/description", "scene", (m) => {
   state.world = { name: d.world ?? d.name, objects: (d.objects ?? []).length, ring: !!d.ring };
 });
 
-conn.subscribe("/world/state", "scene", (m, t) => {
-  const names = new Set(m.name);
+// the cars: every pose of /world/state; without it (a bag that kept only odometry), each
+// /<robot>/odom, a car per topic
+function showCars(names, poses, twists, t) {
   const vehicles = {};
   const speeds = {};
-  m.name.forEach((name, i) => {
+  names.forEach((name, i) => {
     if (!carIndex.has(name)) {
       carIndex.set(name, carIndex.size);
       addCarOption(name);
     }
-    const p = m.pose[i].position, q = m.pose[i].orientation, v = m.twist[i].linear;
+    const p = poses[i].position, q = poses[i].orientation, v = twists[i].linear;
     scene.setPose(name, carIndex.get(name), p, q);
     const yaw = Math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
     const speed = Math.hypot(v.x, v.y, v.z);
     vehicles[name] = { x: p.x, y: p.y, z: p.z, yaw, speed };
     speeds[name] = speed;
   });
-  scene.removeCarsExcept(names);
-  if (!framed) framed = scene.frameCars();
-  state.vehicles = vehicles;
   state.stateTime = t;
   state.stateFrames += 1;
   const ts = t * 1e-9;
   if (ts < lastSpeedSample) lastSpeedSample = -Infinity;
   if (ts - lastSpeedSample >= 0.1) {
-    for (const name of m.name) plots.speed.series(name, "#" + carColor(carIndex.get(name)).toString(16).padStart(6, "0"));
+    for (const name of names) plots.speed.series(name, "#" + carColor(carIndex.get(name)).toString(16).padStart(6, "0"));
     plots.speed.add(ts, speeds);
     lastSpeedSample = ts;
   }
+  return vehicles;
+}
+
+conn.subscribe("/world/state", "scene", (m, t) => {
+  state.vehicles = showCars(m.name, m.pose, m.twist, t);
+  scene.removeCarsExcept(new Set(m.name));
+  if (!framed) framed = scene.frameCars();
 });
+
+const odomTopics = new Set();
+function followOdometry() {
+  if (conn.channels.has("/world/state")) return;
+  for (const [topic, c] of conn.channels) {
+    const robot = topic.match(/^\/([^/]+)\/odom$/)?.[1];
+    if (!robot || c.schemaName !== "nav_msgs/Odometry" || odomTopics.has(topic)) continue;
+    odomTopics.add(topic);
+    conn.subscribe(topic, "scene", (m, t) => {
+      const one = showCars([robot], [m.pose.pose], [m.twist.twist], t);
+      state.vehicles = { ...state.vehicles, ...one };
+      if (!framed && Object.keys(state.vehicles).length === odomTopics.size) framed = scene.frameCars();
+    });
+  }
+}
 
 function addCarOption(name) {
   const o = document.createElement("option");
@@ -231,6 +251,7 @@ conn.onChannels = () => {
   for (const topic of [...conn.channels.keys()].sort()) sel.appendChild(new Option(topic, topic));
   sel.value = keep;
   subscribeSensors();
+  followOdometry();
 };
 $("field-topic").onchange = pickField;
 $("field-path").onchange = pickField;
