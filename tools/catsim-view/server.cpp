@@ -121,6 +121,7 @@ struct Server::Impl final : Sink {
   std::map<uint32_t, std::pair<int64_t, std::shared_ptr<const std::string>>> latest;
   std::set<std::shared_ptr<Client>> clients;
   unsigned pending_upgrades{0};
+  int64_t last_time{-1};  // the last time sent: a new client gets it at once (a paused bag sends none)
 
   Impl(ServerOptions o, Source& s) : opt(std::move(o)), src(s) {}
 
@@ -216,6 +217,11 @@ class Client : public std::enable_shared_from_this<Client> {
     std::vector<Channel> list;
     for (auto& [id, c] : srv_.chans) list.push_back(c);
     sendJson(srv_.advertiseJson(list));
+    if (srv_.last_time >= 0) {
+      std::string head(1, '\x02');
+      putLe(head, static_cast<uint64_t>(srv_.last_time), 8);
+      send(Out{true, head, nullptr});
+    }
     read();
   }
 
@@ -510,6 +516,7 @@ void Server::Impl::message(uint32_t channel, int64_t t, std::shared_ptr<const st
 
 void Server::Impl::time(int64_t t) {
   net::post(ioc, [this, t] {
+    last_time = t;
     std::string head;
     head += '\x02';
     putLe(head, static_cast<uint64_t>(t), 8);

@@ -53,9 +53,13 @@ await page.goto(pv.http);
 const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
 await until("the page on the bag", async () => (await st()).mode === "bag" && (await st()).stateFrames > 0);
 assert.ok(await page.isVisible("#timeline"), "a bag has a timeline");
-await page.click("#tl-play"); // it is paused at the end: plays from the start
-await until("playing", async () => (await st()).simTime < 4);
+// it is paused at the end (the page knows: its button says Play): Play starts over
+await until("the page knows the player is paused", async () => (await st()).simTime !== null && (await st()).paused);
+assert.equal(await page.textContent("#tl-play"), "Play");
+await page.click("#tl-play");
+await until("playing from the start", async () => (await st()).simTime < 4 || !(await st()).paused);
 await page.click("#tl-play"); // pause
+assert.ok((await st()).paused);
 await page.$eval("#tl-slider", (el) => {
   el.value = "2.5";
   el.dispatchEvent(new Event("input"));

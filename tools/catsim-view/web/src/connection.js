@@ -19,6 +19,7 @@ export class Connection {
     this.onChannels = () => {};
     this.onState = () => {};
     this.onStatus = () => {};
+    this.onParameters = () => {};
     this.clientChannels = new Map(); // topic -> {id, writer}
     this.connect();
   }
@@ -31,6 +32,7 @@ export class Connection {
     this.client.on("error", () => {});
     this.client.on("serverInfo", (info) => this.onInfo(info));
     this.client.on("status", (s) => this.onStatus(s));
+    this.client.on("parameterValues", (p) => this.onParameters(p.parameters));
     this.client.on("time", (t) => this.onTime(Number(t.timestamp)));
     this.client.on("advertise", (chans) => {
       for (const c of chans) this.channels.set(c.topic, c);
@@ -114,5 +116,9 @@ export class Connection {
 
   setParameters(params) {
     this.client.setParameters(params);
+  }
+
+  getParameters(names) {
+    this.client.getParameters(names);
   }
 }

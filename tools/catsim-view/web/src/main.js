@@ -76,7 +76,18 @@ conn.onInfo = (info) => {
     $("tl-slider").min = state.bag.start;
     $("tl-slider").max = state.bag.end;
     document.title = `catsim-view: ${info.metadata.bag}`;
+    // the player's own state (it pauses at the end, another client may have paused it)
+    const ask = () => conn.getParameters(["catsim.playback.paused"]);
+    ask();
+    setInterval(ask, 1000);
   }
+};
+conn.onParameters = (params) => {
+  for (const p of params)
+    if (p.name === "catsim.playback.paused" && !controlPending) {
+      state.paused = !!p.value;
+      $("tl-play").textContent = state.paused ? "Play" : "Pause";
+    }
 };
 
 // sim time; the real-time factor over the last second of wall time (0 while nothing moves)
@@ -266,8 +277,11 @@ $("camera").onchange = () => {
 };
 
 // pause / resume / step / speed: /catsim/control (the host, or the bag's player)
+let controlPending = null; // a control just sent: the player's answer may predate it
 function control(command, extra = {}) {
   conn.publish(CONTROL.topic, CONTROL.type, { command, steps: 0, rtf: 0, ...extra }, CONTROL_DEF);
+  clearTimeout(controlPending);
+  controlPending = setTimeout(() => (controlPending = null), 1500);
   if (command === 1 || command === 3) state.paused = true;
   if (command === 2) state.paused = false;
   $("tl-play").textContent = state.paused ? "Play" : "Pause";
