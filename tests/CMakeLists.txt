@@ -107,7 +107,7 @@ if(CATSIM_VIEW_PAGE_BUILT)
   # the README's own commands start plain (not isolated) hosts: one broker on the machine
   catsim_viewer_test("the README's commands: the paper and the ring road at real time, screenshots" docs.mjs)
   set_tests_properties("tools: catsim-view: the README's commands: the paper and the ring road at real time, screenshots"
-                       PROPERTIES RESOURCE_LOCK iceoryx)
+                       PROPERTIES RESOURCE_LOCK "iceoryx;viewer-load")
 endif()
 
 add_subdirectory(bench)

@@ -60,5 +60,6 @@ export CATSIM_VIEW_WEB=${PROJECT_SOURCE_DIR}/tools/catsim-view/web CATSIM_PLUGIN
 exec ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_viewer.mjs \"$@\"
 " FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
   add_test(NAME "bench: viewer fps and host rtf runs" COMMAND ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_viewer --quick)
-  set_tests_properties("bench: viewer fps and host rtf runs" PROPERTIES TIMEOUT 300)
+  # it loads both cores on purpose: not beside the test that checks real time
+  set_tests_properties("bench: viewer fps and host rtf runs" PROPERTIES TIMEOUT 300 RESOURCE_LOCK viewer-load)
 endif()

@@ -3,7 +3,7 @@
 // with and without a viewer (and the page) attached, measured in the same run.
 //   build/bin/bench_viewer [--quick]      (targets: >= 30 fps; the host slowed by < 5 %)
 import { join } from "node:path";
-import { SRC, browser, foxglove, host, sleep, tempDir, until, viewer } from "../tools/viewer/lib.mjs";
+import { SRC, browser, foxglove, host, openPage, sleep, tempDir, until, viewer } from "../tools/viewer/lib.mjs";
 
 const quick = process.argv.includes("--quick");
 const dir = tempDir();
@@ -14,9 +14,7 @@ const simSeconds = quick ? 400 : 900;
 const h = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
 const v = await viewer(["--host", h.pid_]);
 const b = await browser();
-const page = await b.newPage({ viewport: { width: 1280, height: 720 } });
-await page.goto(v.http);
-const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+const { st } = await openPage(b, v.http);
 await until("22 cars and a point cloud", async () => {
   const s = await st();
   return Object.keys(s.vehicles).length === 22 && s.cloudPoints > 1000;

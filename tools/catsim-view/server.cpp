@@ -91,6 +91,12 @@ std::string dataHead(uint32_t sub, int64_t t_ns) {
   putLe(head, static_cast<uint64_t>(t_ns), 8);
   return head;
 }
+/// a time message: opcode 2, the time (ns)
+std::string timeFrame(int64_t t_ns) {
+  std::string head(1, '\x02');
+  putLe(head, static_cast<uint64_t>(t_ns), 8);
+  return head;
+}
 uint32_t getLe32(const char* p) {
   uint32_t v = 0;
   for (int i = 0; i < 4; ++i) v |= static_cast<uint32_t>(static_cast<uint8_t>(p[i])) << (8 * i);
@@ -217,11 +223,7 @@ class Client : public std::enable_shared_from_this<Client> {
     std::vector<Channel> list;
     for (auto& [id, c] : srv_.chans) list.push_back(c);
     sendJson(srv_.advertiseJson(list));
-    if (srv_.last_time >= 0) {
-      std::string head(1, '\x02');
-      putLe(head, static_cast<uint64_t>(srv_.last_time), 8);
-      send(Out{true, head, nullptr});
-    }
+    if (srv_.last_time >= 0) send(Out{true, timeFrame(srv_.last_time), nullptr});
     read();
   }
 
@@ -517,9 +519,7 @@ void Server::Impl::message(uint32_t channel, int64_t t, std::shared_ptr<const st
 void Server::Impl::time(int64_t t) {
   net::post(ioc, [this, t] {
     last_time = t;
-    std::string head;
-    head += '\x02';
-    putLe(head, static_cast<uint64_t>(t), 8);
+    std::string head = timeFrame(t);
     for (auto& c : clients) c->send(Out{true, head, nullptr});
   });
 }

@@ -4,7 +4,7 @@
 // of the time it shows.
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { BIN, SRC, browser, foxglove, host, run, sleep, tempDir, until, viewer } from "./lib.mjs";
+import { BIN, SRC, browser, foxglove, host, openPage, run, sleep, tempDir, until, viewer } from "./lib.mjs";
 
 const dir = tempDir();
 const h = await host(join(SRC, "configs/paper_velocity_control.yaml"), ["--rtf", "2", "--duration", "5", `out:=${dir}`]);
@@ -46,11 +46,7 @@ assert.ok(same >= 0.95 * liveFrames.size, `only ${same} of ${liveFrames.size} li
 
 // the page on the bag: pause, seek to 2.5 s, the cars of that frame; a step
 const b = await browser();
-const page = await b.newPage({ viewport: { width: 1280, height: 720 } });
-const errors = [];
-page.on("pageerror", (e) => errors.push(e.message));
-await page.goto(pv.http);
-const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+const { page, errors, st } = await openPage(b, pv.http);
 await until("the page on the bag", async () => (await st()).mode === "bag" && (await st()).stateFrames > 0);
 assert.ok(await page.isVisible("#timeline"), "a bag has a timeline");
 // it is paused at the end (the page knows: its button says Play): Play starts over

@@ -6,7 +6,7 @@
 import assert from "node:assert/strict";
 import { mkdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { BIN, PNG, SRC, browser, clockNow, host, run, sleep, tempDir, until, viewer } from "./lib.mjs";
+import { BIN, PNG, SRC, browser, clockNow, host, openPage, run, sleep, tempDir, until, viewer } from "./lib.mjs";
 
 const dir = tempDir();
 const out = join(process.env.CATSIM_BUILD ?? dir, "test-output");
@@ -15,11 +15,7 @@ const h = await host(join(SRC, "configs/paper_velocity_control.yaml"), ["--rtf",
 const echo = run(join(BIN, "catsim-topic"), ["--host", h.pid_, "echo", "/world/state", "--csv"]);
 const v = await viewer(["--host", h.pid_]);
 const b = await browser();
-const page = await b.newPage({ viewport: { width: 1280, height: 720 } });
-const errors = [];
-page.on("pageerror", (e) => errors.push(e.message));
-await page.goto(v.http);
-const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+const { page, errors, st } = await openPage(b, v.http);
 
 await until("both cars on the page", async () => {
   const s = await st();

@@ -4,7 +4,7 @@
 import assert from "node:assert/strict";
 import { mkdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { BIN, SRC, browser, run, sleep, tempDir, until } from "./lib.mjs";
+import { BIN, SRC, browser, openPage, run, sleep, tempDir, until } from "./lib.mjs";
 
 const dir = tempDir();
 const docs = join(process.env.CATSIM_BUILD ?? dir, "test-output", "docs");
@@ -17,14 +17,14 @@ async function shoot(scenario, file, seconds, check) {
     env: { ...process.env },
   });
   const m = await v.waitFor(/catsim-view: (http:\/\/127\.0\.0\.1:\d+\/) \(Foxglove, Lichtblick: ws:\/\/127\.0\.0\.1:\d+\)/, 30000, "out");
-  const page = await b.newPage({ viewport: { width: 1440, height: 810 } });
-  const errors = [];
-  page.on("pageerror", (e) => errors.push(e.message));
-  await page.goto(m[1]);
-  const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+  const { page, errors, st } = await openPage(b, m[1], { width: 1440, height: 810 });
+  await until("the run on the page", async () => (await st()).simTime > 1, 30000);
+  const t0 = (await st()).simTime, w0 = Date.now();
   await until("the run on the page", async () => (await st()).simTime > seconds, (seconds + 20) * 1000);
   const s = await st();
-  assert.ok(s.rtf > 0.85 && s.rtf < 1.15, `${scenario}: it runs at real time (rtf ${s.rtf})`);
+  // over the whole watch, not the page's last second: a host delayed by a busy machine catches up
+  const rtf = (s.simTime - t0) / ((Date.now() - w0) / 1000);
+  assert.ok(rtf > 0.8 && rtf < 1.2, `${scenario}: it runs at real time (${rtf.toFixed(2)}x over ${s.simTime - t0} s)`);
   check(s);
   await sleep(400);
   writeFileSync(join(docs, file), await page.screenshot());

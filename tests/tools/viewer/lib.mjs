@@ -150,6 +150,16 @@ export async function browser() {
   });
 }
 
+/// the page at `url` in a new tab: its page, the errors it throws, and st() (its state)
+export async function openPage(b, url, viewport = { width: 1280, height: 720 }) {
+  const page = await b.newPage({ viewport });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(url);
+  const st = () => page.evaluate(() => JSON.parse(JSON.stringify(window.catsimView.state)));
+  return { page, errors, st };
+}
+
 export async function until(what, fn, ms = 15000) {
   const t0 = Date.now();
   for (;;) {
