@@ -18,7 +18,8 @@ add_library(catsim_core SHARED
   host/host_api.cpp
   host/report.cpp
   host/isolate.cpp
-  client/client.cpp)
+  client/client.cpp
+  client/process.cpp)
 target_include_directories(catsim_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -35,7 +36,7 @@ target_link_libraries(catsim_client INTERFACE catsim_core)
 set_target_properties(catsim_client PROPERTIES EXPORT_NAME client)
 add_library(catsim::client ALIAS catsim_client)
 install(TARGETS catsim_client EXPORT catsimTargets)
-install(FILES client/include/catsim/client/client.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catsim/client)
+install(FILES client/include/catsim/client/client.hpp client/include/catsim/client/process.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catsim/client)
 
 # the kernel's insides, for its own tests and benchmarks only
 add_library(catsim_core_internal INTERFACE)

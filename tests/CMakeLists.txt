@@ -115,3 +115,6 @@ add_subdirectory(bench)
 # the tree tells the architecture: what may include what (CONTRIBUTING.md, "Layout")
 add_test(NAME "layout: plugins, examples and tools include only what the architecture allows"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
+# no program hands text to a shell; every test name reaches ctest whole
+add_test(NAME "layout: no source hands text to a shell, and no test name is cut by ctest"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_sources.py ${PROJECT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include <catsim/strings.hpp>
 
 #include <catsim/msg/catsim_msgs.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/wire.hpp>
@@ -339,54 +340,76 @@ void Host::beforePhases(int64_t sim_ns) {
     while (dueTime(clock_rate_, clock_k_) <= sim_ns) ++clock_k_;
 }
 
-void Host::control(int64_t sim_ns) {
-  auto apply = [&] {
-    const void* p = nullptr;
-    ChunkMeta meta;
-    while (control_->take(&p, &meta)) {
-      msg::catsim_msgs::Control c{};
-      if (meta.used >= sizeof c) std::memcpy(&c, p, sizeof c);
-      control_->release(p);
-      const char* what = nullptr;
-      char line[96];
-      switch (c.command) {
-        case msg::catsim_msgs::Control::kPause:
-          if (!paused_) what = "paused";
-          paused_ = true;
-          steps_left_ = 0;
-          break;
-        case msg::catsim_msgs::Control::kResume:
-          if (paused_) what = "resumed";
-          paused_ = false;
-          steps_left_ = 0;
-          break;
-        case msg::catsim_msgs::Control::kStep:
-          paused_ = false;
-          steps_left_ = std::max<uint32_t>(c.steps, 1);
-          break;
-        case msg::catsim_msgs::Control::kRtf:
-          if (std::isfinite(c.rtf) && c.rtf >= 0) {
-            new_rtf_ = c.rtf > 0 ? std::optional<double>(c.rtf) : std::nullopt;
-            std::snprintf(line, sizeof line, "real-time factor %s", c.rtf > 0 ? std::to_string(c.rtf).c_str() : "max");
-            what = line;
-          }
-          break;
-        default:
-          break;
-      }
-      if (what && !opt_.quiet)
-        std::fprintf(stderr, "[info] %s at %.3f s of sim time (%s)\n", what, static_cast<double>(sim_ns) * 1e-9,
-                     kControlTopic);
+void Host::applyControl(int64_t sim_ns) {
+  const void* p = nullptr;
+  ChunkMeta meta;
+  while (control_->take(&p, &meta)) {
+    msg::catsim_msgs::Control c{};
+    bool whole = meta.used >= sizeof c;
+    if (whole) std::memcpy(&c, p, sizeof c);
+    control_->release(p);
+    // every field is ranged as its command-line twin is; anything else is one warning
+    std::string refused;
+    if (!whole)
+      refused = "a message of " + std::to_string(meta.used) + " bytes, not a catsim_msgs/Control";
+    else if (c.command == msg::catsim_msgs::Control::kStep && (c.steps < 1 || c.steps > kMaxControlSteps))
+      refused = "step needs steps from 1 to " + std::to_string(kMaxControlSteps) + ", got " + std::to_string(c.steps);
+    else if (c.command == msg::catsim_msgs::Control::kRtf && !(c.rtf == 0 || (c.rtf >= kMinRtf && c.rtf <= kMaxRtf)))
+      refused = "rtf needs 0 (as fast as possible) or a factor from 0.001 to 1e6, got " + msg::formatDouble(c.rtf);
+    else if (c.command < msg::catsim_msgs::Control::kPause || c.command > msg::catsim_msgs::Control::kRtf)
+      refused = "unknown command " + std::to_string(c.command) + " (1 pause, 2 resume, 3 step, 4 rtf)";
+    if (!refused.empty()) {
+      std::fprintf(stderr, "catsim-host: warning: %s: %s; ignored\n", kControlTopic, refused.c_str());
+      continue;
     }
-  };
-  apply();
-  if (steps_left_ > 0 && --steps_left_ == 0) paused_ = true;
+    const char* what = nullptr;
+    char line[96];
+    switch (c.command) {
+      case msg::catsim_msgs::Control::kPause:
+        if (!paused_) what = "paused";
+        paused_ = true;
+        steps_left_ = 0;
+        break;
+      case msg::catsim_msgs::Control::kResume:
+        if (paused_) what = "resumed";
+        paused_ = false;
+        steps_left_ = 0;
+        break;
+      case msg::catsim_msgs::Control::kStep:
+        paused_ = false;
+        steps_left_ = c.steps;
+        break;
+      default:  // kRtf
+        new_rtf_ = c.rtf > 0 ? std::optional<double>(c.rtf) : std::nullopt;
+        std::snprintf(line, sizeof line, "real-time factor %s", c.rtf > 0 ? std::to_string(c.rtf).c_str() : "max");
+        what = line;
+        break;
+    }
+    if (what && !opt_.quiet)
+      std::fprintf(stderr, "[info] %s at %.3f s of sim time (%s)\n", what, static_cast<double>(sim_ns) * 1e-9,
+                   kControlTopic);
+  }
+}
+
+void Host::waitWhilePaused(int64_t sim_ns) {
   if (!paused_) return;
   repace_ = true;
   while (paused_ && !stop_signal) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    apply();
+    applyControl(sim_ns);
   }
+}
+
+void Host::control(int64_t sim_ns) {
+  applyControl(sim_ns);
+  if (steps_left_ > 0 && --steps_left_ == 0) paused_ = true;
+  waitWhilePaused(sim_ns);
+}
+
+bool Host::idle() {
+  applyControl(sched_.simTimeNs());
+  waitWhilePaused(sched_.simTimeNs());
+  return repace_ || new_rtf_.has_value();
 }
 
 bool Host::repace(std::optional<double>& rtf) {

@@ -27,6 +27,10 @@
 
 namespace catsim::core {
 
+/// the ranges of /catsim/control's fields: those of --rtf, and at most 1e9 ticks a step
+inline constexpr double kMinRtf = 1e-3, kMaxRtf = 1e6;
+inline constexpr uint32_t kMaxControlSteps = 1000000000;
+
 struct HostOptions {
   std::optional<double> duration;  // s; overrides the scenario's
   std::optional<double> rtf;       // real-time factor to pace at; nullopt: as fast as possible
@@ -97,8 +101,13 @@ class Host : private TickObserver {
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;
   bool repace(std::optional<double>& rtf) override;
-  /// what arrived on /catsim/control; while paused, waits here (a signal ends the wait)
+  bool idle() override;
+  /// what arrived on /catsim/control, counted down a step; while paused, waits here (a
+  /// signal ends the wait)
   void control(int64_t sim_ns);
+  /// takes what arrived on /catsim/control (out of range: one warning, ignored)
+  void applyControl(int64_t sim_ns);
+  void waitWhilePaused(int64_t sim_ns);
 
   Scenario sc_;
   HostOptions opt_;

@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
         rtf_given = true;
         if (v != "max") {
           auto r = parseDouble(v);
-          if (!r || !(*r >= 1e-3 && *r <= 1e6))
+          if (!r || !(*r >= kMinRtf && *r <= kMaxRtf))
             throw Error("--rtf needs 'max' or a factor from 0.001 to 1e6, got '" + v + "'");
           opt.rtf = *r;
         }

@@ -187,9 +187,20 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
       pace_sim = sim_ns_;
     }
     if (rtf) {
+      // the wall time this tick is due at; the wait goes in slices, so a signal or a control
+      // message (pause, another rtf) is taken within kPaceSlice however slow the pace
       auto target =
           pace_wall + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(sim_ns_ - pace_sim) / *rtf));
-      if (target > Clock::now()) std::this_thread::sleep_until(target);
+      for (auto now = Clock::now(); now < target; now = Clock::now()) {
+        if (lim.stop && lim.stop->load(std::memory_order_relaxed)) break;
+        std::this_thread::sleep_until(std::min(target, now + kPaceSlice));
+        if (obs.idle()) {
+          obs.repace(rtf);
+          pace_wall = Clock::now();
+          pace_sim = sim_ns_;
+          break;
+        }
+      }
     }
   }
   wall_s_ += std::chrono::duration<double>(Clock::now() - started).count();

@@ -73,7 +73,14 @@ class TickObserver {
     (void)rtf;
     return false;
   }
+  /// called every few milliseconds while the run waits for the wall clock (pacing at a
+  /// real-time factor): true when the pacing must start afresh (a control message came);
+  /// the wait then ends and repace() is asked
+  virtual bool idle() { return false; }
 };
+
+/// the longest the pacing sleeps without looking at signals and control messages
+inline constexpr std::chrono::milliseconds kPaceSlice{10};
 
 struct RunLimits {
   int64_t end_ns{INT64_MAX};              ///< no tick goes past this sim time

@@ -2,6 +2,8 @@
 // --isolated, and runs per minute of a short scenario through catsim-sweep with --jobs 1
 // and --jobs 2, in one run of this program.
 //   build/bin/bench_sweep [--quick]
+#include "../support/process.hpp"
+
 #include <unistd.h>
 #include <chrono>
 #include <cstdio>
@@ -15,14 +17,19 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double timed(const std::string& cmd) {
+double timed(const std::vector<std::string>& argv) {
   auto t0 = Clock::now();
-  int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::fprintf(stderr, "bench_sweep: failed: %s\n", cmd.c_str());
+  auto r = catsim::test::run(argv, std::chrono::minutes(30));
+  if (r.code != 0) {
+    std::fprintf(stderr, "bench_sweep: failed: %s: %s\n", argv[0].c_str(), r.err.c_str());
     std::exit(1);
   }
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
 }
 
 }  // namespace
@@ -43,12 +50,12 @@ int main(int argc, char** argv) {
          "  - {plugin: stepvel, robot: a, params: {constVel: $(arg speed)}}\n";
   }
   int n = quick ? 2 : 10;
-  std::string tick = bin + "/catsim-host " + (d / "tick.yaml").string() + " --quiet";
+  std::vector<std::string> tick{bin + "/catsim-host", (d / "tick.yaml").string(), "--quiet"};
   double plain = 0, isolated = 0, sweep_run = 0;
   for (int i = 0; i < n; ++i) {
     plain += timed(tick);
-    isolated += timed(tick + " --isolated");
-    sweep_run += timed(tick + " --isolated --no-broker");
+    isolated += timed(tick + std::vector<std::string>{"--isolated"});
+    sweep_run += timed(tick + std::vector<std::string>{"--isolated", "--no-broker"});
   }
   std::printf("one run of one tick, start to exit (mean of %d):\n", n);
   std::printf("  plain catsim-host     %.3f s\n  catsim-host --isolated %.3f s  (%.2f of plain; target < 0.5 s)\n",
@@ -61,8 +68,8 @@ int main(int argc, char** argv) {
   int runs = quick ? 4 : 12;
   auto sweep = [&](int jobs) {
     fs::path out = d / ("jobs" + std::to_string(jobs));
-    return timed(bin + "/catsim-sweep " + (d / "short.yaml").string() + " --grid '" + grid + "' --seeds " + seeds +
-                 " --jobs " + std::to_string(jobs) + " --out " + out.string() + " >/dev/null 2>&1");
+    return timed({bin + "/catsim-sweep", (d / "short.yaml").string(), "--grid", grid, "--seeds", seeds, "--jobs",
+                  std::to_string(jobs), "--out", out.string()});
   };
   double one = sweep(1), two = sweep(2);
   std::printf("catsim-sweep, %d runs of 20 s (1 ms step, a laser):\n", runs);

@@ -121,7 +121,7 @@ TEST_CASE("Manifest errors name the manifest file and field", "[core][config]") 
   }
 }
 
-TEST_CASE("Manifest: runs_on names a subscription; shared is for subscriptions only", "[core][config]") {
+TEST_CASE("Manifest: runs_on names a subscription, and shared is for subscriptions only", "[core][config]") {
   auto d = tempDir("manifest_runs_on");
   auto errorOf = [&](const std::string& body) -> std::string {
     static int n = 0;

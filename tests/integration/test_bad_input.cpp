@@ -382,14 +382,12 @@ TEST_CASE("bad input: every path of a scenario is relative to the file that name
   fs::create_directories(d / "scen" / "out");
   fs::create_directories(d / "cwd");
   // run from another folder: the world and the bag are the scenario's
-  std::string cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/run.yaml --quiet";
-  CHECK(std::system(cmd.c_str()) == 0);
+  auto in_cwd = [&](std::vector<std::string> argv) { return run(argv, std::chrono::seconds(60), d / "cwd").code; };
+  CHECK(in_cwd({bin("catsim-host"), "../scen/run.yaml", "--quiet"}) == 0);
   CHECK(fs::exists(d / "scen" / "out" / "run.bag"));
   // what the command line names is relative to the working directory
-  cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/run.yaml --quiet bag:=mine.bag";
-  CHECK(std::system(cmd.c_str()) == 0);
+  CHECK(in_cwd({bin("catsim-host"), "../scen/run.yaml", "--quiet", "bag:=mine.bag"}) == 0);
   CHECK(fs::exists(d / "cwd" / "mine.bag"));
-  cmd = "cd " + (d / "cwd").string() + " && " + bin("catsim-host") + " ../scen/plain.yaml --quiet --record flag.bag";
-  CHECK(std::system(cmd.c_str()) == 0);
+  CHECK(in_cwd({bin("catsim-host"), "../scen/plain.yaml", "--quiet", "--record", "flag.bag"}) == 0);
   CHECK(fs::exists(d / "cwd" / "flag.bag"));
 }

@@ -98,3 +98,47 @@ TEST_CASE("control: a paused host still stops at once on a signal", "[integratio
   CHECK(r.code == 0);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));
 }
+
+TEST_CASE(
+    "control: fields out of their command-line range are one warning each and ignored, and at the slowest rtf "
+    "the host still takes commands and stops within 1 s",
+    "[integration][control]") {
+  Isolated h("control_range");
+  REQUIRE(h.started());
+  // rtf 1e-6 and 1e-9 (the freeze), steps 0 and beyond 1e9, a command that does not exist
+  for (const char* bad : {"{command: 4, rtf: 1e-6}", "{command: 4, rtf: 1e-9}", "{command: 4, rtf: 2e6}",
+                          "{command: 4, rtf: -1}", "{command: 3, steps: 0}", "{command: 3, steps: 4000000000}",
+                          "{command: 9}"})
+    REQUIRE(h.send(bad).code == 0);
+  // the host goes on at real time: later commands work
+  double a = h.simTime();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  CHECK(h.simTime() > a + 0.2);
+  // the slowest rtf a command may ask (one 10 ms tick every 10 s): still a pause, a resume
+  // at another rtf, and a signal are taken at once
+  REQUIRE(h.send("{command: 4, rtf: 0.001}").code == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  REQUIRE(h.send("{command: 1}").code == 0);
+  REQUIRE(h.send("{command: 4, rtf: 1}").code == 0);
+  REQUIRE(h.send("{command: 2}").code == 0);
+  double b = h.simTime();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  CHECK(h.simTime() > b + 0.3);  // back at real time
+  REQUIRE(h.send("{command: 4, rtf: 0.001}").code == 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto t0 = std::chrono::steady_clock::now();
+  h.host.signal(SIGTERM);
+  Result r = h.host.wait(std::chrono::seconds(20));
+  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(took < 1.0);
+  std::vector<std::string> warnings;
+  for (auto& l : r.errLines())
+    if (l.find("warning: /catsim/control:") != std::string::npos) warnings.push_back(l);
+  REQUIRE(warnings.size() == 7);
+  CHECK_THAT(warnings[0], Catch::Contains("rtf needs 0 (as fast as possible) or a factor from 0.001 to 1e6, got 1e-06") &&
+                              Catch::EndsWith("; ignored"));
+  CHECK_THAT(warnings[4], Catch::Contains("step needs steps from 1 to 1000000000, got 0"));
+  CHECK_THAT(warnings[6], Catch::Contains("unknown command 9"));
+}

@@ -192,7 +192,7 @@ TEST_CASE("velinjector: /execute from a second process starts the profile", "[in
   CHECK(cmd.back().t - t_go == Approx(1.0).margin(0.1));
 }
 
-TEST_CASE("obstaclestopper: 10 m/s toward a parked car stops 5 m short; clear road, it drives on",
+TEST_CASE("obstaclestopper: 10 m/s toward a parked car stops 5 m short, and on a clear road it drives on",
           "[integration][experiments]") {
   plugins();
   auto d = tempDir("stopper");
@@ -243,7 +243,7 @@ TEST_CASE("obstaclestopper: 10 m/s toward a parked car stops 5 m short; clear ro
   CHECK(ego.back().x > at(ego, 19.5) + 50);
 }
 
-TEST_CASE("ring road: 22 IDM cars make a backward-moving wave; FollowerStopper and PI each damp it",
+TEST_CASE("ring road: 22 IDM cars make a backward-moving wave, and FollowerStopper and PI each damp it",
           "[integration][experiments]") {
   plugins();
   auto d = tempDir("ring");
@@ -307,7 +307,7 @@ TEST_CASE("external controller: the tutorial's law in a process of its own, in l
   CHECK(readFile(d / "external" / "paper.bag") == readFile(d / "plugin" / "paper.bag"));
 }
 
-TEST_CASE("external controller: one that dies or stops answering is named; the run stops or goes on as configured",
+TEST_CASE("external controller: one that dies or stops answering is named, and the run stops or goes on as configured",
           "[integration][experiments][external]") {
   plugins();
   auto d = tempDir("external_faults");

@@ -75,7 +75,9 @@ inline std::filesystem::path tempDir(const std::string& tag) {
 /// a child process with stdout/stderr sent to files
 class Child {
  public:
-  Child(const std::vector<std::string>& argv, const std::filesystem::path& dir) : dir_(dir) {
+  /// `cwd`: the folder it starts in (empty: this process's)
+  Child(const std::vector<std::string>& argv, const std::filesystem::path& dir, const std::filesystem::path& cwd = {})
+      : dir_(dir) {
     std::vector<char*> a;
     for (auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
     a.push_back(nullptr);
@@ -84,6 +86,7 @@ class Child {
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&fa, 1, (dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, (dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
     if (posix_spawn(&pid_, a[0], &fa, nullptr, a.data(), environ) != 0)
       throw std::runtime_error("spawn failed: " + argv[0]);
     posix_spawn_file_actions_destroy(&fa);
@@ -123,9 +126,10 @@ class Child {
   pid_t pid_{-1};
 };
 
-inline Result run(const std::vector<std::string>& argv, std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
+inline Result run(const std::vector<std::string>& argv, std::chrono::milliseconds timeout = std::chrono::seconds(60),
+                  const std::filesystem::path& cwd = {}) {
   auto d = tempDir("run");
-  Child c(argv, d);
+  Child c(argv, d, cwd);
   Result r = c.wait(timeout);
   std::filesystem::remove_all(d);
   return r;

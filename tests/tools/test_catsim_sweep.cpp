@@ -51,7 +51,7 @@ std::set<std::string> runDirs(const fs::path& out) {
 }  // namespace
 
 TEST_CASE(
-    "catsim-host --isolated: two at once give the bags of two runs one after the other; a killed one "
+    "catsim-host --isolated: two at once give the bags of two runs one after the other, and a killed one "
     "leaves nothing",
     "[integration][isolated]") {
   plugins();

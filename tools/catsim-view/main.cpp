@@ -3,11 +3,10 @@
 // WebSocket protocol on one port.
 #include "sources.hpp"
 
+#include <catsim/client/process.hpp>
 #include <catsim/strings.hpp>
 
 #include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -51,7 +50,7 @@ bool endsWith(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 
-pid_t g_child = -1;
+client::Process g_host;  // the scenario's host, when the viewer started one
 
 }  // namespace
 
@@ -61,7 +60,7 @@ int main(int argc, char** argv) {
   opt.assets = (selfDir() / ".." / "share" / "catsim" / "view").lexically_normal().string();
   std::string input;
   std::vector<std::string> host_args;
-  bool rtf_given = false;
+  bool rtf_given = false, page_given = false;
   uint32_t max_rate = 500, max_rate_large = 30;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -93,6 +92,7 @@ int main(int argc, char** argv) {
       max_rate_large = static_cast<uint32_t>(*n);
     } else if (a == "--page") {
       opt.assets = value("a folder");
+      page_given = true;
     } else if ((a == "--rtf" || a == "--duration") && !input.empty() && !endsWith(input, ".bag")) {
       rtf_given |= a == "--rtf";
       host_args.push_back(a);
@@ -107,6 +107,8 @@ int main(int argc, char** argv) {
   }
   bool bag_mode = endsWith(input, ".bag");
   if (!input.empty() && !bag_mode && !fs::is_regular_file(input)) fail(input + ": no such bag or scenario");
+  if (page_given && !fs::is_directory(opt.assets))
+    fail("--page " + opt.assets + ": is not a folder (the page's folder holds index.html)");
   if (!fs::is_regular_file(fs::path(opt.assets) / "index.html")) {
     std::fprintf(stderr,
                  "catsim-view: warning: no page in %s (it is built with npm; see tools/catsim-view/README.md); "
@@ -123,7 +125,7 @@ int main(int argc, char** argv) {
     } else {
       if (!input.empty()) {
         // the scenario's own host, at real time unless told otherwise
-        std::vector<std::string> cmd{(selfDir() / "catsim-host").string(), input};
+        std::vector<std::string> cmd{client::hostProgram(), input};
         cmd.insert(cmd.end(), host_args.begin(), host_args.end());
         if (!rtf_given) cmd.insert(cmd.end(), {"--rtf", "1"});
         // a host already running would take our tools instead of the scenario's host
@@ -134,29 +136,23 @@ int main(int argc, char** argv) {
         } catch (const Error&) {
         }
         if (other) fail("another catsim-host is running; stop it, or watch it with catsim-view (no scenario)");
-        g_child = ::fork();
-        if (g_child == 0) {
-          ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // the host ends with its viewer, however it ends
-          if (::getppid() == 1) ::_exit(1);
-          std::vector<char*> cargv;
-          for (auto& c : cmd) cargv.push_back(c.data());
-          cargv.push_back(nullptr);
-          ::execv(cargv[0], cargv.data());
-          std::fprintf(stderr, "catsim-view: cannot start %s\n", cargv[0]);
-          ::_exit(127);
-        }
+        // the host ends with its viewer, however the viewer ends
+        client::SpawnOptions so;
+        so.stdin_path.clear();
+        so.die_with_parent = SIGTERM;
+        g_host = client::Process::spawn(cmd, so);
         for (auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);;) {
-          int st = 0;
-          if (::waitpid(g_child, &st, WNOHANG) == g_child) {
-            g_child = -1;
-            fail("catsim-host ended before it ran (its message is above)");
+          if (auto code = g_host.poll()) {
+            // the host said why in its own one line (exit 1 or 2): nothing to add
+            if (*code == 1 || *code == 2) client::exit(1);
+            fail("catsim-host ended before it ran (exit status " + std::to_string(*code) + ")");
           }
           try {
             session = std::make_unique<client::Session>("catsim-view");
             break;
           } catch (const Error&) {
             if (std::chrono::steady_clock::now() > until || client::stopRequested()) {
-              ::kill(g_child, SIGTERM);
+              g_host.signal(SIGTERM);
               fail("catsim-host did not start within 30 s");
             }
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -182,22 +178,18 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     auto stop = [] {
       if (client::stopRequested()) return true;
-      int st = 0;
-      if (g_child > 0 && ::waitpid(g_child, &st, WNOHANG) == g_child) g_child = -1;
+      (void)g_host.poll();  // a host that ended is reaped; the source sees it gone
       return false;
     };
     int rc = bag_mode ? static_cast<view::BagSource&>(*src).run(server.sink(), stop)
                       : static_cast<view::LiveSource&>(*src).run(server.sink(), stop);
     server.stop();
-    if (g_child > 0) {
-      ::kill(g_child, SIGTERM);
-      int st = 0;
-      ::waitpid(g_child, &st, 0);
-    }
+    g_host.signal(SIGTERM);
+    if (g_host.pid() > 0) g_host.wait();
     if (!bag_mode && !client::stopRequested()) std::printf("catsim-view: the host has ended\n");
     client::exit(rc);
   } catch (const Error& e) {
-    if (g_child > 0) ::kill(g_child, SIGTERM);
+    g_host.signal(SIGTERM);
     fail(e.what());
   }
 }

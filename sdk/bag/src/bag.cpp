@@ -257,8 +257,12 @@ void checkTarget(const std::string& path) {
 FileSink::FileSink(const std::string& path, bool sync) : path_(path), active_(path + ".active"), sync_(sync) {
   checkTarget(path_);
   checkTarget(active_);
-  f_ = std::fopen(active_.c_str(), "wb");
-  if (!f_) throw Error(active_ + ": cannot create (" + std::strerror(errno) + ")");
+  int fd = createFile(active_);  // mode 0644 at most, whatever the umask
+  f_ = ::fdopen(fd, "wb");
+  if (!f_) {
+    ::close(fd);
+    throw Error(active_ + ": cannot create (" + std::strerror(errno) + ")");
+  }
 }
 
 FileSink::~FileSink() {

@@ -1,5 +1,6 @@
 #include <catsim/bag/bag.hpp>
 
+#include <catsim/files.hpp>
 #include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/strings.hpp>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -61,27 +63,20 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
   out.skipped = r.skipped();
   // each CSV is written beside its final name and renamed when complete: no half-written output
   for (auto& [topic, tb] : tables) {
-    fs::path part = fs::path(dir) / (csvName(topic) + ".part");
-    {
-      std::ofstream f(part);
-      f << "Time";
-      for (auto& c : tb.columns) f << "," << csvCell(c);
+    fs::path file = fs::path(dir) / csvName(topic);
+    std::ostringstream f;
+    f << "Time";
+    for (auto& c : tb.columns) f << "," << csvCell(c);
+    f << "\n";
+    std::vector<std::string> cells(tb.columns.size());
+    for (auto& [t_s, cols] : tb.rows) {
+      std::fill(cells.begin(), cells.end(), std::string());
+      for (auto& [k, v] : cols) cells[tb.index[k]] = v;
+      f << msg::formatDouble(t_s);
+      for (auto& c : cells) f << "," << csvCell(c);
       f << "\n";
-      std::vector<std::string> cells(tb.columns.size());
-      for (auto& [t_s, cols] : tb.rows) {
-        std::fill(cells.begin(), cells.end(), std::string());
-        for (auto& [k, v] : cols) cells[tb.index[k]] = v;
-        f << msg::formatDouble(t_s);
-        for (auto& c : cells) f << "," << csvCell(c);
-        f << "\n";
-      }
-      if (!f) {
-        fs::remove(part, ec);
-        throw Error(part.string() + ": write failed");
-      }
     }
-    fs::rename(part, fs::path(dir) / csvName(topic), ec);
-    if (ec) throw Error(part.string() + ": cannot rename to " + csvName(topic) + " (" + ec.message() + ")");
+    writeTextFileAtomically(file.string(), f.str());
     out.files.push_back((fs::path(dir) / csvName(topic)).string());
   }
   return out;

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <string_view>
 
 namespace catsim {
 
@@ -59,24 +60,88 @@ inline std::string readTextFile(const std::string& path, const std::string& what
   return text;
 }
 
-/// writes `text` to `path` whole or not at all (PATH.part, renamed when complete); throws
-/// catsim::Error naming the file
-inline void writeTextFileAtomically(const std::string& path, const std::string& text) {
-  std::string part = path + ".part";
-  {
-    std::ofstream o(part, std::ios::binary | std::ios::trunc);
-    o << text;
-    o.close();
-    if (!o) {
-      std::remove(part.c_str());
-      throw Error(path + ": cannot write (" + std::strerror(errno) + ")");
+/// the mode of every file catsim writes: rw-r--r--, less where the umask takes more, never
+/// more (a process started with umask 0 still writes no world-writable file)
+inline constexpr mode_t kFileMode = 0644;
+
+/// creates `path` afresh for writing (an old file or link there is removed first, so neither
+/// its mode nor its target carries over) with kFileMode; returns the descriptor. Throws
+/// catsim::Error naming the file.
+inline int createFile(const std::string& path) {
+  if (::unlink(path.c_str()) != 0 && errno != ENOENT)
+    throw Error(path + ": cannot replace (" + std::strerror(errno) + ")");
+  int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, kFileMode);
+  if (fd < 0) throw Error(path + ": cannot create (" + std::strerror(errno) + ")");
+  // open() gives at most kFileMode & ~umask; fchmod makes sure of it whatever the filesystem
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && (st.st_mode & 07777 & ~kFileMode) != 0) (void)::fchmod(fd, st.st_mode & kFileMode);
+  return fd;
+}
+
+/// A file written whole or not at all: the bytes go to PATH.part (created as createFile
+/// does), and commit() renames it onto PATH; destroyed before commit(), it removes PATH.part
+/// and PATH stays as it was.
+///
+///   catsim::AtomicFile f("runs/summary.json");
+///   f.write(text);
+///   f.commit();
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path) : path_(std::move(path)), part_(path_ + ".part"), fd_(createFile(part_)) {}
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile() { abandon(); }
+
+  /// appends bytes; throws catsim::Error (the part file is removed)
+  void write(const void* data, size_t n) {
+    const char* p = static_cast<const char*>(data);
+    while (n > 0) {
+      ssize_t k = ::write(fd_, p, n);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0) {
+        std::string why = std::strerror(k < 0 ? errno : ENOSPC);
+        abandon();
+        throw Error(path_ + ": cannot write (" + why + ")");
+      }
+      p += k;
+      n -= static_cast<size_t>(k);
     }
   }
-  if (std::rename(part.c_str(), path.c_str()) != 0) {
-    std::string why = std::strerror(errno);
-    std::remove(part.c_str());
-    throw Error(path + ": cannot write (" + why + ")");
+  void write(std::string_view text) { write(text.data(), text.size()); }
+  /// closes the part file and renames it onto the path; throws catsim::Error
+  void commit() {
+    if (fd_ < 0) throw Error(path_ + ": cannot write (already given up)");
+    int rc = ::close(fd_);
+    fd_ = -1;
+    if (rc != 0 || std::rename(part_.c_str(), path_.c_str()) != 0) {
+      std::string why = std::strerror(errno);
+      ::unlink(part_.c_str());
+      throw Error(path_ + ": cannot write (" + why + ")");
+    }
+    committed_ = true;
   }
+  /// gives up: the part file goes, the path stays as it was
+  void abandon() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    if (!committed_) ::unlink(part_.c_str());
+    committed_ = true;
+  }
+  [[nodiscard]] int fd() const { return fd_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  std::string path_, part_;
+  int fd_{-1};
+  bool committed_{false};
+};
+
+/// writes `text` to `path` whole or not at all (an AtomicFile); throws catsim::Error naming
+/// the file
+inline void writeTextFileAtomically(const std::string& path, std::string_view text) {
+  AtomicFile f(path);
+  f.write(text);
+  f.commit();
 }
 
 }  // namespace catsim

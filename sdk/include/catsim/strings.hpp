@@ -1,6 +1,8 @@
 // Small text idioms every part of catsim shares, written once.
 #pragma once
 
+#include <catsim/error.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -76,11 +78,36 @@ inline std::optional<bool> parseBool(const std::string& s) {
   return std::nullopt;
 }
 
-/// the whole text as a double ("inf", ".inf" allowed; nan and out-of-range refused)
+/// true when `s` is a decimal number as people write one: an optional sign, digits with
+/// at most one point, an optional exponent ("1", "-2.5", ".5", "3e-2"); hex floats
+/// ("0x1p-3"), "nan", "infinity", leading or trailing spaces and digit separators are not
+inline bool isDecimalNumber(std::string_view s) {
+  size_t i = 0, n = s.size();
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  size_t digits = 0;
+  while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    size_t exp = 0;
+    while (i < n && s[i] >= '0' && s[i] <= '9') ++i, ++exp;
+    if (exp == 0) return false;
+  }
+  return i == n;
+}
+
+/// the whole text as a double: a decimal number (isDecimalNumber), or YAML's ".inf" / "inf"
+/// with an optional sign; nan, hex floats and values out of double's range are refused
 inline std::optional<double> parseDouble(const std::string& s) {
   if (s.empty()) return std::nullopt;
   if (s == ".inf" || s == "inf" || s == "+.inf" || s == "+inf") return HUGE_VAL;
   if (s == "-.inf" || s == "-inf") return -HUGE_VAL;
+  if (!isDecimalNumber(s)) return std::nullopt;
   char* end = nullptr;
   errno = 0;
   double v = std::strtod(s.c_str(), &end);
@@ -88,14 +115,50 @@ inline std::optional<double> parseDouble(const std::string& s) {
   return v;
 }
 
-/// the whole text as a 64-bit integer (decimal)
+/// the whole text as a 64-bit integer: decimal digits with an optional sign, nothing else
 inline std::optional<int64_t> parseInt(const std::string& s) {
-  if (s.empty()) return std::nullopt;
+  size_t start = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  if (s.size() == start) return std::nullopt;
+  for (size_t i = start; i < s.size(); ++i)
+    if (s[i] < '0' || s[i] > '9') return std::nullopt;
   char* end = nullptr;
   errno = 0;
   long long v = std::strtoll(s.c_str(), &end, 10);
   if (end != s.c_str() + s.size() || errno == ERANGE) return std::nullopt;
   return v;
+}
+
+/// `s` without the spaces, tabs and line ends around it
+inline std::string trim(std::string_view s) {
+  size_t b = s.find_first_not_of(" \t\r\n"), e = s.find_last_not_of(" \t\r\n");
+  return b == std::string_view::npos ? std::string() : std::string(s.substr(b, e - b + 1));
+}
+
+/// `s` cut at `max` bytes (never inside a UTF-8 sequence), with "... (N bytes)" when cut: for
+/// quoting user text in an error line that must stay short
+inline std::string clip(std::string_view s, size_t max = 200) {
+  if (s.size() <= max) return std::string(s);
+  size_t n = max;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xc0) == 0x80) --n;
+  return std::string(s.substr(0, n)) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
+/// one word for a POSIX shell, in single quotes (a quote inside becomes '\''), so that the
+/// shell reads it back as exactly `s` whatever it holds ($, `, ;, newlines, quotes). Only for
+/// the one script catsim writes for a scheduler (a Slurm job script); programs are started
+/// from argv arrays, never through a shell. Throws catsim::Error for text with a NUL byte,
+/// which no shell word can hold.
+inline std::string shellQuote(std::string_view s) {
+  if (s.find('\0') != std::string_view::npos)
+    throw Error("a NUL byte cannot be passed to a shell (in '" + printable(clip(s, 60)) + "')");
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
+  }
+  return q + "'";
 }
 
 }  // namespace catsim

@@ -1,6 +1,7 @@
 #include <catsim/plot/plot.hpp>
 
 #include <catsim/error.hpp>
+#include <catsim/files.hpp>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -8,6 +9,7 @@
 #include <fontconfig/fontconfig.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -264,24 +266,32 @@ void renderSpaceTime(cairo_t* cr, const SpaceTime& st, const Options& o) {
   verticalText(cr, bx + bw + 44, top + ph / 2, "speed [m/s]");
 }
 
+cairo_status_t toFile(void* closure, const unsigned char* data, unsigned int length) {
+  try {
+    static_cast<AtomicFile*>(closure)->write(data, length);
+    return CAIRO_STATUS_SUCCESS;
+  } catch (const Error&) {
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+}
+
 void write(const Options& o, const std::string& path, const std::function<void(cairo_t*)>& paint) {
   if (o.width < 200 || o.height < 150 || o.width > 10000 || o.height > 10000)
     throw Error("figure size must be between 200x150 and 10000x10000 pixels");
-  std::string ext = path.size() > 4 ? path.substr(path.size() - 4) : "";
-  std::string tmp = path + ".part";  // renamed when complete
+  std::string ext = figureExtension(path);
+  if (ext.empty()) throw Error(path + ": give a .png, .svg or .pdf file");
   // a folder that does not exist yet is made (runs/paper/figure.png)
   std::error_code ec;
   auto dir = std::filesystem::path(path).parent_path();
   if (!dir.empty() && !std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
+  AtomicFile out(path);  // PATH.part, renamed when complete; mode 0644 at most
   cairo_surface_t* surf = nullptr;
   if (ext == ".png")
     surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
   else if (ext == ".svg")
-    surf = cairo_svg_surface_create(tmp.c_str(), o.width, o.height);
-  else if (ext == ".pdf")
-    surf = cairo_pdf_surface_create(tmp.c_str(), o.width, o.height);
+    surf = cairo_svg_surface_create_for_stream(toFile, &out, o.width, o.height);
   else
-    throw Error(path + ": give a .png, .svg or .pdf file");
+    surf = cairo_pdf_surface_create_for_stream(toFile, &out, o.width, o.height);
   if (cairo_surface_status(surf) != CAIRO_STATUS_SUCCESS) {
     cairo_surface_destroy(surf);
     throw Error(path + ": cannot create the figure");
@@ -292,12 +302,11 @@ void write(const Options& o, const std::string& path, const std::function<void(c
   } catch (...) {
     cairo_destroy(cr);
     cairo_surface_destroy(surf);
-    std::remove(tmp.c_str());
     throw;
   }
   cairo_destroy(cr);
   cairo_status_t st = CAIRO_STATUS_SUCCESS;
-  if (ext == ".png") st = cairo_surface_write_to_png(surf, tmp.c_str());
+  if (ext == ".png") st = cairo_surface_write_to_png_stream(surf, toFile, &out);
   cairo_surface_finish(surf);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surf);
   cairo_surface_destroy(surf);
@@ -305,13 +314,17 @@ void write(const Options& o, const std::string& path, const std::function<void(c
   // for the process's life (they reload on the next figure)
   cairo_debug_reset_static_data();
   FcFini();
-  if (st != CAIRO_STATUS_SUCCESS || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");
-  }
+  if (st != CAIRO_STATUS_SUCCESS) throw Error(path + ": cannot write the figure (" + cairo_status_to_string(st) + ")");
+  out.commit();
 }
 
 }  // namespace
+
+std::string figureExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png" || ext == ".svg" || ext == ".pdf" ? ext : "";
+}
 
 void draw(const std::vector<Series>& series, const Options& o, const std::string& path) {
   if (series.empty()) throw Error("nothing to plot");

@@ -37,6 +37,10 @@ void draw(const std::vector<Series>& series, const Options& opt, const std::stri
 /// draws a space-time diagram into `path`: time across, position up, speed as colour
 void drawSpaceTime(const SpaceTime& st, const Options& opt, const std::string& path);
 
+/// the figure format of a path: ".png", ".svg" or ".pdf" (its extension, any case), or ""
+/// when catsim cannot draw that kind of file; for checking an output before a run
+std::string figureExtension(const std::string& path);
+
 /// the unit of a field as CAT Vehicle users read it ("m/s" for /ego/vel:linear.x), or ""
 std::string unitOf(const std::string& type, const std::string& topic, const std::string& field);
 
