@@ -1,5 +1,7 @@
 #include "manifest.hpp"
 
+#include <cctype>
+
 #include "../bus/limits.hpp"
 
 #include <catsim/msg/text.hpp>
@@ -97,6 +99,14 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
     if (std::find(spec.choices.begin(), spec.choices.end(), v.s) == spec.choices.end())
       n.fail("'" + v.s + "' is not one of: " + join(spec.choices));
   }
+  if (!spec.extensions.empty() && !v.s.empty()) {
+    std::string lower = v.s;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    bool ok = false;
+    for (auto& e : spec.extensions)
+      ok |= lower.size() > e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0;
+    if (!ok) n.fail("'" + v.s + "' does not end in " + join(spec.extensions, ", ") + " (the kinds of file it can write)");
+  }
   return v;
 }
 
@@ -175,7 +185,7 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
   for (auto it = ps.node.begin(); it != ps.node.end(); ++it) {
     std::string pname = it->first.as<std::string>();
     Node p{it->second, ps.file, ps.join(pname)};
-    p.expectMap({"type", "default", "unit", "range", "choices", "doc"});
+    p.expectMap({"type", "default", "unit", "range", "choices", "output", "extensions", "doc"});
     ParamSpec s;
     s.name = pname;
     std::string ty = p["type"].str();
@@ -203,6 +213,22 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
       Node c = p["choices"];
       c.expectList();
       for (size_t i = 0; i < c.node.size(); ++i) s.choices.push_back(c.at(i).str());
+    }
+    if (p.has("output")) {
+      if (s.type != ParamType::kPath) p["output"].fail("only a path parameter is an output");
+      std::string k = p["output"].str();
+      if (k != "file" && k != "folder") p["output"].fail("expected file or folder, got '" + k + "'");
+      s.output = k == "file" ? OutputKind::kFile : OutputKind::kFolder;
+    }
+    if (p.has("extensions")) {
+      Node e = p["extensions"];
+      if (s.type != ParamType::kPath) e.fail("only a path parameter has extensions");
+      e.expectList();
+      for (size_t i = 0; i < e.node.size(); ++i) {
+        std::string x = e.at(i).str();
+        if (x.size() < 2 || x[0] != '.') e.at(i).fail("an extension starts with '.' (as .png)");
+        s.extensions.push_back(x);
+      }
     }
     if (p.has("default")) s.default_value = parseParamValue(s, p["default"]);
     out.push_back(std::move(s));
@@ -361,6 +387,8 @@ void describeParams(std::ostringstream& o, const std::vector<ParamSpec>& ps) {
       o << " range [" << (p.min ? msg::formatDouble(*p.min) : "-inf") << ", "
         << (p.max ? msg::formatDouble(*p.max) : "inf") << "]";
     if (!p.choices.empty()) o << " one of {" << join(p.choices) << "}";
+    if (p.output) o << (*p.output == OutputKind::kFile ? " written" : " a folder written into");
+    if (!p.extensions.empty()) o << " ending " << join(p.extensions, " | ");
     o << "\n";
     if (!p.doc.empty()) o << "      " << p.doc << "\n";
   }

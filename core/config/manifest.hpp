@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <catsim/files.hpp>
+
 namespace catsim::core {
 
 /// kPath: a string naming a file; a relative one is resolved against the file that sets it
@@ -35,6 +37,10 @@ struct ParamSpec {
   std::optional<double> min, max;
   std::vector<std::string> choices;
   std::string unit, doc;
+  /// a path the plugin writes (output: file | folder), checked before the run; a path
+  /// parameter without it is one the plugin reads
+  std::optional<OutputKind> output;
+  std::vector<std::string> extensions;  // a path's allowed endings (".png"), any case; empty: any
 };
 
 enum class Phase { kPreStep = 0, kStep = 1, kPostStep = 2 };

@@ -1,6 +1,7 @@
 #include "scenario.hpp"
 
 #include "eval.hpp"
+#include "wire.hpp"
 
 #include "../bus/limits.hpp"
 #include "../bus/protocol.hpp"
@@ -21,6 +22,7 @@ namespace catsim::core {
 
 std::string checkTopicName(const std::string& n) {
   if (n.empty() || n[0] != '/') return "topic names start with '/'";
+  if (n == "/") return "names no topic (a topic is /name or /ns/name)";
   if (n.size() > kMaxNameLength)
     return "is " + std::to_string(n.size()) + " characters long; channels hold at most " +
            std::to_string(kMaxNameLength);
@@ -82,7 +84,9 @@ namespace {
 
 struct Loader {
   Scenario sc;
+  const std::atomic<int>* stop{nullptr};
   size_t order = 0;
+  size_t files = 0;  // scenario files read, counted each time one is included
   std::set<std::string> set_keys;  // top-level settings already taken
   // scalars whose text came from a command-line override, so an error about them can say so
   struct Noted {
@@ -213,6 +217,7 @@ struct Loader {
     YAML::Node out(YAML::NodeType::Sequence);
     size_t copies = 0;
     for (size_t i = 0; i < list.size(); ++i) {
+      poll();
       YAML::Node e = list[i];
       if (!(e.IsMap() && e["repeat"])) {
         substitute(e, ctx, args, dir, notes);
@@ -229,13 +234,19 @@ struct Loader {
         auto d = parseDouble(count.Scalar());
         if (d && *d == std::floor(*d) && std::abs(*d) < 1e9) n = static_cast<int64_t>(*d);
       }
-      if (!n || *n < 0 || *n > 100000)
-        at.fail("repeat: expected a count from 0 to 100000, got '" + count.Scalar() + "'");
+      const size_t most = key == "vehicles" ? kMaxVehicles : kMaxInstances;
+      if (!n || *n < 0 || static_cast<uint64_t>(*n) > most)
+        at.fail("repeat: expected a count from 0 to " + std::to_string(most) + " (the most " + key +
+                " a scenario may have), got '" + clip(count.Scalar(), 60) + "'");
       copies += static_cast<size_t>(*n);
+      if (copies > most)
+        at.fail("repeat: " + std::to_string(copies) + " copies in all; a scenario may have at most " +
+                std::to_string(most) + " " + key);
       if (ctx.source && copies * ctx.source->size() > (size_t{1} << 28))
         at.fail("repeat: " + std::to_string(copies) + " copies of entries of a " + std::to_string(ctx.source->size()) +
                 "-byte file are too many (a repeat parses its file once per copy)");
       for (int64_t k = 0; k < *n; ++k) {
+        poll();
         // a fresh parse of the document: the copy keeps the original's lines and columns
         YAML::Node copy = ctx.source ? YAML::Load(*ctx.source)[key][i] : YAML::Clone(e);
         copy.remove("repeat");
@@ -256,10 +267,21 @@ struct Loader {
   // given: the args the includer or the command line sets; notes: which of them come from
   // the command line (as "name:=value on the command line")
   // `text`: the document itself (made in code), else it is read from `file`
+  /// a signal stops loading here
+  void poll() const {
+    if (stop && stop->load(std::memory_order_relaxed)) throw LoadStopped{};
+  }
+
   void load(const std::string& file, const std::map<std::string, std::string>& given,
             const std::map<std::string, std::string>& given_notes, bool root, int depth, const Node* text = nullptr) {
+    poll();
     if (depth > 16) throw Error(file + ": include: includes nest more than 16 deep (a cycle?)");
+    if (++files > kMaxScenarioFiles)
+      throw Error(file + ": include: the scenario reads more than " + std::to_string(kMaxScenarioFiles) +
+                  " scenario files (includes of includes fan out); a scenario may read at most " +
+                  std::to_string(kMaxScenarioFiles));
     Node doc = text ? *text : loadYamlFile(file, "scenario");
+    if (!text) sc.files.push_back(file);
     if (doc.node.IsNull()) doc.fail("the scenario is empty");
     if (!doc.node.IsMap())
       doc.fail(std::string("a scenario is a map of keys (doc, args, vehicles, plugins, ...), not a ") +
@@ -379,6 +401,7 @@ struct Loader {
       Node vs = doc["vehicles"];
       vs.expectList();
       for (size_t i = 0; i < vs.node.size(); ++i) {
+        poll();
         Node v = vs.at(i);
         if (!v.node.IsMap()) v.fail("expected a map with at least robot:");
         if (!enabled(v)) continue;
@@ -389,6 +412,9 @@ struct Loader {
         std::string origin = file + ":" + std::to_string(v.line());
         for (auto& prev : sc.vehicles)
           if (prev.robot == r) v["robot"].fail("duplicate robot name '" + r + "' (first used at " + prev.origin + ")");
+        if (sc.vehicles.size() >= kMaxVehicles)
+          v.fail("more than " + std::to_string(kMaxVehicles) + " vehicles; a scenario may have at most " +
+                 std::to_string(kMaxVehicles));
         sc.vehicles.push_back(VehicleSpec{r, v, origin, true, {}});
       }
     }
@@ -500,6 +526,7 @@ struct Loader {
   // `at`: the entry's position when `e` was made for it (a scenario key such as record:);
   // `as`: an inserted per-vehicle instance (the entry names no robot)
   void instance(const Node& e, const std::string& file, const Node* at = nullptr, const Inserted* as = nullptr) {
+    poll();
     const Node& pos = at ? *at : e;
     std::string origin =
         where(file, pos.node.IsDefined() ? pos.line() : 0, pos.node.IsDefined() ? pos.column() : 0, "", "");
@@ -609,36 +636,18 @@ struct Loader {
           Node at = remap.count(t.name) ? e["remap"][t.name] : e;
           at.fail("topic '" + name + "' " + bad);
         }
-        out.push_back({t.name, name, &t, t.max_size});
+        out.push_back({t.name, name, &t, t.max_size, remap.count(t.name) > 0});
       }
     };
+    if (sc.instances.size() >= kMaxInstances)
+      e.fail("more than " + std::to_string(kMaxInstances) + " plugin instances; a scenario may have at most " +
+             std::to_string(kMaxInstances));
     sc.instances.push_back(std::move(inst));
     InstanceSpec& placed = sc.instances.back();
     resolveAll(placed.manifest.publishes, placed.publishes);
     resolveAll(placed.manifest.subscribes, placed.subscribes);
   }
 };
-
-// every topic has one type across all instances and the host's own channels
-void checkTopicTypes(const Scenario& sc) {
-  struct Seen {
-    std::string type, who;
-  };
-  std::map<std::string, Seen> seen{{kClockTopic, {kClockType, "the host"}}, {kGraphTopic, {kGraphType, "the host"}}};
-  for (auto& inst : sc.instances) {
-    for (auto& t : inst.publishes)
-      if (isReservedTopic(t.name))
-        throw Error(inst.origin + ": plugins: " + inst.name + " publishes " + t.name +
-                    ", which the host publishes itself");
-    for (auto* list : {&inst.publishes, &inst.subscribes})
-      for (auto& t : *list) {
-        auto [it, fresh] = seen.emplace(t.name, Seen{t.spec->type, inst.name + " (" + inst.origin + ")"});
-        if (!fresh && it->second.type != t.spec->type)
-          throw Error(inst.origin + ": plugins: topic " + t.name + " is " + t.spec->type + " for " + inst.name +
-                      " but " + it->second.type + " for " + it->second.who);
-      }
-  }
-}
 
 // vehicles: every field declared by some plugin's vehicle_params, typed and in range
 void finishVehicles(Scenario& sc, const Loader& l) {
@@ -719,113 +728,13 @@ void expandVehicleTopics(Scenario& sc) {
   }
 }
 
-// interposers: an instance that interposes on channel C (reads C, publishes C') takes C's
-// place for every other instance subscribing to C; several on one channel chain in phase,
-// priority and scenario order (the first reads C, the next the first's output, ...)
-void interpose(Scenario& sc) {
-  struct Hop {
-    InstanceSpec* in;
-    std::string from, to;  // channels
-  };
-  std::map<std::string, std::vector<Hop>> chains;
-  std::map<std::string, std::vector<std::pair<InstanceSpec*, ResolvedTopic*>>> subs_by;
-  for (auto& in : sc.instances)
-    for (auto& t : in.subscribes) subs_by[t.name].emplace_back(&in, &t);
-  auto shared = std::make_shared<std::map<std::string, std::string>>();
-  for (auto& in : sc.instances) {
-    if (!in.manifest.interposes) continue;
-    const ResolvedTopic *from = nullptr, *to = nullptr;
-    for (auto& t : in.subscribes)
-      if (t.declared == in.manifest.interposes->topic) from = &t;
-    for (auto& t : in.publishes)
-      if (t.declared == in.manifest.interposes->with) to = &t;
-    if (!from || !to) continue;  // switched off
-    if (from->name == to->name)
-      throw Error(in.origin + ": plugins: " + in.name + " interposes on " + from->name + " with the same channel");
-    chains[from->name].push_back({&in, from->name, to->name});
-  }
-  for (auto& [channel, hops] : chains) {
-    std::stable_sort(hops.begin(), hops.end(), [](const Hop& a, const Hop& b) {
-      auto key = [](const InstanceSpec* i) {
-        return std::make_tuple(static_cast<int>(i->manifest.phase), i->manifest.priority, i->order);
-      };
-      return key(a.in) < key(b.in);
-    });
-    std::string current = channel;
-    std::set<const InstanceSpec*> on_chain;
-    for (auto& h : hops) on_chain.insert(h.in);
-    // the subscriptions of `channel` move to `to` (an index by channel: a ring of 1000 cars
-    // has 1000 chains and 3000 instances)
-    auto move = [&](InstanceSpec* only, const std::string& to) {
-      auto& list = subs_by[channel];
-      std::vector<std::pair<InstanceSpec*, ResolvedTopic*>> keep;
-      for (auto& e : list) {
-        bool chain = on_chain.count(e.first) > 0;
-        if (only ? e.first != only : chain) {
-          keep.push_back(e);
-          continue;
-        }
-        e.second->name = to;
-        subs_by[to].push_back(e);
-      }
-      subs_by[channel] = std::move(keep);
-    };
-    for (auto& h : hops) {
-      if (current != channel) move(h.in, current);
-      h.in->redirects[channel] = current;  // a chain member asks by the first name for its own hop
-      current = h.to;
-    }
-    move(nullptr, current);
-    (*shared)[channel] = current;
-  }
-  for (auto& in : sc.instances) in.shared_redirects = shared;
-}
-
-// instances that take every channel (recorders) get one subscription per published topic
-void subscribeAll(Scenario& sc) {
-  static const TopicSpec kClock = [] {
-    TopicSpec t;
-    t.name = kClockTopic;
-    t.type = kClockType;
-    t.info = msg::findType(t.type);
-    t.max_size = t.info->size;
-    return t;
-  }();
-  for (auto& in : sc.instances) {
-    if (!in.manifest.subscribes_all) continue;
-    // every channel: what the host's instances publish, and what they subscribe to that
-    // another process or a run-time publisher (a bridge, a player) may publish
-    std::map<std::string, const ResolvedTopic*> topics;
-    for (auto& other : sc.instances)
-      for (auto& t : other.publishes) topics.emplace(t.name, &t);
-    for (auto& other : sc.instances)
-      if (!other.manifest.subscribes_all)
-        for (auto& t : other.subscribes) topics.emplace(t.name, &t);
-    std::set<std::string> have;
-    for (auto& t : in.subscribes) have.insert(t.name);
-    // the specs must outlive the scenario: they live in the instance's manifest
-    auto add = [&](const std::string& name, const TopicSpec& spec, uint32_t max_size) {
-      if (have.count(name)) return;
-      TopicSpec copy = spec;
-      copy.name = name;
-      copy.queue = in.manifest.subscribes_all;
-      copy.per_vehicle = false;
-      copy.switch_param.clear();
-      in.manifest.all_specs.push_back(std::make_shared<TopicSpec>(copy));
-      in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
-      have.insert(name);
-    };
-    add(kClockTopic, kClock, kClock.max_size);
-    for (auto& [name, t] : topics) add(name, *t->spec, t->max_size);
-  }
-}
-
 }  // namespace
 
 namespace {
 Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions& opt) {
   Loader l;
   l.sc.file = file;
+  l.stop = opt.stop;
   std::map<std::string, std::string> notes;
   for (auto& [k, v] : opt.overrides) notes[k] = k + ":=" + v + " on the command line";
   try {
@@ -854,9 +763,7 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
   l.insertPerVehicle();
   finishVehicles(l.sc, l);
   expandVehicleTopics(l.sc);
-  interpose(l.sc);
-  subscribeAll(l.sc);
-  checkTopicTypes(l.sc);
+  wire(l.sc);
   return std::move(l.sc);
 }
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "../sched/rate.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -26,7 +27,8 @@ struct ResolvedTopic {
   std::string declared;  // as the manifest wrote it
   std::string name;      // the channel name
   const TopicSpec* spec{nullptr};
-  uint32_t max_size{0};  // bytes of one message, for this scenario
+  uint32_t max_size{0};   // bytes of one message, for this scenario
+  bool remapped{false};   // the scenario's remap: named the channel
 };
 
 struct InstanceSpec {
@@ -68,6 +70,7 @@ struct Scenario {
   std::vector<InstanceSpec> instances;
   std::vector<VehicleSpec> vehicles;
   std::map<std::string, std::string> args;  // the root's resolved args
+  std::vector<std::string> files;           // every scenario file read: the root and its includes
 };
 
 struct ScenarioOptions {
@@ -75,7 +78,17 @@ struct ScenarioOptions {
   /// extra top-level entries the command line gives, as parameter maps
   /// (--record F: {"record", {{"file", F}}}); relative paths in them are relative to the working directory
   std::map<std::string, std::map<std::string, std::string>> entries;
+  /// non-zero (a signal): loading stops at the next entry, include or copy by throwing
+  /// LoadStopped, however big the scenario
+  const std::atomic<int>* stop{nullptr};
 };
+
+/// thrown by loadScenario when ScenarioOptions::stop was set while it loaded
+struct LoadStopped {};
+
+/// the most scenario files one load reads (the root and every include, counted each time it
+/// is included): an include fan-out is refused when it passes this
+inline constexpr size_t kMaxScenarioFiles = 1000;
 
 /// loads, resolves and validates a scenario: catsim::Error (file:line:col) on any problem
 Scenario loadScenario(const std::string& file, const ScenarioOptions& opt);

@@ -141,6 +141,7 @@ int main(int argc, char** argv) {
 
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  sopt.stop = &Host::stop_signal;  // a signal while the scenario loads stops the load
   try {
     Scenario sc = loadScenario(scenario_file, sopt);
     if (Host::stop_signal) return 0;  // stopped while the scenario loaded: nothing was started
@@ -155,6 +156,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (why == StopReason::kPluginError || !host.failure().empty()) return fail(host.failure());
     return 0;
+  } catch (const LoadStopped&) {
+    return 0;  // a signal while the scenario loaded: nothing was started
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -22,6 +22,10 @@ LoadedPlugin loadPlugin(const Manifest& m) {
   const std::string path = m.library_path.string();
   if (!std::filesystem::exists(m.library_path))
     throw Error(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
+  // dlopen of a FIFO or a device waits for a writer forever: a library is a regular file
+  if (!std::filesystem::is_regular_file(m.library_path))
+    throw Error(where + "plugin " + m.name + ": library " + path +
+                " is not a regular file (a device, pipe or socket), not a shared library");
   // one mapping per library file, shared by all instances, kept until the process exits:
   // unloading C++ libraries (and what they pull in, e.g. cairo) strands their static state
   // (never destroyed: a static map's destructor would dlclose them at exit)

@@ -7,8 +7,8 @@ rate_param: sample_rate
 scenario_key: metrics
 doc: "The measures of the stop-and-go wave literature, from /world/state (scenario key metrics:): speed spread, hard braking, minimum gap, collisions, a fuel proxy, the jam's speed; printed and written as JSON when the run ends, with the space-time diagram of every car's speed."
 params:
-  file: {type: path, default: "", doc: "summary.json: the measures, machine-readable (\"\": none)"}
-  figure: {type: path, default: "", doc: "the space-time diagram: .png, .svg or .pdf (\"\": none)"}
+  file: {type: path, default: "", output: file, doc: "summary.json: the measures, machine-readable (\"\": none)"}
+  figure: {type: path, default: "", output: file, extensions: [.png, .svg, .pdf], doc: "the space-time diagram: .png, .svg or .pdf (\"\": none)"}
   warmup: {type: double, default: 0.0, unit: s, range: [0, 1.0e9], doc: "the measures count from here (the wave forms, then a controller engages)"}
   sample_rate: {type: double, default: 10.0, unit: Hz, range: [0.1, 1000], doc: "samples of every car per second"}
   hard_brake: {type: double, default: 2.0, unit: m/s^2, range: [0.1, 20], doc: "a deceleration beyond this starts a hard-braking event"}

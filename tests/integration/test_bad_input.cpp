@@ -357,7 +357,8 @@ TEST_CASE("bad input: --record takes any file name, never replaces a non-regular
     CHECK(r.code == 1);
     REQUIRE(r.errLines().size() == 1);
     CHECK_THAT(r.err, Catch::Contains(target + ": "));
-    CHECK_THAT(r.err, Catch::Contains("not a regular file") || Catch::Contains("is a directory"));
+    CHECK_THAT(r.err, Catch::Contains("not a regular file") || Catch::Contains("is a directory") ||
+                          Catch::Contains("is under /dev"));
     CHECK(noSharedMemoryLeft());
   }
   struct stat after {};

@@ -5,6 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
+#include <algorithm>
 #include <csignal>
 #include <fstream>
 #include <regex>
@@ -200,4 +203,179 @@ TEST_CASE("catsim-sweep: bad input is one line before anything runs", "[tools][s
   CHECK(again.code == 2);
   CHECK_THAT(again.err, Catch::Contains("holds another sweep"));
   CHECK_FALSE(fs::exists(other / "speed=2+seed=0"));
+}
+
+namespace {
+
+/// a folder with a fake sbatch that writes each argument it gets on a line of argv.txt
+/// and then says `err` and exits `code` (a cluster that refuses)
+fs::path fakeSbatch(const fs::path& d, int code, const std::string& err) {
+  fs::path bin_dir = d / "fakebin";
+  writeFile(bin_dir / "sbatch", "#!/bin/sh\nfor a in \"$@\"; do printf '%s\\n' \"$a\"; done > \"" +
+                                    (d / "argv.txt").string() + "\"\necho '" + err + "' >&2\necho 4242\nexit " +
+                                    std::to_string(code) + "\n");
+  fs::permissions(bin_dir / "sbatch", fs::perms::owner_all);
+  return bin_dir;
+}
+
+/// every live process whose command line holds `text`
+std::vector<pid_t> processesWith(const std::string& text) {
+  std::vector<pid_t> found;
+  for (auto& e : fs::directory_iterator("/proc")) {
+    auto name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = readFile(e.path() / "cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    if (cmd.find(text) != std::string::npos && cmd.find("catsim-host") != std::string::npos)
+      found.push_back(std::stoi(name));
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("catsim-sweep --slurm: no option reaches a shell, and a refused submission writes nothing",
+          "[tools][sweep][slurm]") {
+  plugins();
+  auto d = tempDir("sweepslurm");
+  fs::path sc = sweepScenario(d);
+  const std::string path_env = std::string(std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
+  // an option with a quote and a ';' is refused before anything runs or is written
+  fs::path fake = fakeSbatch(d, 1, "sbatch: error: invalid partition specified: nope");
+  ::setenv("PATH", (fake.string() + ":" + path_env).c_str(), 1);
+  for (auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--partition", "x';touch " + (d / "pwned1").string() + ";'"},
+           {"--partition", "$(touch " + (d / "pwned2").string() + ")"},
+           {"--time", "`touch " + (d / "pwned3").string() + "`"},
+           {"--time", "5\ntouch " + (d / "pwned4").string()},
+           {"--cpus-per-task", "2;touch " + (d / "pwned5").string()}}) {
+    fs::path out = d / "refused";
+    Result r = run({sweep(), sc.string(), "--grid", "speed=[1,2]", "--slurm", option, value, "--out", out.string()});
+    INFO(option << " " << value << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("catsim-sweep: " + option));
+    CHECK_FALSE(fs::exists(out));
+    CHECK_FALSE(fs::exists(d / "argv.txt"));  // sbatch never ran
+  }
+  // a folder whose name holds a quote, ';', '$()' and a newline; sbatch refuses the partition
+  std::string odd = "o'; touch " + (d / "pwned6").string() + "; echo '$(touch " + (d / "pwned7").string() + ")`x`\nz";
+  fs::path out = d / odd;
+  Result refused = run({sweep(), sc.string(), "--grid", "speed=[1,2]", "--slurm", "--partition", "nope", "--time",
+                        "1-02:03:04", "--out", out.string()});
+  INFO(refused.err);
+  CHECK(refused.code == 2);
+  REQUIRE(refused.errLines().size() == 1);
+  CHECK_THAT(refused.err,
+             Catch::Contains("sbatch refused the array (exit status 1): sbatch: error: invalid partition specified: nope"));
+  CHECK_FALSE(fs::exists(out));  // no sweep.json, no slurm/task.sh
+  // every option was one argument of its own
+  std::string argv = readFile(d / "argv.txt");
+  CHECK_THAT(argv, Catch::Contains("\n--partition=nope\n") && Catch::Contains("\n--time=1-02:03:04\n") &&
+                       Catch::Contains("\n--array=0-1\n"));
+  // accepted: the job script names the folder so that sh reads it back exactly; running it as
+  // an array task does the task's runs in that folder
+  fs::remove(d / "argv.txt");
+  fake = fakeSbatch(d, 0, "");
+  Result ok = run({sweep(), sc.string(), "--grid", "speed=[1,2]", "--slurm", "--chunk", "1", "--out", out.string()});
+  INFO(ok.err);
+  REQUIRE(ok.code == 0);
+  CHECK_THAT(ok.err, Catch::Contains("2 runs in 2 array tasks: job 4242"));
+  fs::path script = out / "slurm" / "task.sh";
+  REQUIRE(fs::exists(script));
+  ::setenv("SLURM_ARRAY_TASK_ID", "1", 1);
+  Result task = run({"/bin/sh", script.string()}, std::chrono::seconds(60));
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  INFO(task.err);
+  CHECK(task.code == 0);
+  CHECK(fs::exists(out / "speed=2+seed=0" / "status.json"));
+  CHECK_FALSE(fs::exists(out / "speed=1+seed=0"));
+  ::setenv("PATH", path_env.c_str(), 1);
+  for (int i = 1; i <= 7; ++i) CHECK_FALSE(fs::exists(d / ("pwned" + std::to_string(i))));
+}
+
+TEST_CASE("catsim-sweep: a grid or seed range past 1e6 runs, a FIFO as scenario or table: one line, nothing written",
+          "[tools][sweep]") {
+  plugins();
+  auto d = tempDir("sweepbig");
+  fs::path sc = sweepScenario(d);
+  auto refused = [&](std::vector<std::string> args, const std::string& says) {
+    fs::path out = d / "out";
+    args.insert(args.begin(), sweep());
+    args.insert(args.end(), {"--out", out.string()});
+    Result r = run(args, std::chrono::seconds(20));
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::Contains(says));
+    CHECK_FALSE(fs::exists(out));
+  };
+  const char* past = "would make more than 1000000 runs (the most one sweep may have)";
+  refused({sc.string(), "--grid", "speed=1..100000 out=1..100000"}, past);
+  refused({sc.string(), "--grid", "speed=1..1000", "--seeds", "0..1000"}, past);
+  refused({sc.string(), "--seeds", "0..4000000000000"}, past);
+  refused({sc.string(), "--seeds", "1..600000,1..600000"}, past);
+  ::mkfifo((d / "fifo").c_str(), 0644);
+  refused({(d / "fifo").string()}, "fifo: is not a regular file (a device, pipe or socket), not a scenario");
+  refused({sc.string(), "--table", (d / "fifo").string()}, "is not a regular file (a device, pipe or socket), not a table");
+}
+
+TEST_CASE("catsim-sweep: killed with SIGKILL, its hosts die with it, and the next call never shares a folder with one",
+          "[tools][sweep]") {
+  plugins();
+  auto d = tempDir("sweepkill");
+  // runs whose hosts take their time to start (wait: s of wall time in configure)
+  writeFile(d / "s.yaml",
+            "args:\n  speed: 2.0\n  wait: 0\n  out: {default: $(cwd)}\nstep: 0.01\nduration: 1\n"
+            "vehicles:\n  - {robot: car}\n"
+            "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n"
+            "  - {plugin: stepvel, robot: car, params: {constVel: $(arg speed)}}\n"
+            "  - {plugin: slow, params: {configure_s: $(arg wait)}}\n"
+            "record: {file: $(arg out)/run.bag}\n");
+  fs::path out = d / "out";
+  std::vector<std::string> cmd{sweep(), (d / "s.yaml").string(), "--grid", "speed=[1,2]", "--jobs", "2",
+                               "--out", out.string()};
+  {
+    auto slow = cmd;
+    slow.insert(slow.end(), {"--set", "wait:=60"});
+    Child first(slow, tempDir("sweepkill_first"));
+    REQUIRE(eventually([&] { return processesWith(out.string()).size() == 2; }, std::chrono::seconds(30)));
+    first.signal(SIGKILL);
+    first.wait();
+  }
+  // the hosts got their parent-death signal: gone within a second or two
+  CHECK(eventually([&] { return processesWith(out.string()).empty(); }, std::chrono::seconds(5)));
+  // the same runs again (but that the hosts do not wait): a new sweep of that folder
+  fs::remove_all(out);
+  Result again = run(cmd, std::chrono::seconds(120));
+  INFO(again.err);
+  CHECK(again.code == 0);
+  CHECK_THAT(again.err, Catch::Contains("2 runs (0 done before)"));
+  CHECK(runDirs(out).size() == 2);
+  CHECK_THAT(readFile(out / "speed=1+seed=0" / "status.json"), Catch::Contains("\"exit\": 0"));
+}
+
+TEST_CASE("catsim-sweep: a host that outlives a killed sweep is waited for, its folder untouched until it ends",
+          "[tools][sweep]") {
+  plugins();
+  auto d = tempDir("sweeplock");
+  fs::path sc = sweepScenario(d), out = d / "out";
+  std::vector<std::string> cmd{sweep(), sc.string(), "--grid", "speed=[1]", "--out", out.string()};
+  REQUIRE(run(cmd).code == 0);
+  // a stand-in for a host left running: a process holding the run's lock
+  fs::remove_all(out / "speed=1+seed=0");
+  auto holder = tempDir("sweeplock_holder");
+  writeFile(holder / "hold.py",
+            "import fcntl, sys, time\nf = open(sys.argv[1], 'a')\nfcntl.flock(f, fcntl.LOCK_EX)\nprint('held', flush=True)\n"
+            "time.sleep(2)\n");
+  Child hold({"/usr/bin/python3", (holder / "hold.py").string(), (out / ".locks" / "speed=1+seed=0").string()},
+             holder);
+  REQUIRE(eventually([&] { return readFile(holder / "stdout").find("held") != std::string::npos; }));
+  auto t0 = std::chrono::steady_clock::now();
+  Result r = run(cmd, std::chrono::seconds(60));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("a host of an earlier sweep still runs in its folder; waiting for it"));
+  CHECK(std::chrono::steady_clock::now() - t0 > std::chrono::milliseconds(1000));
+  CHECK(fs::exists(out / "speed=1+seed=0" / "status.json"));
 }

@@ -1,6 +1,6 @@
 // Runs on this machine: each an isolated catsim-host without a broker, in a folder of its
 // own that appears when the run ended. Each host dies with the sweep (a parent-death
-// signal) and holds its run's lock (DIR/.locks/<id>) for its whole life, so a sweep called
+// signal, SIGKILL) and holds its run's lock (DIR/.locks/<id>) for its whole life, so a sweep called
 // again never shares a folder with a host still running.
 #include "sweep.hpp"
 
@@ -104,9 +104,10 @@ bool runOne(const Sweep& s, const Run& r, const fs::path& dir, const std::string
   o.cwd = part.string();
   // a process group of its own: Ctrl-C at the terminal reaches the sweep, which starts no
   // new run, and the runs under way end as they would (not cut short and taken for whole);
-  // a sweep that dies (even by SIGKILL) takes its hosts with it
+  // a sweep that dies (even by SIGKILL) takes its hosts with it at once (an isolated host
+  // killed leaves nothing behind, and the part folder is made afresh by the next call)
   o.own_group = true;
-  o.die_with_parent = SIGTERM;
+  o.die_with_parent = SIGKILL;
   o.keep_fds = {lock->fd()};  // the host holds the run's lock as long as it lives
   auto t0 = Clock::now();
   int code = 127;

@@ -236,21 +236,11 @@ namespace {
 /// a bag may be written where nothing is, or over a regular file, in a folder we can write:
 /// never over a device, a directory, a link or a pipe (as root, /dev/full would be replaced)
 void checkTarget(const std::string& path) {
-  struct stat st {};
-  if (::lstat(path.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw Error(path + ": is a directory; give the bag a file name");
-    if (!S_ISREG(st.st_mode))
-      throw Error(path +
-                  ": exists and is not a regular file (a device, link or pipe); catsim writes bags only "
-                  "where nothing is or over a regular file");
-  }
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
+  checkOutputPath(path, OutputKind::kFile, "bag");
   // a folder that does not exist yet is made (runs/paper/run.bag)
+  std::string dir = std::filesystem::path(path).parent_path().string();
   std::error_code ec;
-  if (!std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
-  if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw Error(path + ": cannot write in " + dir + " (" + std::strerror(errno) + ")");
+  if (!dir.empty() && !std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
 }
 }  // namespace
 

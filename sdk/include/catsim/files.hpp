@@ -60,6 +60,56 @@ inline std::string readTextFile(const std::string& path, const std::string& what
   return text;
 }
 
+/// what an output path names: a file catsim writes whole, or a folder it writes files into
+enum class OutputKind { kFile, kFolder };
+
+/// throws catsim::Error (one line naming the path and `what`: "bag", "metrics file") unless
+/// catsim may write `path`: not under /proc, /sys or /dev; where nothing is, or over a
+/// regular file (a folder: over a folder), never a link, device or pipe; inside a folder
+/// (made when missing) whose nearest existing ancestor is a folder it may write in, not a
+/// regular file. Checked before a run, so a run is never lost to an output it cannot write.
+inline void checkOutputPath(const std::string& path, OutputKind kind, const std::string& what) {
+  if (path.empty()) throw Error(what + ": the path is empty");
+  std::string abs = path[0] == '/' ? path : std::string();
+  if (abs.empty()) {
+    char cwd[4096];
+    abs = std::string(::getcwd(cwd, sizeof cwd) ? cwd : ".") + "/" + path;
+  }
+  for (const char* special : {"/proc", "/sys", "/dev"}) {
+    size_t n = std::strlen(special);
+    if (abs.compare(0, n, special) == 0 && (abs.size() == n || abs[n] == '/'))
+      throw Error(path + ": is under " + special + "; give the " + what + " a path in an ordinary folder");
+  }
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0) {
+    if (kind == OutputKind::kFile && S_ISDIR(st.st_mode))
+      throw Error(path + ": is a directory; give the " + what + " a file name");
+    if (kind == OutputKind::kFolder && !S_ISDIR(st.st_mode))
+      throw Error(path + ": exists and is not a folder; the " + what + " is a folder");
+    if (kind == OutputKind::kFile && !S_ISREG(st.st_mode))
+      throw Error(path + ": exists and is not a regular file (a device, link or pipe); catsim writes a " + what +
+                  " only where nothing is or over a regular file");
+  }
+  // the nearest folder that exists: the output's files go there (the folders between are made)
+  std::string dir = path;
+  if (kind == OutputKind::kFolder && S_ISDIR(st.st_mode) && ::access(path.c_str(), W_OK | X_OK) != 0)
+    throw Error(path + ": cannot write in it (" + std::strerror(errno) + ")");
+  if (kind == OutputKind::kFolder && S_ISDIR(st.st_mode)) return;
+  for (;;) {
+    size_t slash = dir.find_last_of('/');
+    dir = slash == std::string::npos ? "." : slash == 0 ? "/" : dir.substr(0, slash);
+    struct stat ds {};
+    if (::stat(dir.c_str(), &ds) == 0) {
+      if (!S_ISDIR(ds.st_mode))
+        throw Error(path + ": " + dir + " is a file, not a folder; the " + what + " cannot go under it");
+      if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        throw Error(path + ": cannot write in " + dir + " (" + std::strerror(errno) + ")");
+      return;
+    }
+    if (dir == "/" || dir == ".") return;
+  }
+}
+
 /// the mode of every file catsim writes: rw-r--r--, less where the umask takes more, never
 /// more (a process started with umask 0 still writes no world-writable file)
 inline constexpr mode_t kFileMode = 0644;
