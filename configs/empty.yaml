@@ -2,9 +2,9 @@
 doc: "one car on the empty world"
 args:
   robot: {default: catvehicle}
-  speed: {default: 3.0, doc: "m/s"}
-  steer: {default: 0.0, doc: "rad"}
-  step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
+  speed: {default: 3.0, range: [-60, 60], doc: "m/s"}
+  steer: {default: 0.0, range: [-0.5297, 0.5297], doc: "rad"}
+  step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
 step: $(arg step)
 duration: 30
 vehicles:

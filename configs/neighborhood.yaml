@@ -7,13 +7,13 @@ args:
   X: {default: 0.0}
   Y: {default: 0.0}
   yaw: {default: 0.0}
-  speed: {default: 3.0, doc: "stepvel constVel, m/s"}
-  steer: {default: 0.0, doc: "stepvel strAngle, rad"}
-  laser_sensor: {default: false, doc: "front laser and lead-distance estimator"}
-  velodyne_points: {default: false, doc: "3-D lidar"}
-  camera_left: {default: false, doc: "left camera"}
-  camera_right: {default: false, doc: "right camera"}
-  triclops: {default: false, doc: "front camera"}
+  speed: {default: 3.0, range: [-60, 60], doc: "stepvel constVel, m/s"}
+  steer: {default: 0.0, range: [-0.5297, 0.5297], doc: "stepvel strAngle, rad"}
+  laser_sensor: {default: false, choices: [true, false], doc: "front laser and lead-distance estimator"}
+  velodyne_points: {default: false, choices: [true, false], doc: "3-D lidar"}
+  camera_left: {default: false, choices: [true, false], doc: "left camera"}
+  camera_right: {default: false, choices: [true, false], doc: "right camera"}
+  triclops: {default: false, choices: [true, false], doc: "front camera"}
 step: 0.001
 duration: 30
 vehicles:

@@ -6,14 +6,14 @@
 #   build/bin/catsim-host configs/paper_velocity_control.yaml r:=4 out:=runs/r4
 doc: "the tutorial's car-following experiment: leader from data/leader_speed.csv, ego with the velocity controller"
 args:
-  r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
+  r: {default: 2.5, range: [0, 60], doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
   profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile: a CSV with Time and speed"}
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
-  step: {default: 0.01, doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
-  gap: {default: 30.0, doc: "the leader's start, m ahead of the ego"}
-  controller: {default: velocity_control, doc: "velocity_control (the plugin); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
-  lockstep: {default: false, doc: "controller ros: the host waits each 50 ms period for the node's /ego/cmd_vel"}
-  obstaclestopper: {default: true, doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
+  step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
+  gap: {default: 30.0, range: [-1.0e6, 1.0e6], doc: "the leader's start, m ahead of the ego"}
+  controller: {default: velocity_control, choices: [velocity_control, external, ros], doc: "velocity_control (the plugin); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
+  lockstep: {default: false, choices: [true, false], doc: "controller ros: the host waits each 50 ms period for the node's /ego/cmd_vel"}
+  obstaclestopper: {default: true, choices: [true, false], doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
 step: $(arg step)
 duration: 3600          # an upper bound: the run ends when the profile does
 vehicles:

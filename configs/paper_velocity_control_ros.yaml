@@ -9,7 +9,7 @@
 # too, and results do not depend on machine load).
 doc: "the tutorial's car-following experiment, the ego's controller a ROS 1 node"
 args:
-  lockstep: {default: false, doc: "wait each period for the node's /ego/cmd_vel"}
+  lockstep: {default: false, choices: [true, false], doc: "wait each period for the node's /ego/cmd_vel"}
   out: {default: $(cwd)/runs/paper_velocity_control_ros, doc: "where the bag, the CSVs and the figure go"}
   profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile"}
 include:

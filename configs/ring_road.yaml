@@ -8,19 +8,19 @@
 #   build/bin/catsim-host configs/ring_road.yaml sensing:=laser step:=0.001     # every car on its laser
 doc: "n cars on a ring road, human drivers with noise, one wave-damping AV after a warm-up"
 args:
-  n_vehicles: {default: 22, doc: "cars on the ring"}
-  circumference: {default: 260, doc: "the ring's length along its centre line, m"}
-  av_controller: {default: none, doc: "car0 after the warm-up: none | follower_stopper | pi_saturation"}
-  human_model: {default: idm, doc: "the human drivers: idm | ovm"}
-  noise: {default: 0.2, doc: "the humans' acceleration noise, m/s^2 (standard deviation)"}
-  lidar: {default: false, doc: "car0's 3-D lidar (velodyne_points: its point cloud in catsim-view)"}
-  sensing: {default: ground_truth, doc: "gaps from ground_truth (/world/state) or from each car's laser (laser)"}
-  warmup: {default: 200, doc: "s before the AV engages and the measures start (from uniform spacing at rest, the wave has formed by about 190 s)"}
-  duration: {default: 600, doc: "s of sim time"}
-  av_speed: {default: 3.5, doc: "follower_stopper: its desired speed r, m/s (about the mean speed of the wave, 3.4 m/s on the default ring; at 4 and more it catches up with the jam)"}
-  pi_catch: {default: 0.5, doc: "pi_saturation: its catch-up speed v_catch, m/s (the literature's 1 m/s is for a flow near 7 m/s; on the default ring, at 3.4 m/s, it drives the AV into the jam)"}
-  step: {default: 0.01, doc: "physics step, s"}
-  seed: {default: 1, doc: "the humans' noise"}
+  n_vehicles: {default: 22, range: [2, 2000], doc: "cars on the ring (a ring of one car has no leader)"}
+  circumference: {default: 260, range: [20, 100000], doc: "the ring's length along its centre line, m"}
+  av_controller: {default: none, choices: [none, follower_stopper, pi_saturation], doc: "car0 after the warm-up"}
+  human_model: {default: idm, choices: [idm, ovm], doc: "the human drivers"}
+  noise: {default: 0.2, range: [0, 10], doc: "the humans' acceleration noise, m/s^2 (standard deviation)"}
+  lidar: {default: false, choices: [true, false], doc: "car0's 3-D lidar (velodyne_points: its point cloud in catsim-view)"}
+  sensing: {default: ground_truth, choices: [ground_truth, laser], doc: "gaps from /world/state (ground_truth) or from each car's laser (laser)"}
+  warmup: {default: 200, range: [0, 1.0e9], doc: "s before the AV engages and the measures start (from uniform spacing at rest, the wave has formed by about 190 s)"}
+  duration: {default: 600, range: [0.01, 1.0e9], doc: "s of sim time"}
+  av_speed: {default: 3.5, range: [0, 30], doc: "follower_stopper: its desired speed r, m/s (about the mean speed of the wave, 3.4 m/s on the default ring; at 4 and more it catches up with the jam)"}
+  pi_catch: {default: 0.5, range: [0, 30], doc: "pi_saturation: its catch-up speed v_catch, m/s (the literature's 1 m/s is for a flow near 7 m/s; on the default ring, at 3.4 m/s, it drives the AV into the jam)"}
+  step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s"}
+  seed: {default: 1, range: [0, 9.0e15], doc: "the humans' noise"}
   out: {default: $(cwd)/runs/ring_road, doc: "where the bag, summary.json and the space-time figure go"}
   record_topics: {default: /world/description /world/state /car0/cmd_vel /car0/vel /car0/lead_dist /car0/rel_vel /car1/vel /car1/lead_dist, doc: "what ring_road.bag keeps: a list, or all (every car's every topic)"}
 step: $(arg step)

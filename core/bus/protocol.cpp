@@ -11,10 +11,6 @@
 
 namespace catsim::core {
 
-bool isReservedTopic(const std::string& name) {
-  return name == kClockTopic || name == kGraphTopic || name == kRequestTopic;
-}
-
 bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
                  const std::string& runtime, uint32_t max_hz) {
   std::string text = op + " " + topic + " " + type + " " + runtime;

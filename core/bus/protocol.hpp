@@ -5,6 +5,8 @@
 
 #include "bus.hpp"
 
+#include <catsim/topics.hpp>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,21 +14,22 @@
 
 namespace catsim::core {
 
-/// simulation time (rosgraph_msgs/Clock), published by the host
-inline constexpr const char* kClockTopic = "/clock";
+// the names live in the SDK (<catsim/topics.hpp>), the types and the protocol here
+using catsim::kClockTopic;
+using catsim::kControlTopic;
+using catsim::kGraphTopic;
+using catsim::kRequestTopic;
+using catsim::isReservedTopic;  // /clock, /catsim/graph, /catsim/request
 inline constexpr const char* kClockType = "rosgraph_msgs/Clock";
 /// the host's graph (std_msgs/String holding YAML), kept for late joiners
-inline constexpr const char* kGraphTopic = "/catsim/graph";
 inline constexpr const char* kGraphType = "std_msgs/String";
 /// the most the graph may take (longer graphs are cut, marked "# (truncated)")
 inline constexpr uint32_t kGraphMaxBytes = 64 * 1024;
 /// tools ask the host here to offer a local channel to the broker ("offer TOPIC TYPE RUNTIME":
 /// the tool subscribes) or to listen on it ("listen TOPIC TYPE RUNTIME": the tool publishes)
-inline constexpr const char* kRequestTopic = "/catsim/request";
 inline constexpr const char* kRequestType = "std_msgs/String";
 inline constexpr uint32_t kRequestMaxBytes = 512;
 /// what the host takes from anyone: pause, resume, step, rtf (catsim_msgs/Control)
-inline constexpr const char* kControlTopic = "/catsim/control";
 inline constexpr const char* kControlType = "catsim_msgs/Control";
 
 /// publishes one request on `requests` (a broker publisher of kRequestTopic); false when it
@@ -38,8 +41,6 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
 bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
                   uint32_t* max_hz = nullptr);
 
-/// true for a topic only the host may publish
-bool isReservedTopic(const std::string& name);  // /clock, /catsim/graph, /catsim/request
 
 /// one topic of the graph
 struct GraphTopic {

@@ -9,6 +9,7 @@
 #include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -80,7 +81,46 @@ bool parseOverride(const std::string& arg, std::map<std::string, std::string>& o
   return true;
 }
 
+std::string ArgSpec::refuse(const std::string& value) const {
+  if (!choices.empty() && std::find(choices.begin(), choices.end(), value) == choices.end())
+    return "'" + printable(clip(value, 100)) + "' is not one of: " + join(choices);
+  if (min || max) {
+    auto d = parseDouble(value);
+    if (!d) return "expected a number, got '" + printable(clip(value, 100)) + "'";
+    if ((min && *d < *min) || (max && *d > *max))
+      return "value " + clip(value, 60) + " is out of range [" + (min ? msg::formatDouble(*min) : "-inf") + ", " +
+             (max ? msg::formatDouble(*max) : "inf") + "]";
+  }
+  return "";
+}
+
 namespace {
+
+/// an args: entry: a bare default, or {default, doc, choices, range}
+ArgSpec parseArgSpec(const Node& v) {
+  ArgSpec spec;
+  if (!v.node.IsMap()) {
+    spec.default_text = v.node.IsNull() ? "" : v.scalarText();
+    return spec;
+  }
+  v.expectMap({"default", "doc", "choices", "range"});
+  spec.default_text = v.has("default") ? v["default"].scalarText() : "";
+  if (v.has("doc")) spec.doc = v["doc"].str();
+  if (v.has("choices")) {
+    Node c = v["choices"];
+    c.expectList();
+    if (c.node.size() == 0) c.fail("choices: give at least one value");
+    for (size_t i = 0; i < c.node.size(); ++i) spec.choices.push_back(c.at(i).scalarText());
+  }
+  if (v.has("range")) {
+    Node r = v["range"];
+    if (!r.node.IsSequence() || r.node.size() != 2) r.fail("expected [min, max]");
+    spec.min = r.at(0).num();
+    spec.max = r.at(1).num();
+    if (*spec.min > *spec.max) r.fail("min is above max");
+  }
+  return spec;
+}
 
 struct Loader {
   Scenario sc;
@@ -305,6 +345,7 @@ struct Loader {
 
     // args: declared defaults, then what the includer or command line gives
     std::map<std::string, std::string> args;
+    std::map<std::string, ArgSpec> specs;
     if (doc.has("args")) {
       Node a = doc["args"];
       if (!a.node.IsMap()) a.fail("expected a map of arg name to default");
@@ -312,12 +353,9 @@ struct Loader {
       for (auto it = a.node.begin(); it != a.node.end(); ++it) {
         std::string k = it->first.as<std::string>();
         Node v{it->second, file, a.join(k)};
-        if (v.node.IsMap()) {
-          v.expectMap({"default", "doc"});
-          args[k] = v.has("default") ? v["default"].scalarText() : "";
-        } else {
-          args[k] = v.node.IsNull() ? "" : v.scalarText();
-        }
+        ArgSpec spec = parseArgSpec(v);
+        args[k] = spec.default_text;
+        specs.emplace(k, std::move(spec));
       }
     }
     for (auto& [k, v] : given) {
@@ -330,6 +368,19 @@ struct Loader {
     std::map<std::string, std::string> notes;
     for (auto& [k, v] : given_notes)
       if (args.count(k)) notes[k] = v;
+    // an arg with choices or a range takes only those values, whoever sets it
+    for (auto& [k, spec] : specs) {
+      std::string why = spec.refuse(args[k]);
+      if (why.empty()) continue;
+      std::string from = notes.count(k)   ? " (from " + notes[k] + ")"
+                         : given.count(k) ? " (from the include that sets it)"
+                                          : "";
+      Node{doc["args"][k].node, file, "args." + k}.fail(why + from);
+    }
+    if (root) {
+      sc.arg_specs = specs;
+      if (doc.has("doc")) sc.doc = doc["doc"].str();
+    }
     for (const char* key : {"step", "duration", "seed", "clock_rate", "threads", "include"})
       if (doc.has(key)) substitute(doc.node[key], doc, args, dir, notes);
     for (const char* key : {"vehicles", "plugins"})
@@ -363,7 +414,9 @@ struct Loader {
     }
     if (settable("clock_rate")) {
       double r = doc["clock_rate"].num();
-      if (!(r >= 0 && r <= kMaxRateHz)) doc["clock_rate"].fail("must be a rate from 0 (every tick) to 1e9 Hz");
+      // a /clock slower than one message in 10 s leaves a ROS node on sim time waiting
+      if (!(r == 0 || (r >= kMinClockRateHz && r <= kMaxRateHz)))
+        doc["clock_rate"].fail("must be 0 (every tick) or a rate from 0.1 to 1e9 Hz, got " + clip(doc["clock_rate"].scalarText(), 60));
       sc.clock_rate = r;
     }
 
@@ -767,6 +820,22 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
   return std::move(l.sc);
 }
 }  // namespace
+
+std::string describeScenario(const Scenario& sc) {
+  std::string o = sc.file + (sc.doc.empty() ? "" : ": " + sc.doc) + "\n";
+  o += "args (set with name:=value):\n";
+  if (sc.arg_specs.empty()) o += "  (none)\n";
+  for (auto& [name, a] : sc.arg_specs) {
+    o += "  " + name + " default " + (a.default_text.empty() ? "\"\"" : a.default_text);
+    if (!a.choices.empty()) o += "  one of {" + join(a.choices) + "}";
+    if (a.min || a.max)
+      o += "  range [" + (a.min ? msg::formatDouble(*a.min) : "-inf") + ", " +
+           (a.max ? msg::formatDouble(*a.max) : "inf") + "]";
+    o += "\n";
+    if (!a.doc.empty()) o += "      " + a.doc + "\n";
+  }
+  return o;
+}
 
 Scenario loadScenario(const std::string& file, const ScenarioOptions& opt) {
   return loadAny(file, nullptr, opt);

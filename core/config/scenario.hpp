@@ -21,6 +21,7 @@ namespace catsim::core {
 inline constexpr double kMinStepS = 1e-6, kMaxStepS = 1.0;    ///< the base tick
 inline constexpr double kMaxDurationS = 1e9;                  ///< about 31 years of sim time
 inline constexpr double kMinRateHz = 1e-6, kMaxRateHz = 1e9;  ///< rates (rate_param, clock_rate)
+inline constexpr double kMinClockRateHz = 0.1;                ///< /clock at least every 10 s (or every tick)
 
 /// a topic of one instance after `~` expansion and remapping
 struct ResolvedTopic {
@@ -60,8 +61,18 @@ struct VehicleSpec {
   std::map<std::string, ParamValue> params;  // every field the plugins declare, validated
 };
 
+/// a scenario arg as declared: its default, doc, and the values it may take
+struct ArgSpec {
+  std::string default_text, doc;
+  std::vector<std::string> choices;  // empty: any
+  std::optional<double> min, max;    // range: [min, max] (numbers only)
+  /// "" when `value` is allowed, else why not (one clause)
+  [[nodiscard]] std::string refuse(const std::string& value) const;
+};
+
 struct Scenario {
   std::string file;
+  std::string doc;  // the root's doc: line
   int64_t step_ns{1000000};
   double clock_rate{0};  // Hz of /clock; 0: every tick
   uint64_t seed{0};
@@ -70,6 +81,7 @@ struct Scenario {
   std::vector<InstanceSpec> instances;
   std::vector<VehicleSpec> vehicles;
   std::map<std::string, std::string> args;  // the root's resolved args
+  std::map<std::string, ArgSpec> arg_specs;  // the root's declared args
   std::vector<std::string> files;           // every scenario file read: the root and its includes
 };
 
@@ -95,6 +107,10 @@ Scenario loadScenario(const std::string& file, const ScenarioOptions& opt);
 /// the same for a document made in code (doc.file names it in errors; relative paths are
 /// relative to the working directory)
 Scenario loadScenario(const Node& doc, const ScenarioOptions& opt);
+
+/// what `catsim-host --describe SCENARIO` prints: the scenario's doc and every arg with its
+/// default, choices or range and doc
+std::string describeScenario(const Scenario& sc);
 
 /// parses "ns:=value" arguments; returns false when `arg` is not of that form
 bool parseOverride(const std::string& arg, std::map<std::string, std::string>& out);

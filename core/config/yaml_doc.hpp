@@ -44,7 +44,7 @@ struct Node {
 };
 
 /// the most values a document may expand to (an alias counts each time it is used)
-inline constexpr size_t kMaxYamlNodes = 1000000;
+inline constexpr size_t kMaxYamlNodes = 1000000;  // catsim::yaml::kMaxNodes
 
 /// parses `file` (a regular file of at most kMaxTextFileBytes; `what` names it in errors:
 /// "scenario", "manifest") and checks it as checkDocument does; every problem is a
@@ -52,8 +52,9 @@ inline constexpr size_t kMaxYamlNodes = 1000000;
 Node loadYamlFile(const std::string& file, const std::string& what);
 /// parses text (for tools and tests); `origin` names it in errors
 Node loadYamlText(const std::string& text, const std::string& origin);
-/// refuses what YAML allows but no catsim file means: a key that appears twice, a key that
-/// is a map or list, a document that expands (through aliases) past kMaxYamlNodes values
+/// refuses what YAML allows but no catsim file means (catsim::yaml::check): tags, NUL bytes, a
+/// key that appears twice, a key that is a map or list, a document that expands (through
+/// aliases) past kMaxYamlNodes values
 void checkDocument(const YAML::Node& root, const std::string& origin);
 
 }  // namespace catsim::core

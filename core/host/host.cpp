@@ -58,6 +58,9 @@ Host::Host(Scenario scenario, HostOptions options)
     : sc_(std::move(scenario)), opt_(std::move(options)), sched_(sc_.step_ns) {
   if (opt_.seed) sc_.seed = *opt_.seed;
   if (opt_.duration) sc_.duration = opt_.duration;
+  if (sc_.duration && !(*sc_.duration * 1e9 >= static_cast<double>(sc_.step_ns)))
+    throw Error("duration: " + msg::formatDouble(*sc_.duration) + " s is shorter than one step (" +
+                msg::formatDouble(static_cast<double>(sc_.step_ns) * 1e-9) + " s)");
   if (opt_.runtime_name.empty()) opt_.runtime_name = "catsim_host_" + std::to_string(::getpid());
   clock_rate_ = Rate::fromHz(sc_.clock_rate);
 }

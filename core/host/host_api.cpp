@@ -311,6 +311,11 @@ struct HostApi {
     const ResolvedTopic* t = subscription(ctx, i);
     return t ? t->spec->type.c_str() : "";
   }
+  static int64_t stepNs(void* ctx) { return I(ctx)->host->sc_.step_ns; }
+  static int64_t endNs(void* ctx) {
+    auto& d = I(ctx)->host->sc_.duration;
+    return d ? std::llround(*d * 1e9) : 0;
+  }
 };
 
 const catsim_host_api_t* hostApiTable() {
@@ -337,7 +342,9 @@ const catsim_host_api_t* hostApiTable() {
                                    &HostApi::hasSubscribers,
                                    &HostApi::subscriptionCount,
                                    &HostApi::subscriptionTopic,
-                                   &HostApi::subscriptionType};
+                                   &HostApi::subscriptionType,
+                                   &HostApi::stepNs,
+                                   &HostApi::endNs};
   return &t;
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 const char* kUsage =
     "usage: catsim-host SCENARIO [name:=value ...] [options]\n"
-    "       catsim-host --describe PLUGIN | --plugins | --help\n"
+    "       catsim-host --describe PLUGIN | --describe SCENARIO.yaml | --plugins | --help\n"
     "\n"
     "Runs a scenario: loads its plugins, connects them through shared-memory\n"
     "channels and steps them in lock step on simulation time.\n"
@@ -41,6 +41,7 @@ const char* kUsage =
     "  --no-broker        start no iceoryx broker: no tool can attach (a sweep's runs; topics\n"
     "                     declared external still get one)\n"
     "  --describe PLUGIN  print a plugin's manifest: parameters, topics\n"
+    "  --describe SCENARIO.yaml  print a scenario's args: defaults, choices, ranges\n"
     "  --plugins          list the plugins on the search path\n"
     "\n"
     "plugins are searched in $CATSIM_PLUGIN_PATH (':'-separated), then next to this program\n";
@@ -82,7 +83,17 @@ int main(int argc, char** argv) {
         std::fputs(kUsage, stdout);
         return 0;
       } else if (a == "--describe") {
-        std::string name = value("a plugin name");
+        std::string name = value("a plugin name or a scenario file");
+        // a scenario file: its args (roslaunch --ros-args); else a plugin's manifest
+        bool scenario = (name.ends_with(".yaml") || name.ends_with(".yml")) && !name.ends_with("manifest.yaml");
+        if (scenario) {
+          try {
+            std::fputs(describeScenario(loadScenario(name, {})).c_str(), stdout);
+          } catch (const Error& e) {
+            return fail(e.what());
+          }
+          return 0;
+        }
         std::fputs(describeManifest(findPlugin(name, "--describe: ")).c_str(), stdout);
         return 0;
       } else if (a == "--plugins") {

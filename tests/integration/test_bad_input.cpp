@@ -60,7 +60,7 @@ TEST_CASE("bad input: library without the entry symbol", "[integration][bad]") {
 }
 
 TEST_CASE("bad input: api_version mismatch names both versions", "[integration][bad]") {
-  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks 1.1");
+  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks 1.2");
 }
 
 TEST_CASE("bad input: manifest phase the class does not implement", "[integration][bad]") {
@@ -295,7 +295,7 @@ TEST_CASE("bad input: documents that are not maps, keys that are not names, keys
 }
 
 TEST_CASE("bad input: every number is checked against its range before it becomes nanoseconds", "[integration][bad]") {
-  refused(hostWith("clock_rate: 1.0e13\n"), "bad.yaml:1:13: clock_rate: must be a rate from 0 (every tick) to 1e9 Hz");
+  refused(hostWith("clock_rate: 1.0e13\n"), "bad.yaml:1:13: clock_rate: must be 0 (every tick) or a rate from 0.1 to 1e9 Hz");
   refused(hostWith("duration: 1.0e12\n"), "bad.yaml:1:11: duration: must be between 0 and 1e9 seconds");
   refused(hostWith("duration: 1e308\n"), "duration: must be between 0 and 1e9 seconds");
   refused(hostWith("duration: 0.0000001\n"), "is shorter than one step");

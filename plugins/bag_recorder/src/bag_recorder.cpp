@@ -22,6 +22,8 @@ class BagRecorder {
     o.callerid = "/catsim";
     csv_ = p.get<std::string>("csv");
     auto csv_wanted = catsim::bag::TopicSelection::parse(p.get<std::string>("csv_topics"));
+    if (csv_.empty() && p.get<std::string>("csv_topics") != "all")
+      throw catsim::Error("csv_topics: given without csv: (the folder the CSVs go to)");
     if (!csv_.empty() && (o.split_bytes || o.split_ns))
       throw catsim::Error("csv: cannot export a split recording (set split_size and split_duration to 0)");
     ctx_ = &ctx;

@@ -4,6 +4,7 @@
 #include <catsim/files.hpp>
 #include <catsim/msg/text.hpp>
 #include <catsim/strings.hpp>
+#include <catsim/yaml.hpp>
 
 #include <BulletDynamics/Vehicle/btRaycastVehicle.h>
 #include <btBulletDynamicsCommon.h>
@@ -67,6 +68,18 @@ void checkKeys(const std::string& file, const YAML::Node& n, const std::string& 
   }
 }
 
+/// a name: text, not null, empty or a list
+std::string text(const std::string& file, const YAML::Node& n, const std::string& field) {
+  if (!n.IsScalar() || n.IsNull() || n.Scalar().empty() || n.Scalar() == "~" || n.Scalar() == "null")
+    fail(file, n, field, "expected a name (text), got " + std::string(n.IsScalar() ? "'" + n.Scalar() + "'" : "no text"));
+  for (unsigned char c : n.Scalar())
+    if (c < 0x20) fail(file, n, field, "a name holds a control character");
+  return n.Scalar();
+}
+
+/// no point of a world lies farther from its origin (the ground is at most 1e6 m across)
+constexpr double kMaxWorldExtent = 1e6;
+
 btQuaternion rpy(const Pose& p) {
   btQuaternion q;
   q.setEulerZYX(p.yaw, p.pitch, p.roll);
@@ -76,19 +89,12 @@ btQuaternion rpy(const Pose& p) {
 }  // namespace
 
 WorldDesc loadWorld(const std::string& file) {
-  std::string text = readTextFile(file, "world file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": YAML syntax error: " + e.msg);
-  }
+  YAML::Node root = yaml::loadFile(file, "world file");  // plain data: no tags, one document
   WorldDesc w;
   w.file = file;
   checkKeys(file, root, "", {"name", "doc", "ground", "ring", "objects"});
   if (!root["name"]) fail(file, root, "name", "a world needs a name");
-  w.name = root["name"].as<std::string>();
+  w.name = text(file, root["name"], "name");
   if (auto g = root["ground"]) {
     checkKeys(file, g, "ground", {"size", "friction"});
     if (g["size"]) w.ground_size = ranged(file, g["size"], "ground.size", 10, 1e6);
@@ -110,7 +116,7 @@ WorldDesc loadWorld(const std::string& file) {
       WorldObject ob;
       ob.line = o.Mark().line + 1;
       if (!o["name"]) fail(file, o, f + ".name", "every object needs a name");
-      ob.name = o["name"].as<std::string>();
+      ob.name = text(file, o["name"], f + ".name");
       if (!names.insert(ob.name).second) fail(file, o["name"], f + ".name", "duplicate object name '" + ob.name + "'");
       int shapes = 0;
       for (const char* s : {"box", "cylinder", "mesh", "patch"}) shapes += o[s] ? 1 : 0;
@@ -134,7 +140,11 @@ WorldDesc loadWorld(const std::string& file) {
         if (!m["vertices"].IsSequence() || !m["triangles"].IsSequence() || m["triangles"].size() == 0)
           fail(file, m, f + ".mesh", "needs vertices: [[x, y, z], ...] and triangles: [[i, j, k], ...]");
         for (size_t k = 0; k < m["vertices"].size(); ++k) {
-          auto v = numbers(file, m["vertices"][k], f + ".mesh.vertices[" + std::to_string(k) + "]", 3);
+          std::string vf = f + ".mesh.vertices[" + std::to_string(k) + "]";
+          auto v = numbers(file, m["vertices"][k], vf, 3);
+          for (double c : v)
+            if (std::abs(c) > kMaxWorldExtent)
+              fail(file, m["vertices"][k], vf, "a vertex lies more than 1e6 m from the world's origin");
           ob.vertices.push_back({v[0], v[1], v[2]});
         }
         for (size_t k = 0; k < m["triangles"].size(); ++k) {
@@ -146,6 +156,15 @@ WorldDesc loadWorld(const std::string& file) {
               fail(file, m["triangles"][k], tf, "vertex index out of range");
             t[j] = static_cast<int>(v[j]);
           }
+          // a triangle with no area: two corners the same, or all three on one line
+          const auto &a = ob.vertices[t[0]], &b = ob.vertices[t[1]], &c = ob.vertices[t[2]];
+          double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+          double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+          double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+          double area2 = std::sqrt(cx * cx + cy * cy + cz * cz);
+          double scale = std::max({ux * ux + uy * uy + uz * uz, vx * vx + vy * vy + vz * vz, 1e-300});
+          if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || area2 <= 1e-9 * scale)
+            fail(file, m["triangles"][k], tf, "the triangle has no area (two corners the same, or all on one line)");
           ob.triangles.push_back(t);
         }
       }
@@ -155,6 +174,9 @@ WorldDesc loadWorld(const std::string& file) {
             fail(file, o, f, "sizes must be positive, at most 1e4 m");
       if (o["at"]) {
         auto v = numbers(file, o["at"], f + ".at", 3);
+        for (double c : v)
+          if (std::abs(c) > kMaxWorldExtent)
+            fail(file, o["at"], f + ".at", "places the object more than 1e6 m from the world's origin");
         ob.pose.x = v[0], ob.pose.y = v[1], ob.pose.z = v[2];
       }
       if (o["roll"]) ob.pose.roll = ranged(file, o["roll"], f + ".roll", -7, 7);

@@ -2,6 +2,7 @@
 #include <catsim/files.hpp>
 #include <catsim/msg/gazebo_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/plot/plot.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/scene/scene.hpp>
@@ -32,6 +33,11 @@ class TrafficMetrics {
     hard_ = p.get<double>("hard_brake");
     title_ = p.get<std::string>("title");
     mass_ = p.get<double>("mass"), cda_ = p.get<double>("cda"), crr_ = p.get<double>("crr");
+    // measures of nothing are refused before the run, not found empty after it
+    if (auto end = ctx.endNs(); end && warmup_ >= static_cast<double>(*end) * 1e-9)
+      throw catsim::Error("warmup: " + catsim::msg::formatDouble(warmup_) + " s is not shorter than the run (" +
+                          catsim::msg::formatDouble(static_cast<double>(*end) * 1e-9) + " s): nothing would be measured");
+    if (ctx.vehicles().empty()) throw catsim::Error("the scenario has no vehicles to measure");
     state_ = ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state");
     desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");
     for (auto& v : ctx.vehicles())

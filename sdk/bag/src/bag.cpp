@@ -2,6 +2,7 @@
 
 #include <catsim/files.hpp>
 #include <catsim/msg/wire.hpp>
+#include <catsim/strings.hpp>
 
 #include <bzlib.h>
 #include <lz4frame.h>
@@ -80,29 +81,99 @@ std::string compress(Compression c, const std::string& in) {
   return out;
 }
 
+/// the records of a chunk's bytes so far, from `pos`: each complete one must have a header of
+/// fields with an op and lengths that fit the chunk's size, so a chunk of garbage that expands
+/// (a decompression bomb) is refused after its first step, not after gigabytes
+void checkChunkRecords(const std::string& data, size_t produced, size_t size, size_t& pos, const std::string& where) {
+  while (produced - pos >= 4) {
+    uint32_t hlen;
+    std::memcpy(&hlen, data.data() + pos, 4);
+    if (hlen < 4 || hlen > size - pos - 4) throw Error(where + ": a record in the chunk has a bad header length");
+    if (produced - pos - 4 < hlen + 4) return;  // the rest has not come yet
+    uint32_t dlen;
+    std::memcpy(&dlen, data.data() + pos + 4 + hlen, 4);
+    if (dlen > size - pos - 8 - hlen) throw Error(where + ": a record in the chunk overruns the chunk's size");
+    // the header's first field must be a name=value; its fields are checked when read
+    uint32_t flen;
+    std::memcpy(&flen, data.data() + pos + 4, 4);
+    if (flen > hlen - 4 || std::memchr(data.data() + pos + 8, '=', flen) == nullptr)
+      throw Error(where + ": a record in the chunk has no header fields");
+    if (produced - pos < size_t{8} + hlen + dlen) return;
+    pos += size_t{8} + hlen + dlen;
+  }
+}
+
 std::string decompress(const std::string& kind, const char* p, size_t n, size_t size, const std::string& where) {
   if (kind == "none") {
     if (n != size) throw Error(where + ": chunk size " + std::to_string(size) + " != its data " + std::to_string(n));
     return std::string(p, n);
   }
+  if (kind != "bz2" && kind != "lz4") throw Error(where + ": unknown compression '" + kind + "'");
   if (size > (size_t{1} << 31)) throw Error(where + ": chunk claims " + std::to_string(size) + " bytes");
-  std::string out(size, '\0');
+  // in steps that double (64 KiB first), never past the size the header gives plus one byte:
+  // a chunk that holds less or more than it says is found as soon as it shows
+  std::string out;
+  size_t produced = 0, checked = 0, step = 64 * 1024;
+  auto grow = [&] {
+    size_t want = std::min(size + 1, produced + step);
+    step *= 2;
+    out.resize(want);
+    return want - produced;
+  };
+  auto expanded = [&] {
+    throw Error(where + ": the chunk expands past the " + std::to_string(size) + " bytes its header gives");
+  };
   if (kind == "bz2") {
-    unsigned int cap = static_cast<unsigned int>(size);
-    int rc = BZ2_bzBuffToBuffDecompress(out.data(), &cap, const_cast<char*>(p), static_cast<unsigned int>(n), 0, 0);
-    if (rc != BZ_OK || cap != size) throw Error(where + ": corrupt bz2 chunk");
-    return out;
-  }
-  if (kind == "lz4") {
+    bz_stream z{};
+    if (BZ2_bzDecompressInit(&z, 0, 0) != BZ_OK) throw Error(where + ": bz2: cannot start");
+    z.next_in = const_cast<char*>(p);
+    z.avail_in = static_cast<unsigned int>(n);
+    int rc = BZ_OK;
+    try {
+      while (rc == BZ_OK) {
+        size_t room = grow();
+        z.next_out = out.data() + produced;
+        z.avail_out = static_cast<unsigned int>(room);
+        rc = BZ2_bzDecompress(&z);
+        produced += room - z.avail_out;
+        if (produced > size) expanded();
+        if (rc != BZ_OK && rc != BZ_STREAM_END) throw Error(where + ": corrupt bz2 chunk");
+        checkChunkRecords(out, produced, size, checked, where);
+        if (rc == BZ_OK && z.avail_in == 0 && z.avail_out > 0) throw Error(where + ": corrupt bz2 chunk (cut off)");
+      }
+    } catch (...) {
+      BZ2_bzDecompressEnd(&z);
+      throw;
+    }
+    BZ2_bzDecompressEnd(&z);
+  } else {
     LZ4F_dctx* d = nullptr;
     if (LZ4F_isError(LZ4F_createDecompressionContext(&d, LZ4F_VERSION))) throw Error("lz4: no context");
-    size_t dst = size, src = n;
-    size_t rc = LZ4F_decompress(d, out.data(), &dst, p, &src, nullptr);
+    size_t used = 0;
+    try {
+      for (;;) {
+        size_t room = grow();
+        size_t dst = room, src = n - used;
+        size_t rc = LZ4F_decompress(d, out.data() + produced, &dst, p + used, &src, nullptr);
+        if (LZ4F_isError(rc)) throw Error(where + ": corrupt lz4 chunk");
+        produced += dst;
+        used += src;
+        if (produced > size) expanded();
+        checkChunkRecords(out, produced, size, checked, where);
+        if (rc == 0) break;  // the frame is complete
+        if (used >= n && dst == 0) throw Error(where + ": corrupt lz4 chunk (cut off)");
+      }
+    } catch (...) {
+      LZ4F_freeDecompressionContext(d);
+      throw;
+    }
     LZ4F_freeDecompressionContext(d);
-    if (LZ4F_isError(rc) || dst != size) throw Error(where + ": corrupt lz4 chunk");
-    return out;
   }
-  throw Error(where + ": unknown compression '" + kind + "'");
+  if (produced != size)
+    throw Error(where + ": the chunk holds " + std::to_string(produced) + " bytes, its header gives " +
+                std::to_string(size));
+  out.resize(size);
+  return out;
 }
 
 /// bounds-checked parsing of records
@@ -506,6 +577,9 @@ void Reader::parse() {
     Rec r = readRecord(c);
     if (op(r, path) != kOpConnection) c.fail("expected a connection record in the index");
     Connection conn = parseConnection(r, path);
+    if (auto seen = conns_.find(conn.id); seen != conns_.end())
+      c.fail("two connections have id " + std::to_string(conn.id) + " (" + printable(seen->second.topic) + " and " +
+             printable(conn.topic) + "): the bag is damaged");
     conns_[conn.id] = conn;
     info_.connections.push_back(conn);
   }

@@ -1,5 +1,7 @@
 #include <catsim/bag/recorder.hpp>
 
+#include <catsim/topics.hpp>
+
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
 
@@ -139,6 +141,14 @@ Player::Player(const std::string& file, const TopicSelection& topics, int64_t of
   std::map<std::string, size_t> index;
   for (auto& c : reader.info().connections) {
     present.insert(c.topic);
+    // the host's own topics (a catsim bag keeps /clock) are never played: "all" leaves them
+    // out, naming one is refused
+    if (isReservedTopic(c.topic) || c.topic == kControlTopic) {
+      if (!topics.all() && topics.wants(c.topic))
+        throw Error(file + ": topics: " + c.topic + " is the host's own topic; a bag cannot play it onto a run");
+      if (std::find(left_out_.begin(), left_out_.end(), c.topic) == left_out_.end()) left_out_.push_back(c.topic);
+      continue;
+    }
     if (!topics.wants(c.topic) || index.count(c.topic)) continue;
     const msg::TypeInfo* t = msg::findType(c.type);
     if (!t) throw Error(file + ": " + c.topic + " has type " + c.type + ", which catsim cannot decode");

@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 #define CATSIM_API_VERSION_MAJOR 1
-#define CATSIM_API_VERSION_MINOR 1
+#define CATSIM_API_VERSION_MINOR 2
 #define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
 #define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
 
@@ -90,6 +90,9 @@ typedef struct catsim_host_api_t {
   int (*subscription_count)(void* ctx);
   const char* (*subscription_topic)(void* ctx, int index);
   const char* (*subscription_type)(void* ctx, int index);
+  /* since 1.2: the run's base tick, and the sim time it ends at (0: no set end, until stopped) */
+  int64_t (*step_ns)(void* ctx);
+  int64_t (*end_ns)(void* ctx);
 } catsim_host_api_t;
 
 enum {

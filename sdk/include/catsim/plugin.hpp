@@ -28,6 +28,7 @@
 #include <catsim/vehicle.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,18 @@ class Context {
     int n = host_->vehicle_count(ctx_);
     for (int i = 0; i < n; ++i) out.emplace_back(host_, ctx_, i);
     return out;
+  }
+
+  /// the run's base tick (the scenario's step), ns; 0 from a host before plugin API 1.2
+  [[nodiscard]] int64_t stepNs() const {
+    return CATSIM_ABI_HAS(host_, catsim_host_api_t, step_ns) ? host_->step_ns(ctx_) : 0;
+  }
+  /// the sim time the run ends at, ns (its duration); nullopt when it runs until stopped (or
+  /// the host predates plugin API 1.2)
+  [[nodiscard]] std::optional<int64_t> endNs() const {
+    if (!CATSIM_ABI_HAS(host_, catsim_host_api_t, end_ns)) return std::nullopt;
+    int64_t e = host_->end_ns(ctx_);
+    return e > 0 ? std::optional<int64_t>(e) : std::nullopt;
   }
 
   /// the instance's robot, which must be a vehicle of the scenario (a sensor on a car);

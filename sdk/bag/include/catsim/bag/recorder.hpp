@@ -120,11 +120,14 @@ class Player {
   void decode(const Item& item, void* out) const;
   /// messages left out because their record time disagreed with the bag's index
   [[nodiscard]] uint64_t skipped() const { return skipped_; }
+  /// the host's own topics the bag holds, which "all" leaves out (/clock)
+  [[nodiscard]] const std::vector<std::string>& leftOut() const { return left_out_; }
 
  private:
   std::string file_;
   std::vector<Topic> topics_;
   std::vector<Item> items_;
+  std::vector<std::string> left_out_;
   size_t next_{0};
   uint64_t skipped_{0};
 };
