@@ -3,7 +3,7 @@
 # where its bag, CSVs and figure are.
 doc: "the tutorial's car-following experiment (paper_velocity_control.yaml)"
 args:
-  r: {default: 2.5, range: [0, 60], doc: "the velocity controller's r, m/s"}
+  r: {default: 2.5, doc: "the velocity controller's r, m/s"}
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
 include:
   - file: paper_velocity_control.yaml

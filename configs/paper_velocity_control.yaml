@@ -6,7 +6,7 @@
 #   build/bin/catsim-host configs/paper_velocity_control.yaml r:=4 out:=runs/r4
 doc: "the tutorial's car-following experiment: leader from data/leader_speed.csv, ego with the velocity controller"
 args:
-  r: {default: 2.5, range: [0, 60], doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
+  r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
   profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile: a CSV with Time and speed"}
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}

@@ -6,6 +6,7 @@
 #include <muparserx/mpParser.h>
 
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -59,6 +60,10 @@ std::string shortest(double v) {
 
 std::string evalExpression(const std::string& expr, const std::map<std::string, std::string>& args,
                            std::optional<int64_t> index) {
+  if (expr.size() > kMaxExpressionLength)
+    throw Error("the expression has " + std::to_string(expr.size()) + " characters; an expression may have at most " +
+                std::to_string(kMaxExpressionLength));
+  auto started = std::chrono::steady_clock::now();
   try {
     // not pckUNIT: its postfix units (n, m, k, ...) would take names args need
     mup::ParserX p(mup::pckCOMMON | mup::pckNON_COMPLEX | mup::pckSTRING);
@@ -87,6 +92,9 @@ std::string evalExpression(const std::string& expr, const std::map<std::string, 
     }
     p.SetExpr(expr);
     mup::Value v = p.Eval();
+    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (took > kMaxExpressionSeconds)
+      throw Error("the expression took " + std::to_string(took) + " s to evaluate; at most 1 s is allowed");
     switch (v.GetType()) {
       case 'b':
         return v.GetBool() ? "true" : "false";
@@ -101,7 +109,7 @@ std::string evalExpression(const std::string& expr, const std::map<std::string, 
   } catch (const mup::ParserError& e) {
     std::string msg = e.GetMsg();
     while (!msg.empty() && (msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
-    throw Error(printable(msg));
+    throw Error(printable(clip(msg, 200)));
   }
 }
 

@@ -68,20 +68,20 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
   switch (spec.type) {
     case ParamType::kBool: {
       auto b = parseBool(v.s);
-      if (!b) n.fail("expected bool (true or false), got '" + v.s + "'");
+      if (!b) n.fail("expected bool (true or false), got '" + clip(v.s) + "'");
       v.b = *b;
       break;
     }
     case ParamType::kInt: {
       auto i = parseInt(v.s);
-      if (!i) n.fail("expected int, got '" + v.s + "'");
+      if (!i) n.fail("expected int, got '" + clip(v.s) + "'");
       v.i = *i;
       v.d = static_cast<double>(*i);
       break;
     }
     case ParamType::kDouble: {
       auto d = parseDouble(v.s);
-      if (!d) n.fail("expected double, got '" + v.s + "'");
+      if (!d) n.fail("expected double, got '" + clip(v.s) + "'");
       v.d = *d;
       break;
     }
@@ -97,7 +97,7 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
   }
   if (!spec.choices.empty()) {
     if (std::find(spec.choices.begin(), spec.choices.end(), v.s) == spec.choices.end())
-      n.fail("'" + v.s + "' is not one of: " + join(spec.choices));
+      n.fail("'" + clip(v.s) + "' is not one of: " + join(spec.choices));
   }
   if (!spec.extensions.empty() && !v.s.empty()) {
     std::string lower = v.s;

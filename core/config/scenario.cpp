@@ -200,14 +200,15 @@ struct Loader {
           break;
         }
       }
-      if (b >= s.size()) here.fail("unclosed '$(' in '" + s + "'");
+      if (b >= s.size()) here.fail("unclosed '$(' in '" + clip(s) + "'");
       std::string expr = expand(s.substr(a + 2, b - a - 2), here, ctx, args, dir, notes, index);
       std::string verb = expr.substr(0, expr.find(' '));
       std::string rest = expr.size() > verb.size() ? expr.substr(verb.size() + 1) : "";
       if (verb == "arg") {
         auto it = args.find(rest);
         if (it == args.end()) {
-          here.fail("$(arg " + rest + "): no such arg (declared: " + joinKeys(args, ", ", "none") + ")");
+          here.fail("$(arg " + clip(rest, 100) + "): no such arg (declared: " + clip(joinKeys(args, ", ", "none"), 1000) +
+                    ")");
         }
         out += it->second;
         if (auto nt = notes.find(rest); nt != notes.end())
@@ -220,7 +221,7 @@ struct Loader {
         else if (verb == "optenv")
           out += rest.size() > var.size() ? rest.substr(var.size() + 1) : "";
         else
-          here.fail("$(env " + var + "): environment variable is not set");
+          here.fail("$(env " + clip(var, 100) + "): environment variable is not set");
       } else if (verb == "dirname") {
         out += dir;
       } else if (verb == "cwd") {
@@ -232,13 +233,13 @@ struct Loader {
         try {
           out += evalExpression(rest, args, index);
         } catch (const Error& e) {
-          here.fail("$(eval " + rest + "): " + e.what());
+          here.fail("$(eval " + clip(rest) + "): " + e.what());
         }
         // an arg the expression names may come from the command line
         for (auto& [k, note] : notes)
           if (rest.find(k) != std::string::npos) noted.push_back({ctx.file, here.line(), here.column(), note});
       } else {
-        here.fail("unknown substitution $(" + verb + " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");
+        here.fail("unknown substitution $(" + clip(verb, 60) + " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");
       }
       i = b + 1;
     }
@@ -477,7 +478,7 @@ struct Loader {
       for (size_t i = 0; i < (n.node.IsSequence() ? n.node.size() : 1); ++i) {
         Node e = n.node.IsSequence() ? n.at(i) : n;
         if (!e.node.IsMap()) e.fail("expected a map of " + pluginForKey(k) + " parameters");
-        keyed(k, e, file, n.node.IsSequence() ? k + std::to_string(i) : k);
+        keyed(k, e, file, n.node.IsSequence() ? k + std::to_string(i) : k, depth);
       }
     }
     if (doc.has("plugins")) {
@@ -560,14 +561,36 @@ struct Loader {
     return it == m.end() ? "" : it->second;
   }
 
-  // `record: {file: run.bag}` is the instance {plugin: <the recorder>, name: record, params: {file: run.bag}}
-  void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name) {
+  // `record: {file: run.bag}` is the instance {plugin: <the recorder>, name: record, params: {file: run.bag}}.
+  // A scenario that includes another and sets the same key changes the included entry: its
+  // parameters over the included ones, the instance where the included one was
+  std::map<std::string, int> keyed_depth;  // instance name -> the include depth that made it
+
+  void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name,
+             int depth) {
+    std::optional<InstanceSpec> old;
+    size_t at = 0;
+    if (auto d = keyed_depth.find(name); d != keyed_depth.end() && d->second > depth)
+      for (size_t i = 0; i < sc.instances.size(); ++i)
+        if (sc.instances[i].name == name) {
+          at = i;
+          old = std::move(sc.instances[i]);
+          sc.instances.erase(sc.instances.begin() + static_cast<std::ptrdiff_t>(i));
+          break;
+        }
     YAML::Node synth;
     synth["plugin"] = pluginForKey(key);
     synth["name"] = name;
     synth["params"] = entry.node;
     Node e{synth, file, key};
-    instance(e, file, &entry);
+    instance(e, file, &entry, nullptr, old ? &old->params : nullptr);
+    keyed_depth[name] = depth;
+    if (old) {
+      // back where the included entry was, with its place in the scenario's order
+      std::rotate(sc.instances.begin() + static_cast<std::ptrdiff_t>(at), sc.instances.end() - 1, sc.instances.end());
+      sc.instances[at].order = old->order;
+      --order;
+    }
   }
 
   // a per-vehicle plugin's instance for one vehicle, inserted by a switch (or for every vehicle)
@@ -578,7 +601,9 @@ struct Loader {
 
   // `at`: the entry's position when `e` was made for it (a scenario key such as record:);
   // `as`: an inserted per-vehicle instance (the entry names no robot)
-  void instance(const Node& e, const std::string& file, const Node* at = nullptr, const Inserted* as = nullptr) {
+  // `inherited`: the values of an included entry this one changes (parameters it does not give)
+  void instance(const Node& e, const std::string& file, const Node* at = nullptr, const Inserted* as = nullptr,
+                const std::map<std::string, ParamValue>* inherited = nullptr) {
     poll();
     const Node& pos = at ? *at : e;
     std::string origin =
@@ -650,6 +675,10 @@ struct Loader {
       }
     for (auto& p : m.params) {
       if (inst.params.count(p.name)) continue;
+      if (inherited && inherited->count(p.name)) {
+        inst.params[p.name] = inherited->at(p.name);
+        continue;
+      }
       if (!p.default_value)
         e.fail("plugin " + m.name + " requires parameter '" + p.name + "' (" + paramTypeName(p.type) +
                (p.unit.empty() ? "" : ", " + p.unit) + ")");
@@ -808,7 +837,8 @@ Scenario loadAny(const std::string& file, const Node* doc, const ScenarioOptions
     if (plugin.empty()) throw Error("--" + k + ": no plugin on the search path serves '" + k + ":'");
     YAML::Node n;
     for (auto& [p, v] : params) n[p] = v;
-    l.keyed(k, Node{n, "--" + k, ""}, "--" + k, k);
+    // beside the scenario's own entry of that key, under a name of its own
+    l.keyed(k, Node{n, "--" + k, ""}, "--" + k, "cli." + k, -1);
   }
   if (l.sc.duration && *l.sc.duration * 1e9 < static_cast<double>(l.sc.step_ns))
     throw Error(file + ": duration: " + msg::formatDouble(*l.sc.duration) + " s is shorter than one step (" +

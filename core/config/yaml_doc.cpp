@@ -51,19 +51,19 @@ std::string Node::str() const {
 
 double Node::num() const {
   auto v = parseDouble(scalarText());
-  if (!v) fail("expected a number, got '" + node.Scalar() + "'");
+  if (!v) fail("expected a number, got '" + clip(node.Scalar()) + "'");
   return *v;
 }
 
 int64_t Node::integer() const {
   auto v = parseInt(scalarText());
-  if (!v) fail("expected an integer, got '" + node.Scalar() + "'");
+  if (!v) fail("expected an integer, got '" + clip(node.Scalar()) + "'");
   return *v;
 }
 
 bool Node::boolean() const {
   auto v = parseBool(scalarText());
-  if (!v) fail("expected true or false, got '" + node.Scalar() + "'");
+  if (!v) fail("expected true or false, got '" + clip(node.Scalar()) + "'");
   return *v;
 }
 

@@ -7,7 +7,8 @@ doc: "Drives a car from a speed profile on ~/cmd_vel: a CSV file (the CAT Vehicl
 params:
   profile: {type: string, default: csv, choices: [csv, sine, chirp], doc: "csv: the rows of csvfile; sine and chirp: mean + amplitude sin(...)"}
   csvfile: {type: path, default: "", doc: "the CSV file (profile csv): a header row naming the columns, then one row per set-point"}
-  time_col: {type: string, default: Time, doc: "the column of times (s); row i is sent at start + (Time_i - Time_0)"}
+  time_col: {type: string, default: Time, doc: "the column of times (s); row i is sent at start_time + (Time_i - Time_0), or at Time_i with time_base absolute"}
+  time_base: {type: string, default: relative, choices: [relative, absolute], doc: "relative: the first row at start_time; absolute: each row at its own time (sim seconds, a bagpy CSV of a run), the first not before start_time"}
   vel_col: {type: string, default: speed, doc: "the column of speeds (m/s)"}
   str_angle: {type: double, default: 0.0, unit: rad, range: [-0.5297, 0.5297], doc: "a constant steering angle, angular.z"}
   at_end: {type: string, default: hold, choices: [hold, stop, loop], doc: "after the last row: hold its speed, stop (0 m/s), or loop (start again one row interval later)"}

@@ -209,3 +209,27 @@ TEST_CASE("repeat: N copies of a vehicle or plugin entry, $(index) in each, erro
   CHECK_THAT(errorOf("vehicles:\n  - {robot: car$(index)}\nplugins:\n  - {plugin: physics_bullet}\n"),
              Catch::Contains("$(index) is only known inside a repeat: entry"));
 }
+
+TEST_CASE("Scenario keys: an includer's entry changes the included one in place, --record adds one of its own",
+          "[core][config]") {
+  PluginPath p;
+  auto d = tempDir("keyed");
+  writeFile(d / "inner.yaml",
+            "vehicles:\n  - {robot: car}\nplugins:\n  - plugin: physics_bullet\n  - {plugin: counter, robot: c}\n"
+            "metrics: {file: inner.json, warmup: 5}\nrecord: {file: inner.bag}\n");
+  writeFile(d / "outer.yaml", "include: [{file: inner.yaml}]\nmetrics: {figure: outer.png}\n");
+  ScenarioOptions o;
+  o.entries["record"] = {{"file", (d / "all.bag").string()}};
+  Scenario s = loadScenario((d / "outer.yaml").string(), o);
+  std::vector<std::string> names;
+  for (auto& in : s.instances) names.push_back(in.name);
+  // the included order (keyed entries come before plugins:), the command line's recorder last
+  CHECK(names == std::vector<std::string>{"metrics", "record", "physics_bullet", "c.counter", "cli.record"});
+  auto& m = s.instances[0];
+  CHECK(m.params.at("warmup").d == 5);  // the included value stays
+  CHECK(m.params.at("file").s == (d / "inner.json").string());
+  CHECK(m.params.at("figure").s == (d / "outer.png").string());  // the includer's, relative to its file
+  CHECK(m.origin.find("outer.yaml") != std::string::npos);
+  CHECK(s.instances[1].params.at("file").s == (d / "inner.bag").string());
+  CHECK(s.instances[4].params.at("file").s == (d / "all.bag").string());
+}

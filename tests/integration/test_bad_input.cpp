@@ -392,3 +392,199 @@ TEST_CASE("bad input: every path of a scenario is relative to the file that name
   CHECK(in_cwd({bin("catsim-host"), "../scen/plain.yaml", "--quiet", "--record", "flag.bag"}) == 0);
   CHECK(fs::exists(d / "cwd" / "flag.bag"));
 }
+
+TEST_CASE("bad input: YAML that is not plain data (tags, a second document, hex floats, NUL escapes)",
+          "[integration][bad]") {
+  refused(hostWith("doc: !!binary aGVsbG8=\n"), "bad.yaml:1:6: the tag tag:yaml.org,2002:binary is not plain data");
+  refused(hostWith("plugins:\n  - !custom {plugin: counter, robot: a}\n"), "bad.yaml:2:5: the tag !custom is not plain data");
+  refused(hostWith("doc: !!python/object:os.system echo\n"), "is not plain data");
+  refused(hostWith("step: 0.01\n---\nstep: 0.1\n"), "bad.yaml:3:1: a second document (after ---)");
+  refused(hostWith("step: 0x1p-7\n"), "bad.yaml:1:7: step: expected a number, got '0x1p-7'");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, params: {rate: 0x10}}\n"), "expected double, got '0x10'");
+  refused(hostWith("plugins:\n  - {plugin: counter, robot: a, name: \"a\\0b\"}\n"), "a value holds a NUL byte");
+  refused(hostWith("vehicles:\n  - {robot: \"ego\\0\"}\nplugins:\n  - plugin: physics_bullet\n"),
+          "a value holds a NUL byte");
+  // a world file is read the same way
+  auto d = tempDir("worldtags");
+  writeFile(d / "w.yaml", "name: !!str w\n");
+  refused(hostWith("plugins:\n  - {plugin: physics_bullet, params: {world: " + (d / "w.yaml").string() + "}}\n"),
+          "w.yaml:1:7: the tag tag:yaml.org,2002:str is not plain data");
+}
+
+TEST_CASE("bad input: values that parse but make no sense", "[integration][bad]") {
+  refused(hostWith("clock_rate: 1e-7\n"), "clock_rate: must be 0 (every tick) or a rate from 0.1 to 1e9 Hz, got 1e-7");
+  Result tiny = quickly({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "1e-30"});
+  CHECK(tiny.code == 1);
+  CHECK_THAT(tiny.err, Catch::Contains("duration: 1e-30 s is shorter than one step (0.01 s)"));
+  auto d = tempDir("worlds");
+  auto world = [&](const std::string& name, const std::string& text) {
+    writeFile(d / name, text);
+    return hostWith("vehicles:\n  - {robot: ego}\nplugins:\n  - {plugin: physics_bullet, params: {world: " +
+                    (d / name).string() + "}}\n");
+  };
+  refused(world("far.yaml", "name: far\nobjects:\n  - {name: b, box: [1, 1, 1], at: [1e300, 0, 0]}\n"),
+          "far.yaml:3:35: objects[0].at: places the object more than 1e6 m from the world's origin");
+  refused(world("flat.yaml",
+                "name: flat\nobjects:\n  - name: m\n    mesh:\n      vertices: [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\n"
+                "      triangles: [[0, 1, 2]]\n"),
+          "flat.yaml:6:19: objects[0].mesh.triangles[0]: the triangle has no area");
+  refused(world("same.yaml",
+                "name: same\nobjects:\n  - name: m\n    mesh:\n      vertices: [[0, 0, 0], [1, 0, 0], [0, 1, 0]]\n"
+                "      triangles: [[0, 1, 1]]\n"),
+          "the triangle has no area");
+  refused(world("null.yaml", "name: null\n"), "null.yaml:1:7: name: expected a name (text)");
+  refused(world("tilde.yaml", "name: ~\n"), "name: expected a name (text)");
+  // repeat: 0 of the cars, and a plugin still drives one of them
+  refused(hostWith("vehicles:\n  - {repeat: 0, robot: car$(index)}\nplugins:\n  - plugin: physics_bullet\n"
+                   "  - {plugin: stepvel, robot: car0}\n"),
+          "bad.yaml:5:5: plugins: car0.stepvel names robot car0, which no vehicle has (the scenario has no vehicles)");
+}
+
+TEST_CASE("bad input: a scenario whose wiring contradicts itself", "[integration][bad]") {
+  const std::string cars = "vehicles:\n  - {robot: ego}\n  - {robot: other, X: 20}\nplugins:\n  - plugin: physics_bullet\n";
+  refused(hostWith(cars + "  - {plugin: physics_bullet, name: second}\n"),
+          "plugins: second is a second physics plugin (the first is physics_bullet at ");
+  // two interposers onto one output
+  refused(hostWith(cars + "  - {plugin: obstaclestopper, robot: ego}\n"
+                          "  - {plugin: path_follower, robot: ego, remap: {~/cmd_vel_steered: /ego/cmd_vel_safe}}\n"),
+          "both interpose onto /ego/cmd_vel_safe");
+  // an interposer cycle: a -> b, b -> a
+  refused(hostWith(cars + "  - {plugin: obstaclestopper, robot: ego, remap: {~/cmd_vel: /ego/a, ~/cmd_vel_safe: /ego/b}}\n"
+                          "  - {plugin: path_follower, robot: ego, remap: {~/cmd_vel: /ego/b, ~/cmd_vel_steered: /ego/a}}\n"),
+          "interposers make a cycle");
+  // remaps: two types onto one name, an output onto its own input, onto "/", onto another robot's command
+  refused(hostWith(cars + "  - {plugin: stepvel, robot: ego, remap: {~/cmd_vel: /ego/odom}}\n"),
+          "topic /ego/odom is geometry_msgs/Twist for ego.stepvel but nav_msgs/Odometry for");
+  refused(hostWith(cars + "  - {plugin: obstaclestopper, robot: ego, remap: {~/cmd_vel_safe: /ego/cmd_vel}}\n"),
+          "remap: ego.obstaclestopper would read its own output: ~/cmd_vel_safe and ~/cmd_vel are both /ego/cmd_vel");
+  refused(hostWith(cars + "  - {plugin: idm, robot: ego, remap: {~/cmd_vel: /ego/vel}}\n"),
+          "remap: ego.idm would read its own output");
+  refused(hostWith(cars + "  - {plugin: stepvel, robot: ego, remap: {~/cmd_vel: /}}\n"), "topic '/' names no topic");
+  refused(hostWith(cars + "  - {plugin: stepvel, robot: ego, remap: {~/cmd_vel: /other/cmd_vel}}\n"),
+          "remap: ego.stepvel (robot ego) would publish ~/cmd_vel on /other/cmd_vel, a channel of robot other");
+  // two outputs of one plugin onto one channel
+  refused(hostWith(cars + "  - {plugin: distance_estimator, robot: ego, remap: {~/rel_vel: /ego/lead_dist}}\n"),
+          "would publish ~/lead_dist and ~/rel_vel on one channel");
+  // more instances than a scenario may have
+  refused(hostWith("plugins:\n  - {repeat: 4097, plugin: counter, robot: c$(index)}\n"),
+          "repeat: expected a count from 0 to 4096 (the most plugins a scenario may have), got '4097'");
+  refused(hostWith("vehicles:\n  - {repeat: 50000, robot: c$(index)}\n"),
+          "repeat: expected a count from 0 to 2048 (the most vehicles a scenario may have)");
+  // play and record of one bag, a recording onto the scenario's own files, two recorders onto one file
+  auto d = tempDir("clash");
+  Result rec = run({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "0.1",
+                    "--record", (d / "in.bag").string(), "--quiet"});
+  REQUIRE(rec.code == 0);
+  refused(hostWith("play: {file: " + (d / "in.bag").string() + "}\nrecord: {file: " + (d / "in.bag").string() + "}\n"),
+          "in.bag would overwrite play's file");
+  writeFile(d / "inc.yaml", "step: 0.01\n");
+  writeFile(d / "profile.csv", "Time,speed\n0,1\n");
+  writeFile(d / "main.yaml", "include: [{file: inc.yaml}]\nvehicles:\n  - {robot: ego}\nplugins:\n"
+                             "  - plugin: physics_bullet\n"
+                             "  - {plugin: velinjector, robot: ego, params: {csvfile: profile.csv}}\n"
+                             "record: {file: $(arg bag)}\nargs: {bag: x.bag}\n");
+  for (std::string target : {"inc.yaml", "profile.csv", "main.yaml"}) {
+    Result r = quickly({bin("catsim-host"), (d / "main.yaml").string(), "bag:=" + (d / target).string()});
+    INFO(r.err);
+    CHECK(r.code == 1);
+    CHECK(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::Contains(target + " would overwrite ") && Catch::Contains("which the scenario reads"));
+  }
+  refused(hostWith("record:\n  - {file: " + (d / "two.bag").string() + "}\n  - {file: " + (d / "two.bag").string() +
+                   "}\n"),
+          "two outputs of a run cannot share a file");
+}
+
+TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up longer than the run",
+          "[integration][bad]") {
+  std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
+  for (auto& [arg, says] : std::vector<std::pair<std::string, std::string>>{
+           {"av_controller:=folower_stopper",
+            "args.av_controller: 'folower_stopper' is not one of: none, follower_stopper, pi_saturation (from "
+            "av_controller:=folower_stopper on the command line)"},
+           {"n_vehicles:=1", "args.n_vehicles: value 1 is out of range [2.0, 2000.0]"},
+           {"n_vehicles:=0", "value 0 is out of range"},
+           {"human_model:=gipps", "'gipps' is not one of: idm, ovm"},
+           {"warmup:=700", "warmup: 700.0 s is not shorter than the run (600.0 s): nothing would be measured"}}) {
+    Result r = quickly({bin("catsim-host"), ring, arg});
+    INFO(arg << ": " << r.err);
+    CHECK(r.code == 1);
+    CHECK(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::Contains(says));
+  }
+  // --describe shows them
+  Result desc = quickly({bin("catsim-host"), "--describe", ring});
+  CHECK(desc.code == 0);
+  CHECK_THAT(desc.out, Catch::Contains("av_controller default none  one of {none, follower_stopper, pi_saturation}") &&
+                           Catch::Contains("n_vehicles default 22  range [2.0, 2000.0]"));
+  // an include that sets an arg outside its choices names the include
+  auto d = tempDir("choices");
+  writeFile(d / "inner.yaml", "args:\n  mode: {default: a, choices: [a, b]}\n");
+  writeFile(d / "outer.yaml", "include: [{file: inner.yaml, args: {mode: c}}]\n");
+  Result inc = quickly({bin("catsim-host"), (d / "outer.yaml").string()});
+  CHECK_THAT(inc.err, Catch::Contains("inner.yaml:2:9: args.mode: 'c' is not one of: a, b (from the include that sets it)"));
+}
+
+TEST_CASE("bad input: outputs are checked before the run, never after it", "[integration][bad]") {
+  auto d = tempDir("outputs");
+  fs::create_directories(d / "adir");
+  writeFile(d / "afile", "x");
+  std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
+  auto metrics = [&](const std::string& file, const std::string& figure) {
+    writeFile(d / "m.yaml", "include: [{file: " + ring + ", args: {out: " + (d / "run").string() +
+                                "}}]\nmetrics: {file: \"" + file + "\", figure: \"" + figure + "\"}\n");
+    return quickly({bin("catsim-host"), (d / "m.yaml").string(), "--duration", "300"});
+  };
+  for (auto& [file, figure, says] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {(d / "adir").string(), "", "is a directory; give the metrics file a file name"},
+           {"/proc/catsim_summary.json", "", "is under /proc"},
+           {"/dev/full", "", "is under /dev"},
+           {(d / "afile" / "s.json").string(), "", "afile is a file, not a folder"},
+           {(d / "run" / "ring_road.bag").string(), "", "two outputs of a run cannot share a file"},
+           {(d / "same.json").string(), (d / "same.json").string(), "does not end in .png, .svg, .pdf"},
+           {(d / "s.json").string(), (d / "s.json.png").string() + "x", "does not end in .png, .svg, .pdf"},
+           {(d / "s.json").string(), (d / "f.png").string(), ""}}) {
+    if (says.empty()) continue;
+    Result r = metrics(file, figure);
+    INFO(file << " " << figure << ": " << r.err);
+    CHECK(r.code == 1);
+    CHECK(r.errLines().size() == 1);
+    CHECK_THAT(r.err, Catch::Contains(says));
+    CHECK_FALSE(fs::exists(d / "run" / "ring_road.bag"));  // nothing ran, nothing was written
+  }
+  // the same path as each other
+  writeFile(d / "m2.yaml", "include: [{file: " + ring + ", args: {out: " + (d / "run").string() + "}}]\n" +
+                               "metrics: {file: " + (d / "x.png").string() + ", figure: " + (d / "x.png").string() + "}\n");
+  Result same = quickly({bin("catsim-host"), (d / "m2.yaml").string()});
+  CHECK_THAT(same.err, Catch::Contains("two outputs of a run cannot share a file"));
+  // the recorder's csv folder, and csv_topics without it
+  auto rec = [&](const std::string& extra) {
+    writeFile(d / "r.yaml", "include: [{file: " + std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml}]\nrecord: {file: " +
+                                (d / "r.bag").string() + extra + "}\n");
+    return quickly({bin("catsim-host"), (d / "r.yaml").string(), "--duration", "0.1"});
+  };
+  CHECK_THAT(rec(", csv: " + (d / "afile").string()).err, Catch::Contains("exists and is not a folder"));
+  CHECK_THAT(rec(", csv: /proc/x").err, Catch::Contains("is under /proc"));
+  CHECK_THAT(rec(", csv: " + (d / "afile" / "csv").string()).err, Catch::Contains("is a file, not a folder"));
+  CHECK_THAT(rec(", csv_topics: /catvehicle/vel").err,
+             Catch::Contains("csv_topics: given without csv: (the folder the CSVs go to)"));
+  CHECK_FALSE(fs::exists(d / "r.bag"));
+}
+
+TEST_CASE("bad input: error lines stay short, and an expression cannot take long", "[integration][bad]") {
+  std::string huge(2 << 20, '1');
+  for (size_t i = 1; i < huge.size(); i += 2) huge[i] = '+';
+  huge.back() = '1';
+  Result r = hostWith("plugins:\n  - {plugin: counter, robot: a, params: {start: \"$(eval " + huge + " +)\"}}\n");
+  INFO(r.err.substr(0, 300));
+  CHECK(r.code == 1);
+  CHECK(r.errLines().size() == 1);
+  CHECK(r.err.size() < 1000);
+  CHECK_THAT(r.err, Catch::Contains("an expression may have at most 4096"));
+  // a long value quoted in any error is cut: every line within 4 KiB
+  std::string name(100000, 'x');
+  Result v = hostWith("plugins:\n  - {plugin: counter, robot: a, params: {rate: " + name + "}}\n");
+  CHECK(v.code == 1);
+  CHECK(v.err.size() <= 4200);
+  CHECK_THAT(v.err, Catch::Contains("expected double, got 'xxxx") && Catch::Contains("(100000 bytes)"));
+}

@@ -141,7 +141,7 @@ TEST_CASE("paper experiment: a bad speed profile is one line before the run, and
                   "out:=" + (d / "out").string()});
   CHECK(r.code != 0);
   REQUIRE(r.errLines().size() == 1);
-  CHECK_THAT(r.err, Catch::Contains((d / "bad.csv").string() + ":4:2: speed: 'x' is not a number"));
+  CHECK_THAT(r.err, Catch::Contains((d / "bad.csv").string() + ":4:5: speed: 'x' is not a decimal number"));
   CHECK_FALSE(fs::exists(d / "out" / "paper.bag"));
   CHECK(noSharedMemoryLeft());
 }

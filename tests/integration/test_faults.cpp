@@ -229,3 +229,62 @@ TEST_CASE("faults: runtime files a killed tool leaves are removed by the next to
   CHECK(host.wait(std::chrono::seconds(20)).code == 0);
   CHECK(noSharedMemoryLeft());
 }
+
+TEST_CASE("faults: a signal is honoured within 1 s whatever the host is doing as a big scenario loads and starts",
+          "[integration][faults]") {
+  plugins();
+  std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
+  // 2000 cars: some seconds of loading, checking, creating and configuring before the first tick
+  for (int ms : {50, 300, 1000, 2500, 4000}) {
+    auto d = tempDir("faults_big");
+    Child host({bin("catsim-host"), ring, "n_vehicles:=2000", "circumference:=24000", "warmup:=10",
+                "out:=" + (d / "out").string(), "--quiet"},
+               d);
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    auto t0 = std::chrono::steady_clock::now();
+    host.signal(SIGTERM);
+    Result r = host.wait(std::chrono::seconds(20));
+    double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    INFO("signal after " << ms << " ms: exit " << r.code << " in " << took << " s: " << r.err);
+    CHECK(r.code == 0);
+    CHECK(took < 1.0);
+    CHECK(noSharedMemoryLeft());
+  }
+}
+
+TEST_CASE("faults: what would load without end is bounded, and says which bound it hit", "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_bounds");
+  auto quick = [&](const fs::path& scenario) {
+    auto t0 = std::chrono::steady_clock::now();
+    Result r = run({bin("catsim-host"), scenario.string(), "--duration", "1"}, std::chrono::seconds(20));
+    INFO(r.err);
+    CHECK(r.code == 1);
+    CHECK(r.errLines().size() == 1);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));
+    CHECK(noSharedMemoryLeft());
+    return r.err;
+  };
+  // an include fan-out of a million: each level includes the next ten times
+  for (int level = 0; level < 6; ++level) {
+    std::string text = "include:\n";
+    for (int k = 0; k < 10; ++k) text += "  - {file: l" + std::to_string(level + 1) + ".yaml}\n";
+    writeFile(d / ("l" + std::to_string(level) + ".yaml"), text);
+  }
+  writeFile(d / "l6.yaml", "step: 0.01\n");
+  CHECK_THAT(quick(d / "l0.yaml"), Catch::Contains("the scenario reads more than 1000 scenario files"));
+  // 50 000 vehicles by repeat, and a file of 10 000
+  writeFile(d / "rep.yaml", "vehicles:\n  - {repeat: 50000, robot: c$(index)}\nplugins:\n  - plugin: physics_bullet\n");
+  CHECK_THAT(quick(d / "rep.yaml"), Catch::Contains("repeat: expected a count from 0 to 2048"));
+  std::string many = "vehicles:\n";
+  for (int i = 0; i < 10000; ++i) many += "  - {robot: c" + std::to_string(i) + ", X: " + std::to_string(10 * i) + "}\n";
+  writeFile(d / "many.yaml", many + "plugins:\n  - plugin: physics_bullet\n");
+  CHECK_THAT(quick(d / "many.yaml"), Catch::Contains("more than 2048 vehicles; a scenario may have at most 2048"));
+  // a plugin whose library is a FIFO (dlopen would wait for a writer for ever)
+  fs::create_directories(d / "fifo_plugin");
+  writeFile(d / "fifo_plugin" / "manifest.yaml", "name: fifo_plugin\nkind: controller\nlibrary: catsim_fifo_plugin\n"
+                                                 "phase: pre_step\n");
+  ::mkfifo((d / "fifo_plugin" / "libcatsim_fifo_plugin.so").c_str(), 0644);
+  writeFile(d / "fifo.yaml", "plugins:\n  - plugin: " + (d / "fifo_plugin").string() + "\n");
+  CHECK_THAT(quick(d / "fifo.yaml"), Catch::Contains("is not a regular file (a device, pipe or socket), not a shared library"));
+}

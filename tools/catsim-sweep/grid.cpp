@@ -3,6 +3,7 @@
 // past kMaxRuns is refused at once.
 #include "sweep.hpp"
 
+#include <catsim/csv.hpp>
 #include <catsim/files.hpp>
 #include <catsim/strings.hpp>
 
@@ -187,24 +188,13 @@ std::vector<Run> expandRuns(const RunSpec& spec, const std::vector<std::string>&
       combos.push_back(std::move(c));
     }
   } else if (!spec.table.empty()) {
-    std::istringstream f(readTextFile(spec.table, "table"));
-    std::vector<std::string> header;
-    std::string line;
-    for (int n = 1; std::getline(f, line); ++n) {
-      if (trim(line).empty()) continue;
-      auto cells = split(line, ',');
-      if (header.empty()) {
-        header = cells;
-        for (size_t c = 0; c < header.size(); ++c)
-          check(header[c], spec.table + ":" + std::to_string(n) + ":" + std::to_string(c + 1));
-        continue;
-      }
-      if (cells.size() != header.size())
-        throw Error(spec.table + ":" + std::to_string(n) + ": " + std::to_string(cells.size()) +
-                    " cells, the header has " + std::to_string(header.size()));
+    // strict CSV: every error at its line and column
+    auto t = csv::read(readTextFile(spec.table, "table"), spec.table);
+    for (auto& h : t.header) check(h.text, t.at(h).substr(0, t.at(h).size() - 2));
+    for (auto& row : t.rows) {
       std::vector<std::pair<std::string, std::string>> c;
-      for (size_t k = 0; k < cells.size(); ++k) c.emplace_back(header[k], cells[k]);
-      combos.push_back(c);
+      for (size_t k = 0; k < row.size(); ++k) c.emplace_back(t.header[k].text, row[k].text);
+      combos.push_back(std::move(c));
       checkCount(times(combos.size(), n_seeds), spec.table + " with --seeds");
     }
     if (combos.empty()) throw Error(spec.table + ": a header and no runs");

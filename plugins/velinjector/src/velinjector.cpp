@@ -6,6 +6,7 @@
 
 #include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/plugin.hpp>
 
 #include <cmath>
@@ -31,6 +32,17 @@ class VelInjector {
       std::string file = p.get<std::string>("csvfile");
       if (file.empty()) throw Error("csvfile: profile csv needs a file (or profile: sine | chirp)");
       auto rows = velinjector::readProfile(file, p.get<std::string>("time_col"), p.get<std::string>("vel_col"));
+      if (p.get<std::string>("time_base") == "absolute") {
+        // the file's times are sim times: the first row is sent at its own time
+        double first = rows.front().t, start = p.get<double>("start_time");
+        if (first < start)
+          throw Error(file + ": time_base absolute: the first time " + catsim::msg::formatDouble(first) +
+                      " s is below start_time (" + catsim::msg::formatDouble(start) + " s)");
+        start_ns_ = static_cast<int64_t>(std::llround(first * 1e9));
+        if (auto end = ctx.endNs(); end && start_ns_ > *end)
+          throw Error(file + ": time_base absolute: the profile starts at " + catsim::msg::formatDouble(first) +
+                      " s, after the run ends (" + catsim::msg::formatDouble(static_cast<double>(*end) * 1e-9) + " s)");
+      }
       for (auto& r : rows) {
         rows_ns_.push_back(static_cast<int64_t>(std::llround((r.t - rows.front().t) * 1e9)));
         speed_.push_back(r.v);

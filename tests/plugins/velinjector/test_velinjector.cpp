@@ -140,14 +140,38 @@ TEST_CASE("velinjector: a bad CSV is one line naming the file, line and column",
     return std::string();
   };
   std::string f = (d / "bad.csv").string();
+  // every refusal names file:line:column of the first byte at fault
   CHECK_THAT(error("Time,vel\n0,1\n"),
-             Catch::Contains(f + ":1: no column 'speed' (vel_col)") && Catch::Contains("the header has: Time, vel"));
-  CHECK_THAT(error("Time,speed\n0,1\n1,\n"), Catch::Contains(f + ":3:2: speed: the cell is empty"));
-  CHECK_THAT(error("Time,speed\n0,1\n1,fast\n"), Catch::Contains(f + ":3:2: speed: 'fast' is not a number"));
+             Catch::Contains(f + ":1:1: no column 'speed' (vel_col)") && Catch::Contains("the header has: Time, vel"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,\n"), Catch::Contains(f + ":3:3: speed: the cell is empty"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,fast\n"), Catch::Contains(f + ":3:3: speed: 'fast' is not a decimal number"));
   CHECK_THAT(error("Time,speed\n0,1\n2,1\n1.5,2\n"),
              Catch::Contains(f + ":4:1: Time: time 1.5 does not increase (the row before says 2)"));
-  CHECK_THAT(error(""), Catch::Contains(f + ": the file is empty"));
-  CHECK_THAT(error("Time,speed\n"), Catch::Contains(f + ":1: a header and no rows"));
+  CHECK_THAT(error(""), Catch::Contains(f + ":1:1: the file is empty"));
+  CHECK_THAT(error("Time,speed\n"), Catch::Contains(f + ":1:1: a header and no rows"));
+  // what a strict reader refuses that a lenient one lets through
+  CHECK_THAT(error("Time,speed,Time\n0,1,2\n"),
+             Catch::Contains(f + ":1:12: the column name 'Time' appears twice (first at column 1)"));
+  CHECK_THAT(error("Time,speed\n0,1\n\n1,2\n"), Catch::Contains(f + ":3:1: an empty line"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,2,3\n"),
+             Catch::Contains(f + ":3:5: a row of 3 cells; the header has 2"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,0x1p-3\n"), Catch::Contains(f + ":3:3: speed: '0x1p-3' is not a decimal number"));
+  CHECK_THAT(error("Time,speed\n0,1\n1, 2\n"), Catch::Contains(f + ":3:3: speed: ' 2' is not a decimal number"));
+  CHECK_THAT(error("Time, speed\n0,1\n"),
+             Catch::Contains(f + ":1:6: the column name ' speed' has spaces around it (write 'speed')"));
+  CHECK_THAT(error("Time,speed\n-1,1\n0,2\n"), Catch::Contains(f + ":2:1: Time: the first time -1 s is negative"));
+  CHECK_THAT(error("Time,speed\n0,1\n2e9,2\n"), Catch::Contains(f + ":3:1: Time: time 2e9 s is beyond the 1e9 s"));
+  CHECK_THAT(error("Time,speed\n5,1\n6,2\n", {{"time_base", "absolute"}, {"start_time", "10"}}),
+             Catch::Contains("time_base absolute: the first time 5.0 s is below start_time (10.0 s)"));
+  CHECK_THAT(error("Time;speed\n0;1\n"),
+             Catch::Contains(f + ":1:5: the header is one column holding ';': cells are separated by commas"));
+  CHECK_THAT(error(std::string("\xff\xfeT\0i\0m\0e\0", 10)), Catch::Contains(f + ":1:1: the file is UTF-16 text"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,caf\xe9\n"), Catch::Contains(f + ":3:6: byte 0xE9 is not UTF-8"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,\"2\n2,3\n"),
+             Catch::Contains(f + ":3:3: this quote is never closed"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,2\"x\n"), Catch::Contains(f + ":3:4: a quote inside a cell that is not quoted"));
+  // a quoted cell that holds a line break is one cell (and the next row's line is right)
+  CHECK_THAT(error("Time,speed,note\n0,1,\"a\nb\"\n1,x,c\n"), Catch::Contains(f + ":4:3: speed: 'x'"));
   CHECK_THAT(error("t,v\n0,1\n1,2\n", {{"time_col", "t"}, {"vel_col", "v"}, {"at_end", "drift"}}),
              Catch::Contains("at_end"));
   CHECK_THAT(error("Time,speed\n0,1\n", {{"csvfile", (d / "missing.csv").string()}}), Catch::Contains("missing.csv"));
