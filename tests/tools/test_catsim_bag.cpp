@@ -5,7 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <cstdlib>
+#include <tuple>
 #include <random>
 
 using namespace catsim::test;
@@ -360,4 +363,58 @@ TEST_CASE("catsim-bag: a record time that disagrees with the index is left out w
   Result play = run({bin("catsim-host"), (d / "play.yaml").string(), "--duration", "1.5"});
   INFO(play.err);
   CHECK(play.code == 0);
+}
+
+TEST_CASE("files: everything catsim writes is created 0644 at most, whatever the umask", "[tools][bag]") {
+  env();
+  auto d = tempDir("modes");
+  // a run that writes a bag, its CSVs and a figure; then export, reindex and a plot; all under umask 0
+  writeFile(d / "s.yaml", scenario((d / "run.bag").string(), ", csv: " + (d / "csv").string()) +
+                              "plot: {file: " + (d / "fig.png").string() + ", series: /ego/vel:linear.x}\n");
+  mode_t old = ::umask(0);
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1", "--quiet"});
+  Result x = run({bin("catsim-bag"), "export", (d / "run.bag").string(), "--csv", (d / "export").string()});
+  Result p = run({bin("catsim-plot"), (d / "run.bag").string(), "/ego/vel:linear.x", "-o", (d / "p.svg").string()});
+  fs::copy_file(d / "run.bag", d / "copy.bag.active");
+  Result re = run({bin("catsim-bag"), "reindex", (d / "copy.bag.active").string(), "-O", (d / "re.bag").string()});
+  ::umask(old);
+  INFO(r.err << x.err << p.err << re.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(x.code == 0);
+  REQUIRE(p.code == 0);
+  REQUIRE(re.code == 0);
+  size_t files = 0;
+  for (auto& e : fs::recursive_directory_iterator(d)) {
+    if (!e.is_regular_file() || e.path() == d / "s.yaml" || e.path() == d / "copy.bag.active") continue;
+    struct stat st {};
+    REQUIRE(::stat(e.path().c_str(), &st) == 0);
+    INFO(e.path() << " has mode " << std::oct << (st.st_mode & 07777));
+    CHECK((st.st_mode & 07777 & ~0644) == 0);
+    ++files;
+  }
+  CHECK(files >= 8);  // run.bag, fig.png, p.svg, re.bag and the CSVs
+}
+
+TEST_CASE("catsim-bag: a chunk that holds more or less than its header gives is refused at once", "[tools][bag]") {
+  auto d = tempDir("bomb");
+  const std::string bomb = std::string(CATSIM_SOURCE_DIR) + "/tests/tools/bag_bomb.py";
+  for (auto& [claimed, real, says] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"1000", "2000000000", "the chunk expands past the 1000 bytes its header gives"},
+           {"2000000000", "2100000000", "a record in the chunk has a bad header length"},
+           {"2000000000", "1000", "a record in the chunk has a bad header length"}}) {
+    fs::path bag = d / ("b" + claimed + "_" + real + ".bag");
+    REQUIRE(run({kPy, bomb, bag.string(), claimed, real}, std::chrono::seconds(120)).code == 0);
+    for (const char* cmd : {"export", "play"}) {
+      auto t0 = std::chrono::steady_clock::now();
+      std::vector<std::string> argv{bin("catsim-bag"), cmd, bag.string()};
+      if (std::string(cmd) == "export") argv.insert(argv.end(), {"--csv", (d / "csv").string()});
+      Result r = run(argv);
+      double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      INFO(cmd << " " << bag << ": " << r.err << " in " << took << " s");
+      CHECK(r.code == 1);
+      CHECK(r.errLines().size() == 1);
+      CHECK_THAT(r.err, Catch::Contains(says));
+      CHECK(took < 1.0);
+    }
+  }
 }

@@ -147,13 +147,21 @@ assert.match(busy.err, /^catsim-view: cannot listen on 127\.0\.0\.1:\d+: .*\n$/)
 
 // bad input on the command line: one line, exit 1
 const junk = join(dir, "junk.bag");
-(await import("node:fs")).writeFileSync(junk, "not a bag\n");
+const fsm = await import("node:fs");
+fsm.writeFileSync(junk, "not a bag\n");
+// a scenario its host refuses: the host's one line, nothing of the viewer's
+const refusedScenario = join(dir, "refused.yaml");
+fsm.writeFileSync(refusedScenario, "plugins:\n  - plugin: warp_drive\n");
+const pageFile = join(dir, "page.txt");
+fsm.writeFileSync(pageFile, "not a folder\n");
 for (const [args, re] of [
   [[join(dir, "missing.bag")], /^catsim-view: .*missing\.bag: cannot open bag \(No such file or directory\)\n$/],
   [[junk], /^catsim-view: .*junk\.bag: not a ROS bag .*\n$/],
   [[join(dir, "nope.yaml")], /^catsim-view: .*nope\.yaml: no such bag or scenario\n$/],
   [["--port", "70000"], /^catsim-view: --port 70000: not a port \(0\.\.65535\)\n$/],
   [["--frobnicate"], /^catsim-view: unknown argument --frobnicate \(catsim-view --help\)\n$/],
+  [[refusedScenario], /^catsim-host: error: .*refused\.yaml:2:13: plugins\[0\]\.plugin: unknown plugin 'warp_drive'.*\n$/],
+  [["--page", pageFile, junk], /^catsim-view: --page .*page\.txt: is not a folder .*\n$/],
 ]) {
   const p = run(join(BIN, "catsim-view"), args);
   assert.equal((await p.done).code, 1, args.join(" "));
