@@ -4,6 +4,8 @@
 #include "host.hpp"
 #include "isolate.hpp"
 
+#include "../bus/protocol.hpp"
+
 #include <catsim/msg/types.hpp>
 
 #include <algorithm>
@@ -164,15 +166,28 @@ struct HostApi {
       copyErr(err, n, "advertise(" + name + "): unknown message type " + type);
       return nullptr;
     }
+    if (isReservedTopic(name)) {
+      copyErr(err, n, "advertise(" + name + "): the host publishes it itself");
+      return nullptr;
+    }
     if (auto it = in->pubs.find(name); it != in->pubs.end()) return it->second;
     for (auto& other : in->host->instances_)
-      for (auto* list : {&other->spec.publishes, &other->spec.subscribes})
-        for (auto& t : *list)
-          if (t.name == name && t.spec->type != type) {
+      for (bool pub : {true, false})
+        for (auto& t : pub ? other->spec.publishes : other->spec.subscribes) {
+          if (t.name != name) continue;
+          if (t.spec->type != type) {
             copyErr(err, n,
                     "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
             return nullptr;
           }
+          // a channel has its source in the scenario: a bridge or a player does not write it too
+          if (pub && other.get() != in) {
+            copyErr(err, n,
+                    "advertise(" + name + "): " + other->spec.name + " (" + other->spec.origin +
+                        ") publishes it in this run; a channel has one source");
+            return nullptr;
+          }
+        }
     if (in->pubs.size() >= in->spec.manifest.any_topics + in->spec.publishes.size()) {
       copyErr(err, n,
               "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +

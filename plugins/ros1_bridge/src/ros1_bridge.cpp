@@ -12,6 +12,7 @@
 #include <topic_tools/shape_shifter.h>
 #include <xmlrpcpp/XmlRpc.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -35,63 +36,133 @@ std::vector<std::string> words(const std::string& s) {
   return out;
 }
 
+// every call to the master or a node has a wall-time limit: a master that accepts the
+// connection and never answers cannot hang the host (roscpp's own calls wait for ever)
+constexpr double kCallTimeoutS = 2.0;
+
+/// an XML-RPC call that gives up after `timeout_s` of wall time; false when it failed or
+/// timed out (`result` then holds nothing)
+bool timedExecute(XmlRpc::XmlRpcClient& client, const std::string& method, const XmlRpc::XmlRpcValue& args,
+                  XmlRpc::XmlRpcValue& result, double timeout_s = kCallTimeoutS) {
+  if (!client.executeNonBlock(method.c_str(), args)) return false;
+  auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  while (Clock::now() < deadline) {
+    client._disp.work(0.02);  // the client's own dispatcher: up to 20 ms of its socket's events
+    if (client.executeCheckDone(result)) return result.valid() && !client.isFault();
+  }
+  client.close();  // timed out: the next call starts a fresh connection
+  return false;
+}
+
+bool timedCall(const std::string& host, uint32_t port, const std::string& method, const XmlRpc::XmlRpcValue& args,
+               XmlRpc::XmlRpcValue& result, double timeout_s = kCallTimeoutS) {
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  bool ok = timedExecute(client, method, args, result, timeout_s);
+  client.close();
+  return ok;
+}
+
+/// host and port of an http://HOST:PORT[/] URI; false for anything else
+bool splitUri(const std::string& uri, std::string& host, uint32_t& port) {
+  std::string rest;
+  if (uri.rfind("http://", 0) == 0)
+    rest = uri.substr(7);
+  else
+    return false;
+  if (!rest.empty() && rest.back() == '/') rest.pop_back();
+  size_t colon = rest.rfind(':');
+  if (colon == std::string::npos || colon == 0) return false;
+  host = rest.substr(0, colon);
+  for (char c : host)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) return false;
+  auto p = catsim::parseInt(rest.substr(colon + 1));
+  if (!p || *p < 1 || *p > 65535) return false;
+  port = static_cast<uint32_t>(*p);
+  return true;
+}
+
+/// a ROS graph resource name as roscpp takes it for a node: a letter, then letters, digits, _
+bool rosName(const std::string& n) {
+  if (n.empty() || n.size() > 200 || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+// the master, asked with a time limit (the payload of a [code, status, payload] answer)
+struct Master {
+  std::string uri, host;
+  uint32_t port{0};
+  bool call(const std::string& method, XmlRpc::XmlRpcValue& args, XmlRpc::XmlRpcValue& payload) const {
+    XmlRpc::XmlRpcValue r;
+    if (!timedCall(host, port, method, args, r)) return false;
+    if (r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() < 3 || static_cast<int>(r[0]) != 1) return false;
+    payload = r[2];
+    return true;
+  }
+};
+
 // the nodes the master lists on each side of each topic, but this process
 struct Graph {
   std::map<std::string, std::set<std::string>> publishers, subscribers;
 };
 
-bool systemState(Graph& g) {
-  XmlRpc::XmlRpcValue args, result, payload;
+bool systemState(const Master& m, Graph& g) {
+  XmlRpc::XmlRpcValue args, payload;
   args[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", args, result, payload, false)) return false;
+  if (!m.call("getSystemState", args, payload)) return false;
   const std::string self = ros::this_node::getName();
-  for (int side = 0; side < 2 && side < payload.size(); ++side)
-    for (int i = 0; i < payload[side].size(); ++i) {
-      auto& entry = payload[side][i];
-      auto& nodes = (side == 0 ? g.publishers : g.subscribers)[static_cast<std::string>(entry[0])];
-      for (int j = 0; j < entry[1].size(); ++j)
-        if (static_cast<std::string>(entry[1][j]) != self) nodes.insert(static_cast<std::string>(entry[1][j]));
-    }
+  try {
+    for (int side = 0; side < 2 && side < payload.size(); ++side)
+      for (int i = 0; i < payload[side].size(); ++i) {
+        auto& entry = payload[side][i];
+        auto& nodes = (side == 0 ? g.publishers : g.subscribers)[static_cast<std::string>(entry[0])];
+        for (int j = 0; j < entry[1].size(); ++j)
+          if (static_cast<std::string>(entry[1][j]) != self) nodes.insert(static_cast<std::string>(entry[1][j]));
+      }
+  } catch (const XmlRpc::XmlRpcException&) {
+    return false;
+  }
   return true;
 }
 
-bool nodeAddress(const std::string& node, std::string& host, uint32_t& port) {
-  XmlRpc::XmlRpcValue args, result, payload;
+bool nodeAddress(const Master& m, const std::string& node, std::string& host, uint32_t& port) {
+  XmlRpc::XmlRpcValue args, payload;
   args[0] = ros::this_node::getName();
   args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return false;
-  return ros::network::splitURI(static_cast<std::string>(payload), host, port);
+  if (!m.call("lookupNode", args, payload) || payload.getType() != XmlRpc::XmlRpcValue::TypeString) return false;
+  return splitUri(static_cast<std::string>(payload), host, port);
 }
 
 // a node the master still lists after it died (SIGKILL) answers nothing at its XML-RPC address
-bool nodeAnswers(const std::string& node) {
+bool nodeAnswers(const Master& m, const std::string& node) {
   std::string host;
   uint32_t port = 0;
-  if (!nodeAddress(node, host, port)) return false;
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  if (!nodeAddress(m, node, host, port)) return false;
   XmlRpc::XmlRpcValue a, r;
   a[0] = ros::this_node::getName();
-  bool ok = client.execute("getPid", a, r);
-  client.close();
-  return ok && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 1 && static_cast<int>(r[0]) == 1;
+  try {
+    return timedCall(host, port, "getPid", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 1 &&
+           static_cast<int>(r[0]) == 1;
+  } catch (const XmlRpc::XmlRpcException&) {
+    return false;
+  }
 }
 
 // the type a node says it publishes on a topic ("" if it does not answer or does not say)
-std::string publishedType(const std::string& node, const std::string& topic) {
+std::string publishedType(const Master& m, const std::string& node, const std::string& topic) {
   std::string host;
   uint32_t port = 0;
-  if (!nodeAddress(node, host, port)) return "";
-  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  if (!nodeAddress(m, node, host, port)) return "";
   XmlRpc::XmlRpcValue a, r;
   a[0] = ros::this_node::getName();
   std::string type;
   try {
-    if (client.execute("getPublications", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 3)
+    if (timedCall(host, port, "getPublications", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 3)
       for (int i = 0; i < r[2].size(); ++i)
         if (static_cast<std::string>(r[2][i][0]) == topic) type = static_cast<std::string>(r[2][i][1]);
   } catch (const XmlRpc::XmlRpcException&) {
   }
-  client.close();
   return type;
 }
 
@@ -111,10 +182,21 @@ class Ros1Bridge {
     const auto& p = ctx.params();
     ctx_ = &ctx;
     uri_ = p.get<std::string>("master_uri");
+    bool uri_from_env = false;
     if (uri_.empty()) {
       const char* env = std::getenv("ROS_MASTER_URI");
-      uri_ = env && *env ? env : "http://localhost:11311";
+      uri_from_env = env && *env;
+      uri_ = uri_from_env ? env : "http://localhost:11311";
     }
+    // every parameter is checked before roscpp sees it: roscpp aborts (or traps) on a bad one
+    master_.uri = uri_;
+    if (!splitUri(uri_, master_.host, master_.port))
+      throw Error(std::string(uri_from_env ? "master_uri (from $ROS_MASTER_URI)" : "master_uri") + ": '" +
+                  catsim::printable(catsim::clip(uri_, 100)) + "' is not a ROS master URI (http://HOST:PORT, port 1 to 65535)");
+    std::string node = p.get<std::string>("node_name");
+    if (!rosName(node))
+      throw Error("node_name: '" + catsim::printable(catsim::clip(node, 100)) +
+                  "' is not a ROS node name (a letter, then letters, digits and _)");
     lockstep_ = p.get<bool>("lockstep");
     period_ns_ = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
     next_period_ns_ = period_ns_;
@@ -136,26 +218,53 @@ class Ros1Bridge {
       out_topics = words(to);
     }
     for (auto& t : out_topics)
-      if (!channels.count(t) || !channels[t]) throw Error("to_ros: " + t + " is not a channel of this scenario");
+      if (!channels.count(t) || !channels[t])
+        throw Error("to_ros: " + catsim::printable(catsim::clip(t, 100)) + " is not a channel of this scenario");
     std::vector<std::string> in_topics = words(p.get<std::string>("from_ros"));
     for (auto& t : in_topics)
       if (!channels.count(t) || !channels[t])
-        throw Error("from_ros: " + t + " is not a channel of this scenario (its type comes from the channel)");
+        throw Error("from_ros: " + catsim::printable(catsim::clip(t, 100)) +
+                    " is not a channel of this scenario (its type comes from the channel)");
+    // the catsim side of every from_ros channel before roscpp starts (a channel that a plugin
+    // of the run publishes, or the host's own, is refused here)
+    std::vector<catsim::sdk::RawPublisher> in_pubs;
+    for (auto& t : in_topics) {
+      try {
+        in_pubs.push_back(ctx.advertiseRaw(t, *channels[t]));
+      } catch (const Error& e) {
+        throw Error("from_ros: " + std::string(e.what()));
+      }
+    }
+
+    // the master answers (within the wait), before roscpp is started on it
+    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(p.get<double>("wait_for_master")));
+    for (;;) {
+      XmlRpc::XmlRpcValue args, payload;
+      args[0] = "/catsim_probe";
+      if (master_.call("getPid", args, payload)) break;
+      if (Clock::now() >= deadline)
+        throw Error("master_uri: no ROS master answers at " + uri_ + " within " + seconds(kCallTimeoutS) +
+                    " s (start roscore, or set wait_for_master)");
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
 
     // roscpp: one node per process, its callbacks run here, in lock step with the host
     ros::M_string remap{{"__master", uri_}};
-    ros::init(remap, p.get<std::string>("node_name"),
+    ros::init(remap, node,
               ros::init_options::NoSigintHandler | ros::init_options::NoRosout | ros::init_options::AnonymousName);
-    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                       std::chrono::duration<double>(p.get<double>("wait_for_master")));
-    while (!ros::master::check()) {
-      if (Clock::now() >= deadline)
-        throw Error("master_uri: no ROS master answers at " + uri_ + " (start roscore, or set wait_for_master)");
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+    ros_started_ = true;
     nh_ = std::make_unique<ros::NodeHandle>();
     nh_->setCallbackQueue(&queue_);
-    if (p.get<bool>("use_sim_time")) ros::param::set("/use_sim_time", true);
+    if (p.get<bool>("use_sim_time")) {
+      XmlRpc::XmlRpcValue args, payload;
+      args[0] = ros::this_node::getName();
+      args[1] = "/use_sim_time";
+      args[2] = true;
+      if (!master_.call("setParam", args, payload))
+        throw Error("master_uri: the ROS master at " + uri_ + " did not answer setParam /use_sim_time within " +
+                    seconds(kCallTimeoutS) + " s");
+    }
 
     for (auto& t : out_topics) {
       auto o = std::make_unique<Out>();
@@ -177,11 +286,12 @@ class Ros1Bridge {
       else
         outs_.push_back(std::move(o));
     }
-    for (auto& t : in_topics) {
+    for (size_t k = 0; k < in_topics.size(); ++k) {
+      const std::string& t = in_topics[k];
       auto in = std::make_unique<In>();
       in->topic = t;
       in->type = channels[t];
-      in->pub = ctx.advertiseRaw(t, *in->type);
+      in->pub = std::move(in_pubs[k]);
       In* raw = in.get();
       // the channel's type in the connection header, so a publisher of another type is refused
       // (a "*" subscriber would take the first publisher's type and refuse the right one after)
@@ -228,6 +338,7 @@ class Ros1Bridge {
   }
 
   void shutdown() {
+    if (!ros_started_) return;  // refused before roscpp started: nothing of it to stop
     // the last tick's messages (published after this tick's pre_step) go out too, and what
     // roscpp still queues for subscribers leaves before the links close
     for (auto& o : outs_)
@@ -287,7 +398,7 @@ class Ros1Bridge {
     XmlRpc::XmlRpcValue a, r;
     a[0] = ros::this_node::getName();
     try {
-      if (!peer.rpc->execute("getBusStats", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() < 2)
+      if (!timedExecute(*peer.rpc, "getBusStats", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() < 2)
         return false;
       // roscpp answers [publications, subscriptions, services] (its status code is
       // overwritten by the payload); the protocol says [code, status, payload]
@@ -340,7 +451,7 @@ class Ros1Bridge {
       if (Clock::now() - asked < std::chrono::milliseconds(50)) continue;
       asked = Clock::now();
       Graph g;
-      if (!systemState(g)) throw Error("master_uri: the ROS master at " + uri_ + " stopped answering");
+      if (!systemState(master_, g)) throw Error("master_uri: the ROS master at " + uri_ + " stopped answering");
       missing.clear();
       auto note = [&](const std::string& what) { missing += (missing.empty() ? "" : "; ") + what; };
       for (auto& in : ins_) {
@@ -351,7 +462,7 @@ class Ros1Bridge {
       auto check = [&](Out& o) {
         for (auto& node : g.subscribers[o.topic])
           if (!o.connected.count(node) && !dead.count(node)) {
-            if (late && !nodeAnswers(node)) {
+            if (late && !nodeAnswers(master_, node)) {
               dead.insert(node);  // registered, but gone: the master has not noticed
               continue;
             }
@@ -369,7 +480,7 @@ class Ros1Bridge {
       queue_.callAvailable(ros::WallDuration(0.005));
     // the controllers: the nodes that publish a from_ros topic, with what they take from us
     Graph g;
-    systemState(g);
+    systemState(master_, g);
     std::set<std::string> controllers;
     for (auto& in : ins_)
       for (auto& node : g.publishers[in->topic])
@@ -379,7 +490,7 @@ class Ros1Bridge {
       peer.name = node;
       std::string host;
       uint32_t port = 0;
-      if (!nodeAddress(node, host, port)) continue;
+      if (!nodeAddress(master_, node, host, port)) continue;
       peer.rpc = std::make_unique<XmlRpc::XmlRpcClient>(host.c_str(), static_cast<int>(port), "/");
       for (auto& o : outs_)
         if (g.subscribers[o->topic].count(node)) peer.topics[o->topic] = o.get();
@@ -426,7 +537,7 @@ class Ros1Bridge {
     if (master_lost_ || Clock::now() - master_checked_ < std::chrono::seconds(1)) return;
     master_checked_ = Clock::now();
     Graph g;
-    if (systemState(g)) {
+    if (systemState(master_, g)) {
       for (auto& in : ins_) checkTypes(*in, g);
       return;
     }
@@ -442,7 +553,7 @@ class Ros1Bridge {
     for (auto& node : g.publishers[in.topic]) {
       auto it = in.types.find(node);
       if (it == in.types.end()) {
-        std::string type = publishedType(node, in.topic);
+        std::string type = publishedType(master_, node, in.topic);
         if (type.empty()) continue;  // gone (the master has not noticed), or not yet there
         it = in.types.emplace(node, type).first;
       }
@@ -492,6 +603,8 @@ class Ros1Bridge {
 
   catsim::sdk::Context* ctx_{nullptr};
   std::string uri_;
+  Master master_;
+  bool ros_started_{false};
   bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, stop_on_master_lost_{false}, master_lost_{false};
   int64_t period_ns_{50000000}, next_period_ns_{50000000};
   double timeout_{5}, attach_{30};

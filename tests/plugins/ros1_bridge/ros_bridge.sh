@@ -96,6 +96,49 @@ for i in $(seq 100); do
 done
 rostopic list >/dev/null 2>&1 || fail "roscore did not start"
 
+# 3e. every bridge parameter is checked before roscpp is touched: one line each, exit 1 (not
+#     roscpp's abort or trap); a master that takes the connection and never answers is given up
+#     within its time limit
+/usr/bin/python3 - "$w/mute.port" <<'PY' &
+import socket, sys, time
+s = socket.socket(); s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1); s.bind(("127.0.0.1", 0)); s.listen(16)
+open(sys.argv[1], "w").write(str(s.getsockname()[1]))
+held = []
+end = time.time() + 120
+while time.time() < end:
+    s.settimeout(1)
+    try:
+        held.append(s.accept()[0])   # taken, never answered
+    except socket.timeout:
+        pass
+PY
+pids+=($!)
+for i in $(seq 50); do [ -s "$w/mute.port" ] && break; sleep 0.1; done
+mute=$(cat "$w/mute.port")
+bad_param() {
+  printf 'vehicles: [{robot: ego}, {robot: leader, X: 30}]\nplugins:\n  - plugin: physics_bullet\n  - {plugin: stepvel, robot: leader}\n  - {plugin: ros1_bridge, params: {%s}}\n' "$1" >"$w/bad.yaml"
+  set +e
+  out=$(timeout 30 "$bin/catsim-host" --isolated "$w/bad.yaml" --duration 1 --quiet 2>&1)
+  rc=$?
+  set -e
+  [ $rc = 1 ] || fail "$1: exit $rc: $out"
+  [ "$(wc -l <<<"$out")" = 1 ] || fail "$1: more than one line: $out"
+  grep -qF "$2" <<<"$out" || fail "$1: $out"
+}
+bad_param "to_ros: /clock /nope" "to_ros: /nope is not a channel of this scenario"
+bad_param "to_ros: /clock /ego/vel, from_ros: /nope" "from_ros: /nope is not a channel of this scenario"
+bad_param "to_ros: /clock /ego/vel, from_ros: /leader/cmd_vel" "from_ros: advertise(/leader/cmd_vel): leader.stepvel"
+bad_param "to_ros: /clock /ego/vel, from_ros: /clock" "from_ros: advertise(/clock): the host publishes it itself"
+bad_param "to_ros: /clock /ego/vel, master_uri: notauri" "master_uri: 'notauri' is not a ROS master URI (http://HOST:PORT"
+bad_param "to_ros: /clock /ego/vel, master_uri: 'http://127.0.0.1'" "is not a ROS master URI"
+bad_param "to_ros: /clock /ego/vel, master_uri: 'http://127.0.0.1:99999'" "is not a ROS master URI"
+bad_param "to_ros: /clock /ego/vel, node_name: 'two words'" "node_name: 'two words' is not a ROS node name"
+bad_param "to_ros: /clock /ego/vel, node_name: ''" "is not a ROS node name"
+t0=$(date +%s)
+bad_param "to_ros: /clock /ego/vel, master_uri: 'http://127.0.0.1:$mute'" "no ROS master answers at http://127.0.0.1:$mute within 2 s"
+[ $(($(date +%s) - t0)) -le 10 ] || fail "a master that never answers held the host $(($(date +%s) - t0)) s"
+echo "ros_bridge: bad parameters and a master that never answers: one line each, before roscpp"
+
 # the reference: the same experiment with the plugin
 host "$src/configs/paper_velocity_control.yaml" profile:="$w/profile.csv" out:="$w/plugin" --quiet >/dev/null
 
