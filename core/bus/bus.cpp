@@ -1,6 +1,7 @@
 #include "bus.hpp"
 
 #include "bus_impl.hpp"
+#include "watch.hpp"
 
 #include "../config/error.hpp"
 #include "limits.hpp"
@@ -178,6 +179,52 @@ void removeStaleRuntimeFiles() {
   for (auto& f : stale) ::unlink(f.c_str());
 }
 
+namespace {
+// the broker lets a client go after ~1.5 s without its keep-alive (iceoryx 2.0: 5 x 300 ms):
+// a gap of 1 s in a thread that wakes every 50 ms means the process was stopped that long
+constexpr auto kWatchRound = std::chrono::milliseconds(50);
+constexpr int64_t kStoppedNs = 1000000000;
+std::atomic<int64_t> g_alive_ns{0};  // steady clock of the watcher's last round
+std::atomic<int64_t> g_gap_ns{0};    // the longest gap it saw
+std::atomic<bool> g_watching{false};
+std::string g_watched_name;
+
+int64_t steadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void watchLiveness(const std::string& runtime) {
+  if (g_watching.exchange(true)) return;
+  g_watched_name = describeRuntime(runtime);
+  g_alive_ns = steadyNs();
+  std::thread([] {
+    for (;;) {
+      int64_t before = steadyNs();
+      std::this_thread::sleep_for(kWatchRound);
+      int64_t after = steadyNs();
+      if (after - before > g_gap_ns) g_gap_ns = after - before;
+      g_alive_ns = after;
+    }
+  }).detach();
+}
+}  // namespace
+
+void checkStillAttached() {
+  if (!g_watching.load(std::memory_order_relaxed)) return;
+  int64_t since = steadyNs() - g_alive_ns.load(std::memory_order_relaxed);
+  int64_t gap = std::max(since, g_gap_ns.load(std::memory_order_relaxed));
+  if (gap <= kStoppedNs) return;
+  std::fprintf(stderr,
+               "%s: this process was stopped for %.1f s, longer than the broker waits for it: the broker has let it "
+               "go and closed its channels (start it again)\n",
+               printable(g_watched_name).c_str(), static_cast<double>(gap) * 1e-9);
+  std::fflush(stdout);
+  std::fflush(stderr);
+  emergencyCleanup();  // its runtime's socket; nothing of the shared memory is touched
+  std::_Exit(1);
+}
+
 void exitAttached(int code) {
   std::fflush(stdout);
   std::fflush(stderr);
@@ -255,6 +302,7 @@ void Bus::attachBroker(const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   if (!brokerRunning()) throw Error(std::string("no iox-roudi is running (nothing holds ") + brokerLockFile() + ")");
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
+  watchLiveness(runtime_name);
 }
 
 std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
@@ -266,6 +314,7 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
                 "); start one, e.g. build/bin/catsim-host configs/default.yaml");
   prepareEmergencyCleanup(false, runtime_name);
   iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
+  watchLiveness(runtime_name);
   return std::unique_ptr<Bus>(new Bus(std::make_unique<Impl>()));
 }
 

@@ -133,6 +133,13 @@ class Bus::Sub {
   std::unique_ptr<Impl> impl_;
 };
 
+/// a process whose ports live in another process's broker (a tool, a host on iox-roudi)
+/// watches that it runs: stopped (SIGSTOP, a debugger, a machine that froze it) for longer
+/// than the broker waits for a client's keep-alive, the broker has let it go and taken back
+/// its chunks, and using a port then would corrupt the shared memory. Called before every use
+/// of a broker port: such a process leaves at once with one line (exit 1) instead.
+void checkStillAttached();
+
 /// ends a process that may have attached to a broker: with the broker alive, cleanly
 /// (static destructors run and the runtime unregisters, so the broker never has to reap
 /// it); with the broker gone, at once (a client of a dead broker must not try to unregister)

@@ -47,6 +47,7 @@ LocalChunk* loanLocked(LocalChannel& ch, uint32_t size) {
 
 // a copy for the broker's subscribers (under ch.m); a dry pool costs them messages, never the run
 void toBroker(LocalChannel& ch, const LocalChunk& c) {
+  checkStillAttached();  // a host on another process's broker (iox-roudi)
   // nobody there (the tool left) and no history to keep current: no copy
   if (!ch.history && !ch.out->hasSubscribers()) return;
   if (ch.out_interval_ns > 0) {
@@ -96,6 +97,7 @@ void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
 
 // what other processes published on a listened channel, into its queues (under ch.m)
 void pull(LocalChannel& ch) {
+  checkStillAttached();
   while (true) {
     auto r = ch.in->take();
     if (r.has_error()) return;
@@ -302,6 +304,7 @@ void* Bus::Pub::loan(uint32_t size, std::string& err) {
     std::lock_guard<std::mutex> lock(impl_->ch->m);
     return loanLocked(*impl_->ch, size)->payload();
   }
+  checkStillAttached();
   auto r = impl_->pub->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
   if (r.has_error()) {
     err = "no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)";
@@ -319,6 +322,7 @@ void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
     deliver(*impl_->ch, c, true);
     return;
   }
+  checkStillAttached();
   *static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->userHeader()) = meta;
   impl_->pub->publish(payload);
 }
@@ -329,6 +333,7 @@ void Bus::Pub::discard(void* payload) {
     impl_->ch->spare.push_back(LocalChunk::of(payload));
     return;
   }
+  checkStillAttached();
   impl_->pub->release(payload);
 }
 
@@ -337,6 +342,7 @@ bool Bus::Pub::hasSubscribers() const {
     std::lock_guard<std::mutex> lock(impl_->ch->m);
     return !impl_->ch->queues.empty() || (impl_->ch->out && impl_->ch->out->hasSubscribers());
   }
+  checkStillAttached();
   return impl_->pub->hasSubscribers();
 }
 
@@ -360,6 +366,7 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
     *meta = c->meta;
     return true;  // its reference passes to the taker until release
   }
+  checkStillAttached();
   auto r = impl_->sub->take();
   if (r.has_error()) return false;
   *payload = r.value();
@@ -380,11 +387,13 @@ void Bus::Sub::release(const void* payload) {
     unref(*q->ch, LocalChunk::of(payload));
     return;
   }
+  checkStillAttached();
   impl_->sub->release(payload);
 }
 
 bool Bus::Sub::connected() const {
   if (impl_->local) return true;
+  checkStillAttached();
   return impl_->sub->getSubscriptionState() == iox::SubscribeState::SUBSCRIBED;
 }
 

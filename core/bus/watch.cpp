@@ -17,12 +17,13 @@ namespace catsim::core {
 
 std::string describeRuntime(const std::string& name) {
   size_t us = name.rfind('_');
-  if (name.rfind("catsim_", 0) != 0 || us == std::string::npos) return name;
+  if (us == std::string::npos || us == 0) return name;
   auto pid = parseInt(name.substr(us + 1));
   if (!pid) return name;
   std::string tool = name.substr(0, us);
-  for (char& c : tool)
-    if (c == '_') c = '-';
+  if (tool.rfind("catsim_", 0) == 0)  // catsim's tools are named as their programs: catsim-topic
+    for (char& c : tool)
+      if (c == '_') c = '-';
   return tool + " (pid " + std::to_string(*pid) + ")";
 }
 
@@ -33,6 +34,7 @@ struct ToolWatch::Impl {
       iox::roudi::IntrospectionSubscriberPortChangingDataService, {1, 1}};
   // the newest port list: runtime and topic of each subscriber, by index
   std::vector<std::pair<std::string, std::string>> subscribers;
+  std::set<std::string> runtimes;  // every process with a port, at the last reading
   std::set<std::pair<std::string, std::string>> reported;
   std::set<std::string> dropped;
 };
@@ -47,14 +49,16 @@ void ToolWatch::poll() {
   while (true) {
     auto r = m.ports.take();
     if (r.has_error()) break;
-    std::set<std::string> before;
-    for (auto& [runtime, topic] : m.subscribers) before.insert(runtime);
+    // every process with a port (a tool that only publishes, as catsim-topic pub, too)
+    std::set<std::string> before = m.runtimes;
     m.subscribers.clear();
     std::set<std::string> now;
     for (const auto& s : r.value()->m_subscriberList) {
       m.subscribers.emplace_back(s.m_name.c_str(), s.m_caproServiceID.c_str());
       now.insert(s.m_name.c_str());
     }
+    for (const auto& p : r.value()->m_publisherList) now.insert(p.m_name.c_str());
+    m.runtimes = now;
     // a process whose ports vanished while it still runs stopped answering the broker
     // (suspended, hung): the broker dropped it and took back every chunk it held
     for (auto& runtime : before) {

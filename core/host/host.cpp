@@ -261,7 +261,15 @@ void Host::serveRequests() {
   // (it publishes); refusals are one line each, once per tool and topic
   std::set<std::string> refused;
   auto next_ask = std::chrono::steady_clock::now();
+  // tools that die or stop answering are named from here, twice a second, whatever the run
+  // does (paused, at the slowest rtf, in a long tick)
+  if (!opt_.mirror_queue) watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
+  auto next_watch = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
   while (!requests_stop_) {
+    if (watch_ && std::chrono::steady_clock::now() >= next_watch) {
+      next_watch = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+      watch_->poll();
+    }
     // asked again each second: a host that starts later, or connects after the first ask
     if (asks_ && std::chrono::steady_clock::now() >= next_ask) {
       next_ask = std::chrono::steady_clock::now() + std::chrono::seconds(1);
@@ -430,15 +438,12 @@ bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
   control(sim_ns);
-  if (!watch_ && broker_up_ && !opt_.mirror_queue && (iteration & 1023) == 0) {
-    watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
-    if (!broker_error_.empty()) std::fprintf(stderr, "catsim-host: warning: %s\n", printable(broker_error_).c_str());
-  }
-  if (watch_ && (iteration & 1023) == 0) {
-    auto now = std::chrono::steady_clock::now();
-    if (now >= next_watch_) {
-      next_watch_ = now + std::chrono::milliseconds(500);
-      watch_->poll();
+  if ((iteration & 1023) == 0 && !broker_warned_) {
+    // the broker failed after the run began (a host needs it only for tools): said once
+    std::lock_guard<std::mutex> lock(outside_m_);
+    if (!broker_error_.empty()) {
+      broker_warned_ = true;
+      std::fprintf(stderr, "catsim-host: warning: %s\n", printable(broker_error_).c_str());
     }
   }
   if (opt_.progress && (iteration & 255) == 0) {

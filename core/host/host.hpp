@@ -134,8 +134,8 @@ class Host : private TickObserver {
   bool configured_{false};
   std::atomic<bool> requests_stop_{false}, broker_up_{false};
   std::string broker_error_;
-  std::unique_ptr<ToolWatch> watch_;  // outside subscribers that stop taking messages
-  std::chrono::steady_clock::time_point next_watch_;
+  bool broker_warned_{false};
+  std::unique_ptr<ToolWatch> watch_;  // other processes that die or stop answering (the broker thread's)
   uint64_t* clock_published_{nullptr};
   Rate clock_rate_;
   int64_t clock_k_{0};

@@ -358,6 +358,44 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     catsim::bag::Reader r((d / "continue.bag").string());
     CHECK(r.info().end_ns >= 2900000000);
   }
+  SECTION("stopped and continued while the host runs on: it leaves with one line, the host goes on") {
+    fs::path f = scenario("continue");
+    std::string long_run = readFile(f);
+    long_run.replace(long_run.find("duration: 3"), 11, "duration: 8");
+    writeFile(f, long_run);
+    Child host({bin("catsim-host"), f.string(), "--rtf", "1"}, tempDir("xh"));
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    controller.signal(SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::milliseconds(3000));  // the broker lets it go
+    controller.signal(SIGCONT);
+    Result c = controller.wait(std::chrono::seconds(10));
+    Result h = host.wait(std::chrono::seconds(30));
+    INFO(h.err << c.err);
+    CHECK(c.code == 1);  // not 70 (a shared-memory error), not a crash
+    REQUIRE(c.errLines().size() == 1);
+    CHECK_THAT(c.err, Catch::Contains("external_velocity (pid ") &&
+                          Catch::Contains("was stopped for ") && Catch::Contains("the broker has let it go"));
+    CHECK(h.code == 0);  // the run went on to its end, its shared memory whole
+    catsim::bag::Reader r((d / "continue.bag").string());
+    CHECK(r.info().end_ns >= 7900000000);
+    CHECK(noSharedMemoryLeft());
+  }
+  SECTION("stopped for a moment: it carries on with the host") {
+    Child host({bin("catsim-host"), scenario("stop"), "--rtf", "1"}, tempDir("xh"));
+    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    controller.signal(SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    controller.signal(SIGCONT);
+    Result h = host.wait(std::chrono::seconds(30));
+    Result c = controller.wait(std::chrono::seconds(10));
+    INFO(h.err << c.err);
+    CHECK(h.code == 0);
+    CHECK(c.code == 0);
+  }
   SECTION("never started") {
     Result h = run({bin("catsim-host"), scenario("stop", "0.5"), "-q"}, std::chrono::seconds(60));
     CHECK(h.code == 1);

@@ -288,3 +288,38 @@ TEST_CASE("faults: what would load without end is bounded, and says which bound 
   writeFile(d / "fifo.yaml", "plugins:\n  - plugin: " + (d / "fifo_plugin").string() + "\n");
   CHECK_THAT(quick(d / "fifo.yaml"), Catch::Contains("is not a regular file (a device, pipe or socket), not a shared library"));
 }
+
+TEST_CASE("faults: a killed tool is named by a paused host, and so is one that only publishes", "[integration][faults]") {
+  plugins();
+  auto d = tempDir("faults_named");
+  writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
+  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"}, d);
+  std::string pid = std::to_string(host.pid());
+  REQUIRE(eventually([&] { return run({bin("catsim-topic"), "--host", pid, "echo", "/clock", "-n", "1"}).code == 0; },
+                     std::chrono::seconds(20)));
+  REQUIRE(run({bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}"})
+              .code == 0);
+  auto de = tempDir("faults_named_echo"), dp = tempDir("faults_named_pub");
+  Child echo({bin("catsim-topic"), "--host", pid, "echo", "/a/count"}, de);
+  Child pub({bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}", "-r",
+             "5"},
+            dp);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  std::string echo_pid = std::to_string(echo.pid()), pub_pid = std::to_string(pub.pid());
+  echo.signal(SIGKILL);
+  pub.signal(SIGKILL);
+  echo.wait();
+  pub.wait();
+  // within a few seconds (the broker takes ~1.5 s to let a dead process go), while paused
+  CHECK(eventually(
+      [&] {
+        std::string err = readFile(d / "stderr");
+        return err.find("catsim-topic (pid " + echo_pid + ") died without detaching") != std::string::npos &&
+               err.find("catsim-topic (pid " + pub_pid + ") died without detaching") != std::string::npos;
+      },
+      std::chrono::seconds(8)));
+  host.signal(SIGTERM);
+  Result r = host.wait(std::chrono::seconds(20));
+  INFO(r.err);
+  CHECK(r.code == 0);
+}
