@@ -15,11 +15,11 @@
 namespace catsim::core {
 
 // the names live in the SDK (<catsim/topics.hpp>), the types and the protocol here
+using catsim::isReservedTopic;  // /clock, /catsim/graph, /catsim/request
 using catsim::kClockTopic;
 using catsim::kControlTopic;
 using catsim::kGraphTopic;
 using catsim::kRequestTopic;
-using catsim::isReservedTopic;  // /clock, /catsim/graph, /catsim/request
 inline constexpr const char* kClockType = "rosgraph_msgs/Clock";
 /// the host's graph (std_msgs/String holding YAML), kept for late joiners
 inline constexpr const char* kGraphType = "std_msgs/String";
@@ -40,7 +40,6 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
 /// (an offer may end in "hz=N": the asker wants at most N messages per second of wall time)
 bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
                   uint32_t* max_hz = nullptr);
-
 
 /// one topic of the graph
 struct GraphTopic {

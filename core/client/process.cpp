@@ -237,7 +237,8 @@ Output runCaptured(const std::vector<std::string>& argv, std::chrono::millisecon
     return r;
   }
   auto code = p.wait(std::chrono::milliseconds(std::max<int64_t>(
-      100, std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count())));
+      100,
+      std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count())));
   if (!code) {
     p.signal(SIGKILL);
     p.wait();

@@ -105,7 +105,8 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n) {
     bool ok = false;
     for (auto& e : spec.extensions)
       ok |= lower.size() > e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0;
-    if (!ok) n.fail("'" + v.s + "' does not end in " + join(spec.extensions, ", ") + " (the kinds of file it can write)");
+    if (!ok)
+      n.fail("'" + v.s + "' does not end in " + join(spec.extensions, ", ") + " (the kinds of file it can write)");
   }
   return v;
 }

@@ -126,7 +126,7 @@ struct Loader {
   Scenario sc;
   const std::atomic<int>* stop{nullptr};
   size_t order = 0;
-  size_t files = 0;  // scenario files read, counted each time one is included
+  size_t files = 0;                // scenario files read, counted each time one is included
   std::set<std::string> set_keys;  // top-level settings already taken
   // scalars whose text came from a command-line override, so an error about them can say so
   struct Noted {
@@ -207,8 +207,8 @@ struct Loader {
       if (verb == "arg") {
         auto it = args.find(rest);
         if (it == args.end()) {
-          here.fail("$(arg " + clip(rest, 100) + "): no such arg (declared: " + clip(joinKeys(args, ", ", "none"), 1000) +
-                    ")");
+          here.fail("$(arg " + clip(rest, 100) +
+                    "): no such arg (declared: " + clip(joinKeys(args, ", ", "none"), 1000) + ")");
         }
         out += it->second;
         if (auto nt = notes.find(rest); nt != notes.end())
@@ -239,7 +239,8 @@ struct Loader {
         for (auto& [k, note] : notes)
           if (rest.find(k) != std::string::npos) noted.push_back({ctx.file, here.line(), here.column(), note});
       } else {
-        here.fail("unknown substitution $(" + clip(verb, 60) + " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");
+        here.fail("unknown substitution $(" + clip(verb, 60) +
+                  " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");
       }
       i = b + 1;
     }
@@ -417,7 +418,8 @@ struct Loader {
       double r = doc["clock_rate"].num();
       // a /clock slower than one message in 10 s leaves a ROS node on sim time waiting
       if (!(r == 0 || (r >= kMinClockRateHz && r <= kMaxRateHz)))
-        doc["clock_rate"].fail("must be 0 (every tick) or a rate from 0.1 to 1e9 Hz, got " + clip(doc["clock_rate"].scalarText(), 60));
+        doc["clock_rate"].fail("must be 0 (every tick) or a rate from 0.1 to 1e9 Hz, got " +
+                               clip(doc["clock_rate"].scalarText(), 60));
       sc.clock_rate = r;
     }
 
@@ -566,8 +568,7 @@ struct Loader {
   // parameters over the included ones, the instance where the included one was
   std::map<std::string, int> keyed_depth;  // instance name -> the include depth that made it
 
-  void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name,
-             int depth) {
+  void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name, int depth) {
     std::optional<InstanceSpec> old;
     size_t at = 0;
     if (auto d = keyed_depth.find(name); d != keyed_depth.end() && d->second > depth)

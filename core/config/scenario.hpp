@@ -28,8 +28,8 @@ struct ResolvedTopic {
   std::string declared;  // as the manifest wrote it
   std::string name;      // the channel name
   const TopicSpec* spec{nullptr};
-  uint32_t max_size{0};   // bytes of one message, for this scenario
-  bool remapped{false};   // the scenario's remap: named the channel
+  uint32_t max_size{0};  // bytes of one message, for this scenario
+  bool remapped{false};  // the scenario's remap: named the channel
 };
 
 struct InstanceSpec {
@@ -80,9 +80,9 @@ struct Scenario {
   std::optional<double> duration;  // s
   std::vector<InstanceSpec> instances;
   std::vector<VehicleSpec> vehicles;
-  std::map<std::string, std::string> args;  // the root's resolved args
+  std::map<std::string, std::string> args;   // the root's resolved args
   std::map<std::string, ArgSpec> arg_specs;  // the root's declared args
-  std::vector<std::string> files;           // every scenario file read: the root and its includes
+  std::vector<std::string> files;            // every scenario file read: the root and its includes
 };
 
 struct ScenarioOptions {

@@ -169,7 +169,6 @@ void subscribeAll(Scenario& sc) {
   }
 }
 
-
 // one physics instance: two would each move every car and publish /world/state
 void checkPhysics(const Scenario& sc) {
   const InstanceSpec* first = nullptr;
@@ -198,7 +197,8 @@ void checkRemaps(const Scenario& sc) {
         std::string first = p.name.substr(1, p.name.find('/', 1) - 1);
         if (first != in.robot && robots.count(first))
           throw Error(in.origin + ": remap: " + in.name + " (robot " + in.robot + ") would publish " + p.declared +
-                      " on " + p.name + ", a channel of robot " + first + "; an instance writes its own robot's channels");
+                      " on " + p.name + ", a channel of robot " + first +
+                      "; an instance writes its own robot's channels");
       }
     }
     for (auto& s : in.subscribes) {
@@ -226,10 +226,10 @@ void checkRobots(const Scenario& sc) {
     for (auto* list : {&in.publishes, &in.subscribes})
       for (auto& t : *list)
         if (t.name.rfind(ns, 0) == 0 && per_vehicle.count(t.name.substr(ns.size())))
-          throw Error(in.origin + ": plugins: " + in.name + " names robot " + in.robot + ", which no vehicle has (" +
-                      (robots.empty() ? std::string("the scenario has no vehicles")
-                                      : "vehicles: " + clip(join(robots), 300)) +
-                      "), so nothing takes or gives its " + t.name);
+          throw Error(
+              in.origin + ": plugins: " + in.name + " names robot " + in.robot + ", which no vehicle has (" +
+              (robots.empty() ? std::string("the scenario has no vehicles") : "vehicles: " + clip(join(robots), 300)) +
+              "), so nothing takes or gives its " + t.name);
   }
 }
 

@@ -10,9 +10,9 @@
 #include <catsim/strings.hpp>
 
 #include <catsim/msg/catsim_msgs.hpp>
-#include <catsim/msg/text.hpp>
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/text.hpp>
 #include <catsim/msg/wire.hpp>
 
 #include <unistd.h>

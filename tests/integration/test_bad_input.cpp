@@ -295,7 +295,8 @@ TEST_CASE("bad input: documents that are not maps, keys that are not names, keys
 }
 
 TEST_CASE("bad input: every number is checked against its range before it becomes nanoseconds", "[integration][bad]") {
-  refused(hostWith("clock_rate: 1.0e13\n"), "bad.yaml:1:13: clock_rate: must be 0 (every tick) or a rate from 0.1 to 1e9 Hz");
+  refused(hostWith("clock_rate: 1.0e13\n"),
+          "bad.yaml:1:13: clock_rate: must be 0 (every tick) or a rate from 0.1 to 1e9 Hz");
   refused(hostWith("duration: 1.0e12\n"), "bad.yaml:1:11: duration: must be between 0 and 1e9 seconds");
   refused(hostWith("duration: 1e308\n"), "duration: must be between 0 and 1e9 seconds");
   refused(hostWith("duration: 0.0000001\n"), "is shorter than one step");
@@ -396,7 +397,8 @@ TEST_CASE("bad input: every path of a scenario is relative to the file that name
 TEST_CASE("bad input: YAML that is not plain data (tags, a second document, hex floats, NUL escapes)",
           "[integration][bad]") {
   refused(hostWith("doc: !!binary aGVsbG8=\n"), "bad.yaml:1:6: the tag tag:yaml.org,2002:binary is not plain data");
-  refused(hostWith("plugins:\n  - !custom {plugin: counter, robot: a}\n"), "bad.yaml:2:5: the tag !custom is not plain data");
+  refused(hostWith("plugins:\n  - !custom {plugin: counter, robot: a}\n"),
+          "bad.yaml:2:5: the tag !custom is not plain data");
   refused(hostWith("doc: !!python/object:os.system echo\n"), "is not plain data");
   refused(hostWith("step: 0.01\n---\nstep: 0.1\n"), "bad.yaml:3:1: a second document (after ---)");
   refused(hostWith("step: 0x1p-7\n"), "bad.yaml:1:7: step: expected a number, got '0x1p-7'");
@@ -413,7 +415,8 @@ TEST_CASE("bad input: YAML that is not plain data (tags, a second document, hex 
 
 TEST_CASE("bad input: values that parse but make no sense", "[integration][bad]") {
   refused(hostWith("clock_rate: 1e-7\n"), "clock_rate: must be 0 (every tick) or a rate from 0.1 to 1e9 Hz, got 1e-7");
-  Result tiny = quickly({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "1e-30"});
+  Result tiny =
+      quickly({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml", "--duration", "1e-30"});
   CHECK(tiny.code == 1);
   CHECK_THAT(tiny.err, Catch::Contains("duration: 1e-30 s is shorter than one step (0.01 s)"));
   auto d = tempDir("worlds");
@@ -441,7 +444,8 @@ TEST_CASE("bad input: values that parse but make no sense", "[integration][bad]"
 }
 
 TEST_CASE("bad input: a scenario whose wiring contradicts itself", "[integration][bad]") {
-  const std::string cars = "vehicles:\n  - {robot: ego}\n  - {robot: other, X: 20}\nplugins:\n  - plugin: physics_bullet\n";
+  const std::string cars =
+      "vehicles:\n  - {robot: ego}\n  - {robot: other, X: 20}\nplugins:\n  - plugin: physics_bullet\n";
   refused(hostWith(cars + "  - {plugin: physics_bullet, name: second}\n"),
           "plugins: second is a second physics plugin (the first is physics_bullet at ");
   // two interposers onto one output
@@ -449,8 +453,9 @@ TEST_CASE("bad input: a scenario whose wiring contradicts itself", "[integration
                           "  - {plugin: path_follower, robot: ego, remap: {~/cmd_vel_steered: /ego/cmd_vel_safe}}\n"),
           "both interpose onto /ego/cmd_vel_safe");
   // an interposer cycle: a -> b, b -> a
-  refused(hostWith(cars + "  - {plugin: obstaclestopper, robot: ego, remap: {~/cmd_vel: /ego/a, ~/cmd_vel_safe: /ego/b}}\n"
-                          "  - {plugin: path_follower, robot: ego, remap: {~/cmd_vel: /ego/b, ~/cmd_vel_steered: /ego/a}}\n"),
+  refused(hostWith(cars +
+                   "  - {plugin: obstaclestopper, robot: ego, remap: {~/cmd_vel: /ego/a, ~/cmd_vel_safe: /ego/b}}\n"
+                   "  - {plugin: path_follower, robot: ego, remap: {~/cmd_vel: /ego/b, ~/cmd_vel_steered: /ego/a}}\n"),
           "interposers make a cycle");
   // remaps: two types onto one name, an output onto its own input, onto "/", onto another robot's command
   refused(hostWith(cars + "  - {plugin: stepvel, robot: ego, remap: {~/cmd_vel: /ego/odom}}\n"),
@@ -479,10 +484,11 @@ TEST_CASE("bad input: a scenario whose wiring contradicts itself", "[integration
           "in.bag would overwrite play's file");
   writeFile(d / "inc.yaml", "step: 0.01\n");
   writeFile(d / "profile.csv", "Time,speed\n0,1\n");
-  writeFile(d / "main.yaml", "include: [{file: inc.yaml}]\nvehicles:\n  - {robot: ego}\nplugins:\n"
-                             "  - plugin: physics_bullet\n"
-                             "  - {plugin: velinjector, robot: ego, params: {csvfile: profile.csv}}\n"
-                             "record: {file: $(arg bag)}\nargs: {bag: x.bag}\n");
+  writeFile(d / "main.yaml",
+            "include: [{file: inc.yaml}]\nvehicles:\n  - {robot: ego}\nplugins:\n"
+            "  - plugin: physics_bullet\n"
+            "  - {plugin: velinjector, robot: ego, params: {csvfile: profile.csv}}\n"
+            "record: {file: $(arg bag)}\nargs: {bag: x.bag}\n");
   for (std::string target : {"inc.yaml", "profile.csv", "main.yaml"}) {
     Result r = quickly({bin("catsim-host"), (d / "main.yaml").string(), "bag:=" + (d / target).string()});
     INFO(r.err);
@@ -490,9 +496,9 @@ TEST_CASE("bad input: a scenario whose wiring contradicts itself", "[integration
     CHECK(r.errLines().size() == 1);
     CHECK_THAT(r.err, Catch::Contains(target + " would overwrite ") && Catch::Contains("which the scenario reads"));
   }
-  refused(hostWith("record:\n  - {file: " + (d / "two.bag").string() + "}\n  - {file: " + (d / "two.bag").string() +
-                   "}\n"),
-          "two outputs of a run cannot share a file");
+  refused(
+      hostWith("record:\n  - {file: " + (d / "two.bag").string() + "}\n  - {file: " + (d / "two.bag").string() + "}\n"),
+      "two outputs of a run cannot share a file");
 }
 
 TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up longer than the run",
@@ -522,7 +528,8 @@ TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up 
   writeFile(d / "inner.yaml", "args:\n  mode: {default: a, choices: [a, b]}\n");
   writeFile(d / "outer.yaml", "include: [{file: inner.yaml, args: {mode: c}}]\n");
   Result inc = quickly({bin("catsim-host"), (d / "outer.yaml").string()});
-  CHECK_THAT(inc.err, Catch::Contains("inner.yaml:2:9: args.mode: 'c' is not one of: a, b (from the include that sets it)"));
+  CHECK_THAT(inc.err,
+             Catch::Contains("inner.yaml:2:9: args.mode: 'c' is not one of: a, b (from the include that sets it)"));
 }
 
 TEST_CASE("bad input: outputs are checked before the run, never after it", "[integration][bad]") {
@@ -554,13 +561,14 @@ TEST_CASE("bad input: outputs are checked before the run, never after it", "[int
   }
   // the same path as each other
   writeFile(d / "m2.yaml", "include: [{file: " + ring + ", args: {out: " + (d / "run").string() + "}}]\n" +
-                               "metrics: {file: " + (d / "x.png").string() + ", figure: " + (d / "x.png").string() + "}\n");
+                               "metrics: {file: " + (d / "x.png").string() + ", figure: " + (d / "x.png").string() +
+                               "}\n");
   Result same = quickly({bin("catsim-host"), (d / "m2.yaml").string()});
   CHECK_THAT(same.err, Catch::Contains("two outputs of a run cannot share a file"));
   // the recorder's csv folder, and csv_topics without it
   auto rec = [&](const std::string& extra) {
-    writeFile(d / "r.yaml", "include: [{file: " + std::string(CATSIM_SOURCE_DIR) + "/configs/empty.yaml}]\nrecord: {file: " +
-                                (d / "r.bag").string() + extra + "}\n");
+    writeFile(d / "r.yaml", "include: [{file: " + std::string(CATSIM_SOURCE_DIR) +
+                                "/configs/empty.yaml}]\nrecord: {file: " + (d / "r.bag").string() + extra + "}\n");
     return quickly({bin("catsim-host"), (d / "r.yaml").string(), "--duration", "0.1"});
   };
   CHECK_THAT(rec(", csv: " + (d / "afile").string()).err, Catch::Contains("exists and is not a folder"));

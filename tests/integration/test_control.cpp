@@ -106,9 +106,9 @@ TEST_CASE(
   Isolated h("control_range");
   REQUIRE(h.started());
   // rtf 1e-6 and 1e-9 (the freeze), steps 0 and beyond 1e9, a command that does not exist
-  for (const char* bad : {"{command: 4, rtf: 1e-6}", "{command: 4, rtf: 1e-9}", "{command: 4, rtf: 2e6}",
-                          "{command: 4, rtf: -1}", "{command: 3, steps: 0}", "{command: 3, steps: 4000000000}",
-                          "{command: 9}"})
+  for (const char* bad :
+       {"{command: 4, rtf: 1e-6}", "{command: 4, rtf: 1e-9}", "{command: 4, rtf: 2e6}", "{command: 4, rtf: -1}",
+        "{command: 3, steps: 0}", "{command: 3, steps: 4000000000}", "{command: 9}"})
     REQUIRE(h.send(bad).code == 0);
   // the host goes on at real time: later commands work
   double a = h.simTime();
@@ -137,8 +137,9 @@ TEST_CASE(
   for (auto& l : r.errLines())
     if (l.find("warning: /catsim/control:") != std::string::npos) warnings.push_back(l);
   REQUIRE(warnings.size() == 7);
-  CHECK_THAT(warnings[0], Catch::Contains("rtf needs 0 (as fast as possible) or a factor from 0.001 to 1e6, got 1e-06") &&
-                              Catch::EndsWith("; ignored"));
+  CHECK_THAT(warnings[0],
+             Catch::Contains("rtf needs 0 (as fast as possible) or a factor from 0.001 to 1e6, got 1e-06") &&
+                 Catch::EndsWith("; ignored"));
   CHECK_THAT(warnings[4], Catch::Contains("step needs steps from 1 to 1000000000, got 0"));
   CHECK_THAT(warnings[6], Catch::Contains("unknown command 9"));
 }

@@ -375,8 +375,8 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     INFO(h.err << c.err);
     CHECK(c.code == 1);  // not 70 (a shared-memory error), not a crash
     REQUIRE(c.errLines().size() == 1);
-    CHECK_THAT(c.err, Catch::Contains("external_velocity (pid ") &&
-                          Catch::Contains("was stopped for ") && Catch::Contains("the broker has let it go"));
+    CHECK_THAT(c.err, Catch::Contains("external_velocity (pid ") && Catch::Contains("was stopped for ") &&
+                          Catch::Contains("the broker has let it go"));
     CHECK(h.code == 0);  // the run went on to its end, its shared memory whole
     catsim::bag::Reader r((d / "continue.bag").string());
     CHECK(r.info().end_ns >= 7900000000);

@@ -277,33 +277,41 @@ TEST_CASE("faults: what would load without end is bounded, and says which bound 
   writeFile(d / "rep.yaml", "vehicles:\n  - {repeat: 50000, robot: c$(index)}\nplugins:\n  - plugin: physics_bullet\n");
   CHECK_THAT(quick(d / "rep.yaml"), Catch::Contains("repeat: expected a count from 0 to 2048"));
   std::string many = "vehicles:\n";
-  for (int i = 0; i < 10000; ++i) many += "  - {robot: c" + std::to_string(i) + ", X: " + std::to_string(10 * i) + "}\n";
+  for (int i = 0; i < 10000; ++i)
+    many += "  - {robot: c" + std::to_string(i) + ", X: " + std::to_string(10 * i) + "}\n";
   writeFile(d / "many.yaml", many + "plugins:\n  - plugin: physics_bullet\n");
   CHECK_THAT(quick(d / "many.yaml"), Catch::Contains("more than 2048 vehicles; a scenario may have at most 2048"));
   // a plugin whose library is a FIFO (dlopen would wait for a writer for ever)
   fs::create_directories(d / "fifo_plugin");
-  writeFile(d / "fifo_plugin" / "manifest.yaml", "name: fifo_plugin\nkind: controller\nlibrary: catsim_fifo_plugin\n"
-                                                 "phase: pre_step\n");
+  writeFile(d / "fifo_plugin" / "manifest.yaml",
+            "name: fifo_plugin\nkind: controller\nlibrary: catsim_fifo_plugin\n"
+            "phase: pre_step\n");
   ::mkfifo((d / "fifo_plugin" / "libcatsim_fifo_plugin.so").c_str(), 0644);
   writeFile(d / "fifo.yaml", "plugins:\n  - plugin: " + (d / "fifo_plugin").string() + "\n");
-  CHECK_THAT(quick(d / "fifo.yaml"), Catch::Contains("is not a regular file (a device, pipe or socket), not a shared library"));
+  CHECK_THAT(quick(d / "fifo.yaml"),
+             Catch::Contains("is not a regular file (a device, pipe or socket), not a shared library"));
 }
 
-TEST_CASE("faults: a killed tool is named by a paused host, and so is one that only publishes", "[integration][faults]") {
+TEST_CASE("faults: a killed tool is named by a paused host, and so is one that only publishes",
+          "[integration][faults]") {
   plugins();
   auto d = tempDir("faults_named");
   writeFile(d / "s.yaml", "step: 0.01\nplugins:\n  - {plugin: counter, robot: a}\n");
   Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"}, d);
   std::string pid = std::to_string(host.pid());
-  REQUIRE(eventually([&] { return run({bin("catsim-topic"), "--host", pid, "echo", "/clock", "-n", "1"}).code == 0; },
-                     std::chrono::seconds(20)));
-  REQUIRE(run({bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}"})
-              .code == 0);
+  REQUIRE(eventually(
+      [&] {
+        return run({bin("catsim-topic"), "--host", pid, "echo", "/clock", "-n", "1"}).code == 0;
+      },
+      std::chrono::seconds(20)));
+  REQUIRE(
+      run({bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}"}).code ==
+      0);
   auto de = tempDir("faults_named_echo"), dp = tempDir("faults_named_pub");
   Child echo({bin("catsim-topic"), "--host", pid, "echo", "/a/count"}, de);
-  Child pub({bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}", "-r",
-             "5"},
-            dp);
+  Child pub(
+      {bin("catsim-topic"), "--host", pid, "pub", "/catsim/control", "catsim_msgs/Control", "{command: 1}", "-r", "5"},
+      dp);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   std::string echo_pid = std::to_string(echo.pid()), pub_pid = std::to_string(pub.pid());
   echo.signal(SIGKILL);

@@ -113,7 +113,8 @@ TEST_CASE("Scheduler::run orders instances of a phase by priority, then scenario
 }
 
 TEST_CASE(
-    "runs_on: a hook runs in the ticks its messages arrive, and a shared subscription hands each message to one instance",
+    "runs_on: a hook runs in the ticks its messages arrive, and a shared subscription hands each message to one "
+    "instance",
     "[integration][sched]") {
   auto d = tempDir("runs_on");
   const auto log = (d / "log.txt").string();

@@ -8,8 +8,8 @@
 #include <sys/stat.h>
 
 #include <cstdlib>
-#include <tuple>
 #include <random>
+#include <tuple>
 
 using namespace catsim::test;
 namespace fs = std::filesystem;

@@ -243,12 +243,12 @@ TEST_CASE("catsim-sweep --slurm: no option reaches a shell, and a refused submis
   // an option with a quote and a ';' is refused before anything runs or is written
   fs::path fake = fakeSbatch(d, 1, "sbatch: error: invalid partition specified: nope");
   ::setenv("PATH", (fake.string() + ":" + path_env).c_str(), 1);
-  for (auto& [option, value] : std::vector<std::pair<std::string, std::string>>{
-           {"--partition", "x';touch " + (d / "pwned1").string() + ";'"},
-           {"--partition", "$(touch " + (d / "pwned2").string() + ")"},
-           {"--time", "`touch " + (d / "pwned3").string() + "`"},
-           {"--time", "5\ntouch " + (d / "pwned4").string()},
-           {"--cpus-per-task", "2;touch " + (d / "pwned5").string()}}) {
+  for (auto& [option, value] :
+       std::vector<std::pair<std::string, std::string>>{{"--partition", "x';touch " + (d / "pwned1").string() + ";'"},
+                                                        {"--partition", "$(touch " + (d / "pwned2").string() + ")"},
+                                                        {"--time", "`touch " + (d / "pwned3").string() + "`"},
+                                                        {"--time", "5\ntouch " + (d / "pwned4").string()},
+                                                        {"--cpus-per-task", "2;touch " + (d / "pwned5").string()}}) {
     fs::path out = d / "refused";
     Result r = run({sweep(), sc.string(), "--grid", "speed=[1,2]", "--slurm", option, value, "--out", out.string()});
     INFO(option << " " << value << ": " << r.err);
@@ -266,8 +266,9 @@ TEST_CASE("catsim-sweep --slurm: no option reaches a shell, and a refused submis
   INFO(refused.err);
   CHECK(refused.code == 2);
   REQUIRE(refused.errLines().size() == 1);
-  CHECK_THAT(refused.err,
-             Catch::Contains("sbatch refused the array (exit status 1): sbatch: error: invalid partition specified: nope"));
+  CHECK_THAT(
+      refused.err,
+      Catch::Contains("sbatch refused the array (exit status 1): sbatch: error: invalid partition specified: nope"));
   CHECK_FALSE(fs::exists(out));  // no sweep.json, no slurm/task.sh
   // every option was one argument of its own
   std::string argv = readFile(d / "argv.txt");
@@ -317,7 +318,8 @@ TEST_CASE("catsim-sweep: a grid or seed range past 1e6 runs, a FIFO as scenario 
   refused({sc.string(), "--seeds", "1..600000,1..600000"}, past);
   ::mkfifo((d / "fifo").c_str(), 0644);
   refused({(d / "fifo").string()}, "fifo: is not a regular file (a device, pipe or socket), not a scenario");
-  refused({sc.string(), "--table", (d / "fifo").string()}, "is not a regular file (a device, pipe or socket), not a table");
+  refused({sc.string(), "--table", (d / "fifo").string()},
+          "is not a regular file (a device, pipe or socket), not a table");
 }
 
 TEST_CASE("catsim-sweep: killed with SIGKILL, its hosts die with it, and the next call never shares a folder with one",
@@ -333,8 +335,8 @@ TEST_CASE("catsim-sweep: killed with SIGKILL, its hosts die with it, and the nex
             "  - {plugin: slow, params: {configure_s: $(arg wait)}}\n"
             "record: {file: $(arg out)/run.bag}\n");
   fs::path out = d / "out";
-  std::vector<std::string> cmd{sweep(), (d / "s.yaml").string(), "--grid", "speed=[1,2]", "--jobs", "2",
-                               "--out", out.string()};
+  std::vector<std::string> cmd{sweep(),     (d / "s.yaml").string(), "--grid", "speed=[1,2]", "--jobs", "2", "--out",
+                               out.string()};
   {
     auto slow = cmd;
     slow.insert(slow.end(), {"--set", "wait:=60"});
@@ -365,11 +367,11 @@ TEST_CASE("catsim-sweep: a host that outlives a killed sweep is waited for, its 
   // a stand-in for a host left running: a process holding the run's lock
   fs::remove_all(out / "speed=1+seed=0");
   auto holder = tempDir("sweeplock_holder");
-  writeFile(holder / "hold.py",
-            "import fcntl, sys, time\nf = open(sys.argv[1], 'a')\nfcntl.flock(f, fcntl.LOCK_EX)\nprint('held', flush=True)\n"
-            "time.sleep(2)\n");
-  Child hold({"/usr/bin/python3", (holder / "hold.py").string(), (out / ".locks" / "speed=1+seed=0").string()},
-             holder);
+  writeFile(
+      holder / "hold.py",
+      "import fcntl, sys, time\nf = open(sys.argv[1], 'a')\nfcntl.flock(f, fcntl.LOCK_EX)\nprint('held', flush=True)\n"
+      "time.sleep(2)\n");
+  Child hold({"/usr/bin/python3", (holder / "hold.py").string(), (out / ".locks" / "speed=1+seed=0").string()}, holder);
   REQUIRE(eventually([&] { return readFile(holder / "stdout").find("held") != std::string::npos; }));
   auto t0 = std::chrono::steady_clock::now();
   Result r = run(cmd, std::chrono::seconds(60));

@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
     if (s.scenario.empty()) throw Error("no scenario given");
     if (out.empty()) throw Error("--out DIR is required (where the runs go)");
     if (spec.grid_given && !spec.table.empty()) throw Error("--grid and --table: give one of them");
-    if (slurm_option && !slurm) throw Error("--partition, --time, --cpus-per-task, --chunk, --max-running and --wait need --slurm");
+    if (slurm_option && !slurm)
+      throw Error("--partition, --time, --cpus-per-task, --chunk, --max-running and --wait need --slurm");
     if (slurm) checkSlurmOptions(so);
     auto declared = declaredArgs(s.scenario);
     for (auto& v : s.set) {

@@ -40,7 +40,7 @@ struct Sweep {
 
 /// what the command line gives for the runs
 struct RunSpec {
-  std::string grid;   ///< --grid text ("" when not given)
+  std::string grid;  ///< --grid text ("" when not given)
   bool grid_given{false};
   std::string table;  ///< --table file ("" when not given)
   std::string seeds{"0"};
@@ -50,8 +50,7 @@ struct RunSpec {
 std::vector<std::string> declaredArgs(const std::string& scenario);
 /// every run of the spec, each with its id; throws catsim::Error (one line) for a bad grid,
 /// table or seed list, an arg the scenario does not declare, or more than kMaxRuns runs
-std::vector<Run> expandRuns(const RunSpec& spec, const std::vector<std::string>& declared,
-                            const std::string& scenario);
+std::vector<Run> expandRuns(const RunSpec& spec, const std::vector<std::string>& declared, const std::string& scenario);
 /// the sweep as sweep.json keeps it, and back
 json sweepJson(const Sweep& s);
 Sweep sweepFromJson(const json& j);

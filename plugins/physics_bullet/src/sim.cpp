@@ -71,7 +71,8 @@ void checkKeys(const std::string& file, const YAML::Node& n, const std::string& 
 /// a name: text, not null, empty or a list
 std::string text(const std::string& file, const YAML::Node& n, const std::string& field) {
   if (!n.IsScalar() || n.IsNull() || n.Scalar().empty() || n.Scalar() == "~" || n.Scalar() == "null")
-    fail(file, n, field, "expected a name (text), got " + std::string(n.IsScalar() ? "'" + n.Scalar() + "'" : "no text"));
+    fail(file, n, field,
+         "expected a name (text), got " + std::string(n.IsScalar() ? "'" + n.Scalar() + "'" : "no text"));
   for (unsigned char c : n.Scalar())
     if (c < 0x20) fail(file, n, field, "a name holds a control character");
   return n.Scalar();

@@ -158,7 +158,8 @@ std::string publishedType(const Master& m, const std::string& node, const std::s
   a[0] = ros::this_node::getName();
   std::string type;
   try {
-    if (timedCall(host, port, "getPublications", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray && r.size() >= 3)
+    if (timedCall(host, port, "getPublications", a, r) && r.getType() == XmlRpc::XmlRpcValue::TypeArray &&
+        r.size() >= 3)
       for (int i = 0; i < r[2].size(); ++i)
         if (static_cast<std::string>(r[2][i][0]) == topic) type = static_cast<std::string>(r[2][i][1]);
   } catch (const XmlRpc::XmlRpcException&) {
@@ -192,7 +193,8 @@ class Ros1Bridge {
     master_.uri = uri_;
     if (!splitUri(uri_, master_.host, master_.port))
       throw Error(std::string(uri_from_env ? "master_uri (from $ROS_MASTER_URI)" : "master_uri") + ": '" +
-                  catsim::printable(catsim::clip(uri_, 100)) + "' is not a ROS master URI (http://HOST:PORT, port 1 to 65535)");
+                  catsim::printable(catsim::clip(uri_, 100)) +
+                  "' is not a ROS master URI (http://HOST:PORT, port 1 to 65535)");
     std::string node = p.get<std::string>("node_name");
     if (!rosName(node))
       throw Error("node_name: '" + catsim::printable(catsim::clip(node, 100)) +
@@ -398,7 +400,8 @@ class Ros1Bridge {
     XmlRpc::XmlRpcValue a, r;
     a[0] = ros::this_node::getName();
     try {
-      if (!timedExecute(*peer.rpc, "getBusStats", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray || r.size() < 2)
+      if (!timedExecute(*peer.rpc, "getBusStats", a, r) || r.getType() != XmlRpc::XmlRpcValue::TypeArray ||
+          r.size() < 2)
         return false;
       // roscpp answers [publications, subscriptions, services] (its status code is
       // overwritten by the payload); the protocol says [code, status, payload]

@@ -36,7 +36,8 @@ class TrafficMetrics {
     // measures of nothing are refused before the run, not found empty after it
     if (auto end = ctx.endNs(); end && warmup_ >= static_cast<double>(*end) * 1e-9)
       throw catsim::Error("warmup: " + catsim::msg::formatDouble(warmup_) + " s is not shorter than the run (" +
-                          catsim::msg::formatDouble(static_cast<double>(*end) * 1e-9) + " s): nothing would be measured");
+                          catsim::msg::formatDouble(static_cast<double>(*end) * 1e-9) +
+                          " s): nothing would be measured");
     if (ctx.vehicles().empty()) throw catsim::Error("the scenario has no vehicles to measure");
     state_ = ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state");
     desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");

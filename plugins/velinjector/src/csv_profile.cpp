@@ -40,15 +40,13 @@ std::vector<Row> readProfile(const std::string& file, const std::string& time_co
     Row x{cell(tc, time_col), cell(vc, vel_col)};
     const catsim::csv::Cell &tcell = row[tc], &vcell = row[vc];
     if (std::abs(x.t) > kMaxTime)
-      throw catsim::Error(t.at(tcell) + time_col + ": time " + tcell.text +
-                          " s is beyond the 1e9 s a run may last");
+      throw catsim::Error(t.at(tcell) + time_col + ": time " + tcell.text + " s is beyond the 1e9 s a run may last");
     if (out.empty() && x.t < 0)
       throw catsim::Error(t.at(tcell) + time_col + ": the first time " + tcell.text + " s is negative");
     if (!out.empty() && !(x.t > out.back().t))
       throw catsim::Error(t.at(tcell) + time_col + ": time " + catsim::printable(tcell.text) +
                           " does not increase (the row before says " + num(out.back().t) + ")");
-    if (std::abs(x.v) > 100)
-      throw catsim::Error(t.at(vcell) + vel_col + ": " + num(x.v) + " m/s is beyond 100 m/s");
+    if (std::abs(x.v) > 100) throw catsim::Error(t.at(vcell) + vel_col + ": " + num(x.v) + " m/s is beyond 100 m/s");
     out.push_back(x);
   }
   return out;

@@ -43,8 +43,8 @@ struct Table {
       if (header[i].text == name) return i;
     std::vector<std::string> names;
     for (auto& h : header) names.push_back(h.text);
-    throw Error(file + ":1:1: no column '" + printable(name) + "' (" + param + "); the header has: " +
-                printable(clip(join(names), 300)));
+    throw Error(file + ":1:1: no column '" + printable(name) + "' (" + param +
+                "); the header has: " + printable(clip(join(names), 300)));
   }
 };
 
@@ -72,7 +72,8 @@ inline void checkEncoding(std::string_view s, const std::string& file) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02X", c);
       fail(file, line, col,
-           std::string("byte ") + hex + " is not UTF-8 (a file in another encoding, such as Latin-1?); save it as UTF-8");
+           std::string("byte ") + hex +
+               " is not UTF-8 (a file in another encoding, such as Latin-1?); save it as UTF-8");
     }
     if (c == '\n')
       ++line, col = 1;
@@ -162,9 +163,9 @@ inline Table read(std::string_view text, const std::string& file) {
     const Cell& h = t.header[k];
     if (h.text.empty()) detail::fail(file, h.line, h.column, "a column without a name in the header");
     if (trim(h.text) != h.text)
-      detail::fail(file, h.line, h.column,
-                   "the column name '" + printable(h.text) + "' has spaces around it (write '" +
-                       printable(trim(h.text)) + "')");
+      detail::fail(
+          file, h.line, h.column,
+          "the column name '" + printable(h.text) + "' has spaces around it (write '" + printable(trim(h.text)) + "')");
     for (size_t j = 0; j < k; ++j)
       if (t.header[j].text == h.text)
         detail::fail(file, h.line, h.column,
@@ -180,14 +181,14 @@ inline Table read(std::string_view text, const std::string& file) {
   for (size_t r = 1; r < rows.size(); ++r) {
     auto& cells = rows[r];
     if (cells.size() > t.header.size())
-      detail::fail(file, cells[t.header.size()].line, cells[t.header.size()].column,
-                   "a row of " + std::to_string(cells.size()) + " cells; the header has " +
-                       std::to_string(t.header.size()));
+      detail::fail(
+          file, cells[t.header.size()].line, cells[t.header.size()].column,
+          "a row of " + std::to_string(cells.size()) + " cells; the header has " + std::to_string(t.header.size()));
     if (cells.size() < t.header.size()) {
       const Cell& last = cells.back();
-      detail::fail(file, last.line, last.column + static_cast<int>(last.text.size()),
-                   "a row of " + std::to_string(cells.size()) + " cells; the header has " +
-                       std::to_string(t.header.size()));
+      detail::fail(
+          file, last.line, last.column + static_cast<int>(last.text.size()),
+          "a row of " + std::to_string(cells.size()) + " cells; the header has " + std::to_string(t.header.size()));
     }
     t.rows.push_back(std::move(cells));
   }

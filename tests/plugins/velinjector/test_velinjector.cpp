@@ -153,9 +153,9 @@ TEST_CASE("velinjector: a bad CSV is one line naming the file, line and column",
   CHECK_THAT(error("Time,speed,Time\n0,1,2\n"),
              Catch::Contains(f + ":1:12: the column name 'Time' appears twice (first at column 1)"));
   CHECK_THAT(error("Time,speed\n0,1\n\n1,2\n"), Catch::Contains(f + ":3:1: an empty line"));
-  CHECK_THAT(error("Time,speed\n0,1\n1,2,3\n"),
-             Catch::Contains(f + ":3:5: a row of 3 cells; the header has 2"));
-  CHECK_THAT(error("Time,speed\n0,1\n1,0x1p-3\n"), Catch::Contains(f + ":3:3: speed: '0x1p-3' is not a decimal number"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,2,3\n"), Catch::Contains(f + ":3:5: a row of 3 cells; the header has 2"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,0x1p-3\n"),
+             Catch::Contains(f + ":3:3: speed: '0x1p-3' is not a decimal number"));
   CHECK_THAT(error("Time,speed\n0,1\n1, 2\n"), Catch::Contains(f + ":3:3: speed: ' 2' is not a decimal number"));
   CHECK_THAT(error("Time, speed\n0,1\n"),
              Catch::Contains(f + ":1:6: the column name ' speed' has spaces around it (write 'speed')"));
@@ -167,8 +167,7 @@ TEST_CASE("velinjector: a bad CSV is one line naming the file, line and column",
              Catch::Contains(f + ":1:5: the header is one column holding ';': cells are separated by commas"));
   CHECK_THAT(error(std::string("\xff\xfeT\0i\0m\0e\0", 10)), Catch::Contains(f + ":1:1: the file is UTF-16 text"));
   CHECK_THAT(error("Time,speed\n0,1\n1,caf\xe9\n"), Catch::Contains(f + ":3:6: byte 0xE9 is not UTF-8"));
-  CHECK_THAT(error("Time,speed\n0,1\n1,\"2\n2,3\n"),
-             Catch::Contains(f + ":3:3: this quote is never closed"));
+  CHECK_THAT(error("Time,speed\n0,1\n1,\"2\n2,3\n"), Catch::Contains(f + ":3:3: this quote is never closed"));
   CHECK_THAT(error("Time,speed\n0,1\n1,2\"x\n"), Catch::Contains(f + ":3:4: a quote inside a cell that is not quoted"));
   // a quoted cell that holds a line break is one cell (and the next row's line is right)
   CHECK_THAT(error("Time,speed,note\n0,1,\"a\nb\"\n1,x,c\n"), Catch::Contains(f + ":4:3: speed: 'x'"));
