@@ -13,7 +13,7 @@ set(test_defs
   CATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # unit tests: no broker, run in parallel
-add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp
+add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_strings.cpp
                                  core/test_scenario_fuzz.cpp sdk/test_codec.cpp)
 target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal)
 target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})

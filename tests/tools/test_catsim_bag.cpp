@@ -418,3 +418,33 @@ TEST_CASE("catsim-bag: a chunk that holds more or less than its header gives is 
     }
   }
 }
+
+TEST_CASE("catsim-bag: two connections with one id are refused, and a player leaves the host's topics out",
+          "[tools][bag]") {
+  env();
+  auto d = tempDir("bagconn");
+  const std::string bomb = std::string(CATSIM_SOURCE_DIR) + "/tests/tools/bag_bomb.py";
+  REQUIRE(run({kPy, bomb, (d / "dup.bag").string(), "--duplicate-connection"}).code == 0);
+  Result info = run({bin("catsim-bag"), "info", (d / "dup.bag").string()});
+  CHECK(info.code == 1);
+  CHECK(info.errLines().size() == 1);
+  CHECK_THAT(info.err, Catch::Contains("two connections have id 0 (/x and /y): the bag is damaged"));
+  // a catsim bag keeps /clock: playing all of it onto a run leaves /clock to the host
+  writeFile(d / "s.yaml", scenario((d / "run.bag").string()));
+  REQUIRE(run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1", "--quiet"}).code == 0);
+  writeFile(d / "play.yaml", "play: {file: " + (d / "run.bag").string() + "}\nrecord: {file: " +
+                                 (d / "re.bag").string() + ", topics: /clock}\n");
+  Result all = run({bin("catsim-host"), (d / "play.yaml").string(), "--duration", "1", "--quiet"});
+  INFO(all.err);
+  REQUIRE(all.code == 0);
+  catsim::bag::Reader re((d / "re.bag").string());
+  uint64_t clocks = 0;
+  for (auto& c : re.info().connections)
+    if (c.topic == "/clock") clocks += re.info().counts.at(c.id);
+  CHECK(clocks == 1000);  // the host's own, once a tick: not twice
+  writeFile(d / "named.yaml", "play: {file: " + (d / "run.bag").string() + ", topics: /clock /ego/vel}\n");
+  Result named = run({bin("catsim-host"), (d / "named.yaml").string(), "--duration", "1"});
+  CHECK(named.code == 1);
+  CHECK(named.errLines().size() == 1);
+  CHECK_THAT(named.err, Catch::Contains("topics: /clock is the host's own topic; a bag cannot play it onto a run"));
+}
