@@ -103,6 +103,9 @@ if(CATSIM_VIEW_PAGE_BUILT)
   catsim_viewer_test("headless Chromium draws two cars at the host's poses; pause, step, resume the host" browser.mjs)
   catsim_viewer_test("a bag plays the live run's frames byte for byte; the page seeks and steps it" bag.mjs)
   catsim_viewer_test("refuses paths, frames, subprotocols and clients beyond its limits; loopback unless --bind" security.mjs)
+  # (it also starts a plain host for a scenario, which no other plain host may run beside)
+  set_tests_properties("tools: catsim-view: refuses paths, frames, subprotocols and clients beyond its limits; loopback unless --bind"
+                       PROPERTIES RESOURCE_LOCK iceoryx)
   catsim_viewer_test("a run's bag is byte-identical alone, watched and with a killed viewer" identical.mjs)
   # the README's own commands start plain (not isolated) hosts: one broker on the machine
   catsim_viewer_test("the README's commands: the paper and the ring road at real time, screenshots" docs.mjs)

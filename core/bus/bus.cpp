@@ -180,14 +180,21 @@ void removeStaleRuntimeFiles() {
 }
 
 namespace {
-// the broker lets a client go after ~1.5 s without its keep-alive (iceoryx 2.0: 5 x 300 ms):
-// a gap of 1 s in a thread that wakes every 50 ms means the process was stopped that long
+// the broker lets a client go after ~1.5 s without its keep-alive (iceoryx 2.0: 5 x 300 ms).
+// A thread that wakes every 50 ms measures how long the process did not run: after SIGCONT
+// (it was stopped) a gap over 1 s counts, without one (a debugger, a frozen machine) over 2 s,
+// so a loaded machine's short stalls never count
 constexpr auto kWatchRound = std::chrono::milliseconds(50);
-constexpr int64_t kStoppedNs = 1000000000;
+constexpr int64_t kStoppedNs = 1000000000, kFrozenNs = 2000000000;
 std::atomic<int64_t> g_alive_ns{0};  // steady clock of the watcher's last round
 std::atomic<int64_t> g_gap_ns{0};    // the longest gap it saw
 std::atomic<bool> g_watching{false};
+volatile sig_atomic_t g_continued = 0;  // SIGCONT came
 std::string g_watched_name;
+
+void onContinue(int) {
+  g_continued = 1;
+}
 
 int64_t steadyNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -198,6 +205,14 @@ void watchLiveness(const std::string& runtime) {
   if (g_watching.exchange(true)) return;
   g_watched_name = describeRuntime(runtime);
   g_alive_ns = steadyNs();
+  struct sigaction old {};
+  if (::sigaction(SIGCONT, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) {
+    struct sigaction sa {};
+    sa.sa_handler = onContinue;
+    sa.sa_flags = SA_RESTART;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGCONT, &sa, nullptr);
+  }
   std::thread([] {
     for (;;) {
       int64_t before = steadyNs();
@@ -214,7 +229,7 @@ void checkStillAttached() {
   if (!g_watching.load(std::memory_order_relaxed)) return;
   int64_t since = steadyNs() - g_alive_ns.load(std::memory_order_relaxed);
   int64_t gap = std::max(since, g_gap_ns.load(std::memory_order_relaxed));
-  if (gap <= kStoppedNs) return;
+  if (gap <= (g_continued ? kStoppedNs : kFrozenNs)) return;
   std::fprintf(stderr,
                "%s: this process was stopped for %.1f s, longer than the broker waits for it: the broker has let it "
                "go and closed its channels (start it again)\n",

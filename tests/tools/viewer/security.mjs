@@ -160,7 +160,6 @@ for (const [args, re] of [
   [[join(dir, "nope.yaml")], /^catsim-view: .*nope\.yaml: no such bag or scenario\n$/],
   [["--port", "70000"], /^catsim-view: --port 70000: not a port \(0\.\.65535\)\n$/],
   [["--frobnicate"], /^catsim-view: unknown argument --frobnicate \(catsim-view --help\)\n$/],
-  [[refusedScenario], /^catsim-host: error: .*refused\.yaml:2:13: plugins\[0\]\.plugin: unknown plugin 'warp_drive'.*\n$/],
   [["--page", pageFile, junk], /^catsim-view: --page .*page\.txt: is not a folder .*\n$/],
 ]) {
   const p = run(join(BIN, "catsim-view"), args);
@@ -176,4 +175,9 @@ h.kill("SIGTERM");
 const hr = await h.done;
 assert.equal(hr.code, 0, h.err);
 assert.ok(!/warning|error/i.test(h.err), `the host said: ${h.err}`);
+
+// with no other host running: a scenario its host refuses gives the host's one line, exit 1
+const own = run(join(BIN, "catsim-view"), [refusedScenario]);
+assert.equal((await own.done).code, 1);
+assert.match(own.err, /^catsim-host: error: .*refused\.yaml:2:13: plugins\[0\]\.plugin: unknown plugin 'warp_drive'.*\n$/);
 console.log("security: traversal, methods, headers, subprotocol, frames, client limit, a stuck client and --bind refused or contained");
