@@ -106,6 +106,7 @@ struct Session::Impl {
 
 namespace {
 std::string g_tool = "catsim";  // the tool's name, for the lines iceoryx's failures become
+iox::cxx::GenericRAII* g_error_handler = nullptr;  // a global, so leak checkers see it held
 
 /// iceoryx's failures in a tool: with the host gone (the common case: it stopped while the
 /// tool made a request) the tool leaves as it would have on its next check; otherwise one
@@ -128,8 +129,9 @@ const char* const kControlTopic = core::kControlTopic;
 
 Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
   g_tool = tool;
-  static auto* handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));
-  (void)handler;
+  // kept for the process's life (never destroyed: iceoryx may report an error while exiting)
+  if (!g_error_handler)
+    g_error_handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));
   std::string runtime = tool;
   for (char& c : runtime)
     if (c == '-') c = '_';

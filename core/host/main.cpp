@@ -68,6 +68,9 @@ int fail(const std::string& msg) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // first of all: a signal from now on stops the host cleanly, however early it comes
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
   HostOptions opt;
   std::string scenario_file;
   ScenarioOptions sopt;
@@ -149,9 +152,7 @@ int main(int argc, char** argv) {
     return usageError(e.what());
   }
   if (scenario_file.empty()) return usageError("no scenario given");
-
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  if (Host::stop_signal) return 0;
   sopt.stop = &Host::stop_signal;  // a signal while the scenario loads stops the load
   try {
     Scenario sc = loadScenario(scenario_file, sopt);

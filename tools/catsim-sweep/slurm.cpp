@@ -9,21 +9,51 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <regex>
+#include <cctype>
+#include <string_view>
 #include <thread>
 
 namespace catsim::sweep {
 
+namespace {
+
+bool digits(std::string_view s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string_view::npos;
+}
+
+/// sbatch's time formats: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, or unlimited
+bool slurmTime(const std::string& t) {
+  if (t == "UNLIMITED" || t == "unlimited" || t == "INFINITE" || t == "infinite") return true;
+  std::string_view rest = t;
+  if (size_t dash = rest.find('-'); dash != std::string_view::npos) {
+    if (!digits(rest.substr(0, dash))) return false;
+    rest = rest.substr(dash + 1);
+  }
+  int parts = 0;
+  for (size_t b = 0;; ++parts) {
+    size_t e = rest.find(':', b);
+    if (!digits(rest.substr(b, e == std::string_view::npos ? std::string_view::npos : e - b))) return false;
+    if (e == std::string_view::npos) break;
+    b = e + 1;
+  }
+  return parts <= 2;
+}
+
+/// partition names as Slurm writes them (a comma-separated list is a choice of partitions)
+bool slurmPartition(const std::string& p) {
+  if (p.empty() || p.front() == ',' || p.back() == ',' || p.find(",,") != std::string::npos) return false;
+  for (char c : p)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-' || c == ',')) return false;
+  return true;
+}
+
+}  // namespace
+
 void checkSlurmOptions(const SlurmOptions& o) {
-  // partition names as Slurm writes them (a comma-separated list is a choice of partitions)
-  static const std::regex partition("[A-Za-z0-9_.-]+(,[A-Za-z0-9_.-]+)*");
-  if (!o.partition.empty() && !std::regex_match(o.partition, partition))
+  if (!o.partition.empty() && !slurmPartition(o.partition))
     throw Error("--partition: '" + printable(clip(o.partition, 60)) +
                 "' is no partition name (letters, digits, _ . - and commas)");
-  // sbatch's time formats: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, or unlimited
-  static const std::regex time(
-      "([0-9]+(:[0-9]+){0,2})|([0-9]+-[0-9]+(:[0-9]+){0,2})|UNLIMITED|unlimited|INFINITE|infinite");
-  if (!o.time.empty() && !std::regex_match(o.time, time))
+  if (!o.time.empty() && !slurmTime(o.time))
     throw Error("--time: '" + printable(clip(o.time, 60)) +
                 "' is no Slurm time limit (minutes, M:S, H:M:S, D-H, D-H:M, D-H:M:S or UNLIMITED)");
   if (o.cpus_per_task < 0 || o.cpus_per_task > 4096) throw Error("--cpus-per-task needs 1 to 4096");
