@@ -11,7 +11,7 @@ const ring = join(SRC, "configs/ring_road.yaml");
 const simSeconds = quick ? 400 : 900;
 
 // 1. fps: the ring at real time, car0 (with its lidar) selected
-const h = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
+const h = await host(ring, ["lidar:=true", "warmup:=0", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
 const v = await viewer(["--host", h.pid_]);
 const b = await browser();
 const { st } = await openPage(b, v.http);
@@ -33,7 +33,7 @@ await h.done;
 
 // 2. the host as fast as it goes: alone, then watched (viewer + page), alternating
 async function hostRun(watched, threads = []) {
-  const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", ...threads, `out:=${join(dir, "rtf")}`]);
+  const hh = await host(ring, ["lidar:=true", "warmup:=0", "--rtf", "max", "--duration", String(simSeconds), "--stats", ...threads, `out:=${join(dir, "rtf")}`]);
   let vv, bb;
   if (watched === "server") {
     // the viewer's server alone: a protocol client takes what the page takes
@@ -75,7 +75,7 @@ console.log(`host --threads 1: alone ${show(alone1)}; a client through catsim-vi
   `(${(med(served1) / med(alone1)).toFixed(2)} of alone; target >= 0.95)`);
 
 // 3. at real time (what a watched run is): the rtf the host holds with the viewer
-const hr = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", quick ? "5" : "20", "--stats", `out:=${join(dir, "rt")}`]);
+const hr = await host(ring, ["lidar:=true", "warmup:=0", "--rtf", "1", "--duration", quick ? "5" : "20", "--stats", `out:=${join(dir, "rt")}`]);
 const vr = await viewer(["--host", hr.pid_]);
 const br = await browser();
 const pr = await br.newPage({ viewport: { width: 1280, height: 720 } });

@@ -234,12 +234,14 @@ TEST_CASE("faults: a signal is honoured within 1 s whatever the host is doing as
           "[integration][faults]") {
   plugins();
   std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
-  // 2000 cars: some seconds of loading, checking, creating and configuring before the first tick
+  // 2000 cars: some seconds of loading, checking, creating and configuring before the first
+  // tick, then the run (what is measured is how soon it stops: its outputs are few and small)
   for (int ms : {300, 1000, 2500, 4000}) {
     auto d = tempDir("faults_big");
-    Child host({bin("catsim-host"), ring, "n_vehicles:=2000", "circumference:=24000", "warmup:=10",
-                "out:=" + (d / "out").string(), "--quiet"},
-               d);
+    writeFile(d / "big.yaml", "include: [{file: " + ring +
+                                  ", args: {n_vehicles: 2000, circumference: 24000, warmup: 10, record_topics: /clock, "
+                                  "out: " + (d / "out").string() + "}}]\nmetrics: {figure: \"\"}\n");
+    Child host({bin("catsim-host"), (d / "big.yaml").string(), "--quiet"}, d);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     auto t0 = std::chrono::steady_clock::now();
     host.signal(SIGTERM);
