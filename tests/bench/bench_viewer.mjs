@@ -11,7 +11,7 @@ const ring = join(SRC, "configs/ring_road.yaml");
 const simSeconds = quick ? 400 : 900;
 
 // 1. fps: the ring at real time, car0 (with its lidar) selected
-const h = await host(ring, ["lidar:=true", "warmup:=0", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
+const h = await host(ring, ["lidar:=true", "--rtf", "1", "--duration", "600", `out:=${join(dir, "fps")}`]);
 const v = await viewer(["--host", h.pid_]);
 const b = await browser();
 const { st } = await openPage(b, v.http);
@@ -33,8 +33,9 @@ await h.done;
 
 // 2. the host as fast as it goes: alone, then watched (viewer + page), alternating
 async function hostRun(watched, threads = []) {
-  const hh = await host(ring, ["lidar:=true", "warmup:=0", "--rtf", "max", "--duration", String(simSeconds), "--stats", ...threads, `out:=${join(dir, "rtf")}`]);
-  let vv, bb;
+  // the browser starts before the host: at rtf max the run may be over before a slow start ends
+  let vv, bb = watched === true ? await browser() : null;
+  const hh = await host(ring, ["lidar:=true", "--rtf", "max", "--duration", String(simSeconds), "--stats", ...threads, `out:=${join(dir, "rtf")}`]);
   if (watched === "server") {
     // the viewer's server alone: a protocol client takes what the page takes
     vv = await viewer(["--host", hh.pid_]);
@@ -43,7 +44,6 @@ async function hostRun(watched, threads = []) {
       if (c.channels.has(t)) c.sub(t);
   } else if (watched) {
     vv = await viewer(["--host", hh.pid_]);
-    bb = await browser();
     const p = await bb.newPage({ viewport: { width: 1280, height: 720 } });
     await p.goto(vv.http).catch((e) => {
       throw new Error(`${e.message}\nviewer: ${vv.out}${vv.err}\nhost: ${hh.err.slice(-500)}`);
