@@ -17,13 +17,18 @@ add_library(catsim_core SHARED
   sched/workers.cpp
   host/host.cpp
   host/host_api.cpp
+  host/world_control.cpp
+  host/broker_gateway.cpp
+  host/graph_publisher.cpp
   host/report.cpp
   host/isolate.cpp
   client/client.cpp
-  client/process.cpp)
+  client/process.cpp
+  embed/host.cpp)
 target_include_directories(catsim_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/client/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/embed/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(catsim_core
   PUBLIC catsim::sdk
   PRIVATE yaml-cpp iceoryx_posh::iceoryx_posh iceoryx_posh::iceoryx_posh_roudi iceoryx_hoofs::iceoryx_hoofs
@@ -39,13 +44,22 @@ add_library(catsim::client ALIAS catsim_client)
 install(TARGETS catsim_client EXPORT catsimTargets)
 install(FILES client/include/catsim/client/client.hpp client/include/catsim/client/process.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catsim/client)
 
+# the embedding face: a host inside the caller's program (catsim/host.hpp); catsim-host's
+# main, the plugin fixture and the Python module stand on it
+add_library(catsim_host INTERFACE)
+target_link_libraries(catsim_host INTERFACE catsim_core)
+set_target_properties(catsim_host PROPERTIES EXPORT_NAME host)
+add_library(catsim::host ALIAS catsim_host)
+install(TARGETS catsim_host EXPORT catsimTargets)
+install(FILES embed/include/catsim/host.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/catsim)
+
 # the kernel's insides, for its own tests and benchmarks only
 add_library(catsim_core_internal INTERFACE)
 target_include_directories(catsim_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(catsim_core_internal INTERFACE catsim_core yaml-cpp)
 
 add_executable(catsim-host host/main.cpp)
-target_link_libraries(catsim-host PRIVATE catsim_core_internal)
+target_link_libraries(catsim-host PRIVATE catsim_host)
 install(TARGETS catsim-host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # the plugin authors' test fixture (catsim/testing/plugin_fixture.hpp)

@@ -1,7 +1,8 @@
 #include "budget.hpp"
 
-#include "../config/scenario.hpp"
 #include "protocol.hpp"
+
+#include <catsim/error.hpp>
 
 #include <catsim/msg/rosgraph_msgs.hpp>
 
@@ -37,7 +38,7 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
   return p;
 }
 
-PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
+PoolPlan planBudget(const BudgetDemand& in, const BudgetOptions& opt) {
   // every channel between instances is local to the host (no broker port, no pool): the
   // broker holds the host's /clock and /catsim/graph, its request channel, the topics other
   // processes take part in (external: true), and room for channels offered when a tool asks
@@ -47,27 +48,21 @@ PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
   // the scenario (a ring of 1000 cars is about a megabyte)
   uint64_t graph = 4096;
   std::set<std::string> seen;
-  for (auto& in : sc.instances)
-    for (auto* list : {&in.publishes, &in.subscribes})
-      for (auto& t : *list) {
-        graph += in.name.size() + 8;
-        if (seen.insert(t.name).second) graph += t.name.size() + t.spec->type.size() + 64;
-      }
+  for (auto& u : in.uses) {
+    graph += u.instance_name_bytes + 8;
+    if (seen.insert(u.topic).second) graph += u.topic.size() + u.type.size() + 64;
+  }
   uint32_t graph_bytes = static_cast<uint32_t>(std::max<uint64_t>(kGraphMaxBytes, graph + graph / 2));
   demand[kGraphTopic] = {graph_bytes, 1, 0};
   demand[kRequestTopic] = {kRequestMaxBytes, kMaxHistory, kMaxQueue};
   std::map<uint32_t, std::vector<ChannelDemand>> by_class;
   std::map<std::string, ChannelDemand> local;
-  for (auto& in : sc.instances) {
-    for (uint32_t k = 0; k < in.manifest.any_topics; ++k)
-      by_class[chunkClass(in.manifest.any_max_size)].push_back({in.manifest.any_max_size, 0, 0});
-    for (auto* list : {&in.publishes, &in.subscribes})
-      for (auto& t : *list) {
-        auto& d = (t.spec->external ? external : local)[t.name];
-        d.max_size = std::max(d.max_size, t.max_size);
-        if (list == &in.publishes) d.history = std::max(d.history, t.spec->history);
-        if (t.spec->external && list == &in.subscribes) d.queued = kMaxQueue;  // the host's broker subscriber
-      }
+  for (uint32_t size : in.any_channels) by_class[chunkClass(size)].push_back({size, 0, 0});
+  for (auto& u : in.uses) {
+    auto& d = (u.external ? external : local)[u.topic];
+    d.max_size = std::max(d.max_size, u.max_size);
+    if (u.publishes) d.history = std::max(d.history, u.history);
+    if (u.external && !u.publishes) d.queued = kMaxQueue;  // the host's broker subscriber
   }
   for (auto& [name, d] : external) demand[name] = d;
   for (auto& [name, d] : local)
@@ -84,7 +79,7 @@ PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt) {
   ++room.offer_room[chunkClass(graph_bytes)];
   ++room.offer_room[chunkClass(msg::Traits<msg::rosgraph_msgs::Clock>::info().size)];
   for (auto& [name, d] : external) ++room.offer_room[chunkClass(d.max_size)];
-  const std::string at = sc.file + ": ";
+  const std::string at = in.origin + ": ";
   if (external.size() + 8 > kMaxPublishers - kReservedPublishers)
     throw Error(at + "plugins: " + std::to_string(external.size()) +
                 " topics are shared with other processes (external: true); the iceoryx broker allows " +

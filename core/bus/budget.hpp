@@ -7,12 +7,11 @@
 
 #include <cstdint>
 #include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace catsim::core {
-
-struct Scenario;
 
 /// what one channel needs from the memory pools
 struct ChannelDemand {
@@ -39,17 +38,27 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels);
 
 struct BudgetOptions {
   bool external_broker{false};  ///< pools belong to a running iox-roudi: no /dev/shm check
-  uint32_t mirror_queue{0};     ///< the test fixture's queue depth on every topic
 };
 
-/// the test fixture's queue on a channel of `max_size` bytes: `requested` (it reads outputs in
-/// bulk after many ticks), but a few only of images and clouds (each holds a chunk)
-inline uint32_t fixtureQueue(uint32_t requested, uint32_t max_size) {
-  return isLarge(max_size) ? (requested < 4 ? requested : 4) : requested;
-}
+/// one instance's use of one channel, as the budget sees it
+struct ChannelUse {
+  std::string topic, type;
+  uint32_t max_size{0};
+  uint32_t history{0};    ///< a publisher's
+  bool publishes{false};  ///< else it subscribes
+  bool external{false};   ///< another process takes part in lock step: at the broker from the start
+  size_t instance_name_bytes{0};  ///< the using instance's name, for the graph's size
+};
 
-/// the pools a scenario needs; throws catsim::Error naming the scenario when it needs more
-/// ports, pools or shared memory than the broker has
-PoolPlan planBudget(const Scenario& sc, const BudgetOptions& opt);
+/// what a run asks of the broker: every channel use, and the channels known only at run time
+struct BudgetDemand {
+  std::string origin;                 ///< named in errors (the scenario's file)
+  std::vector<ChannelUse> uses;
+  std::vector<uint32_t> any_channels; ///< max_size of each channel a player or bridge may open
+};
+
+/// the pools a run needs; throws catsim::Error naming `origin` when it needs more ports, pools
+/// or shared memory than the broker has
+PoolPlan planBudget(const BudgetDemand& demand, const BudgetOptions& opt);
 
 }  // namespace catsim::core

@@ -262,7 +262,49 @@ bool brokerRunning() {
   return held;
 }
 
+PromptRouDi::PromptRouDi(iox::roudi::RouDiMemoryInterface& memory, iox::roudi::PortManager& ports,
+                         RoudiStartupParameters parameters)
+    : RouDi(memory, ports, parameters) {
+  // started here, not in RouDi's constructor: its messages must reach the override below
+  startProcessRuntimeMessagesThread();
+}
+
+PromptRouDi::~PromptRouDi() {
+  shutdown();  // RouDi's own threads stop before this object's part is gone
+}
+
+void PromptRouDi::discoverNow() {
+  auto guard = m_prcMgr.getScopeGuard();
+  static_cast<iox::roudi::ProcessManagerInterface&>(*guard.operator->()).discoveryUpdate();
+}
+
+void PromptRouDi::processMessage(const iox::runtime::IpcMessage& message, const iox::runtime::IpcMessageType& cmd,
+                                 const iox::RuntimeName_t& name) noexcept {
+  RouDi::processMessage(message, cmd, name);
+  // a port made (or a process gone): connect it now rather than in the next 100 ms loop
+  switch (cmd) {
+    case iox::runtime::IpcMessageType::CREATE_PUBLISHER:
+    case iox::runtime::IpcMessageType::CREATE_SUBSCRIBER:
+    case iox::runtime::IpcMessageType::CREATE_CONDITION_VARIABLE:
+    case iox::runtime::IpcMessageType::REG:
+      discoverNow();
+      break;
+    default:
+      break;
+  }
+}
+
 Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+void Bus::discoverNow() {
+  if (impl_->roudi) impl_->roudi->discoverNow();
+}
+
+iox::popo::Listener& Bus::Impl::arrivals() {
+  std::lock_guard<std::mutex> lock(listener_m);
+  if (!listener) listener = std::make_unique<iox::popo::Listener>();
+  return *listener;
+}
 Bus::~Bus() = default;
 bool Bus::isEmbedded() const {
   return impl_->embedded;
@@ -306,9 +348,10 @@ void Bus::startBroker(const PoolPlan& plan, const std::string& runtime_name) {
   // the broker's start-up chatter on std::cout and std::cerr is dropped by quietIceoryx's
   // line filters (CATSIM_IOX_LOG=info shows it)
   impl_->components = std::make_unique<iox::roudi::IceOryxRouDiComponents>(config);
-  impl_->roudi = std::make_unique<iox::roudi::RouDi>(
+  impl_->roudi = std::make_unique<PromptRouDi>(
       impl_->components->rouDiMemoryManager, impl_->components->portManager,
-      iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::ON, false});
+      iox::roudi::RouDi::RoudiStartupParameters{iox::roudi::MonitoringMode::ON, false,
+                                                iox::roudi::RouDi::RuntimeMessagesThreadStart::DEFER_START});
   impl_->single = std::make_unique<iox::runtime::PoshRuntimeSingleProcess>(
       iox::RuntimeName_t(iox::cxx::TruncateToCapacity, runtime_name));
 }

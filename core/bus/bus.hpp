@@ -5,6 +5,7 @@
 #include "budget.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -89,6 +90,9 @@ class Bus {
   std::vector<Offered> discover();
 
   [[nodiscard]] bool isEmbedded() const;
+  /// the embedded broker connects what ports have asked for (it does so on every port request
+  /// already; this is for a publisher made outside a request)
+  void discoverNow();
 
   struct Impl;
 
@@ -125,11 +129,16 @@ class Bus::Sub {
   void release(const void* payload);
   /// true once connected to a publisher
   [[nodiscard]] bool connected() const;
+  /// `fn` is called whenever a message arrives for this subscriber, published in the host or
+  /// by another process, from the publishing thread or the bus's listener thread (so it must
+  /// be quick and take no lock a publisher holds: notify a condition, post a semaphore)
+  void onArrival(std::function<void()> fn);
 
   struct Impl;
 
  private:
   friend class Bus;
+  Bus* bus_{nullptr};
   std::unique_ptr<Impl> impl_;
 };
 

@@ -5,6 +5,7 @@
 #include "bus.hpp"
 
 #include <iceoryx_posh/internal/roudi/roudi.hpp>
+#include <iceoryx_posh/popo/listener.hpp>
 #include <iceoryx_posh/popo/untyped_publisher.hpp>
 #include <iceoryx_posh/popo/untyped_subscriber.hpp>
 #include <iceoryx_posh/roudi/iceoryx_roudi_components.hpp>
@@ -12,6 +13,7 @@
 #include <iceoryx_posh/runtime/service_discovery.hpp>
 
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -56,6 +58,10 @@ struct LocalChannel {
   int64_t out_interval_ns{0};  // offered: the least wall time between copies (0: every message)
   int64_t out_last_ns{0};      // wall time of the last copy
   bool out_short{false};       // the broker's pool ran dry once (warned)
+  /// set while a queue of it wants to hear of arrivals: `in` is then pulled by the bus's
+  /// listener thread the moment another process publishes, not when a subscriber next takes
+  iox::popo::Listener* listener{nullptr};
+  bool in_heard{false};  // `in` is attached to the listener
   ~LocalChannel();
 };
 
@@ -63,13 +69,34 @@ struct LocalQueue {
   std::shared_ptr<LocalChannel> ch;
   std::deque<LocalChunk*> q;
   uint32_t capacity{1};
+  std::function<void()> notify;  // called (under ch.m) after a message was queued
+};
+
+/// the embedded broker, which connects ports the moment a process asks for one: iceoryx's
+/// RouDi connects them in its discovery loop, every 100 ms, so a tool waited up to that long
+/// for every port it made
+class PromptRouDi : public iox::roudi::RouDi {
+ public:
+  PromptRouDi(iox::roudi::RouDiMemoryInterface& memory, iox::roudi::PortManager& ports,
+              RoudiStartupParameters parameters);
+  ~PromptRouDi() override;
+  /// connects what the ports have asked for so far (from any thread)
+  void discoverNow();
+
+ protected:
+  void processMessage(const iox::runtime::IpcMessage& message, const iox::runtime::IpcMessageType& cmd,
+                      const iox::RuntimeName_t& name) noexcept override;
 };
 
 struct Bus::Impl {
   std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
-  std::unique_ptr<iox::roudi::RouDi> roudi;
+  std::unique_ptr<PromptRouDi> roudi;
   std::unique_ptr<iox::runtime::PoshRuntimeSingleProcess> single;
   std::unique_ptr<iox::runtime::ServiceDiscovery> discovery;  // one for the bus's life: its port is made once
+  std::unique_ptr<iox::popo::Listener> listener;              // arrivals from the broker, on a thread of its own
+  std::mutex listener_m;
+  /// the listener, made on first use (the runtime must be up)
+  iox::popo::Listener& arrivals();
   bool embedded{false};
   bool host{false};  // channels are local
   // the host's channels, by "topic type"
@@ -93,6 +120,8 @@ struct Bus::Pub::Impl {
 struct Bus::Sub::Impl {
   std::unique_ptr<iox::popo::UntypedSubscriber> sub;  // a tool's
   std::unique_ptr<LocalQueue> local;                  // the host's
+  std::function<void()> notify;                       // a broker subscriber's arrivals
+  iox::popo::Listener* listener{nullptr};              // it is attached to
   ~Impl();
 };
 

@@ -83,6 +83,7 @@ void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
       q->q.pop_front();
     }
     q->q.push_back(c);
+    if (q->notify) q->notify();
   }
   if (ch.history) {
     ch.kept.push_back(c);
@@ -116,9 +117,48 @@ void pull(LocalChannel& ch) {
   }
 }
 
+// the listener's thread: another process published on a channel a queue waits on
+void onChannelData(iox::popo::UntypedSubscriber* const, LocalChannel* const ch) {
+  std::lock_guard<std::mutex> lock(ch->m);
+  if (ch->in) pull(*ch);
+}
+
+void onSubData(iox::popo::UntypedSubscriber* const, Bus::Sub::Impl* const s) {
+  if (s->notify) s->notify();
+}
+
+// under ch.m: a channel with a waiting queue hears of what comes through the broker at once
+void hearIn(LocalChannel& ch, iox::popo::Listener& listener) {
+  if (!ch.in || ch.in_heard) return;
+  bool waiting = false;
+  for (auto* q : ch.queues) waiting |= static_cast<bool>(q->notify);
+  if (!waiting) return;
+  auto r = listener.attachEvent(*ch.in, iox::popo::SubscriberEvent::DATA_RECEIVED,
+                                iox::popo::createNotificationCallback(onChannelData, ch));
+  if (r.has_error()) return;  // the listener is full (128 events): the channel is pulled on take as before
+  ch.listener = &listener;
+  ch.in_heard = true;
+}
+
 }  // namespace
 
+void Bus::Sub::onArrival(std::function<void()> fn) {
+  if (auto* q = impl_->local.get()) {
+    std::lock_guard<std::mutex> lock(q->ch->m);
+    q->notify = std::move(fn);
+    if (q->ch->in && bus_) hearIn(*q->ch, bus_->impl_->arrivals());
+    return;
+  }
+  impl_->notify = std::move(fn);
+  if (impl_->listener || !bus_) return;
+  auto& listener = bus_->impl_->arrivals();
+  auto r = listener.attachEvent(*impl_->sub, iox::popo::SubscriberEvent::DATA_RECEIVED,
+                                iox::popo::createNotificationCallback(onSubData, *impl_));
+  if (!r.has_error()) impl_->listener = &listener;
+}
+
 LocalChannel::~LocalChannel() {
+  if (in_heard && listener && in) listener->detachEvent(*in, iox::popo::SubscriberEvent::DATA_RECEIVED);
   std::vector<LocalChunk*> all(spare.begin(), spare.end());
   for (auto* c : kept)
     if (--c->refs == 0) all.push_back(c);
@@ -129,6 +169,7 @@ LocalChannel::~LocalChannel() {
 }
 
 Bus::Sub::Impl::~Impl() {
+  if (listener && sub) listener->detachEvent(*sub, iox::popo::SubscriberEvent::DATA_RECEIVED);
   if (!local) return;
   auto& ch = *local->ch;
   std::lock_guard<std::mutex> lock(ch.m);
@@ -138,10 +179,11 @@ Bus::Sub::Impl::~Impl() {
 }
 
 Bus::Impl::~Impl() {
-  // local channels (and the broker ports they hold) go first, then the runtime, the broker,
-  // its memory
+  // local channels (and the broker ports they hold) go first, then the listener, the runtime,
+  // the broker, its memory
   channels.clear();
   discovery.reset();
+  listener.reset();
   single.reset();
   roudi.reset();
   components.reset();
@@ -193,6 +235,7 @@ std::unique_ptr<Bus::Pub> Bus::advertiseBroker(const std::string& topic, const s
 std::unique_ptr<Bus::Sub> Bus::subscribeBroker(const std::string& topic, const std::string& type, uint32_t queue,
                                                uint32_t history_request) {
   auto s = std::unique_ptr<Sub>(new Sub());
+  s->bus_ = this;
   s->impl_ = std::make_unique<Sub::Impl>();
   s->impl_->sub = brokerSubscriber(topic, type, queue, history_request);
   return s;
@@ -205,6 +248,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   std::string bad = toServiceName(topic, type, n);
   if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
   auto s = std::unique_ptr<Sub>(new Sub());
+  s->bus_ = this;
   s->impl_ = std::make_unique<Sub::Impl>();
   auto q = std::make_unique<LocalQueue>();
   q->ch = impl_->channel(topic, type);
@@ -289,6 +333,7 @@ bool Bus::listen(const std::string& topic, const std::string& type, std::string&
     ++impl_->listened;
   }
   ch->in = brokerSubscriber(topic, type, kMaxQueue, 1);
+  hearIn(*ch, impl_->arrivals());
   return true;
 }
 

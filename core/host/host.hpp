@@ -1,35 +1,32 @@
-// The microkernel: owns the bus and every plugin instance, and runs them on
-// the scheduler's simulation time. host.cpp reads as the story of a run;
-// host_api.cpp is what plugins call, report.cpp what --stats prints.
+// The microkernel: owns the bus and every plugin instance, and runs them on the scheduler's
+// simulation time. host.cpp reads as the story of a run; the services it starts have rooms of
+// their own: the broker gateway (other processes), world control (/catsim/control), the graph;
+// host_api.cpp is what plugins call, report.cpp what --stats prints. The public face that
+// embeds a host in a program is core/embed (catsim/host.hpp).
 #pragma once
 
 #include "../bus/budget.hpp"
 #include "../bus/bus.hpp"
-#include "../bus/watch.hpp"
 #include "../config/scenario.hpp"
 #include "../sched/scheduler.hpp"
+#include "broker_gateway.hpp"
 #include "instance.hpp"
+#include "world_control.hpp"
 
 #include <catsim/abi.h>
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace catsim::core {
-
-/// the ranges of /catsim/control's fields: those of --rtf, and at most 1e9 ticks a step
-inline constexpr double kMinRtf = 1e-3, kMaxRtf = 1e6;
-inline constexpr uint32_t kMaxControlSteps = 1000000000;
 
 struct HostOptions {
   std::optional<double> duration;  // s; overrides the scenario's
@@ -42,7 +39,7 @@ struct HostOptions {
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
   bool no_broker{false};        // no broker at all (no tool can attach; sweeps), unless external topics need it
-  uint32_t mirror_queue{0};     // the test fixture's queue depth on every topic (0: no fixture)
+  bool watch_tools{true};       // name tools that die or stop answering
   std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
 };
@@ -63,79 +60,69 @@ class Host : private TickObserver {
   /// configures every instance, and waits until every channel between instances is
   /// connected; throws catsim::Error
   void setup();
-  /// runs until the duration, `max_ticks`, a signal or a plugin error; returns why
-  StopReason run(std::optional<uint64_t> max_ticks = std::nullopt);
+  /// runs until the duration, `max_ticks`, `until` (checked after each tick), a stop or a
+  /// plugin error; returns why
+  StopReason run(std::optional<uint64_t> max_ticks = std::nullopt, const std::function<bool()>* until = nullptr);
   /// shuts every instance down (once), releases ports and the broker
   void shutdown();
+  /// the run ends after the current tick (any thread)
+  void stop() { stop_ = 1; if (control_) control_->wake().post(); }
 
   [[nodiscard]] int64_t simTimeNs() const { return sched_.simTimeNs(); }
   [[nodiscard]] uint64_t iteration() const { return sched_.iteration(); }
   [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// what a plugin said when it asked to end the run ("" when none did)
+  [[nodiscard]] const std::string& stopRequest() const { return stop_request_; }
   [[nodiscard]] const Scenario& scenario() const { return sc_; }
+  [[nodiscard]] const HostOptions& options() const { return opt_; }
+  [[nodiscard]] bool paused() const { return control_ && control_->paused(); }
+  void setPaused(bool p) {
+    if (control_) control_->setPaused(p);
+  }
   [[nodiscard]] Bus& bus() { return *bus_; }
+  [[nodiscard]] const std::vector<std::unique_ptr<Instance>>& instances() const { return instances_; }
   /// the per-plugin and per-topic figures --stats prints
   [[nodiscard]] std::string statsReport() const;
   /// seconds from HostOptions::started to the end of the first tick
   [[nodiscard]] double startToFirstTick() const { return first_tick_s_; }
 
-  /// an unscheduled instance mirroring every instance's topics (it may publish
-  /// what they subscribe and subscribe what they publish), for the test fixture;
-  /// call after setup(); returns the host API table and the context to pass it
-  std::pair<const catsim_host_api_t*, void*> addMirrorInstance();
+  /// an unscheduled instance (the embedding face's caller, the test fixture): the host keeps
+  /// it and its channel handles; returns the host API table to hand it
+  const catsim_host_api_t* addEndpoint(std::unique_ptr<Instance> endpoint);
 
-  /// set from a signal handler: the run stops after the current tick
+  /// set from a signal handler: every host of the process stops after its current tick
   static std::atomic<int> stop_signal;
 
  private:
   friend struct HostApi;
   bool createInstances(std::vector<LoadedPlugin> loaded);  // false: stopped by a signal
   void schedule();
-  /// starts the broker, then (once instances are configured) puts the graph, the external
-  /// topics and the request channel there, and serves tools' requests until shutdown
-  void brokerThread();
-  void serveRequests();
-  void publishGraph();
+  GatewayChannels gatewayChannels() const;
   void publishClock(int64_t sim_ns);
   std::mutex api_mutex_;  // host services plugins may call from parallel waves (advertise, stop, ...)
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;
   bool repace(std::optional<double>& rtf) override;
-  bool idle() override;
-  /// what arrived on /catsim/control, counted down a step; while paused, waits here (a
-  /// signal ends the wait)
-  void control(int64_t sim_ns);
-  /// takes what arrived on /catsim/control (out of range: one warning, ignored)
-  void applyControl(int64_t sim_ns);
-  void waitWhilePaused(int64_t sim_ns);
+  bool pace(std::chrono::steady_clock::time_point until) override;
+  [[nodiscard]] bool stopped() const { return stop_signal.load() != 0 || stop_.load() != 0; }
 
   Scenario sc_;
   HostOptions opt_;
   PoolPlan plan_;
   Scheduler sched_;
+  std::atomic<int> stop_{0};
   std::unique_ptr<Bus> bus_;
   std::vector<std::unique_ptr<Instance>> instances_;
-  std::vector<std::unique_ptr<Instance>> mirrors_;  // test fixture endpoints
+  std::vector<std::unique_ptr<Instance>> endpoints_;  // callers of the embedding face, the fixture
   std::vector<std::unique_ptr<PubHandle>> pubs_;
   std::vector<std::unique_ptr<SubHandle>> subs_;
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
   std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
-  std::unique_ptr<Bus::Sub> requests_;  // tools' requests to offer or listen
-  std::unique_ptr<Bus::Sub> control_;   // /catsim/control: pause, resume, step, rtf
-  bool paused_{false}, repace_{false};
-  uint64_t steps_left_{0};  // step N: ticks to run before pausing again
-  std::optional<std::optional<double>> new_rtf_;
-  std::unique_ptr<Bus::Pub> asks_;                           // this host's requests to other hosts
-  std::vector<std::pair<std::string, std::string>> wanted_;  // (topic, type) it subscribes, others publish
-  std::thread broker_thread_;
-  std::mutex outside_m_;
-  std::condition_variable outside_cv_;
-  bool configured_{false};
-  std::atomic<bool> requests_stop_{false}, broker_up_{false};
-  std::string broker_error_;
+  std::unique_ptr<WorldControl> control_;     // /catsim/control: pause, resume, step, rtf
+  std::unique_ptr<BrokerGateway> gateway_;    // other processes (none with no_broker)
   bool broker_warned_{false};
-  std::unique_ptr<ToolWatch> watch_;  // other processes that die or stop answering (the broker thread's)
   uint64_t* clock_published_{nullptr};
   Rate clock_rate_;
   int64_t clock_k_{0};
@@ -147,5 +134,8 @@ class Host : private TickObserver {
   StartupTimes startup_;
   std::chrono::steady_clock::time_point run_started_, last_progress_;
 };
+
+/// what the broker must hold for a scenario: every channel use (for planBudget)
+BudgetDemand budgetDemand(const Scenario& sc);
 
 }  // namespace catsim::core

@@ -9,6 +9,7 @@
 #include <catsim/msg/types.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -224,14 +225,17 @@ struct HostApi {
       for (auto& p : other->spec.publishes)
         if (p.name == t->name) history = std::max(history, p.spec->history), external |= p.spec->external;
     try {
-      auto h = std::make_unique<SubHandle>(
-          SubHandle{in->host, in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history), t->name,
-                    nullptr, 0, false, t->spec->type});
+      auto h = std::make_unique<SubHandle>();
+      h->host = in->host;
+      h->sub = in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history);
+      h->topic = t->name;
+      h->type = t->spec->type;
       h->topic_published = &in->host->published_[t->name];
       h->external = external;
       // a subscription made while the run goes on: what other processes publish reaches it
       std::string why;
-      if (external && in->host->broker_up_ && !in->host->bus_->listen(t->name, t->spec->type, why))
+      if (external && in->host->gateway_ && in->host->gateway_->up() &&
+          !in->host->bus_->listen(t->name, t->spec->type, why))
         throw Error(t->name + ": " + why);
       SubHandle* raw = h.get();
       in->subs[t->name] = raw;
@@ -274,10 +278,13 @@ struct HostApi {
     auto* s = static_cast<SubHandle*>(sub);
     // nothing published inside the host since the queue was last empty: skip asking the
     // broker, except every 16th tick (messages from other processes arrive that way)
-    if (!s->external && *s->topic_published == s->seen && (s->host->sched_.iteration() & 15) != 0) return 0;
+    if (!s->external && !s->arrived.load(std::memory_order_relaxed) && *s->topic_published == s->seen &&
+        (s->host->sched_.iteration() & 15) != 0)
+      return 0;
     ChunkMeta m;
     if (!s->sub->take(payload, &m)) {
       s->seen = *s->topic_published;
+      s->arrived = false;
       return 0;
     }
     *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
@@ -285,6 +292,26 @@ struct HostApi {
   }
 
   static void release(void* sub, const void* payload) { static_cast<SubHandle*>(sub)->sub->release(payload); }
+
+  // until a message arrives (from the host or another process), without polling
+  static int wait(void* sub, int64_t timeout_ns) {
+    auto* s = static_cast<SubHandle*>(sub);
+    std::unique_lock<std::mutex> lock(s->wait_m);
+    if (!s->hooked) {
+      s->hooked = true;
+      s->sub->onArrival([s] {
+        {
+          std::lock_guard<std::mutex> g(s->wait_m);
+          s->arrived = true;
+        }
+        s->wait_cv.notify_all();
+      });
+    }
+    auto stop = [s] { return Host::stop_signal.load() != 0 || s->host->stop_.load() != 0; };
+    s->wait_cv.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(timeout_ns, 0)),
+                        [&] { return s->arrived.load() || stop(); });
+    return s->arrived.load() ? 1 : 0;
+  }
 
   static void requestStop(void* ctx, const char* reason) {
     auto* in = I(ctx);
@@ -359,7 +386,8 @@ const catsim_host_api_t* hostApiTable() {
                                    &HostApi::subscriptionTopic,
                                    &HostApi::subscriptionType,
                                    &HostApi::stepNs,
-                                   &HostApi::endNs};
+                                   &HostApi::endNs,
+                                   &HostApi::wait};
   return &t;
 }
 

@@ -8,7 +8,10 @@
 
 #include <catsim/abi.h>
 
+#include <atomic>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <deque>
 #include <map>
 #include <memory>
@@ -38,6 +41,11 @@ struct SubHandle {
   uint64_t seen{0};      // topic_published when the queue was last found empty
   bool external{false};  // another process publishes it in lock step: ask the broker every tick
   std::string type;
+  // wait(): woken by an arrival; `arrived` also makes the next take ask the channel
+  std::mutex wait_m;
+  std::condition_variable wait_cv;
+  std::atomic<bool> arrived{false};
+  bool hooked{false};
 };
 
 struct Instance {

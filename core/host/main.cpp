@@ -1,18 +1,14 @@
-// catsim-host: runs a scenario.
-#include "host.hpp"
-#include "isolate.hpp"
-
+// catsim-host: runs a scenario. Argument parsing on the embedding face (catsim/host.hpp).
+#include <catsim/host.hpp>
 #include <catsim/strings.hpp>
 
 #include <unistd.h>
-#include <csignal>
+
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <optional>
 #include <string>
 
 using namespace catsim;
-using namespace catsim::core;
 
 namespace {
 
@@ -32,7 +28,8 @@ const char* kUsage =
     "  --threads N        threads for plugins that can run at once (default: the scenario's, else\n"
     "                     the machine's cores); any N gives the same outputs\n"
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
-    "  --record FILE.bag  record every topic in lock step (like record: {file: FILE.bag})\n"
+    "  --record FILE.bag  record every topic in lock step (beside the scenario's own recording)\n"
+    "  --paused           start paused (resume with catsim-topic pub or the viewer's button)\n"
     "  --quiet            no progress line, no plugin info messages\n"
     "  --roudi embedded|external\n"
     "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
@@ -46,35 +43,32 @@ const char* kUsage =
     "\n"
     "plugins are searched in $CATSIM_PLUGIN_PATH (':'-separated), then next to this program\n";
 
-void onSignal(int sig) {
-  if (Host::stop_signal.exchange(sig) != 0) {
-    // a second signal: the user insists (a plugin hangs in a hook): leave at once, but
-    // leave no broker files behind (unlink is async-signal-safe)
-    emergencyCleanup();
-    _exit(128 + sig);
-  }
-}
-
 int usageError(const std::string& msg) {
   std::fprintf(stderr, "catsim-host: %s\n(see catsim-host --help)\n", printable(msg).c_str());
   return 2;
 }
 
 int fail(const std::string& msg) {
-  std::fprintf(stderr, "catsim-host: error: %s\n", printable(insideText(msg)).c_str());
+  std::fprintf(stderr, "catsim-host: error: %s\n", printable(msg).c_str());
   return 1;
+}
+
+/// "name:=value" into `args`; false when `a` is not of that form
+bool override(const std::string& a, std::map<std::string, std::string>& args) {
+  auto p = a.find(":=");
+  if (p == std::string::npos || p == 0) return false;
+  args[a.substr(0, p)] = a.substr(p + 2);
+  return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   // first of all: a signal from now on stops the host cleanly, however early it comes
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  stopOnSignals();
   HostOptions opt;
   std::string scenario_file;
-  ScenarioOptions sopt;
-  bool rtf_given = false;
+  bool paused = false;
   try {
     for (int i = 1; i < argc; ++i) {
       std::string a = argv[i];
@@ -89,32 +83,25 @@ int main(int argc, char** argv) {
         std::string name = value("a plugin name or a scenario file");
         // a scenario file: its args (roslaunch --ros-args); else a plugin's manifest
         bool scenario = (name.ends_with(".yaml") || name.ends_with(".yml")) && !name.ends_with("manifest.yaml");
-        if (scenario) {
-          try {
-            std::fputs(describeScenario(loadScenario(name, {})).c_str(), stdout);
-          } catch (const Error& e) {
-            return fail(e.what());
-          }
-          return 0;
+        try {
+          std::fputs((scenario ? describeScenario(name) : describePlugin(name)).c_str(), stdout);
+        } catch (const Error& e) {
+          return scenario ? fail(e.what()) : usageError(e.what());
         }
-        std::fputs(describeManifest(findPlugin(name, "--describe: ")).c_str(), stdout);
         return 0;
       } else if (a == "--plugins") {
-        for (auto& [name, file] : listPlugins()) std::printf("%-24s %s\n", name.c_str(), file.string().c_str());
+        for (auto& [name, file] : listPlugins()) std::printf("%-24s %s\n", name.c_str(), file.c_str());
         return 0;
       } else if (a == "--duration") {
         auto d = parseDouble(value("seconds"));
-        if (!d || !(*d > 0 && *d <= kMaxDurationS)) throw Error("--duration needs seconds between 0 and 1e9");
+        if (!d || !(*d > 0 && *d <= 1e9)) throw Error("--duration needs seconds between 0 and 1e9");
         opt.duration = *d;
       } else if (a == "--rtf") {
         std::string v = value("max or a factor");
-        rtf_given = true;
-        if (v != "max") {
-          auto r = parseDouble(v);
-          if (!r || !(*r >= kMinRtf && *r <= kMaxRtf))
-            throw Error("--rtf needs 'max' or a factor from 0.001 to 1e6, got '" + v + "'");
-          opt.rtf = *r;
-        }
+        auto r = v == "max" ? std::optional<double>(0) : parseDouble(v);
+        if (!r || !(*r == 0 || (*r >= 1e-3 && *r <= 1e6)))
+          throw Error("--rtf needs 'max' or a factor from 0.001 to 1e6, got '" + clip(v, 60) + "'");
+        opt.rtf = *r;
       } else if (a == "--seed") {
         auto s = parseInt(value("an integer"));
         if (!s || *s < 0) throw Error("--seed needs a non-negative integer");
@@ -124,13 +111,14 @@ int main(int argc, char** argv) {
         if (!t || *t < 0 || *t > 256) throw Error("--threads needs 0 (the machine's cores) to 256");
         opt.threads = static_cast<int>(*t);
       } else if (a == "--record") {
-        // shortcut for a scenario entry record: {file: FILE} (every topic, in lock step)
-        std::string f = value("a bag file");
-        sopt.entries["record"] = {{"file", f}};
+        // a recorder of every topic into FILE (the recorder's scenario key, as any plugin's)
+        opt.keys["record"] = {{"file", value("a bag file")}};
+      } else if (a == "--paused") {
+        paused = true;
       } else if (a == "--isolated") {
         opt.isolated = true;
       } else if (a == "--no-broker") {
-        opt.no_broker = true;
+        opt.broker = false;
       } else if (a == "--stats") {
         opt.stats = true;
       } else if (a == "--quiet" || a == "-q") {
@@ -141,7 +129,7 @@ int main(int argc, char** argv) {
         opt.external_broker = v == "external";
       } else if (a.rfind("--", 0) == 0) {
         return usageError("unknown option " + a);
-      } else if (parseOverride(a, sopt.overrides)) {
+      } else if (override(a, opt.args)) {
       } else if (scenario_file.empty()) {
         scenario_file = a;
       } else {
@@ -152,25 +140,29 @@ int main(int argc, char** argv) {
     return usageError(e.what());
   }
   if (scenario_file.empty()) return usageError("no scenario given");
-  if (Host::stop_signal) return 0;
-  sopt.stop = &Host::stop_signal;  // a signal while the scenario loads stops the load
+  if (stopSignal()) return 0;
+
+  opt.progress = !opt.quiet && ::isatty(STDERR_FILENO);
   try {
-    Scenario sc = loadScenario(scenario_file, sopt);
-    if (Host::stop_signal) return 0;  // stopped while the scenario loaded: nothing was started
-    if (opt.duration) sc.duration = opt.duration;
-    if (!rtf_given && !sc.duration) opt.rtf = 1.0;  // an open-ended run tracks the wall clock
-    opt.progress = !opt.quiet && sc.duration && ::isatty(STDERR_FILENO);
-    Host host(std::move(sc), opt);
-    host.setup();
-    StopReason why = host.run();
+    Host host(scenario_file, opt);
+    if (paused) host.setPaused(true);
+    std::optional<std::string> error;
+    try {
+      host.run();
+    } catch (const Error& e) {
+      error = e.what();  // a plugin failed: its figures and the others' outputs still come
+    }
     if (opt.stats) std::fputs(host.statsReport().c_str(), stdout);
-    host.shutdown();
     std::fflush(stdout);
-    if (why == StopReason::kPluginError || !host.failure().empty()) return fail(host.failure());
-    return 0;
-  } catch (const LoadStopped&) {
-    return 0;  // a signal while the scenario loaded: nothing was started
-  } catch (const std::exception& e) {
+    try {
+      host.shutdown();
+    } catch (const Error& e) {
+      if (!error) error = e.what();
+    }
+    return error ? fail(*error) : 0;
+  } catch (const Error& e) {
+    // a signal while the scenario loaded: nothing was started, nothing to say
+    if (stopSignal() && std::string(e.what()).starts_with("stopped by a signal")) return 0;
     return fail(e.what());
   }
 }

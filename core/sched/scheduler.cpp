@@ -166,7 +166,8 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
       why = StopReason::kTicks;
       break;
     }
-    if (lim.stop && lim.stop->load(std::memory_order_relaxed)) {
+    if ((lim.stop && lim.stop->load(std::memory_order_relaxed)) ||
+        (lim.stop_too && lim.stop_too->load(std::memory_order_relaxed))) {
       why = StopReason::kSignal;
       break;
     }
@@ -182,24 +183,22 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
       why = StopReason::kRequested;
       break;
     }
+    if (lim.until && (*lim.until)()) {
+      why = StopReason::kPredicate;
+      break;
+    }
     if (obs.repace(rtf)) {
       pace_wall = Clock::now();
       pace_sim = sim_ns_;
     }
     if (rtf) {
-      // the wall time this tick is due at; the wait goes in slices, so a signal or a control
-      // message (pause, another rtf) is taken within kPaceSlice however slow the pace
+      // the wall time this tick is due at; a signal or a control message (pause, another rtf)
+      // ends the wait at once, however slow the pace
       auto target =
           pace_wall + std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>(sim_ns_ - pace_sim) / *rtf));
-      for (auto now = Clock::now(); now < target; now = Clock::now()) {
-        if (lim.stop && lim.stop->load(std::memory_order_relaxed)) break;
-        std::this_thread::sleep_until(std::min(target, now + kPaceSlice));
-        if (obs.idle()) {
-          obs.repace(rtf);
-          pace_wall = Clock::now();
-          pace_sim = sim_ns_;
-          break;
-        }
+      if (target > Clock::now() && obs.pace(target) && obs.repace(rtf)) {
+        pace_wall = Clock::now();
+        pace_sim = sim_ns_;
       }
     }
   }

@@ -23,6 +23,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <thread>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,7 +33,7 @@
 namespace catsim::core {
 
 /// why a run ended
-enum class StopReason { kDuration, kTicks, kSignal, kRequested, kPluginError };
+enum class StopReason { kDuration, kTicks, kSignal, kRequested, kPluginError, kPredicate };
 
 /// one instance's hook, as the host hands it to the scheduler
 struct Task {
@@ -73,14 +75,14 @@ class TickObserver {
     (void)rtf;
     return false;
   }
-  /// called every few milliseconds while the run waits for the wall clock (pacing at a
-  /// real-time factor): true when the pacing must start afresh (a control message came);
-  /// the wait then ends and repace() is asked
-  virtual bool idle() { return false; }
+  /// the pacing's wait for the wall time `until` (a real-time factor): returns early, true,
+  /// when the pacing must start afresh (a control message came; repace() is then asked), or
+  /// false at `until` or on a stop. The host waits on its wake-up, not in slices.
+  virtual bool pace(std::chrono::steady_clock::time_point until) {
+    std::this_thread::sleep_until(until);
+    return false;
+  }
 };
-
-/// the longest the pacing sleeps without looking at signals and control messages
-inline constexpr std::chrono::milliseconds kPaceSlice{10};
 
 struct RunLimits {
   int64_t end_ns{INT64_MAX};              ///< no tick goes past this sim time
@@ -88,6 +90,8 @@ struct RunLimits {
   std::optional<double> rtf;              ///< pace at this real-time factor; nullopt: as fast as possible
   bool timed{false};                      ///< measure every call (--stats)
   const std::atomic<int>* stop{nullptr};  ///< non-zero: stop after the current tick (a signal)
+  const std::atomic<int>* stop_too{nullptr};  ///< the same (a caller's stop)
+  const std::function<bool()>* until{nullptr};  ///< true after a tick: stop there (kPredicate)
 };
 
 class Scheduler {

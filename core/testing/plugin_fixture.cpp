@@ -1,15 +1,16 @@
+// The plugin fixture on the embedding face: the plugin (and its companions) in a host built
+// in code, driven and observed through the caller's endpoint as any embedding program does.
 #include <catsim/testing/plugin_fixture.hpp>
 
-#include "host/host.hpp"
+#include "embed/host_impl.hpp"
 
 #include <cmath>
 
 namespace catsim::testing {
 
 struct PluginFixture::Impl {
-  std::unique_ptr<core::Host> host;
+  std::unique_ptr<catsim::Host> host;
   std::unique_ptr<sdk::Context> ctx;
-  int64_t step_ns{1000000};
 };
 
 PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl_(std::make_unique<Impl>()) {
@@ -37,13 +38,14 @@ PluginFixture::PluginFixture(const std::string& plugin, FixtureOptions o) : impl
   entry(plugin, true);
   for (auto& extra : o.extra_plugins) entry(extra, false);
   core::Scenario sc = core::loadScenario(core::Node{doc, "PluginFixture(\"" + plugin + "\")", ""}, {});
-  impl_->step_ns = sc.step_ns;
   core::HostOptions opt;
   opt.quiet = true;
-  opt.mirror_queue = 256;  // outputs are read in bulk after many ticks
-  impl_->host = std::make_unique<core::Host>(std::move(sc), opt);
-  auto [api, ctx] = impl_->host->addMirrorInstance();
-  impl_->ctx = std::make_unique<sdk::Context>(api, ctx);
+  opt.watch_tools = false;
+  auto h = std::make_unique<catsim::Host::Impl>();
+  h->host = std::make_unique<core::Host>(std::move(sc), opt);
+  h->host->setup();
+  impl_->host = std::make_unique<catsim::Host>(std::move(h));
+  impl_->ctx = std::make_unique<sdk::Context>(impl_->host->impl()->api, impl_->host->impl()->endpoint);
 }
 
 PluginFixture::~PluginFixture() {
@@ -56,15 +58,15 @@ sdk::Context& PluginFixture::context() {
 }
 
 void PluginFixture::step(uint64_t ticks) {
-  if (impl_->host->run(ticks) == core::StopReason::kPluginError) throw Error(impl_->host->failure());
+  impl_->host->step(ticks);
 }
 
 void PluginFixture::run(double seconds) {
-  step(static_cast<uint64_t>(std::llround(seconds * 1e9 / static_cast<double>(impl_->step_ns))));
+  step(static_cast<uint64_t>(std::llround(seconds * 1e9 / static_cast<double>(impl_->host->stepNs()))));
 }
 
 int64_t PluginFixture::simTimeNs() const {
-  return impl_->host->simTimeNs();
+  return impl_->host->timeNs();
 }
 
 }  // namespace catsim::testing

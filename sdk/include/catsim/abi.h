@@ -93,6 +93,9 @@ typedef struct catsim_host_api_t {
   /* since 1.2: the run's base tick, and the sim time it ends at (0: no set end, until stopped) */
   int64_t (*step_ns)(void* ctx);
   int64_t (*end_ns)(void* ctx);
+  /* since 1.2: waits up to timeout_ns for a message on sub (from the host or another process);
+     1 when one may be waiting (take it), 0 at the timeout or when the run is stopping */
+  int (*wait)(void* sub, int64_t timeout_ns);
 } catsim_host_api_t;
 
 enum {

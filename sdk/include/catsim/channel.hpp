@@ -19,6 +19,7 @@
 #include <catsim/error.hpp>
 #include <catsim/msg/core.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <cstring>
 #include <new>
@@ -84,6 +85,18 @@ inline Taken take(const catsim_host_api_t* host, void* sub) {
   catsim_msg_info_t info{};
   if (!host || host->take(sub, &p, &info) != 1) return {};
   return Taken(host, sub, p, info);
+}
+
+/// takes the oldest chunk, waiting up to `timeout` for one to arrive (a host before plugin
+/// API 1.2 cannot wait: a take, then an empty Taken)
+inline Taken waitFor(const catsim_host_api_t* host, void* sub, std::chrono::nanoseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (Taken t = take(host, sub)) return t;
+    if (!host || !CATSIM_ABI_HAS(host, catsim_host_api_t, wait)) return {};
+    auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0 || host->wait(sub, left.count()) == 0) return take(host, sub);
+  }
 }
 
 /// a loaned chunk: given back to the channel unless published
@@ -223,6 +236,10 @@ class Subscriber {
     while (auto r = take()) last = std::move(r);
     return last;
   }
+  /// the oldest message, waiting up to `timeout` of wall time for one to arrive (from the host
+  /// or another process) without polling; empty at the timeout or when the run is stopping.
+  /// For a plugin that waits on another process in lock step (external_sync).
+  Received<T> waitFor(std::chrono::nanoseconds timeout) { return Received<T>(detail::waitFor(host_, h_, timeout)); }
 
  private:
   const catsim_host_api_t* host_{nullptr};
@@ -278,6 +295,8 @@ class RawSubscriber {
   [[nodiscard]] const std::string& topic() const { return topic_; }
   /// the oldest waiting message; empty when none waits
   RawReceived take() { return RawReceived(detail::take(host_, h_)); }
+  /// the oldest message, waiting up to `timeout` for one (as Subscriber::waitFor)
+  RawReceived waitFor(std::chrono::nanoseconds timeout) { return RawReceived(detail::waitFor(host_, h_, timeout)); }
 
  private:
   const catsim_host_api_t* host_{nullptr};

@@ -1,0 +1,147 @@
+#include "broker_gateway.hpp"
+
+#include "../bus/protocol.hpp"
+
+#include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/wire.hpp>
+#include <catsim/strings.hpp>
+
+#include <cstdio>
+
+namespace catsim::core {
+
+BrokerGateway::BrokerGateway(Bus& bus, PoolPlan plan, GatewayOptions options)
+    : bus_(bus), plan_(std::move(plan)), opt_(std::move(options)) {
+  thread_ = std::thread([this] { thread(); });
+}
+
+BrokerGateway::~BrokerGateway() {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  watch_.reset();
+  asks_.reset();
+  requests_.reset();
+}
+
+void BrokerGateway::configured(GatewayChannels channels) {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    channels_ = std::move(channels);
+    configured_ = true;
+  }
+  cv_.notify_all();
+}
+
+bool BrokerGateway::waitUp(const std::atomic<int>& stop) {
+  std::unique_lock<std::mutex> lock(m_);
+  while (!up_ && error_.empty()) {
+    if (stop.load()) return false;
+    cv_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+  if (!error_.empty()) throw Error(error_);
+  return true;
+}
+
+std::string BrokerGateway::error() {
+  std::lock_guard<std::mutex> lock(m_);
+  return error_;
+}
+
+void BrokerGateway::thread() {
+  // the broker starts while instances configure (and, but for external topics, while the
+  // first ticks run); then what other processes take part in goes to it
+  try {
+    if (opt_.external_broker)
+      bus_.attachBroker(opt_.runtime_name);
+    else
+      bus_.startBroker(plan_, opt_.runtime_name);
+    {
+      std::unique_lock<std::mutex> lock(m_);
+      cv_.wait(lock, [&] { return configured_ || stop_; });
+      if (stop_) return;
+    }
+    std::string why;
+    if (!bus_.offer(kGraphTopic, kGraphType, why)) throw Error(std::string(kGraphTopic) + ": " + why);
+    for (auto& [topic, type] : channels_.external_out)
+      if (!bus_.offer(topic, type, why)) throw Error(topic + ": " + why);
+    for (auto& [topic, type] : channels_.external_in)
+      if (!bus_.listen(topic, type, why)) throw Error(topic + ": " + why);
+    requests_ = bus_.subscribeBroker(kRequestTopic, kRequestType, kMaxQueue, kMaxHistory);
+    requests_->onArrival([this] {
+      {
+        std::lock_guard<std::mutex> lock(m_);
+        pending_ = true;
+      }
+      cv_.notify_all();
+    });
+    if (!channels_.wanted.empty()) {
+      asks_ = bus_.advertiseBroker(kRequestTopic, kRequestType, kMaxHistory);
+      for (auto& [topic, type] : channels_.wanted)
+        if (!bus_.listen(topic, type, why)) throw Error(topic + ": " + why);
+    }
+  } catch (const std::exception& e) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      error_ = std::string("the broker: ") + e.what();
+    }
+    cv_.notify_all();
+    return;
+  }
+  up_ = true;
+  cv_.notify_all();
+  serve();
+}
+
+void BrokerGateway::handle(const std::string& text, std::set<std::string>& refused) {
+  std::string op, topic, type, runtime, why;
+  uint32_t max_hz = 0;
+  if (!parseRequest(text, op, topic, type, runtime, &max_hz) || runtime == opt_.runtime_name) return;
+  bool ok = op == "offer" ? bus_.offer(topic, type, why, max_hz) : bus_.listen(topic, type, why);
+  if (!ok && !why.starts_with("no ") && refused.insert(runtime + " " + op + " " + topic).second)
+    std::fprintf(stderr, "catsim-host: warning: %s asked for %s: refused: %s (the run goes on)\n",
+                 printable(describeRuntime(runtime)).c_str(), printable(topic).c_str(), printable(why).c_str());
+}
+
+void BrokerGateway::serve() {
+  // a tool's request: "offer TOPIC TYPE RUNTIME" (it subscribes) or "listen TOPIC TYPE RUNTIME"
+  // (it publishes), served the moment it arrives; refusals are one line each, once per tool
+  // and topic. Besides: other hosts are asked again each second (one that starts later), and
+  // tools that die or stop answering are named twice a second, whatever the run does
+  std::set<std::string> refused;
+  if (opt_.watch_tools) watch_ = std::make_unique<ToolWatch>(opt_.runtime_name);
+  using Clock = std::chrono::steady_clock;
+  auto next_ask = Clock::now(), next_watch = Clock::now() + std::chrono::milliseconds(500);
+  const auto& ti = msg::Traits<msg::std_msgs::String>::info();
+  for (;;) {
+    auto now = Clock::now();
+    if (asks_ && now >= next_ask) {
+      next_ask = now + std::chrono::seconds(1);
+      for (auto& [topic, type] : channels_.wanted) sendRequest(*asks_, "offer", topic, type, opt_.runtime_name);
+    }
+    if (watch_ && now >= next_watch) {
+      next_watch = now + std::chrono::milliseconds(500);
+      watch_->poll();
+    }
+    const void* p = nullptr;
+    ChunkMeta meta;
+    while (requests_->take(&p, &meta)) {
+      std::string text;
+      if (msg::validateLayout(ti, p, meta.used))
+        text = std::string(static_cast<const msg::std_msgs::String*>(p)->data.view());
+      requests_->release(p);
+      handle(text, refused);
+    }
+    std::unique_lock<std::mutex> lock(m_);
+    auto until = watch_ ? next_watch : Clock::now() + std::chrono::minutes(1);
+    if (asks_ && next_ask < until) until = next_ask;
+    cv_.wait_until(lock, until, [&] { return pending_ || stop_; });
+    if (stop_) return;
+    pending_ = false;
+  }
+}
+
+}  // namespace catsim::core
