@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     std::string outdir = "out:=/tmp/bench_startup_" + std::to_string(::getpid());
     std::vector<std::string> args{host, scenario, outdir, "--duration", "0.01", "--stats", "--quiet"};
     if (big)
-      args = {host,   ring,      "n_vehicles:=1000", "circumference:=11818", outdir, "--duration",
+      args = {host, ring, "n_vehicles:=1000", "circumference:=11818", "warmup:=0", outdir, "--duration",
               "0.01", "--stats", "--quiet"};
     std::vector<char*> a;
     for (auto& s : args) a.push_back(s.data());
@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
     posix_spawn_file_actions_destroy(&fa);
     int st;
     ::waitpid(pid, &st, 0);
+    if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+      std::fprintf(stderr, "bench_startup: %s failed (status %d)\n", args[1].c_str(), st);
+      return 1;
+    }
     whole.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     std::ifstream f(out);
     std::stringstream ss;
