@@ -7,6 +7,7 @@
 #include "../bus/protocol.hpp"
 #include "../config/msg_yaml.hpp"
 
+#include <catsim/lockstep.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/msg/wire.hpp>
 
@@ -16,6 +17,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -28,6 +31,10 @@ namespace catsim::client {
 
 struct Message::Sub {
   std::unique_ptr<core::Bus::Sub> sub;
+  // wait(): woken by the bus's listener when a message arrives
+  std::mutex m;
+  std::condition_variable cv;
+  bool arrived{false}, hooked{false};
 };
 
 Message::Message(Message&& o) noexcept : sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
@@ -48,6 +55,31 @@ Subscriber::Subscriber() = default;
 Subscriber::Subscriber(Subscriber&&) noexcept = default;
 Subscriber& Subscriber::operator=(Subscriber&&) noexcept = default;
 Subscriber::~Subscriber() = default;
+
+Message Subscriber::waitFor(std::chrono::nanoseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    if (auto m = take()) return m;
+    if (!impl_) return {};
+    auto& s = *impl_;
+    std::unique_lock<std::mutex> lock(s.m);
+    if (!s.hooked) {
+      s.hooked = true;
+      s.sub->onArrival([&s] {
+        {
+          std::lock_guard<std::mutex> g(s.m);
+          s.arrived = true;
+        }
+        s.cv.notify_all();
+      });
+      lock.unlock();
+      continue;  // what came before the hook
+    }
+    if (!s.cv.wait_until(lock, deadline, [&] { return s.arrived || stopRequested(); })) return take();
+    s.arrived = false;
+    if (stopRequested()) return take();
+  }
+}
 
 Message Subscriber::take() {
   for (;;) {
@@ -156,7 +188,8 @@ Subscriber Session::subscribe(const std::string& topic, const msg::TypeInfo& typ
   Subscriber s;
   uint32_t queue = core::toolQueue(max_size ? max_size : type.size);
   impl_->request("offer", topic, type.name, max_hz);
-  s.impl_ = std::make_unique<Message::Sub>(Message::Sub{impl_->bus->subscribe(topic, type.name, queue, history)});
+  s.impl_ = std::make_unique<Message::Sub>();
+  s.impl_->sub = impl_->bus->subscribe(topic, type.name, queue, history);
   s.type_ = &type;
   return s;
 }
@@ -221,37 +254,41 @@ std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::stri
 }
 
 Controller::Controller(const std::string& robot, const std::string& tool) : session_(std::make_unique<Session>(tool)) {
-  const auto& u32 = msg::Traits<msg::std_msgs::UInt32>::info();
+  const auto& period = msg::Traits<lockstep::Period>::info();
   // the tick keeps its newest for a late joiner: a controller started after the host waits
-  session_->impl_->request("offer", "/" + robot + "/external/tick", u32.name);
-  tick_.impl_ = std::make_unique<Message::Sub>(
-      Message::Sub{session_->impl_->bus->subscribe("/" + robot + "/external/tick", u32.name, 4, 1)});
-  tick_.type_ = &u32;
-  done_ = session_->advertise("/" + robot + "/external/done", u32);
+  session_->impl_->request("offer", lockstep::tickTopic(robot), period.name);
+  tick_.impl_ = std::make_unique<Message::Sub>();
+  tick_.impl_->sub = session_->impl_->bus->subscribe(lockstep::tickTopic(robot), period.name, 4, 1);
+  tick_.type_ = &period;
+  done_ = session_->advertise(lockstep::doneTopic(robot), period);
 }
 
 Controller::~Controller() = default;
 
 std::optional<int64_t> Controller::next(std::chrono::milliseconds timeout) {
   auto deadline = std::chrono::steady_clock::now() + timeout;
-  int spins = 0;
-  for (;;) {
-    while (auto m = tick_.take()) {
-      period_ = static_cast<const msg::std_msgs::UInt32*>(m.data())->data;
-      time_ns_ = m.info().sim_time_ns;
-    }
+  auto use = [&](const Message& m) {
+    period_ = static_cast<const lockstep::Period*>(m.data())->data;
+    time_ns_ = m.info().sim_time_ns;
+  };
+  for (int spins = 0;; ++spins) {
+    while (auto m = tick_.take()) use(m);
     if (period_ >= 0) return time_ns_;
-    if (!session_->hostRunning() || stopRequested() || std::chrono::steady_clock::now() > deadline) return std::nullopt;
-    // spin briefly (the host waits for us), then sleep
-    if (++spins > 2000) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    auto now = std::chrono::steady_clock::now();
+    if (!session_->hostRunning() || stopRequested() || now > deadline) return std::nullopt;
+    // spin briefly (the host waits for us), then wait for the tick to arrive (looking at the
+    // host at least every 100 ms)
+    if (spins > lockstep::kSpins)
+      if (auto m = tick_.waitFor(std::min<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(100))))
+        use(m);
   }
 }
 
 void Controller::done() {
   if (period_ < 0) return;
-  void* p = done_.loan(sizeof(msg::std_msgs::UInt32));
-  new (p) msg::std_msgs::UInt32{static_cast<uint32_t>(period_)};
-  done_.publish(p, sizeof(msg::std_msgs::UInt32));
+  void* p = done_.loan(sizeof(lockstep::Period));
+  new (p) lockstep::Period{static_cast<uint32_t>(period_)};
+  done_.publish(p, sizeof(lockstep::Period));
   period_ = -1;
 }
 

@@ -240,8 +240,8 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
-                  "publishes", "subscribes", "subscribes_all", "scenario_key", "publishes_any", "per_vehicle",
-                  "runs_on", "interposes"});
+                  "publishes", "subscribes", "subscribes_all", "scenario_key", "option", "publishes_any",
+                  "per_vehicle", "runs_on", "interposes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -276,6 +276,17 @@ Manifest loadManifest(const fs::path& file) {
     m.subscribes_all = static_cast<uint32_t>(q);
   }
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
+  if (root.has("option")) {
+    Node o = root["option"];
+    o.expectMap({"flag", "param", "doc"});
+    if (m.scenario_key.empty()) o.fail("an option adds an entry of the plugin's scenario_key: give scenario_key");
+    Manifest::Option opt{o["flag"].str(), o["param"].str(), o.has("doc") ? o["doc"].str() : ""};
+    if (opt.flag.size() < 3 || opt.flag.rfind("--", 0) != 0 ||
+        opt.flag.find_first_not_of("abcdefghijklmnopqrstuvwxyz-", 2) != std::string::npos)
+      o["flag"].fail("expected --name (lowercase letters and -), got '" + opt.flag + "'");
+    if (!m.param(opt.param)) o["param"].fail("names no parameter of the plugin");
+    m.option = opt;
+  }
   if (root.has("per_vehicle")) {
     Node pv = root["per_vehicle"];
     pv.expectMap({"switch", "switches"});
@@ -423,6 +434,9 @@ std::string describeManifest(const Manifest& m) {
     o << "  interposes on " << m.interposes->topic << ": what other plugins read there comes through its "
       << m.interposes->with << "\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
+  if (m.option)
+    o << "  option: catsim-host " << m.option->flag << " " << m.option->param << " (adds " << m.scenario_key
+      << ": {" << m.option->param << ": ...})\n";
   if (m.per_vehicle_instances) {
     std::vector<std::string> fields;
     for (auto& s : m.switches) fields.push_back(s.field);

@@ -87,6 +87,12 @@ struct Manifest {
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
   std::string scenario_key;               // a top-level scenario key this plugin serves ("record": record: {...})
+  // option: a catsim-host option that adds an entry of the scenario key (--FLAG VALUE sets
+  // parameter `param` of a new instance beside the scenario's own)
+  struct Option {
+    std::string flag, param, doc;
+  };
+  std::optional<Option> option;
   // per_vehicle: one instance per scenario vehicle (its robot): for every vehicle, or for
   // each switch (a bool vehicle field) that is true, with the switch's parameters and remaps
   bool per_vehicle_instances{false};

@@ -286,4 +286,17 @@ std::vector<std::pair<std::string, std::string>> listPlugins() {
   return out;
 }
 
+std::vector<PluginOption> pluginOptions() {
+  std::vector<PluginOption> out;
+  for (auto& [name, file] : core::listPlugins()) {
+    try {
+      core::Manifest m = core::loadManifest(file);
+      if (m.option) out.push_back({m.option->flag, m.scenario_key, m.option->param, m.option->doc, m.name});
+    } catch (const Error&) {
+      // a broken manifest is reported when a scenario uses that plugin
+    }
+  }
+  return out;
+}
+
 }  // namespace catsim

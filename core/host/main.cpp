@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -28,7 +29,6 @@ const char* kUsage =
     "  --threads N        threads for plugins that can run at once (default: the scenario's, else\n"
     "                     the machine's cores); any N gives the same outputs\n"
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
-    "  --record FILE.bag  record every topic in lock step (beside the scenario's own recording)\n"
     "  --paused           start paused (resume with catsim-topic pub or the viewer's button)\n"
     "  --quiet            no progress line, no plugin info messages\n"
     "  --roudi embedded|external\n"
@@ -42,6 +42,20 @@ const char* kUsage =
     "  --plugins          list the plugins on the search path\n"
     "\n"
     "plugins are searched in $CATSIM_PLUGIN_PATH (':'-separated), then next to this program\n";
+
+/// the usage, with the options plugins offer (--record FILE.bag)
+std::string usage() {
+  std::string u = kUsage;
+  auto options = pluginOptions();
+  if (options.empty()) return u;
+  u += "\noptions of plugins (each adds a scenario entry of theirs):\n";
+  for (auto& o : options) {
+    std::string left = "  " + o.flag + " " + o.param;
+    left.resize(std::max<size_t>(left.size() + 1, 21), ' ');
+    u += left + o.doc + " [" + o.plugin + "]\n";
+  }
+  return u;
+}
 
 int usageError(const std::string& msg) {
   std::fprintf(stderr, "catsim-host: %s\n(see catsim-host --help)\n", printable(msg).c_str());
@@ -77,7 +91,7 @@ int main(int argc, char** argv) {
         return argv[++i];
       };
       if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
+        std::fputs(usage().c_str(), stdout);
         return 0;
       } else if (a == "--describe") {
         std::string name = value("a plugin name or a scenario file");
@@ -110,9 +124,6 @@ int main(int argc, char** argv) {
         auto t = parseInt(value("a number of threads"));
         if (!t || *t < 0 || *t > 256) throw Error("--threads needs 0 (the machine's cores) to 256");
         opt.threads = static_cast<int>(*t);
-      } else if (a == "--record") {
-        // a recorder of every topic into FILE (the recorder's scenario key, as any plugin's)
-        opt.keys["record"] = {{"file", value("a bag file")}};
       } else if (a == "--paused") {
         paused = true;
       } else if (a == "--isolated") {
@@ -128,7 +139,15 @@ int main(int argc, char** argv) {
         if (v != "embedded" && v != "external") throw Error("--roudi takes embedded or external, got '" + v + "'");
         opt.external_broker = v == "external";
       } else if (a.rfind("--", 0) == 0) {
-        return usageError("unknown option " + a);
+        // an option a plugin's manifest offers (--record FILE): an entry of its scenario key
+        bool known = false;
+        for (auto& o : pluginOptions())
+          if (o.flag == a) {
+            opt.keys[o.key][o.param] = value(o.param.c_str());
+            known = true;
+            break;
+          }
+        if (!known) return usageError("unknown option " + a);
       } else if (override(a, opt.args)) {
       } else if (scenario_file.empty()) {
         scenario_file = a;

@@ -4,6 +4,7 @@ library: catsim_bag_recorder
 phase: post_step
 priority: last
 scenario_key: record
+option: {flag: --record, param: file, doc: "record every topic in lock step into FILE (beside the scenario's own recording)"}
 subscribes_all: 16
 doc: "Records channels to a ROS 1 bag in lock step, stamped with sim time (scenario key record:, or catsim-host --record FILE)."
 params:

@@ -60,6 +60,30 @@ for f in sources(root / "core"):
         if re.search(r"\b" + re.escape(n) + r"\b", text):
             problems.append(f"{f.relative_to(root)}: names the plugin {n} (core knows no plugin by name)")
 
+# core knows no plugin's protocol either: no topic a manifest declares, no scenario key or
+# option a plugin serves, is a string literal of core/ (comments may name them as examples)
+import yaml  # Debian's python3-yaml
+
+words = set()
+for p in plugins:
+    m = yaml.safe_load((p / "manifest.yaml").read_text())
+    for side in ("publishes", "subscribes"):
+        for t in m.get(side) or []:
+            words.add(t["topic"])
+    if m.get("scenario_key"):
+        words.add(m["scenario_key"])
+    if m.get("option"):
+        words.add(m["option"]["flag"])
+words -= {"/clock"}  # the host's own (a plugin may subscribe to it)
+comment = re.compile(r'//[^\n]*|/\*.*?\*/', re.S)
+literal = re.compile(r'"((?:[^"\\\n]|\\.)*)"')
+for f in sources(root / "core"):
+    text = comment.sub("", f.read_text())
+    for lit in literal.findall(text):
+        if lit in words:
+            problems.append(f"{f.relative_to(root)}: the string \"{lit}\" is a plugin's topic, key or option "
+                            "(core knows no plugin's protocol: it belongs in the SDK or the plugin)")
+
 for f in sources(root / "sdk" / "include"):
     for kind, name in include.findall(f.read_text()):
         if name.startswith(("iceoryx", "iox", "bullet", "Bullet", "bt", "boost/")):

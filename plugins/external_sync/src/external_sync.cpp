@@ -1,12 +1,10 @@
 // external_sync: the host waits each period for a controller in another process.
-#include <catsim/msg/std_msgs.hpp>
+#include <catsim/lockstep.hpp>
 #include <catsim/plugin.hpp>
 
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
-namespace msg = catsim::msg;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -18,15 +16,15 @@ class ExternalSync {
     timeout_ = std::chrono::duration<double>(p.get<double>("timeout"));
     attach_ = std::chrono::duration<double>(p.get<double>("attach_timeout"));
     stop_ = p.get<std::string>("on_timeout") == "stop";
-    tick_ = ctx.advertise<msg::std_msgs::UInt32>("~/external/tick");
-    done_ = ctx.subscribe<msg::std_msgs::UInt32>("~/external/done");
-    where_ = ctx.resolve("~/external/done");
+    tick_ = ctx.advertise<catsim::lockstep::Period>(catsim::lockstep::kTick);
+    done_ = ctx.subscribe<catsim::lockstep::Period>(catsim::lockstep::kDone);
+    where_ = ctx.resolve(catsim::lockstep::kDone);
     ctx_ = &ctx;
   }
 
   void preStep(const catsim::sdk::StepInfo& info) {
     ++period_;
-    tick_.publish(msg::std_msgs::UInt32{period_});
+    tick_.publish(catsim::lockstep::Period{period_});
     if (!waiting_) {
       // it missed a period (on_timeout: continue): an answer since then brings it back
       while (auto m = done_.take()) waiting_ = true;
@@ -34,14 +32,21 @@ class ExternalSync {
     }
     auto limit = answered_ ? timeout_ : attach_;
     auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(limit);
+    // a short spin (the answer usually comes within microseconds), then a wait that the
+    // answer's arrival ends
     for (int spins = 0;; ++spins) {
       while (auto m = done_.take())
         if (m->data == period_) {
           answered_ = true;
           return;
         }
-      if (Clock::now() > deadline) break;
-      if (spins > 4000) std::this_thread::sleep_for(std::chrono::microseconds(20));
+      auto now = Clock::now();
+      if (now > deadline) break;
+      if (spins > catsim::lockstep::kSpins)
+        if (auto m = done_.waitFor(deadline - now); m && m->data == period_) {
+          answered_ = true;
+          return;
+        }
     }
     char what[256];
     std::snprintf(what, sizeof what, "no controller answered on %s within %.3g s (period %u at %.3f s of sim time)%s",
@@ -58,8 +63,8 @@ class ExternalSync {
   uint32_t period_{0};
   std::string where_;
   catsim::sdk::Context* ctx_{nullptr};
-  catsim::sdk::Publisher<msg::std_msgs::UInt32> tick_;
-  catsim::sdk::Subscriber<msg::std_msgs::UInt32> done_;
+  catsim::sdk::Publisher<catsim::lockstep::Period> tick_;
+  catsim::sdk::Subscriber<catsim::lockstep::Period> done_;
 };
 
 }  // namespace

@@ -159,4 +159,12 @@ std::string describeScenario(const std::string& file);
 /// the plugins on the search path: (name, manifest file)
 std::vector<std::pair<std::string, std::string>> listPlugins();
 
+/// a command-line option a plugin's manifest offers (`option:`): `--record FILE` adds the
+/// entry {file: FILE} of the scenario key `record` (HostOptions::keys)
+struct PluginOption {
+  std::string flag, key, param, doc, plugin;
+};
+/// every such option of the plugins on the search path
+std::vector<PluginOption> pluginOptions();
+
 }  // namespace catsim

@@ -72,6 +72,9 @@ class Subscriber {
   /// the oldest waiting message; empty when none waits. A chunk whose layout does not
   /// fit its type (a damaged or hostile publisher) is dropped and counted in malformed().
   Message take();
+  /// the oldest message, waiting up to `timeout` for one to arrive (woken as it comes, no
+  /// polling); empty at the timeout or when a stop was requested (Ctrl-C)
+  Message waitFor(std::chrono::nanoseconds timeout);
   [[nodiscard]] uint64_t malformed() const { return malformed_; }
 
  private:
@@ -136,8 +139,8 @@ class Session {
 };
 
 /// A controller in a process of its own, in lock step with the host: the scenario gives its
-/// robot a lock-step entry (the plugin that publishes ~/external/tick and waits on
-/// ~/external/done), and each of its periods the host waits until the controller says done
+/// robot a lock-step entry (a plugin that speaks the protocol of <catsim/lockstep.hpp>), and
+/// each of its periods the host waits until the controller says done
 /// (or a timeout passes).
 ///
 ///   catsim::client::Controller c("ego");                                  // attaches
