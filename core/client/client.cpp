@@ -81,6 +81,10 @@ Message Subscriber::waitFor(std::chrono::nanoseconds timeout) {
   }
 }
 
+bool Subscriber::connected() const {
+  return impl_ && impl_->sub->connected();
+}
+
 Message Subscriber::take() {
   for (;;) {
     const void* p = nullptr;

@@ -168,6 +168,12 @@ void Process::signal(int sig) const {
   if (pid_ > 0 && !code_) ::kill(pid_, sig);
 }
 
+std::string selfProgram() {
+  char self[4096];
+  ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  return n > 0 ? std::string(self, static_cast<size_t>(n)) : "";
+}
+
 std::string hostProgram() {
   char self[4096];
   ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);

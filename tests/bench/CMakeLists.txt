@@ -63,3 +63,13 @@ exec ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_viewer.mjs \"$@\"
   # it loads both cores on purpose: not beside the test that checks real time
   set_tests_properties("bench: viewer fps and host rtf runs" PROPERTIES TIMEOUT 300 RESOURCE_LOCK viewer-load)
 endif()
+
+# how soon a running host answers a tool's subscribe (no polling on the request path)
+add_executable(bench_latency bench_latency.cpp)
+target_link_libraries(bench_latency PRIVATE catsim_client)
+target_compile_definitions(bench_latency PRIVATE ${test_defs})
+add_dependencies(bench_latency catsim-host catsim_physics_bullet catsim_idm catsim_gap_truth catsim_path_follower
+                 catsim_traffic_metrics catsim_bag_recorder)
+add_test(NAME "bench: a tool's subscribe latency runs" COMMAND bench_latency --quick)
+set_tests_properties("bench: a tool's subscribe latency runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600
+                     ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")

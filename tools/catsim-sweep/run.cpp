@@ -159,12 +159,6 @@ struct Progress {
 
 }  // namespace
 
-std::string selfProgram() {
-  char self[4096];
-  ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
-  return n > 0 ? std::string(self, static_cast<size_t>(n)) : "catsim-sweep";
-}
-
 void lockFolder(const fs::path& dir) {
   static Lock held;  // for the process's life
   fs::path file = dir / ".lock";

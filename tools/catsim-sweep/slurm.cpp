@@ -68,7 +68,7 @@ void submitSlurm(const fs::path& dir, const Sweep& s, const SlurmOptions& o) {
   fs::create_directories(slurm_dir);
   fs::path script = slurm_dir / "task.sh";
   writeTextFileAtomically(script.string(), "#!/bin/sh\n# one array task: a chunk of the sweep's runs\nexec " +
-                                               shellQuote(selfProgram()) + " run-task " +
+                                               shellQuote(client::selfProgram()) + " run-task " +
                                                shellQuote(fs::absolute(dir).string()) + " \"$SLURM_ARRAY_TASK_ID\" " +
                                                std::to_string(chunk) + "\n");
   fs::permissions(script, fs::perms::owner_all | fs::perms::group_read | fs::perms::others_read);

@@ -68,8 +68,6 @@ bool finished(const fs::path& dir, const Run& r);
 /// holds DIR/.lock for this process's life: one sweep at a time in a folder; throws
 /// catsim::Error naming the process that has it
 void lockFolder(const fs::path& dir);
-/// this program's path
-std::string selfProgram();
 
 // --- slurm.cpp: runs as a Slurm job array ------------------------------------------------
 

@@ -69,6 +69,9 @@ class Process {
 /// install's), else "catsim-host" on PATH
 std::string hostProgram();
 
+/// the running program's own path (/proc/self/exe)
+std::string selfProgram();
+
 /// what a program printed and how it ended
 struct Output {
   int code{-1};  ///< exit status, 128 + signal; 124 when it overran the timeout (and was killed)
