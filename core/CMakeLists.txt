@@ -4,6 +4,8 @@ add_library(catsim_core SHARED
   config/yaml_doc.cpp
   config/manifest.cpp
   config/scenario.cpp
+  config/resolve.cpp
+  config/expand.cpp
   config/wire.cpp
   config/eval.cpp
   config/msg_yaml.cpp
