@@ -127,7 +127,9 @@ class Bus::Sub {
   /// true and the oldest chunk when one waits
   bool take(const void** payload, ChunkMeta* meta);
   void release(const void* payload);
-  /// true once connected to a publisher
+  /// true once the broker took the subscription: with many publishers a channel allowed (as
+  /// Debian builds iceoryx), that is before any publisher is connected, so a process knows
+  /// it is connected by its first message (or by the publisher's hasSubscribers())
   [[nodiscard]] bool connected() const;
   /// `fn` is called whenever a message arrives for this subscriber, published in the host or
   /// by another process, from the publishing thread or the bus's listener thread (so it must

@@ -17,13 +17,13 @@
 
 #include <algorithm>
 #include <atomic>
-#include <condition_variable>
-#include <mutex>
 #include <cerrno>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 #include <thread>
 
@@ -79,10 +79,6 @@ Message Subscriber::waitFor(std::chrono::nanoseconds timeout) {
     s.arrived = false;
     if (stopRequested()) return take();
   }
-}
-
-bool Subscriber::connected() const {
-  return impl_ && impl_->sub->connected();
 }
 
 Message Subscriber::take() {
@@ -141,7 +137,7 @@ struct Session::Impl {
 };
 
 namespace {
-std::string g_tool = "catsim";  // the tool's name, for the lines iceoryx's failures become
+std::string g_tool = "catsim";                     // the tool's name, for the lines iceoryx's failures become
 iox::cxx::GenericRAII* g_error_handler = nullptr;  // a global, so leak checkers see it held
 
 /// iceoryx's failures in a tool: with the host gone (the common case: it stopped while the

@@ -78,10 +78,27 @@ void BrokerGateway::thread() {
       }
       cv_.notify_all();
     });
+    if (!opt_.external_broker) channels_.wanted.clear();
     if (!channels_.wanted.empty()) {
+      // only beside other hosts (on an external broker): with its own broker, what other
+      // processes publish comes from tools, which ask ("listen") and so keep the broker's
+      // subscriber ports for their own subscriptions. As many as the ports hold: the rest is
+      // one warning, and the broker still serves every tool (one that publishes asks again)
       asks_ = bus_.advertiseBroker(kRequestTopic, kRequestType, kMaxHistory);
-      for (auto& [topic, type] : channels_.wanted)
-        if (!bus_.listen(topic, type, why)) throw Error(topic + ": " + why);
+      std::vector<std::string> deaf;
+      for (auto it = channels_.wanted.begin(); it != channels_.wanted.end();)
+        if (bus_.listen(it->first, it->second, why)) {
+          ++it;
+        } else {
+          if (deaf.empty()) deaf.push_back(why);
+          deaf.push_back(it->first);
+          it = channels_.wanted.erase(it);
+        }
+      if (!deaf.empty())
+        std::fprintf(stderr,
+                     "catsim-host: warning: %zu channels this host subscribes and nothing in it publishes (the "
+                     "first %s) are not heard from other processes: %s (the run goes on)\n",
+                     deaf.size() - 1, printable(deaf[1]).c_str(), printable(deaf[0]).c_str());
     }
   } catch (const std::exception& e) {
     {

@@ -204,6 +204,18 @@ TEST_CASE("repeat: N copies of a vehicle or plugin entry, $(index) in each, erro
   CHECK_THAT(errorOf("vehicles:\n  - repeat: 2\n    robot: car\n"
                      "plugins:\n  - {plugin: physics_bullet}\n"),
              Catch::Contains("s.yaml:3:") && Catch::Contains("duplicate robot name 'car'"));
+  // an entry between others, in flow style, and in a flow list (each copy keeps its place)
+  CHECK_THAT(errorOf("vehicles:\n  - repeat: 2\n    robot: a$(index)\n    X: $(eval 10 * index)\n"
+                     "  - {repeat: 2, robot: b$(index), X: '$(eval index == 1 ? \"far\" : 30)'}\n"
+                     "  - {robot: c, X: 50}\nplugins:\n  - {plugin: physics_bullet}\n"),
+             Catch::Contains("s.yaml:5:38:") && Catch::Contains("far"));
+  Scenario mixed = load(
+      "vehicles: [{repeat: 2, robot: 'a$(index)', X: '$(eval 10 * index)'}, {robot: c, X: 50}]\n"
+      "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n");
+  REQUIRE(mixed.vehicles.size() == 3);
+  CHECK(mixed.vehicles[1].robot == "a1");
+  CHECK(mixed.vehicles[1].params.at("X").d == 10);
+  CHECK(mixed.vehicles[2].robot == "c");
   CHECK_THAT(errorOf("vehicles:\n  - repeat: lots\n    robot: car$(index)\nplugins:\n  - {plugin: physics_bullet}\n"),
              Catch::Contains("s.yaml:2:") && Catch::Contains("repeat: expected a count"));
   CHECK_THAT(errorOf("vehicles:\n  - {robot: car$(index)}\nplugins:\n  - {plugin: physics_bullet}\n"),

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 using namespace catsim::test;
 namespace fs = std::filesystem;
@@ -85,6 +86,56 @@ TEST_CASE("scale: a tool gets the channels it asks for within the broker's room,
     bool refused = rh.err.find("asked for " + topic + ": refused") != std::string::npos;
     CHECK(got.count(topic) == (refused ? 0u : 1u));
   }
+}
+
+TEST_CASE("scale: 1000 cars with physics alone: tools read 40 cars, and one drives a car the host hears nowhere else",
+          "[integration][scale]") {
+  // 1000 /carK/cmd_vel the host subscribes and nothing in it publishes: with its own broker
+  // it listens only when a tool asks, so the broker's subscriber ports stay for the tools
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("deaf");
+  writeFile(d / "s.yaml",
+            "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
+            "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n");
+  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "60"},
+             tempDir("deaf_host"));
+  const std::string pid = std::to_string(host.pid());
+  REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+  std::vector<std::string> topics;
+  for (int i = 0; i < 40; ++i) topics.push_back("/car" + std::to_string(25 * i) + "/vel");
+  std::vector<std::string> rec = {bin("catsim-bag"), "--host", pid, "record", "-O", (d / "forty.bag").string()};
+  rec.insert(rec.end(), topics.begin(), topics.end());
+  Child recorder(rec, tempDir("deaf_rec"));
+  Child drive({bin("catsim-topic"), "--host", pid, "pub", "/car999/cmd_vel", "geometry_msgs/Twist", "{linear: {x: 5}}",
+               "-r", "20"},
+              tempDir("deaf_pub"));
+  Result echo;
+  bool moving = eventually(
+      [&] {
+        echo = run({bin("catsim-topic"), "--host", pid, "echo", "/car999/vel", "-n", "1"}, std::chrono::seconds(10));
+        auto at = echo.out.find("linear:\n  x: ");
+        return echo.code == 0 && at != std::string::npos && std::stod(echo.out.substr(at + 13)) > 1.0;
+      },
+      std::chrono::seconds(30));
+  INFO(echo.out << echo.err);
+  CHECK(moving);
+  drive.signal(SIGINT);
+  CHECK(drive.wait(std::chrono::seconds(20)).code == 0);
+  recorder.signal(SIGINT);
+  Result rr = recorder.wait(std::chrono::seconds(20));
+  INFO(rr.err);
+  CHECK(rr.code == 0);
+  host.signal(SIGINT);
+  Result r = host.wait(std::chrono::seconds(20));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(r.err.find("refused") == std::string::npos);
+  catsim::bag::Reader bag((d / "forty.bag").string());
+  std::set<std::string> got;
+  for (auto& c : bag.info().connections)
+    if (bag.info().counts.count(c.id) && bag.info().counts.at(c.id) > 0) got.insert(c.topic);
+  CHECK(got == std::set<std::string>(topics.begin(), topics.end()));
+  CHECK(noSharedMemoryLeft());
 }
 
 TEST_CASE("scale: 1000 cars on the ring, every topic recorded, a tool on /car999/odom, the same bag without it",

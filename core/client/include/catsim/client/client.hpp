@@ -75,8 +75,6 @@ class Subscriber {
   /// the oldest message, waiting up to `timeout` for one to arrive (woken as it comes, no
   /// polling); empty at the timeout or when a stop was requested (Ctrl-C)
   Message waitFor(std::chrono::nanoseconds timeout);
-  /// true once the broker connected it to the channel's publisher (the host answered)
-  [[nodiscard]] bool connected() const;
   [[nodiscard]] uint64_t malformed() const { return malformed_; }
 
  private:
