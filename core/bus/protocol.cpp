@@ -43,23 +43,58 @@ bool parseRequest(const std::string& text, std::string& op, std::string& topic, 
   return op == "offer" || op == "listen";
 }
 
-std::string writeGraph(const Graph& g, size_t max_bytes) {
-  // an emitter quotes whatever a name holds, so a reader always gets the names back
-  YAML::Emitter out;
-  out << YAML::BeginMap << YAML::Key << "host_pid" << YAML::Value << g.host_pid;
-  out << YAML::Key << "scenario" << YAML::Value << YAML::DoubleQuoted << g.scenario;
-  out << YAML::Key << "step_ns" << YAML::Value << g.step_ns;
-  out << YAML::Key << "topics" << YAML::Value << YAML::BeginSeq;
-  for (auto& t : g.topics) {
-    out << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << t.name << YAML::Key << "type" << YAML::Value << t.type;
-    out << YAML::Key << "max_size" << YAML::Value << t.max_size;
-    out << YAML::Key << "publishers" << YAML::Value << YAML::Flow << t.publishers;
-    out << YAML::Key << "subscribers" << YAML::Value << YAML::Flow << t.subscribers;
-    out << YAML::EndMap;
+namespace {
+/// a YAML double-quoted scalar: quotes, backslashes and control characters escaped, every
+/// other byte as it is (what yaml-cpp's emitter does for names, at a fraction of its cost:
+/// a 2000-car graph has 12 000 topics)
+void quoted(std::string& out, std::string_view s) {
+  static const char* hex = "0123456789abcdef";
+  out += '"';
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
   }
-  out << YAML::EndSeq << YAML::EndMap;
-  std::string text = out.c_str();
+  out += '"';
+}
+void quotedList(std::string& out, const std::vector<std::string>& v) {
+  out += '[';
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) out += ", ";
+    quoted(out, v[i]);
+  }
+  out += ']';
+}
+}  // namespace
+
+std::string writeGraph(const Graph& g, size_t max_bytes) {
+  // the head by an emitter (it quotes whatever a path holds), one flow map a topic by hand
+  YAML::Emitter head;
+  head << YAML::BeginMap << YAML::Key << "host_pid" << YAML::Value << g.host_pid;
+  head << YAML::Key << "scenario" << YAML::Value << YAML::DoubleQuoted << g.scenario;
+  head << YAML::Key << "step_ns" << YAML::Value << g.step_ns << YAML::EndMap;
+  std::string text = head.c_str();
+  text += "\ntopics:";
+  if (g.topics.empty()) text += " []";
+  for (auto& t : g.topics) {
+    text += "\n  - {name: ";
+    quoted(text, t.name);
+    text += ", type: ";
+    quoted(text, t.type);
+    text += ", max_size: " + std::to_string(t.max_size) + ", publishers: ";
+    quotedList(text, t.publishers);
+    text += ", subscribers: ";
+    quotedList(text, t.subscribers);
+    text += '}';
+  }
+  text += '\n';
   if (text.size() > max_bytes) {
     // whole topic lines only, so what remains still reads
     size_t cut = text.rfind('\n', max_bytes > 32 ? max_bytes - 32 : 0);

@@ -125,8 +125,8 @@ void Host::setup() {
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1, sizeof(msg::rosgraph_msgs::Clock));
   clock_published_ = &published_[kClockTopic];
   graph_pub_ = bus_->advertise(kGraphTopic, kGraphType, 1, plan_.graph_bytes);
-  control_ =
-      std::make_unique<WorldControl>(bus_->subscribe(kControlTopic, kControlType, 16, 0), stop_signal, stop_, opt_.quiet);
+  control_ = std::make_unique<WorldControl>(bus_->subscribe(kControlTopic, kControlType, 16, 0), stop_signal, stop_,
+                                            opt_.quiet);
   if (broker)
     gateway_ = std::make_unique<BrokerGateway>(
         *bus_, plan_, GatewayOptions{opt_.runtime_name, opt_.external_broker, opt_.watch_tools});
@@ -169,10 +169,12 @@ bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
     err[0] = '\0';
     // a plugin that failed to configure is shut down like the others (it may hold files)
     in->configured = true;
-    if (in->plugin.api->configure(in->self, err, sizeof err) != 0)
+    if (in->plugin.api->configure(in->self, err, sizeof err) != 0) {
+      if (stopped()) return false;  // it gave up as asked (Context::stopping)
       throw Error(in->spec.origin + ": plugin " + in->spec.name + " failed to configure: " + err + in->spec.set_by);
+    }
   }
-  return true;
+  return !stopped();
 }
 
 void Host::schedule() {

@@ -353,6 +353,7 @@ struct HostApi {
     const ResolvedTopic* t = subscription(ctx, i);
     return t ? t->spec->type.c_str() : "";
   }
+  static int stopping(void* ctx) { return I(ctx)->host->stopped() ? 1 : 0; }
   static int64_t stepNs(void* ctx) { return I(ctx)->host->sc_.step_ns; }
   static int64_t endNs(void* ctx) {
     auto& d = I(ctx)->host->sc_.duration;
@@ -387,7 +388,8 @@ const catsim_host_api_t* hostApiTable() {
                                    &HostApi::subscriptionType,
                                    &HostApi::stepNs,
                                    &HostApi::endNs,
-                                   &HostApi::wait};
+                                   &HostApi::wait,
+                                   &HostApi::stopping};
   return &t;
 }
 

@@ -1,4 +1,5 @@
 #include "bus/bus.hpp"
+#include "bus/protocol.hpp"
 #include "config/scenario.hpp"
 
 #include <catch2/catch.hpp>
@@ -54,4 +55,39 @@ TEST_CASE("parseOverride reads roslaunch-style name:=value", "[core][config]") {
   CHECK(m["robot"] == "ego");
   CHECK(m["X"] == "0.0");
   CHECK(m["empty"].empty());
+}
+
+TEST_CASE("the graph text reads back as written, whatever its names hold, and a cut one still reads", "[core][names]") {
+  Graph g;
+  g.host_pid = 4242;
+  g.scenario = "/tmp/a \"quoted\" path\\with: colons, [brackets] # and a hash\n\tand\x01 more \xc3\xa9";
+  g.step_ns = 10000000;
+  CHECK(readGraph(writeGraph(g, 100000))->topics.empty());
+  for (int i = 0; i < 3000; ++i)
+    g.topics.push_back({"/car" + std::to_string(i) + "/vel",
+                        "geometry_msgs/Twist",
+                        48u + static_cast<uint32_t>(i),
+                        {"physics_bullet"},
+                        i % 2 ? std::vector<std::string>{} : std::vector<std::string>{"a", "b"}});
+  g.topics.push_back({"/odd", "std_msgs/String", 0, {"x\"y", "back\\slash", "{not: a map}"}, {"- dash", "'q'"}});
+  std::string text = writeGraph(g, 1 << 24);
+  auto back = readGraph(text);
+  REQUIRE(back);
+  CHECK(back->host_pid == 4242);
+  CHECK(back->scenario == g.scenario);
+  CHECK(back->step_ns == g.step_ns);
+  REQUIRE(back->topics.size() == g.topics.size());
+  for (size_t i = 0; i < g.topics.size(); ++i) {
+    CHECK(back->topics[i].name == g.topics[i].name);
+    CHECK(back->topics[i].type == g.topics[i].type);
+    CHECK(back->topics[i].max_size == g.topics[i].max_size);
+    CHECK(back->topics[i].publishers == g.topics[i].publishers);
+    CHECK(back->topics[i].subscribers == g.topics[i].subscribers);
+  }
+  // cut to fit: whole topics only, and it still reads
+  auto cut = readGraph(writeGraph(g, 4000));
+  REQUIRE(cut);
+  CHECK(cut->topics.size() > 10);
+  CHECK(cut->topics.size() < g.topics.size());
+  CHECK(cut->topics.back().name == "/car" + std::to_string(cut->topics.size() - 1) + "/vel");
 }

@@ -143,6 +143,29 @@ TEST_CASE("faults: a signal while plugins configure stops the host cleanly, and 
   }
 }
 
+TEST_CASE("faults: a plugin's long configure that watches for a stop ends at once, and the host shuts it down",
+          "[integration][faults]") {
+  plugins();
+  for (int check : {1, 2}) {  // it returns early, or throws
+    auto d = tempDir("faults_giveup");
+    fs::path mark = d / "mark.txt";
+    writeFile(d / "s.yaml", "plugins:\n  - {plugin: slow, name: big_map, params: {configure_s: 60, stop_check: " +
+                                std::to_string(check) + ", mark: \"" + mark.string() + "\"}}\n");
+    Child host({bin("catsim-host"), (d / "s.yaml").string()}, d);
+    REQUIRE(eventually([&] { return readFile(mark).find("configuring") != std::string::npos; }));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    host.signal(SIGTERM);
+    auto t0 = std::chrono::steady_clock::now();
+    Result r = host.wait(std::chrono::seconds(20));
+    INFO(r.err);
+    CHECK(r.code == 0);  // a stop, not a plugin that failed
+    CHECK(r.err.find("failed to configure") == std::string::npos);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
+    CHECK_THAT(readFile(mark), Catch::Contains("big_map gave up\nbig_map shut down"));
+    CHECK(noSharedMemoryLeft());
+  }
+}
+
 TEST_CASE("faults: a SIGKILLed recording keeps all but its last second", "[integration][faults]") {
   plugins();
   auto d = tempDir("faults_reckill");
@@ -240,7 +263,8 @@ TEST_CASE("faults: a signal is honoured within 1 s whatever the host is doing as
     auto d = tempDir("faults_big");
     writeFile(d / "big.yaml", "include: [{file: " + ring +
                                   ", args: {n_vehicles: 2000, circumference: 24000, warmup: 10, record_topics: /clock, "
-                                  "out: " + (d / "out").string() + "}}]\nmetrics: {figure: \"\"}\n");
+                                  "out: " +
+                                  (d / "out").string() + "}}]\nmetrics: {figure: \"\"}\n");
     Child host({bin("catsim-host"), (d / "big.yaml").string(), "--quiet"}, d);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     auto t0 = std::chrono::steady_clock::now();

@@ -109,6 +109,7 @@ class PhysicsBullet {
     sim_ = std::make_unique<catsim::physics::Sim>(world_, catsim::physics::CarSpec{}, drive);
 
     for (const auto& v : ctx.vehicles()) {
+      if (ctx.stopping()) return;  // thousands of cars take a while: a stop is honoured at once
       Vehicle veh;
       veh.robot = v.robot();
       veh.odom_frame = veh.robot + "/odom";
@@ -134,6 +135,7 @@ class PhysicsBullet {
     }
     // nothing may start inside a wall or another car
     for (auto& veh : vehicles_) {
+      if (ctx.stopping()) return;
       std::string hit = sim_->overlap(veh.car);
       if (!hit.empty()) {
         auto s = sim_->state(veh.car);

@@ -138,8 +138,9 @@ class TrafficMetrics {
                 min_gap_ < 1e299 ? min_gap_ : -1.0, collisions_);
     std::printf("  fuel proxy: %.1f kJ/km of tractive work; the slowest car's place moves at %.2f m/s\n",
                 j["fuel_proxy_kj_per_km"].get<double>(), jam);
-    std::printf("  %.1f s of sim time in %.2f s of wall time (%.0fx real time)\n", sim, wall,
-                j["real_time_factor"].get<double>());
+    // whole numbers for fast runs, two figures for slow ones (0.46x, not 0x)
+    double rtf = j["real_time_factor"].get<double>();
+    std::printf("  %.1f s of sim time in %.2f s of wall time (%.*fx real time)\n", sim, wall, rtf < 10 ? 2 : 0, rtf);
     std::fflush(stdout);
     if (!file_.empty()) {
       std::filesystem::path f(file_);

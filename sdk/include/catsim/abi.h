@@ -96,6 +96,9 @@ typedef struct catsim_host_api_t {
   /* since 1.2: waits up to timeout_ns for a message on sub (from the host or another process);
      1 when one may be waiting (take it), 0 at the timeout or when the run is stopping */
   int (*wait)(void* sub, int64_t timeout_ns);
+  /* since 1.2: 1 once the run is being stopped (a signal, a stop request): a long configure
+     may return early, its work unfinished (the host then shuts the instance down, no error) */
+  int (*stopping)(void* ctx);
 } catsim_host_api_t;
 
 enum {

@@ -115,6 +115,13 @@ class Context {
   void logInfo(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_INFO, s.c_str()); }
   void logWarn(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_WARN, s.c_str()); }
   void logError(const std::string& s) const { host_->log(ctx_, CATSIM_LOG_ERROR, s.c_str()); }
+  /// true once the run is being stopped (a signal, a stop request): a configure that takes
+  /// long (thousands of vehicles) checks it now and then and returns early, its work
+  /// unfinished; the host then shuts the instance down without an error. False from a host
+  /// before plugin API 1.2
+  [[nodiscard]] bool stopping() const {
+    return CATSIM_ABI_HAS(host_, catsim_host_api_t, stopping) && host_->stopping(ctx_) != 0;
+  }
   /// asks the host to end the run cleanly after this tick
   void requestStop(const std::string& reason) const { host_->request_stop(ctx_, reason.c_str()); }
 
