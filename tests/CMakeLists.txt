@@ -91,6 +91,12 @@ endif()
 # the SDK's external-controller example, built here for the lock-step test
 add_subdirectory(${PROJECT_SOURCE_DIR}/sdk/examples/external_velocity ${PROJECT_BINARY_DIR}/examples/external_velocity)
 set_target_properties(external_velocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+add_subdirectory(${PROJECT_SOURCE_DIR}/sdk/examples/embed_cruise ${PROJECT_BINARY_DIR}/examples/embed_cruise)
+set_target_properties(embed_cruise PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+add_test(NAME "sdk: embed_cruise runs a scenario inside itself and holds 8 m/s" COMMAND embed_cruise 8 20)
+set_tests_properties("sdk: embed_cruise runs a scenario inside itself and holds 8 m/s"
+                     PROPERTIES ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}"
+                                PASS_REGULAR_EXPRESSION "ended: duration at 20.00 s, speed 8.0")
 
 # catsim-view through real processes: a Foxglove client in node, headless Chromium (Playwright)
 if(CATSIM_VIEW_PAGE_BUILT)

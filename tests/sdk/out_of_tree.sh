@@ -6,7 +6,10 @@
 #  3. install the example into catsim's prefix with its own `cmake --install`;
 #  4. run a scenario with the installed host and no CATSIM_PLUGIN_PATH: it finds the
 #     example, the installed stepvel and the installed recorder;
-#  5. read the recorded bag with a program built against the installed catsim::bag.
+#  5. read the recorded bag with a program built against the installed catsim::bag;
+#  6. build a controller in a process of its own against the installed client face;
+#  7. build sdk/examples/embed_cruise against the installed embedding face (catsim::host)
+#     and run a scenario inside it, driving the car from its own loop.
 set -euo pipefail
 build=$1 src=$2
 work=$(mktemp -d)
@@ -47,4 +50,10 @@ cmake -S "$src/sdk/examples/external_velocity" -B "$work/external" -DCMAKE_PREFI
 cmake --build "$work/external" >/dev/null
 test -x "$work/external/external_velocity" || { echo "FAIL: external_velocity did not build against the install"; exit 1; }
 "$work/external/external_velocity" 2>/dev/null && { echo "FAIL: external_velocity ran without a robot"; exit 1; }
-echo "out-of-tree: 6 passed, 0 failed"
+# a scenario run inside a program of its own, built against the installed embedding face
+cmake -S "$src/sdk/examples/embed_cruise" -B "$work/embed" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+cmake --build "$work/embed" >/dev/null
+cruise=$(CATSIM_PLUGIN_PATH= "$work/embed/embed_cruise" 8 20) || { echo "FAIL: embed_cruise: $cruise"; exit 1; }
+echo "$cruise" | tail -3
+grep -q "^ended: duration at 20.00 s" <<<"$cruise" || { echo "FAIL: the embedded run did not end at its duration"; exit 1; }
+echo "out-of-tree: 7 passed, 0 failed"
