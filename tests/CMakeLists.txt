@@ -1,7 +1,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_subdirectory(plugins)
+add_subdirectory(kernel_plugins)
 
 add_library(catsim_test_main OBJECT support/catch_main.cpp)
 target_link_libraries(catsim_test_main PUBLIC Catch2::Catch2)

@@ -4,7 +4,8 @@
 - core/ names no plugin;
 - plugins include only the SDK (<catsim/...> headers of sdk/) and files of their own
   folder: nothing of core/ or tools/; SDK examples (third-party programs) also the
-  installed client face (<catsim/client/...>: external controllers, tools of their own);
+  installed client face (<catsim/client/...>: external controllers, tools of their own)
+  and the embedding face (<catsim/host.hpp>: a run inside a program);
 - tools include the SDK, the libraries beside it and the client face
   (<catsim/client/...>), and files of their own folder: nothing else of core/;
 - SDK headers include no iceoryx, Bullet or Boost header;
@@ -23,6 +24,8 @@ for lib in ("bag", "plot", "scene"):
     sdk_headers |= {p.relative_to(inc).as_posix() for p in inc.rglob("*.h*")}
 client_headers = {p.relative_to(root / "core" / "client" / "include").as_posix()
                   for p in (root / "core" / "client" / "include").rglob("*.h*")}
+embed_headers = {p.relative_to(root / "core" / "embed" / "include").as_posix()
+                 for p in (root / "core" / "embed" / "include").rglob("*.h*")}
 
 
 def sources(folder):
@@ -48,7 +51,7 @@ for p in plugins:
     check_includes(p, sdk_headers, "the SDK")
 for ex in (root / "sdk" / "examples").iterdir():
     if ex.is_dir():
-        check_includes(ex, sdk_headers | client_headers, "the SDK or the client face")
+        check_includes(ex, sdk_headers | client_headers | embed_headers, "the SDK, the client or the embedding face")
 for tool in (root / "tools").iterdir():
     if tool.is_dir():
         check_includes(tool, sdk_headers | client_headers, "the SDK or the client face")
