@@ -113,18 +113,17 @@ void quietIceoryx() {
   iox::log::LogManager::GetLogManager().SetDefaultLogLevel(level, iox::log::LogLevelOutput::kHideLogLevel);
 }
 
-std::string toServiceName(const std::string& topic, const std::string& type, ServiceName& out) {
+Result<ServiceName> toServiceName(const std::string& topic, const std::string& type) {
   for (const std::string* s : {&topic, &type}) {
-    if (s->empty()) return "is empty";
+    if (s->empty()) return refuse("is empty");
     if (s->size() > kMaxNameLength)
-      return "'" + *s + "' is " + std::to_string(s->size()) + " characters; iceoryx holds at most " +
-             std::to_string(kMaxNameLength);
-    if (s->find(',') != std::string::npos) return "'" + *s + "' contains ',' (iceoryx's separator)";
+      return refuse("'" + *s + "' is " + std::to_string(s->size()) + " characters; iceoryx holds at most " +
+                    std::to_string(kMaxNameLength));
+    if (s->find(',') != std::string::npos) return refuse("'" + *s + "' contains ',' (iceoryx's separator)");
     for (unsigned char c : *s)
-      if (c < 0x21 || c > 0x7e) return "'" + *s + "' contains a space or control character";
+      if (c < 0x21 || c > 0x7e) return refuse("'" + *s + "' contains a space or control character");
   }
-  out = {topic, type, kEvent};
-  return "";
+  return ServiceName{topic, type, kEvent};
 }
 
 namespace {
@@ -377,10 +376,9 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
 }
 
 iox::capro::ServiceDescription serviceOf(const std::string& topic, const std::string& type) {
-  ServiceName n;
-  std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
-  return iox::capro::ServiceDescription(id(n.service), id(n.instance), id(n.event));
+  auto n = toServiceName(topic, type);
+  if (!n) throw Error("channel " + topic + ": " + n.why());
+  return iox::capro::ServiceDescription(id(n->service), id(n->instance), id(n->event));
 }
 
 std::unique_ptr<iox::popo::UntypedPublisher> brokerPublisher(const std::string& topic, const std::string& type,

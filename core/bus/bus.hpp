@@ -2,6 +2,7 @@
 // core/bus includes an iceoryx header.
 #pragma once
 
+#include "../result.hpp"
 #include "budget.hpp"
 
 #include <cstdint>
@@ -26,8 +27,8 @@ struct ChunkMeta {
 struct ServiceName {
   std::string service, instance, event;
 };
-/// "" when fine, else the reason
-std::string toServiceName(const std::string& topic, const std::string& type, ServiceName& out);
+/// the triple, or the reason iceoryx could not take the names
+Result<ServiceName> toServiceName(const std::string& topic, const std::string& type);
 
 /// true while some process holds the broker's lock (a catsim-host or iox-roudi runs)
 bool brokerRunning();
@@ -69,14 +70,14 @@ class Bus {
                                        uint32_t history_request);
 
   /// host: the local channel (topic, type) gets a broker publisher (its history first, then a
-  /// copy of every message) for subscribers in other processes; false and `why` when it has
-  /// no such channel or the broker's budget has no room (ports, pools: setOfferRoom)
+  /// copy of every message) for subscribers in other processes; refused (the reason) when it
+  /// has no such channel or the broker's budget has no room (ports, pools: setOfferRoom)
   /// `max_hz` > 0: the asker wants at most that many messages per second of wall time (a
   /// viewer); one asker of every message (0) makes the channel carry every message
-  bool offer(const std::string& topic, const std::string& type, std::string& why, uint32_t max_hz = 0);
+  Result<void> offer(const std::string& topic, const std::string& type, uint32_t max_hz = 0);
   /// host: the local channel gets a broker subscriber; what other processes publish reaches
-  /// the channel's subscribers when they take
-  bool listen(const std::string& topic, const std::string& type, std::string& why);
+  /// the channel's subscribers when they take; refused as offer()
+  Result<void> listen(const std::string& topic, const std::string& type);
   /// host: how many channels of each chunk class (limits.hpp chunkClass) the pools keep
   /// room for at the broker, and how many broker ports offers and listens may take
   void setOfferRoom(std::map<uint32_t, uint32_t> per_class, uint32_t publishers, uint32_t subscribers);
@@ -104,8 +105,8 @@ class Bus {
 class Bus::Pub {
  public:
   ~Pub();
-  /// a chunk of `size` payload bytes, or nullptr with `err` when the pool is exhausted
-  void* loan(uint32_t size, std::string& err);
+  /// a chunk of `size` payload bytes, or the reason there is none (the pool is exhausted)
+  Result<void*> loan(uint32_t size);
   void publish(void* payload, uint32_t used, int64_t sim_time_ns);
   void discard(void* payload);
   [[nodiscard]] bool hasSubscribers() const;

@@ -108,7 +108,7 @@ struct Bus::Impl {
   /// the channel (topic, type), made on first use
   std::shared_ptr<LocalChannel> channel(const std::string& topic, const std::string& type);
   /// the channel if the host has it, else nullptr and `why`
-  std::shared_ptr<LocalChannel> find(const std::string& topic, const std::string& type, std::string& why);
+  Result<std::shared_ptr<LocalChannel>> find(const std::string& topic, const std::string& type);
   ~Impl();
 };
 
@@ -121,7 +121,7 @@ struct Bus::Sub::Impl {
   std::unique_ptr<iox::popo::UntypedSubscriber> sub;  // a tool's
   std::unique_ptr<LocalQueue> local;                  // the host's
   std::function<void()> notify;                       // a broker subscriber's arrivals
-  iox::popo::Listener* listener{nullptr};              // it is attached to
+  iox::popo::Listener* listener{nullptr};             // it is attached to
   ~Impl();
 };
 

@@ -200,21 +200,18 @@ std::shared_ptr<LocalChannel> Bus::Impl::channel(const std::string& topic, const
   return ch;
 }
 
-std::shared_ptr<LocalChannel> Bus::Impl::find(const std::string& topic, const std::string& type, std::string& why) {
+Result<std::shared_ptr<LocalChannel>> Bus::Impl::find(const std::string& topic, const std::string& type) {
   std::lock_guard<std::mutex> lock(m);
   auto it = channels.find(topic + " " + type);
   if (it != channels.end()) return it->second;
-  why = "no channel " + topic + " of type " + type + " in this host";
-  return nullptr;
+  return refuse("no channel " + topic + " of type " + type + " in this host");
 }
 
 std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::string& type, uint32_t history,
                                          uint32_t max_size) {
   if (!impl_->host) return advertiseBroker(topic, type, history);
   // a local channel takes the names the broker would (it may be offered there later)
-  ServiceName n;
-  std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+  if (auto n = toServiceName(topic, type); !n) throw Error("channel " + topic + ": " + n.why());
   auto p = std::unique_ptr<Pub>(new Pub());
   p->impl_ = std::make_unique<Pub::Impl>();
   p->impl_->ch = impl_->channel(topic, type);
@@ -244,9 +241,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribeBroker(const std::string& topic, const s
 std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::string& type, uint32_t queue,
                                          uint32_t history_request) {
   if (!impl_->host) return subscribeBroker(topic, type, queue, history_request);
-  ServiceName n;
-  std::string bad = toServiceName(topic, type, n);
-  if (!bad.empty()) throw Error("channel " + topic + ": " + bad);
+  if (auto n = toServiceName(topic, type); !n) throw Error("channel " + topic + ": " + n.why());
   auto s = std::unique_ptr<Sub>(new Sub());
   s->bus_ = this;
   s->impl_ = std::make_unique<Sub::Impl>();
@@ -278,35 +273,34 @@ size_t Bus::offeredCount() const {
   return impl_->offered;
 }
 
-bool Bus::offer(const std::string& topic, const std::string& type, std::string& why, uint32_t max_hz) {
-  auto ch = impl_->find(topic, type, why);
-  if (!ch) return false;
+Result<void> Bus::offer(const std::string& topic, const std::string& type, uint32_t max_hz) {
+  auto found = impl_->find(topic, type);
+  if (!found) return refuse(found.why());
+  auto ch = *found;
   std::lock_guard<std::mutex> lock(ch->m);
   int64_t interval = max_hz ? 1000000000LL / max_hz : 0;
   if (ch->out) {
     // the most any asker wants: one that wants every message has them all from now on
     ch->out_interval_ns = std::min(ch->out_interval_ns, interval);
-    return true;
+    return {};
   }
   ch->out_interval_ns = interval;
   if (ch->publishers == 0) {
-    why = "no publisher of " + topic + " in this host";
-    return false;
+    return refuse("no publisher of " + topic + " in this host");
   }
   // the chunk class of its messages (the host loans every chunk at the channel's max_size)
   uint32_t cls = chunkClass(ch->max_size);
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
     if (impl_->offered >= impl_->pub_room) {
-      why = "the broker's " + std::to_string(kMaxPublishers) + " publisher ports leave room for " +
-            std::to_string(impl_->pub_room) + " channels offered to other processes, all taken";
-      return false;
+      return refuse("the broker's " + std::to_string(kMaxPublishers) + " publisher ports leave room for " +
+                    std::to_string(impl_->pub_room) + " channels offered to other processes, all taken");
     }
     auto room = impl_->room.lower_bound(cls);
     if (room == impl_->room.end() || impl_->offered_per_class[room->first] >= room->second) {
-      why = "the broker's pools keep room for " + std::to_string(room == impl_->room.end() ? 0u : room->second) +
-            " channels of " + std::to_string(cls) + "-byte chunks offered to other processes, all taken";
-      return false;
+      return refuse("the broker's pools keep room for " +
+                    std::to_string(room == impl_->room.end() ? 0u : room->second) + " channels of " +
+                    std::to_string(cls) + "-byte chunks offered to other processes, all taken");
     }
     ++impl_->offered;
     ++impl_->offered_per_class[room->first];
@@ -315,26 +309,26 @@ bool Bus::offer(const std::string& topic, const std::string& type, std::string& 
   ch->out = brokerPublisher(topic, type, std::max<uint32_t>(ch->history, 1));
   // what a late joiner would have had: the newest messages the channel keeps
   for (auto* c : ch->kept) toBroker(*ch, *c);
-  return true;
+  return {};
 }
 
-bool Bus::listen(const std::string& topic, const std::string& type, std::string& why) {
-  auto ch = impl_->find(topic, type, why);
-  if (!ch) return false;
+Result<void> Bus::listen(const std::string& topic, const std::string& type) {
+  auto found = impl_->find(topic, type);
+  if (!found) return refuse(found.why());
+  auto ch = *found;
   std::lock_guard<std::mutex> lock(ch->m);
-  if (ch->in) return true;
+  if (ch->in) return {};
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
     if (impl_->listened >= impl_->sub_room) {
-      why = "the broker's subscriber ports leave room for " + std::to_string(impl_->sub_room) +
-            " channels other processes publish on, all taken";
-      return false;
+      return refuse("the broker's subscriber ports leave room for " + std::to_string(impl_->sub_room) +
+                    " channels other processes publish on, all taken");
     }
     ++impl_->listened;
   }
   ch->in = brokerSubscriber(topic, type, kMaxQueue, 1);
   hearIn(*ch, impl_->arrivals());
-  return true;
+  return {};
 }
 
 Bus::Pub::~Pub() {
@@ -344,17 +338,15 @@ Bus::Pub::~Pub() {
   }
 }
 
-void* Bus::Pub::loan(uint32_t size, std::string& err) {
+Result<void*> Bus::Pub::loan(uint32_t size) {
   if (impl_->ch) {
     std::lock_guard<std::mutex> lock(impl_->ch->m);
     return loanLocked(*impl_->ch, size)->payload();
   }
   checkStillAttached();
   auto r = impl_->pub->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
-  if (r.has_error()) {
-    err = "no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)";
-    return nullptr;
-  }
+  if (r.has_error())
+    return refuse("no free chunk of " + std::to_string(size) + " bytes (the memory pool is exhausted)");
   return r.value();
 }
 

@@ -17,9 +17,9 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
   if (max_hz) text += " hz=" + std::to_string(max_hz);
   size_t size = sizeof(msg::std_msgs::String) + text.size();
   if (size > kRequestMaxBytes) return false;
-  std::string err;
-  void* p = requests.loan(static_cast<uint32_t>(size), err);
-  if (!p) return false;
+  auto loaned = requests.loan(static_cast<uint32_t>(size));
+  if (!loaned) return false;
+  void* p = *loaned;
   auto* m = new (p) msg::std_msgs::String{};
   char* tail = static_cast<char*>(p) + sizeof(msg::std_msgs::String);
   std::memcpy(tail, text.data(), text.size());
@@ -28,19 +28,17 @@ bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& t
   return true;
 }
 
-bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
-                  uint32_t* max_hz) {
+Result<Request> parseRequest(const std::string& text) {
   std::istringstream in(text);
-  if (!(in >> op >> topic >> type >> runtime)) return false;
-  if (max_hz) {
-    *max_hz = 0;
-    std::string extra;
-    if (in >> extra && extra.starts_with("hz=")) {
-      auto n = parseInt(extra.substr(3));
-      if (n && *n > 0 && *n <= 100000) *max_hz = static_cast<uint32_t>(*n);
-    }
+  Request r;
+  if (!(in >> r.op >> r.topic >> r.type >> r.runtime)) return refuse("not OP TOPIC TYPE RUNTIME");
+  if (r.op != "offer" && r.op != "listen") return refuse("no such request: " + r.op);
+  std::string extra;
+  if (in >> extra && extra.starts_with("hz=")) {
+    auto n = parseInt(extra.substr(3));
+    if (n && *n > 0 && *n <= 100000) r.max_hz = static_cast<uint32_t>(*n);
   }
-  return op == "offer" || op == "listen";
+  return r;
 }
 
 namespace {

@@ -36,10 +36,14 @@ inline constexpr const char* kControlType = "catsim_msgs/Control";
 /// does not fit or the pool is dry
 bool sendRequest(Bus::Pub& requests, const std::string& op, const std::string& topic, const std::string& type,
                  const std::string& runtime, uint32_t max_hz = 0);
-/// the fields of a request's text; false when it is none
-/// (an offer may end in "hz=N": the asker wants at most N messages per second of wall time)
-bool parseRequest(const std::string& text, std::string& op, std::string& topic, std::string& type, std::string& runtime,
-                  uint32_t* max_hz = nullptr);
+/// a tool's request, read
+struct Request {
+  std::string op;  ///< "offer" (the asker subscribes) or "listen" (it publishes)
+  std::string topic, type, runtime;
+  uint32_t max_hz{0};  ///< an offer's "hz=N": at most N messages per second of wall time (0: all)
+};
+/// the fields of a request's text, or why it is none
+Result<Request> parseRequest(const std::string& text);
 
 /// one topic of the graph
 struct GraphTopic {

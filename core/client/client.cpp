@@ -101,10 +101,9 @@ Publisher& Publisher::operator=(Publisher&&) noexcept = default;
 Publisher::~Publisher() = default;
 
 void* Publisher::loan(size_t size) {
-  std::string err;
-  void* p = impl_->pub->loan(static_cast<uint32_t>(size), err);
-  if (!p) throw Error(topic_ + ": " + err);
-  return p;
+  auto p = impl_->pub->loan(static_cast<uint32_t>(size));
+  if (!p) throw Error(topic_ + ": " + p.why());
+  return *p;
 }
 void Publisher::publish(void* payload, size_t used) {
   impl_->pub->publish(payload, static_cast<uint32_t>(used), -1);

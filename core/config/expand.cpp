@@ -222,8 +222,7 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
     inst.inserted = true;
   } else if (e.has("robot")) {
     inst.robot = e["robot"].str();
-    std::string bad = checkRobotName(inst.robot);
-    if (!bad.empty()) e["robot"].fail("robot name '" + inst.robot + "' " + bad);
+    if (auto ok = checkRobotName(inst.robot); !ok) e["robot"].fail("robot name '" + inst.robot + "' " + ok.why());
   }
   // a scenario may reorder an instance within its phase (lower runs first)
   if (e.has("priority")) {
@@ -232,8 +231,8 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
   inst.name = as && !as->name.empty() ? as->name
               : e.has("name") && !as  ? e["name"].str()
                                       : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
-  if (std::string bad = checkInstanceName(inst.name); !bad.empty())
-    (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + bad);
+  if (auto ok = checkInstanceName(inst.name); !ok)
+    (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + ok.why());
   for (auto& other : sc.instances)
     if (other.name == inst.name)
       e.fail("two plugin instances are named '" + inst.name + "' (the other at " + other.origin +
@@ -307,10 +306,9 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
       if (!t.switch_param.empty() && !sc.instances.back().params.at(t.switch_param).b) continue;  // switched off
       std::string declared = remap.count(t.name) ? remap[t.name] : t.name;
       std::string name = resolveTopic(declared, sc.instances.back().robot, origin + ": " + e.path + ": ");
-      std::string bad = checkTopicName(name);
-      if (!bad.empty()) {
+      if (auto ok = checkTopicName(name); !ok) {
         Node at = remap.count(t.name) ? e["remap"][t.name] : e;
-        at.fail("topic '" + name + "' " + bad);
+        at.fail("topic '" + name + "' " + ok.why());
       }
       out.push_back({t.name, name, &t, t.max_size, remap.count(t.name) > 0});
     }
@@ -382,8 +380,7 @@ void expandVehicleTopics(Scenario& sc) {
         for (auto& v : sc.vehicles) {
           if (!v.topics) continue;
           std::string name = resolveTopic(t.name, v.robot, v.origin + ": ");
-          std::string bad = checkTopicName(name);
-          if (!bad.empty()) v.node["robot"].fail("topic '" + name + "' " + bad);
+          if (auto ok = checkTopicName(name); !ok) v.node["robot"].fail("topic '" + name + "' " + ok.why());
           out.push_back({t.name, name, &t, t.max_size});
         }
       }

@@ -214,12 +214,12 @@ void Loader::load(const std::string& file, const std::map<std::string, std::stri
     if (args.count(k)) notes[k] = v;
   // an arg with choices or a range takes only those values, whoever sets it
   for (auto& [k, spec] : specs) {
-    std::string why = spec.refuse(args[k]);
-    if (why.empty()) continue;
+    auto allowed = spec.check(args[k]);
+    if (allowed) continue;
     std::string from = notes.count(k)   ? " (from " + notes[k] + ")"
                        : given.count(k) ? " (from the include that sets it)"
                                         : "";
-    Node{doc["args"][k].node, file, "args." + k}.fail(why + from);
+    Node{doc["args"][k].node, file, "args." + k}.fail(allowed.why() + from);
   }
   if (root) {
     sc.arg_specs = specs;
@@ -305,8 +305,7 @@ void Loader::load(const std::string& file, const std::map<std::string, std::stri
       if (!enabled(v)) continue;
       if (!v.has("robot")) v.fail("a vehicle needs robot: (its unique name)");
       std::string r = v["robot"].str();
-      std::string bad = checkRobotName(r);
-      if (!bad.empty()) v["robot"].fail("robot name '" + r + "' " + bad);
+      if (auto ok = checkRobotName(r); !ok) v["robot"].fail("robot name '" + r + "' " + ok.why());
       std::string origin = file + ":" + std::to_string(v.line());
       for (auto& prev : sc.vehicles)
         if (prev.robot == r) v["robot"].fail("duplicate robot name '" + r + "' (first used at " + prev.origin + ")");

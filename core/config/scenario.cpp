@@ -21,47 +21,47 @@ namespace fs = std::filesystem;
 
 namespace catsim::core {
 
-std::string checkTopicName(const std::string& n) {
-  if (n.empty() || n[0] != '/') return "topic names start with '/'";
-  if (n == "/") return "names no topic (a topic is /name or /ns/name)";
+Result<void> checkTopicName(const std::string& n) {
+  if (n.empty() || n[0] != '/') return refuse("topic names start with '/'");
+  if (n == "/") return refuse("names no topic (a topic is /name or /ns/name)");
   if (n.size() > kMaxNameLength)
-    return "is " + std::to_string(n.size()) + " characters long; channels hold at most " +
-           std::to_string(kMaxNameLength);
-  if (n.size() > 1 && n.back() == '/') return "ends with '/'";
+    return refuse("is " + std::to_string(n.size()) + " characters long; channels hold at most " +
+                  std::to_string(kMaxNameLength));
+  if (n.size() > 1 && n.back() == '/') return refuse("ends with '/'");
   bool seg_start = true;
   for (size_t i = 0; i < n.size(); ++i) {
     char c = n[i];
     if (c == '/') {
-      if (seg_start && i != 0) return "has an empty segment ('//')";
+      if (seg_start && i != 0) return refuse("has an empty segment ('//')");
       seg_start = true;
       continue;
     }
     bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
-    if (!ok) return "has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ /)";
-    if (seg_start && c >= '0' && c <= '9') return "has a segment starting with a digit";
+    if (!ok) return refuse("has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ /)");
+    if (seg_start && c >= '0' && c <= '9') return refuse("has a segment starting with a digit");
     seg_start = false;
   }
-  return "";
+  return {};
 }
 
-std::string checkRobotName(const std::string& n) {
-  if (n.empty()) return "is empty";
-  std::string r = checkTopicName("/" + n);
-  if (!r.empty()) return r;
-  if (n.find('/') != std::string::npos) return "has a '/' (a robot name is one segment)";
-  return "";
+Result<void> checkRobotName(const std::string& n) {
+  if (n.empty()) return refuse("is empty");
+  if (auto r = checkTopicName("/" + n); !r) return r;
+  if (n.find('/') != std::string::npos) return refuse("has a '/' (a robot name is one segment)");
+  return {};
 }
 
-std::string checkInstanceName(const std::string& n) {
-  if (n.empty()) return "is empty";
+Result<void> checkInstanceName(const std::string& n) {
+  if (n.empty()) return refuse("is empty");
   if (n.size() > kMaxNameLength)
-    return "is " + std::to_string(n.size()) + " characters long; names hold at most " + std::to_string(kMaxNameLength);
+    return refuse("is " + std::to_string(n.size()) + " characters long; names hold at most " +
+                  std::to_string(kMaxNameLength));
   for (char c : n) {
     bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
               c == '-' || c == '/';
-    if (!ok) return "has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ . - /)";
+    if (!ok) return refuse("has the character '" + printable(std::string(1, c)) + "' (allowed: A-Z a-z 0-9 _ . - /)");
   }
-  return "";
+  return {};
 }
 
 std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where) {
@@ -81,17 +81,17 @@ bool parseOverride(const std::string& arg, std::map<std::string, std::string>& o
   return true;
 }
 
-std::string ArgSpec::refuse(const std::string& value) const {
+Result<void> ArgSpec::check(const std::string& value) const {
   if (!choices.empty() && std::find(choices.begin(), choices.end(), value) == choices.end())
-    return "'" + printable(clip(value, 100)) + "' is not one of: " + join(choices);
+    return refuse("'" + printable(clip(value, 100)) + "' is not one of: " + join(choices));
   if (min || max) {
     auto d = parseDouble(value);
-    if (!d) return "expected a number, got '" + printable(clip(value, 100)) + "'";
+    if (!d) return refuse("expected a number, got '" + printable(clip(value, 100)) + "'");
     if ((min && *d < *min) || (max && *d > *max))
-      return "value " + clip(value, 60) + " is out of range [" + (min ? msg::formatDouble(*min) : "-inf") + ", " +
-             (max ? msg::formatDouble(*max) : "inf") + "]";
+      return refuse("value " + clip(value, 60) + " is out of range [" + (min ? msg::formatDouble(*min) : "-inf") +
+                    ", " + (max ? msg::formatDouble(*max) : "inf") + "]");
   }
-  return "";
+  return {};
 }
 
 namespace detail {

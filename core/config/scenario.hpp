@@ -4,6 +4,7 @@
 
 #include "manifest.hpp"
 
+#include "../result.hpp"
 #include "../sched/rate.hpp"
 
 #include <atomic>
@@ -66,8 +67,8 @@ struct ArgSpec {
   std::string default_text, doc;
   std::vector<std::string> choices;  // empty: any
   std::optional<double> min, max;    // range: [min, max] (numbers only)
-  /// "" when `value` is allowed, else why not (one clause)
-  [[nodiscard]] std::string refuse(const std::string& value) const;
+  /// whether `value` is allowed, else why not (one clause)
+  [[nodiscard]] Result<void> check(const std::string& value) const;
 };
 
 struct Scenario {
@@ -115,12 +116,12 @@ std::string describeScenario(const Scenario& sc);
 /// parses "ns:=value" arguments; returns false when `arg` is not of that form
 bool parseOverride(const std::string& arg, std::map<std::string, std::string>& out);
 
-/// checks a ROS-style topic name ("/a/b_c"); returns "" or the reason it is refused
-std::string checkTopicName(const std::string& name);
-/// checks a robot name (one ROS name segment); "" or the reason
-std::string checkRobotName(const std::string& name);
-/// checks a plugin instance's name (A-Z a-z 0-9 _ . - /, at most 100 characters); "" or the reason
-std::string checkInstanceName(const std::string& name);
+/// checks a ROS-style topic name ("/a/b_c"); the reason when it is refused
+Result<void> checkTopicName(const std::string& name);
+/// checks a robot name (one ROS name segment)
+Result<void> checkRobotName(const std::string& name);
+/// checks a plugin instance's name (A-Z a-z 0-9 _ . - /, at most 100 characters)
+Result<void> checkInstanceName(const std::string& name);
 /// "~/x" -> "/<robot>/x"; throws Error (with `where`) when it cannot
 std::string resolveTopic(const std::string& declared, const std::string& robot, const std::string& where);
 

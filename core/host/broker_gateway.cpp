@@ -64,12 +64,9 @@ void BrokerGateway::thread() {
       cv_.wait(lock, [&] { return configured_ || stop_; });
       if (stop_) return;
     }
-    std::string why;
-    if (!bus_.offer(kGraphTopic, kGraphType, why)) throw Error(std::string(kGraphTopic) + ": " + why);
-    for (auto& [topic, type] : channels_.external_out)
-      if (!bus_.offer(topic, type, why)) throw Error(topic + ": " + why);
-    for (auto& [topic, type] : channels_.external_in)
-      if (!bus_.listen(topic, type, why)) throw Error(topic + ": " + why);
+    bus_.offer(kGraphTopic, kGraphType).orThrow(std::string(kGraphTopic) + ": ");
+    for (auto& [topic, type] : channels_.external_out) bus_.offer(topic, type).orThrow(topic + ": ");
+    for (auto& [topic, type] : channels_.external_in) bus_.listen(topic, type).orThrow(topic + ": ");
     requests_ = bus_.subscribeBroker(kRequestTopic, kRequestType, kMaxQueue, kMaxHistory);
     requests_->onArrival([this] {
       {
@@ -87,10 +84,10 @@ void BrokerGateway::thread() {
       asks_ = bus_.advertiseBroker(kRequestTopic, kRequestType, kMaxHistory);
       std::vector<std::string> deaf;
       for (auto it = channels_.wanted.begin(); it != channels_.wanted.end();)
-        if (bus_.listen(it->first, it->second, why)) {
+        if (auto heard = bus_.listen(it->first, it->second)) {
           ++it;
         } else {
-          if (deaf.empty()) deaf.push_back(why);
+          if (deaf.empty()) deaf.push_back(heard.why());
           deaf.push_back(it->first);
           it = channels_.wanted.erase(it);
         }
@@ -114,13 +111,14 @@ void BrokerGateway::thread() {
 }
 
 void BrokerGateway::handle(const std::string& text, std::set<std::string>& refused) {
-  std::string op, topic, type, runtime, why;
-  uint32_t max_hz = 0;
-  if (!parseRequest(text, op, topic, type, runtime, &max_hz) || runtime == opt_.runtime_name) return;
-  bool ok = op == "offer" ? bus_.offer(topic, type, why, max_hz) : bus_.listen(topic, type, why);
-  if (!ok && !why.starts_with("no ") && refused.insert(runtime + " " + op + " " + topic).second)
+  auto r = parseRequest(text);
+  if (!r || r->runtime == opt_.runtime_name) return;  // not a request, or this host's own
+  auto done = r->op == "offer" ? bus_.offer(r->topic, r->type, r->max_hz) : bus_.listen(r->topic, r->type);
+  // a channel this host does not have is another host's: no line for that
+  if (!done && !done.why().starts_with("no ") && refused.insert(r->runtime + " " + r->op + " " + r->topic).second)
     std::fprintf(stderr, "catsim-host: warning: %s asked for %s: refused: %s (the run goes on)\n",
-                 printable(describeRuntime(runtime)).c_str(), printable(topic).c_str(), printable(why).c_str());
+                 printable(describeRuntime(r->runtime)).c_str(), printable(r->topic).c_str(),
+                 printable(done.why()).c_str());
 }
 
 void BrokerGateway::serve() {

@@ -37,9 +37,9 @@ void publishGraph(Bus::Pub& pub, const std::vector<std::unique_ptr<Instance>>& i
   for (auto& [name, t] : topics) g.topics.push_back(t);
   std::string text = writeGraph(g, max_bytes - sizeof(msg::std_msgs::String));
   size_t size = sizeof(msg::std_msgs::String) + text.size();
-  std::string err;
-  void* p = pub.loan(static_cast<uint32_t>(size), err);
-  if (!p) throw Error(std::string("cannot publish ") + kGraphTopic + ": " + err);
+  auto loaned = pub.loan(static_cast<uint32_t>(size));
+  if (!loaned) throw Error(std::string("cannot publish ") + kGraphTopic + ": " + loaned.why());
+  void* p = *loaned;
   auto* m = new (p) msg::std_msgs::String{};
   char* tail = static_cast<char*>(p) + sizeof(msg::std_msgs::String);
   std::memcpy(tail, text.data(), text.size());

@@ -227,9 +227,9 @@ GatewayChannels Host::gatewayChannels() const {
 }
 
 void Host::publishClock(int64_t sim_ns) {
-  std::string err;
-  void* p = clock_pub_->loan(sizeof(msg::rosgraph_msgs::Clock), err);
-  if (!p) return;  // a tool holding every chunk must not stop the simulation
+  auto loaned = clock_pub_->loan(sizeof(msg::rosgraph_msgs::Clock));
+  if (!loaned) return;  // a tool holding every chunk must not stop the simulation
+  void* p = *loaned;
   new (p) msg::rosgraph_msgs::Clock{msg::Time::fromNs(sim_ns)};
   clock_pub_->publish(p, sizeof(msg::rosgraph_msgs::Clock), sim_ns);
   ++*clock_published_;

@@ -158,9 +158,8 @@ struct HostApi {
 
   // a topic known only at run time: checked here as the scenario checks declared ones
   static void* advertiseAny(Instance* in, const std::string& name, const std::string& type, char* err, size_t n) {
-    std::string bad = checkTopicName(name);
-    if (!bad.empty()) {
-      copyErr(err, n, "advertise(" + name + "): topic " + bad);
+    if (auto ok = checkTopicName(name); !ok) {
+      copyErr(err, n, "advertise(" + name + "): topic " + ok.why());
       return nullptr;
     }
     if (!msg::findType(type)) {
@@ -233,10 +232,8 @@ struct HostApi {
       h->topic_published = &in->host->published_[t->name];
       h->external = external;
       // a subscription made while the run goes on: what other processes publish reaches it
-      std::string why;
-      if (external && in->host->gateway_ && in->host->gateway_->up() &&
-          !in->host->bus_->listen(t->name, t->spec->type, why))
-        throw Error(t->name + ": " + why);
+      if (external && in->host->gateway_ && in->host->gateway_->up())
+        in->host->bus_->listen(t->name, t->spec->type).orThrow(t->name + ": ");
       SubHandle* raw = h.get();
       in->subs[t->name] = raw;
       if (t->spec->shared) in->host->shared_subs_[shared_key] = raw;
@@ -256,12 +253,14 @@ struct HostApi {
                   std::to_string(p->max_size) + " its manifest declares");
       return nullptr;
     }
-    std::string why;
     // always a chunk of the channel's own max_size: a local channel reuses its chunks, and
     // an offered one copies into the broker's pool of that class
-    void* chunk = p->pub->loan(p->max_size, why);
-    if (!chunk) copyErr(err, n, p->topic + ": " + why);
-    return chunk;
+    auto chunk = p->pub->loan(p->max_size);
+    if (!chunk) {
+      copyErr(err, n, p->topic + ": " + chunk.why());
+      return nullptr;
+    }
+    return *chunk;
   }
 
   static int publish(void* pub, void* payload, size_t used) {

@@ -39,7 +39,6 @@ int roundsFor(uint32_t size, bool quick) {
 void catsimPong(Bus& bus, uint32_t size, int rounds, const std::string& tag) {
   auto in = bus.subscribe("/bench/ping" + tag, "bench", 4, 0);
   auto out = bus.advertise("/bench/pong" + tag, "bench", 0);
-  std::string err;
   for (int i = 0; i < rounds; ++i) {
     const void* p;
     ChunkMeta m;
@@ -48,9 +47,9 @@ void catsimPong(Bus& bus, uint32_t size, int rounds, const std::string& tag) {
     uint64_t seq;
     std::memcpy(&seq, p, 8);
     in->release(p);
-    void* q;
-    while (!(q = out->loan(size, err))) {
-    }
+    auto l = out->loan(size);
+    while (!l) l = out->loan(size);
+    void* q = *l;
     std::memcpy(q, &seq, 8);
     out->publish(q, size, 0);
   }
@@ -61,12 +60,11 @@ double catsimPing(Bus& bus, uint32_t size, int rounds, const std::string& tag) {
   auto out = bus.advertise("/bench/ping" + tag, "bench", 0);
   auto in = bus.subscribe("/bench/pong" + tag, "bench", 4, 0);
   while (!in->connected() || !out->hasSubscribers()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  std::string err;
   auto t0 = Clock::now();
   for (int i = 0; i < rounds; ++i) {
-    void* q;
-    while (!(q = out->loan(size, err))) {
-    }
+    auto l = out->loan(size);
+    while (!l) l = out->loan(size);
+    void* q = *l;
     uint64_t seq = i;
     std::memcpy(q, &seq, 8);
     out->publish(q, size, 0);

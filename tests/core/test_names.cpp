@@ -7,17 +7,17 @@
 using namespace catsim::core;
 
 TEST_CASE("checkTopicName accepts ROS names and refuses what iceoryx cannot hold", "[core][names]") {
-  CHECK(checkTopicName("/ego/vel").empty());
-  CHECK(checkTopicName("/a_1/b2/c").empty());
-  CHECK(checkTopicName("/clock").empty());
-  CHECK_THAT(checkTopicName("ego/vel"), Catch::Contains("start with '/'"));
-  CHECK_THAT(checkTopicName("/ego,vel"), Catch::Contains("','"));
-  CHECK_THAT(checkTopicName("/ego vel"), Catch::Contains("' '"));
-  CHECK_THAT(checkTopicName("/ego//vel"), Catch::Contains("empty segment"));
-  CHECK_THAT(checkTopicName("/ego/"), Catch::Contains("ends with"));
-  CHECK_THAT(checkTopicName("/1ego"), Catch::Contains("digit"));
-  CHECK(checkTopicName("/" + std::string(99, 'a')).empty());
-  CHECK_THAT(checkTopicName("/" + std::string(100, 'a')), Catch::Contains("at most 100"));
+  CHECK(checkTopicName("/ego/vel").ok());
+  CHECK(checkTopicName("/a_1/b2/c").ok());
+  CHECK(checkTopicName("/clock").ok());
+  CHECK_THAT(checkTopicName("ego/vel").why(), Catch::Contains("start with '/'"));
+  CHECK_THAT(checkTopicName("/ego,vel").why(), Catch::Contains("','"));
+  CHECK_THAT(checkTopicName("/ego vel").why(), Catch::Contains("' '"));
+  CHECK_THAT(checkTopicName("/ego//vel").why(), Catch::Contains("empty segment"));
+  CHECK_THAT(checkTopicName("/ego/").why(), Catch::Contains("ends with"));
+  CHECK_THAT(checkTopicName("/1ego").why(), Catch::Contains("digit"));
+  CHECK(checkTopicName("/" + std::string(99, 'a')).ok());
+  CHECK_THAT(checkTopicName("/" + std::string(100, 'a')).why(), Catch::Contains("at most 100"));
 }
 
 TEST_CASE("resolveTopic expands ~ to the robot namespace", "[core][names]") {
@@ -28,21 +28,22 @@ TEST_CASE("resolveTopic expands ~ to the robot namespace", "[core][names]") {
 }
 
 TEST_CASE("toServiceName maps a channel to an iceoryx service triple", "[core][bus]") {
-  ServiceName n;
-  REQUIRE(toServiceName("/ego/vel", "geometry_msgs/Twist", n).empty());
-  CHECK(n.service == "/ego/vel");
-  CHECK(n.instance == "geometry_msgs/Twist");
-  CHECK(n.event == "catsim");
-  CHECK_THAT(toServiceName("/a,b", "t", n), Catch::Contains("','"));
-  CHECK_THAT(toServiceName("/" + std::string(120, 'x'), "t", n), Catch::Contains("at most 100"));
-  CHECK_THAT(toServiceName("/a", "", n), Catch::Contains("empty"));
+  auto n = toServiceName("/ego/vel", "geometry_msgs/Twist");
+  REQUIRE(n);
+  CHECK(n->service == "/ego/vel");
+  CHECK(n->instance == "geometry_msgs/Twist");
+  CHECK(n->event == "catsim");
+  CHECK_THAT(toServiceName("/a,b", "t").why(), Catch::Contains("','"));
+  CHECK_THAT(toServiceName("/" + std::string(120, 'x'), "t").why(), Catch::Contains("at most 100"));
+  CHECK_THAT(toServiceName("/a", "").why(), Catch::Contains("empty"));
+  CHECK_THROWS_WITH(*toServiceName("/a b", "t"), Catch::Contains("space"));  // a refusal read as a value
 }
 
 TEST_CASE("checkRobotName takes one segment", "[core][names]") {
-  CHECK(checkRobotName("catvehicle").empty());
-  CHECK_FALSE(checkRobotName("a/b").empty());
-  CHECK_FALSE(checkRobotName("").empty());
-  CHECK_FALSE(checkRobotName("my car").empty());
+  CHECK(checkRobotName("catvehicle").ok());
+  CHECK_FALSE(checkRobotName("a/b").ok());
+  CHECK_FALSE(checkRobotName("").ok());
+  CHECK_FALSE(checkRobotName("my car").ok());
 }
 
 TEST_CASE("parseOverride reads roslaunch-style name:=value", "[core][config]") {
