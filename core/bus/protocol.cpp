@@ -101,7 +101,97 @@ std::string writeGraph(const Graph& g, size_t max_bytes) {
   return text;
 }
 
+namespace {
+/// reads what quoted() wrote at `at` ("..." with \\, \" and \xNN); false when it is not that
+bool readQuoted(std::string_view t, size_t& at, std::string& out) {
+  if (at >= t.size() || t[at] != '"') return false;
+  out.clear();
+  for (++at; at < t.size(); ++at) {
+    char c = t[at];
+    if (c == '"') {
+      ++at;
+      return true;
+    }
+    if (c != '\\') {
+      out += c;
+      continue;
+    }
+    if (++at >= t.size()) return false;
+    if (t[at] == '"' || t[at] == '\\') {
+      out += t[at];
+    } else if (t[at] == 'x' && at + 2 < t.size()) {
+      auto hex = [](char h) { return h >= 'a' ? h - 'a' + 10 : h >= 'A' ? h - 'A' + 10 : h - '0'; };
+      out += static_cast<char>(hex(t[at + 1]) * 16 + hex(t[at + 2]));
+      at += 2;
+    } else {
+      return false;  // an escape quoted() does not write: let YAML read it
+    }
+  }
+  return false;
+}
+bool expect(std::string_view t, size_t& at, std::string_view what) {
+  if (t.substr(at, what.size()) != what) return false;
+  at += what.size();
+  return true;
+}
+bool readList(std::string_view t, size_t& at, std::vector<std::string>& out) {
+  if (!expect(t, at, "[")) return false;
+  std::string s;
+  while (at < t.size() && t[at] != ']') {
+    if (!out.empty() && !expect(t, at, ", ")) return false;
+    if (!readQuoted(t, at, s)) return false;
+    out.push_back(s);
+  }
+  return expect(t, at, "]");
+}
+/// one topic line as writeGraph writes it; false when it is not exactly that
+bool readTopicLine(std::string_view t, GraphTopic& r) {
+  size_t at = 0;
+  if (!expect(t, at, "  - {name: ") || !readQuoted(t, at, r.name) || !expect(t, at, ", type: ") ||
+      !readQuoted(t, at, r.type) || !expect(t, at, ", max_size: "))
+    return false;
+  size_t digits = at;
+  while (at < t.size() && t[at] >= '0' && t[at] <= '9') ++at;
+  auto n = parseInt(std::string(t.substr(digits, at - digits)));
+  if (!n || *n < 0 || *n > 0xffffffffLL) return false;
+  r.max_size = static_cast<uint32_t>(*n);
+  return expect(t, at, ", publishers: ") && readList(t, at, r.publishers) && expect(t, at, ", subscribers: ") &&
+         readList(t, at, r.subscribers) && expect(t, at, "}") && at == t.size();
+}
+}  // namespace
+
+std::optional<Graph> readWrittenGraph(const std::string& text) {
+  size_t topics = text.find("\ntopics:");
+  if (topics == std::string::npos) return std::nullopt;
+  Graph g;
+  try {
+    YAML::Node head = YAML::Load(text.substr(0, topics));
+    if (!head.IsMap()) return std::nullopt;
+    if (head["host_pid"]) g.host_pid = head["host_pid"].as<int64_t>();
+    if (head["scenario"]) g.scenario = head["scenario"].as<std::string>();
+    if (head["step_ns"]) g.step_ns = head["step_ns"].as<int64_t>();
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+  std::string_view t(text);
+  size_t at = topics + 8;  // past "\ntopics:"
+  if (t.substr(at, 4) == " []\n") return at + 4 == t.size() ? std::optional<Graph>(g) : std::nullopt;
+  if (!expect(t, at, "\n")) return std::nullopt;
+  while (at < t.size()) {
+    size_t end = t.find('\n', at);
+    if (end == std::string::npos) return std::nullopt;
+    std::string_view line = t.substr(at, end - at);
+    at = end + 1;
+    if (line == "# (truncated)") break;
+    GraphTopic r;
+    if (!readTopicLine(line, r)) return std::nullopt;
+    g.topics.push_back(std::move(r));
+  }
+  return g;
+}
+
 std::optional<Graph> readGraph(const std::string& text) {
+  if (auto g = readWrittenGraph(text)) return g;
   try {
     YAML::Node n = YAML::Load(text);
     if (!n.IsMap()) return std::nullopt;

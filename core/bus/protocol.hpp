@@ -64,5 +64,9 @@ struct Graph {
 std::string writeGraph(const Graph& g, size_t max_bytes);
 /// the graph from that text; nullopt when it cannot be read
 std::optional<Graph> readGraph(const std::string& text);
+/// the graph as writeGraph writes it, read without a YAML parser (a 2000-car graph has
+/// 12 000 topic lines: yaml-cpp takes most of a second); nullopt for text written otherwise
+/// (another version's host: readGraph then reads it as YAML)
+std::optional<Graph> readWrittenGraph(const std::string& text);
 
 }  // namespace catsim::core

@@ -85,6 +85,19 @@ TEST_CASE("the graph text reads back as written, whatever its names hold, and a 
     CHECK(back->topics[i].publishers == g.topics[i].publishers);
     CHECK(back->topics[i].subscribers == g.topics[i].subscribers);
   }
+  // read without YAML (the fast path), and a graph in another YAML style still reads
+  auto fast = readWrittenGraph(text);
+  REQUIRE(fast);
+  CHECK(fast->topics.size() == g.topics.size());
+  CHECK(fast->topics.back().publishers == g.topics.back().publishers);
+  const char* block =
+      "host_pid: 7\nscenario: s.yaml\nstep_ns: 1000\ntopics:\n  - name: /a\n    type: std_msgs/String\n"
+      "    max_size: 9\n    publishers: [x]\n    subscribers: []\n";
+  CHECK_FALSE(readWrittenGraph(block));
+  auto other = readGraph(block);
+  REQUIRE(other);
+  REQUIRE(other->topics.size() == 1);
+  CHECK(other->topics[0].publishers == std::vector<std::string>{"x"});
   // cut to fit: whole topics only, and it still reads
   auto cut = readGraph(writeGraph(g, 4000));
   REQUIRE(cut);
