@@ -142,14 +142,13 @@ int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
   uint64_t malformed = 0;
   bool header = false;
   while (!client::stopRequested() && (count < 0 || seen < count)) {
-    auto m = sub.take();
+    auto m = sub.waitFor(std::chrono::milliseconds(100));  // woken as it comes
     if (sub.malformed() != malformed) {
       malformed = sub.malformed();
       std::fprintf(stderr, "catsim-topic: skipped a malformed %s message on %s\n", t.name, topic.c_str());
     }
     if (!m) {
       s.checkHost();
-      std::this_thread::sleep_for(std::chrono::microseconds(500));
       continue;
     }
     if (csv) {
@@ -207,7 +206,12 @@ int cmdHz(Session& s, const std::string& topic, size_t window, long reports) {
       ++printed;
     }
     s.checkHost();
-    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    // until the next message (woken as it comes) or the next report
+    auto wait = std::min<Clock::duration>(next - Clock::now(), std::chrono::milliseconds(100));
+    if (auto m = sub.waitFor(std::max<Clock::duration>(wait, Clock::duration::zero()))) {
+      stamps.emplace_back(m.info().sim_time_ns, std::chrono::duration<double>(Clock::now() - t0).count());
+      if (stamps.size() > window) stamps.pop_front();
+    }
   }
   finish(0);
 }
