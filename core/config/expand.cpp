@@ -100,7 +100,7 @@ void Loader::substituteList(const std::string& key, const Node& ctx, const std::
               std::to_string(most) + " " + key);
     if (ctx.source && copies * ctx.source->size() > (size_t{1} << 28))
       at.fail("repeat: " + std::to_string(copies) + " copies of entries of a " + std::to_string(ctx.source->size()) +
-              "-byte file are too many (a repeat parses its file once per copy)");
+              "-byte file are too many (a repeat of a flow list parses its file once per copy)");
     // each copy is a fresh parse, so it keeps the original's lines and columns: of the entry
     // alone where it can be cut out of the text, else of the whole document
     std::string alone;

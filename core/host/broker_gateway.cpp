@@ -75,12 +75,9 @@ void BrokerGateway::thread() {
       }
       cv_.notify_all();
     });
-    if (!opt_.external_broker) channels_.wanted.clear();
     if (!channels_.wanted.empty()) {
-      // only beside other hosts (on an external broker): with its own broker, what other
-      // processes publish comes from tools, which ask ("listen") and so keep the broker's
-      // subscriber ports for their own subscriptions. As many as the ports hold: the rest is
-      // one warning, and the broker still serves every tool (one that publishes asks again)
+      // as many as the broker's subscriber ports hold: the rest is one warning, and the
+      // broker still serves every tool (one that publishes asks again)
       asks_ = bus_.advertiseBroker(kRequestTopic, kRequestType, kMaxHistory);
       std::vector<std::string> deaf;
       for (auto it = channels_.wanted.begin(); it != channels_.wanted.end();)

@@ -220,6 +220,10 @@ GatewayChannels Host::gatewayChannels() const {
     if (external.count({p->topic, p->type})) g.external_out.emplace(p->topic, p->type);
   for (auto& s : subs_)
     if (external.count({s->topic, s->type})) g.external_in.emplace(s->topic, s->type);
+  // only beside other hosts (on an external broker): with its own broker, what other
+  // processes publish comes from tools, which ask ("listen"), and the broker's subscriber
+  // ports stay for the tools' own subscriptions
+  if (!opt_.external_broker) return g;
   for (auto& s : subs_)
     if (!published.count({s->topic, s->type}) && !external.count({s->topic, s->type}) && !isReservedTopic(s->topic))
       g.wanted.emplace(s->topic, s->type);
