@@ -32,4 +32,5 @@ endfunction()
 
 add_subdirectory(bag)
 add_subdirectory(plot)
+add_subdirectory(world)
 add_subdirectory(scene)

@@ -40,5 +40,5 @@ publishes:
   - {topic: ~/camera_info, type: sensor_msgs/CameraInfo, max_size: 1024, doc: "pinhole intrinsics of the image"}
   - {topic: ~/depth, type: sensor_msgs/Image, max_size: 4920000, switch: depth, doc: "32FC1, m"}
 subscribes:
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, shared: true, doc: "where every car is"}

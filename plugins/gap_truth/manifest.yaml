@@ -10,7 +10,7 @@ params:
   empty_value: {type: double, default: 250.0, unit: m, range: [0, 1.0e6], doc: "lead_dist with no car ahead"}
 subscribes:
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, doc: "every car's pose and velocity"}
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring and the cars' lengths"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring and the cars' lengths"}
 publishes:
   - {topic: ~/lead_dist, type: std_msgs/Float64, per_vehicle: true, doc: "gap to the car ahead (m), bumper to bumper"}
   - {topic: ~/rel_vel, type: geometry_msgs/Twist, per_vehicle: true, doc: "linear.z = leader's speed along the road - own (m/s)"}

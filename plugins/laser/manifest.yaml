@@ -27,5 +27,5 @@ vehicle_params:
 publishes:
   - {topic: ~/front_laser_points, type: sensor_msgs/LaserScan, max_size: 64300, doc: "the scan, at updateRate"}
 subscribes:
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, shared: true, doc: "where every car is (the shared scene)"}

@@ -30,5 +30,5 @@ publishes:
   - {topic: ~/velodyne_points, type: sensor_msgs/PointCloud2, max_size: 1040000, doc: "organised rings x columns, x y z intensity (float32) ring (uint16), NaN where a ray returned nothing"}
   - {topic: ~/lidar_points, type: sensor_msgs/PointCloud, max_size: 1040000, doc: "the returns, with an intensity channel (the block laser)"}
 subscribes:
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, shared: true, doc: "the static world (the shared scene)"}
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, shared: true, doc: "where every car is"}

@@ -20,6 +20,6 @@ vehicle_params:
 subscribes:
   - {topic: ~/cmd_vel, type: geometry_msgs/Twist, queue: 8, doc: "the speed command (its angular.z is replaced)"}
   - {topic: ~/odom, type: nav_msgs/Odometry, queue: 4, doc: "where the car is"}
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring's radius, the car's wheelbase"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring's radius, the car's wheelbase"}
 publishes:
   - {topic: ~/cmd_vel_steered, type: geometry_msgs/Twist, doc: "the speed command with the pursuit's steering angle"}

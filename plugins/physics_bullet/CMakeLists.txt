@@ -1,7 +1,7 @@
 # the physics core is a static library so the benchmark's bare loop drives the same cars
 add_library(catsim_physics_core STATIC src/sim.cpp)
 target_include_directories(catsim_physics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(catsim_physics_core PUBLIC PkgConfig::BULLET catsim::sdk PRIVATE yaml-cpp)
+target_link_libraries(catsim_physics_core PUBLIC PkgConfig::BULLET catsim::sdk catsim::world PRIVATE yaml-cpp)
 set_target_properties(catsim_physics_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 catsim_add_plugin(NAME physics_bullet SOURCES src/physics_bullet.cpp LINK catsim_physics_core)
 # worlds: $CATSIM_DATA_PATH, the installed share/catsim/data/worlds (relative to the installed plugin), the source tree

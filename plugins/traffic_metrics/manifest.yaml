@@ -18,5 +18,5 @@ params:
   crr: {type: double, default: 0.015, unit: 1, range: [0, 1], doc: "fuel proxy: rolling resistance"}
 subscribes:
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, queue: 1, doc: "every car's pose and velocity"}
-  - {topic: /world/description, type: std_msgs/String, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring, the cars' lengths"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, queue: 1, doc: "the ring, the cars' lengths"}
   - {topic: ~/collisions, type: std_msgs/String, max_size: 1024, per_vehicle: true, queue: 16, doc: "each car's contacts"}

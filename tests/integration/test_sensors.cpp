@@ -158,6 +158,36 @@ TEST_CASE("sensors: re-run on a recorded bag, they give the live run's messages"
   CHECK(c.size() == 21);
 }
 
+TEST_CASE("sensors: an old bag (its world as YAML text) re-runs them as its own run did", "[integration][sensors]") {
+  // tests/data/legacy_text_world.bag: recorded before catsim_msgs/WorldDescription (the
+  // neighbourhood, ego's laser 30 m behind a car): /world/description is a std_msgs/String
+  plugins();
+  auto d = tempDir("legacy");
+  const fs::path old = fs::path(CATSIM_SOURCE_DIR) / "tests/data/legacy_text_world.bag";
+  {
+    catsim::bag::Reader r(old.string());
+    bool text = false;
+    r.forEach([&](const catsim::bag::Message& m) { text = m.conn->type == "std_msgs/String"; }, {"/world/description"});
+    REQUIRE(text);
+  }
+  writeFile(d / "replay.yaml",
+            "step: 0.01\nduration: 1\nvehicles:\n  - {robot: ego, laser_sensor: true}\n"
+            "play: {file: \"" +
+                old.string() +
+                "\", topics: \"/world/description /world/state\"}\n"
+                "record: {file: replay.bag, topics: /ego/front_laser_points}\n");
+  Result replay = run({bin("catsim-host"), (d / "replay.yaml").string()});
+  INFO(replay.err);
+  REQUIRE(replay.code == 0);
+  auto a = messagesOf(old, "/ego/front_laser_points"), b = messagesOf(d / "replay.bag", "/ego/front_laser_points");
+  CHECK(a.size() == 31);
+  CHECK(a == b);
+  // the lead car is seen (a return of the car 30 m ahead, not only walls)
+  bool car = false;
+  for (auto& m : b) car = car || rangesOf(m) != rangesOf(b.front());
+  CHECK(car);
+}
+
 TEST_CASE("sensors: the neighbourhood with every sensor, each at its declared rate", "[integration][sensors]") {
   plugins();
   auto d = tempDir("all_sensors");

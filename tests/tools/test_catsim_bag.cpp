@@ -242,13 +242,14 @@ TEST_CASE("catsim-bag: damaged bags give one clear line, never a crash", "[tools
   bad("corrupt.bag", corrupt, "");
   // an unknown type: info shows it, export says what it cannot decode
   std::string unknown = bytes;
-  for (size_t p = unknown.find("std_msgs/String"); p != std::string::npos; p = unknown.find("std_msgs/String", p))
-    unknown.replace(p, 15, "std_msgs/Strinx");
+  const std::string type = "catsim_msgs/WorldDescription", other = "catsim_msgs/WorldDescriptioX";
+  for (size_t p = unknown.find(type); p != std::string::npos; p = unknown.find(type, p))
+    unknown.replace(p, type.size(), other);
   writeFile(d / "unknown.bag", unknown);
   CHECK(run({bin("catsim-bag"), "info", (d / "unknown.bag").string()}).code == 0);
   Result e = run({bin("catsim-bag"), "export", (d / "unknown.bag").string(), "--csv", (d / "u").string()});
   CHECK(e.code == 1);
-  CHECK_THAT(e.err, Catch::Contains("std_msgs/Strinx, which catsim cannot decode"));
+  CHECK_THAT(e.err, Catch::Contains("catsim_msgs/WorldDescriptioX, which catsim cannot decode"));
   CHECK_FALSE(fs::exists(d / "u" / "world-description.csv"));  // nothing half-written
 }
 
@@ -432,8 +433,8 @@ TEST_CASE("catsim-bag: two connections with one id are refused, and a player lea
   // a catsim bag keeps /clock: playing all of it onto a run leaves /clock to the host
   writeFile(d / "s.yaml", scenario((d / "run.bag").string()));
   REQUIRE(run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1", "--quiet"}).code == 0);
-  writeFile(d / "play.yaml", "play: {file: " + (d / "run.bag").string() + "}\nrecord: {file: " +
-                                 (d / "re.bag").string() + ", topics: /clock}\n");
+  writeFile(d / "play.yaml", "play: {file: " + (d / "run.bag").string() +
+                                 "}\nrecord: {file: " + (d / "re.bag").string() + ", topics: /clock}\n");
   Result all = run({bin("catsim-host"), (d / "play.yaml").string(), "--duration", "1", "--quiet"});
   INFO(all.err);
   REQUIRE(all.code == 0);

@@ -3,7 +3,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 add_executable(catsim-view main.cpp server.cpp live.cpp bag.cpp)
-target_link_libraries(catsim-view PRIVATE catsim_client catsim::bag nlohmann_json::nlohmann_json Boost::headers
+target_link_libraries(catsim-view PRIVATE catsim_client catsim::bag catsim::world nlohmann_json::nlohmann_json Boost::headers
                                           Threads::Threads)
 install(TARGETS catsim-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -8,10 +8,12 @@
 #include <catsim/msg/catsim_msgs.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
+#include <catsim/world/world.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <thread>
 
 namespace catsim::view {
@@ -22,14 +24,28 @@ using json = nlohmann::json;
 BagSource::BagSource(const std::string& path) : path_(path) {
   bag::Reader r(path);
   std::map<std::string, uint32_t> ids;
+  const msg::TypeInfo& world_type = msg::Traits<msg::catsim_msgs::WorldDescription>::info();
   r.forEach([&](const bag::Message& m) {
+    // a bag older than catsim_msgs/WorldDescription holds the world as YAML text: the page
+    // gets the message it reads from a host
+    const bool text_world = m.conn->topic == world::kTopic && m.conn->type == world::kTextType;
     auto [it, fresh] = ids.emplace(m.conn->topic, static_cast<uint32_t>(ids.size() + 1));
     if (fresh) {
       // the SDK's definition when it knows the type (the live server advertises the same)
-      const msg::TypeInfo* t = msg::findType(m.conn->type);
-      channels_.push_back(Channel{it->second, m.conn->topic, m.conn->type, t ? t->definition : m.conn->definition});
+      const msg::TypeInfo* t = text_world ? &world_type : msg::findType(m.conn->type);
+      channels_.push_back(
+          Channel{it->second, m.conn->topic, t ? t->name : m.conn->type, t ? t->definition : m.conn->definition});
     }
-    recs_.push_back(Rec{it->second, m.time_ns, std::make_shared<const std::string>(m.data)});
+    std::string bytes = m.data;
+    if (text_world) {
+      // a ROS string: its length, then its bytes
+      uint32_t n = 0;
+      if (bytes.size() >= 4) std::memcpy(&n, bytes.data(), 4);
+      if (bytes.size() < 4 || n > bytes.size() - 4)
+        throw Error(path + ": " + world::kTopic + " at " + std::to_string(m.time_ns) + " ns is not a whole string");
+      bytes = world::serialize(world::fromText(std::string_view(bytes).substr(4, n)), m.time_ns);
+    }
+    recs_.push_back(Rec{it->second, m.time_ns, std::make_shared<const std::string>(std::move(bytes))});
     if (m.conn->topic == client::kClockTopic) clock_times_.push_back(m.time_ns);
   });
   if (recs_.empty()) throw Error(path + ": the bag holds no messages");

@@ -1,7 +1,10 @@
 // bag_player: a recording's messages back onto their channels, in lock step.
 #include <catsim/bag/recorder.hpp>
+#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
+#include <catsim/world/world.hpp>
 
+#include <cstring>
 #include <memory>
 
 namespace {
@@ -13,7 +16,14 @@ class BagPlayer {
     player_ = std::make_unique<catsim::bag::Player>(p.get<std::string>("file"),
                                                     catsim::bag::TopicSelection::parse(p.get<std::string>("topics")),
                                                     static_cast<int64_t>(p.get<double>("offset") * 1e9));
-    for (auto& t : player_->topics()) pubs_.push_back(ctx.advertiseRaw(t.name, *t.type));
+    for (auto& t : player_->topics()) {
+      // a bag older than catsim_msgs/WorldDescription holds the world as YAML text: it plays
+      // as the message every reader of the world now takes
+      bool text_world = t.name == catsim::world::kTopic && std::string_view(t.type->name) == catsim::world::kTextType;
+      upgrade_.push_back(text_world);
+      pubs_.push_back(ctx.advertiseRaw(
+          t.name, text_world ? catsim::msg::Traits<catsim::msg::catsim_msgs::WorldDescription>::info() : *t.type));
+    }
     if (player_->skipped())
       ctx.logWarn(std::to_string(player_->skipped()) +
                   " messages left out: their record times disagree with the bag's index (a damaged bag)");
@@ -24,16 +34,32 @@ class BagPlayer {
     while (const auto* it = player_->peek()) {
       if (it->time_ns > info.sim_time_ns) break;
       auto& pub = pubs_[it->topic];
-      auto chunk = pub.loan(it->size);
-      player_->decode(*it, chunk.data());
-      pub.publish(std::move(chunk), it->size);
+      if (upgrade_[it->topic]) {
+        publishTextWorld(pub, *it);
+      } else {
+        auto chunk = pub.loan(it->size);
+        player_->decode(*it, chunk.data());
+        pub.publish(std::move(chunk), it->size);
+      }
       player_->pop();
     }
   }
 
  private:
+  void publishTextWorld(catsim::sdk::RawPublisher& pub, const catsim::bag::Player::Item& it) {
+    std::vector<std::max_align_t> text((it.size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
+    player_->decode(it, text.data());
+    auto world = catsim::world::encode(
+        catsim::world::fromText(reinterpret_cast<const catsim::msg::std_msgs::String*>(text.data())->data.view()),
+        it.time_ns);
+    auto chunk = pub.loan(world.size());
+    std::memcpy(chunk.data(), world.data(), world.size());
+    pub.publish(std::move(chunk), world.size());
+  }
+
   std::unique_ptr<catsim::bag::Player> player_;
   std::vector<catsim::sdk::RawPublisher> pubs_;
+  std::vector<bool> upgrade_;
 };
 
 }  // namespace

@@ -22,16 +22,15 @@ namespace {
 struct Preset {
   int width, height;
   double hfov, rate;
-  double x, y, z, yaw;
-  const char* frame;
+  const char* frame;  // a mount of the CAT Vehicle's model (catsim::world::catVehicle)
 };
 
 Preset preset(const std::string& name) {
   // the CAT Vehicle's: side cameras 800 x 800 at 30 Hz, the front triclops 1280 x 960 at 16 Hz
-  if (name == "camera_left") return {800, 800, 1.3963, 30, -0.75, 0.645, 2.025, M_PI / 2, "camera_left_link"};
-  if (name == "camera_right") return {800, 800, 1.3963, 30, -0.75, -0.645, 2.025, -M_PI / 2, "camera_right_link"};
-  if (name == "triclops") return {1280, 960, 1.3963, 16, -0.25, 0, 2.05, 0, "triclops_link"};
-  return {640, 480, 1.3963, 30, 0, 0, 1.5, 0, "camera_link"};
+  if (name == "camera_left") return {800, 800, 1.3963, 30, "camera_left_link"};
+  if (name == "camera_right") return {800, 800, 1.3963, 30, "camera_right_link"};
+  if (name == "triclops") return {1280, 960, 1.3963, 16, "triclops_link"};
+  return {640, 480, 1.3963, 30, "camera_link"};
 }
 
 class Camera {
@@ -54,8 +53,10 @@ class Camera {
     if (name == "custom")
       mount_ = scene::Pose::fromRpy({p.get<double>("x"), p.get<double>("y"), p.get<double>("z")}, p.get<double>("roll"),
                                     p.get<double>("pitch"), p.get<double>("yaw"));
-    else
-      mount_ = scene::Pose::fromRpy({pr.x, pr.y, pr.z}, 0, 0, pr.yaw);
+    else {
+      const auto& m = catsim::world::catVehicle().mount(pr.frame)->pose;
+      mount_ = scene::Pose{{m.p.x, m.p.y, m.p.z}, m.qx, m.qy, m.qz, m.qw};
+    }
     frame_ = robot_ + "/" + pr.frame;
     depth_ = p.get<bool>("depth");
     noise_ = p.get<double>("noise_stddev");

@@ -22,7 +22,7 @@ class GapTruth {
     lane_ = p.get<double>("lane_half_width");
     empty_ = p.get<double>("empty_value");
     state_ = ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state");
-    desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");
+    desc_ = ctx.subscribe<msg::catsim_msgs::WorldDescription>("/world/description");
     for (auto& v : ctx.vehicles()) {
       if (!v.topics()) continue;
       Out o;
@@ -33,7 +33,7 @@ class GapTruth {
   }
 
   void postStep(const catsim::sdk::StepInfo&) {
-    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(d->data.view()), described_ = true;
+    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(*d), described_ = true;
     auto st = state_.takeLatest();
     if (!st || !described_) return;
     auto cars = catsim::scene::roadCars(layout_, *st);
@@ -60,7 +60,7 @@ class GapTruth {
   catsim::scene::WorldLayout layout_;
   std::map<std::string, Out> outs_;
   catsim::sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
-  catsim::sdk::Subscriber<msg::std_msgs::String> desc_;
+  catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
 };
 
 }  // namespace

@@ -27,13 +27,13 @@ class PathFollower {
     robot_ = ctx.robot();
     cmd_ = ctx.subscribe<msg::geometry_msgs::Twist>("~/cmd_vel");
     odom_ = ctx.subscribe<msg::nav_msgs::Odometry>("~/odom");
-    desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");
+    desc_ = ctx.subscribe<msg::catsim_msgs::WorldDescription>("/world/description");
     out_ = ctx.advertise<msg::geometry_msgs::Twist>("~/cmd_vel_steered");
   }
 
   void preStep(const catsim::sdk::StepInfo&) {
     if (auto d = desc_.takeLatest()) {
-      auto w = catsim::scene::readLayout(d->data.view());
+      auto w = catsim::scene::readLayout(*d);
       ring_r_ = w.ring_radius;
       if (int i = w.vehicle(robot_); i >= 0) wheelbase_ = w.vehicles[static_cast<size_t>(i)].wheelbase;
       if (path_ == "ring" && !w.hasRing()) throw catsim::Error("path: ring, but the world has no ring road");
@@ -82,7 +82,7 @@ class PathFollower {
   msg::geometry_msgs::Twist last_{};
   catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;
   catsim::sdk::Subscriber<msg::nav_msgs::Odometry> odom_;
-  catsim::sdk::Subscriber<msg::std_msgs::String> desc_;
+  catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
   catsim::sdk::Publisher<msg::geometry_msgs::Twist> out_;
 };
 

@@ -8,6 +8,7 @@
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/strings.hpp>
+#include <catsim/world/world.hpp>
 
 #include <dlfcn.h>
 
@@ -144,7 +145,7 @@ class PhysicsBullet {
       }
     }
     state_ = ctx.advertise<msg::gazebo_msgs::ModelStates>("/world/state");
-    description_ = ctx.advertise<msg::std_msgs::String>("/world/description");
+    description_ = ctx.advertise<msg::catsim_msgs::WorldDescription>("/world/description");
     publishDescription();
   }
 
@@ -259,51 +260,34 @@ class PhysicsBullet {
   }
 
   void publishDescription() {
-    // YAML a viewer or a sensor in another process can rebuild the world from
-    std::ostringstream o;
-    o << "world: " << world_.name << "\nfile: \"" << world_.file << "\"\nground: {size: " << num(world_.ground_size)
-      << ", friction: " << num(world_.ground_friction) << "}\n";
+    // what a viewer or a sensor in another process (or replaying a bag) rebuilds the world from
+    namespace cw = catsim::world;
+    cw::Description d;
+    d.world = world_.name;
+    d.file = world_.file;
+    d.ground_size = world_.ground_size;
+    d.ground_friction = world_.ground_friction;
     if (world_.ring_circumference > 0)
-      o << "ring: {circumference: " << num(world_.ring_circumference)
-        << ", radius: " << num(world_.ring_circumference / (2 * M_PI)) << ", width: " << num(world_.ring_width)
-        << ", centre_line: true}\n";
-    o << "objects:\n";
+      d.roads.push_back({"ring", msg::catsim_msgs::Road::kRing, world_.ring_circumference,
+                         world_.ring_circumference / (2 * M_PI), world_.ring_width, 1});
     for (auto& ob : world_.objects) {
-      o << "  - {name: " << ob.name << ", shape: " << ob.shape << ", size: [" << num(ob.size[0]) << ", "
-        << num(ob.size[1]) << ", " << num(ob.size[2]) << "], at: [" << num(ob.pose.x) << ", " << num(ob.pose.y) << ", "
-        << num(ob.pose.z) << "], rpy: [" << num(ob.pose.roll) << ", " << num(ob.pose.pitch) << ", " << num(ob.pose.yaw)
-        << "], collides: " << (ob.shape == "patch" ? "false" : "true");
+      cw::Object o;
+      o.name = ob.name;
+      o.shape = ob.shape;
+      o.size = {ob.size[0], ob.size[1], ob.size[2]};
+      o.pose = cw::Pose::fromRpy({ob.pose.x, ob.pose.y, ob.pose.z}, ob.pose.roll, ob.pose.pitch, ob.pose.yaw);
+      o.collides = ob.shape != "patch";
       if (ob.color[0] >= 0)
-        o << ", color: [" << num(ob.color[0]) << ", " << num(ob.color[1]) << ", " << num(ob.color[2]) << "]";
-      if (ob.shape == "mesh") {
-        // the geometry itself, so a sensor in any process (or replaying a bag) can rebuild it
-        o << ", vertices: [";
-        for (size_t k = 0; k < ob.vertices.size(); ++k)
-          o << (k ? ", " : "") << "[" << num(ob.vertices[k][0]) << ", " << num(ob.vertices[k][1]) << ", "
-            << num(ob.vertices[k][2]) << "]";
-        o << "], triangles: [";
-        for (size_t k = 0; k < ob.triangles.size(); ++k)
-          o << (k ? ", " : "") << "[" << ob.triangles[k][0] << ", " << ob.triangles[k][1] << ", " << ob.triangles[k][2]
-            << "]";
-        o << "]";
-      }
-      o << "}\n";
+        o.color = {static_cast<float>(ob.color[0]), static_cast<float>(ob.color[1]), static_cast<float>(ob.color[2])};
+      for (auto& v : ob.vertices) o.vertices.push_back({v[0], v[1], v[2]});
+      for (auto& t : ob.triangles)
+        o.triangles.push_back({static_cast<uint32_t>(t[0]), static_cast<uint32_t>(t[1]), static_cast<uint32_t>(t[2])});
+      d.objects.push_back(std::move(o));
     }
-    const auto& c = sim_->carSpec();
-    o << "vehicles:\n";
-    for (auto& v : vehicles_)
-      o << "  - {robot: " << v.robot << ", model: catvehicle, length: " << num(c.length) << ", width: " << num(c.width)
-        << ", height: " << num(c.height) << ", wheelbase: " << num(c.wheelbase)
-        << ", wheel_radius: " << num(c.wheel_radius) << ", body_min: [" << num(-c.length / 2) << ", "
-        << num(-c.width / 2) << ", " << num(catsim::physics::kBodyBottom) << "], body_max: [" << num(c.length / 2)
-        << ", " << num(c.width / 2) << ", " << num(catsim::physics::kBodyTop) << "]}\n";
-    std::string text = o.str();
-    // the manifest bounds it at 60000 bytes plus 256 per vehicle
-    size_t cap = 60000 + 256 * vehicles_.size() - sizeof(msg::std_msgs::String) - 64;
-    if (text.size() > cap) text = text.substr(0, cap) + "\n# truncated\n";
-    auto m = description_.loan(text.size());
-    m.assign(m->data, text);
-    description_.publish(std::move(m));
+    d.models.push_back(sim_->carSpec().model);
+    d.vehicles.reserve(vehicles_.size());
+    for (auto& v : vehicles_) d.vehicles.push_back({v.robot, 0});
+    cw::publish(description_, d);
   }
 
   catsim::physics::WorldDesc world_;
@@ -313,7 +297,7 @@ class PhysicsBullet {
   double state_rate_{0};
   int64_t state_k_{0}, state_due_{0};
   catsim::sdk::Publisher<msg::gazebo_msgs::ModelStates> state_;
-  catsim::sdk::Publisher<msg::std_msgs::String> description_;
+  catsim::sdk::Publisher<msg::catsim_msgs::WorldDescription> description_;
 };
 
 }  // namespace

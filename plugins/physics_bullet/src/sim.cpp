@@ -341,7 +341,7 @@ int Sim::addCar(const std::string& name, const Pose& pose, double speed) {
   c->shape = std::make_unique<btConvexHullShape>();
   for (int i = 0; i < 8; ++i)
     c->shape->addPoint(btVector3((i & 1 ? 0.5 : -0.5) * car_.length, (i & 2 ? 0.5 : -0.5) * car_.width,
-                                 (i & 4 ? kBodyTop : kBodyBottom) - car_.cog_height),
+                                 (i & 4 ? car_.model.body_max.z : car_.model.body_min.z) - car_.cog_height),
                        i == 7);
   c->shape->setMargin(0.02);
   btQuaternion q = rpy(pose);

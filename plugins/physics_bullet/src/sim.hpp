@@ -2,6 +2,8 @@
 // benchmark's bare loop drives the very same code).
 #pragma once
 
+#include <catsim/world/world.hpp>
+
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -12,16 +14,17 @@ namespace catsim::physics {
 
 /// the CAT Vehicle (Ford Escape) as modelled; see the plugin README for sources
 struct CarSpec {
-  double length = 4.43, width = 1.84, height = 1.58;  // body, m
-  double wheelbase = 2.60;                            // m
-  double front_track = 1.49, rear_track = 1.53;       // m
-  double mass = 1885;                                 // body 1703 + 4 wheels x 20 + 2 steering links x 50, kg
-  std::array<double, 3> inertia{347, 2330, 2529};     // body diagonal, kg m^2
-  double cog_height = 0.55;                           // centre of mass above ground, m
-  double wheel_radius = 0.367, wheel_width = 0.234;   // m
-  double max_steer = 0.5297;                          // rad
-  double suspension_rest = 0.30;                      // m
-  double suspension_stiffness = 30;                   // per unit chassis mass, 1/s^2 (about 1.7 Hz)
+  world::Model model = world::catVehicle();  // its shape (body box, wheels, mounts), as /world/description states it
+  double length = model.front() + model.rear(), width = model.body_max.y - model.body_min.y;  // body, m
+  double wheelbase = model.wheelbase;                                                         // m
+  double front_track = model.track, rear_track = 1.53;                                        // m
+  double mass = 1885;                              // body 1703 + 4 wheels x 20 + 2 steering links x 50, kg
+  std::array<double, 3> inertia{347, 2330, 2529};  // body diagonal, kg m^2
+  double cog_height = 0.55;                        // centre of mass above ground, m
+  double wheel_radius = model.wheel_radius, wheel_width = model.wheel_width;  // m
+  double max_steer = 0.5297;                                                  // rad
+  double suspension_rest = 0.30;                                              // m
+  double suspension_stiffness = 30;                                  // per unit chassis mass, 1/s^2 (about 1.7 Hz)
   double suspension_compression = 3.3, suspension_relaxation = 5.5;  // damping per unit mass
   double max_suspension_force = 1.0e5;  // N (Bullet's 6 kN default barely carries this car)
   double tyre_friction = 1.1;           // peak friction coefficient on asphalt
@@ -53,7 +56,7 @@ struct WorldObject {
   Pose pose;
   double friction = 0.8;
   std::array<double, 3> color{-1, -1, -1};  // RGB 0..1 for cameras; -1: the shape's default
-  int line = 0;  // where it was declared
+  int line = 0;                             // where it was declared
 };
 
 struct WorldDesc {
@@ -64,9 +67,6 @@ struct WorldDesc {
   double ring_circumference = 0;  // > 0: the world has a ring road (centre line at this length)
   double ring_width = 0;
 };
-
-/// the car's body box above the ground, base_link frame (m): what it collides with and sensors see
-inline constexpr double kBodyBottom = 0.40, kBodyTop = 1.50;
 
 /// the shortest ring road a world may have (m): a car must fit around it
 inline constexpr double kMinRing = 20.0;

@@ -40,7 +40,7 @@ class TrafficMetrics {
                           " s): nothing would be measured");
     if (ctx.vehicles().empty()) throw catsim::Error("the scenario has no vehicles to measure");
     state_ = ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state");
-    desc_ = ctx.subscribe<msg::std_msgs::String>("/world/description");
+    desc_ = ctx.subscribe<msg::catsim_msgs::WorldDescription>("/world/description");
     for (auto& v : ctx.vehicles())
       if (v.topics()) collision_subs_.push_back(ctx.subscribe<msg::std_msgs::String>("/" + v.robot() + "/collisions"));
     ctx_ = &ctx;
@@ -54,7 +54,7 @@ class TrafficMetrics {
         ++collisions_all_;
         if (info.simTime() >= warmup_) ++collisions_;
       }
-    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(d->data.view()), described_ = true;
+    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(*d), described_ = true;
     auto st = state_.takeLatest();
     if (!st || !described_) return;
     double t = info.simTime();
@@ -177,7 +177,7 @@ class TrafficMetrics {
   Clock::time_point started_;
   catsim::sdk::Context* ctx_{nullptr};
   catsim::sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
-  catsim::sdk::Subscriber<msg::std_msgs::String> desc_;
+  catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
   std::vector<catsim::sdk::Subscriber<msg::std_msgs::String>> collision_subs_;
 };
 

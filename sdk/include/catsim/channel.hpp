@@ -156,6 +156,15 @@ class Loan : public detail::Loaned {
     arr.bind(n ? where : static_cast<void*>(&arr), n);
     return where;
   }
+  /// fills the loan with a whole message laid out as a chunk is (each array's offset
+  /// relative to itself, as catsim::world::encode lays one out); throws Error when it does not fit
+  void copyFrom(const void* image, size_t n) {
+    if (n > cap_)
+      throw Error("message of type " + std::string(msg::Traits<T>::info().name) + " needs " + std::to_string(n) +
+                  " bytes but its loan holds " + std::to_string(cap_));
+    std::memcpy(p_, image, n);
+    used_ = n;
+  }
   /// copies `s` into the loan's reserve and points `str` at it
   void assign(msg::VarString& str, std::string_view s) {
     char* where = static_cast<char*>(reserve(s.size(), 1));

@@ -5,7 +5,6 @@
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
 #include <xmmintrin.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -73,17 +72,6 @@ void boxTriangles(const V3& lo, const V3& hi, std::vector<V3>& v, std::vector<Tr
   for (auto& tri : f) t.push_back({b + tri[0], b + tri[1], b + tri[2]});
 }
 
-double num(const YAML::Node& n, double fallback) {
-  if (!n || !n.IsScalar()) return fallback;
-  auto v = parseDouble(n.Scalar());
-  return v ? *v : fallback;
-}
-
-std::array<double, 3> triple(const YAML::Node& n, std::array<double, 3> fallback) {
-  if (!n || !n.IsSequence() || n.size() != 3) return fallback;
-  return {num(n[0], fallback[0]), num(n[1], fallback[1]), num(n[2], fallback[2])};
-}
-
 }  // namespace
 
 // --- the layout ----------------------------------------------------------------
@@ -95,53 +83,33 @@ int WorldLayout::vehicle(std::string_view robot) const {
 }
 
 namespace {
-WorldLayout parseLayout(std::string_view yaml);
+VehicleShape shapeOf(const world::Description& d, size_t i) {
+  const world::Model& m = d.modelOf(i);
+  VehicleShape s;
+  s.robot = d.vehicles[i].robot;
+  s.body_min = {static_cast<float>(m.body_min.x), static_cast<float>(m.body_min.y), static_cast<float>(m.body_min.z)};
+  s.body_max = {static_cast<float>(m.body_max.x), static_cast<float>(m.body_max.y), static_cast<float>(m.body_max.z)};
+  s.wheel_radius = static_cast<float>(m.wheel_radius);
+  s.wheelbase = static_cast<float>(m.wheelbase);
+  s.model = d.vehicles[i].model;
+  return s;
+}
 }  // namespace
 
-WorldLayout readLayout(std::string_view yaml) {
-  // every sensor and controller of a process reads the same description: it is parsed once
-  // (a ring of 1000 cars is ~0.1 MB of YAML; 2000 plugins parsing it took a minute)
-  static std::mutex m;
-  static std::string last_text;
-  static std::shared_ptr<const WorldLayout> last;
-  {
-    std::lock_guard<std::mutex> lock(m);
-    if (last && last_text == yaml) return *last;
-  }
-  auto parsed = std::make_shared<const WorldLayout>(parseLayout(yaml));
-  std::lock_guard<std::mutex> lock(m);
-  last_text = std::string(yaml);
-  last = parsed;
-  return *parsed;
-}
-
-namespace {
-WorldLayout parseLayout(std::string_view yaml) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::Exception& e) {
-    throw Error("/world/description is not readable YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw Error("/world/description is not a map");
+WorldLayout layoutOf(const world::Description& d) {
   WorldLayout w;
-  if (auto r = root["ring"]) {
-    w.ring_radius = num(r["radius"], 0);
-    w.ring_width = num(r["width"], 6);
+  if (const world::Road* r = d.ring()) {
+    w.ring_radius = r->radius;
+    w.ring_width = r->width;
   }
-  for (const auto& v : root["vehicles"]) {
-    VehicleShape s;
-    s.robot = v["robot"] ? v["robot"].as<std::string>() : "";
-    double len = num(v["length"], 4.43), wid = num(v["width"], 1.84);
-    auto lo = triple(v["body_min"], {-len / 2, -wid / 2, 0.40}), hi = triple(v["body_max"], {len / 2, wid / 2, 1.50});
-    for (int k = 0; k < 3; ++k) s.body_min[k] = static_cast<float>(lo[k]), s.body_max[k] = static_cast<float>(hi[k]);
-    s.wheel_radius = static_cast<float>(num(v["wheel_radius"], 0.367));
-    s.wheelbase = static_cast<float>(num(v["wheelbase"], 2.6));
-    w.vehicles.push_back(s);
-  }
+  w.vehicles.reserve(d.vehicles.size());
+  for (size_t i = 0; i < d.vehicles.size(); ++i) w.vehicles.push_back(shapeOf(d, i));
   return w;
 }
-}  // namespace
+
+WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m) {
+  return layoutOf(world::read(m));
+}
 
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st) {
   const size_t n = std::min({st.name.size(), st.pose.size(), st.twist.size()});
@@ -209,16 +177,16 @@ std::vector<Lead> leaders(const WorldLayout& layout, const std::vector<RoadCar>&
 
 struct Scene::Impl {
   RTCDevice device{nullptr};
-  RTCScene top{nullptr};    // the static world's instance and one instance per car
-  RTCScene world{nullptr};  // the static world, built once (a commit of top leaves it alone)
-  RTCScene car{nullptr};    // one car body, instanced per vehicle
+  RTCScene top{nullptr};       // the static world's instance and one instance per car
+  RTCScene world{nullptr};     // the static world, built once (a commit of top leaves it alone)
+  std::vector<RTCScene> cars;  // one body per vehicle model, instanced per vehicle
   std::vector<Object> objects;
   std::vector<VehicleShape> shapes;
   std::vector<unsigned> instance_geom;  // vehicle index -> its instance's geomID
   std::vector<int32_t> geom_vehicle;    // geomID -> vehicle index (-1: static)
   std::vector<Pose> poses;
   std::vector<std::array<float, 12>> transforms;  // what each instance was last given
-  std::string text;                               // the description it was built from
+  world::Description built;                       // the description it was built from
   int64_t state_ns{-1};
   int builds{0};
   mutable std::shared_mutex lock;  // casts share it; describe and update hold it alone
@@ -234,8 +202,9 @@ struct Scene::Impl {
   void clear() {
     if (top) rtcReleaseScene(top);
     if (world) rtcReleaseScene(world);
-    if (car) rtcReleaseScene(car);
-    top = world = car = nullptr;
+    for (RTCScene c : cars) rtcReleaseScene(c);
+    cars.clear();
+    top = world = nullptr;
     objects.clear();
     shapes.clear();
     instance_geom.clear();
@@ -300,19 +269,12 @@ Scene& Scene::shared() {
   return *s;
 }
 
-void Scene::describe(std::string_view yaml) {
+void Scene::describe(const world::Description& d) {
   auto& m = *impl_;
   std::unique_lock lock(m.lock);
-  if (m.text == yaml && m.top) return;
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::Exception& e) {
-    throw Error("scene: /world/description is not readable YAML (" + e.msg + ")");
-  }
-  if (!root.IsMap()) throw Error("scene: /world/description is not a map");
+  if (m.top && m.built == d) return;
   m.clear();
-  m.text = std::string(yaml);
+  m.built = d;
   ++m.builds;
   m.top = rtcNewScene(m.device);
   rtcSetSceneFlags(m.top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
@@ -320,7 +282,7 @@ void Scene::describe(std::string_view yaml) {
   rtcSetSceneBuildQuality(m.top, RTC_BUILD_QUALITY_MEDIUM);
 
   // the ground: a square of the drawn size
-  float g = static_cast<float>(num(root["ground"]["size"], 2000)) / 2;
+  float g = static_cast<float>(d.ground_size) / 2;
   Object ground{"ground",
                 "ground",
                 defaultColor("ground", ""),
@@ -328,9 +290,9 @@ void Scene::describe(std::string_view yaml) {
                 {{-g, -g, 0}, {g, -g, 0}, {g, g, 0}, {-g, g, 0}},
                 {{0, 1, 2}, {0, 2, 3}}};
   m.objects.push_back(ground);
-  if (auto r = root["ring"]) {
+  if (const world::Road* r = d.ring()) {
     // the ring road's paint: an annulus of its width around the centre line
-    double radius = num(r["radius"], 0), w = num(r["width"], 6);
+    double radius = r->radius, w = r->width;
     Object ring{"ring", "ring", defaultColor("ring", ""), false, {}, {}};
     const int n = 128;
     for (int i = 0; i <= n; ++i) {
@@ -342,33 +304,27 @@ void Scene::describe(std::string_view yaml) {
       ring.triangles.push_back({2 * i, 2 * i + 1, 2 * i + 3}), ring.triangles.push_back({2 * i, 2 * i + 3, 2 * i + 2});
     m.objects.push_back(std::move(ring));
   }
-  for (const auto& o : root["objects"]) {
+  for (const world::Object& o : d.objects) {
     Object ob;
-    ob.name = o["name"] ? o["name"].as<std::string>() : "";
-    ob.shape = o["shape"] ? o["shape"].as<std::string>() : "box";
-    ob.collides = !o["collides"] || o["collides"].as<std::string>() != "false";
-    auto size = triple(o["size"], {1, 1, 1});
-    auto at = triple(o["at"], {0, 0, 0});
-    auto rpy = triple(o["rpy"], {0, 0, 0});
-    auto col = triple(o["color"], {-1, -1, -1});
-    ob.color = col[0] >= 0 ? std::array<float, 3>{static_cast<float>(col[0]), static_cast<float>(col[1]),
-                                                  static_cast<float>(col[2])}
-                           : defaultColor(ob.shape, ob.name);
-    Pose pose = Pose::fromRpy({at[0], at[1], at[2]}, rpy[0], rpy[1], rpy[2]);
+    ob.name = o.name;
+    ob.shape = o.shape;
+    ob.collides = o.collides;
+    ob.color = o.color[0] >= 0 ? o.color : defaultColor(ob.shape, ob.name);
+    const auto& size = o.size;
+    Pose pose{{o.pose.p.x, o.pose.p.y, o.pose.p.z}, o.pose.qx, o.pose.qy, o.pose.qz, o.pose.qw};
     std::vector<V3> local;
     if (ob.shape == "box") {
-      boxTriangles(
-          {static_cast<float>(-size[0] / 2), static_cast<float>(-size[1] / 2), static_cast<float>(-size[2] / 2)},
-          {static_cast<float>(size[0] / 2), static_cast<float>(size[1] / 2), static_cast<float>(size[2] / 2)}, local,
-          ob.triangles);
+      boxTriangles({static_cast<float>(-size.x / 2), static_cast<float>(-size.y / 2), static_cast<float>(-size.z / 2)},
+                   {static_cast<float>(size.x / 2), static_cast<float>(size.y / 2), static_cast<float>(size.z / 2)},
+                   local, ob.triangles);
     } else if (ob.shape == "patch") {
-      float hx = static_cast<float>(size[0] / 2), hy = static_cast<float>(size[1] / 2);
+      float hx = static_cast<float>(size.x / 2), hy = static_cast<float>(size.y / 2);
       local = {{-hx, -hy, 0.02f}, {hx, -hy, 0.02f}, {hx, hy, 0.02f}, {-hx, hy, 0.02f}};
       ob.triangles = {{0, 1, 2}, {0, 2, 3}};
     } else if (ob.shape == "cylinder") {
       // 32 segments: within r(1 - cos(pi/32)) of the true surface
       const int n = 32;
-      float r = static_cast<float>(size[0]), h = static_cast<float>(size[2] / 2);
+      float r = static_cast<float>(size.x), h = static_cast<float>(size.z / 2);
       for (int i = 0; i < n; ++i) {
         float a = static_cast<float>(2 * M_PI * i / n);
         local.push_back({r * std::cos(a), r * std::sin(a), -h});
@@ -384,15 +340,10 @@ void Scene::describe(std::string_view yaml) {
         ob.triangles.push_back({hi, a + 1, b + 1});
       }
     } else if (ob.shape == "mesh") {
-      for (const auto& v : o["vertices"]) {
-        auto p = triple(v, {0, 0, 0});
-        local.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])});
-      }
-      for (const auto& t : o["triangles"]) {
-        if (!t.IsSequence() || t.size() != 3) continue;
-        Tri tri{t[0].as<uint32_t>(), t[1].as<uint32_t>(), t[2].as<uint32_t>()};
-        if (tri[0] < local.size() && tri[1] < local.size() && tri[2] < local.size()) ob.triangles.push_back(tri);
-      }
+      for (const auto& v : o.vertices)
+        local.push_back({static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)});
+      for (const auto& t : o.triangles)
+        if (t[0] < local.size() && t[1] < local.size() && t[2] < local.size()) ob.triangles.push_back(t);
     } else {
       continue;  // a shape this scene does not know
     }
@@ -422,34 +373,33 @@ void Scene::describe(std::string_view yaml) {
     rtcReleaseGeometry(inst);
     if (m.geom_vehicle.size() <= id) m.geom_vehicle.resize(id + 1, -1);
   }
-  // the cars: one body scene, instanced once per vehicle (all cars of a world share a shape)
+  // the cars: one body scene per model, instanced once per vehicle
   static const std::array<float, 3> kCarColors[] = {{0.80f, 0.10f, 0.10f}, {0.10f, 0.30f, 0.80f},
                                                     {0.95f, 0.75f, 0.10f}, {0.15f, 0.60f, 0.20f},
                                                     {0.55f, 0.20f, 0.65f}, {0.95f, 0.45f, 0.10f}};
-  for (const auto& v : root["vehicles"]) {
-    VehicleShape s;
-    s.robot = v["robot"] ? v["robot"].as<std::string>() : "";
-    double len = num(v["length"], 4.43), wid = num(v["width"], 1.84);
-    auto lo = triple(v["body_min"], {-len / 2, -wid / 2, 0.40}), hi = triple(v["body_max"], {len / 2, wid / 2, 1.50});
-    for (int k = 0; k < 3; ++k) s.body_min[k] = static_cast<float>(lo[k]), s.body_max[k] = static_cast<float>(hi[k]);
-    s.wheel_radius = static_cast<float>(num(v["wheel_radius"], 0.367));
-    s.wheelbase = static_cast<float>(num(v["wheelbase"], 2.6));
+  for (size_t i = 0; i < d.vehicles.size(); ++i) {
+    VehicleShape s = shapeOf(d, i);
     s.color = kCarColors[m.shapes.size() % 6];
     m.shapes.push_back(s);
   }
-  if (!m.shapes.empty()) {
-    m.car = rtcNewScene(m.device);
+  for (size_t k = 0; k < d.models.size(); ++k) {
+    RTCScene car = rtcNewScene(m.device);
     // the own-car filter runs on hits inside the instanced scene: it needs the flag too
-    rtcSetSceneFlags(m.car, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    rtcSetSceneFlags(car, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
+    const world::Model& md = d.models[k];
     std::vector<V3> v;
     std::vector<Tri> t;
-    boxTriangles(m.shapes[0].body_min, m.shapes[0].body_max, v, t);
-    m.addMesh(m.car, v, t);
-    rtcCommitScene(m.car);
+    boxTriangles(
+        {static_cast<float>(md.body_min.x), static_cast<float>(md.body_min.y), static_cast<float>(md.body_min.z)},
+        {static_cast<float>(md.body_max.x), static_cast<float>(md.body_max.y), static_cast<float>(md.body_max.z)}, v,
+        t);
+    m.addMesh(car, v, t);
+    rtcCommitScene(car);
+    m.cars.push_back(car);
   }
   for (size_t i = 0; i < m.shapes.size(); ++i) {
     RTCGeometry inst = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_INSTANCE);
-    rtcSetGeometryInstancedScene(inst, m.car);
+    rtcSetGeometryInstancedScene(inst, m.cars[m.shapes[i].model]);
     rtcSetGeometryTimeStepCount(inst, 1);
     unsigned id = rtcAttachGeometry(m.top, inst);
     rtcReleaseGeometry(inst);
@@ -647,7 +597,7 @@ class SpinLock {
 }  // namespace
 
 Feed::Feed(sdk::Context& ctx)
-    : description_(ctx.subscribe<msg::std_msgs::String>("/world/description")),
+    : description_(ctx.subscribe<msg::catsim_msgs::WorldDescription>("/world/description")),
       state_(ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state")) {}
 
 bool Feed::sync() {
@@ -657,7 +607,7 @@ bool Feed::sync() {
   // for it (an update takes some 20 us: they spin rather than sleep and pay a wake-up)
   static SpinLock taking;
   std::lock_guard<SpinLock> hold(taking);
-  if (auto d = description_.takeLatest()) s.describe(d->data.view());
+  if (auto d = description_.takeLatest()) s.describe(world::read(*d));
   if (!s.described()) return false;
   if (auto st = state_.takeLatest()) {
     s.update(*st, st.info().hasSimTime() ? st.info().sim_time_ns : s.stateTime() + 1);

@@ -92,8 +92,28 @@ const so = await st();
 want.name.forEach((name, i) => {
   assert.ok(Math.abs(so.vehicles[name].x - want.pose[i].position.x) < 1e-9, `${name} x from its odometry`);
 });
-assert.deepEqual(errors, []);
-await b.close();
 ov.kill("SIGINT");
 assert.equal((await ov.done).code, 0, ov.err);
-console.log(`bag: ${same} of ${liveFrames.size} live frames played byte-identical; the page seeks to 2.5 s and steps; a bag of odometry only draws both cars`);
+
+// a bag recorded before catsim_msgs/WorldDescription (its world as YAML text in a
+// std_msgs/String): offered as the message, the page draws that world
+const legacy = await viewer([join(SRC, "tests/data/legacy_text_world.bag")]);
+const gc = await foxglove(legacy.ws);
+assert.equal(gc.channels.get("/world/description").schemaName, "catsim_msgs/WorldDescription");
+gc.sub("/world/description");
+await until("the old bag's world", () => gc.got.get("/world/description").length > 0, 10000);
+const world = gc.got.get("/world/description")[0].msg;
+assert.equal(world.world, "neighborhood");
+assert.equal(world.objects.length, 10);
+const house = world.objects.find((o) => o.name === "house_2");
+assert.deepEqual([house.shape, house.size.x, house.size.y, house.pose.position.x], ["box", 10, 8, 48]);
+assert.ok(Math.abs(2 * Math.atan2(house.pose.orientation.z, house.pose.orientation.w) - 0.3) < 1e-9, "house_2's yaw");
+assert.deepEqual(world.vehicles.map((v) => [v.robot, world.models[v.model].name]), [["ego", "catvehicle"], ["lead", "catvehicle"]]);
+await page.goto(legacy.http);
+await until("the page draws the old bag's world", async () => (await st()).world?.name === "neighborhood");
+assert.equal((await st()).world.objects, 10);
+assert.deepEqual(errors, []);
+await b.close();
+legacy.kill("SIGINT");
+assert.equal((await legacy.done).code, 0, legacy.err);
+console.log(`bag: ${same} of ${liveFrames.size} live frames played byte-identical; the page seeks to 2.5 s and steps; a bag of odometry only draws both cars; an old bag's text world is drawn`);

@@ -912,4 +912,270 @@ float64 x
 float64 y
 float64 z)catsim";
 
+inline constexpr const char* kcatsim_msgs_ControlMd5 = "6a831420bf4529a902719fcb780f5aff";
+inline constexpr const char* kcatsim_msgs_ControlDef = R"catsim(# A request to catsim-host on /catsim/control: pause, resume, step (run steps ticks, then
+# pause), or rtf (pace at this real-time factor from now on; 0: as fast as possible).
+uint8 PAUSE=1
+uint8 RESUME=2
+uint8 STEP=3
+uint8 RTF=4
+uint8 command
+uint32 steps
+float64 rtf
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_RoadMd5 = "6783dea063214c7ba4387c58dc475d6a";
+inline constexpr const char* kcatsim_msgs_RoadDef = R"catsim(# A road of the world. RING: a circle centred on the origin, driven counter-clockwise.
+uint8 RING=1
+string name
+uint8 kind
+float64 length   # along its centre line (m): a ring's circumference
+float64 radius   # RING: its centre line's radius (m)
+float64 width    # m
+uint32 lanes
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_WorldObjectMd5 = "b55c6bffaa0a8c8546d3050359d24d35";
+inline constexpr const char* kcatsim_msgs_WorldObjectDef = R"catsim(# A static object of the world, as the world file states it.
+string name
+string shape                   # box, cylinder, patch (drawn on the ground), mesh
+geometry_msgs/Vector3 size     # box: x y z; cylinder: radius, 0, height; patch: x y 0 (m)
+geometry_msgs/Pose pose        # its centre (a mesh: its origin) in the world frame
+bool collides                  # false: drawn only
+float32[3] color               # RGB 0..1; color[0] < 0: the renderer's default for the shape
+geometry_msgs/Point[] vertices # mesh: in the object's frame (m)
+uint32[] triangles             # mesh: three vertex indices a triangle
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_MountMd5 = "177d54286ddeee12eba514054bddffd5";
+inline constexpr const char* kcatsim_msgs_MountDef = R"catsim(# A frame fixed on base_link: a wheel's or a sensor's (frame id <robot>/<name>).
+string name
+geometry_msgs/Pose pose   # on base_link
+
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_VehicleModelMd5 = "b0156b782a9c5987a98bdec3661196a9";
+inline constexpr const char* kcatsim_msgs_VehicleModelDef = R"catsim(# The shape of a kind of vehicle, in its base_link frame (x forward, z up, m).
+string name                      # catvehicle: the CAT Vehicle's Ford Escape
+geometry_msgs/Vector3 body_min   # the body's box
+geometry_msgs/Vector3 body_max
+float64 wheelbase
+float64 track
+float64 wheel_radius
+float64 wheel_width
+catsim_msgs/Mount[] mounts       # its wheels' and sensors' frames
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: catsim_msgs/Mount
+# A frame fixed on base_link: a wheel's or a sensor's (frame id <robot>/<name>).
+string name
+geometry_msgs/Pose pose   # on base_link
+
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_VehicleDescriptionMd5 = "f1172c1c572fc8477bb61ff7757648e0";
+inline constexpr const char* kcatsim_msgs_VehicleDescriptionDef = R"catsim(# One vehicle of the world.
+string robot    # its namespace, as in /world/state
+uint32 model    # its shape: an index into WorldDescription's models
+)catsim";
+
+inline constexpr const char* kcatsim_msgs_WorldDescriptionMd5 = "b058966cfe7c8888bbca3c67e9439ee8";
+inline constexpr const char* kcatsim_msgs_WorldDescriptionDef = R"catsim(# The world as physics built it, published once before the first tick and kept for late
+# joiners: the ground, the roads, the static objects and every vehicle's shape.
+std_msgs/Header header
+string world                                # its name (empty, ring, neighborhood)
+string file                                 # the world file it was read from
+float64 ground_size                         # the ground: a square of this side (m) on the origin
+float64 ground_friction
+catsim_msgs/Road[] roads
+catsim_msgs/WorldObject[] objects
+catsim_msgs/VehicleModel[] models
+catsim_msgs/VehicleDescription[] vehicles   # in /world/state's order
+
+================================================================================
+MSG: std_msgs/Header
+# Standard metadata for higher-level stamped data types.
+# This is generally used to communicate timestamped data 
+# in a particular coordinate frame.
+# 
+# sequence ID: consecutively increasing ID 
+uint32 seq
+#Two-integer timestamp that is expressed as:
+# * stamp.sec: seconds (stamp_secs) since epoch (in Python the variable is called 'secs')
+# * stamp.nsec: nanoseconds since stamp_secs (in Python the variable is called 'nsecs')
+# time-handling sugar is provided by the client library
+time stamp
+#Frame this data is associated with
+string frame_id
+
+================================================================================
+MSG: catsim_msgs/Road
+# A road of the world. RING: a circle centred on the origin, driven counter-clockwise.
+uint8 RING=1
+string name
+uint8 kind
+float64 length   # along its centre line (m): a ring's circumference
+float64 radius   # RING: its centre line's radius (m)
+float64 width    # m
+uint32 lanes
+
+================================================================================
+MSG: catsim_msgs/WorldObject
+# A static object of the world, as the world file states it.
+string name
+string shape                   # box, cylinder, patch (drawn on the ground), mesh
+geometry_msgs/Vector3 size     # box: x y z; cylinder: radius, 0, height; patch: x y 0 (m)
+geometry_msgs/Pose pose        # its centre (a mesh: its origin) in the world frame
+bool collides                  # false: drawn only
+float32[3] color               # RGB 0..1; color[0] < 0: the renderer's default for the shape
+geometry_msgs/Point[] vertices # mesh: in the object's frame (m)
+uint32[] triangles             # mesh: three vertex indices a triangle
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+
+================================================================================
+MSG: catsim_msgs/VehicleModel
+# The shape of a kind of vehicle, in its base_link frame (x forward, z up, m).
+string name                      # catvehicle: the CAT Vehicle's Ford Escape
+geometry_msgs/Vector3 body_min   # the body's box
+geometry_msgs/Vector3 body_max
+float64 wheelbase
+float64 track
+float64 wheel_radius
+float64 wheel_width
+catsim_msgs/Mount[] mounts       # its wheels' and sensors' frames
+
+================================================================================
+MSG: catsim_msgs/Mount
+# A frame fixed on base_link: a wheel's or a sensor's (frame id <robot>/<name>).
+string name
+geometry_msgs/Pose pose   # on base_link
+
+================================================================================
+MSG: catsim_msgs/VehicleDescription
+# One vehicle of the world.
+string robot    # its namespace, as in /world/state
+uint32 model    # its shape: an index into WorldDescription's models
+)catsim";
+
 }  // namespace catsim::msg::ros_text

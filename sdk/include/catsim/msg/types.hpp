@@ -49,6 +49,12 @@ inline std::span<const TypeInfo* const> allTypes() {
       &Traits<rosgraph_msgs::Clock>::info(),
       &Traits<gazebo_msgs::ModelStates>::info(),
       &Traits<catsim_msgs::Control>::info(),
+      &Traits<catsim_msgs::Road>::info(),
+      &Traits<catsim_msgs::WorldObject>::info(),
+      &Traits<catsim_msgs::Mount>::info(),
+      &Traits<catsim_msgs::VehicleModel>::info(),
+      &Traits<catsim_msgs::VehicleDescription>::info(),
+      &Traits<catsim_msgs::WorldDescription>::info(),
   };
   return kAll;
 }

@@ -1,10 +1,9 @@
 // catsim-view's page: the scene, the plots and the controls of a live run or a bag,
 // all through the Foxglove WebSocket protocol of the server it came from.
 // window.catsimView exposes its state (the browser tests read it).
-import { parse as parseYaml } from "yaml";
 import { Connection } from "./connection.js";
 import { Plot } from "./plots.js";
-import { Scene, carColor } from "./scene.js";
+import { Scene, carColor, ringOf } from "./scene.js";
 import "./style.css";
 
 const $ = (id) => document.getElementById(id);
@@ -126,16 +125,9 @@ function onRewind() {
   lastSpeedSample = -Infinity;
 }
 
-conn.subscribe("/world/description", "scene", (m) => {
-  let d;
-  try {
-    d = parseYaml(m.data);
-  } catch (e) {
-    console.warn("catsim-view: /world/description is not YAML:", e.message);
-    return;
-  }
+conn.subscribe("/world/description", "scene", (d) => {
   scene.setWorld(d);
-  state.world = { name: d.world ?? d.name, objects: (d.objects ?? []).length, ring: !!d.ring };
+  state.world = { name: d.world, objects: (d.objects ?? []).length, ring: !!ringOf(d) };
 });
 
 // the cars: every pose of /world/state; without it (a bag that kept only odometry), each

@@ -7,8 +7,15 @@ import { mergeGeometries } from "three/addons/utils/BufferGeometryUtils.js";
 
 const CAR_COLORS = [0xd62728, 0x1f77b4, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf, 0xbcbd22];
 const TRAIL_POINTS = 4000;
-// sensor mounts on base_link by frame (the plugins' defaults: the CAT Vehicle's)
-const MOUNTS = { front_laser_link: [2.466, 0, 0.927], velodyne: [-0.75, 0, 2.185] };
+const RING = 1; // catsim_msgs/Road's kind of a ring
+// a car the world does not describe (a bag of odometry alone): a plain box of a car's size
+const UNDESCRIBED = {
+  body_min: { x: -2, y: -0.9, z: 0.4 },
+  body_max: { x: 2, y: 0.9, z: 1.5 },
+  wheel_radius: 0.35,
+  wheelbase: 2.5,
+  mounts: [],
+};
 
 export function carColor(i) {
   return CAR_COLORS[i % CAR_COLORS.length];
@@ -40,7 +47,7 @@ export class Scene {
     this.world = new THREE.Group();
     this.scene.add(this.world);
     this.cars = new Map(); // name -> {group, trail, trailPos, n, last}
-    this.dims = new Map(); // name -> description entry
+    this.models = new Map(); // robot -> its catsim_msgs/VehicleModel
     this.follow = false;
     this.dirty = true;
     this.chase = true;
@@ -82,22 +89,25 @@ export class Scene {
     this.world.add(grid);
   }
 
-  /// the parsed YAML of /world/description
+  /// a catsim_msgs/WorldDescription (/world/description, decoded by its ROS 1 definition)
   setWorld(d) {
     this.dirty = true;
-    this.chase = !d.ring; // a ring is watched whole
-    this.ground(Math.min(d.ground?.size ?? 400, 4000));
+    const ring = ringOf(d);
+    this.chase = !ring; // a ring is watched whole
+    this.ground(Math.min(d.ground_size || 400, 4000));
     for (const o of d.objects ?? []) this.world.add(objectMesh(o));
-    if (d.ring) {
-      const r = d.ring.circumference / (2 * Math.PI), w = d.ring.width ?? 6;
-      const m = new THREE.Mesh(new THREE.RingGeometry(r - w / 2, r + w / 2, 256), asphalt());
+    if (ring) {
+      const m = new THREE.Mesh(new THREE.RingGeometry(ring.radius - ring.width / 2, ring.radius + ring.width / 2, 256),
+        asphalt());
       m.position.z = 0.02;
       this.world.add(m);
     }
     for (const v of d.vehicles ?? []) {
-      this.dims.set(v.robot, v);
+      const model = d.models?.[v.model];
+      if (!model) continue;
+      this.models.set(v.robot, model);
       const c = this.cars.get(v.robot);
-      if (c) c.group.remove(...c.group.children), carBody(c.group, v, c.color);
+      if (c) c.group.remove(...c.group.children), carBody(c.group, model, c.color);
     }
   }
 
@@ -106,7 +116,7 @@ export class Scene {
     if (c) return c;
     const color = carColor(index);
     const group = new THREE.Group();
-    carBody(group, this.dims.get(name), color);
+    carBody(group, this.models.get(name) ?? UNDESCRIBED, color);
     const trailPos = new Float32Array(TRAIL_POINTS * 3);
     const geo = new THREE.BufferGeometry();
     geo.setAttribute("position", new THREE.BufferAttribute(trailPos, 3));
@@ -159,10 +169,17 @@ export class Scene {
   sensorPose(name, frameId) {
     const c = this.cars.get(name);
     if (!c) return null;
+    // the frame's mount on the car's model (as /world/description states it), else 1 m above base_link
     const frame = frameId.split("/").pop();
-    const m = MOUNTS[frame] ?? [0, 0, 1];
+    const m = (this.models.get(name) ?? UNDESCRIBED).mounts.find((x) => x.name === frame);
     const o = new THREE.Object3D();
-    o.position.set(...m);
+    if (m) {
+      o.position.set(m.pose.position.x, m.pose.position.y, m.pose.position.z);
+      const q = m.pose.orientation;
+      o.quaternion.set(q.x, q.y, q.z, q.w);
+    } else {
+      o.position.set(0, 0, 1);
+    }
     c.group.add(o);
     c.group.updateMatrixWorld(true);
     const mat = o.matrixWorld.clone();
@@ -305,33 +322,42 @@ function asphalt() {
   });
 }
 
+/// the world's ring road (catsim_msgs/Road of kind RING), or null
+export function ringOf(d) {
+  return (d.roads ?? []).find((r) => r.kind === RING && r.radius > 0) ?? null;
+}
+
+/// at its pose in the world (catsim_msgs/WorldObject's geometry_msgs/Pose)
 function place(mesh, o) {
-  const at = o.at ?? [0, 0, 0];
-  mesh.position.set(at[0], at[1], at[2]);
-  mesh.rotation.z = o.yaw ?? 0;
+  const p = o.pose.position, q = o.pose.orientation;
+  mesh.position.set(p.x, p.y, p.z);
+  mesh.quaternion.set(q.x, q.y, q.z, q.w);
   return mesh;
 }
 
 function objectMesh(o) {
-  const solid = new THREE.MeshLambertMaterial({ color: o.name?.startsWith("barrier") ? 0xcfcfc6 : 0xd8c8a8 });
-  if (o.box) return place(new THREE.Mesh(new THREE.BoxGeometry(o.box[0], o.box[1], o.box[2]), solid), o);
-  if (o.cylinder) {
-    const m = new THREE.Mesh(new THREE.CylinderGeometry(o.cylinder[0], o.cylinder[0], o.cylinder[1], 32), solid);
+  const own = o.color && o.color[0] >= 0 ? new THREE.Color(o.color[0], o.color[1], o.color[2]) : null;
+  const solid = new THREE.MeshLambertMaterial({ color: own ?? (o.name?.startsWith("barrier") ? 0xcfcfc6 : 0xd8c8a8) });
+  const s = o.size;
+  if (o.shape === "box") return place(new THREE.Mesh(new THREE.BoxGeometry(s.x, s.y, s.z), solid), o);
+  if (o.shape === "cylinder") {
+    const m = new THREE.Mesh(new THREE.CylinderGeometry(s.x, s.x, s.z, 32), solid);
     m.geometry.rotateX(Math.PI / 2);
     return place(m, o);
   }
-  if (o.patch) {
-    const m = new THREE.Mesh(new THREE.PlaneGeometry(o.patch[0], o.patch[1]), asphalt());
+  if (o.shape === "patch") {
+    const m = new THREE.Mesh(new THREE.PlaneGeometry(s.x, s.y), asphalt());
     place(m, o);
     m.position.z += 0.01;
     return m;
   }
-  if (o.mesh) {
+  if (o.shape === "mesh") {
     const g = new THREE.BufferGeometry();
-    g.setAttribute("position", new THREE.Float32BufferAttribute(o.mesh.vertices.flat(), 3));
-    g.setIndex(o.mesh.triangles.flat());
+    g.setAttribute("position", new THREE.Float32BufferAttribute(o.vertices.flatMap((v) => [v.x, v.y, v.z]), 3));
+    g.setIndex(Array.from(o.triangles));
     g.computeVertexNormals();
-    return place(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: 0xcfcfc6, side: THREE.DoubleSide })), o);
+    const color = own ?? 0xcfcfc6;
+    return place(new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color, side: THREE.DoubleSide })), o);
   }
   return new THREE.Group();
 }
@@ -339,9 +365,10 @@ function objectMesh(o) {
 // one car: body, cabin and wheels merged into one mesh (one draw call), the car's colour
 // on the body and dark glass and tyres (vertex colours times the material's colour)
 const carGeometries = new Map();
-function carGeometry(d) {
-  const min = d?.body_min ?? [-2.215, -0.92, 0.4], max = d?.body_max ?? [2.215, 0.92, 1.5];
-  const r = d?.wheel_radius ?? 0.367, wb = d?.wheelbase ?? 2.6, w = (max[1] - min[1]) / 2;
+function carGeometry(model) {
+  const min = [model.body_min.x, model.body_min.y, model.body_min.z];
+  const max = [model.body_max.x, model.body_max.y, model.body_max.z];
+  const r = model.wheel_radius, wb = model.wheelbase, w = (max[1] - min[1]) / 2;
   const key = [...min, ...max, r, wb].join(",");
   if (carGeometries.has(key)) return carGeometries.get(key);
   const part = (g, x, y, z, shade) => {
@@ -363,6 +390,6 @@ function carGeometry(d) {
   return g;
 }
 
-function carBody(group, d, color) {
-  group.add(new THREE.Mesh(carGeometry(d), new THREE.MeshLambertMaterial({ color, vertexColors: true })));
+function carBody(group, model, color) {
+  group.add(new THREE.Mesh(carGeometry(model), new THREE.MeshLambertMaterial({ color, vertexColors: true })));
 }

@@ -12,9 +12,10 @@
 //   s.cast(origin, dirs, n, 1.5f, 180.f, me, ranges);   // never hits its own car
 #pragma once
 
+#include <catsim/msg/catsim_msgs.hpp>
 #include <catsim/msg/gazebo_msgs.hpp>
-#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
+#include <catsim/world/world.hpp>
 
 #include <array>
 #include <cmath>
@@ -58,45 +59,49 @@ struct Object {
   std::vector<std::array<uint32_t, 3>> triangles;
 };
 
-/// one vehicle's shape (base_link frame) and colour
+/// one vehicle's shape (base_link frame, from its model) and colour
 struct VehicleShape {
   std::string robot;
   std::array<float, 3> body_min{}, body_max{};
   std::array<float, 3> color{};
-  float wheel_radius{0.367f}, wheelbase{2.6f};
+  float wheel_radius{0}, wheelbase{0};
+  uint32_t model{0};  ///< its model in the description
 };
 
 /// the road and the cars as /world/description states them, for plugins that need the
 /// layout but no rays (path followers, ground-truth gaps, ring metrics)
 struct WorldLayout {
-  double ring_radius{0};         ///< the ring road's centre line (m), centred on the origin; 0: no ring
-  double ring_width{0};          ///< its width (m)
+  double ring_radius{0};               ///< the ring road's centre line (m), centred on the origin; 0: no ring
+  double ring_width{0};                ///< its width (m)
   std::vector<VehicleShape> vehicles;  ///< in /world/state's order
   [[nodiscard]] bool hasRing() const { return ring_radius > 0; }
   [[nodiscard]] double circumference() const { return 2 * M_PI * ring_radius; }
   /// the vehicle of that robot, or -1
   [[nodiscard]] int vehicle(std::string_view robot) const;
 };
-/// reads /world/description's text; throws catsim::Error when it is not the description's YAML
-WorldLayout readLayout(std::string_view yaml);
+/// the layout of a world description
+WorldLayout layoutOf(const world::Description& d);
+/// the layout of a /world/description message; throws catsim::Error when it is inconsistent
+WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m);
 
 /// one car of /world/state, seen along the road
 struct RoadCar {
   std::string robot;
   double x{0}, y{0}, yaw{0};
-  double s{0};                     ///< ring: arc position of base_link, counter-clockwise from +x (m)
-  double v{0};                     ///< speed along the road (ring: counter-clockwise; else along its heading)
-  double vx{0}, vy{0};             ///< world-frame velocity
-  double front{2.215}, rear{2.215};  ///< base_link to the front and rear bumpers (m)
+  double s{0};          ///< ring: arc position of base_link, counter-clockwise from +x (m)
+  double v{0};          ///< speed along the road (ring: counter-clockwise; else along its heading)
+  double vx{0}, vy{0};  ///< world-frame velocity
+  double front{world::catVehicle().front()};  ///< base_link to the front bumper (m)
+  double rear{world::catVehicle().rear()};    ///< base_link to the rear bumper (m)
 };
 /// the cars of a /world/state message, with their shapes from the layout
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& state);
 
 /// who is ahead of a car and how far
 struct Lead {
-  int index{-1};    ///< the car ahead, -1: none
-  double gap{0};    ///< bumper to bumper (m)
-  double rel{0};    ///< its speed along the road minus the car's (m/s)
+  int index{-1};  ///< the car ahead, -1: none
+  double gap{0};  ///< bumper to bumper (m)
+  double rel{0};  ///< its speed along the road minus the car's (m/s)
 };
 /// for every car, the car ahead: the next one counter-clockwise on the ring, else the nearest
 /// in front of it within `lane_half_width` of its axis
@@ -112,9 +117,9 @@ class Scene {
   /// the process's one scene, shared by every sensor in it
   static Scene& shared();
 
-  /// builds the static world and the vehicles' shapes from /world/description's text;
-  /// the same text again is a no-op; throws catsim::Error when it cannot be read
-  void describe(std::string_view yaml);
+  /// builds the static world and the vehicles' shapes from a world description; the same
+  /// description again is a no-op
+  void describe(const world::Description& d);
   [[nodiscard]] bool described() const;
   /// places the vehicles from a /world/state message stamped `sim_ns`; an older or equal
   /// stamp is a no-op, so every sensor of a tick may call it (thread-safe)
@@ -163,7 +168,7 @@ class Feed {
   [[nodiscard]] Scene& scene() { return Scene::shared(); }
 
  private:
-  sdk::Subscriber<msg::std_msgs::String> description_;
+  sdk::Subscriber<msg::catsim_msgs::WorldDescription> description_;
   sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
   bool have_state_{false};
 };
