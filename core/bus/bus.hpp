@@ -134,8 +134,10 @@ class Bus::Sub {
   [[nodiscard]] bool connected() const;
   /// `fn` is called whenever a message arrives for this subscriber, published in the host or
   /// by another process, from the publishing thread or the bus's listener thread (so it must
-  /// be quick and take no lock a publisher holds: notify a condition, post a semaphore)
-  void onArrival(std::function<void()> fn);
+  /// be quick and take no lock a publisher holds: notify a condition, post a semaphore).
+  /// False when arrivals from other processes will not be reported (the listener watches
+  /// at most 128 channels): such a subscriber must be looked at now and then.
+  bool onArrival(std::function<void()> fn);
 
   struct Impl;
 

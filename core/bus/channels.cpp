@@ -142,23 +142,32 @@ void hearIn(LocalChannel& ch, iox::popo::Listener& listener) {
 
 }  // namespace
 
-void Bus::Sub::onArrival(std::function<void()> fn) {
+bool Bus::Sub::onArrival(std::function<void()> fn) {
   if (auto* q = impl_->local.get()) {
     std::lock_guard<std::mutex> lock(q->ch->m);
     q->notify = std::move(fn);
     if (q->ch->in && bus_) hearIn(*q->ch, bus_->impl_->arrivals());
-    return;
+    return !q->ch->in || q->ch->in_heard;
   }
   impl_->notify = std::move(fn);
-  if (impl_->listener || !bus_) return;
+  if (impl_->listener || !bus_) return impl_->listener != nullptr;
   auto& listener = bus_->impl_->arrivals();
   auto r = listener.attachEvent(*impl_->sub, iox::popo::SubscriberEvent::DATA_RECEIVED,
                                 iox::popo::createNotificationCallback(onSubData, *impl_));
   if (!r.has_error()) impl_->listener = &listener;
+  return impl_->listener != nullptr;
 }
 
 LocalChannel::~LocalChannel() {
-  if (in_heard && listener && in) listener->detachEvent(*in, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  // with the broker gone its condition variables are destroyed: a detach (the subscriber's own,
+  // in its destructor, too) would be fatal, and the listener will not call back again: the
+  // subscriber is left to the process's end, which is near
+  if (in_heard && listener && in) {
+    if (brokerRunning())
+      listener->detachEvent(*in, iox::popo::SubscriberEvent::DATA_RECEIVED);
+    else
+      (void)in.release();
+  }
   std::vector<LocalChunk*> all(spare.begin(), spare.end());
   for (auto* c : kept)
     if (--c->refs == 0) all.push_back(c);
@@ -169,7 +178,12 @@ LocalChannel::~LocalChannel() {
 }
 
 Bus::Sub::Impl::~Impl() {
-  if (listener && sub) listener->detachEvent(*sub, iox::popo::SubscriberEvent::DATA_RECEIVED);
+  if (listener && sub) {
+    if (brokerRunning())  // as in ~LocalChannel: with the broker gone, leave it to the process's end
+      listener->detachEvent(*sub, iox::popo::SubscriberEvent::DATA_RECEIVED);
+    else
+      (void)sub.release();
+  }
   if (!local) return;
   auto& ch = *local->ch;
   std::lock_guard<std::mutex> lock(ch.m);

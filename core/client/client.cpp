@@ -13,6 +13,7 @@
 
 #include <iceoryx_hoofs/error_handling/error_handling.hpp>
 
+#include <semaphore.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,19 +24,131 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <mutex>
 
 #include <thread>
 
 namespace catsim::client {
 
-struct Message::Sub {
-  std::unique_ptr<core::Bus::Sub> sub;
-  // wait(): woken by the bus's listener when a message arrives
+namespace {
+std::atomic<bool> g_stop{false};
+sem_t g_stop_sem;  // posted by the signal handler (sem_post is async-signal-safe)
+
+/// the waits to wake at a stop: a thread, started with the first wait, turns the signal's
+/// post into their notifications (a condition variable cannot be notified from a handler)
+struct StopWakers {
+  std::mutex m;
+  std::map<uint64_t, std::function<void()>> wakers;
+  uint64_t next{0};
+  static StopWakers& get() {
+    static StopWakers* w = [] {
+      auto* s = new StopWakers();  // never destroyed: its thread may outlive static destruction
+      ::sem_init(&g_stop_sem, 0, 0);
+      std::thread([s] {
+        while (::sem_wait(&g_stop_sem) != 0) {
+        }
+        std::lock_guard<std::mutex> g(s->m);
+        for (auto& [id, fn] : s->wakers) fn();
+      }).detach();
+      return s;
+    }();
+    return *w;
+  }
+  uint64_t add(std::function<void()> fn) {
+    std::lock_guard<std::mutex> g(m);
+    wakers.emplace(next, std::move(fn));
+    return next++;
+  }
+  void remove(uint64_t id) {
+    std::lock_guard<std::mutex> g(m);
+    wakers.erase(id);
+  }
+};
+
+void onStopSignal(int) {
+  g_stop = true;
+  static std::atomic<bool> posted{false};
+  if (!posted.exchange(true)) ::sem_post(&g_stop_sem);
+}
+}  // namespace
+
+struct Waiter::Impl {
   std::mutex m;
   std::condition_variable cv;
-  bool arrived{false}, hooked{false};
+  bool woken{false};
+  bool unheard{false};  // a subscriber whose arrivals the broker does not report
+  uint64_t stop_id;
+  Impl() : stop_id(StopWakers::get().add([this] { notify(); })) {}
+  ~Impl() { StopWakers::get().remove(stop_id); }
+  void notify() {
+    {
+      std::lock_guard<std::mutex> g(m);
+      woken = true;
+    }
+    cv.notify_all();
+  }
 };
+
+struct Message::Sub {
+  std::unique_ptr<core::Bus::Sub> sub;
+  // waitFor(): woken by the bus's listener when a message arrives; so is a Waiter it joined
+  std::mutex m;
+  std::condition_variable cv;
+  bool arrived{false}, hooked{false}, heard{false};
+  std::shared_ptr<Waiter::Impl> waiter;
+  uint64_t stop_id{0};
+  bool stop_hooked{false};
+  ~Sub() {
+    sub.reset();  // no arrival calls back once the rest goes
+    if (stop_hooked) StopWakers::get().remove(stop_id);
+  }
+  /// under m: arrivals call back from now on
+  void hook() {
+    if (hooked) return;
+    hooked = true;
+    stop_id = StopWakers::get().add([this] {
+      { std::lock_guard<std::mutex> g(m); }
+      cv.notify_all();
+    });
+    stop_hooked = true;
+    heard = sub->onArrival([this] {
+      std::shared_ptr<Waiter::Impl> w;
+      {
+        std::lock_guard<std::mutex> g(m);
+        arrived = true;
+        w = waiter;
+      }
+      cv.notify_all();
+      if (w) w->notify();
+    });
+  }
+};
+
+Waiter::Waiter() : impl_(std::make_shared<Impl>()) {}
+Waiter::~Waiter() = default;
+
+void Waiter::add(Subscriber& s) {
+  if (!s.impl_) return;
+  auto& sub = *s.impl_;
+  std::lock_guard<std::mutex> lock(sub.m);
+  sub.waiter = impl_;
+  sub.hook();
+  if (!sub.heard) impl_->unheard = true;
+}
+
+void Waiter::wake() {
+  impl_->notify();
+}
+
+bool Waiter::wait(std::chrono::nanoseconds timeout) {
+  auto& w = *impl_;
+  std::unique_lock<std::mutex> lock(w.m);
+  if (w.unheard) timeout = std::min<std::chrono::nanoseconds>(timeout, std::chrono::milliseconds(1));
+  bool woke = w.cv.wait_for(lock, timeout, [&] { return w.woken || stopRequested(); });
+  w.woken = false;
+  return woke;
+}
 
 Message::Message(Message&& o) noexcept : sub_(o.sub_), p_(std::exchange(o.p_, nullptr)), info_(o.info_) {}
 Message& Message::operator=(Message&& o) noexcept {
@@ -64,18 +177,17 @@ Message Subscriber::waitFor(std::chrono::nanoseconds timeout) {
     auto& s = *impl_;
     std::unique_lock<std::mutex> lock(s.m);
     if (!s.hooked) {
-      s.hooked = true;
-      s.sub->onArrival([&s] {
-        {
-          std::lock_guard<std::mutex> g(s.m);
-          s.arrived = true;
-        }
-        s.cv.notify_all();
-      });
+      s.hook();
       lock.unlock();
       continue;  // what came before the hook
     }
-    if (!s.cv.wait_until(lock, deadline, [&] { return s.arrived || stopRequested(); })) return take();
+    // a subscriber the broker does not report (its listener is full) is looked at every ms
+    auto until =
+        s.heard ? deadline : std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(1));
+    if (!s.cv.wait_until(lock, until, [&] { return s.arrived || stopRequested(); })) {
+      if (until < deadline) continue;
+      return take();
+    }
     s.arrived = false;
     if (stopRequested()) return take();
   }
@@ -133,16 +245,50 @@ struct Session::Impl {
     core::sendRequest(*requests, op, topic, type, runtime, max_hz);
   }
   bool requests_heard{false};
+  ~Impl() {
+    graph.reset();  // no arrival calls back into what goes next
+    requests.reset();
+  }
+  // a wait for the next graph: woken as one arrives
+  std::mutex graph_m;
+  std::condition_variable graph_cv;
+  bool graph_arrived{false}, graph_hooked{false}, graph_heard{false};
+  /// waits until a graph arrives (or `deadline`); the first call hooks the arrivals
+  void waitGraph(std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(graph_m);
+    if (!graph_hooked) {
+      graph_hooked = true;
+      graph_heard = graph->onArrival([this] {
+        {
+          std::lock_guard<std::mutex> g(graph_m);
+          graph_arrived = true;
+        }
+        graph_cv.notify_all();
+      });
+      return;  // what came before the hook: taken by the caller first
+    }
+    // unheard (the listener is full): looked at every 2 ms
+    auto until =
+        graph_heard ? deadline : std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(2));
+    graph_cv.wait_until(lock, until, [&] { return graph_arrived; });
+    graph_arrived = false;
+  }
 };
 
 namespace {
 std::string g_tool = "catsim";                     // the tool's name, for the lines iceoryx's failures become
 iox::cxx::GenericRAII* g_error_handler = nullptr;  // a global, so leak checkers see it held
+std::thread::id g_tool_thread;                     // the thread that attached (the tool's own)
 
 /// iceoryx's failures in a tool: with the host gone (the common case: it stopped while the
 /// tool made a request) the tool leaves as it would have on its next check; otherwise one
 /// line of ours, then the process ends (iceoryx cannot go on after a severe error)
 void onIceoryxError(const iox::Error e, std::function<void()>, const iox::ErrorLevel level) {
+  if (!core::brokerRunning() && std::this_thread::get_id() != g_tool_thread) {
+    // the arrivals' listener thread, whose wait the ending broker took away: it rests, and
+    // the tool sees the host gone on its own and ends as it does (a recorder closes its bag)
+    for (;;) ::pause();
+  }
   if (!core::brokerRunning()) {
     std::fprintf(stderr, "%s: the host has stopped\n", g_tool.c_str());
     std::fflush(stdout);
@@ -160,6 +306,7 @@ const char* const kControlTopic = core::kControlTopic;
 
 Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
   g_tool = tool;
+  g_tool_thread = std::this_thread::get_id();
   // kept for the process's life (never destroyed: iceoryx may report an error while exiting)
   if (!g_error_handler)
     g_error_handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));
@@ -176,6 +323,12 @@ Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
 Session::~Session() {
   // with the broker gone, tearing down the runtime would wait on it: the process ends instead
   if (!core::brokerRunning()) (void)impl_->bus.release();
+}
+
+void Session::waitForGraph(std::chrono::milliseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  impl_->waitGraph(deadline);  // the first call only hooks the arrivals
+  if (std::chrono::steady_clock::now() < deadline) impl_->waitGraph(deadline);
 }
 
 bool Session::hostRunning() const {
@@ -216,7 +369,7 @@ std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
       impl_->graph->release(p);
     }
     if (!impl_->graphs.empty() || std::chrono::steady_clock::now() >= deadline) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    impl_->waitGraph(deadline);
   }
   for (auto it = impl_->graphs.begin(); it != impl_->graphs.end();) {
     // a host that has ended leaves its graph behind
@@ -291,13 +444,6 @@ void Controller::done() {
   period_ = -1;
 }
 
-namespace {
-std::atomic<bool> g_stop{false};
-void onStopSignal(int) {
-  g_stop = true;
-}
-}  // namespace
-
 std::vector<std::string> startTool(int argc, char** argv, const char* usage) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
@@ -327,6 +473,7 @@ std::vector<std::string> startTool(int argc, char** argv, const char* usage) {
     args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
     break;
   }
+  StopWakers::get();  // the semaphore the handler posts exists before any signal
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   return args;

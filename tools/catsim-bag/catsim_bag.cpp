@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cinttypes>
@@ -224,12 +225,14 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
     size_t topic;
   };
   std::map<std::string, Source> subs;
+  client::Waiter waiter;  // woken by any message (or a stop): no polling between them
   auto discover = [&] {
     for (auto& [name, row] : session->topics(std::chrono::milliseconds(300))) {
       if (subs.count(name) || !selection.wants(name)) continue;
       const msg::TypeInfo* t = msg::findType(row.type);
       if (!t) continue;
-      subs.emplace(name, Source{session->subscribe(name, *t, row.max_size), rec.topic(name, *t)});
+      auto it = subs.emplace(name, Source{session->subscribe(name, *t, row.max_size), rec.topic(name, *t)}).first;
+      waiter.add(it->second.sub);
     }
   };
   discover();
@@ -250,7 +253,7 @@ int cmdRecord(const std::vector<std::string>& topics, bool all, const std::strin
       if (!session->hostRunning()) break;
       discover();
     }
-    if (!any) std::this_thread::sleep_for(std::chrono::microseconds(500));
+    if (!any) waiter.wait(std::max(next_discovery - Clock::now(), Clock::duration::zero()));
   }
   rec.close();
   std::fprintf(stderr, "catsim-bag: %s: %" PRIu64 " messages\n", out.c_str(), rec.messages());

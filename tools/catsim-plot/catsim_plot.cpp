@@ -9,6 +9,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -70,7 +71,10 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
     series.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}, panel});
     parsed.push_back(tf);
   }
-  auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  client::Waiter waiter;  // woken by any message (or a stop): no polling between them
+  for (auto& [topic, src] : subs) waiter.add(src.sub);
+  auto end = std::chrono::steady_clock::now() +
+             std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   auto check = std::chrono::steady_clock::now();
   while (!client::stopRequested() && std::chrono::steady_clock::now() < end) {
     bool any = false;
@@ -90,7 +94,11 @@ int live(double seconds, const std::vector<std::string>& specs, const plot::Opti
       check = std::chrono::steady_clock::now();
       if (!session->hostRunning()) break;  // the host ended: draw what came
     }
-    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (!any) {
+      auto now = std::chrono::steady_clock::now();
+      waiter.wait(std::max(std::min(end, check + std::chrono::milliseconds(500)) - now,
+                           std::chrono::steady_clock::duration::zero()));
+    }
   }
   try {
     plot::draw(series, opt, out);

@@ -25,14 +25,18 @@ nlohmann::json LiveSource::metadata() {
 }
 
 void LiveSource::want(const std::set<uint32_t>& channels) {
-  std::lock_guard lk(mu_);
-  wanted_ = channels;
+  {
+    std::lock_guard lk(mu_);
+    wanted_ = channels;
+  }
+  waiter_.wake();
 }
 
 void LiveSource::publish(ClientPublish p) {
   std::lock_guard lk(mu_);
   if (publishes_.size() >= 256) return p.refuse("publish " + p.topic + ": 256 messages wait already; dropped");
   publishes_.push_back(std::move(p));
+  waiter_.wake();
 }
 
 nlohmann::json LiveSource::getParameters(const std::vector<std::string>&) {
@@ -67,7 +71,9 @@ void LiveSource::refresh(Sink& sink) {
 
 int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
   if (first_refresh_) refresh(sink);
-  auto clock_sub = session_.subscribe(client::kClockTopic, msg::Traits<msg::rosgraph_msgs::Clock>::info(), 0, 1, max_rate_);
+  auto clock_sub =
+      session_.subscribe(client::kClockTopic, msg::Traits<msg::rosgraph_msgs::Clock>::info(), 0, 1, max_rate_);
+  waiter_.add(clock_sub);
   auto last_refresh = Clock::now();
   std::map<std::string, client::Publisher> pubs;
   // a new publisher's first message waits (up to 1 s) until the host listens: the control
@@ -106,6 +112,7 @@ int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
         // every one would take what the run needs; at real time every message comes
         c.sub = session_.subscribe(c.channel.topic, *c.type, c.max_size, 1,
                                    c.max_size > 64 * 1024 ? max_rate_large_ : max_rate_);
+        waiter_.add(c.sub);
         c.subscribed = true;
       } else if (!want && c.subscribed) {
         c.sub = client::Subscriber();
@@ -155,7 +162,9 @@ int LiveSource::run(Sink& sink, const std::function<bool()>& stop) {
         p.refuse("publish " + p.topic + ": " + e.what());
       }
     }
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    // woken by a message, a client's subscription or publish, a stop; the host's end and new
+    // topics are looked for at least every 100 ms
+    if (!busy) waiter_.wait(std::chrono::milliseconds(100));
   }
   return 0;
 }

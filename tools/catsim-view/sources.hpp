@@ -43,6 +43,7 @@ class LiveSource final : public Source {
   std::mutex mu_;
   std::set<uint32_t> wanted_;
   std::vector<ClientPublish> publishes_;
+  client::Waiter waiter_;  ///< the run's one wait: messages, the server's requests, a stop
 };
 
 /// a bag played at a chosen rate: pause, resume, step and rtf on /catsim/control as a

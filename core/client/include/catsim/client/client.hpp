@@ -80,9 +80,41 @@ class Subscriber {
  private:
   friend class Session;
   friend class Controller;
+  friend class Waiter;
   std::unique_ptr<Message::Sub> impl_;
   const msg::TypeInfo* type_{nullptr};
   uint64_t malformed_{0};
+};
+
+/// Wakes a tool that reads many channels when a message arrives on any of them, when
+/// another of its threads calls wake(), or when a stop is asked: one wait instead of a
+/// polling loop.
+///
+///   client::Waiter w;
+///   for (auto& s : subs) w.add(s);
+///   while (!client::stopRequested()) {
+///     for (auto& s : subs) while (auto m = s.take()) use(m);
+///     w.wait(std::chrono::seconds(1));   // returns as soon as anything more arrives
+///   }
+class Waiter {
+ public:
+  Waiter();
+  ~Waiter();
+  Waiter(const Waiter&) = delete;
+  Waiter& operator=(const Waiter&) = delete;
+  /// wakes this waiter whenever a message arrives for `s` (a subscriber wakes the last
+  /// waiter it was added to; it must outlive neither)
+  void add(Subscriber& s);
+  /// wakes wait() from any thread
+  void wake();
+  /// waits until something arrived or wake() was called since the last wait, a stop was
+  /// asked, or `timeout`; true unless it timed out. When the broker could not watch a
+  /// subscriber for this process (more than 128 channels), it waits at most 1 ms.
+  bool wait(std::chrono::nanoseconds timeout);
+  struct Impl;
+
+ private:
+  std::shared_ptr<Impl> impl_;
 };
 
 /// publishes onto one channel of the host
@@ -118,6 +150,9 @@ class Session {
   /// every topic of the running host (its graph, waiting up to `wait` for it) plus
   /// what other processes offer
   std::map<std::string, Topic> topics(std::chrono::milliseconds wait = std::chrono::milliseconds(1500));
+  /// waits (up to `timeout`) until a host publishes its graph again, as it does when its
+  /// topics change: then topics() has the news
+  void waitForGraph(std::chrono::milliseconds timeout);
   /// a subscriber keeping the newest few messages (16; 4 of messages above 64 KiB; the
   /// oldest are dropped beyond): what the host keeps room for, so a tool that stops reading
   /// never starves it. `max_size` (from topics()) picks the queue; 0: the type's fixed size.
