@@ -245,34 +245,6 @@ struct Session::Impl {
     core::sendRequest(*requests, op, topic, type, runtime, max_hz);
   }
   bool requests_heard{false};
-  ~Impl() {
-    graph.reset();  // no arrival calls back into what goes next
-    requests.reset();
-  }
-  // a wait for the next graph: woken as one arrives
-  std::mutex graph_m;
-  std::condition_variable graph_cv;
-  bool graph_arrived{false}, graph_hooked{false}, graph_heard{false};
-  /// waits until a graph arrives (or `deadline`); the first call hooks the arrivals
-  void waitGraph(std::chrono::steady_clock::time_point deadline) {
-    std::unique_lock<std::mutex> lock(graph_m);
-    if (!graph_hooked) {
-      graph_hooked = true;
-      graph_heard = graph->onArrival([this] {
-        {
-          std::lock_guard<std::mutex> g(graph_m);
-          graph_arrived = true;
-        }
-        graph_cv.notify_all();
-      });
-      return;  // what came before the hook: taken by the caller first
-    }
-    // unheard (the listener is full): looked at every 2 ms
-    auto until =
-        graph_heard ? deadline : std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(2));
-    graph_cv.wait_until(lock, until, [&] { return graph_arrived; });
-    graph_arrived = false;
-  }
 };
 
 namespace {
@@ -325,12 +297,6 @@ Session::~Session() {
   if (!core::brokerRunning()) (void)impl_->bus.release();
 }
 
-void Session::waitForGraph(std::chrono::milliseconds timeout) {
-  auto deadline = std::chrono::steady_clock::now() + timeout;
-  impl_->waitGraph(deadline);  // the first call only hooks the arrivals
-  if (std::chrono::steady_clock::now() < deadline) impl_->waitGraph(deadline);
-}
-
 bool Session::hostRunning() const {
   return core::brokerRunning();
 }
@@ -369,7 +335,7 @@ std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
       impl_->graph->release(p);
     }
     if (!impl_->graphs.empty() || std::chrono::steady_clock::now() >= deadline) break;
-    impl_->waitGraph(deadline);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   for (auto it = impl_->graphs.begin(); it != impl_->graphs.end();) {
     // a host that has ended leaves its graph behind
