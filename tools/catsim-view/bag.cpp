@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <thread>
 
 namespace catsim::view {
@@ -38,12 +37,11 @@ BagSource::BagSource(const std::string& path) : path_(path) {
     }
     std::string bytes = m.data;
     if (text_world) {
-      // a ROS string: its length, then its bytes
-      uint32_t n = 0;
-      if (bytes.size() >= 4) std::memcpy(&n, bytes.data(), 4);
-      if (bytes.size() < 4 || n > bytes.size() - 4)
-        throw Error(path + ": " + world::kTopic + " at " + std::to_string(m.time_ns) + " ns is not a whole string");
-      bytes = world::serialize(world::fromText(std::string_view(bytes).substr(4, n)), m.time_ns);
+      try {
+        bytes = world::serialize(world::fromTextMessage(bytes), m.time_ns);
+      } catch (const Error& e) {
+        throw Error(path + ": " + e.what());
+      }
     }
     recs_.push_back(Rec{it->second, m.time_ns, std::make_shared<const std::string>(std::move(bytes))});
     if (m.conn->topic == client::kClockTopic) clock_times_.push_back(m.time_ns);

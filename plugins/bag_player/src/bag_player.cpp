@@ -1,6 +1,5 @@
 // bag_player: a recording's messages back onto their channels, in lock step.
 #include <catsim/bag/recorder.hpp>
-#include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/world/world.hpp>
 
@@ -47,11 +46,7 @@ class BagPlayer {
 
  private:
   void publishTextWorld(catsim::sdk::RawPublisher& pub, const catsim::bag::Player::Item& it) {
-    std::vector<std::max_align_t> text((it.size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
-    player_->decode(it, text.data());
-    auto world = catsim::world::encode(
-        catsim::world::fromText(reinterpret_cast<const catsim::msg::std_msgs::String*>(text.data())->data.view()),
-        it.time_ns);
+    auto world = catsim::world::encode(catsim::world::fromTextMessage(it.wire), it.time_ns);
     auto chunk = pub.loan(world.size());
     std::memcpy(chunk.data(), world.data(), world.size());
     pub.publish(std::move(chunk), world.size());

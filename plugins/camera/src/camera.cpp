@@ -53,10 +53,8 @@ class Camera {
     if (name == "custom")
       mount_ = scene::Pose::fromRpy({p.get<double>("x"), p.get<double>("y"), p.get<double>("z")}, p.get<double>("roll"),
                                     p.get<double>("pitch"), p.get<double>("yaw"));
-    else {
-      const auto& m = catsim::world::catVehicle().mount(pr.frame)->pose;
-      mount_ = scene::Pose{{m.p.x, m.p.y, m.p.z}, m.qx, m.qy, m.qz, m.qw};
-    }
+    else
+      mount_ = scene::Pose::of(catsim::world::catVehicle().mount(pr.frame)->pose);
     frame_ = robot_ + "/" + pr.frame;
     depth_ = p.get<bool>("depth");
     noise_ = p.get<double>("noise_stddev");

@@ -1,7 +1,5 @@
 #include <catsim/scene/scene.hpp>
 
-#include <catsim/strings.hpp>
-
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
 #include <xmmintrin.h>
@@ -38,15 +36,11 @@ Pose Pose::compose(const Pose& in) const {
 }
 
 Pose Pose::fromRpy(const Vec3& at, double roll, double pitch, double yaw) {
-  double cr = std::cos(roll / 2), sr = std::sin(roll / 2), cp = std::cos(pitch / 2), sp = std::sin(pitch / 2),
-         cy = std::cos(yaw / 2), sy = std::sin(yaw / 2);
-  Pose p;
-  p.p = at;
-  p.qw = cr * cp * cy + sr * sp * sy;
-  p.qx = sr * cp * cy - cr * sp * sy;
-  p.qy = cr * sp * cy + sr * cp * sy;
-  p.qz = cr * cp * sy - sr * sp * cy;
-  return p;
+  return of(world::Pose::fromRpy({at.x, at.y, at.z}, roll, pitch, yaw));
+}
+
+Pose Pose::of(const world::Pose& w) {
+  return {{w.p.x, w.p.y, w.p.z}, w.qx, w.qy, w.qz, w.qw};
 }
 
 namespace {
@@ -311,7 +305,7 @@ void Scene::describe(const world::Description& d) {
     ob.collides = o.collides;
     ob.color = o.color[0] >= 0 ? o.color : defaultColor(ob.shape, ob.name);
     const auto& size = o.size;
-    Pose pose{{o.pose.p.x, o.pose.p.y, o.pose.p.z}, o.pose.qx, o.pose.qy, o.pose.qz, o.pose.qw};
+    Pose pose = Pose::of(o.pose);
     std::vector<V3> local;
     if (ob.shape == "box") {
       boxTriangles({static_cast<float>(-size.x / 2), static_cast<float>(-size.y / 2), static_cast<float>(-size.z / 2)},

@@ -76,6 +76,13 @@ const Model& catVehicle() {
 // --- reading the message ---------------------------------------------------------------------
 
 namespace {
+/// a vehicle's model must be one of the description's
+void checkModel(std::string_view robot, uint32_t model, size_t models) {
+  if (model >= models)
+    throw Error("/world/description: vehicle '" + std::string(robot) + "' names model " + std::to_string(model) +
+                " of " + std::to_string(models));
+}
+
 Vec3 vec(const msg::geometry_msgs::Vector3& v) {
   return {v.x, v.y, v.z};
 }
@@ -121,9 +128,7 @@ Description read(const cm::WorldDescription& m) {
   }
   d.vehicles.reserve(m.vehicles.size());
   for (const auto& v : m.vehicles) {
-    if (v.model >= d.models.size())
-      throw Error("/world/description: vehicle '" + std::string(v.robot.view()) + "' names model " +
-                  std::to_string(v.model) + " of " + std::to_string(d.models.size()));
+    checkModel(v.robot.view(), v.model, d.models.size());
     d.vehicles.push_back({std::string(v.robot.view()), v.model});
   }
   return d;
@@ -206,6 +211,15 @@ Description fromText(std::string_view yaml) {
     d.vehicles.push_back({text(v["robot"], ""), k});
   }
   return d;
+}
+
+Description fromTextMessage(std::string_view ros_bytes) {
+  // a ROS string: its length, then its bytes
+  uint32_t n = 0;
+  if (ros_bytes.size() >= 4) std::memcpy(&n, ros_bytes.data(), 4);
+  if (ros_bytes.size() < 4 || n > ros_bytes.size() - 4)
+    throw Error("/world/description: the message is not a whole std_msgs/String");
+  return fromText(ros_bytes.substr(4, n));
 }
 
 // --- writing the message ---------------------------------------------------------------------
@@ -320,9 +334,7 @@ void lay(const Description& d, int64_t stamp_ns, cm::WorldDescription* m, Layout
   }
   for (size_t i = 0; i < d.vehicles.size(); ++i) {
     const Vehicle& v = d.vehicles[i];
-    if (v.model >= d.models.size())
-      throw Error("/world/description: vehicle '" + v.robot + "' names model " + std::to_string(v.model) + " of " +
-                  std::to_string(d.models.size()));
+    checkModel(v.robot, v.model, d.models.size());
     put(vehicles[i].robot, v.robot, "robot");
     vehicles[i].model = v.model;
   }

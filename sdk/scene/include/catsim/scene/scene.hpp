@@ -45,6 +45,8 @@ struct Pose {
   /// this pose followed by `inner` (inner expressed in this pose's frame)
   [[nodiscard]] Pose compose(const Pose& inner) const;
   static Pose fromRpy(const Vec3& at, double roll, double pitch, double yaw);
+  /// a world description's pose
+  static Pose of(const world::Pose& w);
 };
 
 /// what a ray hit

@@ -123,6 +123,8 @@ Description read(const msg::catsim_msgs::WorldDescription& m);
 /// the YAML text an older /world/description carried (a std_msgs/String); throws
 /// catsim::Error when it is not that text
 Description fromText(std::string_view yaml);
+/// the same, from such a std_msgs/String's ROS 1 bytes (as a bag holds it)
+Description fromTextMessage(std::string_view ros_bytes);
 
 /// a WorldDescription message laid out in memory (as a chunk is), to copy into a loan
 class Image {
