@@ -239,10 +239,33 @@ void checkStillAttached() {
   std::_Exit(1);
 }
 
+namespace {
+std::atomic<Bus::Impl*> g_bus{nullptr};  // the process's bus (one per process)
+std::atomic<bool> g_arrivals_stopped{false};
+std::atomic<int> g_exit_code{-1};
+}  // namespace
+
+int exitingWith() {
+  return g_exit_code.load();
+}
+
+bool arrivalsStopped() {
+  return g_arrivals_stopped.load();
+}
+
 void exitAttached(int code) {
+  g_exit_code = code;
   std::fflush(stdout);
   std::fflush(stderr);
-  if (brokerRunning()) std::exit(code);
+  if (brokerRunning()) {
+    // the listener's thread ends before std::exit takes iceoryx's runtime down under it
+    if (Bus::Impl* b = g_bus.load()) {
+      std::lock_guard<std::mutex> lock(b->listener_m);
+      g_arrivals_stopped = true;
+      b->listener.reset();
+    }
+    std::exit(code);
+  }
   // a client of a dead broker leaves at once; its runtime's socket would stay behind
   emergencyCleanup();
   std::_Exit(code);
@@ -293,7 +316,9 @@ void PromptRouDi::processMessage(const iox::runtime::IpcMessage& message, const 
   }
 }
 
-Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Bus::Bus(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {
+  g_bus = impl_.get();
+}
 
 void Bus::discoverNow() {
   if (impl_->roudi) impl_->roudi->discoverNow();
@@ -304,7 +329,10 @@ iox::popo::Listener& Bus::Impl::arrivals() {
   if (!listener) listener = std::make_unique<iox::popo::Listener>();
   return *listener;
 }
-Bus::~Bus() = default;
+Bus::~Bus() {
+  Impl* mine = impl_.get();
+  g_bus.compare_exchange_strong(mine, nullptr);
+}
 bool Bus::isEmbedded() const {
   return impl_->embedded;
 }

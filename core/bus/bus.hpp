@@ -158,6 +158,8 @@ void checkStillAttached();
 /// (static destructors run and the runtime unregisters, so the broker never has to reap
 /// it); with the broker gone, at once (a client of a dead broker must not try to unregister)
 [[noreturn]] void exitAttached(int code);
+/// the code exitAttached is leaving with, or -1 while the process is not leaving
+int exitingWith();
 
 /// lists the files a killed process would leave: with `embedded`, the broker's shared memory
 /// and sockets; always the runtime's socket (for emergencyCleanup)

@@ -88,6 +88,10 @@ class PromptRouDi : public iox::roudi::RouDi {
                       const iox::RuntimeName_t& name) noexcept override;
 };
 
+/// true once the process's listener is gone for its exit (exitAttached): subscribers it
+/// watched are no longer detached from it
+bool arrivalsStopped();
+
 struct Bus::Impl {
   std::unique_ptr<iox::roudi::IceOryxRouDiComponents> components;
   std::unique_ptr<PromptRouDi> roudi;

@@ -162,7 +162,7 @@ LocalChannel::~LocalChannel() {
   // with the broker gone its condition variables are destroyed: a detach (the subscriber's own,
   // in its destructor, too) would be fatal, and the listener will not call back again: the
   // subscriber is left to the process's end, which is near
-  if (in_heard && listener && in) {
+  if (in_heard && listener && in && !arrivalsStopped()) {
     if (brokerRunning())
       listener->detachEvent(*in, iox::popo::SubscriberEvent::DATA_RECEIVED);
     else
@@ -178,7 +178,7 @@ LocalChannel::~LocalChannel() {
 }
 
 Bus::Sub::Impl::~Impl() {
-  if (listener && sub) {
+  if (listener && sub && !arrivalsStopped()) {
     if (brokerRunning())  // as in ~LocalChannel: with the broker gone, leave it to the process's end
       listener->detachEvent(*sub, iox::popo::SubscriberEvent::DATA_RECEIVED);
     else

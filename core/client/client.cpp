@@ -245,6 +245,34 @@ struct Session::Impl {
     core::sendRequest(*requests, op, topic, type, runtime, max_hz);
   }
   bool requests_heard{false};
+  ~Impl() {
+    graph.reset();  // no arrival calls back into what goes next
+    requests.reset();
+  }
+  // a wait for the next graph: woken as one arrives
+  std::mutex graph_m;
+  std::condition_variable graph_cv;
+  bool graph_arrived{false}, graph_hooked{false}, graph_heard{false};
+  /// waits until a graph arrives (or `deadline`); the first call hooks the arrivals
+  void waitGraph(std::chrono::steady_clock::time_point deadline) {
+    std::unique_lock<std::mutex> lock(graph_m);
+    if (!graph_hooked) {
+      graph_hooked = true;
+      graph_heard = graph->onArrival([this] {
+        {
+          std::lock_guard<std::mutex> g(graph_m);
+          graph_arrived = true;
+        }
+        graph_cv.notify_all();
+      });
+      return;  // what came before the hook: taken by the caller first
+    }
+    // unheard (the listener is full): looked at every 2 ms
+    auto until =
+        graph_heard ? deadline : std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(2));
+    graph_cv.wait_until(lock, until, [&] { return graph_arrived; });
+    graph_arrived = false;
+  }
 };
 
 namespace {
@@ -258,8 +286,15 @@ std::thread::id g_tool_thread;                     // the thread that attached (
 void onIceoryxError(const iox::Error e, std::function<void()>, const iox::ErrorLevel level) {
   if (!core::brokerRunning() && std::this_thread::get_id() != g_tool_thread) {
     // the arrivals' listener thread, whose wait the ending broker took away: it rests, and
-    // the tool sees the host gone on its own and ends as it does (a recorder closes its bag)
-    for (;;) ::pause();
+    // the tool sees the host gone on its own and ends as it does (a recorder closes its bag);
+    // should the tool be leaving meanwhile (waiting for this thread), this thread ends it
+    for (;;) {
+      if (int code = core::exitingWith(); code >= 0) {
+        core::emergencyCleanup();
+        std::_Exit(code);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
   }
   if (!core::brokerRunning()) {
     std::fprintf(stderr, "%s: the host has stopped\n", g_tool.c_str());
@@ -295,6 +330,12 @@ Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
 Session::~Session() {
   // with the broker gone, tearing down the runtime would wait on it: the process ends instead
   if (!core::brokerRunning()) (void)impl_->bus.release();
+}
+
+void Session::waitForGraph(std::chrono::milliseconds timeout) {
+  auto deadline = std::chrono::steady_clock::now() + timeout;
+  impl_->waitGraph(deadline);  // the first call only hooks the arrivals
+  if (std::chrono::steady_clock::now() < deadline) impl_->waitGraph(deadline);
 }
 
 bool Session::hostRunning() const {
@@ -335,7 +376,7 @@ std::map<std::string, Topic> Session::topics(std::chrono::milliseconds wait) {
       impl_->graph->release(p);
     }
     if (!impl_->graphs.empty() || std::chrono::steady_clock::now() >= deadline) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    impl_->waitGraph(deadline);
   }
   for (auto it = impl_->graphs.begin(); it != impl_->graphs.end();) {
     // a host that has ended leaves its graph behind

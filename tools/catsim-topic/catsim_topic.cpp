@@ -86,7 +86,7 @@ class Session {
       }
       if (client::stopRequested()) finish(1);
       checkHost();
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+      session_->waitForGraph(std::chrono::milliseconds(200));  // woken by the host's next graph
     }
   }
 

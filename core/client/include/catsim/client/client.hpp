@@ -150,6 +150,9 @@ class Session {
   /// every topic of the running host (its graph, waiting up to `wait` for it) plus
   /// what other processes offer
   std::map<std::string, Topic> topics(std::chrono::milliseconds wait = std::chrono::milliseconds(1500));
+  /// waits (up to `timeout`) until a host publishes its graph again, as it does when its
+  /// topics change: then topics() has the news
+  void waitForGraph(std::chrono::milliseconds timeout);
   /// a subscriber keeping the newest few messages (16; 4 of messages above 64 KiB; the
   /// oldest are dropped beyond): what the host keeps room for, so a tool that stops reading
   /// never starves it. `max_size` (from topics()) picks the queue; 0: the type's fixed size.
