@@ -87,8 +87,12 @@ await page.$eval("#tl-slider", (el) => {
   el.dispatchEvent(new Event("input"));
   el.dispatchEvent(new Event("change"));
 });
-await until("the odometry at 2.5 s", async () => (await st()).stateTime === 2.5e9, 10000);
-const so = await st();
+// the two cars' odometry at 2.5 s come as two messages (and the bag plays on from there):
+// a look between them sees one car at 2.5 s and the other not yet
+const atSeek = (s) =>
+  s.stateTime === 2.5e9 && want.name.every((name, i) => Math.abs(s.vehicles[name]?.x - want.pose[i].position.x) < 1e-9);
+let so = null;
+await until("the odometry at 2.5 s", async () => atSeek((so = await st())), 10000);
 want.name.forEach((name, i) => {
   assert.ok(Math.abs(so.vehicles[name].x - want.pose[i].position.x) < 1e-9, `${name} x from its odometry`);
 });
