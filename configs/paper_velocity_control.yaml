@@ -4,6 +4,7 @@
 #
 #   build/bin/catsim-host configs/paper_velocity_control.yaml            # r:=2.5, 10 ms step
 #   build/bin/catsim-host configs/paper_velocity_control.yaml r:=4 out:=runs/r4
+#   build/bin/catsim-host configs/paper_velocity_control.yaml controller:=python   # the law in Python
 doc: "the tutorial's car-following experiment: leader from data/leader_speed.csv, ego with the velocity controller"
 args:
   r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
@@ -11,7 +12,9 @@ args:
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, range: [-1.0e6, 1.0e6], doc: "the leader's start, m ahead of the ego"}
-  controller: {default: velocity_control, choices: [velocity_control, external, ros], doc: "velocity_control (the plugin); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
+  controller: {default: velocity_control, choices: [velocity_control, python, external, ros], doc: "velocity_control (the plugin); python: the same law in Python (python_module, class python_class: the same bag, byte for byte); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
+  python_module: {default: $(dirname)/../sdk/examples/python/tutorial_law.py, doc: "controller python: the controller's module (a .py file or a module name)"}
+  python_class: {default: TutorialLaw, doc: "controller python: its class (step(self, ctx); see the module's docstring)"}
   lockstep: {default: false, choices: [true, false], doc: "controller ros: the host waits each 50 ms period for the node's /ego/cmd_vel"}
   obstaclestopper: {default: true, choices: [true, false], doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
 step: $(arg step)
@@ -29,6 +32,10 @@ plugins:
     robot: ego
     params: {r: $(arg r)}
     if: $(eval controller == "velocity_control")
+  - plugin: python
+    robot: ego
+    params: {module: $(arg python_module), class: $(arg python_class), rate: 20, r: $(arg r)}
+    if: $(eval controller == "python")
   - plugin: external_sync
     robot: ego
     if: $(eval controller == "external")

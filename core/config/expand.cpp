@@ -246,6 +246,15 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
       std::string k = it->first.as<std::string>();
       Node v{it->second, file, given.join(k)};
       const ParamSpec* spec = m.param(k);
+      if (!spec && m.free_params) {
+        // a parameter of the plugin's own code (a Python controller's): text, read as it asks
+        if (!v.node.IsScalar()) v.fail("plugin " + m.name + ": parameter '" + k + "' must be one value");
+        ParamValue pv;
+        pv.type = ParamType::kString;
+        pv.s = v.scalarText();
+        inst.params[k] = pv;
+        continue;
+      }
       if (!spec) {
         std::vector<std::string> known;
         for (auto& p : m.params) known.push_back(p.name);

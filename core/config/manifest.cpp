@@ -241,7 +241,7 @@ Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
   root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
                   "publishes", "subscribes", "subscribes_all", "scenario_key", "option", "publishes_any",
-                  "per_vehicle", "runs_on", "interposes"});
+                  "subscribes_any", "free_params", "per_vehicle", "runs_on", "interposes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -332,6 +332,19 @@ Manifest loadManifest(const fs::path& file) {
     m.any_topics = static_cast<uint32_t>(t);
     m.any_max_size = static_cast<uint32_t>(sz);
   }
+  if (root.has("subscribes_any")) {
+    Node a = root["subscribes_any"];
+    a.expectMap({"topics", "queue"});
+    int64_t t = a["topics"].integer();
+    if (t < 1 || t > 256) a["topics"].fail("1 to 256 channels");
+    m.sub_any_topics = static_cast<uint32_t>(t);
+    if (a.has("queue")) {
+      int64_t q = a["queue"].integer();
+      if (q < 1 || q > kMaxQueue) a["queue"].fail("the queue depth: 1 to " + std::to_string(kMaxQueue));
+      m.sub_any_queue = static_cast<uint32_t>(q);
+    }
+  }
+  if (root.has("free_params")) m.free_params = root["free_params"].boolean();
   m.publishes = parseTopics(root["publishes"], false);
   m.subscribes = parseTopics(root["subscribes"], true);
   for (auto* list : {&m.publishes, &m.subscribes})
@@ -447,6 +460,7 @@ std::string describeManifest(const Manifest& m) {
   }
   o << "\nparameters:\n";
   describeParams(o, m.params);
+  if (m.free_params) o << "  (and any other parameter, passed to the plugin as text: free_params)\n";
   if (!m.vehicle_params.empty()) {
     o << "\nvehicle fields (each entry of the scenario's vehicles:):\n";
     describeParams(o, m.vehicle_params);
@@ -460,6 +474,9 @@ std::string describeManifest(const Manifest& m) {
   describeTopics(o, m.subscribes, true);
   if (m.subscribes_all)
     o << "  (and every channel of the scenario, queue " << m.subscribes_all << ": subscribes_all)\n";
+  if (m.sub_any_topics)
+    o << "  (and up to " << m.sub_any_topics << " channels of the run chosen at run time, queue " << m.sub_any_queue
+      << ": subscribes_any)\n";
   return o.str();
 }
 

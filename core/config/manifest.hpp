@@ -106,6 +106,13 @@ struct Manifest {
   // publishes_any: may advertise topics known only at run time (a bag player), up to
   // `any_topics` channels of at most `any_max_size` bytes, each of a type the SDK knows
   uint32_t any_topics{0}, any_max_size{0};
+  // subscribes_any: may subscribe at configure to up to `sub_any_topics` channels known only at
+  // run time (a channel some instance of the run publishes, or /clock), each with queue
+  // `sub_any_queue`: a Python controller
+  uint32_t sub_any_topics{0}, sub_any_queue{16};
+  // free_params: a scenario entry may set parameters the manifest does not declare; they reach
+  // the plugin as strings (a Python controller's own parameters)
+  bool free_params{false};
   std::vector<TopicSpec> publishes, subscribes;
   // subscribes_all: the specs made for every channel; owned by pointer so their addresses
   // survive moves (a deque's move is not noexcept, so a vector would copy manifests); made

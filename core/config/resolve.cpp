@@ -321,6 +321,14 @@ void Loader::load(const std::string& file, const std::map<std::string, std::stri
     for (size_t i = 0; i < (n.node.IsSequence() ? n.node.size() : 1); ++i) {
       Node e = n.node.IsSequence() ? n.at(i) : n;
       if (!e.node.IsMap()) e.fail("expected a map of " + pluginForKey(k) + " parameters");
+      // if: / unless: switch the entry, as they do a plugins: entry (they are no parameters)
+      if (!enabled(e)) continue;
+      if (e.has("if") || e.has("unless")) {
+        YAML::Node c = YAML::Clone(e.node);
+        c.remove("if");
+        c.remove("unless");
+        e = Node{c, e.file, e.path};
+      }
       keyed(k, e, file, n.node.IsSequence() ? k + std::to_string(i) : k, depth);
     }
   }

@@ -193,7 +193,8 @@ void Host::schedule() {
     for (auto& r : in->spec.subscribes) t.reads.push_back(r.name);
     for (auto& w : in->spec.publishes) t.writes.push_back(w.name);
     // a recorder reads every channel; a player may write any: neither shares a wave
-    t.reads_all = in->spec.manifest.subscribes_all > 0 || in->spec.manifest.any_topics > 0;
+    t.reads_all = in->spec.manifest.subscribes_all > 0 || in->spec.manifest.any_topics > 0 ||
+                  in->spec.manifest.sub_any_topics > 0;
     if (!in->spec.manifest.runs_on.empty())
       for (auto& r : in->spec.subscribes)
         if (r.declared == in->spec.manifest.runs_on) t.trigger = &published_[r.name];

@@ -194,8 +194,11 @@ struct HostApi {
                   " channels the manifest's publishes_any allows");
       return nullptr;
     }
+    // a type of fixed size needs no more than its size (a chunk is loaned at the channel's size)
+    const msg::TypeInfo* info = msg::findType(type);
+    uint32_t max_size = info->isVariable() ? in->spec.manifest.any_max_size : info->size;
     try {
-      return addPub(in, name, type, 0, in->spec.manifest.any_max_size);
+      return addPub(in, name, type, 0, max_size);
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
       return nullptr;
@@ -206,7 +209,11 @@ struct HostApi {
     auto* in = I(ctx);
     std::lock_guard<std::mutex> lock(in->host->api_mutex_);
     std::string asked = topic ? topic : "", name = resolveFor(in, asked, true);
-    const ResolvedTopic* t = declared(in, false, asked, name, type ? type : "", md5 ? md5 : "", err, n);
+    type = type ? type : "";
+    md5 = md5 ? md5 : "";
+    if (in->spec.manifest.sub_any_topics && !declared(in, false, asked, name, type, md5, nullptr, 0))
+      if (!subscribeAny(in, asked, name, type, err, n)) return nullptr;
+    const ResolvedTopic* t = declared(in, false, asked, name, type, md5, err, n);
     if (!t) return nullptr;
     if (auto it = in->subs.find(t->name); it != in->subs.end()) return it->second;
     // a shared subscription: every instance of the host that asks gets the same one
@@ -243,6 +250,61 @@ struct HostApi {
       copyErr(err, n, e.what());
       return nullptr;
     }
+  }
+
+  // a channel chosen at run time (subscribes_any): one some instance of the run publishes, or
+  // /clock; checked as the scenario checks declared ones, then declared for the instance
+  static bool subscribeAny(Instance* in, const std::string& asked, const std::string& name, const std::string& type,
+                           char* err, size_t n) {
+    if (auto ok = checkTopicName(name); !ok) {
+      copyErr(err, n, "subscribe(" + asked + "): topic " + ok.why());
+      return false;
+    }
+    const msg::TypeInfo* info = msg::findType(type);
+    if (!info) {
+      copyErr(err, n, "subscribe(" + asked + "): unknown message type " + type);
+      return false;
+    }
+    const ResolvedTopic* source = nullptr;
+    for (auto& other : in->host->instances_)
+      for (auto& t : other->spec.publishes)
+        if (t.name == name && !source) source = &t;
+    TopicSpec spec;
+    uint32_t max_size = info->size;
+    if (source) {
+      if (source->spec->type != type) {
+        copyErr(err, n, "subscribe(" + asked + "): " + name + " is " + source->spec->type + ", not " + type);
+        return false;
+      }
+      spec = *source->spec;
+      max_size = source->max_size;
+    } else if (name == kClockTopic) {
+      if (type != kClockType) {
+        copyErr(err, n, "subscribe(" + asked + "): " + name + " is " + std::string(kClockType) + ", not " + type);
+        return false;
+      }
+      spec.type = type;
+      spec.info = info;
+    } else {
+      copyErr(err, n, "subscribe(" + asked + "): no plugin of this run publishes " + name);
+      return false;
+    }
+    if (in->any_subscriptions >= in->spec.manifest.sub_any_topics) {
+      copyErr(err, n,
+              "subscribe(" + asked + "): more than the " + std::to_string(in->spec.manifest.sub_any_topics) +
+                  " channels the manifest's subscribes_any allows");
+      return false;
+    }
+    ++in->any_subscriptions;
+    spec.name = asked;
+    spec.queue = in->spec.manifest.sub_any_queue;
+    spec.per_vehicle = false;
+    spec.switch_param.clear();
+    spec.shared = false;
+    spec.external = false;
+    in->owned_specs.push_back(spec);
+    in->spec.subscribes.push_back({asked, name, &in->owned_specs.back(), max_size});
+    return true;
   }
 
   static void* loan(void* pub, size_t size, char* err, size_t n) {
