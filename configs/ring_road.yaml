@@ -77,7 +77,7 @@ plugins:
     if: $(eval av_controller == "pi_saturation")
   - plugin: python
     robot: car0
-    params: {module: $(arg python_module), class: $(arg python_class), rate: 10, active_from: $(arg warmup), policy: $(arg policy)}
+    params: {module: $(arg python_module), class: $(arg python_class), rate: 10, active_from: $(arg warmup), policy: $(arg policy), circumference: $(arg circumference)}
     if: $(eval av_controller == "python")
 record:
   file: $(arg out)/ring_road.bag

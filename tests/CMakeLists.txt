@@ -119,6 +119,24 @@ if(CATSIM_VIEW_PAGE_BUILT)
                        PROPERTIES RESOURCE_LOCK "iceoryx;viewer-load")
 endif()
 
+# the Python package, by Debian's pytest and interpreter (plugin python, catsim.Host, catsim.gym,
+# the learning example); the tests that start hosts with a broker share the iceoryx lock
+function(catsim_python_test name file)
+  cmake_parse_arguments(T "BROKER" "" "" ${ARGN})
+  add_test(NAME "python: ${name}"
+           COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file})
+  set_tests_properties("python: ${name}" PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=${CATSIM_PYTHON_BUILD_DIR};CATSIM_BUILD_DIR=${PROJECT_BINARY_DIR};CATSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(T_BROKER)
+    set_tests_properties("python: ${name}" PROPERTIES RESOURCE_LOCK iceoryx)
+  endif()
+endfunction()
+catsim_python_test("catsim.msg: every SDK type a class, arrays as numpy, the codec both ways" test_messages.py)
+catsim_python_test("catsim.Host: catsim-host's run and bag, stepped, its channels both ways" test_host.py BROKER)
+catsim_python_test("plugin python: the tutorial's law gives the C++ bag byte for byte, bad code is one line" test_plugin.py BROKER)
+catsim_python_test("catsim.gym: Gymnasium's signature, same seed same observations, VectorEnv" test_gym.py)
+catsim_python_test("ars_ring.py: a short Augmented Random Search improves its return" test_ars.py)
+
 add_subdirectory(bench)
 
 # the tree tells the architecture: what may include what (CONTRIBUTING.md, "Layout")

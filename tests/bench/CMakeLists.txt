@@ -73,3 +73,8 @@ add_dependencies(bench_latency catsim-host catsim_physics_bullet catsim_idm cats
 add_test(NAME "bench: a tool's subscribe latency runs" COMMAND bench_latency --quick)
 set_tests_properties("bench: a tool's subscribe latency runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600
                      ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+
+# Python: step overhead, the paper's run with the Python controller, the ring env and VectorEnv
+add_test(NAME "bench: python runs" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py --quick)
+set_tests_properties("bench: python runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT
+  "PYTHONPATH=${CATSIM_PYTHON_BUILD_DIR};CATSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")

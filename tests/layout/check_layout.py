@@ -19,7 +19,7 @@ root = pathlib.Path(sys.argv[1])
 problems = []
 include = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 sdk_headers = {p.relative_to(root / "sdk" / "include").as_posix() for p in (root / "sdk" / "include").rglob("*.h*")}
-for lib in ("bag", "plot", "world", "scene"):
+for lib in ("bag", "plot", "world", "scene", "python"):
     inc = root / "sdk" / lib / "include"
     sdk_headers |= {p.relative_to(inc).as_posix() for p in inc.rglob("*.h*")}
 client_headers = {p.relative_to(root / "core" / "client" / "include").as_posix()

@@ -58,13 +58,13 @@ def _line_of(cls):
         return ""
 
 
-def error_line(exc, what):
+def error_line(exc, what, tb=None):
     """`file:line: what: Type: words` for the innermost frame outside catsim's own files"""
     words = " ".join(str(exc).split()) or type(exc).__name__
     kind = type(exc).__name__ if not isinstance(exc, _catsim.Error) else "catsim.Error"
     if isinstance(exc, SyntaxError) and exc.filename:
         return f"{exc.filename}:{exc.lineno}: {what}: SyntaxError: {exc.msg}"
-    frames = [f for f in traceback.extract_tb(exc.__traceback__)
+    frames = [f for f in traceback.extract_tb(tb or exc.__traceback__)
               if not os.path.abspath(f.filename).startswith(_here + os.sep) and not f.filename.startswith("<frozen")]
     if isinstance(exc, _catsim.Error) and not frames:
         return words

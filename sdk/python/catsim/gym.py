@@ -9,7 +9,9 @@ The ring road of configs/ring_road.yaml (Flow's ring benchmark): car0 is the age
 warm-up ends its human drives it; then each step applies an acceleration (m/s^2, bounded) as
 the humans' drives take it (the command v + a tau of the IDM plugin), for `sim_step` seconds.
 Observation: car0's speed, the gap to its leader and the leader's speed, normalised (speeds by
-`max_speed`, the gap by the circumference). Reward (Flow's "desired velocity"):
+`max_speed`, the gap by the circumference). With safe_speed (the default, as Flow's learning
+cars obey SUMO's safe speed) the command never exceeds the speed from which braking at
+`safe_decel` stops behind the leader. Reward (Flow's "desired velocity"):
 max(0, |v_des| - |v - v_des|) / |v_des| over all cars' speeds, minus `headway_penalty` for
 each car whose time headway is below `t_min`; 0 and the episode ends on a collision.
 
@@ -38,6 +40,28 @@ def _ring_scenario():
         if c and os.path.isfile(c):
             return os.path.abspath(c)
     raise _catsim.Error("catsim.gym: configs/ring_road.yaml not found (set CATSIM_RING_SCENARIO)")
+
+
+def ring_observation(v, v_lead, gap, max_speed, circumference):
+    """the agent's observation: its speed, the leader's speed (by max_speed) and the gap (by
+    the circumference); a missing gap counts as the whole ring"""
+    gap = gap if gap is not None and np.isfinite(gap) else circumference
+    return np.array([v / max_speed, v_lead / max_speed, gap / circumference], dtype=np.float32)
+
+
+def safe_speed(v_lead, gap, decel=2.0, s0=2.0):
+    """the highest speed from which braking at `decel` stops `s0` behind a leader that brakes
+    as hard (SUMO's safe speed, which Flow's learning cars obey): sqrt(v_lead^2 + 2 b (gap - s0))"""
+    if gap is None or not np.isfinite(gap):
+        return np.inf
+    return float(np.sqrt(max(0.0, v_lead * v_lead + 2.0 * decel * (gap - s0))))
+
+
+def ring_command(v, accel, low, high, drive_tau=0.5, v_safe=np.inf):
+    """the speed command that accelerates a car at `accel` (bounded), as the IDM plugin makes
+    its own: v + a tau, tau the drive's time constant; never below 0 nor above v_safe"""
+    a = float(np.clip(accel, low, high))
+    return max(0.0, min(v + a * drive_tau, v_safe))
 
 
 class Box:
@@ -75,7 +99,8 @@ class RingRoadEnv:
     Environment keywords: warmup (s before the agent acts, its human drives until then),
     horizon (agent steps in an episode), sim_step (s per agent step), max_accel, max_decel
     (m/s^2), max_speed (m/s, normalises speeds), v_des (the reward's desired speed, m/s), t_min
-    and headway_penalty (the headway term), scenario (another ring file), threads (the host's);
+    and headway_penalty (the headway term), safe_speed and safe_decel (the safety bound on the
+    command), scenario (another ring file), threads (the host's);
     every other keyword is an arg of the ring scenario (n_vehicles, circumference, noise,
     human_model, step, ...).
     """
@@ -83,8 +108,8 @@ class RingRoadEnv:
     metadata = {"render_modes": []}
     render_mode = None
     _ENV_KEYS = {"warmup": 100.0, "horizon": 1000, "sim_step": 0.1, "max_accel": 1.0, "max_decel": 1.0,
-                 "max_speed": 10.0, "v_des": 5.0, "t_min": 1.0, "headway_penalty": 0.1, "scenario": None,
-                 "threads": 1}
+                 "max_speed": 10.0, "v_des": 5.0, "t_min": 1.0, "headway_penalty": 0.1, "safe_speed": True,
+                 "safe_decel": 2.0, "scenario": None, "threads": 1}
 
     def __init__(self, **ring_args):
         cfg = dict(self._ENV_KEYS)
@@ -162,9 +187,7 @@ class RingRoadEnv:
         return m.data if m is not None else np.inf
 
     def _obs(self):
-        v, lead = self._v[0], self._v[0] + self._dv
-        gap = self._g[0] if np.isfinite(self._g[0]) else self.circumference
-        return np.array([v / self.max_speed, lead / self.max_speed, gap / self.circumference], dtype=np.float32)
+        return ring_observation(self._v[0], self._v[0] + self._dv, self._g[0], self.max_speed, self.circumference)
 
     def _reward(self):
         if self._collided:
@@ -182,9 +205,11 @@ class RingRoadEnv:
         """applies the acceleration for sim_step; (obs, reward, terminated, truncated, info)"""
         if self._host is None:
             raise _catsim.Error("RingRoadEnv: reset() before step()")
-        a = float(np.clip(np.asarray(action, dtype=np.float64).reshape(-1)[0], self.action_space.low[0],
-                          self.action_space.high[0]))
-        self._msg.linear.x = max(0.0, self._v[0] + a * self.drive_tau)
+        a = np.asarray(action, dtype=np.float64).reshape(-1)[0]
+        v_safe = safe_speed(self._v[0] + self._dv, self._g[0], self.config["safe_decel"]) \
+            if self.config["safe_speed"] else np.inf
+        self._msg.linear.x = ring_command(self._v[0], a, self.action_space.low[0], self.action_space.high[0],
+                                          self.drive_tau, v_safe)
         self._cmd.publish(self._msg)
         self._host.step(self._ticks)
         self._steps += 1
@@ -209,13 +234,15 @@ class RingRoadEnv:
 
 class VectorEnv:
     """n independent envs stepped together, spread over the cores (one thread each; the kernel
-    runs without the GIL). An env whose episode ends is reset at once; its last observation is
-    in info["final_observation"][i]."""
+    runs without the GIL). An env whose episode ends is reset at once (its last observation in
+    infos[i]["final_observation"]); with autoreset=False it waits, done, until reset()."""
 
-    def __init__(self, make_env, n):
+    def __init__(self, make_env, n, autoreset=True):
         if n < 1:
             raise ValueError("VectorEnv: n must be at least 1")
+        self.autoreset = autoreset
         self.envs = [make_env() for _ in range(n)]
+        self._ended = [None] * n  # without autoreset: an ended env's last step, repeated
         self.num_envs = n
         self.single_observation_space = self.envs[0].observation_space
         self.single_action_space = self.envs[0].action_space
@@ -226,20 +253,36 @@ class VectorEnv:
         self._pool = ThreadPoolExecutor(max_workers=n)
 
     def reset(self, seed=None, options=None):
-        seeds = [None] * self.num_envs if seed is None else [seed + i for i in range(self.num_envs)]
+        """resets every env: env i with seed + i (a list: one seed each)"""
+        if seed is None:
+            seeds = [None] * self.num_envs
+        elif np.ndim(seed) == 0:
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        else:
+            seeds = [int(s) for s in seed]
+        self._ended = [None] * self.num_envs
         out = list(self._pool.map(lambda ei: ei[0].reset(seed=ei[1], options=options), zip(self.envs, seeds)))
         return np.stack([o for o, _ in out]), {"infos": [i for _, i in out]}
 
-    def _one(self, env, action):
+    def _one(self, i, action):
+        if self._ended[i] is not None:  # without autoreset, an ended env waits for reset()
+            obs, _, term, trunc, info = self._ended[i]
+            return obs, 0.0, term, trunc, info
+        env = self.envs[i]
         obs, r, term, trunc, info = env.step(action)
         if term or trunc:
             info = dict(info, final_observation=obs)
-            obs, _ = env.reset()
+            if self.autoreset:
+                obs, _ = env.reset()
+            else:
+                self._ended[i] = (obs, r, term, trunc, info)
         return obs, r, term, trunc, info
 
     def step(self, actions):
+        """one step of every env (actions: one row each); (obs, rewards, terminated, truncated,
+        {"infos": [...]}), each stacked"""
         actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, -1)
-        out = list(self._pool.map(self._one, self.envs, actions))
+        out = list(self._pool.map(self._one, range(self.num_envs), actions))
         obs = np.stack([o[0] for o in out])
         return (obs, np.array([o[1] for o in out]), np.array([o[2] for o in out]),
                 np.array([o[3] for o in out]), {"infos": [o[4] for o in out]})

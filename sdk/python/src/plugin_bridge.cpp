@@ -21,7 +21,7 @@ void copyErr(char* err, size_t n, const std::string& s) {
 /// exception's type and words (catsim._plugin.error_line)
 std::string lineOf(py::error_already_set& e, const std::string& what) {
   try {
-    return py::str(py::module_::import("catsim._plugin").attr("error_line")(e.value(), what));
+    return py::str(py::module_::import("catsim._plugin").attr("error_line")(e.value(), what, e.trace()));
   } catch (py::error_already_set& again) {
     return what + ": " + e.what();
   }

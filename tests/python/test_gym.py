@@ -1,0 +1,86 @@
+"""catsim.gym: Gymnasium's signature without gymnasium, determinism, VectorEnv."""
+import numpy as np
+import pytest
+
+import catsim
+from catsim.gym import Box, RingRoadEnv, VectorEnv
+
+SMALL = dict(n_vehicles=6, circumference=70, warmup=10.0, horizon=30)
+
+
+def test_the_env_has_gymnasiums_signature_and_spaces():
+    with RingRoadEnv(**SMALL) as env:
+        assert env.observation_space.shape == (3,) and env.action_space.shape == (1,)
+        assert env.action_space.low[0] == -1.0 and env.action_space.high[0] == 1.0
+        a = env.action_space.sample()
+        assert a.shape == (1,) and env.action_space.contains(a)
+        obs, info = env.reset(seed=3)
+        assert isinstance(obs, np.ndarray) and obs.shape == (3,) and obs.dtype == np.float32
+        assert info["time"] == pytest.approx(10.0)
+        assert env.observation_space.contains(obs)
+        total, steps = 0.0, 0
+        while True:
+            obs, reward, terminated, truncated, info = env.step(np.array([0.3]))
+            assert isinstance(reward, float) and 0.0 <= reward <= 1.0 + 1e-9 or reward < 0
+            assert terminated is False or terminated is True
+            total += reward
+            steps += 1
+            if terminated or truncated:
+                break
+        assert steps == 30 and truncated and not terminated
+        assert info["time"] == pytest.approx(13.0)
+        assert info["speeds"].shape == (6,)
+
+
+def test_the_same_seed_gives_the_same_observations_and_another_seed_others():
+    def episode(seed):
+        with RingRoadEnv(**SMALL) as env:
+            out = [env.reset(seed=seed)[0]]
+            for k in range(30):
+                out.append(env.step([np.sin(k)])[0])
+            return np.array(out)
+    a, b, c = episode(5), episode(5), episode(6)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, c)
+
+
+def test_the_agents_action_moves_it_speeding_up_differs_from_braking():
+    with RingRoadEnv(**SMALL) as env:
+        env.reset(seed=1)
+        for _ in range(30):
+            fast = env.step([1.0])[0]
+        env.reset(seed=1)
+        for _ in range(30):
+            slow = env.step([-1.0])[0]
+    assert fast[0] > slow[0] + 0.1
+
+
+def test_a_vector_env_steps_n_rings_each_as_the_env_alone_would():
+    venv = VectorEnv(lambda: RingRoadEnv(**SMALL), 2)
+    obs, _ = venv.reset(seed=11)
+    assert obs.shape == (2, 3)
+    steps = [venv.step(np.array([[0.2], [-0.2]])) for _ in range(10)]
+    assert steps[-1][0].shape == (2, 3) and steps[-1][1].shape == (2,)
+    venv.close()
+    for i, a in enumerate([0.2, -0.2]):
+        with RingRoadEnv(**SMALL) as env:
+            env.reset(seed=11 + i)
+            for k in range(10):
+                o = env.step([a])[0]
+                np.testing.assert_array_equal(o, steps[k][0][i])
+
+
+def test_box_samples_within_its_bounds():
+    b = Box(low=np.array([-1.0, 0.0]), high=np.array([1.0, 5.0]), seed=0)
+    assert all(b.contains(b.sample()) for _ in range(100))
+    assert not b.contains(np.array([2.0, 0.0]))
+
+
+def test_env_errors_are_clear():
+    with pytest.raises(TypeError, match="seed to reset"):
+        RingRoadEnv(seed=3)
+    env = RingRoadEnv(**SMALL)
+    with pytest.raises(catsim.Error, match="reset"):
+        env.step([0.0])
+    with pytest.raises(catsim.Error, match="n_vehicles"):
+        RingRoadEnv(n_vehicles=1).reset(seed=0)
