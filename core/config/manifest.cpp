@@ -239,9 +239,10 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
-  root.expectMap({"name", "kind", "library", "phase", "priority", "rate_param", "doc", "params", "vehicle_params",
-                  "publishes", "subscribes", "subscribes_all", "scenario_key", "option", "publishes_any",
-                  "subscribes_any", "free_params", "per_vehicle", "runs_on", "interposes"});
+  root.expectMap({"name",         "kind",      "library",        "phase",          "priority",    "rate_param",
+                  "doc",          "params",    "vehicle_params", "publishes",      "subscribes",  "subscribes_all",
+                  "scenario_key", "option",    "publishes_any",  "subscribes_any", "free_params", "per_vehicle",
+                  "runs_on",      "interposes"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -448,8 +449,8 @@ std::string describeManifest(const Manifest& m) {
       << m.interposes->with << "\n";
   if (!m.scenario_key.empty()) o << "  scenario key: " << m.scenario_key << ": {parameters...}\n";
   if (m.option)
-    o << "  option: catsim-host " << m.option->flag << " " << m.option->param << " (adds " << m.scenario_key
-      << ": {" << m.option->param << ": ...})\n";
+    o << "  option: catsim-host " << m.option->flag << " " << m.option->param << " (adds " << m.scenario_key << ": {"
+      << m.option->param << ": ...})\n";
   if (m.per_vehicle_instances) {
     std::vector<std::string> fields;
     for (auto& s : m.switches) fields.push_back(s.field);

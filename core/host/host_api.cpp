@@ -198,7 +198,17 @@ struct HostApi {
     const msg::TypeInfo* info = msg::findType(type);
     uint32_t max_size = info->isVariable() ? in->spec.manifest.any_max_size : info->size;
     try {
-      return addPub(in, name, type, 0, max_size);
+      PubHandle* h = addPub(in, name, type, 0, max_size);
+      // the instance declares it now: the graph, the embedding face's topics() and a second
+      // advertise see it as any declared channel
+      TopicSpec spec;
+      spec.name = name;
+      spec.type = type;
+      spec.info = info;
+      spec.max_size = max_size;
+      in->owned_specs.push_back(spec);
+      in->spec.publishes.push_back({name, name, &in->owned_specs.back(), max_size});
+      return h;
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
       return nullptr;

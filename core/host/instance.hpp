@@ -11,10 +11,10 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <mutex>
 #include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace catsim::core {
@@ -55,7 +55,7 @@ struct Instance {
   void* self{nullptr};
   bool configured{false};  // its configure ran (so its shutdown runs)
   uint64_t seed{0};
-  uint32_t any_subscriptions{0};  // channels it subscribed to with subscribes_any
+  uint32_t any_subscriptions{0};           // channels it subscribed to with subscribes_any
   std::map<std::string, PubHandle*> pubs;  // by resolved topic
   std::map<std::string, SubHandle*> subs;
   std::deque<std::string> resolved_cache;  // strings returned through the C ABI (stable addresses)

@@ -36,3 +36,6 @@ endforeach()
 list(TRANSFORM py_files PREPEND catsim/)
 install(TARGETS catsim_python_ext LIBRARY DESTINATION ${CATSIM_PYTHON_INSTALL_DIR}/catsim)
 install(FILES ${py_files} DESTINATION ${CATSIM_PYTHON_INSTALL_DIR}/catsim)
+# the Python examples, where the installed scenarios look for them ($(dirname)/../sdk/examples/python)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/examples/python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/catsim/sdk/examples/python
+        FILES_MATCHING PATTERN "*.py")

@@ -1,6 +1,6 @@
 """catsim.Host: the run catsim-host makes, stepped from Python; its channels both ways."""
 import filecmp
-import math
+import json
 
 import numpy as np
 import pytest
@@ -20,7 +20,9 @@ def test_a_host_run_from_python_writes_catsim_hosts_bag_for_the_same_scenario_an
         assert h.run() == "duration"
         assert h.time == pytest.approx(20.0)
     assert filecmp.cmp(tmp / "cli" / "ring_road.bag", tmp / "py" / "ring_road.bag", shallow=False)
-    assert filecmp.cmp(tmp / "cli" / "summary.json", tmp / "py" / "summary.json", shallow=False)
+    wall = {"wall_time_s", "real_time_factor"}  # the only numbers of the machine, not of the run
+    cli, py = (json.loads((tmp / d / "summary.json").read_text()) for d in ("cli", "py"))
+    assert {k: v for k, v in cli.items() if k not in wall} == {k: v for k, v in py.items() if k not in wall}
     assert no_shared_memory_left()
 
 
@@ -36,7 +38,7 @@ def test_step_time_subscribe_latest_and_iteration():
         h.step(99)
         assert h.time == pytest.approx(1.0)
         first = list(vel)                      # what arrived since the last look, oldest first
-        assert len(first) == 100 and all(isinstance(m, Twist) for m in first)
+        assert len(first) == 21 and all(isinstance(m, Twist) for m in first)  # 20 Hz, from t = 0
         assert list(vel) == []                 # looked at: nothing new
         assert vel.latest() is first[-1] or vel.latest() == first[-1]  # the newest, kept
         assert vel.latest_time == pytest.approx(1.0)
@@ -76,7 +78,7 @@ def test_channels_and_hosts_refuse_what_does_not_fit():
         sub.latest()
     with pytest.raises(catsim.Error, match="the host has shut down"):
         h.step()
-    with pytest.raises(catsim.Error, match=r"ring_road.yaml:\d+:\d+: .*n_vehicles.* 1 is outside"):
+    with pytest.raises(catsim.Error, match=r"ring_road.yaml:\d+:\d+: args.n_vehicles: value 1 is out of range"):
         catsim.Host(str(RING), args={"n_vehicles": 1}, broker=False, quiet=True)
     with pytest.raises(catsim.Error, match="no_such.yaml"):
         catsim.Host("no_such.yaml", broker=False)

@@ -64,9 +64,9 @@ def test_params_rates_and_per_vehicle_instances_come_from_the_manifest_keys(tmp)
         a = h.subscribe("/a/probe")
         h.step(20)
         seen = list(a)
-        assert len(seen) == 5  # 25 Hz over 0.2 s at a 10 ms step: ticks 1, 5, 9, 13, 17
-        assert seen[1].data == pytest.approx(2.5 * 0.05)
-    assert (tmp / "run.log").read_text().split(" ", 1)[1] == "25.0 True hi [1, 5, 9]\n"
+        # 25 Hz at a 10 ms step: the first tick, then the first tick at or after each 0.04 s
+        assert [round(m.data / 2.5, 6) for m in seen] == [0.01, 0.04, 0.08, 0.12, 0.16, 0.2]
+    assert (tmp / "run.log").read_text().split(" ", 1)[1] == "25.0 True hi [1, 4, 8]\n"
 
 
 BAD = '''from catsim.msg.geometry_msgs import Twist

@@ -56,4 +56,19 @@ cmake --build "$work/embed" >/dev/null
 cruise=$(CATSIM_PLUGIN_PATH= "$work/embed/embed_cruise" 8 20) || { echo "FAIL: embed_cruise: $cruise"; exit 1; }
 echo "$cruise" | tail -3
 grep -q "^ended: duration at 20.00 s" <<<"$cruise" || { echo "FAIL: the embedded run did not end at its duration"; exit 1; }
-echo "out-of-tree: 7 passed, 0 failed"
+# the installed Python package: a catsim.Host from it, and the installed host running a Python
+# controller (the plugin finds the installed package beside it, no PYTHONPATH)
+site="$prefix/lib/python3/dist-packages"
+test -f "$site/catsim/__init__.py" || { echo "FAIL: cmake --install put no Python package in $site"; exit 1; }
+py=$(cd "$work" && CATSIM_PLUGIN_PATH= PYTHONPATH="$site" /usr/bin/python3 -c '
+import catsim, sys
+print(catsim.__file__)
+with catsim.Host(sys.argv[1], args={"controller": "python", "out": "pyrun"}, quiet=True, broker=False) as h:
+    v = h.subscribe("/ego/vel"); h.step(2000); print("ego at", round(v.latest().linear.x, 2))
+' "$prefix/share/catsim/configs/paper_velocity_control.yaml") || { echo "FAIL: the installed package: $py"; exit 1; }
+echo "$py"
+grep -q "^$site/catsim/__init__.py" <<<"$py" || { echo "FAIL: catsim was not imported from the install"; exit 1; }
+(cd "$work" && CATSIM_PLUGIN_PATH= PYTHONPATH= "$prefix/bin/catsim-host" "$prefix/share/catsim/configs/paper_velocity_control.yaml" \
+  controller:=python out:=hostrun --duration 5 --quiet) || { echo "FAIL: the installed host ran no Python controller"; exit 1; }
+test -s "$work/hostrun/paper.bag" || { echo "FAIL: the installed host's Python run wrote no bag"; exit 1; }
+echo "out-of-tree: 8 passed, 0 failed"

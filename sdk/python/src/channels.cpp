@@ -5,9 +5,8 @@
 namespace catsim::python {
 
 py::handle errorType() {
-  static PyObject* e = PyErr_NewExceptionWithDoc("catsim.Error",
-                                                 "one line naming the file, line and field where there is one",
-                                                 PyExc_RuntimeError, nullptr);
+  static PyObject* e = PyErr_NewExceptionWithDoc(
+      "catsim.Error", "one line naming the file, line and field where there is one", PyExc_RuntimeError, nullptr);
   return e;
 }
 

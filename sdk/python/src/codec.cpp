@@ -92,7 +92,8 @@ py::object scalar(const Field& f, const char* p, const py::object& owner);
 
 py::object decodeStruct(const TypeInfo& t, const char* base, const py::object& owner) {
   const ClassEntry& e = entryOf(t);
-  PyObject* obj = reinterpret_cast<PyTypeObject*>(e.cls.ptr())->tp_alloc(reinterpret_cast<PyTypeObject*>(e.cls.ptr()), 0);
+  PyObject* obj =
+      reinterpret_cast<PyTypeObject*>(e.cls.ptr())->tp_alloc(reinterpret_cast<PyTypeObject*>(e.cls.ptr()), 0);
   if (!obj) throw py::error_already_set();
   py::object out = py::reinterpret_steal<py::object>(obj);
   for (size_t i = 0; i < t.fields.size(); ++i) {
@@ -199,8 +200,7 @@ void putStruct(const TypeInfo& t, py::handle obj, char* dst, Room& room, const s
 
 template <class T>
 void putInt(py::handle v, char* dst, const std::string& where) {
-  if (PyFloat_Check(v.ptr()) || !PyIndex_Check(v.ptr()))
-    badValue(where, "expected an integer, got " + typeName(v));
+  if (PyFloat_Check(v.ptr()) || !PyIndex_Check(v.ptr())) badValue(where, "expected an integer, got " + typeName(v));
   py::int_ i = py::reinterpret_steal<py::int_>(PyNumber_Index(v.ptr()));
   int overflow = 0;
   if constexpr (std::is_signed_v<T>) {
@@ -377,7 +377,8 @@ void registerClass(const std::string& type, py::object cls) {
   if (!t) throw py::value_error("no SDK message type " + type);
   ClassEntry e;
   e.cls = std::move(cls);
-  for (const Field& f : t->fields) e.names.push_back(py::reinterpret_steal<py::object>(PyUnicode_InternFromString(f.name)));
+  for (const Field& f : t->fields)
+    e.names.push_back(py::reinterpret_steal<py::object>(PyUnicode_InternFromString(f.name)));
   classes()[t] = std::move(e);
 }
 
@@ -411,7 +412,8 @@ py::object decode(const msg::TypeInfo& t, const void* chunk, size_t size) {
   return decodeStruct(t, PyByteArray_AsString(owner.ptr()), owner);
 }
 
-Encoder::Encoder(const msg::TypeInfo& t, py::handle obj, std::string where) : t_(t), obj_(obj), where_(std::move(where)) {
+Encoder::Encoder(const msg::TypeInfo& t, py::handle obj, std::string where)
+    : t_(t), obj_(obj), where_(std::move(where)) {
   if (!py::isinstance(obj, entryOf(t).cls))
     throw py::type_error(where_ + ": expected a " + std::string(t.name) + ", got " +
                          (py::hasattr(obj, "_type") ? std::string(py::str(obj.attr("_type"))) : typeName(obj)));

@@ -5,9 +5,9 @@
 #include "codec.hpp"
 #include "plugin_bridge.hpp"
 
+#include <catsim/python/bridge.h>
 #include <catsim/host.hpp>
 #include <catsim/msg/types.hpp>
-#include <catsim/python/bridge.h>
 
 #include <pybind11/stl.h>
 
@@ -121,7 +121,8 @@ class PyHost {
   Publisher advertise(const std::string& topic, const py::object& type) {
     live();
     const msg::TypeInfo* t = type.is_none() ? channelType(topic) : &typeFrom(type);
-    if (!t) raise("advertise(" + topic + "): no plugin of this run subscribes to it (host.topics() lists the channels)");
+    if (!t)
+      raise("advertise(" + topic + "): no plugin of this run subscribes to it (host.topics() lists the channels)");
     return Publisher(host_->advertiseRaw(topic, *t), topic, *t, alive_);
   }
 
@@ -230,7 +231,8 @@ PYBIND11_MODULE(_catsim, m) {
       },
       "a message in chunk layout (for tests)");
 
-  py::class_<Subscriber>(m, "Subscriber", "A channel's messages: latest(), or iterate what arrived since the last look.")
+  py::class_<Subscriber>(m, "Subscriber",
+                         "A channel's messages: latest(), or iterate what arrived since the last look.")
       .def("latest", &Subscriber::latest, "the newest message that has arrived so far (None before the first)")
       .def("__iter__", [](py::object self) { return self; })
       .def("__next__",
@@ -239,7 +241,8 @@ PYBIND11_MODULE(_catsim, m) {
              if (o.is_none()) throw py::stop_iteration();
              return o;
            })
-      .def_property_readonly("latest_time", &Subscriber::latestTime, "sim time the newest message looked at was published, s")
+      .def_property_readonly("latest_time", &Subscriber::latestTime,
+                             "sim time the newest message looked at was published, s")
       .def_property_readonly("topic", &Subscriber::topic)
       .def_property_readonly("type", [](const Subscriber& s) { return std::string(s.type().name); });
 
@@ -272,17 +275,22 @@ PYBIND11_MODULE(_catsim, m) {
       .def("advertise", &PyHost::advertise, py::arg("topic"), py::arg("type") = py::none(),
            "a publisher onto a channel a plugin of the run subscribes to")
       .def("topics", &PyHost::topics, "every channel of the run")
-      .def("stop", [](PyHost& h) { h.host().stop(); }, "the run ends after the current tick")
-      .def_property_readonly("time", [](const PyHost& h) { return h.host().time(); }, "sim time reached, s")
+      .def(
+          "stop", [](PyHost& h) { h.host().stop(); }, "the run ends after the current tick")
+      .def_property_readonly(
+          "time", [](const PyHost& h) { return h.host().time(); }, "sim time reached, s")
       .def_property_readonly("ticks", [](const PyHost& h) { return h.host().ticks(); })
-      .def_property_readonly("step_length", [](const PyHost& h) { return static_cast<double>(h.host().stepNs()) * 1e-9; },
-                             "the base tick, s")
+      .def_property_readonly(
+          "step_length", [](const PyHost& h) { return static_cast<double>(h.host().stepNs()) * 1e-9; },
+          "the base tick, s")
       .def_property_readonly("ended", [](const PyHost& h) { return h.closed() || h.host().ended(); })
-      .def_property_readonly("end_reason", [](const PyHost& h) { return std::string(reasonName(h.host().endReason())); })
+      .def_property_readonly("end_reason",
+                             [](const PyHost& h) { return std::string(reasonName(h.host().endReason())); })
       .def_property_readonly("end_message", [](const PyHost& h) { return h.host().endMessage(); })
-      .def_property_readonly("args", [](const PyHost& h) { return h.host().args(); }, "the scenario's resolved args")
-      .def_property("paused", [](const PyHost& h) { return h.host().paused(); },
-                    [](PyHost& h, bool p) { h.host().setPaused(p); })
+      .def_property_readonly(
+          "args", [](const PyHost& h) { return h.host().args(); }, "the scenario's resolved args")
+      .def_property(
+          "paused", [](const PyHost& h) { return h.host().paused(); }, [](PyHost& h, bool p) { h.host().setPaused(p); })
       .def("__enter__", [](py::object self) { return self; })
       .def("__exit__", [](PyHost& h, py::handle, py::handle, py::handle) {
         h.close();

@@ -2,8 +2,8 @@
 // class made and driven, each call under the GIL; what the class sees is a PluginContext.
 #include "plugin_bridge.hpp"
 
-#include <catsim/msg/types.hpp>
 #include <catsim/python/bridge.h>
+#include <catsim/msg/types.hpp>
 #include <catsim/strings.hpp>
 
 #include <cstdio>
@@ -41,7 +41,8 @@ void* create(const catsim_host_api_t* host, void* ctx, char* err, size_t n) {
   try {
     auto text = [&](const char* name) {
       const char* v = nullptr;
-      if (host->param(ctx, name, CATSIM_PARAM_STRING, &v) != 0 || !v) raise(std::string("parameter ") + name + " is missing");
+      if (host->param(ctx, name, CATSIM_PARAM_STRING, &v) != 0 || !v)
+        raise(std::string("parameter ") + name + " is missing");
       return std::string(v);
     };
     std::string module = text("module");
@@ -112,8 +113,8 @@ void destroy(void* self) {
   delete inst;
 }
 
-const catsim_python_bridge_t kBridge{sizeof(catsim_python_bridge_t), CATSIM_PYTHON_BRIDGE_VERSION, &create, &step,
-                                     &shutdown, &destroy};
+const catsim_python_bridge_t kBridge{
+    sizeof(catsim_python_bridge_t), CATSIM_PYTHON_BRIDGE_VERSION, &create, &step, &shutdown, &destroy};
 
 }  // namespace
 
@@ -124,14 +125,13 @@ py::object PluginContext::param(const std::string& name, py::object fallback) co
   const char* s = nullptr;
   int rc = host_->param(ctx_, name.c_str(), CATSIM_PARAM_STRING, &s);
   if (rc == 1) {
-    if (fallback.is_none()) raise("param(" + name + "): the scenario sets no parameter '" + name + "' and no default was given");
+    if (fallback.is_none())
+      raise("param(" + name + "): the scenario sets no parameter '" + name + "' and no default was given");
     return fallback;
   }
   if (rc == 0) {
     std::string text = s ? s : "";
-    auto bad = [&](const char* what) -> py::object {
-      raise("param(" + name + "): '" + text + "' is not " + what);
-    };
+    auto bad = [&](const char* what) -> py::object { raise("param(" + name + "): '" + text + "' is not " + what); };
     if (fallback.is_none() || PyUnicode_Check(fallback.ptr())) return py::str(text);
     if (PyBool_Check(fallback.ptr())) {
       if (text == "true" || text == "True") return py::bool_(true);
@@ -224,7 +224,8 @@ void bindPlugin(py::module_& m) {
       .def_property_readonly("robot", &PluginContext::robot, "the robot this instance serves (\"\" for none)")
       .def_property_readonly("name", &PluginContext::name, "the instance's name in the scenario")
       .def_property_readonly("seed", &PluginContext::seed, "a seed for this instance (from the run's seed)")
-      .def("resolve", &PluginContext::resolve, py::arg("topic"), "the channel a topic names (\"~/vel\" -> \"/ego/vel\")")
+      .def("resolve", &PluginContext::resolve, py::arg("topic"),
+           "the channel a topic names (\"~/vel\" -> \"/ego/vel\")")
       .def("info", [](const PluginContext& c, const std::string& s) { c.log(CATSIM_LOG_INFO, s); })
       .def("warn", [](const PluginContext& c, const std::string& s) { c.log(CATSIM_LOG_WARN, s); })
       .def("request_stop", &PluginContext::requestStop, py::arg("reason"), "ends the run cleanly after this tick");
