@@ -180,8 +180,11 @@ struct HostApi {
                     "advertise(" + name + "): it is " + t.spec->type + " for " + other->spec.name + ", not " + type);
             return nullptr;
           }
-          // a channel has its source in the scenario: a bridge or a player does not write it too
-          if (pub && other.get() != in) {
+          // a channel has its source in the scenario: a bridge or a player does not write it
+          // too; controllers may share one, as declared ones do (a warm-up's human hands a car
+          // over to the controller after it)
+          bool handover = in->spec.manifest.kind == "controller" && other->spec.manifest.kind == "controller";
+          if (pub && other.get() != in && !handover) {
             copyErr(err, n,
                     "advertise(" + name + "): " + other->spec.name + " (" + other->spec.origin +
                         ") publishes it in this run; a channel has one source");

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <limits>
 
 namespace catsim::plot {
@@ -285,6 +286,10 @@ void write(const Options& o, const std::string& path, const std::function<void(c
   auto dir = std::filesystem::path(path).parent_path();
   if (!dir.empty() && !std::filesystem::exists(dir, ec)) std::filesystem::create_directories(dir, ec);
   AtomicFile out(path);  // PATH.part, renamed when complete; mode 0644 at most
+  // one figure at a time in a process: cairo's toy text (its font caches) is not safe for two
+  // threads at once, and several hosts of one process may end together (catsim.Host, a VectorEnv)
+  static std::mutex one_at_a_time;
+  std::lock_guard<std::mutex> lock(one_at_a_time);
   cairo_surface_t* surf = nullptr;
   if (ext == ".png")
     surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, o.width, o.height);
