@@ -61,15 +61,10 @@ def rollouts(venv, policies, mean, std, seeds):
     return total, np.concatenate(seen)
 
 
-def evaluate(env_kwargs, M, mean, std, seed):
-    with RingRoadEnv(**env_kwargs) as env:
-        obs, _ = env.reset(seed=seed)
-        total, done = 0.0, False
-        while not done:
-            obs, r, term, trunc, _ = env.step([act(M, mean, std, obs)])
-            total += r
-            done = term or trunc
-        return total
+def evaluate(venv, M, mean, std, seeds):
+    """the mean return of policy M over one episode on each seed (one env each)"""
+    returns, _ = rollouts(venv, [M] * venv.num_envs, mean, std, seeds)
+    return float(returns.mean())
 
 
 def main(argv=None):
@@ -83,6 +78,7 @@ def main(argv=None):
     p.add_argument("--warmup", type=float, default=200.0, help="s before the agent acts")
     p.add_argument("--horizon", type=int, default=1500, help="agent steps (0.1 s) per episode")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--eval-episodes", type=int, default=4, help="new rings the result is evaluated on")
     p.add_argument("--ring", nargs="*", default=[], metavar="NAME:=VALUE", help="ring scenario args")
     a = p.parse_args(argv)
     if not (1 <= a.top <= a.directions):
@@ -119,11 +115,13 @@ def main(argv=None):
         print(f"iteration {it + 1}/{a.iterations}: mean return {returns.mean():.1f}, best {returns.max():.1f}, "
               f"M {np.round(M, 3).tolist()} ({time.time() - t0:.0f} s)", flush=True)
     venv.close()
-    # the policy against no policy at all (a = 0), on a seed training never saw
-    eval_seed = a.seed * 100003 + 99991
-    before = evaluate(env_kwargs, np.zeros_like(M), stat.mean, stat.std, eval_seed)
-    after = evaluate(env_kwargs, M, stat.mean, stat.std, eval_seed)
-    print(f"return on seed {eval_seed}: {before:.1f} with a = 0, {after:.1f} with the policy")
+    # the policy against no policy at all (a = 0), on rings training never saw
+    eval_seeds = [a.seed * 100003 + 99991 + k for k in range(a.eval_episodes)]
+    evenv = VectorEnv(lambda: RingRoadEnv(**env_kwargs), a.eval_episodes, autoreset=False)
+    before = evaluate(evenv, np.zeros_like(M), stat.mean, stat.std, eval_seeds)
+    after = evaluate(evenv, M, stat.mean, stat.std, eval_seeds)
+    evenv.close()
+    print(f"mean return on {a.eval_episodes} new rings: {before:.1f} with a = 0, {after:.1f} with the policy")
     os.makedirs(a.out, exist_ok=True)
     cfg = probe.config
     path = os.path.join(a.out, "policy.npz")
@@ -133,7 +131,7 @@ def main(argv=None):
     os.replace(tmp, path)
     with open(os.path.join(a.out, "training.json.part"), "w") as f:
         json.dump({"args": vars(a), "training_s": time.time() - t0, "iterations": log,
-                   "evaluation": {"seed": eval_seed, "return_zero_policy": before, "return_policy": after}}, f,
+                   "evaluation": {"seeds": eval_seeds, "return_zero_policy": before, "return_policy": after}}, f,
                   indent=1)
     os.replace(os.path.join(a.out, "training.json.part"), os.path.join(a.out, "training.json"))
     probe.close()
