@@ -97,3 +97,29 @@ def test_two_hosts_without_a_broker_run_side_by_side_in_one_process():
         assert va.latest() == vb.latest()   # the same seed: the same run
     a.close()
     b.close()
+
+
+def test_outputs_false_writes_nothing_and_ctrl_c_stops_a_long_run_at_once(tmp):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    with catsim.Host(str(RING), args={"n_vehicles": 3, "circumference": 50, "warmup": 0, "outputs": False,
+                                      "duration": 2, "out": str(tmp / "none")}, broker=False, quiet=True) as h:
+        h.run()
+    assert not (tmp / "none").exists()
+    code = ("import catsim, sys\n"
+            "h = catsim.Host(sys.argv[1], args={'n_vehicles': 22, 'outputs': False, 'duration': 1e6}, quiet=True)\n"
+            "print('running', flush=True)\n"
+            "try:\n    h.run()\nexcept KeyboardInterrupt:\n    h.close()\n    print('stopped at once')\n    sys.exit(3)\n")
+    p = subprocess.Popen([sys.executable, "-c", code, str(RING)], stdout=subprocess.PIPE, text=True,
+                         env=dict(os.environ))
+    assert p.stdout.readline().strip() == "running"
+    time.sleep(1.0)
+    t = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=20)
+    assert p.returncode == 3 and "stopped at once" in out
+    assert time.monotonic() - t < 2.0
+    assert no_shared_memory_left()

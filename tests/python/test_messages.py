@@ -73,3 +73,18 @@ def test_values_that_do_not_fit_name_the_field():
     with pytest.raises(ValueError, match="exceed the field's"):
         m = std_msgs.Header(frame_id="x" * 1000)
         _catsim._encode(m)
+
+
+def test_arrays_take_numbers_of_the_fields_kind_only():
+    from catsim.msg import sensor_msgs as sm
+    img = sm.Image(height=1, width=3, encoding="rgb8", step=9, data=np.arange(9, dtype=np.int64))
+    back = _catsim._decode("sensor_msgs/Image", _catsim._encode(img))
+    assert back.data.dtype == np.uint8 and list(back.data) == list(range(9))
+    with pytest.raises(ValueError, match=r"Image.data: values from -1 to 300 do not fit uint8"):
+        _catsim._encode(sm.Image(data=[-1, 300]))
+    with pytest.raises(TypeError, match=r"Image.data: expected an array of integers, got dtype float64"):
+        _catsim._encode(sm.Image(data=[0.5]))
+    with pytest.raises(TypeError, match=r"LaserScan.ranges: expected an array of numbers, got dtype <U1"):
+        _catsim._encode(sm.LaserScan(ranges=["a"]))
+    with pytest.raises(ValueError, match=r"ranges: expected a 1-D array, got 2-D"):
+        _catsim._encode(sm.LaserScan(ranges=np.zeros((2, 2))))

@@ -344,10 +344,29 @@ void putField(const Field& f, py::handle v, char* dst, Room& room, const std::st
     if (dst) reinterpret_cast<msg::Array<char>*>(dst)->bind(n ? elems : dst, static_cast<uint32_t>(n));
   }
   if (numeric(f.kind)) {
-    // one conversion by numpy, then one copy
-    py::array a = numpyModule().attr("ascontiguousarray")(v, dtypeOf(f.kind));
-    if (a.ndim() != 1) throw py::value_error(where + ": expected a 1-D array, got " + std::to_string(a.ndim()) + "-D");
-    if (elems && n) std::memcpy(elems, a.data(), static_cast<size_t>(n) * f.elem_size);
+    // numbers of a kind the field holds (no text, no fractions into integers, nothing out of
+    // the field's range), then one conversion by numpy and one copy
+    py::array given = numpyModule().attr("asarray")(v);
+    if (given.ndim() != 1)
+      throw py::value_error(where + ": expected a 1-D array, got " + std::to_string(given.ndim()) + "-D");
+    char have = given.dtype().kind();
+    bool integral = f.kind != Kind::kFloat32 && f.kind != Kind::kFloat64 && f.kind != Kind::kBool;
+    if (!(have == 'b' || have == 'i' || have == 'u' || (have == 'f' && !integral) ||
+          (have == 'b' && f.kind == Kind::kBool)))
+      badValue(where, std::string("expected an array of ") + (integral ? "integers" : "numbers") + ", got dtype " +
+                          std::string(py::str(given.dtype())));
+    if (integral && n > 0) {
+      py::object info = numpyModule().attr("iinfo")(dtypeOf(f.kind));
+      py::object lo = given.attr("min")(), hi = given.attr("max")();
+      if (PyObject_RichCompareBool(lo.ptr(), info.attr("min").ptr(), Py_LT) == 1 ||
+          PyObject_RichCompareBool(hi.ptr(), info.attr("max").ptr(), Py_GT) == 1)
+        throw py::value_error(where + ": values from " + std::string(py::str(lo)) + " to " + std::string(py::str(hi)) +
+                              " do not fit " + std::string(py::str(dtypeOf(f.kind))));
+    }
+    if (elems && n) {
+      py::array a = numpyModule().attr("ascontiguousarray")(given, dtypeOf(f.kind));
+      std::memcpy(elems, a.data(), static_cast<size_t>(n) * f.elem_size);
+    }
     return;
   }
   py::sequence seq = py::reinterpret_borrow<py::sequence>(v);
