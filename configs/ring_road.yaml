@@ -6,8 +6,8 @@
 #   build/bin/catsim-host configs/ring_road.yaml av_controller:=follower_stopper
 #   build/bin/catsim-host configs/ring_road.yaml av_controller:=pi_saturation human_model:=ovm
 #   build/bin/catsim-host configs/ring_road.yaml sensing:=laser step:=0.001     # every car on its laser
-#   build/bin/catsim-host configs/ring_road.yaml av_controller:=python policy:=runs/ars/policy.npz
-#                                         # a Python controller (sdk/examples/python/ring_policy.py)
+#   build/bin/catsim-host configs/ring_road.yaml av_controller:=python        # a learned policy, in Python
+#                                         # (sdk/examples/python/ring_policy.py; policy:=runs/ars/policy.npz)
 doc: "n cars on a ring road, human drivers with noise, one wave-damping AV after a warm-up"
 args:
   n_vehicles: {default: 22, range: [2, 2000], doc: "cars on the ring (a ring of one car has no leader)"}
@@ -15,7 +15,7 @@ args:
   av_controller: {default: none, choices: [none, follower_stopper, pi_saturation, python, external], doc: "car0 after the warm-up (python: the class python_class of python_module; external: whoever publishes /car0/cmd_vel from outside the scenario, a catsim.Host's caller as catsim.gym does)"}
   python_module: {default: $(dirname)/../sdk/examples/python/ring_policy.py, doc: "av_controller python: the controller's module (a .py file or a module name)"}
   python_class: {default: LinearPolicy, doc: "av_controller python: its class"}
-  policy: {default: "", doc: "av_controller python: a file the controller reads (ring_policy.py: a linear policy saved by sdk/examples/python/ars_ring.py)"}
+  policy: {default: $(dirname)/../data/ring_policy.npz, doc: "av_controller python: a file the controller reads (ring_policy.py: a linear policy saved by sdk/examples/python/ars_ring.py; the default is the one its default run trained)"}
   outputs: {default: true, choices: [true, false], doc: "write the bag, summary.json and the figure (false: nothing written, for learning)"}
   human_model: {default: idm, choices: [idm, ovm], doc: "the human drivers"}
   noise: {default: 0.2, range: [0, 10], doc: "the humans' acceleration noise, m/s^2 (standard deviation)"}

@@ -73,6 +73,26 @@ def env_rate(steps, n_envs):
     return rate
 
 
+def kernel_ceiling(steps):
+    """two rings stepped at once by C++ threads, no Python between: what 2 cores give the kernel"""
+    import catsim._catsim as c
+    envs = [RingRoadEnv(warmup=20.0, horizon=10**9) for _ in range(2)]
+    for e in envs:
+        e.reset(seed=1)
+    hosts = [e._host for e in envs]
+    t = time.perf_counter()
+    for _ in range(steps):
+        c._step_hosts(hosts[:1], [10])
+    one = time.perf_counter() - t
+    t = time.perf_counter()
+    for _ in range(steps):
+        c._step_hosts(hosts, [10, 10])
+    two = time.perf_counter() - t
+    for e in envs:
+        e.close()
+    return 2 * one / two
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--quick", action="store_true", help="a short run (the suite's: it only checks that it runs)")
@@ -93,7 +113,9 @@ def main():
     two = env_rate(steps, 2)
     print(f"RingRoadEnv (22 cars, Bullet, 0.1 s a step): {one:.0f} env steps/s on one core "
           f"(target with the fast vehicle model: >= 2000)")
-    print(f"VectorEnv of 2: {two:.0f} env steps/s, {two / one:.2f}x one env on {os.cpu_count()} cores (target >= 1.7x)")
+    ceiling = kernel_ceiling(steps)
+    print(f"VectorEnv of 2: {two:.0f} env steps/s, {two / one:.2f}x one env on {os.cpu_count()} cores (target >= 1.7x); "
+          f"the kernel alone, two rings on C++ threads: {ceiling:.2f}x")
     return 0
 
 

@@ -84,3 +84,24 @@ def test_env_errors_are_clear():
         env.step([0.0])
     with pytest.raises(catsim.Error, match="n_vehicles"):
         RingRoadEnv(n_vehicles=1).reset(seed=0)
+
+
+def test_a_vector_env_resets_an_ended_ring_at_once_or_waits_without_autoreset():
+    short = dict(SMALL, horizon=3)
+    venv = VectorEnv(lambda: RingRoadEnv(**short), 2)
+    venv.reset(seed=1)
+    for _ in range(2):
+        obs, r, term, trunc, info = venv.step(np.zeros((2, 1)))
+    assert not trunc.any()
+    obs, r, term, trunc, info = venv.step(np.zeros((2, 1)))
+    assert trunc.all() and all("final_observation" in i for i in info["infos"])
+    assert not np.array_equal(obs[0], info["infos"][0]["final_observation"])  # a new episode's first
+    venv.close()
+    venv = VectorEnv(lambda: RingRoadEnv(**short), 2, autoreset=False)
+    venv.reset(seed=[4, 9])
+    for _ in range(3):
+        last = venv.step(np.zeros((2, 1)))
+    after = venv.step(np.zeros((2, 1)))  # ended: not stepped again, no reward
+    np.testing.assert_array_equal(after[0], last[0])
+    assert (after[1] == 0).all() and after[3].all()
+    venv.close()

@@ -146,10 +146,12 @@ class RingRoadEnv:
         self.circumference = float(h.args["circumference"])
         self.drive_tau = 0.5
         self._ticks = max(1, round(self.sim_step / h.step_length))
-        self._vel = [h.subscribe(f"/car{i}/vel") for i in range(self.n)]
-        self._gap = [h.subscribe(f"/car{i}/lead_dist") for i in range(self.n)]
-        self._rel = h.subscribe("/car0/rel_vel")
-        self._hits = [h.subscribe(f"/car{i}/collisions") for i in range(self.n)]
+        cars = range(self.n)
+        # every car's newest speed and gap, and its collisions, in one call each (no messages made)
+        self._vel = h.field_reader([f"/car{i}/vel" for i in cars], "linear.x", missing=0.0)
+        self._gap = h.field_reader([f"/car{i}/lead_dist" for i in cars], "data", missing=np.inf)
+        self._rel = h.field_reader(["/car0/rel_vel"], "linear.z", missing=0.0)
+        self._hits = h.field_reader([f"/car{i}/collisions" for i in cars], count=True)
         self._cmd = h.advertise("/car0/cmd_vel", geometry_msgs.Twist)
         self._msg = geometry_msgs.Twist()
 
@@ -168,23 +170,11 @@ class RingRoadEnv:
         return self._obs(), {"time": self._host.time, "seed": self._seed}
 
     def _read(self):
-        self._v = np.array([self._speed(s) for s in self._vel])
-        self._g = np.array([self._value(s) for s in self._gap])
-        rel = self._rel.latest()
-        self._dv = rel.linear.z if rel is not None else 0.0
-        for s in self._hits:
-            for _ in s:
-                self._collided = True
-
-    @staticmethod
-    def _speed(sub):
-        m = sub.latest()
-        return m.linear.x if m is not None else 0.0
-
-    @staticmethod
-    def _value(sub):
-        m = sub.latest()
-        return m.data if m is not None else np.inf
+        self._v = self._vel.read()
+        self._g = self._gap.read()
+        self._dv = float(self._rel.read()[0])
+        if self._hits.read().any():
+            self._collided = True
 
     def _obs(self):
         return ring_observation(self._v[0], self._v[0] + self._dv, self._g[0], self.max_speed, self.circumference)
@@ -195,14 +185,19 @@ class RingRoadEnv:
         v_des = self.config["v_des"]
         target = v_des * np.sqrt(self.n)
         r = max(0.0, target - np.linalg.norm(self._v - v_des)) / target
-        with np.errstate(divide="ignore", invalid="ignore"):
-            headway = np.where(self._v > 0.1, self._g / np.maximum(self._v, 0.1), np.inf)
+        moving = self._v > 0.1
+        headway = self._g[moving] / self._v[moving]
         t_min = self.config["t_min"]
-        cost = np.sum(np.clip((headway - t_min) / t_min, -1.0, 0.0))
+        cost = np.minimum((headway - t_min) / t_min, 0.0).clip(-1.0).sum()
         return float(r + self.config["headway_penalty"] * cost / self.n)
 
     def step(self, action):
         """applies the acceleration for sim_step; (obs, reward, terminated, truncated, info)"""
+        self._act(action)
+        self._host.step(self._ticks)
+        return self._observe()
+
+    def _act(self, action):
         if self._host is None:
             raise _catsim.Error("RingRoadEnv: reset() before step()")
         a = np.asarray(action, dtype=np.float64).reshape(-1)[0]
@@ -211,7 +206,8 @@ class RingRoadEnv:
         self._msg.linear.x = ring_command(self._v[0], a, self.action_space.low[0], self.action_space.high[0],
                                           self.drive_tau, v_safe)
         self._cmd.publish(self._msg)
-        self._host.step(self._ticks)
+
+    def _observe(self):
         self._steps += 1
         self._read()
         reward = self._reward()
@@ -264,17 +260,15 @@ class VectorEnv:
         out = list(self._pool.map(lambda ei: ei[0].reset(seed=ei[1], options=options), zip(self.envs, seeds)))
         return np.stack([o for o, _ in out]), {"infos": [i for _, i in out]}
 
-    def _one(self, i, action):
+    def _finish(self, i):
         if self._ended[i] is not None:  # without autoreset, an ended env waits for reset()
             obs, _, term, trunc, info = self._ended[i]
             return obs, 0.0, term, trunc, info
         env = self.envs[i]
-        obs, r, term, trunc, info = env.step(action)
+        obs, r, term, trunc, info = env._observe()
         if term or trunc:
             info = dict(info, final_observation=obs)
-            if self.autoreset:
-                obs, _ = env.reset()
-            else:
+            if not self.autoreset:
                 self._ended[i] = (obs, r, term, trunc, info)
         return obs, r, term, trunc, info
 
@@ -282,7 +276,17 @@ class VectorEnv:
         """one step of every env (actions: one row each); (obs, rewards, terminated, truncated,
         {"infos": [...]}), each stacked"""
         actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, -1)
-        out = list(self._pool.map(self._one, range(self.num_envs), actions))
+        live = [i for i in range(self.num_envs) if self._ended[i] is None]
+        for i in live:
+            self.envs[i]._act(actions[i])
+        # the rings' ticks at once, one thread each, without the GIL
+        _catsim._step_hosts([self.envs[i]._host for i in live], [self.envs[i]._ticks for i in live])
+        out = [self._finish(i) for i in range(self.num_envs)]
+        if self.autoreset:
+            # the envs that ended start again (their warm-ups side by side)
+            ended = [i for i, o in enumerate(out) if o[2] or o[3]]
+            for i, (o, _) in zip(ended, self._pool.map(lambda i: self.envs[i].reset(), ended)):
+                out[i] = (o,) + out[i][1:]
         obs = np.stack([o[0] for o in out])
         return (obs, np.array([o[1] for o in out]), np.array([o[2] for o in out]),
                 np.array([o[3] for o in out]), {"infos": [o[4] for o in out]})

@@ -9,9 +9,16 @@
 #include <catsim/host.hpp>
 #include <catsim/msg/types.hpp>
 
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstring>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -50,6 +57,98 @@ const char* reasonName(EndReason r) {
   }
   return "running";
 }
+
+/// the newest value of one numeric field on many channels of one type, as a numpy array, in
+/// one call (an env's speeds and gaps: no message objects made); or how many messages came
+class FieldReader {
+ public:
+  FieldReader(std::vector<sdk::RawSubscriber> subs, const msg::TypeInfo& type, const std::string& field, bool count,
+              double missing, Alive alive)
+      : subs_(std::move(subs)), count_(count), last_(subs_.size(), missing), alive_(std::move(alive)) {
+    if (count_) return;
+    // the field's place: a path of struct fields ending at a number
+    const msg::TypeInfo* t = &type;
+    size_t start = 0;
+    for (;;) {
+      size_t dot = field.find('.', start);
+      std::string name = field.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+      const msg::Field* f = nullptr;
+      for (const msg::Field& c : t->fields)
+        if (name == c.name) f = &c;
+      if (!f) raise("field_reader: " + std::string(t->name) + " has no field '" + name + "' (in " + field + ")");
+      if (f->var_array || f->fixed_count) raise("field_reader: " + field + " is an array, not one number");
+      offset_ += f->offset;
+      if (dot == std::string::npos) {
+        if (f->kind > msg::Kind::kFloat64) raise("field_reader: " + field + " is not a number");
+        kind_ = f->kind;
+        return;
+      }
+      if (f->kind != msg::Kind::kStruct) raise("field_reader: " + name + " in " + field + " has no fields");
+      t = f->nested();
+      start = dot + 1;
+    }
+  }
+
+  py::array_t<double> read() {
+    if (!*alive_) raise("field_reader: its host has shut down");
+    {
+      py::gil_scoped_release release;
+      for (size_t i = 0; i < subs_.size(); ++i) {
+        if (count_) {
+          double n = 0;
+          while (auto r = subs_[i].take()) n += 1;
+          last_[i] = n;
+          continue;
+        }
+        sdk::RawReceived newest;
+        while (auto r = subs_[i].take()) newest = std::move(r);
+        if (newest) last_[i] = number(static_cast<const char*>(newest.data()) + offset_);
+      }
+    }
+    py::array_t<double> out(static_cast<ssize_t>(last_.size()));
+    std::memcpy(out.mutable_data(), last_.data(), last_.size() * sizeof(double));
+    return out;
+  }
+
+ private:
+  [[nodiscard]] double number(const char* p) const {
+    auto get = [p](auto v) {
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<double>(v);
+    };
+    switch (kind_) {
+      case msg::Kind::kBool:
+        return *p ? 1.0 : 0.0;
+      case msg::Kind::kInt8:
+        return get(int8_t{});
+      case msg::Kind::kUInt8:
+        return get(uint8_t{});
+      case msg::Kind::kInt16:
+        return get(int16_t{});
+      case msg::Kind::kUInt16:
+        return get(uint16_t{});
+      case msg::Kind::kInt32:
+        return get(int32_t{});
+      case msg::Kind::kUInt32:
+        return get(uint32_t{});
+      case msg::Kind::kInt64:
+        return get(int64_t{});
+      case msg::Kind::kUInt64:
+        return get(uint64_t{});
+      case msg::Kind::kFloat32:
+        return get(float{});
+      default:
+        return get(double{});
+    }
+  }
+
+  std::vector<sdk::RawSubscriber> subs_;
+  bool count_;
+  std::vector<double> last_;
+  Alive alive_;
+  uint32_t offset_{0};
+  msg::Kind kind_{msg::Kind::kFloat64};
+};
 
 class PyHost {
  public:
@@ -126,6 +225,23 @@ class PyHost {
     return Publisher(host_->advertiseRaw(topic, *t), topic, *t, alive_);
   }
 
+  FieldReader fieldReader(const std::vector<std::string>& topics, const std::string& field, bool count,
+                          double missing) {
+    live();
+    if (topics.empty()) raise("field_reader: no topics");
+    const msg::TypeInfo* type = nullptr;
+    std::vector<sdk::RawSubscriber> subs;
+    for (auto& topic : topics) {
+      const msg::TypeInfo* t = channelType(topic);
+      if (!t) raise("field_reader(" + topic + "): no plugin of this run publishes it");
+      if (type && t != type)
+        raise("field_reader(" + topic + "): " + t->name + ", not " + type->name + " as " + topics[0]);
+      type = t;
+      subs.push_back(host_->subscribeRaw(topic, *t));
+    }
+    return FieldReader(std::move(subs), *type, field, count, missing, alive_);
+  }
+
   py::list topics() const {
     live();
     py::list out;
@@ -178,6 +294,79 @@ class PyHost {
 
   std::unique_ptr<Host> host_;
   Alive alive_ = std::make_shared<bool>(true);
+};
+
+/// steps several hosts at once, one thread each (the caller's for the first), the GIL released:
+/// a VectorEnv's step; the threads stay for the next call
+class StepPool {
+ public:
+  ~StepPool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+  /// runs every job; the first error is rethrown once all are done
+  void run(std::vector<std::function<void()>>& jobs) {
+    if (jobs.empty()) return;
+    std::vector<std::exception_ptr> errors(jobs.size());
+    {
+      std::unique_lock<std::mutex> lock(m_);
+      while (workers_.size() + 1 < jobs.size()) workers_.emplace_back([this, k = workers_.size()] { work(k + 1); });
+      jobs_ = &jobs;
+      errors_ = &errors;
+      left_ = jobs.size() - 1;
+      ++generation_;
+    }
+    cv_.notify_all();
+    try {
+      jobs[0]();
+    } catch (...) {
+      errors[0] = std::current_exception();
+    }
+    {
+      std::unique_lock<std::mutex> lock(m_);
+      done_.wait(lock, [&] { return left_ == 0; });
+      jobs_ = nullptr;
+    }
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
+ private:
+  void work(size_t k) {
+    uint64_t seen = 0;
+    for (;;) {
+      std::function<void()>* job = nullptr;
+      std::exception_ptr* error = nullptr;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return stop_ || (generation_ != seen && jobs_); });
+        if (stop_) return;
+        seen = generation_;
+        if (k >= jobs_->size()) continue;
+        job = &(*jobs_)[k];
+        error = &(*errors_)[k];
+      }
+      try {
+        (*job)();
+      } catch (...) {
+        *error = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(m_);
+      if (--left_ == 0) done_.notify_all();
+    }
+  }
+  std::mutex m_;
+  std::condition_variable cv_, done_;
+  std::vector<std::thread> workers_;
+  std::vector<std::function<void()>>* jobs_{nullptr};
+  std::vector<std::exception_ptr>* errors_{nullptr};
+  size_t left_{0};
+  uint64_t generation_{0};
+  bool stop_{false};
 };
 
 py::list typeTable() {
@@ -252,6 +441,11 @@ PYBIND11_MODULE(_catsim, m) {
       .def_property_readonly("topic", &Publisher::topic)
       .def_property_readonly("type", [](const Publisher& p) { return std::string(p.type().name); });
 
+  py::class_<FieldReader>(m, "FieldReader", "The newest value of one number on many channels, as a numpy array.")
+      .def("read", &FieldReader::read,
+           "one value a channel (the last one known; `missing` before the first), or with count=True the messages "
+           "that arrived since the last read");
+
   py::class_<PyHost>(m, "Host", R"(A run of one scenario in this process: the run catsim-host makes.
 
     with catsim.Host("configs/paper_velocity_control.yaml", args={"r": 3.0}) as host:
@@ -275,6 +469,10 @@ PYBIND11_MODULE(_catsim, m) {
       .def("advertise", &PyHost::advertise, py::arg("topic"), py::arg("type") = py::none(),
            "a publisher onto a channel a plugin of the run subscribes to")
       .def("topics", &PyHost::topics, "every channel of the run")
+      .def("field_reader", &PyHost::fieldReader, py::arg("topics"), py::arg("field") = "", py::kw_only(),
+           py::arg("count") = false, py::arg("missing") = std::nan(""),
+           "a reader of one numeric field (\"linear.x\") of many channels of one type: .read() gives the newest "
+           "value of each as a float64 array without making messages (count=True: how many arrived)")
       .def(
           "stop", [](PyHost& h) { h.host().stop(); }, "the run ends after the current tick")
       .def_property_readonly(
@@ -296,6 +494,19 @@ PYBIND11_MODULE(_catsim, m) {
         h.close();
         return false;
       });
+
+  m.def(
+      "_step_hosts",
+      [](const std::vector<PyHost*>& hosts, const std::vector<uint64_t>& ticks) {
+        static auto* pool = new StepPool();  // its threads live as long as the process
+        if (ticks.size() != hosts.size()) throw py::value_error("_step_hosts: one tick count a host");
+        std::vector<std::function<void()>> jobs;
+        for (size_t i = 0; i < hosts.size(); ++i)
+          jobs.emplace_back([h = &hosts[i]->host(), n = ticks[i]] { h->step(n); });
+        py::gil_scoped_release release;
+        pool->run(jobs);
+      },
+      "steps host i ticks[i] ticks, all at once, one thread each (a VectorEnv's step)");
 
   bindPlugin(m);
   m.add_object("_plugin_bridge", py::capsule(pluginBridge(), CATSIM_PYTHON_BRIDGE_CAPSULE));
