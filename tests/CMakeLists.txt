@@ -120,7 +120,7 @@ if(CATSIM_VIEW_PAGE_BUILT)
 endif()
 
 # the Python package, by Debian's pytest and interpreter (plugin python, catsim.Host, catsim.gym,
-# the learning example); the tests that start hosts with a broker share the iceoryx lock
+# the learning example); the tests that start hosts with a broker share the iceoryx lock (BROKER)
 function(catsim_python_test name file)
   cmake_parse_arguments(T "BROKER" "" "" ${ARGN})
   add_test(NAME "python: ${name}"
@@ -134,8 +134,9 @@ endfunction()
 catsim_python_test("catsim.msg: every SDK type a class, arrays as numpy, the codec both ways" test_messages.py)
 catsim_python_test("catsim.Host: catsim-host's run and bag, stepped, its channels both ways" test_host.py BROKER)
 catsim_python_test("plugin python: the tutorial's law gives the C++ bag byte for byte, bad code is one line" test_plugin.py BROKER)
-catsim_python_test("catsim.gym: Gymnasium's signature, same seed same observations, VectorEnv" test_gym.py)
-catsim_python_test("ars_ring.py: a short Augmented Random Search improves its return" test_ars.py)
+# (these two keep both cores busy: they take the lock too, so no timed test of a broker runs beside them)
+catsim_python_test("catsim.gym: Gymnasium's signature, same seed same observations, VectorEnv" test_gym.py BROKER)
+catsim_python_test("ars_ring.py: a short Augmented Random Search improves its return" test_ars.py BROKER)
 
 add_subdirectory(bench)
 

@@ -506,7 +506,7 @@ TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up 
   std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
   for (auto& [arg, says] : std::vector<std::pair<std::string, std::string>>{
            {"av_controller:=folower_stopper",
-            "args.av_controller: 'folower_stopper' is not one of: none, follower_stopper, pi_saturation (from "
+            "args.av_controller: 'folower_stopper' is not one of: none, follower_stopper, pi_saturation, python, external (from "
             "av_controller:=folower_stopper on the command line)"},
            {"n_vehicles:=1", "args.n_vehicles: value 1 is out of range [2.0, 2000.0]"},
            {"n_vehicles:=0", "value 0 is out of range"},
@@ -521,7 +521,7 @@ TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up 
   // --describe shows them
   Result desc = quickly({bin("catsim-host"), "--describe", ring});
   CHECK(desc.code == 0);
-  CHECK_THAT(desc.out, Catch::Contains("av_controller default none  one of {none, follower_stopper, pi_saturation}") &&
+  CHECK_THAT(desc.out, Catch::Contains("av_controller default none  one of {none, follower_stopper, pi_saturation, python, external}") &&
                            Catch::Contains("n_vehicles default 22  range [2.0, 2000.0]"));
   // an include that sets an arg outside its choices names the include
   auto d = tempDir("choices");
