@@ -10,6 +10,7 @@ args:
   r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
   profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile: a CSV with Time and speed"}
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
+  vehicle_model: {default: bullet, choices: [bullet, kinematic], doc: "bullet: the rigid-body car (suspension, tyres, slip); kinematic: the same drive on a point mass with bicycle steering, for traffic-scale runs and learning (steps up to 0.1 s; no slip, suspension or pitch)"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, range: [-1.0e6, 1.0e6], doc: "the leader's start, m ahead of the ego"}
   controller: {default: velocity_control, choices: [velocity_control, python, external, ros], doc: "velocity_control (the plugin); python: the same law in Python (python_module, class python_class: the same bag, byte for byte); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
@@ -23,7 +24,7 @@ vehicles:
   - {robot: leader, X: $(arg gap), Y: 0, yaw: 0}
   - {robot: ego, X: 0, Y: 0, yaw: 0, laser_sensor: true, obstaclestopper: $(arg obstaclestopper)}
 plugins:
-  - plugin: physics_bullet
+  - plugin: physics_$(arg vehicle_model)
     params: {world: empty}
   - plugin: velinjector
     robot: leader

@@ -6,6 +6,7 @@
 #   build/bin/catsim-host configs/ring_road.yaml av_controller:=follower_stopper
 #   build/bin/catsim-host configs/ring_road.yaml av_controller:=pi_saturation human_model:=ovm
 #   build/bin/catsim-host configs/ring_road.yaml sensing:=laser step:=0.001     # every car on its laser
+#   build/bin/catsim-host configs/ring_road.yaml vehicle_model:=kinematic step:=0.1   # the fast car
 #   build/bin/catsim-host configs/ring_road.yaml av_controller:=python        # a learned policy, in Python
 #                                         # (sdk/examples/python/ring_policy.py; policy:=runs/ars/policy.npz)
 doc: "n cars on a ring road, human drivers with noise, one wave-damping AV after a warm-up"
@@ -25,6 +26,7 @@ args:
   duration: {default: 600, range: [0.01, 1.0e9], doc: "s of sim time"}
   av_speed: {default: 3.5, range: [0, 30], doc: "follower_stopper: its desired speed r, m/s (about the mean speed of the wave, 3.4 m/s on the default ring; at 4 and more it catches up with the jam)"}
   pi_catch: {default: 0.5, range: [0, 30], doc: "pi_saturation: its catch-up speed v_catch, m/s (the literature's 1 m/s is for a flow near 7 m/s; on the default ring, at 3.4 m/s, it drives the AV into the jam)"}
+  vehicle_model: {default: bullet, choices: [bullet, kinematic], doc: "bullet: the rigid-body car (suspension, tyres, slip); kinematic: the same drive on a point mass with bicycle steering, for traffic-scale runs and learning (steps up to 0.1 s; no slip, suspension or pitch)"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s"}
   seed: {default: 1, range: [0, 9.0e15], doc: "the humans' noise"}
   out: {default: $(cwd)/runs/ring_road, doc: "where the bag, summary.json and the space-time figure go"}
@@ -47,7 +49,7 @@ vehicles:
     velodyne_points: $(eval index == 0 && lidar)
     path_follower: true
 plugins:
-  - plugin: physics_bullet
+  - plugin: physics_$(arg vehicle_model)
     params: {world: ring, circumference: $(arg circumference)}
   - plugin: gap_truth
     if: $(eval sensing == "ground_truth")

@@ -33,7 +33,8 @@ add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag ca
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
                  catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation catsim_path_follower catsim_gap_truth
-                 catsim_traffic_metrics catsim_plotter catsim-sweep catsim_external_sync external_velocity)
+                 catsim_traffic_metrics catsim_plotter catsim-sweep catsim_external_sync external_velocity
+                 catsim_physics_kinematic catsim_python)
 catch_discover_tests(catsim_integration_tests TEST_PREFIX "integration: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(catsim_bag_tests tools/test_catsim_bag.cpp tools/test_catsim_plot.cpp)
@@ -47,11 +48,12 @@ catch_discover_tests(catsim_bag_tests TEST_PREFIX "tools: " PROPERTIES RESOURCE_
 add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/physics_bullet/test_physics.cpp
                                    plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp
                                    plugins/camera/test_camera.cpp plugins/lidar3d/test_lidar3d.cpp
-                                   plugins/velinjector/test_velinjector.cpp plugins/controllers/test_laws.cpp)
+                                   plugins/velinjector/test_velinjector.cpp plugins/controllers/test_laws.cpp
+                                   plugins/physics_kinematic/test_kinematic.cpp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
-add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_state_dump catsim_laser
+add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_physics_kinematic catsim_state_dump catsim_laser
                  catsim_distance_estimator catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control
                  catsim_obstaclestopper catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation
                  catsim-host catsim-topic)

@@ -1,5 +1,6 @@
-# the physics core is a static library so the benchmark's bare loop drives the same cars
-add_library(catsim_physics_core STATIC src/sim.cpp)
+# the physics core is a static library so the benchmark's bare loop drives the same cars, and
+# physics_kinematic shares the world files, the drive and the plugin glue (vehicle_plugin.hpp)
+add_library(catsim_physics_core STATIC src/sim.cpp src/kinematic.cpp)
 target_include_directories(catsim_physics_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(catsim_physics_core PUBLIC PkgConfig::BULLET catsim::sdk catsim::world PRIVATE yaml-cpp)
 set_target_properties(catsim_physics_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -39,7 +39,7 @@ publishes:
   - {topic: ~/steering, type: geometry_msgs/Wrench, per_vehicle: true, switch: vehicle_topics, doc: "torque.z = mean front steering angle"}
   - {topic: ~/path, type: nav_msgs/Path, max_size: 65000, per_vehicle: true, switch: vehicle_topics, doc: "a pose every metre (the last 400)"}
   - {topic: ~/collisions, type: std_msgs/String, max_size: 1024, per_vehicle: true, switch: vehicle_topics, doc: "one line per contact that began"}
-  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, history: 1, doc: "the static world and every car's shape (YAML), once"}
+  - {topic: /world/description, type: catsim_msgs/WorldDescription, max_size: 60000, max_size_per_vehicle: 256, history: 1, doc: "the static world and every car's shape, once"}
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, doc: "every car's pose and twist, world frame"}
 subscribes:
   - {topic: ~/cmd_vel, type: geometry_msgs/Twist, per_vehicle: true, switch: vehicle_topics, queue: 8, doc: "linear.x = speed set-point, angular.z = steering angle"}

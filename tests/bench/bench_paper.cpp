@@ -61,7 +61,8 @@ double bare(int cars, bool ring, double step, double sim_s) {
   physics::WorldDesc w;
   w.name = ring ? "ring" : "empty";
   if (ring) w.ring_circumference = 260;
-  physics::Sim sim(w);
+  auto owned = physics::makeBulletSim(w);
+  physics::Sim& sim = *owned;
   double r = 260 / (2 * M_PI);
   for (int i = 0; i < cars; ++i) {
     double th = 2 * M_PI * i / cars;

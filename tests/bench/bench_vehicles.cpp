@@ -32,7 +32,8 @@ double bare(int n, double step, double sim_s) {
   physics::WorldDesc w;
   w.name = "ring";
   w.ring_circumference = ring.circumference;
-  physics::Sim sim(w);
+  auto owned = physics::makeBulletSim(w);
+  physics::Sim& sim = *owned;
   for (int i = 0; i < n; ++i) {
     double th = 2 * M_PI * i / n;
     int car = sim.addCar("car" + std::to_string(i),

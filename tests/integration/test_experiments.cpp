@@ -284,6 +284,65 @@ TEST_CASE("ring road: 22 IDM cars make a backward-moving wave, and FollowerStopp
   }
 }
 
+TEST_CASE(
+    "ring road: the kinematic car at 0.1 s makes the Bullet ring's wave (spread and mean within 15 %), no collision",
+    "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("ring_kinematic");
+  std::map<std::string, std::map<std::string, double>> by;
+  for (std::string model : {"bullet", "kinematic"}) {
+    fs::path out = d / model;
+    std::vector<std::string> argv{bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=" + model,
+                                  "out:=" + out.string()};
+    if (model == "kinematic") argv.push_back("step:=0.1");
+    Result r = run(argv, std::chrono::seconds(280));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    for (const char* k : {"speed_std_mps", "speed_mean_mps", "jam_speed_mps", "collisions", "wall_time_s"})
+      by[model][k] = summaryValue(out / "summary.json", k);
+    std::printf("ring road, %s: speed sd %.2f m/s, mean %.2f m/s, jam %.2f m/s, %g collisions, %.2f s of wall time\n",
+                model.c_str(), by[model]["speed_std_mps"], by[model]["speed_mean_mps"], by[model]["jam_speed_mps"],
+                by[model]["collisions"], by[model]["wall_time_s"]);
+  }
+  auto& b = by["bullet"];
+  auto& k = by["kinematic"];
+  CHECK(k["speed_std_mps"] == Approx(b["speed_std_mps"]).epsilon(0.15));
+  CHECK(k["speed_mean_mps"] == Approx(b["speed_mean_mps"]).epsilon(0.15));
+  CHECK(k["speed_std_mps"] > 2.0);  // a wave forms
+  CHECK(k["jam_speed_mps"] < -2.0);
+  CHECK(k["collisions"] == 0);
+}
+
+TEST_CASE("paper experiment: with the kinematic car the ego closes to the same headway, without contact",
+          "[integration][experiments]") {
+  plugins();
+  auto d = tempDir("paper_kinematic");
+  std::map<std::string, double> med;
+  for (std::string model : {"bullet", "kinematic"}) {
+    fs::path out = d / model;
+    Result r = run(
+        {bin("catsim-host"), config("paper_velocity_control.yaml"), "vehicle_model:=" + model, "out:=" + out.string()},
+        std::chrono::seconds(240));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    fs::path bag = out / "paper.bag";
+    auto leader = series(bag, "/leader/vel"), h = series(bag, "/ego/lead_dist");
+    CHECK(series(bag, "/ego/collisions").empty());
+    std::vector<double> moving;
+    double h_min = 1e9;
+    for (auto& s : h) {
+      h_min = std::min(h_min, s.x);
+      if (at(leader, s.t) > 1.0 && s.t > 20) moving.push_back(s.x);
+    }
+    med[model] = median(moving);
+    std::printf("paper, %s: headway median %.2f m while the leader moves, minimum %.2f m\n", model.c_str(), med[model],
+                h_min);
+    CHECK(h_min > 4.5);
+  }
+  CHECK(med["kinematic"] == Approx(30).margin(5));
+  CHECK(med["kinematic"] == Approx(med["bullet"]).margin(1.5));
+}
+
 TEST_CASE("external controller: the tutorial's law in a process of its own, in lock step, gives the plugin's bag",
           "[integration][experiments][external]") {
   plugins();

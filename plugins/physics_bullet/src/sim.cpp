@@ -246,9 +246,7 @@ struct Car {
   double set_speed = 0, set_steer = 0, steer = 0;
 };
 
-}  // namespace
-
-struct Sim::Impl {
+struct BulletWorld {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
@@ -286,7 +284,28 @@ struct Sim::Impl {
   }
 };
 
-Sim::Sim(const WorldDesc& w, CarSpec car, DriveSpec drive) : impl_(std::make_unique<Impl>()), car_(car), drive_(drive) {
+class BulletSim final : public Sim {
+ public:
+  BulletSim(const WorldDesc& w, CarSpec car, DriveSpec drive);
+  ~BulletSim() override;
+  int addCar(const std::string& name, const Pose& pose, double speed) override;
+  [[nodiscard]] std::string overlap(int car) const override;
+  void command(int car, double speed, double steer) override;
+  void step(double dt) override;
+  [[nodiscard]] CarState state(int car) const override;
+  [[nodiscard]] size_t cars() const override { return impl_->cars.size(); }
+  [[nodiscard]] const std::string& carName(int car) const override {
+    return impl_->cars[static_cast<size_t>(car)]->name;
+  }
+  [[nodiscard]] const std::vector<Contact>& newContacts() const override { return impl_->fresh; }
+
+ private:
+  using Impl = BulletWorld;
+  std::unique_ptr<Impl> impl_;
+};
+
+BulletSim::BulletSim(const WorldDesc& w, CarSpec car, DriveSpec drive)
+    : Sim(std::move(car), drive), impl_(std::make_unique<Impl>()) {
   auto& s = *impl_;
   s.world.setGravity(btVector3(0, 0, -kGravity));
   btTransform id;
@@ -323,7 +342,7 @@ Sim::Sim(const WorldDesc& w, CarSpec car, DriveSpec drive) : impl_(std::make_uni
   s.tuning.m_maxSuspensionForce = car_.max_suspension_force;
 }
 
-Sim::~Sim() {
+BulletSim::~BulletSim() {
   auto& s = *impl_;
   for (auto& c : s.cars) {
     s.world.removeAction(c->vehicle.get());
@@ -332,7 +351,7 @@ Sim::~Sim() {
   for (auto& b : s.statics) s.world.removeRigidBody(b.get());
 }
 
-int Sim::addCar(const std::string& name, const Pose& pose, double speed) {
+int BulletSim::addCar(const std::string& name, const Pose& pose, double speed) {
   auto& s = *impl_;
   auto c = std::make_unique<Car>();
   c->name = name;
@@ -376,7 +395,7 @@ int Sim::addCar(const std::string& name, const Pose& pose, double speed) {
   return static_cast<int>(s.cars.size() - 1);
 }
 
-std::string Sim::overlap(int car) const {
+std::string BulletSim::overlap(int car) const {
   auto& s = *impl_;
   struct Cb : btCollisionWorld::ContactResultCallback {
     const Impl* impl;
@@ -398,13 +417,13 @@ std::string Sim::overlap(int car) const {
   return cb.hit;
 }
 
-void Sim::command(int car, double speed, double steer) {
+void BulletSim::command(int car, double speed, double steer) {
   auto& c = *impl_->cars[static_cast<size_t>(car)];
   c.set_speed = speed;
   c.set_steer = std::clamp(steer, -car_.max_steer, car_.max_steer);
 }
 
-void Sim::step(double dt) {
+void BulletSim::step(double dt) {
   auto& s = *impl_;
   for (auto& cp : s.cars) {
     Car& c = *cp;
@@ -479,7 +498,7 @@ void Sim::step(double dt) {
   s.touching.swap(now);
 }
 
-CarState Sim::state(int car) const {
+CarState BulletSim::state(int car) const {
   const Car& c = *impl_->cars[static_cast<size_t>(car)];
   const btTransform& tf = c.body->getCenterOfMassTransform();
   btVector3 down = tf.getBasis() * btVector3(0, 0, -car_.cog_height);
@@ -500,14 +519,10 @@ CarState Sim::state(int car) const {
   return st;
 }
 
-size_t Sim::cars() const {
-  return impl_->cars.size();
-}
-const std::string& Sim::carName(int car) const {
-  return impl_->cars[static_cast<size_t>(car)]->name;
-}
-const std::vector<Contact>& Sim::newContacts() const {
-  return impl_->fresh;
+}  // namespace
+
+std::unique_ptr<Sim> makeBulletSim(const WorldDesc& world, CarSpec car, DriveSpec drive) {
+  return std::make_unique<BulletSim>(world, std::move(car), drive);
 }
 
 }  // namespace catsim::physics

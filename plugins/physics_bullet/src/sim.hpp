@@ -1,5 +1,5 @@
-// The physics of catsim's cars on Bullet, independent of the plugin API (the
-// benchmark's bare loop drives the very same code).
+// The physics of catsim's cars, independent of the plugin API (the benchmark's bare loop
+// drives the very same code): world files, the car and its drive, and two models of it.
 #pragma once
 
 #include <catsim/world/world.hpp>
@@ -91,35 +91,42 @@ struct Contact {
   double impulse;     // N s
 };
 
+/// a world of cars: the Bullet model (makeBulletSim) or the kinematic one (makeKinematicSim),
+/// driven alike by the plugins' one glue (vehicle_plugin.hpp)
 class Sim {
  public:
-  Sim(const WorldDesc& world, CarSpec car = {}, DriveSpec drive = {});
-  ~Sim();
+  virtual ~Sim() = default;
   Sim(const Sim&) = delete;
   Sim& operator=(const Sim&) = delete;
 
   /// adds a car at `pose` (z: height of base_link above the ground) moving forward at `speed`
-  int addCar(const std::string& name, const Pose& pose, double speed);
+  virtual int addCar(const std::string& name, const Pose& pose, double speed) = 0;
   /// the name of whatever the car overlaps at its spawn pose, or ""
-  std::string overlap(int car) const;
+  [[nodiscard]] virtual std::string overlap(int car) const = 0;
   /// speed set-point (m/s) and steering angle (rad, clamped to the lock)
-  void command(int car, double speed, double steer);
+  virtual void command(int car, double speed, double steer) = 0;
   /// one physics step of dt seconds
-  void step(double dt);
-  [[nodiscard]] CarState state(int car) const;
-  [[nodiscard]] size_t cars() const;
-  [[nodiscard]] const std::string& carName(int car) const;
+  virtual void step(double dt) = 0;
+  [[nodiscard]] virtual CarState state(int car) const = 0;
+  [[nodiscard]] virtual size_t cars() const = 0;
+  [[nodiscard]] virtual const std::string& carName(int car) const = 0;
   /// contacts that began during the last step (a pair reports once until it separates)
-  [[nodiscard]] const std::vector<Contact>& newContacts() const;
+  [[nodiscard]] virtual const std::vector<Contact>& newContacts() const = 0;
   [[nodiscard]] const CarSpec& carSpec() const { return car_; }
   [[nodiscard]] const DriveSpec& driveSpec() const { return drive_; }
 
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+ protected:
+  Sim(CarSpec car, DriveSpec drive) : car_(std::move(car)), drive_(drive) {}
   CarSpec car_;
   DriveSpec drive_;
 };
+
+/// the rigid-body car on Bullet (raycast vehicle, suspension, tyre friction)
+std::unique_ptr<Sim> makeBulletSim(const WorldDesc& world, CarSpec car = {}, DriveSpec drive = {});
+/// the kinematic car: the same drive on a point mass, kinematic bicycle steering, contacts by
+/// overlap (reported, not resolved), on the flat ground; throws for a world it cannot hold
+/// (a terrain mesh, a tilted cylinder)
+std::unique_ptr<Sim> makeKinematicSim(const WorldDesc& world, CarSpec car = {}, DriveSpec drive = {});
 
 /// the steering angles of the inner and outer front wheels for a centre angle (Ackermann)
 std::array<double, 2> ackermann(double centre, double wheelbase, double track);

@@ -1,0 +1,285 @@
+// The kinematic car: the CAT Vehicle's drive on a point mass (the Bullet car's speed loop, its
+// limits, resistance and power) and kinematic bicycle steering (the same wheelbase, lock and
+// Ackermann split), on the flat ground plane; contacts by body overlap, reported and not
+// resolved. Integrated in sub-steps of at most 10 ms, so a 0.1 s tick moves a car as ten
+// 10 ms ticks do.
+#include "sim.hpp"
+
+#include <catsim/error.hpp>
+#include <catsim/msg/text.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+
+namespace catsim::physics {
+
+namespace {
+
+constexpr double kGravity = 9.8;   // as the Bullet world's
+constexpr double kSubStep = 0.01;  // s: the longest integration step
+constexpr double kCell = 8.0;      // m: the grid cell of the overlap test (a car and a half)
+
+struct Car {
+  std::string name;
+  double x = 0, y = 0, yaw = 0;  // base_link on the ground, world frame
+  double v = 0;                  // forward speed of base_link, m/s
+  double steer = 0, set_speed = 0, set_steer = 0;
+  double yaw_rate = 0, beta = 0;  // of the last sub-step
+};
+
+/// a footprint on the ground: a rectangle (centre, yaw, half sizes) or a circle, over a height
+struct Footprint {
+  std::string name;
+  double cx = 0, cy = 0, yaw = 0, hx = 0, hy = 0;
+  bool circle = false;
+  double r = 0;
+  double z_min = 0, z_max = 0;
+};
+
+/// do two rectangles overlap (separating axes: the four edge normals)?
+bool rectsOverlap(const Footprint& a, const Footprint& b) {
+  const double ca = std::cos(a.yaw), sa = std::sin(a.yaw), cb = std::cos(b.yaw), sb = std::sin(b.yaw);
+  const double ax[2][2] = {{ca, sa}, {-sa, ca}}, bx[2][2] = {{cb, sb}, {-sb, cb}};
+  const double dx = b.cx - a.cx, dy = b.cy - a.cy;
+  auto separated = [&](const double* n) {
+    double ra = a.hx * std::abs(n[0] * ax[0][0] + n[1] * ax[0][1]) + a.hy * std::abs(n[0] * ax[1][0] + n[1] * ax[1][1]);
+    double rb = b.hx * std::abs(n[0] * bx[0][0] + n[1] * bx[0][1]) + b.hy * std::abs(n[0] * bx[1][0] + n[1] * bx[1][1]);
+    return std::abs(dx * n[0] + dy * n[1]) > ra + rb;
+  };
+  return !(separated(ax[0]) || separated(ax[1]) || separated(bx[0]) || separated(bx[1]));
+}
+
+bool circleOverlaps(const Footprint& box, const Footprint& c) {
+  const double co = std::cos(box.yaw), si = std::sin(box.yaw);
+  const double dx = c.cx - box.cx, dy = c.cy - box.cy;
+  const double lx = dx * co + dy * si, ly = -dx * si + dy * co;
+  const double px = std::clamp(lx, -box.hx, box.hx), py = std::clamp(ly, -box.hy, box.hy);
+  return (lx - px) * (lx - px) + (ly - py) * (ly - py) < c.r * c.r;
+}
+
+bool overlaps(const Footprint& car, const Footprint& other) {
+  if (other.z_max < car.z_min || other.z_min > car.z_max) return false;
+  return other.circle ? circleOverlaps(car, other) : rectsOverlap(car, other);
+}
+
+/// the rotation of a world object's roll, pitch, yaw applied to a point
+std::array<double, 3> rotate(const Pose& p, const std::array<double, 3>& v) {
+  const double cr = std::cos(p.roll), sr = std::sin(p.roll), cp = std::cos(p.pitch), sp = std::sin(p.pitch),
+               cy = std::cos(p.yaw), sy = std::sin(p.yaw);
+  // R = Rz(yaw) Ry(pitch) Rx(roll)
+  return {cy * cp * v[0] + (cy * sp * sr - sy * cr) * v[1] + (cy * sp * cr + sy * sr) * v[2],
+          sy * cp * v[0] + (sy * sp * sr + cy * cr) * v[1] + (sy * sp * cr - cy * sr) * v[2],
+          -sp * v[0] + cp * sr * v[1] + cp * cr * v[2]};
+}
+
+class KinematicSim final : public Sim {
+ public:
+  KinematicSim(const WorldDesc& w, CarSpec car, DriveSpec drive) : Sim(std::move(car), drive) {
+    for (auto& o : w.objects) {
+      if (o.shape == "patch") continue;  // drawn only
+      Footprint f;
+      f.name = o.name;
+      // a world of flat ground: objects that stand on it, upright (a tilted box is its box's
+      // footprint, a tilted cylinder is refused below)
+      std::vector<std::array<double, 3>> corners;
+      if (o.shape == "box") {
+        for (int i = 0; i < 8; ++i)
+          corners.push_back(
+              {(i & 1 ? 0.5 : -0.5) * o.size[0], (i & 2 ? 0.5 : -0.5) * o.size[1], (i & 4 ? 0.5 : -0.5) * o.size[2]});
+      } else if (o.shape == "cylinder") {
+        if (std::abs(o.pose.roll) > 1e-6 || std::abs(o.pose.pitch) > 1e-6)
+          throw Error("world " + w.name + ": cylinder '" + o.name +
+                      "' is tilted; the kinematic model knows upright cylinders only (vehicle_model:=bullet)");
+        f.circle = true;
+        f.r = o.size[0];
+        f.cx = o.pose.x;
+        f.cy = o.pose.y;
+        f.z_min = o.pose.z - o.size[2] / 2;
+        f.z_max = o.pose.z + o.size[2] / 2;
+        obstacles_.push_back(f);
+        continue;
+      } else {
+        corners = o.vertices;
+      }
+      // the rectangle around the corners in the object's own yaw
+      double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+      Pose tilt = o.pose;
+      tilt.yaw = 0;
+      for (auto& c : corners) {
+        auto p = rotate(tilt, c);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+      }
+      f.z_min = o.pose.z + lo[2];
+      f.z_max = o.pose.z + hi[2];
+      if (o.shape == "mesh" && f.z_max < 0.3)
+        throw Error("world " + w.name + ": mesh '" + o.name + "' is terrain (its top at " + msg::formatDouble(f.z_max) +
+                    " m): the kinematic model drives on the flat ground only (vehicle_model:=bullet)");
+      const double cy = std::cos(o.pose.yaw), sy = std::sin(o.pose.yaw);
+      const double mx = (lo[0] + hi[0]) / 2, my = (lo[1] + hi[1]) / 2;
+      f.cx = o.pose.x + cy * mx - sy * my;
+      f.cy = o.pose.y + sy * mx + cy * my;
+      f.yaw = o.pose.yaw;
+      f.hx = (hi[0] - lo[0]) / 2;
+      f.hy = (hi[1] - lo[1]) / 2;
+      obstacles_.push_back(f);
+    }
+  }
+
+  int addCar(const std::string& name, const Pose& pose, double speed) override {
+    Car c;
+    c.name = name;
+    c.x = pose.x;
+    c.y = pose.y;
+    c.yaw = pose.yaw;
+    c.v = speed;
+    cars_.push_back(c);
+    return static_cast<int>(cars_.size() - 1);
+  }
+
+  std::string overlap(int car) const override {
+    Footprint me = footprint(cars_[static_cast<size_t>(car)]);
+    for (size_t i = 0; i < cars_.size(); ++i)
+      if (static_cast<int>(i) != car && overlaps(me, footprint(cars_[i]))) return cars_[i].name;
+    for (auto& o : obstacles_)
+      if (overlaps(me, o)) return o.name;
+    return "";
+  }
+
+  void command(int car, double speed, double steer) override {
+    auto& c = cars_[static_cast<size_t>(car)];
+    c.set_speed = speed;
+    c.set_steer = std::clamp(steer, -car_.max_steer, car_.max_steer);
+  }
+
+  void step(double dt) override {
+    const int n = std::max(1, static_cast<int>(std::ceil(dt / kSubStep - 1e-9)));
+    const double h = dt / n;
+    for (auto& c : cars_)
+      for (int k = 0; k < n; ++k) advance(c, h);
+    contacts();
+  }
+
+  [[nodiscard]] CarState state(int car) const override {
+    const Car& c = cars_[static_cast<size_t>(car)];
+    CarState s;
+    s.position = {c.x, c.y, 0};
+    s.orientation = {0, 0, std::sin(c.yaw / 2), std::cos(c.yaw / 2)};
+    s.linear = {c.v * std::cos(c.yaw + c.beta), c.v * std::sin(c.yaw + c.beta), 0};
+    s.angular = {0, 0, c.yaw_rate};
+    s.body_linear = {c.v * std::cos(c.beta), c.v * std::sin(c.beta), 0};
+    s.body_angular = {0, 0, c.yaw_rate};
+    auto lr = ackermann(c.steer, car_.wheelbase, car_.front_track);
+    s.steer = (lr[0] + lr[1]) / 2;
+    return s;
+  }
+
+  [[nodiscard]] size_t cars() const override { return cars_.size(); }
+  [[nodiscard]] const std::string& carName(int car) const override { return cars_[static_cast<size_t>(car)].name; }
+  [[nodiscard]] const std::vector<Contact>& newContacts() const override { return fresh_; }
+
+ private:
+  /// one sub-step of h seconds: the drive as the Bullet car's, then the bicycle
+  void advance(Car& c, double h) const {
+    if (drive_.steer_rate > 0)
+      c.steer += std::clamp(c.set_steer - c.steer, -drive_.steer_rate * h, drive_.steer_rate * h);
+    else
+      c.steer = c.set_steer;
+    const double target = c.set_speed * drive_.speed_gain;
+    if (std::abs(target) < 0.01 && std::abs(c.v) < 0.3) {
+      c.v = 0;  // the brakes hold a car that is told to stand
+    } else {
+      double a = std::clamp((target - c.v) / drive_.tau, -drive_.max_decel, drive_.max_accel);
+      const double resist = car_.rolling_resistance * car_.mass * kGravity * std::tanh(c.v / 0.1) +
+                            0.5 * 1.2 * car_.drag_area * c.v * std::abs(c.v);
+      double force = car_.mass * a + resist;  // the speed loop knows the car's resistance
+      if (force * c.v >= 0 || std::abs(c.v) < 0.1) {
+        const double limit = drive_.max_power / std::max(std::abs(c.v), 1.0);  // traction within the power
+        force = std::clamp(force, -limit, limit);
+      }
+      a = (force - resist) / car_.mass;
+      const double before = c.v;
+      c.v += a * h;
+      if ((before - target) * (c.v - target) < 0) c.v = target;  // reaches its set-point, never passes it
+    }
+    // the kinematic bicycle about base_link, midway between the axles
+    const double t = std::tan(c.steer);
+    c.beta = std::atan(0.5 * t);
+    c.yaw_rate = c.v * std::cos(c.beta) * t / car_.wheelbase;
+    const double heading = c.yaw + c.beta + 0.5 * c.yaw_rate * h;
+    c.x += c.v * std::cos(heading) * h;
+    c.y += c.v * std::sin(heading) * h;
+    c.yaw = std::remainder(c.yaw + c.yaw_rate * h, 2 * M_PI);
+  }
+
+  [[nodiscard]] Footprint footprint(const Car& c) const {
+    Footprint f;
+    f.name = c.name;
+    f.cx = c.x;
+    f.cy = c.y;
+    f.yaw = c.yaw;
+    f.hx = car_.length / 2;
+    f.hy = car_.width / 2;
+    f.z_min = car_.model.body_min.z;
+    f.z_max = car_.model.body_max.z;
+    return f;
+  }
+
+  /// overlaps that began this step: cars in a grid of 8 m cells, each against the cars of its
+  /// and the neighbouring cells, and against the world's objects
+  void contacts() {
+    fresh_.clear();
+    std::vector<Footprint> fp;
+    fp.reserve(cars_.size());
+    for (auto& c : cars_) fp.push_back(footprint(c));
+    grid_.clear();
+    auto cell = [](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
+    auto key = [](int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
+    for (size_t i = 0; i < fp.size(); ++i) grid_[key(cell(fp[i].cx), cell(fp[i].cy))].push_back(static_cast<int>(i));
+    std::set<std::pair<int, int>> now;  // car, car (a < b) or car, -1 - obstacle
+    for (size_t i = 0; i < fp.size(); ++i) {
+      const int64_t ci = cell(fp[i].cx), cj = cell(fp[i].cy);
+      for (int64_t di = -1; di <= 1; ++di)
+        for (int64_t dj = -1; dj <= 1; ++dj) {
+          auto it = grid_.find(key(ci + di, cj + dj));
+          if (it == grid_.end()) continue;
+          for (int j : it->second)
+            if (j > static_cast<int>(i) && overlaps(fp[i], fp[static_cast<size_t>(j)]))
+              now.emplace(static_cast<int>(i), j);
+        }
+      for (size_t k = 0; k < obstacles_.size(); ++k)
+        if (overlaps(fp[i], obstacles_[k])) now.emplace(static_cast<int>(i), -1 - static_cast<int>(k));
+    }
+    for (auto& [a, b] : now) {
+      if (touching_.count({a, b})) continue;
+      const Car& ca = cars_[static_cast<size_t>(a)];
+      if (b >= 0) {
+        // the impulse that would stop the two relative to each other
+        const Car& cb = cars_[static_cast<size_t>(b)];
+        double dvx = ca.v * std::cos(ca.yaw) - cb.v * std::cos(cb.yaw);
+        double dvy = ca.v * std::sin(ca.yaw) - cb.v * std::sin(cb.yaw);
+        double impulse = car_.mass / 2 * std::hypot(dvx, dvy);
+        fresh_.push_back({a, cb.name, impulse});
+        fresh_.push_back({b, ca.name, impulse});
+      } else {
+        fresh_.push_back({a, obstacles_[static_cast<size_t>(-1 - b)].name, car_.mass * std::abs(ca.v)});
+      }
+    }
+    touching_.swap(now);
+  }
+
+  std::vector<Car> cars_;
+  std::vector<Footprint> obstacles_;
+  std::unordered_map<int64_t, std::vector<int>> grid_;
+  std::set<std::pair<int, int>> touching_;
+  std::vector<Contact> fresh_;
+};
+
+}  // namespace
+
+std::unique_ptr<Sim> makeKinematicSim(const WorldDesc& world, CarSpec car, DriveSpec drive) {
+  return std::make_unique<KinematicSim>(world, std::move(car), drive);
+}
+
+}  // namespace catsim::physics

@@ -1,0 +1,319 @@
+// The physics plugins' one glue (physics_bullet, physics_kinematic): a Sim of either model
+// stepped at the host tick, every scenario vehicle driven from its cmd_vel, and what the CAT
+// Vehicle publishes: vel, odom, steering, path, collisions, /world/state, /world/description.
+// Included by each plugin's one source (its CATSIM_PLUGIN); the build defines
+// CATSIM_SOURCE_DATA_DIR and CATSIM_WORLDS_FROM_PLUGIN for the world files.
+#pragma once
+
+#include "sim.hpp"
+
+#include <catsim/msg/gazebo_msgs.hpp>
+#include <catsim/msg/geometry_msgs.hpp>
+#include <catsim/msg/nav_msgs.hpp>
+#include <catsim/msg/std_msgs.hpp>
+#include <catsim/plugin.hpp>
+#include <catsim/strings.hpp>
+#include <catsim/world/world.hpp>
+
+#include <dlfcn.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <sstream>
+
+namespace catsim::physics {
+
+namespace fs = std::filesystem;
+
+/// a world name -> its file: $CATSIM_DATA_PATH/worlds, the install's share/catsim/data/worlds, the source tree
+inline std::string findWorld(const std::string& world) {
+  if (world.find('/') != std::string::npos || world.ends_with(".yaml")) return world;
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("CATSIM_DATA_PATH")) {
+    std::stringstream ss(env);
+    std::string part;
+    while (std::getline(ss, part, ':'))
+      if (!part.empty()) dirs.emplace_back(fs::path(part) / "worlds");
+  }
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&findWorld), &info) && info.dli_fname)  // lib/catsim/plugins/physics_bullet/
+    dirs.push_back(fs::path(info.dli_fname).parent_path() / CATSIM_WORLDS_FROM_PLUGIN);
+  dirs.emplace_back(fs::path(CATSIM_SOURCE_DATA_DIR) / "worlds");
+  std::vector<std::string> searched;
+  for (auto& d : dirs) {
+    fs::path f = d / (world + ".yaml");
+    if (fs::exists(f)) return fs::weakly_canonical(f).string();
+    searched.push_back(d.lexically_normal().string());
+  }
+  throw Error("unknown world '" + world + "' (searched " + catsim::join(searched) + ")");
+}
+
+inline std::string num(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  return o.str();
+}
+
+struct Vehicle {
+  std::string robot;
+  std::string odom_frame, base_frame;  // <robot>/odom, <robot>/base_link (made once, not per tick)
+  int car = -1;
+  bool topics = false;
+  double rate = 20;
+  int64_t k = 0, due = 0;
+  double speed = 0, steer = 0;
+  int64_t last_cmd_ns = -1;  // -1: the standing command holds
+  catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd;
+  catsim::sdk::Publisher<msg::geometry_msgs::Twist> vel;
+  catsim::sdk::Publisher<msg::nav_msgs::Odometry> odom;
+  catsim::sdk::Publisher<msg::geometry_msgs::Wrench> steering;
+  catsim::sdk::Publisher<msg::nav_msgs::Path> path;
+  catsim::sdk::Publisher<msg::std_msgs::String> collisions;
+  std::deque<msg::geometry_msgs::PoseStamped> trail;
+  uint32_t seq = 0;
+};
+
+constexpr size_t kPathPoses = 400;
+
+/// the two physics plugins' one glue: the scenario's vehicles on a Sim of either model, driven
+/// from their cmd_vel, publishing what the CAT Vehicle does (the same topics, types and frames)
+class VehiclePhysics {
+ public:
+  using MakeSim = std::unique_ptr<Sim> (*)(const WorldDesc&, CarSpec, DriveSpec);
+  /// `max_step`: the longest tick the model takes (s; 0: any)
+  VehiclePhysics(MakeSim make, double max_step) : make_(make), max_step_(max_step) {}
+
+  void configure(catsim::sdk::Context& ctx) {
+    const auto& p = ctx.params();
+    if (max_step_ > 0) {
+      const double step = static_cast<double>(ctx.stepNs()) * 1e-9;
+      if (step > max_step_ + 1e-12 || step < 1e-6)
+        throw Error("step: " + num(step) + " s; this model takes steps from 1e-06 to " + num(max_step_) + " s");
+    }
+    world_ = loadWorld(findWorld(p.get<std::string>("world")));
+    double circ = p.get<double>("circumference");
+    if (circ > 0) {
+      if (circ < kMinRing)
+        throw Error("circumference: " + num(circ) +
+                    " m is too short for a ring road (at least 20 m, or 0 for the world's)");
+      if (world_.ring_circumference <= 0)
+        throw Error("circumference is set but world '" + world_.name + "' has no ring");
+      world_.ring_circumference = circ;
+    }
+    DriveSpec drive;
+    drive.max_accel = p.get<double>("max_accel");
+    drive.max_decel = p.get<double>("max_decel");
+    drive.tau = p.get<double>("tau");
+    drive.max_power = p.get<double>("max_power");
+    drive.steer_rate = p.get<double>("steer_rate");
+    timeout_ns_ = static_cast<int64_t>(std::llround(p.get<double>("cmd_timeout") * 1e9));
+    if (p.get<std::string>("compat") == "catvehicle") {
+      // the original: wheel speed = 2.6101 * v (1/r would be 2.723): settles 4 % low; the
+      // only limit is a 10 kN m wheel effort cap (traction-limited); the last command holds
+      drive.speed_gain = 2.6101 * 0.367;
+      drive.max_accel = drive.max_decel = 9.0;
+      drive.tau = 0.05;
+      drive.max_power = 1.0e7;
+      drive.steer_rate = 0;
+      timeout_ns_ = 0;
+    }
+    state_rate_ = p.get<double>("state_rate");
+    sim_ = make_(world_, CarSpec{}, drive);
+
+    for (const auto& v : ctx.vehicles()) {
+      if (ctx.stopping()) return;  // thousands of cars take a while: a stop is honoured at once
+      Vehicle veh;
+      veh.robot = v.robot();
+      veh.odom_frame = veh.robot + "/odom";
+      veh.base_frame = veh.robot + "/base_link";
+      Pose pose{v.get<double>("X"),    v.get<double>("Y"),     v.get<double>("Z"),
+                v.get<double>("roll"), v.get<double>("pitch"), v.get<double>("yaw")};
+      veh.car = sim_->addCar(veh.robot, pose, v.get<double>("speed"));
+      veh.rate = v.get<double>("updateRate");
+      veh.speed = v.get<double>("cmd_speed");
+      veh.steer = v.get<double>("cmd_steer");
+      sim_->command(veh.car, veh.speed, veh.steer);
+      veh.topics = v.topics() && p.get<bool>("vehicle_topics");
+      if (veh.topics) {
+        std::string ns = "/" + veh.robot;
+        veh.cmd = ctx.subscribe<msg::geometry_msgs::Twist>(ns + "/cmd_vel");
+        veh.vel = ctx.advertise<msg::geometry_msgs::Twist>(ns + "/vel");
+        veh.odom = ctx.advertise<msg::nav_msgs::Odometry>(ns + "/odom");
+        veh.steering = ctx.advertise<msg::geometry_msgs::Wrench>(ns + "/steering");
+        veh.path = ctx.advertise<msg::nav_msgs::Path>(ns + "/path");
+        veh.collisions = ctx.advertise<msg::std_msgs::String>(ns + "/collisions");
+      }
+      vehicles_.push_back(std::move(veh));
+    }
+    // nothing may start inside a wall or another car
+    for (auto& veh : vehicles_) {
+      if (ctx.stopping()) return;
+      std::string hit = sim_->overlap(veh.car);
+      if (!hit.empty()) {
+        auto s = sim_->state(veh.car);
+        throw Error("vehicle '" + veh.robot + "' spawned at (" + num(s.position[0]) + ", " + num(s.position[1]) +
+                    ") overlaps '" + hit + "'; move it (X, Y, yaw)");
+      }
+    }
+    state_ = ctx.advertise<msg::gazebo_msgs::ModelStates>("/world/state");
+    description_ = ctx.advertise<msg::catsim_msgs::WorldDescription>("/world/description");
+    publishDescription();
+  }
+
+  void step(const catsim::sdk::StepInfo& info) {
+    const int64_t now = info.sim_time_ns;
+    for (auto& v : vehicles_) {
+      if (v.topics) {
+        if (auto m = v.cmd.takeLatest()) {
+          v.speed = m->linear.x;
+          v.steer = m->angular.z;
+          v.last_cmd_ns = m.info().hasSimTime() ? m.info().sim_time_ns : now;
+        }
+        // a stale command brakes the car to a stop (the CAT Vehicle kept its last wheel speed)
+        if (timeout_ns_ > 0 && v.last_cmd_ns >= 0 && now - v.last_cmd_ns > timeout_ns_) v.speed = 0;
+      }
+      sim_->command(v.car, v.speed, v.steer);
+    }
+    sim_->step(static_cast<double>(info.dt_ns) * 1e-9);
+
+    for (auto& c : sim_->newContacts()) {
+      Vehicle& v = vehicles_[static_cast<size_t>(c.car)];
+      std::string line = "t=" + num(info.simTime()) + " " + v.robot + " hit " + c.other + " impulse=" + num(c.impulse);
+      if (v.topics) {
+        auto l = v.collisions.loan(line.size());
+        l.assign(l->data, line);
+        v.collisions.publish(std::move(l));
+      }
+    }
+    for (auto& v : vehicles_)
+      if (v.topics) extendPath(v, now);
+    for (auto& v : vehicles_) {
+      if (!v.topics || now < v.due) continue;
+      while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
+      publishVehicle(v, now);
+    }
+    if (state_rate_ <= 0 || now >= state_due_) {
+      if (state_rate_ > 0)
+        while (state_due_ <= now)
+          state_due_ = static_cast<int64_t>(std::llround(static_cast<double>(++state_k_) * 1e9 / state_rate_));
+      if (state_.hasSubscribers()) publishState();  // built only for someone who reads it
+    }
+  }
+
+ private:
+  void publishVehicle(Vehicle& v, int64_t now) {
+    auto s = sim_->state(v.car);
+    msg::geometry_msgs::Twist vel;
+    vel.linear = {s.body_linear[0], s.body_linear[1], s.body_linear[2]};
+    vel.angular = {s.body_angular[0], s.body_angular[1], s.body_angular[2]};
+    v.vel.publish(vel);
+
+    auto o = v.odom.loan();
+    o->header.seq = v.seq++;
+    o->header.stamp = msg::Time::fromNs(now);
+    o->header.frame_id.assign(v.odom_frame);
+    o->child_frame_id.assign(v.base_frame);
+    o->pose.pose.position = {s.position[0], s.position[1], s.position[2]};
+    o->pose.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
+    o->twist.twist = vel;
+    v.odom.publish(std::move(o));
+
+    msg::geometry_msgs::Wrench w;
+    w.torque.z = s.steer;
+    v.steering.publish(w);
+  }
+
+  // the path: a pose whenever the car has moved a metre (checked every tick, so at any
+  // speed the poses lie a metre apart), published at once
+  void extendPath(Vehicle& v, int64_t now) {
+    auto s = sim_->state(v.car);
+    bool moved = v.trail.empty();
+    if (!moved) {
+      auto& last = v.trail.back().pose.position;
+      moved = std::hypot(s.position[0] - last.x, s.position[1] - last.y) >= 1.0;
+    }
+    if (moved) {
+      msg::geometry_msgs::PoseStamped ps;
+      ps.header.stamp = msg::Time::fromNs(now);
+      ps.header.frame_id.assign(v.odom_frame);
+      ps.pose.position = {s.position[0], s.position[1], s.position[2]};
+      ps.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
+      v.trail.push_back(ps);
+      if (v.trail.size() > kPathPoses) v.trail.pop_front();
+      // the trail (up to 400 poses, ~40 kB) is copied out only for someone who reads it: a
+      // subscriber that comes later still gets the whole trail
+      if (!v.path.hasSubscribers()) return;
+      auto p = v.path.loan(v.trail.size() * sizeof(msg::geometry_msgs::PoseStamped) + 8);
+      p->header.stamp = msg::Time::fromNs(now);
+      p->header.frame_id.assign(v.odom_frame);
+      auto* poses = p.alloc(p->poses, static_cast<uint32_t>(v.trail.size()));
+      for (size_t i = 0; i < v.trail.size(); ++i) poses[i] = v.trail[i];
+      v.path.publish(std::move(p));
+    }
+  }
+
+  void publishState() {
+    const uint32_t n = static_cast<uint32_t>(vehicles_.size());
+    auto m = state_.loan(
+        n * (sizeof(msg::String<64>) + sizeof(msg::geometry_msgs::Pose) + sizeof(msg::geometry_msgs::Twist)) + 32);
+    auto* names = m.alloc(m->name, n);
+    auto* poses = m.alloc(m->pose, n);
+    auto* twists = m.alloc(m->twist, n);
+    for (uint32_t i = 0; i < n; ++i) {
+      auto s = sim_->state(vehicles_[i].car);
+      names[i].assign(vehicles_[i].robot);
+      poses[i].position = {s.position[0], s.position[1], s.position[2]};
+      poses[i].orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
+      twists[i].linear = {s.linear[0], s.linear[1], s.linear[2]};
+      twists[i].angular = {s.angular[0], s.angular[1], s.angular[2]};
+    }
+    state_.publish(std::move(m));
+  }
+
+  void publishDescription() {
+    // what a viewer or a sensor in another process (or replaying a bag) rebuilds the world from
+    namespace cw = catsim::world;
+    cw::Description d;
+    d.world = world_.name;
+    d.file = world_.file;
+    d.ground_size = world_.ground_size;
+    d.ground_friction = world_.ground_friction;
+    if (world_.ring_circumference > 0)
+      d.roads.push_back({"ring", msg::catsim_msgs::Road::kRing, world_.ring_circumference,
+                         world_.ring_circumference / (2 * M_PI), world_.ring_width, 1});
+    for (auto& ob : world_.objects) {
+      cw::Object o;
+      o.name = ob.name;
+      o.shape = ob.shape;
+      o.size = {ob.size[0], ob.size[1], ob.size[2]};
+      o.pose = cw::Pose::fromRpy({ob.pose.x, ob.pose.y, ob.pose.z}, ob.pose.roll, ob.pose.pitch, ob.pose.yaw);
+      o.collides = ob.shape != "patch";
+      if (ob.color[0] >= 0)
+        o.color = {static_cast<float>(ob.color[0]), static_cast<float>(ob.color[1]), static_cast<float>(ob.color[2])};
+      for (auto& v : ob.vertices) o.vertices.push_back({v[0], v[1], v[2]});
+      for (auto& t : ob.triangles)
+        o.triangles.push_back({static_cast<uint32_t>(t[0]), static_cast<uint32_t>(t[1]), static_cast<uint32_t>(t[2])});
+      d.objects.push_back(std::move(o));
+    }
+    d.models.push_back(sim_->carSpec().model);
+    d.vehicles.reserve(vehicles_.size());
+    for (auto& v : vehicles_) d.vehicles.push_back({v.robot, 0});
+    cw::publish(description_, d);
+  }
+
+  MakeSim make_;
+  double max_step_;
+  WorldDesc world_;
+  std::unique_ptr<Sim> sim_;
+  std::vector<Vehicle> vehicles_;
+  int64_t timeout_ns_{0};
+  double state_rate_{0};
+  int64_t state_k_{0}, state_due_{0};
+  catsim::sdk::Publisher<msg::gazebo_msgs::ModelStates> state_;
+  catsim::sdk::Publisher<msg::catsim_msgs::WorldDescription> description_;
+};
+
+}  // namespace catsim::physics
