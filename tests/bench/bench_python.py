@@ -5,8 +5,8 @@
   overhead of one call, on the paper's scenario;
 - the paper's run with the tutorial's law in Python (plugin python) against the velocity_control
   plugin: wall time of catsim-host, best of the repeats;
-- catsim.gym.RingRoadEnv: env steps a second on one core (22 cars, Bullet), and a VectorEnv of 2
-  against one env.
+- catsim.gym.RingRoadEnv: env steps a second on one core (22 cars; the kinematic car, its
+  default, and Bullet), and a VectorEnv of 2 against one env.
 
     PYTHONPATH=build/python /usr/bin/python3 tests/bench/bench_python.py [--quick]
 """
@@ -54,8 +54,8 @@ def paper_run(controller, out):
     return time.perf_counter() - t
 
 
-def env_rate(steps, n_envs):
-    kw = dict(warmup=20.0, horizon=10**9)
+def env_rate(steps, n_envs, **ring):
+    kw = dict(warmup=20.0, horizon=10**9, **ring)
     if n_envs == 1:
         with RingRoadEnv(**kw) as env:
             env.reset(seed=1)
@@ -109,13 +109,14 @@ def main():
         wc, wp = min(walls["velocity_control"]), min(walls["python"])
         print(f"paper run: C++ plugin {wc:.2f} s, Python controller {wp:.2f} s: Python at {wc / wp:.2f}x the C++ "
               f"plugin's speed (target >= 0.5x)")
-    one = env_rate(steps, 1)
-    two = env_rate(steps, 2)
-    print(f"RingRoadEnv (22 cars, Bullet, 0.1 s a step): {one:.0f} env steps/s on one core "
-          f"(target with the fast vehicle model: >= 2000)")
-    ceiling = kernel_ceiling(steps)
-    print(f"VectorEnv of 2: {two:.0f} env steps/s, {two / one:.2f}x one env on {os.cpu_count()} cores (target >= 1.7x); "
-          f"the kernel alone, two rings on C++ threads: {ceiling:.2f}x")
+    bullet = dict(vehicle_model="bullet", step=0.01)
+    for name, ring in (("the kinematic car, one 0.1 s tick a step", {}), ("Bullet, ten 10 ms ticks a step", bullet)):
+        one = env_rate(steps, 1, **ring)
+        two = env_rate(steps, 2, **ring)
+        print(f"RingRoadEnv (22 cars, {name}): {one:.0f} env steps/s on one core (target with the fast model: "
+              f">= 2000); VectorEnv of 2: {two:.0f}, {two / one:.2f}x one env on {os.cpu_count()} cores "
+              f"(target >= 1.7x)")
+    print(f"the kernel alone, two kinematic rings stepped 1 s at a time on two C++ threads: {kernel_ceiling(steps):.2f}x")
     return 0
 
 

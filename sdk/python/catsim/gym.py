@@ -5,7 +5,8 @@
     obs, info = env.reset(seed=0)
     obs, reward, terminated, truncated, info = env.step([0.5])
 
-The ring road of configs/ring_road.yaml (Flow's ring benchmark): car0 is the agent. Until the
+The ring road of configs/ring_road.yaml (Flow's ring benchmark) on the kinematic car at a 0.1 s
+step (vehicle_model="bullet", step=0.01 for the rigid-body ring): car0 is the agent. Until the
 warm-up ends its human drives it; then each step applies an acceleration (m/s^2, bounded) as
 the humans' drives take it (the command v + a tau of the IDM plugin), for `sim_step` seconds.
 Observation: car0's speed, the gap to its leader and the leader's speed, normalised (speeds by
@@ -137,7 +138,10 @@ class RingRoadEnv:
         if self._host is not None:
             self._host.close()
         duration = self.warmup + (self.horizon + 1) * self.sim_step + 1.0
-        args = {"av_controller": "external", "warmup": self.warmup, "duration": duration, "outputs": False}
+        # the fast car at Flow's 0.1 s step unless the caller asks for another (vehicle_model:
+        # bullet, step: 0.01 for the rigid-body ring)
+        args = {"av_controller": "external", "warmup": self.warmup, "duration": duration, "outputs": False,
+                "vehicle_model": "kinematic", "step": 0.1}
         args.update(self.ring_args)
         self._host = _catsim.Host(self.scenario, args=args, seed=seed, threads=self.config["threads"],
                                   broker=False, quiet=True)
@@ -152,8 +156,8 @@ class RingRoadEnv:
         self._gap = h.field_reader([f"/car{i}/lead_dist" for i in cars], "data", missing=np.inf)
         self._rel = h.field_reader(["/car0/rel_vel"], "linear.z", missing=0.0)
         self._hits = h.field_reader([f"/car{i}/collisions" for i in cars], count=True)
-        self._cmd = h.advertise("/car0/cmd_vel", geometry_msgs.Twist)
-        self._msg = geometry_msgs.Twist()
+        self._cmd = h.field_writer("/car0/cmd_vel", geometry_msgs.Twist(), "linear.x")
+        self._readers = [self._vel, self._gap, self._rel, self._hits]
 
     def reset(self, seed=None, options=None):
         """a new episode: a fresh ring (seeded), run through the warm-up; (obs, info)"""
@@ -169,11 +173,13 @@ class RingRoadEnv:
         self._read()
         return self._obs(), {"time": self._host.time, "seed": self._seed}
 
-    def _read(self):
-        self._v = self._vel.read()
-        self._g = self._gap.read()
-        self._dv = float(self._rel.read()[0])
-        if self._hits.read().any():
+    def _read(self, drained=False):
+        """the readers' values: read now, or as a _vector_step drained them"""
+        get = (lambda r: r.values()) if drained else (lambda r: r.read())
+        self._v = get(self._vel)
+        self._g = get(self._gap)
+        self._dv = float(get(self._rel)[0])
+        if get(self._hits).any():
             self._collided = True
 
     def _obs(self):
@@ -194,6 +200,7 @@ class RingRoadEnv:
     def step(self, action):
         """applies the acceleration for sim_step; (obs, reward, terminated, truncated, info)"""
         self._act(action)
+        self._cmd.write(self._command)
         self._host.step(self._ticks)
         return self._observe()
 
@@ -203,13 +210,13 @@ class RingRoadEnv:
         a = np.asarray(action, dtype=np.float64).reshape(-1)[0]
         v_safe = safe_speed(self._v[0] + self._dv, self._g[0], self.config["safe_decel"]) \
             if self.config["safe_speed"] else np.inf
-        self._msg.linear.x = ring_command(self._v[0], a, self.action_space.low[0], self.action_space.high[0],
-                                          self.drive_tau, v_safe)
-        self._cmd.publish(self._msg)
+        self._command = ring_command(self._v[0], a, self.action_space.low[0], self.action_space.high[0],
+                                     self.drive_tau, v_safe)
+        self._cmd.set(self._command)
 
-    def _observe(self):
+    def _observe(self, drained=False):
         self._steps += 1
-        self._read()
+        self._read(drained)
         reward = self._reward()
         terminated = self._collided
         truncated = not terminated and self._steps >= self.horizon
@@ -265,7 +272,7 @@ class VectorEnv:
             obs, _, term, trunc, info = self._ended[i]
             return obs, 0.0, term, trunc, info
         env = self.envs[i]
-        obs, r, term, trunc, info = env._observe()
+        obs, r, term, trunc, info = env._observe(drained=True)
         if term or trunc:
             info = dict(info, final_observation=obs)
             if not self.autoreset:
@@ -279,8 +286,11 @@ class VectorEnv:
         live = [i for i in range(self.num_envs) if self._ended[i] is None]
         for i in live:
             self.envs[i]._act(actions[i])
-        # the rings' ticks at once, one thread each, without the GIL
-        _catsim._step_hosts([self.envs[i]._host for i in live], [self.envs[i]._ticks for i in live])
+        # every ring at once, one thread each, without the GIL: its command out, its ticks, its
+        # readers drained
+        envs = [self.envs[i] for i in live]
+        _catsim._vector_step([e._host for e in envs], [e._ticks for e in envs], [e._cmd for e in envs],
+                             [e._readers for e in envs])
         out = [self._finish(i) for i in range(self.num_envs)]
         if self.autoreset:
             # the envs that ended start again (their warm-ups side by side)

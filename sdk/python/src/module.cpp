@@ -12,6 +12,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <condition_variable>
@@ -58,6 +59,84 @@ const char* reasonName(EndReason r) {
   return "running";
 }
 
+/// where one number lies in a message of a type: a path of struct fields ("linear.x")
+struct NumberAt {
+  uint32_t offset{0};
+  msg::Kind kind{msg::Kind::kFloat64};
+
+  template <class T>
+  static double as(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return static_cast<double>(v);
+  }
+  template <class T>
+  static void store(char* p, double d) {
+    T v = static_cast<T>(d);
+    std::memcpy(p, &v, sizeof v);
+  }
+  [[nodiscard]] double get(const char* chunk) const {
+    const char* p = chunk + offset;
+    switch (kind) {
+      case msg::Kind::kBool:
+        return *p ? 1.0 : 0.0;
+      case msg::Kind::kInt8:
+        return as<int8_t>(p);
+      case msg::Kind::kUInt8:
+        return as<uint8_t>(p);
+      case msg::Kind::kInt16:
+        return as<int16_t>(p);
+      case msg::Kind::kUInt16:
+        return as<uint16_t>(p);
+      case msg::Kind::kInt32:
+        return as<int32_t>(p);
+      case msg::Kind::kUInt32:
+        return as<uint32_t>(p);
+      case msg::Kind::kInt64:
+        return as<int64_t>(p);
+      case msg::Kind::kUInt64:
+        return as<uint64_t>(p);
+      case msg::Kind::kFloat32:
+        return as<float>(p);
+      default:
+        return as<double>(p);
+    }
+  }
+  /// a writer's field is a floating-point one (numberAt checks)
+  void put(char* chunk, double v) const {
+    if (kind == msg::Kind::kFloat32)
+      store<float>(chunk + offset, v);
+    else
+      store<double>(chunk + offset, v);
+  }
+};
+
+NumberAt numberAt(const msg::TypeInfo& type, const std::string& field, const std::string& who) {
+  NumberAt at;
+  const msg::TypeInfo* t = &type;
+  size_t start = 0;
+  for (;;) {
+    size_t dot = field.find('.', start);
+    std::string name = field.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const msg::Field* f = nullptr;
+    for (const msg::Field& c : t->fields)
+      if (name == c.name) f = &c;
+    if (!f) raise(who + ": " + std::string(t->name) + " has no field '" + name + "' (in " + field + ")");
+    if (f->var_array || f->fixed_count) raise(who + ": " + field + " is an array, not one number");
+    at.offset += f->offset;
+    if (dot == std::string::npos) {
+      if (f->kind > msg::Kind::kFloat64) raise(who + ": " + field + " is not a number");
+      if (who == "field_writer" && f->kind != msg::Kind::kFloat32 && f->kind != msg::Kind::kFloat64)
+        raise(who + ": " + field + " is not a floating-point field");
+      at.kind = f->kind;
+      return at;
+    }
+    if (f->kind != msg::Kind::kStruct) raise(who + ": " + name + " in " + field + " has no fields");
+    t = f->nested();
+    start = dot + 1;
+  }
+}
+
 /// the newest value of one numeric field on many channels of one type, as a numpy array, in
 /// one call (an env's speeds and gaps: no message objects made); or how many messages came
 class FieldReader {
@@ -65,90 +144,80 @@ class FieldReader {
   FieldReader(std::vector<sdk::RawSubscriber> subs, const msg::TypeInfo& type, const std::string& field, bool count,
               double missing, Alive alive)
       : subs_(std::move(subs)), count_(count), last_(subs_.size(), missing), alive_(std::move(alive)) {
-    if (count_) return;
-    // the field's place: a path of struct fields ending at a number
-    const msg::TypeInfo* t = &type;
-    size_t start = 0;
-    for (;;) {
-      size_t dot = field.find('.', start);
-      std::string name = field.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-      const msg::Field* f = nullptr;
-      for (const msg::Field& c : t->fields)
-        if (name == c.name) f = &c;
-      if (!f) raise("field_reader: " + std::string(t->name) + " has no field '" + name + "' (in " + field + ")");
-      if (f->var_array || f->fixed_count) raise("field_reader: " + field + " is an array, not one number");
-      offset_ += f->offset;
-      if (dot == std::string::npos) {
-        if (f->kind > msg::Kind::kFloat64) raise("field_reader: " + field + " is not a number");
-        kind_ = f->kind;
-        return;
-      }
-      if (f->kind != msg::Kind::kStruct) raise("field_reader: " + name + " in " + field + " has no fields");
-      t = f->nested();
-      start = dot + 1;
-    }
+    if (!count_) at_ = numberAt(type, field, "field_reader");
   }
 
   py::array_t<double> read() {
     if (!*alive_) raise("field_reader: its host has shut down");
     {
       py::gil_scoped_release release;
-      for (size_t i = 0; i < subs_.size(); ++i) {
-        if (count_) {
-          double n = 0;
-          while (auto r = subs_[i].take()) n += 1;
-          last_[i] = n;
-          continue;
-        }
-        sdk::RawReceived newest;
-        while (auto r = subs_[i].take()) newest = std::move(r);
-        if (newest) last_[i] = number(static_cast<const char*>(newest.data()) + offset_);
-      }
+      drain();
     }
+    return values();
+  }
+
+  /// takes what arrived (no Python: any thread, the GIL released)
+  void drain() {
+    for (size_t i = 0; i < subs_.size(); ++i) {
+      if (count_) {
+        double n = 0;
+        while (auto r = subs_[i].take()) n += 1;
+        last_[i] = n;
+        continue;
+      }
+      sdk::RawReceived newest;
+      while (auto r = subs_[i].take()) newest = std::move(r);
+      if (newest) last_[i] = at_.get(static_cast<const char*>(newest.data()));
+    }
+  }
+
+  /// the values as the last drain left them
+  py::array_t<double> values() const {
     py::array_t<double> out(static_cast<ssize_t>(last_.size()));
     std::memcpy(out.mutable_data(), last_.data(), last_.size() * sizeof(double));
     return out;
   }
+  [[nodiscard]] bool alive() const { return *alive_; }
 
  private:
-  [[nodiscard]] double number(const char* p) const {
-    auto get = [p](auto v) {
-      std::memcpy(&v, p, sizeof v);
-      return static_cast<double>(v);
-    };
-    switch (kind_) {
-      case msg::Kind::kBool:
-        return *p ? 1.0 : 0.0;
-      case msg::Kind::kInt8:
-        return get(int8_t{});
-      case msg::Kind::kUInt8:
-        return get(uint8_t{});
-      case msg::Kind::kInt16:
-        return get(int16_t{});
-      case msg::Kind::kUInt16:
-        return get(uint16_t{});
-      case msg::Kind::kInt32:
-        return get(int32_t{});
-      case msg::Kind::kUInt32:
-        return get(uint32_t{});
-      case msg::Kind::kInt64:
-        return get(int64_t{});
-      case msg::Kind::kUInt64:
-        return get(uint64_t{});
-      case msg::Kind::kFloat32:
-        return get(float{});
-      default:
-        return get(double{});
-    }
-  }
-
   std::vector<sdk::RawSubscriber> subs_;
   bool count_;
   std::vector<double> last_;
   Alive alive_;
-  uint32_t offset_{0};
-  msg::Kind kind_{msg::Kind::kFloat64};
+  NumberAt at_;
 };
+
+/// a message of one type published with one numeric field set from a float, without making
+/// a message each time (an env's command): the rest of the message is the template's
+class FieldWriter {
+ public:
+  FieldWriter(sdk::RawPublisher pub, std::string chunk, const msg::TypeInfo& type, const std::string& field,
+              Alive alive)
+      : pub_(std::move(pub)), chunk_(std::move(chunk)), at_(numberAt(type, field, "field_writer")),
+        alive_(std::move(alive)) {}
+  void set(double v) { value_ = v; }
+  /// publishes the template with the field at the value set (no Python: any thread)
+  void publish() {
+    at_.put(chunk_.data(), value_);
+    auto loan = pub_.loan(chunk_.size());
+    std::memcpy(loan.data(), chunk_.data(), chunk_.size());
+    pub_.publish(std::move(loan), chunk_.size());
+  }
+  void write(double v) {
+    if (!*alive_) raise("field_writer: its host has shut down");
+    set(v);
+    publish();
+  }
+
+ private:
+  sdk::RawPublisher pub_;
+  std::string chunk_;
+  NumberAt at_;
+  Alive alive_;
+  double value_{0};
+};
+
+
 
 class PyHost {
  public:
@@ -240,6 +309,15 @@ class PyHost {
       subs.push_back(host_->subscribeRaw(topic, *t));
     }
     return FieldReader(std::move(subs), *type, field, count, missing, alive_);
+  }
+
+  FieldWriter fieldWriter(const std::string& topic, py::handle message, const std::string& field) {
+    live();
+    const msg::TypeInfo& t = typeFrom(py::type::handle_of(message));
+    Encoder enc(t, message, "field_writer(" + topic + ")");
+    std::string chunk(enc.size(), '\0');
+    enc.write(chunk.data());
+    return FieldWriter(host_->advertiseRaw(topic, t), std::move(chunk), t, field, alive_);
   }
 
   py::list topics() const {
@@ -442,10 +520,14 @@ PYBIND11_MODULE(_catsim, m) {
       .def_property_readonly("type", [](const Publisher& p) { return std::string(p.type().name); });
 
   py::class_<FieldReader>(m, "FieldReader", "The newest value of one number on many channels, as a numpy array.")
+      .def("values", &FieldReader::values, "the values as the last read (or _vector_step) left them")
       .def("read", &FieldReader::read,
            "one value a channel (the last one known; `missing` before the first), or with count=True the messages "
            "that arrived since the last read");
 
+  py::class_<FieldWriter>(m, "FieldWriter", "A message published with one float field set, no message made.")
+      .def("write", &FieldWriter::write, py::arg("value"), "publishes the template with the field at `value`")
+      .def("set", &FieldWriter::set, py::arg("value"), "the value the next publish (a _vector_step) sends");
   py::class_<PyHost>(m, "Host", R"(A run of one scenario in this process: the run catsim-host makes.
 
     with catsim.Host("configs/paper_velocity_control.yaml", args={"r": 3.0}) as host:
@@ -469,6 +551,8 @@ PYBIND11_MODULE(_catsim, m) {
       .def("advertise", &PyHost::advertise, py::arg("topic"), py::arg("type") = py::none(),
            "a publisher onto a channel a plugin of the run subscribes to")
       .def("topics", &PyHost::topics, "every channel of the run")
+      .def("field_writer", &PyHost::fieldWriter, py::arg("topic"), py::arg("message"), py::arg("field"),
+           "a writer onto a channel plugins subscribe to: `message` with its float field `field` set by .write(v)")
       .def("field_reader", &PyHost::fieldReader, py::arg("topics"), py::arg("field") = "", py::kw_only(),
            py::arg("count") = false, py::arg("missing") = std::nan(""),
            "a reader of one numeric field (\"linear.x\") of many channels of one type: .read() gives the newest "
@@ -507,6 +591,25 @@ PYBIND11_MODULE(_catsim, m) {
         pool->run(jobs);
       },
       "steps host i ticks[i] ticks, all at once, one thread each (a VectorEnv's step)");
+
+  m.def(
+      "_vector_step",
+      [](const std::vector<PyHost*>& hosts, const std::vector<uint64_t>& ticks, const std::vector<FieldWriter*>& writers,
+         const std::vector<std::vector<FieldReader*>>& readers) {
+        static auto* pool = new StepPool();
+        if (ticks.size() != hosts.size() || writers.size() != hosts.size() || readers.size() != hosts.size())
+          throw py::value_error("_vector_step: one tick count, writer and reader list a host");
+        std::vector<std::function<void()>> jobs;
+        for (size_t i = 0; i < hosts.size(); ++i)
+          jobs.emplace_back([h = &hosts[i]->host(), n = ticks[i], w = writers[i], rs = readers[i]] {
+            if (w) w->publish();
+            h->step(n);
+            for (FieldReader* r : rs) r->drain();
+          });
+        py::gil_scoped_release release;
+        pool->run(jobs);
+      },
+      "for every env at once (one thread each, no GIL): its writer publishes, its host steps, its readers drain");
 
   bindPlugin(m);
   m.add_object("_plugin_bridge", py::capsule(pluginBridge(), CATSIM_PYTHON_BRIDGE_CAPSULE));
