@@ -78,3 +78,8 @@ set_tests_properties("bench: a tool's subscribe latency runs" PROPERTIES RESOURC
 add_test(NAME "bench: python runs" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py --quick)
 set_tests_properties("bench: python runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT
   "PYTHONPATH=${CATSIM_PYTHON_BUILD_DIR};CATSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
+# the fast car at traffic scale against SUMO (Debian's sumo, when installed) and Bullet
+add_test(NAME "bench: traffic scale against SUMO runs" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_traffic.py --quick)
+set_tests_properties("bench: traffic scale against SUMO runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT
+  "CATSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")

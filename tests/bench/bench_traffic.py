@@ -47,8 +47,9 @@ def sumo_ring(d, n, duration):
     subprocess.run(["netconvert", "-n", "ring.nod.xml", "-e", "ring.edg.xml", "-o", "ring.net.xml",
                     "--no-internal-links", "--no-turnarounds"], cwd=d, check=True, capture_output=True)
     quarter = c / 4
-    # one looped route per quarter a car may start on
-    routes = "".join(f'<route id="r{k}" edges="{" ".join(f"e{(k + j) % 4}" for j in range(4))}" repeat="100000"/>'
+    # one looped route per quarter a car may start on, repeated as often as 30 m/s could use
+    laps = math.ceil(30 * duration / c) + 2
+    routes = "".join(f'<route id="r{k}" edges="{" ".join(f"e{(k + j) % 4}" for j in range(4))}" repeat="{laps}"/>'
                      for k in range(4))
     cars = "".join(f'<vehicle id="car{i}" type="idm" route="r{int((i * SPACING) // quarter) % 4}" depart="0" '
                    f'departPos="{(i * SPACING) % quarter:.3f}" departLane="0" departSpeed="0"/>' for i in range(n))
