@@ -156,8 +156,18 @@ class KinematicSim final : public Sim {
   void step(double dt) override {
     const int n = std::max(1, static_cast<int>(std::ceil(dt / kSubStep - 1e-9)));
     const double h = dt / n;
-    for (auto& c : cars_)
-      for (int k = 0; k < n; ++k) advance(c, h);
+    for (auto& c : cars_) {
+      if (drive_.steer_rate > 0) {
+        for (int k = 0; k < n; ++k) advance(c, h, true);  // the steering moves within the tick
+        continue;
+      }
+      // the steering is set at once: the drive in sub-steps, the bicycle once over the tick at
+      // the sub-steps' mean speed (the trigonometry once a car a tick)
+      c.steer = c.set_steer;
+      double distance = 0;
+      for (int k = 0; k < n; ++k) distance += drive(c, h) * h;
+      bicycle(c, distance / dt, dt);
+    }
     contacts();
   }
 
@@ -180,42 +190,51 @@ class KinematicSim final : public Sim {
   [[nodiscard]] const std::vector<Contact>& newContacts() const override { return fresh_; }
 
  private:
-  /// one sub-step of h seconds: the drive as the Bullet car's, then the bicycle
-  void advance(Car& c, double h) const {
-    if (drive_.steer_rate > 0)
-      c.steer += std::clamp(c.set_steer - c.steer, -drive_.steer_rate * h, drive_.steer_rate * h);
-    else
-      c.steer = c.set_steer;
+  /// one sub-step of h seconds with the steering rate-limited: the drive, then the bicycle
+  void advance(Car& c, double h, bool) const {
+    c.steer += std::clamp(c.set_steer - c.steer, -drive_.steer_rate * h, drive_.steer_rate * h);
+    const double before = c.v;
+    drive(c, h);
+    bicycle(c, (before + c.v) / 2, h);
+  }
+
+  /// the drive over h seconds, as the Bullet car's speed loop; the speed's mean over them
+  double drive(Car& c, double h) const {
+    const double before = c.v;
     const double target = c.set_speed * drive_.speed_gain;
     if (std::abs(target) < 0.01 && std::abs(c.v) < 0.3) {
       c.v = 0;  // the brakes hold a car that is told to stand
-    } else {
-      double a = std::clamp((target - c.v) / drive_.tau, -drive_.max_decel, drive_.max_accel);
-      const double resist = car_.rolling_resistance * car_.mass * kGravity * std::tanh(c.v / 0.1) +
-                            0.5 * 1.2 * car_.drag_area * c.v * std::abs(c.v);
-      double force = car_.mass * a + resist;  // the speed loop knows the car's resistance
-      if (force * c.v >= 0 || std::abs(c.v) < 0.1) {
-        const double limit = drive_.max_power / std::max(std::abs(c.v), 1.0);  // traction within the power
-        force = std::clamp(force, -limit, limit);
-      }
-      a = (force - resist) / car_.mass;
-      const double before = c.v;
-      c.v += a * h;
-      if ((before - target) * (c.v - target) < 0) c.v = target;  // reaches its set-point, never passes it
+      return before / 2;
     }
-    // the kinematic bicycle about base_link, midway between the axles
+    double a = std::clamp((target - c.v) / drive_.tau, -drive_.max_decel, drive_.max_accel);
+    // rolling resistance turns with the speed's sign (tanh(v / 0.1): 1 from 2 m/s on, to 1e-17)
+    const double sign = std::abs(c.v) > 2.0 ? (c.v > 0 ? 1.0 : -1.0) : std::tanh(c.v / 0.1);
+    const double resist =
+        car_.rolling_resistance * car_.mass * kGravity * sign + 0.5 * 1.2 * car_.drag_area * c.v * std::abs(c.v);
+    double force = car_.mass * a + resist;  // the speed loop knows the car's resistance
+    if (force * c.v >= 0 || std::abs(c.v) < 0.1) {
+      const double limit = drive_.max_power / std::max(std::abs(c.v), 1.0);  // traction within the power
+      force = std::clamp(force, -limit, limit);
+    }
+    a = (force - resist) / car_.mass;
+    c.v += a * h;
+    if ((before - target) * (c.v - target) < 0) c.v = target;  // reaches its set-point, never passes it
+    return (before + c.v) / 2;
+  }
+
+  /// the kinematic bicycle about base_link, midway between the axles, at speed v for h seconds
+  void bicycle(Car& c, double v, double h) const {
     const double t = std::tan(c.steer);
     c.beta = std::atan(0.5 * t);
-    c.yaw_rate = c.v * std::cos(c.beta) * t / car_.wheelbase;
+    c.yaw_rate = v * std::cos(c.beta) * t / car_.wheelbase;
     const double heading = c.yaw + c.beta + 0.5 * c.yaw_rate * h;
-    c.x += c.v * std::cos(heading) * h;
-    c.y += c.v * std::sin(heading) * h;
+    c.x += v * std::cos(heading) * h;
+    c.y += v * std::sin(heading) * h;
     c.yaw = std::remainder(c.yaw + c.yaw_rate * h, 2 * M_PI);
   }
 
   [[nodiscard]] Footprint footprint(const Car& c) const {
     Footprint f;
-    f.name = c.name;
     f.cx = c.x;
     f.cy = c.y;
     f.yaw = c.yaw;
@@ -230,14 +249,15 @@ class KinematicSim final : public Sim {
   /// and the neighbouring cells, and against the world's objects
   void contacts() {
     fresh_.clear();
-    std::vector<Footprint> fp;
-    fp.reserve(cars_.size());
+    auto& fp = footprints_;
+    fp.clear();
     for (auto& c : cars_) fp.push_back(footprint(c));
-    grid_.clear();
+    for (auto& [k, cell] : grid_) cell.clear();
     auto cell = [](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
     auto key = [](int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
     for (size_t i = 0; i < fp.size(); ++i) grid_[key(cell(fp[i].cx), cell(fp[i].cy))].push_back(static_cast<int>(i));
-    std::set<std::pair<int, int>> now;  // car, car (a < b) or car, -1 - obstacle
+    auto& now = now_;  // car, car (a < b) or car, -1 - obstacle
+    now.clear();
     for (size_t i = 0; i < fp.size(); ++i) {
       const int64_t ci = cell(fp[i].cx), cj = cell(fp[i].cy);
       for (int64_t di = -1; di <= 1; ++di)
@@ -246,13 +266,14 @@ class KinematicSim final : public Sim {
           if (it == grid_.end()) continue;
           for (int j : it->second)
             if (j > static_cast<int>(i) && overlaps(fp[i], fp[static_cast<size_t>(j)]))
-              now.emplace(static_cast<int>(i), j);
+              now.emplace_back(static_cast<int>(i), j);
         }
       for (size_t k = 0; k < obstacles_.size(); ++k)
-        if (overlaps(fp[i], obstacles_[k])) now.emplace(static_cast<int>(i), -1 - static_cast<int>(k));
+        if (overlaps(fp[i], obstacles_[k])) now.emplace_back(static_cast<int>(i), -1 - static_cast<int>(k));
     }
+    std::sort(now.begin(), now.end());
     for (auto& [a, b] : now) {
-      if (touching_.count({a, b})) continue;
+      if (std::binary_search(touching_.begin(), touching_.end(), std::pair<int, int>{a, b})) continue;
       const Car& ca = cars_[static_cast<size_t>(a)];
       if (b >= 0) {
         // the impulse that would stop the two relative to each other
@@ -272,7 +293,8 @@ class KinematicSim final : public Sim {
   std::vector<Car> cars_;
   std::vector<Footprint> obstacles_;
   std::unordered_map<int64_t, std::vector<int>> grid_;
-  std::set<std::pair<int, int>> touching_;
+  std::vector<std::pair<int, int>> touching_, now_;  // sorted
+  std::vector<Footprint> footprints_;
   std::vector<Contact> fresh_;
 };
 

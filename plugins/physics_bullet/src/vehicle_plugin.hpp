@@ -178,6 +178,9 @@ class VehiclePhysics {
       sim_->command(v.car, v.speed, v.steer);
     }
     sim_->step(static_cast<double>(info.dt_ns) * 1e-9);
+    // every car's state once a tick: the path, the vehicle topics and /world/state read it
+    states_.resize(vehicles_.size());
+    for (size_t i = 0; i < vehicles_.size(); ++i) states_[i] = sim_->state(vehicles_[i].car);
 
     for (auto& c : sim_->newContacts()) {
       Vehicle& v = vehicles_[static_cast<size_t>(c.car)];
@@ -205,7 +208,7 @@ class VehiclePhysics {
 
  private:
   void publishVehicle(Vehicle& v, int64_t now) {
-    auto s = sim_->state(v.car);
+    const auto& s = states_[static_cast<size_t>(v.car)];
     msg::geometry_msgs::Twist vel;
     vel.linear = {s.body_linear[0], s.body_linear[1], s.body_linear[2]};
     vel.angular = {s.body_angular[0], s.body_angular[1], s.body_angular[2]};
@@ -229,7 +232,7 @@ class VehiclePhysics {
   // the path: a pose whenever the car has moved a metre (checked every tick, so at any
   // speed the poses lie a metre apart), published at once
   void extendPath(Vehicle& v, int64_t now) {
-    auto s = sim_->state(v.car);
+    const auto& s = states_[static_cast<size_t>(v.car)];
     bool moved = v.trail.empty();
     if (!moved) {
       auto& last = v.trail.back().pose.position;
@@ -263,7 +266,7 @@ class VehiclePhysics {
     auto* poses = m.alloc(m->pose, n);
     auto* twists = m.alloc(m->twist, n);
     for (uint32_t i = 0; i < n; ++i) {
-      auto s = sim_->state(vehicles_[i].car);
+      const auto& s = states_[i];
       names[i].assign(vehicles_[i].robot);
       poses[i].position = {s.position[0], s.position[1], s.position[2]};
       poses[i].orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
@@ -309,6 +312,7 @@ class VehiclePhysics {
   WorldDesc world_;
   std::unique_ptr<Sim> sim_;
   std::vector<Vehicle> vehicles_;
+  std::vector<CarState> states_;  // this tick's, by car
   int64_t timeout_ns_{0};
   double state_rate_{0};
   int64_t state_k_{0}, state_due_{0};
