@@ -82,11 +82,11 @@ def kernel_ceiling(steps):
     hosts = [e._host for e in envs]
     t = time.perf_counter()
     for _ in range(steps):
-        c._step_hosts(hosts[:1], [10])
+        c._vector_step(hosts[:1], [10], [None], [[]])
     one = time.perf_counter() - t
     t = time.perf_counter()
     for _ in range(steps):
-        c._step_hosts(hosts, [10, 10])
+        c._vector_step(hosts, [10, 10], [None, None], [[], []])
     two = time.perf_counter() - t
     for e in envs:
         e.close()

@@ -32,17 +32,27 @@ struct Car {
 /// a footprint on the ground: a rectangle (centre, yaw, half sizes) or a circle, over a height
 struct Footprint {
   std::string name;
-  double cx = 0, cy = 0, yaw = 0, hx = 0, hy = 0;
+  double cx = 0, cy = 0, hx = 0, hy = 0;
+  double co = 1, si = 0;  // the cosine and sine of its yaw
   bool circle = false;
-  double r = 0;
+  double r = 0;  // a circle's radius; a rectangle's half diagonal
   double z_min = 0, z_max = 0;
+
+  /// a rectangle of half sizes hx, hy at yaw
+  void rect(double yaw, double half_x, double half_y) {
+    co = std::cos(yaw);
+    si = std::sin(yaw);
+    hx = half_x;
+    hy = half_y;
+    r = std::hypot(hx, hy);
+  }
 };
 
 /// do two rectangles overlap (separating axes: the four edge normals)?
 bool rectsOverlap(const Footprint& a, const Footprint& b) {
-  const double ca = std::cos(a.yaw), sa = std::sin(a.yaw), cb = std::cos(b.yaw), sb = std::sin(b.yaw);
-  const double ax[2][2] = {{ca, sa}, {-sa, ca}}, bx[2][2] = {{cb, sb}, {-sb, cb}};
   const double dx = b.cx - a.cx, dy = b.cy - a.cy;
+  if (dx * dx + dy * dy > (a.r + b.r) * (a.r + b.r)) return false;  // their circles apart
+  const double ax[2][2] = {{a.co, a.si}, {-a.si, a.co}}, bx[2][2] = {{b.co, b.si}, {-b.si, b.co}};
   auto separated = [&](const double* n) {
     double ra = a.hx * std::abs(n[0] * ax[0][0] + n[1] * ax[0][1]) + a.hy * std::abs(n[0] * ax[1][0] + n[1] * ax[1][1]);
     double rb = b.hx * std::abs(n[0] * bx[0][0] + n[1] * bx[0][1]) + b.hy * std::abs(n[0] * bx[1][0] + n[1] * bx[1][1]);
@@ -52,9 +62,8 @@ bool rectsOverlap(const Footprint& a, const Footprint& b) {
 }
 
 bool circleOverlaps(const Footprint& box, const Footprint& c) {
-  const double co = std::cos(box.yaw), si = std::sin(box.yaw);
   const double dx = c.cx - box.cx, dy = c.cy - box.cy;
-  const double lx = dx * co + dy * si, ly = -dx * si + dy * co;
+  const double lx = dx * box.co + dy * box.si, ly = -dx * box.si + dy * box.co;
   const double px = std::clamp(lx, -box.hx, box.hx), py = std::clamp(ly, -box.hy, box.hy);
   return (lx - px) * (lx - px) + (ly - py) * (ly - py) < c.r * c.r;
 }
@@ -120,9 +129,7 @@ class KinematicSim final : public Sim {
       const double mx = (lo[0] + hi[0]) / 2, my = (lo[1] + hi[1]) / 2;
       f.cx = o.pose.x + cy * mx - sy * my;
       f.cy = o.pose.y + sy * mx + cy * my;
-      f.yaw = o.pose.yaw;
-      f.hx = (hi[0] - lo[0]) / 2;
-      f.hy = (hi[1] - lo[1]) / 2;
+      f.rect(o.pose.yaw, (hi[0] - lo[0]) / 2, (hi[1] - lo[1]) / 2);
       obstacles_.push_back(f);
     }
   }
@@ -158,7 +165,7 @@ class KinematicSim final : public Sim {
     const double h = dt / n;
     for (auto& c : cars_) {
       if (drive_.steer_rate > 0) {
-        for (int k = 0; k < n; ++k) advance(c, h, true);  // the steering moves within the tick
+        for (int k = 0; k < n; ++k) advance(c, h);  // the steering moves within the tick
         continue;
       }
       // the steering is set at once: the drive in sub-steps, the bicycle once over the tick at
@@ -191,7 +198,7 @@ class KinematicSim final : public Sim {
 
  private:
   /// one sub-step of h seconds with the steering rate-limited: the drive, then the bicycle
-  void advance(Car& c, double h, bool) const {
+  void advance(Car& c, double h) const {
     c.steer += std::clamp(c.set_steer - c.steer, -drive_.steer_rate * h, drive_.steer_rate * h);
     const double before = c.v;
     drive(c, h);
@@ -237,9 +244,7 @@ class KinematicSim final : public Sim {
     Footprint f;
     f.cx = c.x;
     f.cy = c.y;
-    f.yaw = c.yaw;
-    f.hx = car_.length / 2;
-    f.hy = car_.width / 2;
+    f.rect(c.yaw, car_.length / 2, car_.width / 2);
     f.z_min = car_.model.body_min.z;
     f.z_max = car_.model.body_max.z;
     return f;

@@ -14,15 +14,16 @@
 
 #include <atomic>
 #include <cmath>
-#include <cstring>
 #include <condition_variable>
-#include <functional>
-#include <mutex>
-#include <thread>
+#include <cstring>
 #include <exception>
+#include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 namespace catsim::python {
 
@@ -193,7 +194,9 @@ class FieldWriter {
  public:
   FieldWriter(sdk::RawPublisher pub, std::string chunk, const msg::TypeInfo& type, const std::string& field,
               Alive alive)
-      : pub_(std::move(pub)), chunk_(std::move(chunk)), at_(numberAt(type, field, "field_writer")),
+      : pub_(std::move(pub)),
+        chunk_(std::move(chunk)),
+        at_(numberAt(type, field, "field_writer")),
         alive_(std::move(alive)) {}
   void set(double v) { value_ = v; }
   /// publishes the template with the field at the value set (no Python: any thread)
@@ -216,8 +219,6 @@ class FieldWriter {
   Alive alive_;
   double value_{0};
 };
-
-
 
 class PyHost {
  public:
@@ -363,15 +364,19 @@ class PyHost {
     if (interrupted) throw py::error_already_set();
   }
 
-  const msg::TypeInfo* channelType(const std::string& topic) const {
-    if (topic == "/clock") return msg::findType("rosgraph_msgs/Clock");
-    for (auto& t : host_->topics())
-      if (t.name == topic) return msg::findType(t.type);
-    return nullptr;
+  /// a channel's type (the run's channels are fixed once it is configured: looked up once)
+  const msg::TypeInfo* channelType(const std::string& topic) {
+    if (types_.empty()) {
+      types_["/clock"] = msg::findType("rosgraph_msgs/Clock");
+      for (auto& t : host_->topics()) types_[t.name] = msg::findType(t.type);
+    }
+    auto it = types_.find(topic);
+    return it == types_.end() ? nullptr : it->second;
   }
 
   std::unique_ptr<Host> host_;
   Alive alive_ = std::make_shared<bool>(true);
+  std::map<std::string, const msg::TypeInfo*> types_;
 };
 
 /// steps several hosts at once, one thread each (the caller's for the first), the GIL released:
@@ -580,29 +585,16 @@ PYBIND11_MODULE(_catsim, m) {
       });
 
   m.def(
-      "_step_hosts",
-      [](const std::vector<PyHost*>& hosts, const std::vector<uint64_t>& ticks) {
-        static auto* pool = new StepPool();  // its threads live as long as the process
-        if (ticks.size() != hosts.size()) throw py::value_error("_step_hosts: one tick count a host");
-        std::vector<std::function<void()>> jobs;
-        for (size_t i = 0; i < hosts.size(); ++i)
-          jobs.emplace_back([h = &hosts[i]->host(), n = ticks[i]] { h->step(n); });
-        py::gil_scoped_release release;
-        pool->run(jobs);
-      },
-      "steps host i ticks[i] ticks, all at once, one thread each (a VectorEnv's step)");
-
-  m.def(
       "_vector_step",
-      [](const std::vector<PyHost*>& hosts, const std::vector<uint64_t>& ticks, const std::vector<FieldWriter*>& writers,
-         const std::vector<std::vector<FieldReader*>>& readers) {
-        static auto* pool = new StepPool();
+      [](const std::vector<PyHost*>& hosts, const std::vector<uint64_t>& ticks,
+         const std::vector<FieldWriter*>& writers, const std::vector<std::vector<FieldReader*>>& readers) {
+        static auto* pool = new StepPool();  // its threads live as long as the process
         if (ticks.size() != hosts.size() || writers.size() != hosts.size() || readers.size() != hosts.size())
           throw py::value_error("_vector_step: one tick count, writer and reader list a host");
         std::vector<std::function<void()>> jobs;
         for (size_t i = 0; i < hosts.size(); ++i)
           jobs.emplace_back([h = &hosts[i]->host(), n = ticks[i], w = writers[i], rs = readers[i]] {
-            if (w) w->publish();
+            if (w) w->publish();  // None: no command
             h->step(n);
             for (FieldReader* r : rs) r->drain();
           });
