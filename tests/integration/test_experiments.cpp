@@ -385,7 +385,9 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     Child host({bin("catsim-host"), scenario("stop"), "--rtf", "1"}, tempDir("xh"));
     REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
     Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+    // time to start and attach (under a loaded suite more than 1 s); the run waits for it, so
+    // it stops before its 3 s whatever this takes
+    std::this_thread::sleep_for(std::chrono::milliseconds(2000));
     controller.signal(SIGKILL);
     Result h = host.wait(std::chrono::seconds(30));
     INFO(h.err);
