@@ -12,12 +12,15 @@
 #include <iceoryx_posh/runtime/posh_runtime_single_process.hpp>
 #include <iceoryx_posh/runtime/service_discovery.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <deque>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace catsim::core {
@@ -42,14 +45,61 @@ static_assert(sizeof(LocalChunk) == 64);
 
 struct LocalQueue;
 
+/// the lock of a local channel: held for a few dozen instructions by whoever publishes, takes
+/// or releases (plugins of parallel waves, the listener's thread); uncontended it costs an
+/// exchange, where a std::mutex costs two calls into the C library on every message
+class ChannelLock {
+ public:
+  void lock() noexcept {
+    while (held_.exchange(true, std::memory_order_acquire)) {
+      for (int spins = 0; held_.load(std::memory_order_relaxed); ++spins)
+        if (spins > 64) std::this_thread::yield();
+    }
+  }
+  void unlock() noexcept { held_.store(false, std::memory_order_release); }
+
+ private:
+  std::atomic<bool> held_{false};
+};
+
+/// a bounded FIFO of chunks on one array (a queue's capacity or a channel's history): no
+/// allocation once it has grown to its bound
+class ChunkRing {
+ public:
+  [[nodiscard]] bool empty() const { return n_ == 0; }
+  [[nodiscard]] size_t size() const { return n_; }
+  LocalChunk* front() const { return buf_[head_]; }
+  LocalChunk* operator[](size_t i) const { return buf_[(head_ + i) % buf_.size()]; }
+  void pop_front() {
+    head_ = (head_ + 1) % buf_.size();
+    --n_;
+  }
+  void push_back(LocalChunk* c) {
+    if (n_ == buf_.size()) grow();
+    buf_[(head_ + n_) % buf_.size()] = c;
+    ++n_;
+  }
+  void clear() { head_ = n_ = 0; }
+
+ private:
+  void grow() {
+    std::vector<LocalChunk*> b(std::max<size_t>(2, buf_.size() * 2));
+    for (size_t i = 0; i < n_; ++i) b[i] = (*this)[i];
+    buf_ = std::move(b);
+    head_ = 0;
+  }
+  std::vector<LocalChunk*> buf_;
+  size_t head_{0}, n_{0};
+};
+
 /// a channel inside the host: every publisher and subscriber of (topic, type) in the process
 struct LocalChannel {
   std::string topic, type;
-  std::mutex m;
-  uint32_t history{0};           // the largest history of its publishers
-  uint32_t max_size{0};          // the largest max_size of its publishers
-  uint32_t publishers{0};        // publishers in the host (none: it comes from other processes, if any)
-  std::deque<LocalChunk*> kept;  // the newest `history` messages, for late subscribers
+  ChannelLock m;
+  uint32_t history{0};     // the largest history of its publishers
+  uint32_t max_size{0};    // the largest max_size of its publishers
+  uint32_t publishers{0};  // publishers in the host (none: it comes from other processes, if any)
+  ChunkRing kept;          // the newest `history` messages, for late subscribers
   std::vector<LocalQueue*> queues;
   std::vector<LocalChunk*> spare;                    // chunks to loan again
   std::unique_ptr<iox::popo::UntypedPublisher> out;  // offered: subscribers in other processes
@@ -67,7 +117,7 @@ struct LocalChannel {
 
 struct LocalQueue {
   std::shared_ptr<LocalChannel> ch;
-  std::deque<LocalChunk*> q;
+  ChunkRing q;
   uint32_t capacity{1};
   std::function<void()> notify;  // called (under ch.m) after a message was queued
 };

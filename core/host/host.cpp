@@ -153,6 +153,7 @@ bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
     in->plugin = loaded[i];
     in->seed = splitmix(sc_.seed ^ fnv(in->spec.name));
     instances_.push_back(std::move(in));
+    publishers_current_ = false;
   }
   // the specs now live in instances_; keep the scenario's list consistent for readers
   sc_.instances.clear();

@@ -24,6 +24,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace catsim::core {
@@ -66,7 +67,10 @@ class Host : private TickObserver {
   /// shuts every instance down (once), releases ports and the broker
   void shutdown();
   /// the run ends after the current tick (any thread)
-  void stop() { stop_ = 1; if (control_) control_->wake().post(); }
+  void stop() {
+    stop_ = 1;
+    if (control_) control_->wake().post();
+  }
 
   [[nodiscard]] int64_t simTimeNs() const { return sched_.simTimeNs(); }
   [[nodiscard]] uint64_t iteration() const { return sched_.iteration(); }
@@ -119,9 +123,18 @@ class Host : private TickObserver {
   std::vector<std::unique_ptr<SubHandle>> subs_;
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
   std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
+  /// per topic the instances publish: the largest history, and whether any is external (a
+  /// subscription's late-joiner history); rebuilt when an instance advertises a channel of its own
+  struct Publishers {
+    uint32_t history{0};
+    bool external{false};
+  };
+  std::unordered_map<std::string, Publishers> publishers_;
+  bool publishers_current_{false};
+  const Publishers* publishersOf(const std::string& topic);
   std::unique_ptr<Bus::Pub> clock_pub_, graph_pub_;
-  std::unique_ptr<WorldControl> control_;     // /catsim/control: pause, resume, step, rtf
-  std::unique_ptr<BrokerGateway> gateway_;    // other processes (none with no_broker)
+  std::unique_ptr<WorldControl> control_;   // /catsim/control: pause, resume, step, rtf
+  std::unique_ptr<BrokerGateway> gateway_;  // other processes (none with no_broker)
   bool broker_warned_{false};
   uint64_t* clock_published_{nullptr};
   Rate clock_rate_;

@@ -211,6 +211,7 @@ struct HostApi {
       spec.max_size = max_size;
       in->owned_specs.push_back(spec);
       in->spec.publishes.push_back({name, name, &in->owned_specs.back(), max_size});
+      in->host->publishers_current_ = false;
       return h;
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());
@@ -240,9 +241,8 @@ struct HostApi {
     // publishers in other processes: a world description another host published at its start)
     uint32_t history = 1;
     bool external = t->spec->external;
-    for (auto& other : in->host->instances_)
-      for (auto& p : other->spec.publishes)
-        if (p.name == t->name) history = std::max(history, p.spec->history), external |= p.spec->external;
+    if (const auto* p = in->host->publishersOf(t->name))
+      history = std::max(history, p->history), external |= p->external;
     try {
       auto h = std::make_unique<SubHandle>();
       h->host = in->host;
@@ -356,11 +356,16 @@ struct HostApi {
         (s->host->sched_.iteration() & 15) != 0)
       return 0;
     ChunkMeta m;
-    if (!s->sub->take(payload, &m)) {
-      s->seen = *s->topic_published;
+    // read before the take: whatever it counts is queued before the take looks, so a queue
+    // the take drains has had all of it (takeLatest's loop then ends without asking again)
+    uint64_t published = *s->topic_published;
+    bool drained = false;
+    if (!s->sub->take(payload, &m, &drained)) {
+      s->seen = published;
       s->arrived = false;
       return 0;
     }
+    if (drained && !s->external) s->seen = published;
     *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
     return 1;
   }
@@ -434,6 +439,21 @@ struct HostApi {
     return d ? std::llround(*d * 1e9) : 0;
   }
 };
+
+const Host::Publishers* Host::publishersOf(const std::string& topic) {
+  if (!publishers_current_) {
+    publishers_.clear();
+    for (auto& other : instances_)
+      for (auto& p : other->spec.publishes) {
+        auto& e = publishers_[p.name];
+        e.history = std::max(e.history, p.spec->history);
+        e.external |= p.spec->external;
+      }
+    publishers_current_ = true;
+  }
+  auto it = publishers_.find(topic);
+  return it == publishers_.end() ? nullptr : &it->second;
+}
 
 const catsim_host_api_t* hostApiTable() {
   static const catsim_host_api_t t{sizeof(catsim_host_api_t),

@@ -113,14 +113,16 @@ TEST_CASE("faults: a signal while plugins configure stops the host cleanly, and 
                               mark.string() + "\"}}\n  - {plugin: slow, name: never, params: {mark: \"" +
                               mark.string() + "\"}}\n");
   {
-    Child host({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "5"}, d);
+    Child host({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "30"}, d);
     REQUIRE(eventually([&] { return readFile(mark).find("sleepy configuring") != std::string::npos; }));
     host.signal(SIGTERM);
     auto t0 = std::chrono::steady_clock::now();
     Result r = host.wait(std::chrono::seconds(20));
     INFO(r.err);
     CHECK(r.code == 0);
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));  // not the 5 s run
+    // not the 30 s run (the bound leaves room for a loaded machine: the 1.5 s configure
+    // ends, then the shutdown)
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
     // what configured was shut down; what never configured was not
     std::string marks = readFile(mark);
     CHECK_THAT(marks, Catch::Contains("quick shut down") && Catch::Contains("sleepy shut down"));

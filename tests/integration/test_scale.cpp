@@ -202,3 +202,35 @@ TEST_CASE("scale: --no-broker runs without a broker (a sweep's runs): tools are 
   CHECK(r.code == 0);
   CHECK(noSharedMemoryLeft());
 }
+
+TEST_CASE("scale: a 1000-car host of either vehicle model, every vehicle topic on, answers a tool's echo /clock -n 1",
+          "[integration][scale]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  for (std::string model : {"kinematic", "bullet"}) {
+    DYNAMIC_SECTION(model) {
+      auto d = tempDir("answer_" + model);
+      writeFile(d / "s.yaml",
+                "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
+                "plugins:\n  - {plugin: physics_" +
+                    model + ", params: {world: empty}}\n");
+      Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
+                 tempDir("answer_host_" + model));
+      REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+      // the host is running at real time with 1000 cars' vel, odom and steering: the newest
+      // /clock comes back (the bound only tells an answer from none on a loaded machine)
+      auto t0 = std::chrono::steady_clock::now();
+      Result echo = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "echo", "/clock", "-n", "1"},
+                        std::chrono::seconds(20));
+      double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      INFO(echo.out << echo.err << " in " << took << " s");
+      CHECK(echo.code == 0);
+      CHECK_THAT(echo.out, Catch::Contains("clock:\n  secs: "));
+      CHECK(took < 10);
+      host.signal(SIGINT);
+      Result r = host.wait(std::chrono::seconds(20));
+      INFO(r.err);
+      CHECK(r.code == 0);
+      CHECK(noSharedMemoryLeft());
+    }
+  }
+}
