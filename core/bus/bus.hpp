@@ -38,6 +38,9 @@ const char* brokerLockFile();
 /// A bus is of a tool (attach: every channel is an iceoryx port) or of the host (host: every
 /// channel is a local one, zero-copy inside the process and no broker port; the broker starts
 /// beside it, and a channel goes to the broker only when another process asks: offer/listen).
+struct LocalChannel;
+struct LocalQueue;
+
 class Bus {
  public:
   class Pub;
@@ -119,6 +122,7 @@ class Bus::Pub {
  private:
   friend class Bus;
   std::unique_ptr<Impl> impl_;
+  LocalChannel* local_{nullptr};  // impl_'s local channel, one load nearer (every message passes here)
   uint64_t seq_{0};
 };
 
@@ -126,7 +130,7 @@ class Bus::Sub {
  public:
   ~Sub();
   /// true and the oldest chunk when one waits
-  bool take(const void** payload, ChunkMeta* meta);
+  bool take(const void** payload, ChunkMeta* meta, bool* drained = nullptr);
   void release(const void* payload);
   /// true once the broker took the subscription: with many publishers a channel allowed (as
   /// Debian builds iceoryx), that is before any publisher is connected, so a process knows
@@ -145,6 +149,7 @@ class Bus::Sub {
   friend class Bus;
   Bus* bus_{nullptr};
   std::unique_ptr<Impl> impl_;
+  LocalQueue* local_{nullptr};  // impl_'s local queue, one load nearer
 };
 
 /// a process whose ports live in another process's broker (a tool, a host on iox-roudi)

@@ -119,7 +119,7 @@ void pull(LocalChannel& ch) {
 
 // the listener's thread: another process published on a channel a queue waits on
 void onChannelData(iox::popo::UntypedSubscriber* const, LocalChannel* const ch) {
-  std::lock_guard<std::mutex> lock(ch->m);
+  std::lock_guard<ChannelLock> lock(ch->m);
   if (ch->in) pull(*ch);
 }
 
@@ -144,7 +144,7 @@ void hearIn(LocalChannel& ch, iox::popo::Listener& listener) {
 
 bool Bus::Sub::onArrival(std::function<void()> fn) {
   if (auto* q = impl_->local.get()) {
-    std::lock_guard<std::mutex> lock(q->ch->m);
+    std::lock_guard<ChannelLock> lock(q->ch->m);
     q->notify = std::move(fn);
     if (q->ch->in && bus_) hearIn(*q->ch, bus_->impl_->arrivals());
     return !q->ch->in || q->ch->in_heard;
@@ -169,8 +169,8 @@ LocalChannel::~LocalChannel() {
       (void)in.release();
   }
   std::vector<LocalChunk*> all(spare.begin(), spare.end());
-  for (auto* c : kept)
-    if (--c->refs == 0) all.push_back(c);
+  for (size_t i = 0; i < kept.size(); ++i)
+    if (--kept[i]->refs == 0) all.push_back(kept[i]);
   kept.clear();
   for (auto* c : all) freeChunk(c);
   out.reset();
@@ -186,8 +186,8 @@ Bus::Sub::Impl::~Impl() {
   }
   if (!local) return;
   auto& ch = *local->ch;
-  std::lock_guard<std::mutex> lock(ch.m);
-  for (auto* c : local->q) unref(ch, c);
+  std::lock_guard<ChannelLock> lock(ch.m);
+  for (size_t i = 0; i < local->q.size(); ++i) unref(ch, local->q[i]);
   local->q.clear();
   ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
 }
@@ -229,7 +229,8 @@ std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::st
   auto p = std::unique_ptr<Pub>(new Pub());
   p->impl_ = std::make_unique<Pub::Impl>();
   p->impl_->ch = impl_->channel(topic, type);
-  std::lock_guard<std::mutex> lock(p->impl_->ch->m);
+  p->local_ = p->impl_->ch.get();
+  std::lock_guard<ChannelLock> lock(p->impl_->ch->m);
   p->impl_->ch->history = std::max(p->impl_->ch->history, std::min<uint32_t>(history, kMaxHistory));
   p->impl_->ch->max_size = std::max(p->impl_->ch->max_size, max_size);
   ++p->impl_->ch->publishers;
@@ -263,7 +264,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   q->ch = impl_->channel(topic, type);
   q->capacity = std::clamp<uint32_t>(queue, 1, kMaxQueue);
   auto& ch = *q->ch;
-  std::lock_guard<std::mutex> lock(ch.m);
+  std::lock_guard<ChannelLock> lock(ch.m);
   // a late subscriber gets the newest of what the channel keeps, as iceoryx's history request
   size_t n_hist = std::min<size_t>({history_request, kMaxHistory, ch.kept.size(), q->capacity});
   for (size_t i = ch.kept.size() - n_hist; i < ch.kept.size(); ++i) {
@@ -271,6 +272,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
     q->q.push_back(ch.kept[i]);
   }
   ch.queues.push_back(q.get());
+  s->local_ = q.get();
   s->impl_->local = std::move(q);
   return s;
 }
@@ -291,7 +293,7 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
   auto found = impl_->find(topic, type);
   if (!found) return refuse(found.why());
   auto ch = *found;
-  std::lock_guard<std::mutex> lock(ch->m);
+  std::lock_guard<ChannelLock> lock(ch->m);
   int64_t interval = max_hz ? 1000000000LL / max_hz : 0;
   if (ch->out) {
     // the most any asker wants: one that wants every message has them all from now on
@@ -322,7 +324,7 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
   }
   ch->out = brokerPublisher(topic, type, std::max<uint32_t>(ch->history, 1));
   // what a late joiner would have had: the newest messages the channel keeps
-  for (auto* c : ch->kept) toBroker(*ch, *c);
+  for (size_t i = 0; i < ch->kept.size(); ++i) toBroker(*ch, *ch->kept[i]);
   return {};
 }
 
@@ -330,7 +332,7 @@ Result<void> Bus::listen(const std::string& topic, const std::string& type) {
   auto found = impl_->find(topic, type);
   if (!found) return refuse(found.why());
   auto ch = *found;
-  std::lock_guard<std::mutex> lock(ch->m);
+  std::lock_guard<ChannelLock> lock(ch->m);
   if (ch->in) return {};
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
@@ -347,15 +349,15 @@ Result<void> Bus::listen(const std::string& topic, const std::string& type) {
 
 Bus::Pub::~Pub() {
   if (impl_ && impl_->ch) {
-    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    std::lock_guard<ChannelLock> lock(impl_->ch->m);
     --impl_->ch->publishers;  // the channel keeps its history for later subscribers
   }
 }
 
 Result<void*> Bus::Pub::loan(uint32_t size) {
-  if (impl_->ch) {
-    std::lock_guard<std::mutex> lock(impl_->ch->m);
-    return loanLocked(*impl_->ch, size)->payload();
+  if (LocalChannel* ch = local_) {
+    std::lock_guard<ChannelLock> lock(ch->m);
+    return loanLocked(*ch, size)->payload();
   }
   checkStillAttached();
   auto r = impl_->pub->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
@@ -366,11 +368,11 @@ Result<void*> Bus::Pub::loan(uint32_t size) {
 
 void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
   ChunkMeta meta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
-  if (impl_->ch) {
+  if (LocalChannel* ch = local_) {
     LocalChunk* c = LocalChunk::of(payload);
     c->meta = meta;
-    std::lock_guard<std::mutex> lock(impl_->ch->m);
-    deliver(*impl_->ch, c, true);
+    std::lock_guard<ChannelLock> lock(ch->m);
+    deliver(*ch, c, true);
     return;
   }
   checkStillAttached();
@@ -380,7 +382,7 @@ void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
 
 void Bus::Pub::discard(void* payload) {
   if (impl_->ch) {
-    std::lock_guard<std::mutex> lock(impl_->ch->m);
+    std::lock_guard<ChannelLock> lock(impl_->ch->m);
     impl_->ch->spare.push_back(LocalChunk::of(payload));
     return;
   }
@@ -389,9 +391,9 @@ void Bus::Pub::discard(void* payload) {
 }
 
 bool Bus::Pub::hasSubscribers() const {
-  if (impl_->ch) {
-    std::lock_guard<std::mutex> lock(impl_->ch->m);
-    return !impl_->ch->queues.empty() || (impl_->ch->out && impl_->ch->out->hasSubscribers());
+  if (LocalChannel* ch = local_) {
+    std::lock_guard<ChannelLock> lock(ch->m);
+    return !ch->queues.empty() || (ch->out && ch->out->hasSubscribers());
   }
   checkStillAttached();
   return impl_->pub->hasSubscribers();
@@ -399,27 +401,29 @@ bool Bus::Pub::hasSubscribers() const {
 
 bool Bus::Pub::offered() const {
   if (!impl_->ch) return true;
-  std::lock_guard<std::mutex> lock(impl_->ch->m);
+  std::lock_guard<ChannelLock> lock(impl_->ch->m);
   return impl_->ch->out != nullptr;
 }
 
 Bus::Sub::~Sub() = default;
 
-bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
-  if (auto* q = impl_->local.get()) {
+bool Bus::Sub::take(const void** payload, ChunkMeta* meta, bool* drained) {
+  if (LocalQueue* q = local_) {
     auto& ch = *q->ch;
-    std::lock_guard<std::mutex> lock(ch.m);
+    std::lock_guard<ChannelLock> lock(ch.m);
     if (q->q.empty() && ch.in) pull(ch);
     if (q->q.empty()) return false;
     LocalChunk* c = q->q.front();
     q->q.pop_front();
     *payload = c->payload();
     *meta = c->meta;
+    if (drained) *drained = q->q.empty() && !ch.in;
     return true;  // its reference passes to the taker until release
   }
   checkStillAttached();
   auto r = impl_->sub->take();
   if (r.has_error()) return false;
+  if (drained) *drained = false;
   *payload = r.value();
   const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(*payload);
   const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
@@ -433,8 +437,8 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
 }
 
 void Bus::Sub::release(const void* payload) {
-  if (auto* q = impl_->local.get()) {
-    std::lock_guard<std::mutex> lock(q->ch->m);
+  if (LocalQueue* q = local_) {
+    std::lock_guard<ChannelLock> lock(q->ch->m);
     unref(*q->ch, LocalChunk::of(payload));
     return;
   }

@@ -36,16 +36,23 @@ class GapTruth {
     if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(*d), described_ = true;
     auto st = state_.takeLatest();
     if (!st || !described_) return;
-    auto cars = catsim::scene::roadCars(layout_, *st);
-    auto leads = catsim::scene::leaders(layout_, cars, lane_);
-    for (size_t i = 0; i < cars.size(); ++i) {
-      auto it = outs_.find(cars[i].robot);
-      if (it == outs_.end()) continue;
-      double gap = leads[i].index >= 0 ? leads[i].gap : empty_, rel = leads[i].index >= 0 ? leads[i].rel : 0.0;
-      it->second.dist.publish(msg::std_msgs::Float64{gap});
+    catsim::scene::roadCars(layout_, *st, cars_);
+    catsim::scene::leaders(layout_, cars_, lane_, leads_, order_);
+    // the publishers in /world/state's order, looked up by name when that order changes
+    if (by_index_.size() != cars_.size()) by_index_.assign(cars_.size(), {});
+    for (size_t i = 0; i < cars_.size(); ++i) {
+      auto& slot = by_index_[i];
+      if (slot.robot != cars_[i].robot) {
+        auto it = outs_.find(cars_[i].robot);
+        slot = {cars_[i].robot, it == outs_.end() ? nullptr : &it->second};
+      }
+      if (!slot.out) continue;
+      const auto& lead = leads_[i];
+      double gap = lead.index >= 0 ? lead.gap : empty_, rel = lead.index >= 0 ? lead.rel : 0.0;
+      slot.out->dist.publish(msg::std_msgs::Float64{gap});
       msg::geometry_msgs::Twist tw;
       tw.linear.z = rel;
-      it->second.rel.publish(tw);
+      slot.out->rel.publish(tw);
     }
   }
 
@@ -59,6 +66,14 @@ class GapTruth {
   bool described_{false};
   catsim::scene::WorldLayout layout_;
   std::map<std::string, Out> outs_;
+  struct Slot {
+    std::string robot;
+    Out* out{nullptr};
+  };
+  std::vector<Slot> by_index_;
+  std::vector<catsim::scene::RoadCar> cars_;
+  std::vector<catsim::scene::Lead> leads_;
+  std::vector<size_t> order_;
   catsim::sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
   catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
 };

@@ -27,6 +27,18 @@ struct Car {
   double v = 0;                  // forward speed of base_link, m/s
   double steer = 0, set_speed = 0, set_steer = 0;
   double yaw_rate = 0, beta = 0;  // of the last sub-step
+  // the trigonometry of the steering, for `trig_steer` (it changes only when the steering does)
+  double trig_steer = 0, tan_steer = 0, cos_beta = 1, sin_beta = 0, wheels = 0;
+  // the cosine and sine of yaw and of half of it, kept with yaw (the state and the overlap test read them)
+  double cos_yaw = 1, sin_yaw = 0, cos_half = 1, sin_half = 0;
+  /// sets yaw and the sines and cosines that go with it
+  void setYaw(double y) {
+    yaw = y;
+    sin_half = std::sin(y / 2);
+    cos_half = std::cos(y / 2);
+    cos_yaw = cos_half * cos_half - sin_half * sin_half;
+    sin_yaw = 2 * sin_half * cos_half;
+  }
 };
 
 /// a footprint on the ground: a rectangle (centre, yaw, half sizes) or a circle, over a height
@@ -39,12 +51,14 @@ struct Footprint {
   double z_min = 0, z_max = 0;
 
   /// a rectangle of half sizes hx, hy at yaw
-  void rect(double yaw, double half_x, double half_y) {
-    co = std::cos(yaw);
-    si = std::sin(yaw);
+  void rect(double yaw, double half_x, double half_y) { rect(std::cos(yaw), std::sin(yaw), half_x, half_y); }
+  /// the same from the yaw's cosine and sine (and the half diagonal, when known)
+  void rect(double cos_yaw, double sin_yaw, double half_x, double half_y, double half_diagonal = -1) {
+    co = cos_yaw;
+    si = sin_yaw;
     hx = half_x;
     hy = half_y;
-    r = std::hypot(hx, hy);
+    r = half_diagonal >= 0 ? half_diagonal : std::hypot(hx, hy);
   }
 };
 
@@ -85,7 +99,8 @@ std::array<double, 3> rotate(const Pose& p, const std::array<double, 3>& v) {
 
 class KinematicSim final : public Sim {
  public:
-  KinematicSim(const WorldDesc& w, CarSpec car, DriveSpec drive) : Sim(std::move(car), drive) {
+  KinematicSim(const WorldDesc& w, CarSpec car, DriveSpec drive)
+      : Sim(std::move(car), drive), half_diagonal_(std::hypot(car_.length / 2, car_.width / 2)) {
     for (auto& o : w.objects) {
       if (o.shape == "patch") continue;  // drawn only
       Footprint f;
@@ -139,7 +154,7 @@ class KinematicSim final : public Sim {
     c.name = name;
     c.x = pose.x;
     c.y = pose.y;
-    c.yaw = pose.yaw;
+    c.setYaw(std::remainder(pose.yaw, 2 * M_PI));
     c.v = speed;
     cars_.push_back(c);
     return static_cast<int>(cars_.size() - 1);
@@ -182,13 +197,14 @@ class KinematicSim final : public Sim {
     const Car& c = cars_[static_cast<size_t>(car)];
     CarState s;
     s.position = {c.x, c.y, 0};
-    s.orientation = {0, 0, std::sin(c.yaw / 2), std::cos(c.yaw / 2)};
-    s.linear = {c.v * std::cos(c.yaw + c.beta), c.v * std::sin(c.yaw + c.beta), 0};
+    s.orientation = {0, 0, c.sin_half, c.cos_half};
+    // cos and sin of yaw + beta from those of each
+    s.linear = {c.v * (c.cos_yaw * c.cos_beta - c.sin_yaw * c.sin_beta),
+                c.v * (c.sin_yaw * c.cos_beta + c.cos_yaw * c.sin_beta), 0};
     s.angular = {0, 0, c.yaw_rate};
-    s.body_linear = {c.v * std::cos(c.beta), c.v * std::sin(c.beta), 0};
+    s.body_linear = {c.v * c.cos_beta, c.v * c.sin_beta, 0};
     s.body_angular = {0, 0, c.yaw_rate};
-    auto lr = ackermann(c.steer, car_.wheelbase, car_.front_track);
-    s.steer = (lr[0] + lr[1]) / 2;
+    s.steer = c.wheels;
     return s;
   }
 
@@ -231,20 +247,31 @@ class KinematicSim final : public Sim {
 
   /// the kinematic bicycle about base_link, midway between the axles, at speed v for h seconds
   void bicycle(Car& c, double v, double h) const {
-    const double t = std::tan(c.steer);
-    c.beta = std::atan(0.5 * t);
-    c.yaw_rate = v * std::cos(c.beta) * t / car_.wheelbase;
+    steering(c);
+    c.yaw_rate = v * c.cos_beta * c.tan_steer / car_.wheelbase;
     const double heading = c.yaw + c.beta + 0.5 * c.yaw_rate * h;
     c.x += v * std::cos(heading) * h;
     c.y += v * std::sin(heading) * h;
-    c.yaw = std::remainder(c.yaw + c.yaw_rate * h, 2 * M_PI);
+    if (c.yaw_rate != 0) c.setYaw(std::remainder(c.yaw + c.yaw_rate * h, 2 * M_PI));
+  }
+
+  /// the steering's slip angle and the front wheels' mean (Ackermann) angle, when it changed
+  void steering(Car& c) const {
+    if (c.steer == c.trig_steer) return;
+    c.trig_steer = c.steer;
+    c.tan_steer = std::tan(c.steer);
+    c.beta = std::atan(0.5 * c.tan_steer);
+    c.cos_beta = std::cos(c.beta);
+    c.sin_beta = std::sin(c.beta);
+    auto lr = ackermann(c.steer, car_.wheelbase, car_.front_track);
+    c.wheels = (lr[0] + lr[1]) / 2;
   }
 
   [[nodiscard]] Footprint footprint(const Car& c) const {
     Footprint f;
     f.cx = c.x;
     f.cy = c.y;
-    f.rect(c.yaw, car_.length / 2, car_.width / 2);
+    f.rect(c.cos_yaw, c.sin_yaw, car_.length / 2, car_.width / 2, half_diagonal_);
     f.z_min = car_.model.body_min.z;
     f.z_max = car_.model.body_max.z;
     return f;
@@ -295,6 +322,7 @@ class KinematicSim final : public Sim {
     touching_.swap(now);
   }
 
+  double half_diagonal_;  // of a car's footprint
   std::vector<Car> cars_;
   std::vector<Footprint> obstacles_;
   std::unordered_map<int64_t, std::vector<int>> grid_;

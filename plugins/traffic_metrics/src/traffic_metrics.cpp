@@ -59,8 +59,10 @@ class TrafficMetrics {
     if (!st || !described_) return;
     double t = info.simTime();
     t_end_ = t;
-    auto cars = catsim::scene::roadCars(layout_, *st);
-    auto leads = catsim::scene::leaders(layout_, cars);
+    catsim::scene::roadCars(layout_, *st, cars_);
+    catsim::scene::leaders(layout_, cars_, 2.5, leads_, order_);
+    const auto& cars = cars_;
+    const auto& leads = leads_;
     if (prev_v_.size() != cars.size()) prev_v_.assign(cars.size(), NAN), braking_.assign(cars.size(), false);
     bool measured = t >= warmup_;
     double slowest = 1e300, slowest_s = 0;
@@ -171,6 +173,9 @@ class TrafficMetrics {
   int hard_events_{0}, collisions_{0}, collisions_all_{0};
   bool described_{false}, ticked_{false};
   std::vector<double> speeds_, prev_v_, jam_t_, jam_s_;
+  std::vector<catsim::scene::RoadCar> cars_;  // this tick's (storage kept)
+  std::vector<catsim::scene::Lead> leads_;
+  std::vector<size_t> order_;
   std::vector<bool> braking_;
   catsim::plot::SpaceTime st_;
   catsim::scene::WorldLayout layout_;

@@ -106,11 +106,17 @@ WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m) {
 }
 
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st) {
+  std::vector<RoadCar> cars;
+  roadCars(layout, st, cars);
+  return cars;
+}
+
+void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st, std::vector<RoadCar>& cars) {
   const size_t n = std::min({st.name.size(), st.pose.size(), st.twist.size()});
-  std::vector<RoadCar> cars(n);
+  cars.resize(n);
   for (size_t i = 0; i < n; ++i) {
     RoadCar& c = cars[i];
-    c.robot = std::string(st.name[i].view());
+    c.robot.assign(st.name[i].view());
     const auto& p = st.pose[i].position;
     const auto& q = st.pose[i].orientation;
     c.x = p.x, c.y = p.y;
@@ -132,39 +138,54 @@ std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs:
       c.v = std::cos(c.yaw) * t.x + std::sin(c.yaw) * t.y;
     }
   }
-  return cars;
 }
 
 std::vector<Lead> leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane) {
-  std::vector<Lead> out(cars.size());
+  std::vector<Lead> out;
+  std::vector<size_t> order;
+  leaders(layout, cars, lane, out, order);
+  return out;
+}
+
+void leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane, std::vector<Lead>& out,
+             std::vector<size_t>& order) {
+  out.assign(cars.size(), Lead{});
   const double C = layout.circumference();
   if (layout.hasRing() && cars.size() > 1) {
-    // on the ring: sort by arc position; each car's leader is the next one round
-    std::vector<size_t> order(cars.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cars[a].s < cars[b].s; });
+    // on the ring: sort by arc position; each car's leader is the next one round (the order of
+    // the last tick is nearly sorted already: cars seldom pass on a ring)
+    if (order.size() != cars.size()) {
+      order.resize(cars.size());
+      for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    }
+    // insertion sort: linear on an order that is nearly right, which the last tick's is
+    for (size_t k = 1; k < order.size(); ++k) {
+      size_t i = order[k], m = k;
+      for (; m > 0 && cars[order[m - 1]].s > cars[i].s; --m) order[m] = order[m - 1];
+      order[m] = i;
+    }
     for (size_t k = 0; k < order.size(); ++k) {
       size_t i = order[k], j = order[(k + 1) % order.size()];
       double ds = std::fmod(cars[j].s - cars[i].s + C, C);
       out[i] = {static_cast<int>(j), ds - cars[i].front - cars[j].rear, cars[j].v - cars[i].v};
     }
-    return out;
+    return;
   }
   for (size_t i = 0; i < cars.size(); ++i) {
     const RoadCar& me = cars[i];
+    const double co = std::cos(me.yaw), si = std::sin(me.yaw);
     double best = 1e300;
     for (size_t j = 0; j < cars.size(); ++j) {
       if (j == i) continue;
       double dx = cars[j].x - me.x, dy = cars[j].y - me.y;
-      double ahead = std::cos(me.yaw) * dx + std::sin(me.yaw) * dy;
-      double side = -std::sin(me.yaw) * dx + std::cos(me.yaw) * dy;
+      double ahead = co * dx + si * dy;
+      double side = -si * dx + co * dy;
       if (ahead <= 0 || std::abs(side) > lane || ahead >= best) continue;
       best = ahead;
-      double vl = std::cos(me.yaw) * cars[j].vx + std::sin(me.yaw) * cars[j].vy;
+      double vl = co * cars[j].vx + si * cars[j].vy;
       out[i] = {static_cast<int>(j), ahead - me.front - cars[j].rear, vl - me.v};
     }
   }
-  return out;
 }
 
 // --- the scene -----------------------------------------------------------------

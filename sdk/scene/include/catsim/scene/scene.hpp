@@ -98,6 +98,8 @@ struct RoadCar {
 };
 /// the cars of a /world/state message, with their shapes from the layout
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& state);
+/// the same into `out` (its storage reused tick after tick)
+void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& state, std::vector<RoadCar>& out);
 
 /// who is ahead of a car and how far
 struct Lead {
@@ -108,6 +110,9 @@ struct Lead {
 /// for every car, the car ahead: the next one counter-clockwise on the ring, else the nearest
 /// in front of it within `lane_half_width` of its axis
 std::vector<Lead> leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane_half_width = 2.5);
+/// the same into `out`, with `order` as room to sort in (both reused tick after tick)
+void leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double lane_half_width,
+             std::vector<Lead>& out, std::vector<size_t>& order);
 
 class Scene {
  public:
