@@ -122,7 +122,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
     // waking another thread costs some 10 us: worth it for a wave of real work only
     constexpr double kParallelNs = 40000;
     auto t0 = std::chrono::steady_clock::now();
-    bool parallel = wave.ns_per_task * static_cast<double>(due_.size()) >= kParallelNs;
+    bool parallel = !serial_only_ && wave.ns_per_task * static_cast<double>(due_.size()) >= kParallelNs;
     if (parallel) {
       pool_->run(due_.size(), [&](size_t i, int) {
         char own[CATSIM_ERROR_LENGTH];
@@ -175,9 +175,24 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     ++iteration_;
     ++ticks;
     obs.beforePhases(sim_ns_);
+    // the probe's windows (see serial_only_): ticks 32-47 of each 256 on one thread, 48-63 spread
+    const uint64_t pos = iteration_ % 256;
+    const bool probing = pool_ && pos >= 32 && pos < 64;
+    bool decided_serial = serial_only_;
+    if (probing) serial_only_ = pos < 48;
+    const auto tick_start = probing ? Clock::now() : Clock::time_point{};
     if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
       break;
+    }
+    if (probing) {
+      probe_ns_[pos < 48 ? 1 : 0] +=
+          std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
+      serial_only_ = decided_serial;
+      if (pos == 63) {
+        serial_only_ = probe_ns_[1] < probe_ns_[0];
+        probe_ns_[0] = probe_ns_[1] = 0;
+      }
     }
     if (!obs.afterTick(sim_ns_, iteration_)) {
       why = StopReason::kRequested;

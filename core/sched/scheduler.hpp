@@ -24,10 +24,10 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <thread>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace catsim::core {
@@ -85,12 +85,12 @@ class TickObserver {
 };
 
 struct RunLimits {
-  int64_t end_ns{INT64_MAX};              ///< no tick goes past this sim time
-  std::optional<uint64_t> max_ticks;      ///< at most this many ticks in this call
-  std::optional<double> rtf;              ///< pace at this real-time factor; nullopt: as fast as possible
-  bool timed{false};                      ///< measure every call (--stats)
-  const std::atomic<int>* stop{nullptr};  ///< non-zero: stop after the current tick (a signal)
-  const std::atomic<int>* stop_too{nullptr};  ///< the same (a caller's stop)
+  int64_t end_ns{INT64_MAX};                    ///< no tick goes past this sim time
+  std::optional<uint64_t> max_ticks;            ///< at most this many ticks in this call
+  std::optional<double> rtf;                    ///< pace at this real-time factor; nullopt: as fast as possible
+  bool timed{false};                            ///< measure every call (--stats)
+  const std::atomic<int>* stop{nullptr};        ///< non-zero: stop after the current tick (a signal)
+  const std::atomic<int>* stop_too{nullptr};    ///< the same (a caller's stop)
   const std::function<bool()>* until{nullptr};  ///< true after a tick: stop there (kPredicate)
 };
 
@@ -155,6 +155,12 @@ class Scheduler {
     double ns_per_task{0};  // wall time a due task of it takes (a running average)
   };
   std::vector<Wave> waves_[3];
+  // with threads: whether waves that could run on every thread do. Plugins that mostly pass
+  // messages run slower spread over cores (their caches trade the channels back and forth,
+  // and the plugins after them pay too), so every 256 ticks 16 run on one thread and 16 as
+  // usual, and the faster way by whole ticks is kept (either way gives the same outputs)
+  bool serial_only_{false};
+  int64_t probe_ns_[2]{0, 0};  // [0]: waves spread, [1]: one thread; over this cycle's window
   std::vector<Slot*> due_;
   uint64_t parallel_waves_{0};
   int64_t parallel_wall_ns_{0};

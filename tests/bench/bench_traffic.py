@@ -77,7 +77,12 @@ def main():
                     f"warmup:={min(200, duration / 2)}", "noise:=0.2"]
             fast = min(timed([host, str(RING), "vehicle_model:=kinematic", "step:=0.1", *ring, "--quiet"])
                        for _ in range(repeats))
-            line = f"{n:5d} cars, {duration:4d} s: catsim kinematic at 0.1 s {fast:6.2f} s ({duration / fast:7.0f}x real time)"
+            # a sweep's runs start no broker (no tool can attach): the broker's start and end
+            # (its 66 MB management segment, a 100 ms discovery sleep) are a fixed cost of ~0.25 s
+            alone = min(timed([host, str(RING), "vehicle_model:=kinematic", "step:=0.1", *ring, "--quiet", "--no-broker"])
+                        for _ in range(repeats))
+            line = (f"{n:5d} cars, {duration:4d} s: catsim kinematic at 0.1 s {fast:6.2f} s ({duration / fast:7.0f}x real time), "
+                    f"--no-broker {alone:6.2f} s")
             if n <= 220 or not a.quick:
                 bullet = timed([host, str(RING), "vehicle_model:=bullet", "step:=0.01", *ring, "--quiet"])
                 line += f"; Bullet at 10 ms {bullet:6.2f} s ({bullet / fast:5.1f}x the kinematic car's time)"
@@ -86,7 +91,8 @@ def main():
                 sd.mkdir()
                 argv = sumo_ring(sd, n, duration)
                 sumo = min(timed(argv, cwd=sd) for _ in range(repeats))
-                line += f"; SUMO at 0.1 s {sumo:6.2f} s: catsim at {sumo / fast:4.2f}x SUMO's speed (target >= 2x)"
+                line += (f"; SUMO at 0.1 s {sumo:6.2f} s: catsim at {sumo / fast:4.2f}x SUMO's speed, "
+                         f"{sumo / alone:4.2f}x with --no-broker (target >= 2x)")
             print(line, flush=True)
     return 0
 
