@@ -322,7 +322,10 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
     ++impl_->offered_per_class[room->first];
     ch->out_class = room->first;
   }
-  ch->out = brokerPublisher(topic, type, std::max<uint32_t>(ch->history, 1));
+  // a latched channel keeps its history for late joiners; any other keeps none: a copy kept
+  // there while nobody listened would be stale when a tool next asks (echo -n 1 printed
+  // odometry seconds old), so a tool gets the next message, as rostopic does
+  ch->out = brokerPublisher(topic, type, ch->history);
   // what a late joiner would have had: the newest messages the channel keeps
   for (size_t i = 0; i < ch->kept.size(); ++i) toBroker(*ch, *ch->kept[i]);
   return {};

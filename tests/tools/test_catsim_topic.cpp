@@ -127,3 +127,34 @@ TEST_CASE("catsim-topic hz and echo leave with our one line when the host stops,
     CHECK(noSharedMemoryLeft());
   }
 }
+
+TEST_CASE("catsim-topic echo -n 1 prints the newest message, not one kept from a tool that left",
+          "[integration][tools]") {
+  RunningHost h(
+      "vehicles:\n  - {robot: ego}\nplugins:\n  - {plugin: physics_kinematic, params: {world: empty}}\n"
+      "  - {plugin: stepvel, robot: ego, params: {constVel: 2.0}}\n");
+  auto stamp = [](const std::string& out) {
+    // the odometry's header stamp: secs, then nsecs
+    auto s = out.find("secs: "), n = out.find("nsecs: ");
+    REQUIRE(s != std::string::npos);
+    REQUIRE(n != std::string::npos);
+    return std::stod(out.substr(s + 6)) + std::stod(out.substr(n + 7)) * 1e-9;
+  };
+  Result first = topic({"echo", "/ego/odom", "-n", "1"});
+  INFO(first.err);
+  REQUIRE(first.code == 0);
+  double t1 = stamp(first.out);
+  // the run goes on at real time with nobody on /ego/odom for 2 s
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  Result second = topic({"echo", "/ego/odom", "-n", "1"});
+  REQUIRE(second.code == 0);
+  double t2 = stamp(second.out);
+  INFO("first stamp " << t1 << " s, second " << t2 << " s");
+  CHECK(t2 >= t1 + 1.5);
+  // a latched channel still gives what it keeps at once (the world's description)
+  Result desc = topic({"echo", "/world/description", "-n", "1"});
+  CHECK(desc.code == 0);
+  CHECK_THAT(desc.out, Catch::Contains("world: \"empty\""));
+  CHECK(h.stop().code == 0);
+  CHECK(noSharedMemoryLeft());
+}

@@ -136,7 +136,8 @@ int cmdInfo(Session& s, const std::string& topic) {
 int cmdEcho(Session& s, const std::string& topic, long count, bool csv) {
   Topic r = s.waitForTopic(topic);
   const msg::TypeInfo& t = typeOf(r);
-  // the newest message a channel keeps comes first (as rostopic echo of a latched topic)
+  // a latched channel's kept message comes first (as rostopic echo of a latched topic); any
+  // other channel keeps none for tools, so the first message is the newest
   auto sub = s.client().subscribe(topic, t, r.max_size, 1);
   long seen = 0;
   uint64_t malformed = 0;
