@@ -7,7 +7,7 @@ subscribes_all: 16
 publishes_any: {topics: 16, max_size: 65536}
 doc: "Connects catsim channels to a ROS 1 master (roscpp): the mapped channels to ROS and ROS topics into catsim, in their ROS 1 serialisation (no per-type code), and /clock for nodes with use_sim_time. With lockstep: true the host waits each period for the mapped ROS inputs."
 params:
-  to_ros: {type: string, default: "/clock /ego/vel /ego/odom /ego/lead_dist /ego/rel_vel /ego/front_laser_points /leader/vel /leader/odom", doc: "catsim channels published on ROS: all, or a space-separated list (/clock: sim time, for use_sim_time)"}
+  to_ros: {type: string, default: all, doc: "catsim channels published on ROS: all (every channel of the run but the host's /catsim/ ones and the from_ros topics, so rosbag record -a on the ROS side is the run), or a space-separated list (/clock: sim time, for use_sim_time)"}
   from_ros: {type: string, default: "/ego/cmd_vel", doc: "ROS topics published into catsim (each must be a catsim channel: its type is the channel's; up to 16 topics, messages up to 64 KiB)"}
   master_uri: {type: string, default: "", doc: "the ROS master (\"\": $ROS_MASTER_URI, else http://localhost:11311)"}
   node_name: {type: string, default: catsim, doc: "the bridge's ROS node name"}

@@ -1,5 +1,6 @@
 // ros1_bridge: catsim channels <-> a ROS 1 master, in ROS 1 serialisation (roscpp's
 // ShapeShifter carries any type by its name, MD5 and definition, which every catsim type has).
+#include <algorithm>
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
@@ -213,9 +214,13 @@ class Ros1Bridge {
     for (auto& s : ctx.subscriptions()) channels[s.topic] = msg::findType(s.type);
     std::string to = p.get<std::string>("to_ros");
     std::vector<std::string> out_topics;
+    const std::vector<std::string> from = words(p.get<std::string>("from_ros"));
     if (to == "all") {
+      // every channel but the host's own and those ROS brings in (published back, a node
+      // would hear its own commands twice)
       for (auto& [t, ti] : channels)
-        if (t.rfind("/catsim/", 0) != 0) out_topics.push_back(t);
+        if (t.rfind("/catsim/", 0) != 0 && std::find(from.begin(), from.end(), t) == from.end())
+          out_topics.push_back(t);
     } else {
       out_topics = words(to);
     }

@@ -183,6 +183,17 @@ wrong=$!
 pids+=($wrong)
 echo_out=$(timeout 20 rostopic echo -n 1 /ego/vel 2>&1) || fail "rostopic echo /ego/vel: $echo_out"
 grep -q "linear:" <<<"$echo_out" || fail "rostopic echo /ego/vel printed: $echo_out"
+# to_ros defaults to every channel of the run: rosbag record -a on the ROS side is the run
+# (but what ROS brings in is not published back)
+topics=$(rostopic list 2>&1)
+for t in /clock /ego/vel /ego/odom /ego/cmd_vel_safe /ego/collisions /ego/lead_angle /world/state /world/description \
+  /leader/cmd_vel /leader/vel; do
+  grep -qx "$t" <<<"$topics" || fail "to_ros all: $t is not on ROS: $topics"
+done
+if rostopic info /ego/cmd_vel 2>&1 | sed -n '/Publishers:/,/Subscribers:/p' | grep -q catsim; then
+  fail "to_ros all: the bridge publishes /ego/cmd_vel back on ROS: $(rostopic info /ego/cmd_vel 2>&1)"
+fi
+echo "ros_bridge: to_ros all by default: $(wc -l <<<"$topics") topics on ROS, /ego/cmd_vel not published back"
 type=$(rostopic type /ego/front_laser_points)
 [ "$type" = sensor_msgs/LaserScan ] || fail "rostopic type /ego/front_laser_points: $type"
 hz=$(timeout 8 rostopic hz /ego/front_laser_points -w 20 2>&1 || true)
