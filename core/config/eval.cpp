@@ -8,6 +8,8 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <vector>
 
 namespace catsim::core {
@@ -64,34 +66,69 @@ std::string evalExpression(const std::string& expr, const std::map<std::string, 
     throw Error("the expression has " + std::to_string(expr.size()) + " characters; an expression may have at most " +
                 std::to_string(kMaxExpressionLength));
   auto started = std::chrono::steady_clock::now();
+  // the parser of an expression and its args, made once: a scenario of 1000 vehicles
+  // evaluates the same $(eval 12 * index) a thousand times, and a parser's making (its
+  // operators, functions and constants) took 0.2 ms of each; `index` is its one variable
+  std::string key = expr;
+  key += '\0';
+  key += index ? '1' : '0';
+  for (auto& [k, v] : args) {
+    key += '\0';
+    key += k;
+    key += '=';
+    key += v;
+  }
+  struct Compiled {
+    std::unique_ptr<mup::ParserX> parser;
+    std::unique_ptr<mup::Value> index;
+  };
+  thread_local std::map<std::string, Compiled> cache;
   try {
-    // not pckUNIT: its postfix units (n, m, k, ...) would take names args need
-    mup::ParserX p(mup::pckCOMMON | mup::pckNON_COMPLEX | mup::pckSTRING);
-    p.DefineFun(new Fn1("floor", [](double x) { return std::floor(x); }));
-    p.DefineFun(new Fn1("ceil", [](double x) { return std::ceil(x); }));
-    p.DefineFun(new Fn1("round", [](double x) { return std::round(x); }));
-    p.DefineFun(new Mod());
-    // args become constants: true/false, numbers, else strings (names muparserx already
-    // knows, such as pi, keep their meaning)
-    auto define = [&](const std::string& name, const mup::Value& v) {
-      if (!identifier(name) || p.IsConstDefined(name) || p.IsVarDefined(name)) return;
-      try {
-        p.DefineConst(name, v);
-      } catch (const mup::ParserError&) {
-        // a name the parser keeps for itself (an operator): the arg is not visible in eval
+    auto found = cache.find(key);
+    if (found == cache.end()) {
+      if (cache.size() >= 64) cache.clear();
+      Compiled c;
+      // not pckUNIT: its postfix units (n, m, k, ...) would take names args need
+      c.parser = std::make_unique<mup::ParserX>(mup::pckCOMMON | mup::pckNON_COMPLEX | mup::pckSTRING);
+      mup::ParserX& p = *c.parser;
+      p.DefineFun(new Fn1("floor", [](double x) { return std::floor(x); }));
+      p.DefineFun(new Fn1("ceil", [](double x) { return std::ceil(x); }));
+      p.DefineFun(new Fn1("round", [](double x) { return std::round(x); }));
+      p.DefineFun(new Mod());
+      // args become constants: true/false, numbers, else strings (names muparserx already
+      // knows, such as pi, keep their meaning)
+      auto define = [&](const std::string& name, const mup::Value& v) {
+        if (!identifier(name) || p.IsConstDefined(name) || p.IsVarDefined(name)) return;
+        try {
+          p.DefineConst(name, v);
+        } catch (const mup::ParserError&) {
+          // a name the parser keeps for itself (an operator): the arg is not visible in eval
+        }
+      };
+      if (index) {
+        c.index = std::make_unique<mup::Value>(static_cast<double>(*index));
+        p.DefineVar("index", mup::Variable(c.index.get()));
       }
-    };
-    if (index) define("index", mup::Value(static_cast<double>(*index)));
-    for (auto& [k, v] : args) {
-      if (v == "true" || v == "false")
-        define(k, mup::Value(v == "true"));
-      else if (auto d = parseDouble(v))
-        define(k, mup::Value(*d));
-      else
-        define(k, mup::Value(mup::string_type(v)));
+      for (auto& [k, v] : args) {
+        if (v == "true" || v == "false")
+          define(k, mup::Value(v == "true"));
+        else if (auto d = parseDouble(v))
+          define(k, mup::Value(*d));
+        else
+          define(k, mup::Value(mup::string_type(v)));
+      }
+      p.SetExpr(expr);
+      found = cache.emplace(key, std::move(c)).first;
     }
-    p.SetExpr(expr);
-    mup::Value v = p.Eval();
+    Compiled& c = found->second;
+    if (c.index) *c.index = static_cast<double>(*index);
+    mup::Value v;
+    try {
+      v = c.parser->Eval();
+    } catch (...) {
+      cache.erase(found);
+      throw;
+    }
     double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (took > kMaxExpressionSeconds)
       throw Error("the expression took " + std::to_string(took) + " s to evaluate; at most 1 s is allowed");

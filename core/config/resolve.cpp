@@ -45,9 +45,8 @@ ArgSpec parseArgSpec(const Node& v) {
 }
 
 std::string Loader::noteAt(const std::string& file, int line, int col) const {
-  for (auto& n : noted)
-    if (n.file == file && n.line == line && n.col == col) return n.note;
-  return "";
+  auto it = noted.find(std::make_tuple(file, line, col));
+  return it == noted.end() ? "" : it->second;
 }
 
 std::string Loader::noteFor(const Node& n) const {
@@ -116,8 +115,7 @@ std::string Loader::expand(const std::string& s, const Node& here, const Node& c
                   ")");
       }
       out += it->second;
-      if (auto nt = notes.find(rest); nt != notes.end())
-        noted.push_back({ctx.file, here.line(), here.column(), nt->second});
+      if (auto nt = notes.find(rest); nt != notes.end()) note(ctx.file, here.line(), here.column(), nt->second);
     } else if (verb == "env" || verb == "optenv") {
       std::string var = rest.substr(0, rest.find(' '));
       const char* v = std::getenv(var.c_str());
@@ -142,7 +140,7 @@ std::string Loader::expand(const std::string& s, const Node& here, const Node& c
       }
       // an arg the expression names may come from the command line
       for (auto& [k, note] : notes)
-        if (rest.find(k) != std::string::npos) noted.push_back({ctx.file, here.line(), here.column(), note});
+        if (rest.find(k) != std::string::npos) this->note(ctx.file, here.line(), here.column(), note);
     } else {
       here.fail("unknown substitution $(" + clip(verb, 60) +
                 " ...) (known: arg, env, optenv, dirname, cwd, eval, index)");

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace catsim::core::detail {
@@ -28,12 +29,12 @@ struct Loader {
   size_t files = 0;                // scenario files read, counted each time one is included
   std::set<std::string> set_keys;  // top-level settings already taken
   // scalars whose text came from a command-line override, so an error about them can say so
-  struct Noted {
-    std::string file;
-    int line, col;
-    std::string note;  // "speed:=abc on the command line"
-  };
-  std::vector<Noted> noted;
+  // (file, line, column) -> "speed:=abc on the command line"; the first note of a place
+  // counts (a repeat notes the same place once per copy)
+  std::map<std::tuple<std::string, int, int>, std::string> noted;
+  void note(const std::string& file, int line, int col, const std::string& text) {
+    noted.emplace(std::make_tuple(file, line, col), text);
+  }
 
   [[nodiscard]] std::string noteAt(const std::string& file, int line, int col) const;
   [[nodiscard]] std::string noteFor(const Node& n) const;

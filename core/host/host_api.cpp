@@ -71,11 +71,11 @@ struct HostApi {
     if (topic.empty()) return topic;
     // a remapped declared name resolves to its remapped channel (a subscription's first when
     // subscribing: an interposer may have moved it)
-    auto* first = subscribing ? &in->spec.subscribes : &in->spec.publishes;
-    auto* second = subscribing ? &in->spec.publishes : &in->spec.subscribes;
-    for (auto* list : {first, second})
-      for (auto& t : *list)
-        if (t.declared == topic && !t.spec->per_vehicle) return t.name;
+    for (bool publishes : {!subscribing, subscribing}) {
+      const auto& ix = in->topicIndex(publishes).declared;
+      if (auto it = ix.find(topic); it != ix.end())
+        return (publishes ? in->spec.publishes : in->spec.subscribes)[it->second].name;
+    }
     std::string name;
     try {
       name = resolveTopic(topic, in->spec.robot, "");
@@ -104,12 +104,13 @@ struct HostApi {
     const char* verb = publishes ? "advertise" : "subscribe";
     const auto& list = publishes ? in->spec.publishes : in->spec.subscribes;
     const ResolvedTopic* t = nullptr;
-    // a per-vehicle topic is asked for by its full name ("~/vel" would be every vehicle's)
-    for (auto& c : list)
-      if ((c.declared == asked && !c.spec->per_vehicle) || c.name == name) {
-        t = &c;
-        break;
-      }
+    // a per-vehicle topic is asked for by its full name ("~/vel" would be every vehicle's);
+    // the first in the list that either name matches
+    const auto& ix = in->topicIndex(publishes);
+    size_t at = SIZE_MAX;
+    if (auto it = ix.declared.find(asked); it != ix.declared.end()) at = it->second;
+    if (auto it = ix.name.find(name); it != ix.name.end()) at = std::min(at, it->second);
+    if (at != SIZE_MAX) t = &list[at];
     if (!t) {
       copyErr(err, n,
               std::string(verb) + "(" + asked + "): the manifest of " + in->spec.manifest.name +

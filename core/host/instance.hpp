@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 
 namespace catsim::core {
 
@@ -60,6 +61,32 @@ struct Instance {
   std::map<std::string, SubHandle*> subs;
   std::deque<std::string> resolved_cache;  // strings returned through the C ABI (stable addresses)
   std::deque<TopicSpec> owned_specs;       // specs this instance made for itself (stable addresses)
+
+  /// the first place in spec.publishes (or subscribes) of each name a plugin may ask for: a
+  /// physics plugin of 1000 cars declares 5000 topics and asks for each (rebuilt when the
+  /// list grows)
+  struct TopicIndex {
+    size_t built_for{SIZE_MAX};
+    std::unordered_map<std::string, size_t> declared;  // declared name (not per vehicle)
+    std::unordered_map<std::string, size_t> name;      // resolved name
+  };
+  const TopicIndex& topicIndex(bool publishes) {
+    auto& list = publishes ? spec.publishes : spec.subscribes;
+    TopicIndex& ix = index_[publishes ? 0 : 1];
+    if (ix.built_for != list.size()) {
+      ix.declared.clear();
+      ix.name.clear();
+      for (size_t i = 0; i < list.size(); ++i) {
+        if (!list[i].spec->per_vehicle) ix.declared.emplace(list[i].declared, i);
+        ix.name.emplace(list[i].name, i);
+      }
+      ix.built_for = list.size();
+    }
+    return ix;
+  }
+
+ private:
+  TopicIndex index_[2];
 };
 
 /// the table of host services every instance receives (catsim_host_api_t); `ctx` is its Instance
