@@ -115,6 +115,9 @@ if(CATSIM_VIEW_PAGE_BUILT)
   set_tests_properties("tools: catsim-view: refuses paths, frames, subprotocols and clients beyond its limits; loopback unless --bind"
                        PROPERTIES RESOURCE_LOCK iceoryx)
   catsim_viewer_test("a run's bag is byte-identical alone, watched and with a killed viewer" identical.mjs)
+  catsim_viewer_test("a watched run writes into runs/view/NAME, never over the scenario's results; no argument attaches" outputs.mjs)
+  set_tests_properties("tools: catsim-view: a watched run writes into runs/view/NAME, never over the scenario's results; no argument attaches"
+                       PROPERTIES RESOURCE_LOCK iceoryx)
   # the README's own commands start plain (not isolated) hosts: one broker on the machine
   catsim_viewer_test("the README's commands: the paper and the ring road at real time, screenshots" docs.mjs)
   set_tests_properties("tools: catsim-view: the README's commands: the paper and the ring road at real time, screenshots"

@@ -451,9 +451,9 @@ void Controller::done() {
   period_ = -1;
 }
 
-std::vector<std::string> startTool(int argc, char** argv, const char* usage) {
+std::vector<std::string> startTool(int argc, char** argv, const char* usage, bool none_is_fine) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+  if ((args.empty() && !none_is_fine) || (!args.empty() && (args[0] == "--help" || args[0] == "-h"))) {
     std::fputs(usage, args.empty() ? stderr : stdout);
     std::exit(args.empty() ? 2 : 0);
   }

@@ -214,3 +214,46 @@ TEST_CASE("sensors: the neighbourhood with every sensor, each at its declared ra
   CHECK(r.code == 0);
   CHECK(noSharedMemoryLeft());
 }
+
+TEST_CASE("sensors: the CAT Vehicle's spawn args on every one-car scenario, for either vehicle model",
+          "[integration][sensors]") {
+  plugins();
+  for (std::string scenario : {"empty.yaml", "neighborhood.yaml"})
+    for (std::string model : {"bullet", "kinematic"}) {
+      if (scenario == "neighborhood.yaml" && model == "kinematic") continue;  // the neighbourhood's world is Bullet's
+      auto d = tempDir("spawn_args");
+      std::vector<std::string> argv = {bin("catsim-host"),
+                                       std::string(CATSIM_SOURCE_DIR) + "/configs/" + scenario,
+                                       "robot:=r2",
+                                       "X:=3.0",
+                                       "Y:=-1.5",
+                                       "Z:=0.0",
+                                       "roll:=0.0",
+                                       "pitch:=0.0",
+                                       "yaw:=0.5",
+                                       "updateRate:=50",
+                                       "laser_sensor:=true",
+                                       "velodyne_points:=true",
+                                       "obstaclestopper:=true",
+                                       "--duration",
+                                       "1",
+                                       "--stats",
+                                       "--quiet",
+                                       "--no-broker"};
+      if (scenario == "empty.yaml") argv.push_back("vehicle_model:=" + model);
+      Result r = run(argv);
+      INFO(scenario << " " << model << ": " << r.err);
+      REQUIRE(r.code == 0);
+      auto count = [&](const std::string& topic) {
+        std::smatch m;
+        std::string out = r.out;
+        REQUIRE(std::regex_search(out, m, std::regex("\n" + topic + " +([0-9]+)\n")));
+        return std::stoi(m[1]);
+      };
+      // 1 s at updateRate 50 and the laser's 30 Hz, both ends of the second counted
+      CHECK(count("/r2/vel") == 51);
+      CHECK(count("/r2/front_laser_points") == 31);
+      CHECK(count("/r2/velodyne_points") > 0);
+      CHECK(count("/r2/cmd_vel_safe") > 0);  // obstaclestopper between stepvel and the car
+    }
+}

@@ -26,7 +26,8 @@ const char* kUsage =
     "                   [BAG | SCENARIO [name:=value ...] [--rtf X] [--duration S]]\n"
     "  no argument:  attach to the running catsim-host\n"
     "  BAG:          play a recording (a timeline to scrub, pause, step, change speed)\n"
-    "  SCENARIO:     start catsim-host SCENARIO at real time (--rtf 1 unless given) and attach\n"
+    "  SCENARIO:     start catsim-host SCENARIO at real time (--rtf 1 unless given) and attach;\n"
+    "                its outputs go to runs/view/NAME unless out:= is given\n"
     "  --port PORT   default 8765 (Foxglove's); 0 picks a free one\n"
     "  --bind ADDR   default 127.0.0.1 (this machine only); 0.0.0.0 serves every network\n"
     "  --max-clients WebSocket clients at once (default 8)\n"
@@ -52,10 +53,27 @@ bool endsWith(const std::string& s, const std::string& e) {
 
 client::Process g_host;  // the scenario's host, when the viewer started one
 
+/// does the scenario declare an `out` arg (where its bag, CSVs and figure go)? Asked of
+/// catsim-host --describe, which reads it as a run would
+bool declaresOut(const std::string& scenario) {
+  int fds[2];
+  if (::pipe(fds) != 0) return false;
+  client::SpawnOptions so;
+  so.stdout_fd = fds[1];
+  so.stderr_path = "/dev/null";
+  auto p = client::Process::spawn({client::hostProgram(), "--describe", scenario}, so);
+  ::close(fds[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<size_t>(n));
+  ::close(fds[0]);
+  return p.wait() == 0 && text.find("\n  out default ") != std::string::npos;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  auto args = client::startTool(argc, argv, kUsage);
+  auto args = client::startTool(argc, argv, kUsage, /*none_is_fine=*/true);  // no argument: the running host
   view::ServerOptions opt;
   opt.assets = (selfDir() / ".." / "share" / "catsim" / "view").lexically_normal().string();
   std::string input;
@@ -127,6 +145,16 @@ int main(int argc, char** argv) {
         // the scenario's own host, at real time unless told otherwise
         std::vector<std::string> cmd{client::hostProgram(), input};
         cmd.insert(cmd.end(), host_args.begin(), host_args.end());
+        // a watched run writes into a folder of its own (runs/view/NAME), never over the
+        // results of the scenario's own run, unless out:= says where
+        bool out_given = false;
+        for (auto& a : host_args) out_given |= a.rfind("out:=", 0) == 0;
+        if (!out_given && declaresOut(input)) {
+          auto dir = fs::current_path() / "runs" / "view" / fs::path(input).stem();
+          cmd.push_back("out:=" + dir.string());
+          std::printf("catsim-view: the watched run writes into %s (out:=DIR for another folder)\n",
+                      dir.string().c_str());
+        }
         if (!rtf_given) cmd.insert(cmd.end(), {"--rtf", "1"});
         // a host already running would take our tools instead of the scenario's host
         bool other = false;

@@ -212,9 +212,10 @@ class Controller {
 std::vector<uint64_t> messageFromYaml(const msg::TypeInfo& type, const std::string& yaml, size_t* size);
 
 /// the common start of a tool: its arguments (argv[1..]); prints `usage` and exits for
-/// --help / -h (status 0) or no arguments (status 2); from now on Ctrl-C and SIGTERM set
-/// stopRequested() instead of killing the tool
-std::vector<std::string> startTool(int argc, char** argv, const char* usage);
+/// --help / -h (status 0) or, unless `none_is_fine` (a tool whose bare call means something,
+/// as catsim-view's attaching to the running host), no arguments (status 2); from now on
+/// Ctrl-C and SIGTERM set stopRequested() instead of killing the tool
+std::vector<std::string> startTool(int argc, char** argv, const char* usage, bool none_is_fine = false);
 /// true once Ctrl-C or SIGTERM arrived (the tool finishes what it does and leaves)
 bool stopRequested();
 
