@@ -247,3 +247,30 @@ TEST_CASE("catsim-host shows a progress line on a terminal, and not with --quiet
   CHECK(piped.code == 0);
   CHECK_THAT(piped.err, !Catch::Contains("left "));
 }
+
+TEST_CASE("catsim-host --record FILE works on every shipped scenario, beside the scenario's own recording",
+          "[integration][host]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  for (auto& entry : fs::directory_iterator(std::string(CATSIM_SOURCE_DIR) + "/configs")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml") continue;
+    if (name.find("_ros") != std::string::npos) continue;  // needs a ROS master: ros1_bridge's test records it
+    auto d = tempDir("record_all");
+    fs::path bag = d / "all.bag";
+    std::vector<std::string> argv = {bin("catsim-host"), entry.path().string(), "--duration", "0.5",
+                                     "--quiet",          "--no-broker",         "--record",   bag.string()};
+    if (name == "ring_road.yaml") argv.push_back("warmup:=0.2");  // its metrics measure after a warm-up
+    auto with_out = argv;
+    with_out.push_back("out:=" + (d / "out").string());
+    Result r = run(with_out, std::chrono::seconds(120));
+    // a scenario without an out arg refuses out:=; it runs in the test's folder then
+    if (r.code != 0 && r.err.find("sets arg 'out', which the scenario does not declare") != std::string::npos)
+      r = run(argv, std::chrono::seconds(120), d);
+    INFO(name << ": " << r.err);
+    CHECK(r.code == 0);
+    REQUIRE(fs::is_regular_file(bag));
+    Result info = run({bin("catsim-bag"), "info", bag.string()});
+    CHECK(info.code == 0);
+    CHECK_THAT(info.out, Catch::Contains("/clock") || Catch::Contains("/world/state"));
+  }
+}

@@ -174,7 +174,7 @@ PY
 
 # 2. rostopic sees the bridged topics, their types and rates (a real-time run in the
 #    background); 3b. meanwhile a node publishes the wrong type on /ego/cmd_vel
-ros_host out:="$w/live" --rtf 1 --duration 15 --quiet >"$w/live.log" 2>&1 &
+ros_host out:="$w/live" --rtf 1 --duration 15 --quiet --record "$w/live_all.bag" >"$w/live.log" 2>&1 &
 live=$!
 pids+=($live)
 sleep 3
@@ -203,6 +203,10 @@ rate=$(grep -o "average rate: [0-9.]*" <<<"$hz" | tail -1 | awk '{print $3}')
 echo "ros_bridge: rostopic hz /ego/front_laser_points: $rate Hz (the laser's 30 Hz)"
 kill $wrong 2>/dev/null || true
 wait $live || fail "the live run failed: $(cat "$w/live.log")"
+# --record on the ROS scenario: every topic, beside the scenario's own recording
+"$bin/catsim-bag" info "$w/live_all.bag" | grep -q "/ego/cmd_vel_safe" || fail "--record: $("$bin/catsim-bag" info "$w/live_all.bag" 2>&1 | head -5)"
+[ -f "$w/live/paper.bag" ] || fail "--record: the scenario's own recording is missing"
+echo "ros_bridge: --record on the ROS scenario records every topic beside the scenario's own bag"
 n=$(grep -c "publishes std_msgs/Float64" "$w/live.log" || true)
 [ "$n" = 1 ] || fail "wrong type: $n warnings: $(cat "$w/live.log")"
 grep -q "/ego/cmd_vel: /wrong_type publishes std_msgs/Float64; catsim's channel carries geometry_msgs/Twist" \
