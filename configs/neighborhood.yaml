@@ -12,6 +12,7 @@ args:
   pitch: {default: 0.0, doc: "rad"}
   yaw: {default: 0.0, doc: "rad"}
   updateRate: {default: 20, range: [0.1, 10000], doc: "Hz of ~/vel, ~/odom, ~/steering"}
+  driver: {default: stepvel, choices: [stepvel, none], doc: "stepvel drives the car; none: nothing does (drive it yourself: catsim-topic pub /catvehicle/cmd_vel ...)"}
   speed: {default: 3.0, range: [-60, 60], doc: "stepvel constVel, m/s"}
   steer: {default: 0.0, range: [-0.5297, 0.5297], doc: "stepvel strAngle, rad"}
   laser_sensor: {default: false, choices: [true, false], doc: "front laser and lead-distance estimator"}
@@ -33,3 +34,4 @@ plugins:
   - plugin: stepvel
     robot: $(arg robot)
     params: {constVel: $(arg speed), strAngle: $(arg steer), updateRate: 20}
+    if: $(eval driver == "stepvel")

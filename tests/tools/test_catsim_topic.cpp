@@ -158,3 +158,38 @@ TEST_CASE("catsim-topic echo -n 1 prints the newest message, not one kept from a
   CHECK(h.stop().code == 0);
   CHECK(noSharedMemoryLeft());
 }
+
+TEST_CASE("the README's catsim-topic block: pub drives the neighbourhood's car that nothing else drives",
+          "[integration][tools]") {
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("readme_pub");
+  Child host({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "driver:=none",
+              "--rtf", "1", "--duration", "120", "--quiet"},
+             d);
+  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  for (const char* cmd : {"list", "types"}) CHECK(topic({cmd}).code == 0);
+  CHECK(topic({"echo", "/clock", "-n", "3"}).code == 0);
+  CHECK(topic({"echo", "/catvehicle/vel", "-n", "1"}).code == 0);
+  CHECK(topic({"hz", "/catvehicle/odom", "-n", "1"}).code == 0);
+  Child pub({bin("catsim-topic"), "pub", "/catvehicle/cmd_vel", "geometry_msgs/Twist",
+             "{linear: {x: 5.0}, angular: {z: 0.2}}", "-r", "20"},
+            tempDir("readme_pub_pub"));
+  // the car settles at the commanded 5 m/s (with stepvel also driving it, it sat between 5 and 3)
+  double v = 0;
+  bool settled = eventually(
+      [&] {
+        Result e = topic({"echo", "/catvehicle/vel", "-n", "1"});
+        auto at = e.out.find("linear:\n  x: ");
+        if (e.code != 0 || at == std::string::npos) return false;
+        v = std::stod(e.out.substr(at + 13));
+        return std::abs(v - 5.0) < 0.15;
+      },
+      std::chrono::seconds(40));
+  INFO("speed " << v);
+  CHECK(settled);
+  pub.signal(SIGINT);
+  CHECK(pub.wait(std::chrono::seconds(20)).code == 0);
+  host.signal(SIGINT);
+  CHECK(host.wait(std::chrono::seconds(20)).code == 0);
+  CHECK(noSharedMemoryLeft());
+}
