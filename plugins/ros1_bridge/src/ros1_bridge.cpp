@@ -28,6 +28,13 @@ namespace msg = catsim::msg;
 using catsim::Error;
 using Clock = std::chrono::steady_clock;
 
+// ROS time is the sim time plus 1 ns. rospy counts time 0 as "no time yet": a rospy.Timer or
+// rospy.Rate made then sleeps from the first /clock it hears, so with /clock at the periods
+// themselves its first command came a period late and lock step waited for it in vain. With
+// the offset (and /clock at 1 ns as the run starts) a node's first period ends at the first
+// period's /clock whether it is rospy or roscpp, made before or after the clock started.
+constexpr int64_t kRosTimeOffsetNs = 1;
+
 namespace {
 
 std::vector<std::string> words(const std::string& s) {
@@ -337,7 +344,7 @@ class Ros1Bridge {
       bool tick = period;
       while (auto m = clock_->sub.take()) tick = true;
       if (tick) {
-        msg::rosgraph_msgs::Clock c{msg::Time::fromNs(info.sim_time_ns)};
+        msg::rosgraph_msgs::Clock c{msg::Time::fromNs(info.sim_time_ns + kRosTimeOffsetNs)};
         forward(*clock_, &c);
       }
     }
@@ -483,7 +490,12 @@ class Ros1Bridge {
       if (Clock::now() > deadline)
         throw Error("lockstep: " + missing + " (waited " + seconds(attach_) + " s of wall time; attach_timeout)");
     }
-    // the links just made finish their handshakes (a node's first command must not be lost)
+    // every node's clock starts (at the offset: rospy counts time 0 as no time yet), then the
+    // links just made finish their handshakes (a node's first command must not be lost)
+    if (clock_) {
+      msg::rosgraph_msgs::Clock c{msg::Time::fromNs(kRosTimeOffsetNs)};
+      forward(*clock_, &c);
+    }
     for (auto settle = Clock::now() + std::chrono::milliseconds(100); Clock::now() < settle;)
       queue_.callAvailable(ros::WallDuration(0.005));
     // the controllers: the nodes that publish a from_ros topic, with what they take from us

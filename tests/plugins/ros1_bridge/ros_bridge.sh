@@ -172,6 +172,46 @@ for topic in ["/ego/vel", "/ego/lead_dist", "/ego/rel_vel", "/ego/cmd_vel"]:
     print(f"ros_bridge: rosbag record {topic}: the same {len(b)} messages as catsim's recorder")
 PY
 
+# 1b. rospy nodes in lock step, in the two ways rospy users write a controller (a rospy.Timer,
+#     a loop over rospy.Rate), started after the host as a user would, and a timer node started
+#     before the host: each drives the whole run, a command every period
+pynode="$src/tests/plugins/ros1_bridge/velocity_node.py"
+kill $nodepid 2>/dev/null || true  # section 1's roscpp node: one controller at a time
+wait $nodepid 2>/dev/null || true
+for how in timer:after rate:after timer:before; do
+  mode=${how%%:*} when=${how##*:}
+  if [ "$when" = before ]; then
+    rosparam set /use_sim_time true
+    /usr/bin/python3 "$pynode" "$mode" __name:="py_$mode" </dev/null >"$w/py_$mode.log" 2>&1 &
+    nodepid=$!
+    pids+=($nodepid)
+    sleep 1
+  fi
+  ros_host out:="$w/py_${mode}_$when" lockstep:=true --quiet >"$w/py_host.log" 2>&1 &
+  hostpid=$!
+  if [ "$when" = after ]; then
+    for i in $(seq 100); do
+      [ "$(rosparam get /use_sim_time 2>/dev/null)" = true ] && break
+      sleep 0.1
+    done
+    /usr/bin/python3 "$pynode" "$mode" __name:="py_$mode" </dev/null >"$w/py_$mode.log" 2>&1 &
+    nodepid=$!
+    pids+=($nodepid)
+  fi
+  wait $hostpid || fail "rospy ($mode, started $when the host) in lock step: $(tail -2 "$w/py_host.log") $(tail -3 "$w/py_$mode.log")"
+  kill $nodepid 2>/dev/null || true
+  wait $nodepid 2>/dev/null || true
+  /usr/bin/python3 - "$w/py_${mode}_$when/paper.bag" "$w/plugin/paper.bag" <<'PY' || fail "rospy ($mode, $when): the bag"
+import sys, rosbag
+got = rosbag.Bag(sys.argv[1]).get_message_count(topic_filters=["/ego/cmd_vel"])
+ref = rosbag.Bag(sys.argv[2]).get_message_count(topic_filters=["/ego/cmd_vel"])
+assert abs(got - ref) <= 1, f"{got} commands, the plugin's run {ref}"
+speeds = [m.linear.x for _, m, _ in rosbag.Bag(sys.argv[1]).read_messages(topics=["/ego/cmd_vel"])]
+assert max(speeds) > 2.5, f"the ego never drove: {max(speeds)}"
+PY
+  echo "ros_bridge: rospy ($mode, started $when the host) drives the ego in lock step: a command every period"
+done
+
 # 2. rostopic sees the bridged topics, their types and rates (a real-time run in the
 #    background); 3b. meanwhile a node publishes the wrong type on /ego/cmd_vel
 ros_host out:="$w/live" --rtf 1 --duration 15 --quiet --record "$w/live_all.bag" >"$w/live.log" 2>&1 &
@@ -204,7 +244,7 @@ echo "ros_bridge: rostopic hz /ego/front_laser_points: $rate Hz (the laser's 30 
 kill $wrong 2>/dev/null || true
 wait $live || fail "the live run failed: $(cat "$w/live.log")"
 # --record on the ROS scenario: every topic, beside the scenario's own recording
-"$bin/catsim-bag" info "$w/live_all.bag" | grep -q "/ego/cmd_vel_safe" || fail "--record: $("$bin/catsim-bag" info "$w/live_all.bag" 2>&1 | head -5)"
+"$bin/catsim-bag" info "$w/live_all.bag" | grep -q "/world/state" || fail "--record: $("$bin/catsim-bag" info "$w/live_all.bag" 2>&1 | head -5)"
 [ -f "$w/live/paper.bag" ] || fail "--record: the scenario's own recording is missing"
 echo "ros_bridge: --record on the ROS scenario records every topic beside the scenario's own bag"
 n=$(grep -c "publishes std_msgs/Float64" "$w/live.log" || true)
