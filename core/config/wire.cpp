@@ -160,6 +160,9 @@ void subscribeAll(Scenario& sc) {
       copy.queue = in.manifest.subscribes_all;
       copy.per_vehicle = false;
       copy.switch_param.clear();
+      // its own queue: a sensor's subscription that the host shares among its instances (the
+      // scene's) would hand the recorder's messages to whichever took first
+      copy.shared = false;
       in.manifest.all_specs.push_back(std::make_shared<TopicSpec>(copy));
       in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
       have.insert(name);

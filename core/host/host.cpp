@@ -165,7 +165,13 @@ bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
     if (!in->self)
       throw Error(in->spec.origin + ": plugin " + in->spec.name + " could not be created: " + err + in->spec.set_by);
   }
-  for (auto& in : instances_) {
+  // those that take every channel (recorders) configure last, so the channels others advertise
+  // as they configure (a player's, a Python controller's) are theirs too (see advertiseAny)
+  std::vector<Instance*> order;
+  for (bool all : {false, true})
+    for (auto& in : instances_)
+      if ((in->spec.manifest.subscribes_all != 0) == all) order.push_back(in.get());
+  for (Instance* in : order) {
     if (stopped()) return false;
     err[0] = '\0';
     // a plugin that failed to configure is shut down like the others (it may hold files)

@@ -213,6 +213,20 @@ struct HostApi {
       in->owned_specs.push_back(spec);
       in->spec.publishes.push_back({name, name, &in->owned_specs.back(), max_size});
       in->host->publishers_current_ = false;
+      // an instance that takes every channel (a recorder of topics: all) and has not
+      // configured yet takes this one too, as it would a declared one
+      for (auto& other : in->host->instances_) {
+        const uint32_t queue = other->spec.manifest.subscribes_all;
+        if (!queue || other->configured || other.get() == in) continue;
+        bool has = false;
+        for (auto& t : other->spec.subscribes) has |= t.name == name;
+        if (has) continue;
+        TopicSpec copy = spec;
+        copy.queue = queue;
+        copy.shared = false;
+        other->owned_specs.push_back(copy);
+        other->spec.subscribes.push_back({name, name, &other->owned_specs.back(), max_size});
+      }
       return h;
     } catch (const std::exception& e) {
       copyErr(err, n, e.what());

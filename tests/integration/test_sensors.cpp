@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <regex>
 
 using namespace catsim::test;
@@ -145,6 +146,27 @@ TEST_CASE("sensors: re-run on a recorded bag, they give the live run's messages"
     INFO(topic);
     CHECK(a.size() == 61);
     CHECK(a == b);
+  }
+  // the whole bag played and recorded: the sensors' topics are made anew, every other topic
+  // of the input is kept, message for message (the world and /world/state at every tick too)
+  writeFile(d / "all.yaml",
+            "step: 0.001\nduration: 2\nvehicles:\n  - {robot: ego, laser_sensor: true}\n"
+            "play: {file: live.bag}\nrecord: {file: all.bag}\n");
+  Result all = run({bin("catsim-host"), (d / "all.yaml").string()});
+  INFO(all.err);
+  REQUIRE(all.code == 0);
+  CHECK_THAT(all.err, Catch::Contains("not replayed (this run publishes them): /ego/front_laser_points"));
+  catsim::bag::Reader in((d / "live.bag").string()), out((d / "all.bag").string());
+  std::map<std::string, size_t> in_counts, out_counts;
+  for (auto& c : in.info().connections)
+    in_counts[c.topic] += in.info().counts.count(c.id) ? in.info().counts.at(c.id) : 0;
+  for (auto& c : out.info().connections)
+    out_counts[c.topic] += out.info().counts.count(c.id) ? out.info().counts.at(c.id) : 0;
+  CHECK(in_counts == out_counts);
+  for (const char* topic :
+       {"/world/description", "/world/state", "/ego/odom", "/lead/vel", "/ego/front_laser_points"}) {
+    INFO(topic);
+    CHECK(messagesOf(d / "live.bag", topic) == messagesOf(d / "all.bag", topic));
   }
   // and other settings on the old run: a wider, finer laser
   writeFile(d / "other.yaml",

@@ -272,6 +272,8 @@ class RawPublisher {
   RawPublisher() = default;
   RawPublisher(const catsim_host_api_t* host, void* handle, const msg::TypeInfo* type)
       : host_(host), h_(handle), type_(type) {}
+  /// false for a default-made one (no channel)
+  [[nodiscard]] bool valid() const { return h_ != nullptr; }
   [[nodiscard]] const msg::TypeInfo& type() const { return *type_; }
   [[nodiscard]] bool hasSubscribers() const { return detail::hasSubscribers(host_, h_); }
   /// `size` bytes of shared memory for one message in chunk layout; throws Error when refused
