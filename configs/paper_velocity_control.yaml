@@ -46,11 +46,12 @@ plugins:
 record:
   file: $(arg out)/paper.bag
   # what the tutorial's rosbag record -a kept that the figures and a controller's author use,
-  # and the world and its cars (what catsim-view draws when it opens the bag)
+  # and the world and its cars (what catsim-view draws when it opens the bag), and the
+  # transform tree (what RViz's and Foxglove's 3-D panels place them by)
   topics: >-
     /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom
     /ego/lead_dist /ego/lead_angle /ego/rel_vel /ego/front_laser_points /ego/collisions /leader/collisions
-    /world/description /world/state
+    /world/description /world/state /tf /tf_static
   csv: $(arg out)/csv
   csv_topics: /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom /ego/lead_dist /ego/rel_vel
 plot:

@@ -279,3 +279,40 @@ TEST_CASE("sensors: the CAT Vehicle's spawn args on every one-car scenario, for 
       CHECK(count("/r2/cmd_vel_safe") > 0);  // obstaclestopper between stepvel and the car
     }
 }
+
+TEST_CASE(
+    "sensors: /tf and /tf_static make one tree under world that every frame of the run resolves in, and "
+    "/world/markers draws the static world",
+    "[integration][sensors]") {
+  plugins();
+  struct Run {
+    std::string scenario;
+    std::vector<std::string> args;
+  };
+  for (const Run& c : {Run{"neighborhood.yaml",
+                           {"laser_sensor:=true", "velodyne_points:=true", "camera_left:=true", "camera_right:=true",
+                            "triclops:=true"}},
+                       Run{"empty.yaml", {"vehicle_model:=kinematic", "laser_sensor:=true"}},
+                       Run{"ring_road.yaml", {"vehicle_model:=kinematic", "step:=0.1", "warmup:=0.5"}}}) {
+    auto d = tempDir("tf");
+    std::vector<std::string> argv = {bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/" + c.scenario,
+                                     "--duration",       "1",
+                                     "--quiet",          "--no-broker",
+                                     "--record",         (d / "all.bag").string()};
+    argv.insert(argv.end(), c.args.begin(), c.args.end());
+    if (c.scenario == "ring_road.yaml") argv.push_back("out:=" + (d / "out").string());
+    Result r = run(argv, std::chrono::seconds(120), d);
+    INFO(c.scenario << ": " << r.err);
+    REQUIRE(r.code == 0);
+    Result check = run(
+        {"/usr/bin/python3", std::string(CATSIM_SOURCE_DIR) + "/tests/tools/check_tf.py", (d / "all.bag").string()});
+    INFO(check.out << check.err);
+    CHECK(check.code == 0);
+    CHECK_THAT(check.out, Catch::Contains("under world"));
+    // the static world for RViz and Foxglove: the ground, then the ring or the objects
+    CHECK_THAT(check.out, Catch::Contains("markers: ground:1:0"));
+    if (c.scenario == "neighborhood.yaml")
+      CHECK_THAT(check.out, Catch::Contains("house_1:1:0") && Catch::Contains("cistern:3:0"));
+    if (c.scenario == "ring_road.yaml") CHECK_THAT(check.out, Catch::Contains("ring:11:768"));
+  }
+}

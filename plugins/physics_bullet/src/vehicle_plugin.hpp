@@ -11,6 +11,8 @@
 #include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/msg/nav_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/tf2_msgs.hpp>
+#include <catsim/msg/visualization_msgs.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/strings.hpp>
 #include <catsim/world/world.hpp>
@@ -160,7 +162,11 @@ class VehiclePhysics {
     }
     state_ = ctx.advertise<msg::gazebo_msgs::ModelStates>("/world/state");
     description_ = ctx.advertise<msg::catsim_msgs::WorldDescription>("/world/description");
+    tf_ = ctx.advertise<msg::tf2_msgs::TFMessage>("/tf");
+    tf_static_ = ctx.advertise<msg::tf2_msgs::TFMessage>("/tf_static");
+    markers_ = ctx.advertise<msg::visualization_msgs::MarkerArray>("/world/markers");
     publishDescription();
+    publishStaticTransforms();
   }
 
   void step(const catsim::sdk::StepInfo& info) {
@@ -193,11 +199,16 @@ class VehiclePhysics {
     }
     for (auto& v : vehicles_)
       if (v.topics) extendPath(v, now);
+    tf_now_.clear();
     for (auto& v : vehicles_) {
       if (!v.topics || now < v.due) continue;
       while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
       publishVehicle(v, now);
+      tf_now_.push_back(&v);
     }
+    // the odometry's transforms, one message for the cars that published this tick (built only
+    // for someone who reads it)
+    if (!tf_now_.empty() && tf_.hasSubscribers()) publishTransforms(now);
     if (state_rate_ <= 0 || now >= state_due_) {
       if (state_rate_ > 0)
         while (state_due_ <= now)
@@ -258,6 +269,50 @@ class VehiclePhysics {
     }
   }
 
+  // <robot>/odom -> <robot>/base_link of the cars in tf_now_, as their odometry says
+  void publishTransforms(int64_t now) {
+    const auto n = static_cast<uint32_t>(tf_now_.size());
+    auto m = tf_.loan(n * sizeof(msg::geometry_msgs::TransformStamped) + 8);
+    auto* ts = m.alloc(m->transforms, n);
+    for (uint32_t i = 0; i < n; ++i) {
+      const Vehicle& v = *tf_now_[i];
+      const auto& st = states_[static_cast<size_t>(v.car)];
+      ts[i].header.stamp = msg::Time::fromNs(now);
+      ts[i].header.frame_id.assign(v.odom_frame);
+      ts[i].child_frame_id.assign(v.base_frame);
+      ts[i].transform.translation = {st.position[0], st.position[1], st.position[2]};
+      ts[i].transform.rotation = {st.orientation[0], st.orientation[1], st.orientation[2], st.orientation[3]};
+    }
+    tf_.publish(std::move(m));
+  }
+
+  // latched, once: world -> <robot>/odom (the odometry is in world coordinates, as every
+  // frame catsim publishes resolves to world) and <robot>/base_link -> each mount (wheels,
+  // sensors) of the car's model
+  void publishStaticTransforms() {
+    const auto& mounts = sim_->carSpec().model.mounts;
+    uint32_t n = 0;
+    for (auto& v : vehicles_)
+      if (v.topics) n += 1 + static_cast<uint32_t>(mounts.size());
+    auto m = tf_static_.loan(n * sizeof(msg::geometry_msgs::TransformStamped) + 8);
+    auto* ts = m.alloc(m->transforms, n);
+    uint32_t i = 0;
+    for (auto& v : vehicles_) {
+      if (!v.topics) continue;
+      ts[i].header.frame_id.assign("world");
+      ts[i].child_frame_id.assign(v.odom_frame);
+      ++i;
+      for (auto& mt : mounts) {
+        ts[i].header.frame_id.assign(v.base_frame);
+        ts[i].child_frame_id.assign(v.robot + "/" + mt.name);
+        ts[i].transform.translation = {mt.pose.p.x, mt.pose.p.y, mt.pose.p.z};
+        ts[i].transform.rotation = {mt.pose.qx, mt.pose.qy, mt.pose.qz, mt.pose.qw};
+        ++i;
+      }
+    }
+    tf_static_.publish(std::move(m));
+  }
+
   void publishState() {
     const uint32_t n = static_cast<uint32_t>(vehicles_.size());
     auto m = state_.loan(
@@ -305,6 +360,88 @@ class VehiclePhysics {
     d.vehicles.reserve(vehicles_.size());
     for (auto& v : vehicles_) d.vehicles.push_back({v.robot, 0});
     cw::publish(description_, d);
+    publishMarkers(d);
+  }
+
+  // latched, once: the static world as RViz and Foxglove draw it (frame world): the ground,
+  // the ring road, every object (boxes and patches as cubes, cylinders, meshes as triangles)
+  void publishMarkers(const catsim::world::Description& d) {
+    namespace vm = msg::visualization_msgs;
+    constexpr int kRingSegments = 128;
+    constexpr size_t kMarkersMaxSize = 262144;  // the manifests' max_size of /world/markers
+    struct Item {
+      int32_t type;
+      catsim::world::Pose pose;
+      catsim::world::Vec3 scale;
+      std::array<float, 4> color;
+      std::vector<catsim::world::Vec3> points;
+      std::string text;
+    };
+    std::vector<Item> items;
+    items.push_back({vm::Marker::kCube,
+                     {{0, 0, -0.005}},
+                     {d.ground_size, d.ground_size, 0.01},
+                     {0.35f, 0.37f, 0.35f, 1},
+                     {},
+                     "ground"});
+    for (auto& road : d.roads) {
+      // the ring's surface: an annulus of triangles on the ground
+      Item ring{vm::Marker::kTriangleList, {}, {1, 1, 1}, {0.2f, 0.2f, 0.22f, 1}, {}, road.name};
+      const double r0 = road.radius - road.width / 2, r1 = road.radius + road.width / 2, z = 0.005;
+      for (int k = 0; k < kRingSegments; ++k) {
+        double a = 2 * M_PI * k / kRingSegments, b = 2 * M_PI * (k + 1) / kRingSegments;
+        catsim::world::Vec3 p0{r0 * std::cos(a), r0 * std::sin(a), z}, p1{r1 * std::cos(a), r1 * std::sin(a), z},
+            q0{r0 * std::cos(b), r0 * std::sin(b), z}, q1{r1 * std::cos(b), r1 * std::sin(b), z};
+        ring.points.insert(ring.points.end(), {p0, p1, q1, p0, q1, q0});
+      }
+      items.push_back(std::move(ring));
+    }
+    for (auto& o : d.objects) {
+      std::array<float, 4> c{o.color[0] >= 0 ? o.color[0] : 0.7f, o.color[0] >= 0 ? o.color[1] : 0.7f,
+                             o.color[0] >= 0 ? o.color[2] : 0.7f, 1};
+      if (o.shape == "box") {
+        items.push_back({vm::Marker::kCube, o.pose, o.size, c, {}, o.name});
+      } else if (o.shape == "patch") {
+        items.push_back({vm::Marker::kCube, o.pose, {o.size.x, o.size.y, 0.01}, c, {}, o.name});
+      } else if (o.shape == "cylinder") {
+        items.push_back({vm::Marker::kCylinder, o.pose, {2 * o.size.x, 2 * o.size.x, o.size.z}, c, {}, o.name});
+      } else if (o.shape == "mesh") {
+        Item mesh{vm::Marker::kTriangleList, o.pose, {1, 1, 1}, c, {}, o.name};
+        for (auto& t : o.triangles)
+          for (uint32_t k : t)
+            if (k < o.vertices.size()) mesh.points.push_back(o.vertices[k]);
+        items.push_back(std::move(mesh));
+      }
+    }
+    size_t bytes = 8 + items.size() * sizeof(vm::Marker);
+    for (auto& it : items) bytes += it.points.size() * sizeof(msg::geometry_msgs::Point) + 8;
+    if (bytes > kMarkersMaxSize) {
+      // a world of large meshes: they are left out of the markers (the world's description
+      // still carries them)
+      for (auto& it : items)
+        if (it.type == vm::Marker::kTriangleList && it.text != "ring") it.points.clear();
+      bytes = 8 + items.size() * sizeof(vm::Marker);
+      for (auto& it : items) bytes += it.points.size() * sizeof(msg::geometry_msgs::Point) + 8;
+    }
+    auto m = markers_.loan(bytes - sizeof(vm::MarkerArray));
+    auto* ms = m.alloc(m->markers, static_cast<uint32_t>(items.size()));
+    for (size_t i = 0; i < items.size(); ++i) {
+      auto& it = items[i];
+      vm::Marker& k = ms[i];
+      k.header.frame_id.assign("world");
+      k.ns.assign("world");
+      k.id = static_cast<int32_t>(i);
+      k.type = it.type;
+      k.action = vm::Marker::kAdd;
+      k.pose.position = {it.pose.p.x, it.pose.p.y, it.pose.p.z};
+      k.pose.orientation = {it.pose.qx, it.pose.qy, it.pose.qz, it.pose.qw};
+      k.scale = {it.scale.x, it.scale.y, it.scale.z};
+      k.color = {it.color[0], it.color[1], it.color[2], it.color[3]};
+      k.text.assign(it.text.substr(0, 63));
+      auto* pts = m.alloc(k.points, static_cast<uint32_t>(it.points.size()));
+      for (size_t j = 0; j < it.points.size(); ++j) pts[j] = {it.points[j].x, it.points[j].y, it.points[j].z};
+    }
+    markers_.publish(std::move(m));
   }
 
   MakeSim make_;
@@ -318,6 +455,9 @@ class VehiclePhysics {
   int64_t state_k_{0}, state_due_{0};
   catsim::sdk::Publisher<msg::gazebo_msgs::ModelStates> state_;
   catsim::sdk::Publisher<msg::catsim_msgs::WorldDescription> description_;
+  catsim::sdk::Publisher<msg::tf2_msgs::TFMessage> tf_, tf_static_;
+  catsim::sdk::Publisher<msg::visualization_msgs::MarkerArray> markers_;
+  std::vector<const Vehicle*> tf_now_;  // the cars whose odometry went out this tick
 };
 
 }  // namespace catsim::physics

@@ -274,6 +274,11 @@ class Ros1Bridge {
       XmlRpc::XmlRpcValue args, payload;
       args[0] = ros::this_node::getName();
       args[1] = "/use_sim_time";
+      // what it was, for the run's end (as roslaunch's parameters go with it)
+      XmlRpc::XmlRpcValue before;
+      had_sim_time_ = master_.call("getParam", args, before);
+      if (had_sim_time_) sim_time_before_ = before;
+      set_sim_time_ = true;
       args[2] = true;
       if (!master_.call("setParam", args, payload))
         throw Error("master_uri: the ROS master at " + uri_ + " did not answer setParam /use_sim_time within " +
@@ -292,7 +297,7 @@ class Ros1Bridge {
           [raw](const ros::SingleSubscriberPublisher& s) { raw->connected.insert(s.getSubscriberName()); },
           [raw](const ros::SingleSubscriberPublisher& s) { raw->connected.erase(s.getSubscriberName()); });
       // latched: a node that connects late still gets the newest clock and world
-      opts.latch = t == "/clock" || t == "/world/description";
+      opts.latch = t == "/clock" || t == "/world/description" || t == "/tf_static" || t == "/world/markers";
       opts.callback_queue = &queue_;
       o->pub = nh_->advertise(opts);
       if (t == "/clock")
@@ -361,6 +366,19 @@ class Ros1Bridge {
     for (auto& o : outs_) o->pub.shutdown();
     if (clock_) clock_->pub.shutdown();
     for (auto& in : ins_) in->sub.shutdown();
+    // /use_sim_time back to what it was before the run (unset if it was not set): a node
+    // started after catsim ends runs on wall time again
+    if (set_sim_time_ && !master_lost_) {
+      XmlRpc::XmlRpcValue args, payload;
+      args[0] = ros::this_node::getName();
+      args[1] = "/use_sim_time";
+      if (had_sim_time_) {
+        args[2] = sim_time_before_;
+        (void)master_.call("setParam", args, payload);
+      } else {
+        (void)master_.call("deleteParam", args, payload);
+      }
+    }
     nh_.reset();
     ros::shutdown();
   }
@@ -625,6 +643,8 @@ class Ros1Bridge {
   std::string uri_;
   Master master_;
   bool ros_started_{false};
+  bool set_sim_time_{false}, had_sim_time_{false};  // the run set /use_sim_time; it was set before
+  XmlRpc::XmlRpcValue sim_time_before_;
   bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, stop_on_master_lost_{false}, master_lost_{false};
   int64_t period_ns_{50000000}, next_period_ns_{50000000};
   double timeout_{5}, attach_{30};

@@ -160,6 +160,9 @@ wait $hostpid || {
   fail "the lock-step run failed"
 }
 exact "$w/ros/paper.bag" || fail "the lock-step run is not the plugin's"
+# the run's end puts /use_sim_time back: unset, as it was before the first host set it
+if rosparam get /use_sim_time >/dev/null 2>&1; then fail "/use_sim_time is still set after the run"; fi
+echo "ros_bridge: /use_sim_time unset again when the run ends"
 kill -INT $rb
 wait $rb || true
 [ -f "$w/rosside.bag" ] || fail "rosbag record wrote no bag: $(cat "$w/rosbag.log")"
@@ -181,7 +184,7 @@ wait $nodepid 2>/dev/null || true
 for how in timer:after rate:after timer:before; do
   mode=${how%%:*} when=${how##*:}
   if [ "$when" = before ]; then
-    rosparam set /use_sim_time true
+    rosparam set /use_sim_time true  # as a user does before starting a node on sim time
     /usr/bin/python3 "$pynode" "$mode" __name:="py_$mode" </dev/null >"$w/py_$mode.log" 2>&1 &
     nodepid=$!
     pids+=($nodepid)
@@ -211,6 +214,8 @@ assert max(speeds) > 2.5, f"the ego never drove: {max(speeds)}"
 PY
   echo "ros_bridge: rospy ($mode, started $when the host) drives the ego in lock step: a command every period"
 done
+[ "$(rosparam get /use_sim_time 2>/dev/null)" = true ] || fail "/use_sim_time the user set is not kept after the run"
+rosparam delete /use_sim_time
 
 # 2. rostopic sees the bridged topics, their types and rates (a real-time run in the
 #    background); 3b. meanwhile a node publishes the wrong type on /ego/cmd_vel

@@ -1,5 +1,6 @@
 // ROS 1 geometry_msgs: Vector3, Point, Point32, Quaternion, Pose, PoseStamped, Twist, Wrench, PoseWithCovariance,
-// TwistWithCovariance. Laid out for zero copy; field names and order follow the ROS definitions.
+// TwistWithCovariance, Transform, TransformStamped. Laid out for zero copy; field names and order follow the ROS
+// definitions.
 #pragma once
 
 #include <catsim/msg/detail/define.hpp>
@@ -43,6 +44,16 @@ struct TwistWithCovariance {
   Twist twist;
   double covariance[36]{};
 };
+/// where frame child_frame_id is in frame header.frame_id (tf)
+struct Transform {
+  Vector3 translation;
+  Quaternion rotation;
+};
+struct TransformStamped {
+  std_msgs::Header header;
+  FrameId child_frame_id;
+  Transform transform;
+};
 }  // namespace geometry_msgs
 }  // namespace catsim::msg
 
@@ -67,3 +78,8 @@ CATSIM_DEF_(CATSIM_T_(geometry_msgs, PoseWithCovariance), CATSIM_F_(geometry_msg
             CATSIM_F_(geometry_msgs, PoseWithCovariance, covariance));
 CATSIM_DEF_(CATSIM_T_(geometry_msgs, TwistWithCovariance), CATSIM_F_(geometry_msgs, TwistWithCovariance, twist),
             CATSIM_F_(geometry_msgs, TwistWithCovariance, covariance));
+CATSIM_DEF_(CATSIM_T_(geometry_msgs, Transform), CATSIM_F_(geometry_msgs, Transform, translation),
+            CATSIM_F_(geometry_msgs, Transform, rotation));
+CATSIM_DEF_(CATSIM_T_(geometry_msgs, TransformStamped), CATSIM_F_(geometry_msgs, TransformStamped, header),
+            CATSIM_F_(geometry_msgs, TransformStamped, child_frame_id),
+            CATSIM_F_(geometry_msgs, TransformStamped, transform));

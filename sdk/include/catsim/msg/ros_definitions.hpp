@@ -60,7 +60,8 @@ float64 z
 )catsim";
 
 inline constexpr const char* kgeometry_msgs_Point32Md5 = "cc153912f1453b708d221682bc23d9ac";
-inline constexpr const char* kgeometry_msgs_Point32Def = R"catsim(# This contains the position of a point in free space(with 32 bits of precision).
+inline constexpr const char* kgeometry_msgs_Point32Def =
+    R"catsim(# This contains the position of a point in free space(with 32 bits of precision).
 # It is recommeded to use Point wherever possible instead of Point32.  
 # 
 # This recommendation is to promote interoperability.  
@@ -73,7 +74,8 @@ float32 y
 float32 z)catsim";
 
 inline constexpr const char* kgeometry_msgs_QuaternionMd5 = "a779879fadf0160734f906b8c19c7004";
-inline constexpr const char* kgeometry_msgs_QuaternionDef = R"catsim(# This represents an orientation in free space in quaternion form.
+inline constexpr const char* kgeometry_msgs_QuaternionDef =
+    R"catsim(# This represents an orientation in free space in quaternion form.
 
 float64 x
 float64 y
@@ -82,7 +84,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kgeometry_msgs_PoseMd5 = "e45d45a5a1ce597b249e23fb30fc871f";
-inline constexpr const char* kgeometry_msgs_PoseDef = R"catsim(# A representation of pose in free space, composed of position and orientation. 
+inline constexpr const char* kgeometry_msgs_PoseDef =
+    R"catsim(# A representation of pose in free space, composed of position and orientation. 
 Point position
 Quaternion orientation
 
@@ -104,7 +107,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kgeometry_msgs_PoseStampedMd5 = "d3812c3cbc69362b77dc0b19b345f8f5";
-inline constexpr const char* kgeometry_msgs_PoseStampedDef = R"catsim(# A Pose with reference coordinate frame and timestamp
+inline constexpr const char* kgeometry_msgs_PoseStampedDef =
+    R"catsim(# A Pose with reference coordinate frame and timestamp
 Header header
 Pose pose
 
@@ -148,7 +152,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kgeometry_msgs_TwistMd5 = "9f195f881246fdfa2798d1d3eebca84a";
-inline constexpr const char* kgeometry_msgs_TwistDef = R"catsim(# This expresses velocity in free space broken into its linear and angular parts.
+inline constexpr const char* kgeometry_msgs_TwistDef =
+    R"catsim(# This expresses velocity in free space broken into its linear and angular parts.
 Vector3  linear
 Vector3  angular
 
@@ -185,7 +190,8 @@ float64 y
 float64 z)catsim";
 
 inline constexpr const char* kgeometry_msgs_PoseWithCovarianceMd5 = "c23e848cf1b7533a8d7c259073a97e6f";
-inline constexpr const char* kgeometry_msgs_PoseWithCovarianceDef = R"catsim(# This represents a pose in free space with uncertainty.
+inline constexpr const char* kgeometry_msgs_PoseWithCovarianceDef =
+    R"catsim(# This represents a pose in free space with uncertainty.
 
 Pose pose
 
@@ -219,7 +225,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kgeometry_msgs_TwistWithCovarianceMd5 = "1fe8a28e6890a4cc3ae4c3ca5c7d82e6";
-inline constexpr const char* kgeometry_msgs_TwistWithCovarianceDef = R"catsim(# This expresses velocity in free space with uncertainty.
+inline constexpr const char* kgeometry_msgs_TwistWithCovarianceDef =
+    R"catsim(# This expresses velocity in free space with uncertainty.
 
 Twist twist
 
@@ -249,7 +256,8 @@ float64 y
 float64 z)catsim";
 
 inline constexpr const char* knav_msgs_OdometryMd5 = "cd5e73d190d741a2f92e81eda573aca7";
-inline constexpr const char* knav_msgs_OdometryDef = R"catsim(# This represents an estimate of a position and velocity in free space.  
+inline constexpr const char* knav_msgs_OdometryDef =
+    R"catsim(# This represents an estimate of a position and velocity in free space.  
 # The pose in this message should be specified in the coordinate frame given by header.frame_id.
 # The twist in this message should be specified in the coordinate frame given by the child_frame_id
 Header header
@@ -339,7 +347,8 @@ float64 y
 float64 z)catsim";
 
 inline constexpr const char* knav_msgs_PathMd5 = "6227e2b7e9cce15051f669a5e197bbf7";
-inline constexpr const char* knav_msgs_PathDef = R"catsim(#An array of poses that represents a Path for a robot to follow
+inline constexpr const char* knav_msgs_PathDef =
+    R"catsim(#An array of poses that represents a Path for a robot to follow
 Header header
 geometry_msgs/PoseStamped[] poses
 
@@ -437,7 +446,8 @@ string frame_id
 )catsim";
 
 inline constexpr const char* ksensor_msgs_PointFieldMd5 = "268eacb2962780ceac86cbd17e328150";
-inline constexpr const char* ksensor_msgs_PointFieldDef = R"catsim(# This message holds the description of one point entry in the
+inline constexpr const char* ksensor_msgs_PointFieldDef =
+    R"catsim(# This message holds the description of one point entry in the
 # PointCloud2 message format.
 uint8 INT8    = 1
 uint8 UINT8   = 2
@@ -455,7 +465,8 @@ uint32 count     # How many elements in the field
 )catsim";
 
 inline constexpr const char* ksensor_msgs_PointCloud2Md5 = "1158d486dd51d683ce2f1be655c3c181";
-inline constexpr const char* ksensor_msgs_PointCloud2Def = R"catsim(# This message holds a collection of N-dimensional points, which may
+inline constexpr const char* ksensor_msgs_PointCloud2Def =
+    R"catsim(# This message holds a collection of N-dimensional points, which may
 # contain additional information such as normals, intensity, etc. The
 # point data is stored as a binary blob, its layout described by the
 # contents of the "fields" array.
@@ -519,7 +530,8 @@ uint32 count     # How many elements in the field
 )catsim";
 
 inline constexpr const char* ksensor_msgs_ChannelFloat32Md5 = "3d40139cdd33dfedcb71ffeeeb42ae7f";
-inline constexpr const char* ksensor_msgs_ChannelFloat32Def = R"catsim(# This message is used by the PointCloud message to hold optional data
+inline constexpr const char* ksensor_msgs_ChannelFloat32Def =
+    R"catsim(# This message is used by the PointCloud message to hold optional data
 # associated with each point in the cloud. The length of the values
 # array should be the same as the length of the points array in the
 # PointCloud, and each value should be associated with the corresponding
@@ -546,7 +558,8 @@ float32[] values
 )catsim";
 
 inline constexpr const char* ksensor_msgs_PointCloudMd5 = "d8e9c3f5afbdd8a130fd1d2763945fca";
-inline constexpr const char* ksensor_msgs_PointCloudDef = R"catsim(# This message holds a collection of 3d points, plus optional additional
+inline constexpr const char* ksensor_msgs_PointCloudDef =
+    R"catsim(# This message holds a collection of 3d points, plus optional additional
 # information about each point.
 
 # Time of sensor data acquisition, coordinate frame ID.
@@ -665,7 +678,8 @@ string frame_id
 )catsim";
 
 inline constexpr const char* ksensor_msgs_RegionOfInterestMd5 = "bdb633039d588fcccb441a4d43ccfe09";
-inline constexpr const char* ksensor_msgs_RegionOfInterestDef = R"catsim(# This message is used to specify a region of interest within an image.
+inline constexpr const char* ksensor_msgs_RegionOfInterestDef =
+    R"catsim(# This message is used to specify a region of interest within an image.
 #
 # When used to specify the ROI setting of the camera when the image was
 # taken, the height and width fields should either match the height and
@@ -687,7 +701,8 @@ bool do_rectify
 )catsim";
 
 inline constexpr const char* ksensor_msgs_CameraInfoMd5 = "c9a58c1b0b154e0e6da7578cb991d214";
-inline constexpr const char* ksensor_msgs_CameraInfoDef = R"catsim(# This message defines meta information for a camera. It should be in a
+inline constexpr const char* ksensor_msgs_CameraInfoDef =
+    R"catsim(# This message defines meta information for a camera. It should be in a
 # camera namespace on topic "camera_info" and accompanied by up to five
 # image topics named:
 #
@@ -859,14 +874,384 @@ bool do_rectify
 )catsim";
 
 inline constexpr const char* krosgraph_msgs_ClockMd5 = "a9c97c1d230cfc112e270351a944ee47";
-inline constexpr const char* krosgraph_msgs_ClockDef = R"catsim(# roslib/Clock is used for publishing simulated time in ROS. 
+inline constexpr const char* krosgraph_msgs_ClockDef =
+    R"catsim(# roslib/Clock is used for publishing simulated time in ROS. 
 # This message simply communicates the current time.
 # For more information, see http://www.ros.org/wiki/Clock
 time clock
 )catsim";
 
+inline constexpr const char* kgeometry_msgs_TransformMd5 = "ac9eff44abf714214112b05d54a3cf9b";
+inline constexpr const char* kgeometry_msgs_TransformDef =
+    R"catsim(# This represents the transform between two coordinate frames in free space.
+
+Vector3 translation
+Quaternion rotation
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* kgeometry_msgs_TransformStampedMd5 = "b5764a33bfeb3588febc2682852579b0";
+inline constexpr const char* kgeometry_msgs_TransformStampedDef =
+    R"catsim(# This expresses a transform from coordinate frame header.frame_id
+# to the coordinate frame child_frame_id
+#
+# This message is mostly used by the 
+# <a href="http://wiki.ros.org/tf">tf</a> package. 
+# See its documentation for more information.
+
+Header header
+string child_frame_id # the frame id of the child frame
+Transform transform
+
+================================================================================
+MSG: std_msgs/Header
+# Standard metadata for higher-level stamped data types.
+# This is generally used to communicate timestamped data 
+# in a particular coordinate frame.
+# 
+# sequence ID: consecutively increasing ID 
+uint32 seq
+#Two-integer timestamp that is expressed as:
+# * stamp.sec: seconds (stamp_secs) since epoch (in Python the variable is called 'secs')
+# * stamp.nsec: nanoseconds since stamp_secs (in Python the variable is called 'nsecs')
+# time-handling sugar is provided by the client library
+time stamp
+#Frame this data is associated with
+string frame_id
+
+================================================================================
+MSG: geometry_msgs/Transform
+# This represents the transform between two coordinate frames in free space.
+
+Vector3 translation
+Quaternion rotation
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* ktf2_msgs_TFMessageMd5 = "94810edda583a504dfda3829e70d7eec";
+inline constexpr const char* ktf2_msgs_TFMessageDef = R"catsim(geometry_msgs/TransformStamped[] transforms
+
+================================================================================
+MSG: geometry_msgs/TransformStamped
+# This expresses a transform from coordinate frame header.frame_id
+# to the coordinate frame child_frame_id
+#
+# This message is mostly used by the 
+# <a href="http://wiki.ros.org/tf">tf</a> package. 
+# See its documentation for more information.
+
+Header header
+string child_frame_id # the frame id of the child frame
+Transform transform
+
+================================================================================
+MSG: std_msgs/Header
+# Standard metadata for higher-level stamped data types.
+# This is generally used to communicate timestamped data 
+# in a particular coordinate frame.
+# 
+# sequence ID: consecutively increasing ID 
+uint32 seq
+#Two-integer timestamp that is expressed as:
+# * stamp.sec: seconds (stamp_secs) since epoch (in Python the variable is called 'secs')
+# * stamp.nsec: nanoseconds since stamp_secs (in Python the variable is called 'nsecs')
+# time-handling sugar is provided by the client library
+time stamp
+#Frame this data is associated with
+string frame_id
+
+================================================================================
+MSG: geometry_msgs/Transform
+# This represents the transform between two coordinate frames in free space.
+
+Vector3 translation
+Quaternion rotation
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+)catsim";
+
+inline constexpr const char* kstd_msgs_ColorRGBAMd5 = "a29a96539573343b1310c73607334b00";
+inline constexpr const char* kstd_msgs_ColorRGBADef = R"catsim(float32 r
+float32 g
+float32 b
+float32 a
+)catsim";
+
+inline constexpr const char* kvisualization_msgs_MarkerMd5 = "4048c9de2a16f4ae8e0538085ebf1b97";
+inline constexpr const char* kvisualization_msgs_MarkerDef =
+    R"catsim(# See http://www.ros.org/wiki/rviz/DisplayTypes/Marker and http://www.ros.org/wiki/rviz/Tutorials/Markers%3A%20Basic%20Shapes for more information on using this message with rviz
+
+uint8 ARROW=0
+uint8 CUBE=1
+uint8 SPHERE=2
+uint8 CYLINDER=3
+uint8 LINE_STRIP=4
+uint8 LINE_LIST=5
+uint8 CUBE_LIST=6
+uint8 SPHERE_LIST=7
+uint8 POINTS=8
+uint8 TEXT_VIEW_FACING=9
+uint8 MESH_RESOURCE=10
+uint8 TRIANGLE_LIST=11
+
+uint8 ADD=0
+uint8 MODIFY=0
+uint8 DELETE=2
+uint8 DELETEALL=3
+
+Header header                        # header for time/frame information
+string ns                            # Namespace to place this object in... used in conjunction with id to create a unique name for the object
+int32 id 		                         # object ID useful in conjunction with the namespace for manipulating and deleting the object later
+int32 type 		                       # Type of object
+int32 action 	                       # 0 add/modify an object, 1 (deprecated), 2 deletes an object, 3 deletes all objects
+geometry_msgs/Pose pose                 # Pose of the object
+geometry_msgs/Vector3 scale             # Scale of the object 1,1,1 means default (usually 1 meter square)
+std_msgs/ColorRGBA color             # Color [0.0-1.0]
+duration lifetime                    # How long the object should last before being automatically deleted.  0 means forever
+bool frame_locked                    # If this marker should be frame-locked, i.e. retransformed into its frame every timestep
+
+#Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, ...)
+geometry_msgs/Point[] points
+#Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, ...)
+#number of colors must either be 0 or equal to the number of points
+#NOTE: alpha is not yet used
+std_msgs/ColorRGBA[] colors
+
+# NOTE: only used for text markers
+string text
+
+# NOTE: only used for MESH_RESOURCE markers
+string mesh_resource
+bool mesh_use_embedded_materials
+
+================================================================================
+MSG: std_msgs/Header
+# Standard metadata for higher-level stamped data types.
+# This is generally used to communicate timestamped data 
+# in a particular coordinate frame.
+# 
+# sequence ID: consecutively increasing ID 
+uint32 seq
+#Two-integer timestamp that is expressed as:
+# * stamp.sec: seconds (stamp_secs) since epoch (in Python the variable is called 'secs')
+# * stamp.nsec: nanoseconds since stamp_secs (in Python the variable is called 'nsecs')
+# time-handling sugar is provided by the client library
+time stamp
+#Frame this data is associated with
+string frame_id
+
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: std_msgs/ColorRGBA
+float32 r
+float32 g
+float32 b
+float32 a
+)catsim";
+
+inline constexpr const char* kvisualization_msgs_MarkerArrayMd5 = "d155b9ce5188fbaf89745847fd5882d7";
+inline constexpr const char* kvisualization_msgs_MarkerArrayDef = R"catsim(Marker[] markers
+
+================================================================================
+MSG: visualization_msgs/Marker
+# See http://www.ros.org/wiki/rviz/DisplayTypes/Marker and http://www.ros.org/wiki/rviz/Tutorials/Markers%3A%20Basic%20Shapes for more information on using this message with rviz
+
+uint8 ARROW=0
+uint8 CUBE=1
+uint8 SPHERE=2
+uint8 CYLINDER=3
+uint8 LINE_STRIP=4
+uint8 LINE_LIST=5
+uint8 CUBE_LIST=6
+uint8 SPHERE_LIST=7
+uint8 POINTS=8
+uint8 TEXT_VIEW_FACING=9
+uint8 MESH_RESOURCE=10
+uint8 TRIANGLE_LIST=11
+
+uint8 ADD=0
+uint8 MODIFY=0
+uint8 DELETE=2
+uint8 DELETEALL=3
+
+Header header                        # header for time/frame information
+string ns                            # Namespace to place this object in... used in conjunction with id to create a unique name for the object
+int32 id 		                         # object ID useful in conjunction with the namespace for manipulating and deleting the object later
+int32 type 		                       # Type of object
+int32 action 	                       # 0 add/modify an object, 1 (deprecated), 2 deletes an object, 3 deletes all objects
+geometry_msgs/Pose pose                 # Pose of the object
+geometry_msgs/Vector3 scale             # Scale of the object 1,1,1 means default (usually 1 meter square)
+std_msgs/ColorRGBA color             # Color [0.0-1.0]
+duration lifetime                    # How long the object should last before being automatically deleted.  0 means forever
+bool frame_locked                    # If this marker should be frame-locked, i.e. retransformed into its frame every timestep
+
+#Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, ...)
+geometry_msgs/Point[] points
+#Only used if the type specified has some use for them (eg. POINTS, LINE_STRIP, ...)
+#number of colors must either be 0 or equal to the number of points
+#NOTE: alpha is not yet used
+std_msgs/ColorRGBA[] colors
+
+# NOTE: only used for text markers
+string text
+
+# NOTE: only used for MESH_RESOURCE markers
+string mesh_resource
+bool mesh_use_embedded_materials
+
+================================================================================
+MSG: std_msgs/Header
+# Standard metadata for higher-level stamped data types.
+# This is generally used to communicate timestamped data 
+# in a particular coordinate frame.
+# 
+# sequence ID: consecutively increasing ID 
+uint32 seq
+#Two-integer timestamp that is expressed as:
+# * stamp.sec: seconds (stamp_secs) since epoch (in Python the variable is called 'secs')
+# * stamp.nsec: nanoseconds since stamp_secs (in Python the variable is called 'nsecs')
+# time-handling sugar is provided by the client library
+time stamp
+#Frame this data is associated with
+string frame_id
+
+================================================================================
+MSG: geometry_msgs/Pose
+# A representation of pose in free space, composed of position and orientation. 
+Point position
+Quaternion orientation
+
+================================================================================
+MSG: geometry_msgs/Point
+# This contains the position of a point in free space
+float64 x
+float64 y
+float64 z
+
+================================================================================
+MSG: geometry_msgs/Quaternion
+# This represents an orientation in free space in quaternion form.
+
+float64 x
+float64 y
+float64 z
+float64 w
+
+================================================================================
+MSG: geometry_msgs/Vector3
+# This represents a vector in free space. 
+# It is only meant to represent a direction. Therefore, it does not
+# make sense to apply a translation to it (e.g., when applying a 
+# generic rigid transformation to a Vector3, tf2 will only apply the
+# rotation). If you want your data to be translatable too, use the
+# geometry_msgs/Point message instead.
+
+float64 x
+float64 y
+float64 z
+================================================================================
+MSG: std_msgs/ColorRGBA
+float32 r
+float32 g
+float32 b
+float32 a
+)catsim";
+
 inline constexpr const char* kgazebo_msgs_ModelStatesMd5 = "48c080191eb15c41858319b4d8a609c2";
-inline constexpr const char* kgazebo_msgs_ModelStatesDef = R"catsim(# every body's pose and velocity in the world frame (as Gazebo's /gazebo/model_states)
+inline constexpr const char* kgazebo_msgs_ModelStatesDef =
+    R"catsim(# every body's pose and velocity in the world frame (as Gazebo's /gazebo/model_states)
 string[] name
 geometry_msgs/Pose[] pose
 geometry_msgs/Twist[] twist
@@ -913,7 +1298,8 @@ float64 y
 float64 z)catsim";
 
 inline constexpr const char* kcatsim_msgs_ControlMd5 = "6a831420bf4529a902719fcb780f5aff";
-inline constexpr const char* kcatsim_msgs_ControlDef = R"catsim(# A request to catsim-host on /catsim/control: pause, resume, step (run steps ticks, then
+inline constexpr const char* kcatsim_msgs_ControlDef =
+    R"catsim(# A request to catsim-host on /catsim/control: pause, resume, step (run steps ticks, then
 # pause), or rtf (pace at this real-time factor from now on; 0: as fast as possible).
 uint8 PAUSE=1
 uint8 RESUME=2
@@ -925,7 +1311,8 @@ float64 rtf
 )catsim";
 
 inline constexpr const char* kcatsim_msgs_RoadMd5 = "6783dea063214c7ba4387c58dc475d6a";
-inline constexpr const char* kcatsim_msgs_RoadDef = R"catsim(# A road of the world. RING: a circle centred on the origin, driven counter-clockwise.
+inline constexpr const char* kcatsim_msgs_RoadDef =
+    R"catsim(# A road of the world. RING: a circle centred on the origin, driven counter-clockwise.
 uint8 RING=1
 string name
 uint8 kind
@@ -936,7 +1323,8 @@ uint32 lanes
 )catsim";
 
 inline constexpr const char* kcatsim_msgs_WorldObjectMd5 = "b55c6bffaa0a8c8546d3050359d24d35";
-inline constexpr const char* kcatsim_msgs_WorldObjectDef = R"catsim(# A static object of the world, as the world file states it.
+inline constexpr const char* kcatsim_msgs_WorldObjectDef =
+    R"catsim(# A static object of the world, as the world file states it.
 string name
 string shape                   # box, cylinder, patch (drawn on the ground), mesh
 geometry_msgs/Vector3 size     # box: x y z; cylinder: radius, 0, height; patch: x y 0 (m)
@@ -982,7 +1370,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kcatsim_msgs_MountMd5 = "177d54286ddeee12eba514054bddffd5";
-inline constexpr const char* kcatsim_msgs_MountDef = R"catsim(# A frame fixed on base_link: a wheel's or a sensor's (frame id <robot>/<name>).
+inline constexpr const char* kcatsim_msgs_MountDef =
+    R"catsim(# A frame fixed on base_link: a wheel's or a sensor's (frame id <robot>/<name>).
 string name
 geometry_msgs/Pose pose   # on base_link
 
@@ -1010,7 +1399,8 @@ float64 w
 )catsim";
 
 inline constexpr const char* kcatsim_msgs_VehicleModelMd5 = "b0156b782a9c5987a98bdec3661196a9";
-inline constexpr const char* kcatsim_msgs_VehicleModelDef = R"catsim(# The shape of a kind of vehicle, in its base_link frame (x forward, z up, m).
+inline constexpr const char* kcatsim_msgs_VehicleModelDef =
+    R"catsim(# The shape of a kind of vehicle, in its base_link frame (x forward, z up, m).
 string name                      # catvehicle: the CAT Vehicle's Ford Escape
 geometry_msgs/Vector3 body_min   # the body's box
 geometry_msgs/Vector3 body_max
@@ -1068,7 +1458,8 @@ uint32 model    # its shape: an index into WorldDescription's models
 )catsim";
 
 inline constexpr const char* kcatsim_msgs_WorldDescriptionMd5 = "b058966cfe7c8888bbca3c67e9439ee8";
-inline constexpr const char* kcatsim_msgs_WorldDescriptionDef = R"catsim(# The world as physics built it, published once before the first tick and kept for late
+inline constexpr const char* kcatsim_msgs_WorldDescriptionDef =
+    R"catsim(# The world as physics built it, published once before the first tick and kept for late
 # joiners: the ground, the roads, the static objects and every vehicle's shape.
 std_msgs/Header header
 string world                                # its name (empty, ring, neighborhood)

@@ -1,4 +1,4 @@
-// ROS 1 std_msgs: Header, Float64, Float32, Bool, Int32, UInt32, String.
+// ROS 1 std_msgs: Header, Float64, Float32, Bool, Int32, UInt32, String, ColorRGBA.
 // Laid out for zero copy; field names and order follow the ROS definitions.
 #pragma once
 
@@ -33,6 +33,10 @@ struct UInt32 {
 struct String {
   VarString data;
 };
+/// a colour, each part 0..1 (a: opacity)
+struct ColorRGBA {
+  float r{0}, g{0}, b{0}, a{0};
+};
 }  // namespace std_msgs
 }  // namespace catsim::msg
 
@@ -44,3 +48,5 @@ CATSIM_DEF_(CATSIM_T_(std_msgs, Bool), CATSIM_F_(std_msgs, Bool, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, Int32), CATSIM_F_(std_msgs, Int32, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, UInt32), CATSIM_F_(std_msgs, UInt32, data));
 CATSIM_DEF_(CATSIM_T_(std_msgs, String), CATSIM_F_(std_msgs, String, data));
+CATSIM_DEF_(CATSIM_T_(std_msgs, ColorRGBA), CATSIM_F_(std_msgs, ColorRGBA, r), CATSIM_F_(std_msgs, ColorRGBA, g),
+            CATSIM_F_(std_msgs, ColorRGBA, b), CATSIM_F_(std_msgs, ColorRGBA, a));

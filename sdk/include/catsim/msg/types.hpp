@@ -11,6 +11,8 @@
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/sensor_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
+#include <catsim/msg/tf2_msgs.hpp>
+#include <catsim/msg/visualization_msgs.hpp>
 
 #include <span>
 #include <string_view>
@@ -55,6 +57,12 @@ inline std::span<const TypeInfo* const> allTypes() {
       &Traits<catsim_msgs::VehicleModel>::info(),
       &Traits<catsim_msgs::VehicleDescription>::info(),
       &Traits<catsim_msgs::WorldDescription>::info(),
+      &Traits<geometry_msgs::Transform>::info(),
+      &Traits<geometry_msgs::TransformStamped>::info(),
+      &Traits<tf2_msgs::TFMessage>::info(),
+      &Traits<std_msgs::ColorRGBA>::info(),
+      &Traits<visualization_msgs::Marker>::info(),
+      &Traits<visualization_msgs::MarkerArray>::info(),
   };
   return kAll;
 }
