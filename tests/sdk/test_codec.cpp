@@ -8,6 +8,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <charconv>
+#include <cmath>
+#include <random>
+
 using namespace catsim;
 namespace gm = catsim::msg::geometry_msgs;
 
@@ -121,4 +125,51 @@ TEST_CASE("messageFromYaml builds messages and names bad fields", "[sdk][msg]") 
   CHECK_THROWS_WITH(
       core::messageFromYaml(msg::Traits<msg::std_msgs::UInt32>::info(), loadYamlText("{data: -1}", "m"), &size),
       Catch::Contains("does not fit"));
+}
+
+namespace {
+// Python's repr of a float by its definition: the shortest round-trip digits (to_chars'
+// scientific form), positional for decimal exponents -4..15
+std::string pythonRepr(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  std::string sci(buf, res.ptr);
+  size_t e = sci.find('e');
+  int exp = std::stoi(sci.substr(e + 1));
+  if (exp < -4 || exp >= 16) return sci;
+  bool neg = sci[0] == '-';
+  std::string digits;
+  for (size_t i = neg ? 1 : 0; i < e; ++i)
+    if (sci[i] != '.') digits += sci[i];
+  std::string out;
+  if (exp < 0)
+    out = "0." + std::string(static_cast<size_t>(-exp - 1), '0') + digits;
+  else if (static_cast<size_t>(exp) + 1 >= digits.size())
+    out = digits + std::string(static_cast<size_t>(exp) + 1 - digits.size(), '0') + ".0";
+  else
+    out = digits.substr(0, static_cast<size_t>(exp) + 1) + "." + digits.substr(static_cast<size_t>(exp) + 1);
+  return neg ? "-" + out : out;
+}
+}  // namespace
+
+TEST_CASE("formatDouble is Python's repr of a float: 200 000 values across magnitudes, the range's ends, zeros",
+          "[sdk][msg]") {
+  std::mt19937_64 g(7);
+  size_t bad = 0;
+  for (int i = 0; i < 200000; ++i) {
+    double m = std::ldexp(static_cast<double>(g() >> 11) / 9007199254740992.0, static_cast<int>(g() % 140) - 70);
+    double v = (g() & 1) ? -m : m;
+    if (i % 7 == 0) v = std::round(v * 1000) / 1000;
+    if (catsim::msg::formatDouble(v) != pythonRepr(v) && ++bad < 5)
+      FAIL_CHECK(v << ": " << catsim::msg::formatDouble(v));
+  }
+  CHECK(bad == 0);
+  for (double v : {1e-4, 9.999999999999999e-05, 1.0001e-4, 1e16, 9999999999999998.0, 1e15, 0.1, 5.0, 123456.0})
+    CHECK(catsim::msg::formatDouble(v) == pythonRepr(v));
+  CHECK(catsim::msg::formatDouble(0.0) == "0.0");
+  CHECK(catsim::msg::formatDouble(-0.0) == "-0.0");
+  CHECK(catsim::msg::formatDouble(2.5) == "2.5");
+  CHECK(catsim::msg::formatDouble(1e-5) == "1e-05");
 }

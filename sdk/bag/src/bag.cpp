@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -281,11 +282,23 @@ Connection parseConnection(const Rec& r, const std::string& where) {
 
 std::string readAll(const std::string& path) {
   requireRegularFile(path, "bag");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  // one read into a string of the file's size (a stream's copy through a stringstream took
+  // a fifth of the paper run's command for its 70 MB bag)
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
+  std::string out;
+  std::error_code ec;
+  auto size = std::filesystem::file_size(path, ec);
+  if (!ec) out.resize(static_cast<size_t>(size));
+  size_t got = out.empty() ? 0 : std::fread(out.data(), 1, out.size(), f);
+  out.resize(got);
+  // whatever the size said, the rest of the file too (it may grow while read)
+  char buf[65536];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, n);
+  bool failed = std::ferror(f) != 0;
+  std::fclose(f);
+  if (failed) throw Error(path + ": cannot read (" + std::strerror(errno) + ")");
+  return out;
 }
 
 }  // namespace

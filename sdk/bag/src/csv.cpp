@@ -37,11 +37,17 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
   fs::create_directories(dir, ec);
   if (ec) throw Error(dir + ": cannot create the folder for the CSVs (" + ec.message() + ")");
   // bagpy builds a table from every row: its columns are the union over all messages, in the
-  // order they first appear (arrays grow: Path.poses), empty where a message has no such field
+  // order they first appear (arrays grow: Path.poses), empty where a message has no such field.
+  // A type of fixed layout has the same columns in every message: named once, then only
+  // values; another's rows are matched to the columns of the message before when they agree
   struct Table {
     std::vector<std::string> columns;
     std::map<std::string, size_t> index;
-    std::vector<std::pair<double, std::vector<std::pair<std::string, std::string>>>> rows;
+    std::vector<std::string> last_names;  // the layout of the last message with names
+    std::vector<size_t> last_pos;         // ... and where its values go
+    bool fixed{false}, named{false};
+    std::vector<double> times;
+    std::vector<std::vector<std::string>> rows;  // values by column position (shorter: empty after)
   };
   std::map<std::string, Table> tables;
   std::vector<uint64_t> buf;
@@ -50,13 +56,37 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
         auto it = types.find(m.conn->topic);
         if (it == types.end()) return;
         const msg::TypeInfo* t = it->second;
-        auto cols = msg::flatten(*t, decode(*t, m, buf, path));
+        const void* data = decode(*t, m, buf, path);
         Table& tb = tables[m.conn->topic];
-        for (auto& [k, v] : cols)
-          if (tb.index.emplace(k, tb.columns.size()).second) tb.columns.push_back(k);
+        std::vector<std::string> row;
+        if (tb.named && tb.fixed) {
+          row.reserve(tb.columns.size());
+          msg::flattenValues(*t, data, row);
+        } else {
+          auto cols = msg::flatten(*t, data);
+          bool same = tb.named && cols.size() == tb.last_names.size();
+          for (size_t i = 0; same && i < cols.size(); ++i) same = cols[i].first == tb.last_names[i];
+          if (!same) {
+            tb.last_names.clear();
+            tb.last_pos.clear();
+            for (auto& [k, v] : cols) {
+              auto [at, added] = tb.index.emplace(k, tb.columns.size());
+              if (added) tb.columns.push_back(k);
+              tb.last_names.push_back(k);
+              tb.last_pos.push_back(at->second);
+            }
+            tb.named = true;
+            tb.fixed = !t->isVariable();
+          }
+          size_t width = 0;
+          for (size_t pos : tb.last_pos) width = std::max(width, pos + 1);
+          row.resize(width);
+          for (size_t i = 0; i < cols.size(); ++i) row[tb.last_pos[i]] = std::move(cols[i].second);
+        }
         // Time as bagpy writes it: rospy's Time.to_sec()
-        double t_s = static_cast<double>(m.time_ns / 1000000000) + static_cast<double>(m.time_ns % 1000000000) / 1e9;
-        tb.rows.emplace_back(t_s, std::move(cols));
+        tb.times.push_back(static_cast<double>(m.time_ns / 1000000000) +
+                           static_cast<double>(m.time_ns % 1000000000) / 1e9);
+        tb.rows.push_back(std::move(row));
       },
       topics);
   CsvExport out;
@@ -64,19 +94,19 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
   // each CSV is written beside its final name and renamed when complete: no half-written output
   for (auto& [topic, tb] : tables) {
     fs::path file = fs::path(dir) / csvName(topic);
-    std::ostringstream f;
-    f << "Time";
-    for (auto& c : tb.columns) f << "," << csvCell(c);
-    f << "\n";
-    std::vector<std::string> cells(tb.columns.size());
-    for (auto& [t_s, cols] : tb.rows) {
-      std::fill(cells.begin(), cells.end(), std::string());
-      for (auto& [k, v] : cols) cells[tb.index[k]] = v;
-      f << msg::formatDouble(t_s);
-      for (auto& c : cells) f << "," << csvCell(c);
-      f << "\n";
+    std::string f = "Time";
+    for (auto& c : tb.columns) f += "," + csvCell(c);
+    f += "\n";
+    for (size_t r_i = 0; r_i < tb.rows.size(); ++r_i) {
+      f += msg::formatDouble(tb.times[r_i]);
+      const auto& row = tb.rows[r_i];
+      for (size_t c = 0; c < tb.columns.size(); ++c) {
+        f += ',';
+        if (c < row.size()) f += csvCell(row[c]);
+      }
+      f += '\n';
     }
-    writeTextFileAtomically(file.string(), f.str());
+    writeTextFileAtomically(file.string(), f);
     out.files.push_back((fs::path(dir) / csvName(topic)).string());
   }
   return out;

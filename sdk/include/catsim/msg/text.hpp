@@ -24,6 +24,15 @@ inline std::string formatDouble(double v) {
   // Python's repr: the shortest digits that round-trip, in positional notation
   // for exponents -4..15 and scientific ("1e+16", "1.5e-05") outside
   char buf[64];
+  if (v == 0) return std::signbit(v) ? "-0.0" : "0.0";
+  // well inside the positional range (away from its ends, where rounding could move the
+  // exponent): the shortest positional digits at once, ".0" after a whole number
+  if (double a = std::abs(v); a >= 1.001e-4 && a < 9.99e15) {
+    auto fixed = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+    std::string out(buf, fixed.ptr);
+    if (out.find('.') == std::string::npos) out += ".0";
+    return out;
+  }
   auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
   std::string sci(buf, res.ptr);
   size_t e = sci.find('e');
@@ -177,7 +186,38 @@ inline void flattenStruct(const TypeInfo& t, const char* base, const std::string
     return true;
   });
 }
+// the values flattenStruct gives, without their column names (for a type whose layout is
+// the same in every message, whose names are known once)
+inline void flattenValuesOf(const TypeInfo& t, const char* base, std::vector<std::string>& out);
+
+inline void flattenOneValue(const Field& f, const char* p, std::vector<std::string>& out) {
+  if (f.kind == Kind::kStruct) {
+    flattenValuesOf(*f.nested(), p, out);
+  } else if (f.kind == Kind::kTime || f.kind == Kind::kDuration) {
+    auto [s, ns] = timeParts(f, p);
+    out.push_back(std::to_string(s));
+    out.push_back(std::to_string(ns));
+  } else {
+    out.push_back(scalarText(f, p, false));
+  }
+}
+
+inline void flattenValuesOf(const TypeInfo& t, const char* base, std::vector<std::string>& out) {
+  forEachField(t, base, [&](const FieldElems& e) {
+    if (!e.list)
+      flattenOneValue(*e.field, e.data, out);
+    else
+      for (uint32_t i = 0; i < e.count; ++i) flattenOneValue(*e.field, e.at(i), out);
+    return true;
+  });
+}
 }  // namespace detail
+
+/// the values of flatten(t, msg), in its order, without the names (`out` is cleared first)
+inline void flattenValues(const TypeInfo& t, const void* msg, std::vector<std::string>& out) {
+  out.clear();
+  detail::flattenValuesOf(t, static_cast<const char*>(msg), out);
+}
 
 /// rostopic-echo style text of a message (no trailing newline, no "---")
 inline std::string toYaml(const TypeInfo& t, const void* msg) {
