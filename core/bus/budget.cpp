@@ -23,7 +23,7 @@ PoolPlan planPools(const std::vector<ChannelDemand>& channels) {
   for (auto& c : channels) {
     uint32_t cls = chunkClass(c.max_size);
     bool large = isLarge(c.max_size);
-    uint32_t tools = large ? kToolsPerLargeChannel * (kToolQueueLarge + 1) : kToolsPerChannel * (kToolQueue + 1);
+    uint32_t tools = large ? kToolsPerLargeChannel * (toolQueue(c.max_size) + 1) : kToolsPerChannel * (kToolQueue + 1);
     // loans a publisher holds at once: a few for small messages, two for images and clouds
     uint32_t loans = large ? 2 : 8;
     classes[cls] += c.history + c.queued + loans + tools;

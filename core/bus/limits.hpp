@@ -28,6 +28,12 @@ inline constexpr uint32_t kReservedSubscribers = 32;
 inline constexpr uint32_t kToolQueue = 16;
 inline constexpr uint32_t kToolQueueLarge = 4;  // messages whose chunks are kLargeChunk or more
 inline constexpr uint32_t kLargeChunk = 16 * 1024;
+/// megabyte messages (a big scenario's graph, world and static transforms, latched and seldom
+/// published): a tool queues one. Each chunk of the broker's pools is zeroed as the broker
+/// starts, so their room is what a host's start costs (a signal waits for it): a 2000-car
+/// ring's pools were 262 MiB, most of them room for tools' queues of such messages
+inline constexpr uint32_t kToolQueueHuge = 1;
+inline constexpr uint32_t kHugeChunk = 1024 * 1024;
 inline constexpr uint32_t kToolsPerChannel = 4;
 inline constexpr uint32_t kToolsPerLargeChannel = 2;
 
@@ -44,7 +50,7 @@ inline constexpr bool isLarge(uint32_t max_size) {
 }
 /// the queue an outside subscriber of messages of `max_size` bytes gets
 inline constexpr uint32_t toolQueue(uint32_t max_size) {
-  return isLarge(max_size) ? kToolQueueLarge : kToolQueue;
+  return chunkClass(max_size) >= kHugeChunk ? kToolQueueHuge : isLarge(max_size) ? kToolQueueLarge : kToolQueue;
 }
 
 /// the broker's management segment (port tables) comes on top of the pools

@@ -43,6 +43,6 @@ publishes:
   - {topic: /world/state, type: gazebo_msgs/ModelStates, max_size: 256, max_size_per_vehicle: 192, doc: "every car's pose and twist, world frame"}
   - {topic: /tf, type: tf2_msgs/TFMessage, max_size: 64, max_size_per_vehicle: 224, doc: "every car's <robot>/odom -> <robot>/base_link at its updateRate (its odometry's), one message a tick"}
   - {topic: /world/markers, type: visualization_msgs/MarkerArray, max_size: 262144, history: 1, doc: "latched: the static world for RViz and Foxglove (frame world): the ground, the ring road, every object"}
-  - {topic: /tf_static, type: tf2_msgs/TFMessage, max_size: 64, max_size_per_vehicle: 2464, history: 1, doc: "latched: world -> <robot>/odom (the odometry is in world coordinates) and <robot>/base_link -> each wheel and sensor frame at its mount"}
+  - {topic: /tf_static, type: tf2_msgs/TFMessage, max_size: 64, max_size_per_vehicle: 1200, history: 1, doc: "latched: world -> <robot>/odom (the odometry is in world coordinates) and <robot>/base_link -> each sensor frame at its mount"}
 subscribes:
   - {topic: ~/cmd_vel, type: geometry_msgs/Twist, per_vehicle: true, switch: vehicle_topics, queue: 8, doc: "linear.x = speed set-point, angular.z = steering angle"}

@@ -290,7 +290,11 @@ class VehiclePhysics {
   // frame catsim publishes resolves to world) and <robot>/base_link -> each mount (wheels,
   // sensors) of the car's model
   void publishStaticTransforms() {
-    const auto& mounts = sim_->carSpec().model.mounts;
+    // the sensors' mounts (the wheels' frames name no message: they are left out, so a
+    // 2000-car /tf_static stays a 4 MiB chunk, not an 8 MiB one in the broker's pools)
+    std::vector<catsim::world::Mount> mounts;
+    for (auto& mt : sim_->carSpec().model.mounts)
+      if (mt.name.find("wheel") == std::string::npos) mounts.push_back(mt);
     uint32_t n = 0;
     for (auto& v : vehicles_)
       if (v.topics) n += 1 + static_cast<uint32_t>(mounts.size());
