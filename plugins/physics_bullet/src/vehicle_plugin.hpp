@@ -417,15 +417,18 @@ class VehiclePhysics {
         items.push_back(std::move(mesh));
       }
     }
-    size_t bytes = 8 + items.size() * sizeof(vm::Marker);
-    for (auto& it : items) bytes += it.points.size() * sizeof(msg::geometry_msgs::Point) + 8;
+    auto size = [&] {
+      size_t bytes = 8 + items.size() * sizeof(vm::Marker);
+      for (auto& it : items) bytes += it.points.size() * sizeof(msg::geometry_msgs::Point) + 8;
+      return bytes;
+    };
+    size_t bytes = size();
     if (bytes > kMarkersMaxSize) {
       // a world of large meshes: they are left out of the markers (the world's description
       // still carries them)
       for (auto& it : items)
         if (it.type == vm::Marker::kTriangleList && it.text != "ring") it.points.clear();
-      bytes = 8 + items.size() * sizeof(vm::Marker);
-      for (auto& it : items) bytes += it.points.size() * sizeof(msg::geometry_msgs::Point) + 8;
+      bytes = size();
     }
     auto m = markers_.loan(bytes - sizeof(vm::MarkerArray));
     auto* ms = m.alloc(m->markers, static_cast<uint32_t>(items.size()));

@@ -45,6 +45,7 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
     std::map<std::string, size_t> index;
     std::vector<std::string> last_names;  // the layout of the last message with names
     std::vector<size_t> last_pos;         // ... and where its values go
+    size_t last_width{0};                 // the row those positions fill
     bool fixed{false}, named{false};
     std::vector<double> times;
     std::vector<std::vector<std::string>> rows;  // values by column position (shorter: empty after)
@@ -75,12 +76,12 @@ CsvExport exportCsv(const std::string& path, const std::string& dir, const std::
               tb.last_names.push_back(k);
               tb.last_pos.push_back(at->second);
             }
+            tb.last_width = 0;
+            for (size_t pos : tb.last_pos) tb.last_width = std::max(tb.last_width, pos + 1);
             tb.named = true;
             tb.fixed = !t->isVariable();
           }
-          size_t width = 0;
-          for (size_t pos : tb.last_pos) width = std::max(width, pos + 1);
-          row.resize(width);
+          row.resize(tb.last_width);
           for (size_t i = 0; i < cols.size(); ++i) row[tb.last_pos[i]] = std::move(cols[i].second);
         }
         // Time as bagpy writes it: rospy's Time.to_sec()
