@@ -10,6 +10,7 @@ args:
   r: {default: 2.5, doc: "the controller's r (m/s): it follows a leader up to r / (1 - 0.5) = 2 r"}
   profile: {default: $(dirname)/../data/leader_speed.csv, doc: "the leader's speed profile: a CSV with Time and speed"}
   out: {default: $(cwd)/runs/paper_velocity_control, doc: "where the bag, the CSVs and the figure go"}
+  outputs: {default: all, choices: [all, bag, none], doc: "all: the bag, the CSVs and the figure; bag: the bag alone; none: nothing written (a sweep's runs)"}
   vehicle_model: {default: bullet, choices: [bullet, kinematic], doc: "bullet: the rigid-body car (suspension, tyres, slip); kinematic: the same drive on a point mass with bicycle steering, for traffic-scale runs and learning (steps up to 0.1 s; no slip, suspension or pitch)"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, range: [-1.0e6, 1.0e6], doc: "the leader's start, m ahead of the ego"}
@@ -44,6 +45,7 @@ plugins:
     params: {lockstep: $(arg lockstep)}
     if: $(eval controller == "ros")
 record:
+  if: $(eval outputs != "none")
   file: $(arg out)/paper.bag
   # what the tutorial's rosbag record -a kept that the figures and a controller's author use,
   # and the world and its cars (what catsim-view draws when it opens the bag), and the
@@ -52,9 +54,12 @@ record:
     /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom
     /ego/lead_dist /ego/lead_angle /ego/rel_vel /ego/front_laser_points /ego/collisions /leader/collisions
     /world/description /world/state /tf /tf_static
-  csv: $(arg out)/csv
-  csv_topics: /leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel /ego/odom /ego/lead_dist /ego/rel_vel
+  csv: '$(eval outputs == "all" ? out // "/csv" : "")'
+  csv_topics: >-
+    $(eval outputs == "all" ? "/leader/cmd_vel /leader/vel /leader/odom /ego/cmd_vel /ego/cmd_vel_safe /ego/vel
+    /ego/odom /ego/lead_dist /ego/rel_vel" : "all")
 plot:
+  if: $(eval outputs == "all")
   file: $(arg out)/paper.png
   title: "car following with the tutorial's controller (r = $(arg r) m/s)"
   height: 900

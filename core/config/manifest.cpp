@@ -239,10 +239,10 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
 
 Manifest loadManifest(const fs::path& file) {
   Node root = loadYamlFile(file.string(), "manifest");
-  root.expectMap({"name",         "kind",      "library",        "phase",          "priority",    "rate_param",
-                  "doc",          "params",    "vehicle_params", "publishes",      "subscribes",  "subscribes_all",
-                  "scenario_key", "option",    "publishes_any",  "subscribes_any", "free_params", "per_vehicle",
-                  "runs_on",      "interposes"});
+  root.expectMap({"name",         "kind",       "library",          "phase",          "priority",    "rate_param",
+                  "doc",          "params",     "vehicle_params",   "publishes",      "subscribes",  "subscribes_all",
+                  "scenario_key", "option",     "publishes_any",    "subscribes_any", "free_params", "per_vehicle",
+                  "runs_on",      "interposes", "parallel_shutdown"});
   Manifest m;
   m.file = file;
   m.name = root["name"].str();
@@ -276,6 +276,7 @@ Manifest loadManifest(const fs::path& file) {
       root["subscribes_all"].fail("the queue depth for every channel: 1 to " + std::to_string(kMaxQueue));
     m.subscribes_all = static_cast<uint32_t>(q);
   }
+  if (root.has("parallel_shutdown")) m.parallel_shutdown = root["parallel_shutdown"].boolean();
   if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
   if (root.has("option")) {
     Node o = root["option"];

@@ -86,6 +86,7 @@ struct Manifest {
   std::vector<ParamSpec> params;
   std::vector<ParamSpec> vehicle_params;  // the fields a scenario's vehicles may set
   uint32_t subscribes_all{0};             // > 0: subscribes to every channel of the scenario, with this queue depth
+  bool parallel_shutdown{false};          // its shutdown may run on a thread of its own beside the others'
   std::string scenario_key;               // a top-level scenario key this plugin serves ("record": record: {...})
   // option: a catsim-host option that adds an entry of the scenario key (--FLAG VALUE sets
   // parameter `param` of a new instance beside the scenario's own)

@@ -326,19 +326,44 @@ StopReason Host::run(std::optional<uint64_t> max_ticks, const std::function<bool
 void Host::shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
-  // every instance's shutdown runs, even after another failed
-  char err[CATSIM_ERROR_LENGTH];
-  for (auto& in : instances_) {
-    if (!in->self || !in->configured) continue;
+  // every instance's shutdown runs, even after another failed. Those whose manifests say
+  // parallel_shutdown (a recorder's CSVs, a plotter's figure) each run on a thread of their own
+  // beside the others; their log lines and failures are told after, in the scenario's order
+  struct Done {
+    Instance* in;
+    int rc{0};
+    std::string err, log;
+  };
+  std::vector<Done> done;
+  for (auto& in : instances_)
+    if (in->self && in->configured) done.push_back(Done{in.get(), 0, {}, {}});
+  auto shut = [](Done& d) {
+    char err[CATSIM_ERROR_LENGTH];
     err[0] = '\0';
-    if (in->plugin.api->shutdown(in->self, err, sizeof err) != 0) {
-      std::string line = "plugin " + in->spec.name + " failed to shut down: " + err;
-      // the plugin that stopped the run failing again as it shuts down says nothing new
-      if (failure_.empty())
-        failure_ = line;
-      else if (failure_.find("plugin " + in->spec.name + " ") != 0)
-        std::fprintf(stderr, "catsim-host: warning: %s\n", printable(line).c_str());
+    d.rc = d.in->plugin.api->shutdown(d.in->self, err, sizeof err);
+    d.err = err;
+  };
+  std::vector<std::thread> threads;
+  for (Done& d : done)
+    if (d.in->spec.manifest.parallel_shutdown) {
+      d.in->log_to = &d.log;
+      threads.emplace_back(shut, std::ref(d));
     }
+  for (Done& d : done)
+    if (!d.in->log_to) shut(d);
+  for (auto& t : threads) t.join();
+  for (Done& d : done) {
+    if (d.in->log_to) {
+      d.in->log_to = nullptr;
+      std::fputs(d.log.c_str(), stderr);
+    }
+    if (d.rc == 0) continue;
+    std::string line = "plugin " + d.in->spec.name + " failed to shut down: " + d.err;
+    // the plugin that stopped the run failing again as it shuts down says nothing new
+    if (failure_.empty())
+      failure_ = line;
+    else if (failure_.find("plugin " + d.in->spec.name + " ") != 0)
+      std::fprintf(stderr, "catsim-host: warning: %s\n", printable(line).c_str());
   }
   for (auto& in : instances_)
     if (in->self) {

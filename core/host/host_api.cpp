@@ -29,8 +29,12 @@ struct HostApi {
   static void log(void* ctx, int level, const char* text) {
     static const char* kNames[] = {"debug", "info", "warn", "error"};
     if (level < CATSIM_LOG_WARN && I(ctx)->host->opt_.quiet) return;
-    std::fprintf(stderr, "[%s] %s: %s\n", kNames[std::clamp(level, 0, 3)], I(ctx)->spec.name.c_str(),
-                 I(ctx)->host->opt_.isolated ? insideText(text).c_str() : text);
+    std::string line = std::string("[") + kNames[std::clamp(level, 0, 3)] + "] " + I(ctx)->spec.name + ": " +
+                       (I(ctx)->host->opt_.isolated ? insideText(text) : std::string(text)) + "\n";
+    if (I(ctx)->log_to)
+      *I(ctx)->log_to += line;
+    else
+      std::fputs(line.c_str(), stderr);
   }
 
   static int paramFrom(const std::map<std::string, ParamValue>& ps, const char* name, int type, void* out) {

@@ -54,7 +54,8 @@ struct Instance {
   InstanceSpec spec;
   LoadedPlugin plugin;
   void* self{nullptr};
-  bool configured{false};  // its configure ran (so its shutdown runs)
+  bool configured{false};        // its configure ran (so its shutdown runs)
+  std::string* log_to{nullptr};  // a shutdown on a thread of its own: its lines kept here, printed after in order
   uint64_t seed{0};
   uint32_t any_subscriptions{0};           // channels it subscribed to with subscribes_any
   std::map<std::string, PubHandle*> pubs;  // by resolved topic

@@ -2,6 +2,7 @@ name: plotter
 kind: recorder
 library: catsim_plotter
 phase: post_step
+parallel_shutdown: true   # drawing the figure beside the others' shutdowns
 priority: last
 scenario_key: plot
 subscribes_all: 16

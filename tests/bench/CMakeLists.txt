@@ -39,7 +39,7 @@ target_link_libraries(bench_paper PRIVATE catsim_core_internal catsim_physics_co
 target_compile_definitions(bench_paper PRIVATE ${test_defs})
 add_dependencies(bench_paper catsim_physics_bullet catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_laser catsim_distance_estimator catsim_bag_recorder catsim_plotter catsim_idm catsim_gap_truth
-                 catsim_path_follower catsim_traffic_metrics)
+                 catsim_path_follower catsim_traffic_metrics catsim-host)
 add_test(NAME "bench: the paper's experiment and the ring road run" COMMAND bench_paper --quick)
 set_tests_properties("bench: the paper's experiment and the ring road run" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
 

@@ -3,8 +3,12 @@
 //   - the paper's experiment (configs/paper_velocity_control.yaml, 302.8 s of profile) at a
 //     10 ms step as the one command runs it (recording every tick, CSVs and figure after),
 //     at 10 ms without recording, and at 1 ms; targets 1000x and 150x real time;
-//   - the ring road (configs/ring_road.yaml), 22 cars each on its front laser, at 1 ms.
+//   - the ring road (configs/ring_road.yaml), 22 cars each on its front laser, at 1 ms;
+//   - the README's one command (catsim-host configs/default.yaml) whole against whole: with
+//     the bag, CSVs and figure (outputs:=all) against the run with its bag alone
+//     (outputs:=bag) and with nothing written (outputs:=none); target: all <= 1.5x bag.
 //   build/bin/bench_paper [--quick]
+#include "../support/process.hpp"
 #include "host/host.hpp"
 #include "sim.hpp"
 
@@ -121,6 +125,36 @@ int main(int argc, char** argv) {
   ring["sensing"] = "ground_truth";
   Timed g = hosted("ring_road.yaml", ring, false, ring_s);
   std::printf("  the same with gaps from /world/state (gap_truth): %.1fx real time\n", g.sim_s / g.run_s);
+
+  // the one command, whole against whole (a process each, as a user runs it; best of 3)
+  std::printf("\nthe README's command, catsim-host configs/default.yaml --no-broker, whole command (best of %d):\n",
+              quick ? 1 : 3);
+  std::map<std::string, double> whole;
+  for (const char* o : {"all", "bag", "none"}) {
+    double best = 1e9;
+    for (int k = 0; k < (quick ? 1 : 3); ++k) {
+      std::vector<std::string> argv{test::bin("catsim-host"),
+                                    std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml",
+                                    "--no-broker",
+                                    "--quiet",
+                                    "out:=" + (out / "cmd").string(),
+                                    std::string("outputs:=") + o};
+      if (quick) argv.insert(argv.end(), {"--duration", "30"});
+      auto t0 = Clock::now();
+      test::Result r = test::run(argv, std::chrono::seconds(120));
+      double s = seconds(t0);
+      if (r.code != 0) {
+        std::printf("  outputs:=%s failed: %s\n", o, r.err.c_str());
+        return 1;
+      }
+      best = std::min(best, s);
+    }
+    whole[o] = best;
+  }
+  std::printf("  outputs:=all (bag, 9 CSVs, figure) %.3f s; outputs:=bag %.3f s; outputs:=none %.3f s\n", whole["all"],
+              whole["bag"], whole["none"]);
+  std::printf("  all / bag %.2f (target <= 1.5); all / none %.2f\n", whole["all"] / whole["bag"],
+              whole["all"] / whole["none"]);
   fs::remove_all(out);
   return 0;
 }

@@ -1,10 +1,11 @@
 #!/usr/bin/python3
 """Checks catsim's message types against Debian's ROS 1 message packages.
 
-Reads msg_samples' JSON lines; for each type: the MD5 and full definition
-must equal genpy's, the bytes must deserialize with the ROS class and
-serialize back to the same bytes, and every flattened field must have the
-value catsim wrote. Run with /usr/bin/python3 (the Debian ROS packages)."""
+Reads msg_samples' JSON lines; for each sample of each type: the MD5 and full
+definition must equal genpy's, the bytes must deserialize with the ROS class and
+serialize back to the same bytes, every flattened field must have the value
+catsim wrote, and bagpy's algorithm on the decoded message must give catsim's
+bagpy columns and cell texts. Run with /usr/bin/python3 (the Debian ROS packages)."""
 import importlib
 import io
 import json
@@ -14,6 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from rosflat import flatten  # noqa: E402
+import bagpy  # noqa: E402
 
 
 def main():
@@ -52,6 +54,16 @@ def main():
                         break
                 else:
                     problems.append(f"{len(fields)} ROS fields, {len(s['fields'])} catsim fields")
+            names, values = bagpy.columns(m)
+            want = [(n, bagpy.cell(v)) for n, v in zip(names, values)]
+            got = [tuple(f) for f in s['bagpy']]
+            if want != got:
+                for a, b in zip(want, got):
+                    if a != b:
+                        problems.append(f"bagpy column {a!r} != catsim {b!r}")
+                        break
+                else:
+                    problems.append(f"{len(want)} bagpy columns, {len(got)} catsim columns")
         except Exception as e:  # noqa: BLE001 - report any decode failure
             problems.append(f"ROS cannot deserialize: {e}")
         checked += 1

@@ -2,6 +2,7 @@
 
 #include "../support/msg_pattern.hpp"
 
+#include <catsim/msg/bagpy.hpp>
 #include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
@@ -102,6 +103,24 @@ TEST_CASE("flatten names columns as bagpy does", "[sdk][msg]") {
   bool cov = false;
   for (auto& [k, v] : cols) cov |= k == "pose.covariance_35";
   CHECK(cov);
+}
+
+// the expected texts are what Debian's Python 3.11 and PyYAML 6 print for the same strings
+TEST_CASE("bagpy cells: strings as Python's repr and PyYAML's double quotes write them", "[sdk][msg]") {
+  using namespace catsim::msg::bagpy;
+  std::string long_name =
+      "a name long enough that a YAML emitter folds it at a space, past eighty columns, 3 and again at the next "
+      "space after a hundred and sixty columns, \\ escaped";
+  CHECK(yamlDoubleQuoted(long_name) ==
+        "\"a name long enough that a YAML emitter folds it at a space, past eighty columns,\\\n  \\ 3 and again at "
+        "the next space after a hundred and sixty columns, \\\\ escaped\"");
+  CHECK(yamlDoubleQuoted("caf\xc3\xa9 \"q\" \t\x01 \xe2\x80\xa8") == "\"caf\\xE9 \\\"q\\\" \\t\\x01 \\L\"");
+  CHECK(yamlDoubleQuoted(std::string(100, 'x')) == "\"" + std::string(100, 'x') + "\"");
+  CHECK(pyStrRepr("caf\xc3\xa9 it's \x7f\xc2\xa0\xc2\xad\xe2\x80\xa8") ==
+        "\"caf\xc3\xa9 it's \\x7f\\xa0\\xad\\u2028\"");
+  CHECK(pyStrRepr("a'b\"c\n") == "'a\\'b\"c\\n'");
+  const unsigned char bytes[] = {0, 'a', '\'', 0x7f, 0xff, '\\'};
+  CHECK(pyBytesRepr(bytes, sizeof bytes) == "b\"\\x00a'\\x7f\\xff\\\\\"");
 }
 
 TEST_CASE("messageFromYaml builds messages and names bad fields", "[sdk][msg]") {

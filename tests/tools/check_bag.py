@@ -2,10 +2,12 @@
 """Reads a bag with Debian's python3-rosbag (the reader bagpy uses) and checks
 it against catsim-bag's view of the same file.
 
-  check_bag.py BAG CSV_DIR INFO_YAML   every message decodes with its ROS class;
+  check_bag.py BAG CSV_DIR INFO_YAML [--flat]
+                                       every message decodes with its ROS class;
                                        counts, types, MD5s, times match catsim-bag
-                                       info; every CSV catsim-bag export wrote has
-                                       exactly the rows bagpy would flatten
+                                       info; every CSV catsim-bag export wrote is
+                                       byte for byte the file bagpy 0.5 writes (with
+                                       --flat: has the rows of every number a column)
   check_bag.py --write BAG COMPRESSION writes a bag with rosbag (for catsim-bag to read)
 """
 import csv
@@ -15,6 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
 from rosflat import flatten  # noqa: E402
+import bagpy  # noqa: E402
 
 import rosbag
 import yaml
@@ -24,7 +27,7 @@ def csv_name(topic):
     return topic.replace('/', '-').lstrip('-') + '.csv'
 
 
-def check(bag_path, csv_dir, info_yaml):
+def check(bag_path, csv_dir, info_yaml, flat):
     failures = []
     bag = rosbag.Bag(bag_path)
     info = yaml.safe_load(open(info_yaml))
@@ -46,10 +49,13 @@ def check(bag_path, csv_dir, info_yaml):
         if abs(ros - info[key]) > 1e-9:
             failures.append(f"{key}: rosbag {ros} catsim {info[key]}")
     # every message, decoded by its ROS class, flattened as bagpy does
-    rows, columns = {}, {}
+    rows, columns, messages = {}, {}, {}
     for topic, msg, t in bag.read_messages():
         if msg._md5sum != ti.msg_types[msg._type]:
             failures.append(f"{topic}: class md5 {msg._md5sum}")
+        if not flat:
+            messages.setdefault(topic, []).append((msg, t))
+            continue
         cols = []
         flatten(msg, '', cols)
         order = columns.setdefault(topic, {})
@@ -57,7 +63,22 @@ def check(bag_path, csv_dir, info_yaml):
             order.setdefault(k, len(order))
         rows.setdefault(topic, []).append((repr(t.to_sec()), dict(cols)))
     checked = 0
-    for topic in ti.topics:
+    for topic in ti.topics if not flat else ():
+        with open(f"{csv_dir}/{csv_name(topic)}", 'rb') as f:
+            got = f.read()
+        want = bagpy.topic_csv(messages[topic])
+        if got != want:
+            g, w = got.split(b'\r\n'), want.split(b'\r\n')
+            for i, (a, b) in enumerate(zip(g, w)):
+                if a != b:
+                    k = next(j for j in range(min(len(a), len(b)) + 1) if j >= min(len(a), len(b)) or a[j] != b[j])
+                    failures.append(f"{csv_name(topic)} line {i + 1} byte {k}: catsim {a[max(0, k - 30):k + 40]!r} "
+                                    f"bagpy {b[max(0, k - 30):k + 40]!r}")
+                    break
+            else:
+                failures.append(f"{csv_name(topic)}: {len(g)} lines, bagpy {len(w)}")
+        checked += len(messages[topic])
+    for topic in ti.topics if flat else ():
         with open(f"{csv_dir}/{csv_name(topic)}", newline='') as f:
             got = list(csv.reader(f))
         # a pandas frame of the rows: the union of columns, empty where a row has none
@@ -104,4 +125,4 @@ def write(bag_path, compression):
 if __name__ == '__main__':
     if sys.argv[1] == '--write':
         sys.exit(write(sys.argv[2], sys.argv[3]))
-    sys.exit(check(sys.argv[1], sys.argv[2], sys.argv[3]))
+    sys.exit(check(sys.argv[1], sys.argv[2], sys.argv[3], '--flat' in sys.argv[4:]))

@@ -34,16 +34,26 @@ std::string scenario(const std::string& bag, const std::string& record_extra = "
          bag + "\"" + record_extra + "}\n";
 }
 
-/// catsim-bag info --yaml + export --csv, then check_bag.py against python3-rosbag
+/// catsim-bag info --yaml + export --csv (bagpy's style, then --csv-style flat into NAME_flat),
+/// then check_bag.py against python3-rosbag on both
 Result checkWithRosbag(const fs::path& bag) {
   fs::path dir = bag.parent_path() / (bag.stem().string() + "_csv");
+  fs::path flat = bag.parent_path() / (bag.stem().string() + "_flat");
   Result info = run({bin("catsim-bag"), "info", bag.string(), "--yaml"});
   REQUIRE(info.code == 0);
   writeFile(dir / "info.yaml", info.out);
   Result exp = run({bin("catsim-bag"), "export", bag.string(), "--csv", dir.string()});
   INFO(exp.err);
   REQUIRE(exp.code == 0);
-  return run({kPy, kCheck, bag.string(), dir.string(), (dir / "info.yaml").string()});
+  Result exp_flat = run({bin("catsim-bag"), "export", bag.string(), "--csv", flat.string(), "--csv-style", "flat"});
+  INFO(exp_flat.err);
+  REQUIRE(exp_flat.code == 0);
+  Result r = run({kPy, kCheck, bag.string(), dir.string(), (dir / "info.yaml").string()});
+  Result f = run({kPy, kCheck, bag.string(), flat.string(), (dir / "info.yaml").string(), "--flat"});
+  r.out += f.out;
+  r.err += f.err;
+  if (r.code == 0) r.code = f.code;
+  return r;
 }
 
 }  // namespace
@@ -172,7 +182,7 @@ TEST_CASE("catsim-bag: a bag written by python3-rosbag is read by info, export a
                              Catch::Contains("/ego/front_laser_points") && Catch::Contains(comp + " [1/1 chunks"));
     CHECK(checkWithRosbag(bag).code == 0);  // export gives bagpy's columns and values
     std::string lead = readFile(d / "py_csv" / "ego-lead_dist.csv");
-    CHECK(lead.rfind("Time,data\n1.0,100.0\n1.02,99.0\n", 0) == 0);
+    CHECK(lead.rfind("Time,data\r\n1.0,100.0\r\n1.02,99.0\r\n", 0) == 0);
     std::string scan = readFile(d / "py_csv" / "ego-front_laser_points.csv");
     CHECK_THAT(scan, Catch::Contains("ranges_0,ranges_1") && Catch::Contains("ego/laser"));
   }
@@ -364,6 +374,64 @@ TEST_CASE("catsim-bag: a record time that disagrees with the index is left out w
   Result play = run({bin("catsim-host"), (d / "play.yaml").string(), "--duration", "1.5"});
   INFO(play.err);
   CHECK(play.code == 0);
+}
+
+TEST_CASE(
+    "record: csv: a run's CSVs are bagpy's byte for byte, made as it runs; csv_style flat is every number a column",
+    "[tools][bag]") {
+  env();
+  auto d = tempDir("csv_styles");
+  // two recorders of one run: bagpy's CSVs (the default) and the flat ones, each beside its bag
+  std::string base = scenario((d / "a.bag").string(), ", csv: " + (d / "bagpy").string());
+  base = base.substr(0, base.find("record:"));
+  writeFile(d / "s.yaml", base + "record:\n  - {file: " + (d / "a.bag").string() + ", csv: " + (d / "bagpy").string() +
+                              "}\n  - {file: " + (d / "b.bag").string() + ", csv: " + (d / "flat").string() +
+                              ", csv_style: flat}\n");
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1.5", "--no-broker"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("as bagpy writes them") && Catch::Contains("every number a column"));
+  // bagpy's algorithm on Debian's python3-rosbag gives the host's files, byte for byte (ModelStates'
+  // and the world's arrays of messages, Odometry's covariance tuples, /tf, the laser-free path)
+  Result info = run({bin("catsim-bag"), "info", (d / "a.bag").string(), "--yaml"});
+  REQUIRE(info.code == 0);
+  writeFile(d / "info.yaml", info.out);
+  Result check = run({kPy, kCheck, (d / "a.bag").string(), (d / "bagpy").string(), (d / "info.yaml").string()});
+  INFO(check.out << check.err);
+  CHECK(check.code == 0);
+  std::string odom = readFile(d / "bagpy" / "ego-odom.csv");
+  CHECK_THAT(odom,
+             Catch::Contains(",pose.covariance,") && Catch::Contains("\"(0.0, 0.0, 0.0,") && Catch::Contains("\r\n"));
+  CHECK_THAT(odom, !Catch::Contains("covariance_0"));
+  CHECK(readFile(d / "bagpy" / "world-state.csv").rfind("Time,name,pose,twist\r\n", 0) == 0);  // arrays of messages
+  // the flat CSVs the run wrote are catsim-bag export --csv-style flat of its bag
+  Result x = run({bin("catsim-bag"), "export", (d / "b.bag").string(), "--csv", (d / "flat_export").string(),
+                  "--csv-style", "flat"});
+  REQUIRE(x.code == 0);
+  size_t files = 0;
+  for (auto& e : fs::directory_iterator(d / "flat")) {
+    CHECK(readFile(e.path()) == readFile(d / "flat_export" / e.path().filename()));
+    ++files;
+  }
+  CHECK(files >= 8);
+  CHECK_THAT(readFile(d / "flat" / "ego-odom.csv"), Catch::Contains("pose.covariance_35"));
+  Result checkf =
+      run({kPy, kCheck, (d / "b.bag").string(), (d / "flat").string(), (d / "info.yaml").string(), "--flat"});
+  INFO(checkf.out << checkf.err);
+  CHECK_THAT(checkf.out, Catch::Contains("1 passed, 0 failed"));
+  // bad styles: one line each, nothing run
+  writeFile(d / "bad.yaml",
+            base + "record: {file: " + (d / "c.bag").string() + ", csv: " + (d / "c").string() + ", csv_style: tsv}\n");
+  Result bad = run({bin("catsim-host"), (d / "bad.yaml").string(), "--duration", "0.1", "--no-broker"});
+  CHECK(bad.code != 0);
+  CHECK_THAT(bad.err, Catch::Contains("csv_style") && Catch::Contains("tsv"));
+  CHECK(bad.errLines().size() == 1);
+  CHECK_FALSE(fs::exists(d / "c.bag"));
+  Result badx =
+      run({bin("catsim-bag"), "export", (d / "a.bag").string(), "--csv", (d / "x").string(), "--csv-style", "tsv"});
+  CHECK(badx.code == 2);
+  CHECK_THAT(badx.err, Catch::Contains("--csv-style: 'tsv' is not bagpy or flat"));
+  CHECK_FALSE(fs::exists(d / "x"));
 }
 
 TEST_CASE("files: everything catsim writes is created 0644 at most, whatever the umask", "[tools][bag]") {

@@ -92,6 +92,31 @@ TEST_CASE("plot: a scenario draws its figure when the run ends", "[tools][plot]"
   CHECK(inkedPixels(d / "fig.png", 640, 400) > 300);
 }
 
+TEST_CASE("plot and record: shutdowns side by side still tell their lines in order and fail the run", "[tools][plot]") {
+  // the recorder's and the plotters' shutdowns run on threads of their own (parallel_shutdown);
+  // a figure with no data (no contact, so nothing on /ego/collisions) fails the run in one line
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_TEST_PLUGIN_DIR ":" CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("plot_parallel");
+  writeFile(d / "s.yaml",
+            "step: 0.01\nvehicles:\n  - {robot: ego}\nplugins:\n"
+            "  - {plugin: physics_kinematic, params: {world: empty}}\n"
+            "  - {plugin: stepvel, robot: ego, params: {constVel: 2}}\n"
+            "record: {file: run.bag, csv: ./csv}\n"
+            "plot:\n  - {file: a.png, series: /ego/vel:linear.x}\n"
+            "  - {file: b.png, series: /ego/collisions:data}\n");
+  Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1", "--no-broker"});
+  CHECK(r.code == 1);
+  auto lines = r.errLines();
+  REQUIRE(lines.size() == 4);
+  CHECK_THAT(lines[0], Catch::StartsWith("[info] record: bag: "));
+  CHECK_THAT(lines[1], Catch::StartsWith("[info] record: CSVs: "));
+  CHECK_THAT(lines[2], Catch::StartsWith("[info] plot0: figure: "));
+  CHECK(lines[3] == "catsim-host: error: plugin plot1 failed to shut down: no data to plot");
+  CHECK(inkedPixels(d / "a.png", 1000, 600) > 300);
+  CHECK(fs::exists(d / "csv" / "ego-vel.csv"));
+  CHECK_FALSE(fs::exists(d / "b.png"));
+}
+
 TEST_CASE("catsim-plot --live draws from a running host", "[tools][plot]") {
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("plot_live");

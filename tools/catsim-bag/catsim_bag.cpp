@@ -34,6 +34,7 @@ const char* kUsage =
     "\n"
     "  info BAG [--yaml]                  duration, start, end, messages, topics, compression\n"
     "  export BAG --csv DIR [TOPIC...]    one CSV per topic, as bagpy writes them (/ego/vel -> ego-vel.csv)\n"
+    "         [--csv-style bagpy|flat]    flat: every number its own column (pose.covariance_0, ...)\n"
     "  reindex BAG [-O OUT]               recover a bag whose writer died (BAG or BAG.active)\n"
     "  record [-a | TOPIC...] -O BAG [--compression none|bz2|lz4]\n"
     "                                     record a running host's channels from another process\n"
@@ -183,8 +184,9 @@ int cmdInfo(const std::string& path, bool yaml) {
   return 0;
 }
 
-int cmdExport(const std::string& path, const std::string& dir, const std::vector<std::string>& topics) {
-  bag::CsvExport x = bag::exportCsv(path, dir, topics);
+int cmdExport(const std::string& path, const std::string& dir, const std::vector<std::string>& topics,
+              bag::CsvStyle style) {
+  bag::CsvExport x = bag::exportCsv(path, dir, topics, style);
   warnSkipped(path, x.skipped);
   for (auto& f : x.files) std::printf("%s\n", f.c_str());
   return 0;
@@ -295,6 +297,7 @@ int main(int argc, char** argv) {
   bool yaml = false, all = false;
   double rate = 1.0;
   bag::Compression comp = bag::Compression::kNone;
+  bag::CsvStyle csv_style = bag::CsvStyle::kBagpy;
   try {
     for (size_t i = 1; i < args.size(); ++i) {
       const std::string& a = args[i];
@@ -310,7 +313,12 @@ int main(int argc, char** argv) {
         out = value();
       else if (a == "--csv")
         csv_dir = value();
-      else if (a == "--compression")
+      else if (a == "--csv-style") {
+        std::string v = value();
+        auto st = bag::csvStyleFromName(v);
+        if (!st) fail("--csv-style: '" + printable(v) + "' is not bagpy or flat", 2);
+        csv_style = *st;
+      } else if (a == "--compression")
         comp = bag::parseCompression(value());
       else if (a == "--bz2" || a == "-j")
         comp = bag::Compression::kBz2;
@@ -331,7 +339,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "export") {
       if (pos.empty() || csv_dir.empty()) fail("usage: catsim-bag export BAG --csv DIR [TOPIC...]", 2);
-      return cmdExport(pos[0], csv_dir, std::vector<std::string>(pos.begin() + 1, pos.end()));
+      return cmdExport(pos[0], csv_dir, std::vector<std::string>(pos.begin() + 1, pos.end()), csv_style);
     }
     if (cmd == "reindex") {
       if (pos.size() != 1) fail("usage: catsim-bag reindex BAG [-O OUT]", 2);

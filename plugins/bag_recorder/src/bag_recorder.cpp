@@ -3,6 +3,7 @@
 #include <catsim/msg/types.hpp>
 #include <catsim/plugin.hpp>
 
+#include <algorithm>
 #include <memory>
 #include <set>
 
@@ -21,6 +22,7 @@ class BagRecorder {
     o.split_ns = static_cast<int64_t>(p.get<double>("split_duration") * 1e9);
     o.callerid = "/catsim";
     csv_ = p.get<std::string>("csv");
+    csv_style_ = *catsim::bag::csvStyleFromName(p.get<std::string>("csv_style"));  // the manifest's choices
     auto csv_wanted = catsim::bag::TopicSelection::parse(p.get<std::string>("csv_topics"));
     if (csv_.empty() && p.get<std::string>("csv_topics") != "all")
       throw catsim::Error("csv_topics: given without csv: (the folder the CSVs go to)");
@@ -41,9 +43,22 @@ class BagRecorder {
     std::set<std::string> recorded;
     for (auto& [topic, t] : chosen) recorded.insert(topic);
     csv_wanted.requireIn(recorded, "a recorded topic");
-    csv_topics_ = csv_wanted.names();
+    if (!csv_.empty()) {
+      // the CSVs are made from the bag's bytes as they are written, on a thread of their own:
+      // when the run ends they are ready (the bag is not read again)
+      csv_builder_ = std::make_unique<catsim::bag::CsvBuilder>(csv_style_);
+      o.on_write = [this](size_t topic, int64_t time_ns, std::string_view wire) {
+        if (topic < csv_of_.size() && csv_of_[topic] != kNoCsv) csv_builder_->add(csv_of_[topic], time_ns, wire);
+      };
+    }
     rec_ = std::make_unique<catsim::bag::Recorder>(o);
-    for (auto& [topic, t] : chosen) subs_.push_back({ctx.subscribeRaw(topic, *t), rec_->topic(topic, *t)});
+    for (auto& [topic, t] : chosen) {
+      size_t handle = rec_->topic(topic, *t);
+      subs_.push_back({ctx.subscribeRaw(topic, *t), handle});
+      if (!csv_builder_) continue;
+      csv_of_.resize(std::max(csv_of_.size(), handle + 1), kNoCsv);
+      if (csv_wanted.wants(topic)) csv_of_[handle] = csv_builder_->topic(topic, *t);
+    }
   }
 
   void postStep(const catsim::sdk::StepInfo& info) {
@@ -67,9 +82,9 @@ class BagRecorder {
     ctx_->logInfo("bag: " + rec_->file() + " (" + std::to_string(rec_->messages()) + " messages)");
     if (csv_.empty()) return;
     // the bag as bagpy users had it: one CSV per topic
-    auto x = catsim::bag::exportCsv(rec_->file(), csv_, csv_topics_);
-    ctx_->logInfo("CSVs: " + csv_ + "/ (" + std::to_string(x.files.size()) +
-                  " files, one per topic, as bagpy writes them)");
+    auto files = csv_builder_->finish(csv_, rec_->file());
+    ctx_->logInfo("CSVs: " + csv_ + "/ (" + std::to_string(files.size()) + " files, one per topic, " +
+                  (csv_style_ == catsim::bag::CsvStyle::kBagpy ? "as bagpy writes them)" : "every number a column)"));
   }
 
  private:
@@ -81,7 +96,10 @@ class BagRecorder {
   bool ticked_{false};
   std::vector<Sub> subs_;
   std::string csv_;
-  std::vector<std::string> csv_topics_;  // empty: all
+  catsim::bag::CsvStyle csv_style_{catsim::bag::CsvStyle::kBagpy};
+  static constexpr size_t kNoCsv = static_cast<size_t>(-1);
+  std::unique_ptr<catsim::bag::CsvBuilder> csv_builder_;
+  std::vector<size_t> csv_of_;  // by the recorder's topic handle: the CSV table's handle, or kNoCsv
   catsim::sdk::Context* ctx_{nullptr};
 };
 

@@ -1,10 +1,12 @@
 // plotter: collects the requested fields during a run and draws them at its end.
+#include <catsim/msg/number_at.hpp>
 #include <catsim/msg/text.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/plot/plot.hpp>
 #include <catsim/plugin.hpp>
 
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -40,6 +42,9 @@ class Plotter {
       std::string unit = catsim::plot::unitOf(it->second, tf.first, tf.second);
       series_.push_back({tf.first + ":" + tf.second + (unit.empty() ? "" : " [" + unit + "]"), {}, {}, panel});
       fields_.push_back(tf);
+      // a field of struct fields alone is read at its offset; one inside an array
+      // (ranges_3) is looked up by its flattened column name in each message
+      at_.push_back(catsim::msg::numberAt(*type, tf.second));
     }
     if (series_.empty()) throw catsim::Error("series: name at least one /topic:field");
     ctx_ = &ctx;
@@ -52,7 +57,8 @@ class Plotter {
         double t = m.info().hasSimTime() ? m.info().simTime() : info.simTime();
         for (size_t k = 0; k < fields_.size(); ++k) {
           if (fields_[k].first != topic) continue;
-          auto y = catsim::msg::numericField(sub.type(), m.data(), fields_[k].second);
+          auto y = at_[k] ? std::optional<double>(at_[k]->get(m.data()))
+                          : catsim::msg::numericField(sub.type(), m.data(), fields_[k].second);
           if (y) {
             series_[k].t.push_back(t);
             series_[k].y.push_back(*y);
@@ -79,6 +85,7 @@ class Plotter {
   std::map<std::string, catsim::sdk::RawSubscriber> subs_;
   std::vector<catsim::plot::Series> series_;
   std::vector<std::pair<std::string, std::string>> fields_;
+  std::vector<std::optional<catsim::msg::NumberAt>> at_;  // by series
 };
 
 }  // namespace

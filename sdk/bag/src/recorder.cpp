@@ -108,6 +108,7 @@ void Recorder::flush(int64_t now_ns) {
       t.connected = true;
     }
     writer_->write(t.conn, it.time, it.wire.data(), it.wire.size());
+    if (opt_.on_write) opt_.on_write(it.topic, it.time, it.wire);
   }
   messages_ += used_;
   used_ = 0;

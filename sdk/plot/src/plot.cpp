@@ -14,8 +14,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
-#include <mutex>
 #include <limits>
+#include <mutex>
 
 namespace catsim::plot {
 
@@ -95,6 +95,51 @@ std::string unitOfLabel(const std::string& l) {
   return a == std::string::npos ? std::string() : l.substr(a + 1);
 }
 
+/// a series as a path, pen up across non-finite values. A pixel column of many points (a
+/// 300 s run at 100 Hz on 1000 pixels has 30 a column) is drawn through its first, lowest,
+/// highest and last point, in time order: the same ink for a tenth of the points
+void polyline(cairo_t* cr, const Frame& f, const Series& s) {
+  const size_t n = std::min(s.t.size(), s.y.size());
+  bool pen = false;
+  size_t first = 0, lo = 0, hi = 0, last = 0;
+  bool open = false;
+  double column = 0;
+  auto put = [&](size_t i) {
+    if (pen)
+      cairo_line_to(cr, f.X(s.t[i]), f.Y(s.y[i]));
+    else
+      cairo_move_to(cr, f.X(s.t[i]), f.Y(s.y[i]));
+    pen = true;
+  };
+  auto flush = [&] {
+    if (!open) return;
+    size_t idx[4] = {first, lo, hi, last};
+    std::sort(idx, idx + 4);
+    for (int j = 0; j < 4; ++j)
+      if (j == 0 || idx[j] != idx[j - 1]) put(idx[j]);
+    open = false;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(s.y[i])) {
+      flush();
+      pen = false;
+      continue;
+    }
+    double c = std::floor(f.X(s.t[i]));
+    if (open && c == column) {
+      if (s.y[i] < s.y[lo]) lo = i;
+      if (s.y[i] > s.y[hi]) hi = i;
+      last = i;
+      continue;
+    }
+    flush();
+    column = c;
+    first = lo = hi = last = i;
+    open = true;
+  }
+  flush();
+}
+
 void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
   const double W = o.width, H = o.height;
   int panels = 1;
@@ -140,18 +185,7 @@ void render(cairo_t* cr, const std::vector<Series>& series, const Options& o) {
     for (size_t k : mine) {
       const auto& c = kColors[k % 8];
       cairo_set_source_rgb(cr, c[0], c[1], c[2]);
-      bool pen = false;
-      for (size_t i = 0; i < series[k].t.size(); ++i) {
-        if (!std::isfinite(series[k].y[i])) {
-          pen = false;
-          continue;
-        }
-        if (pen)
-          cairo_line_to(cr, f.X(series[k].t[i]), f.Y(series[k].y[i]));
-        else
-          cairo_move_to(cr, f.X(series[k].t[i]), f.Y(series[k].y[i]));
-        pen = true;
-      }
+      polyline(cr, f, series[k]);
       cairo_stroke(cr);
     }
     cairo_restore(cr);
@@ -304,6 +338,7 @@ void write(const Options& o, const std::string& path, const std::function<void(c
   cairo_t* cr = cairo_create(surf);
   try {
     paint(cr);
+
   } catch (...) {
     cairo_destroy(cr);
     cairo_surface_destroy(surf);

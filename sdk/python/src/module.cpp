@@ -7,6 +7,7 @@
 
 #include <catsim/python/bridge.h>
 #include <catsim/host.hpp>
+#include <catsim/msg/number_at.hpp>
 #include <catsim/msg/types.hpp>
 
 #include <pybind11/numpy.h>
@@ -60,82 +61,13 @@ const char* reasonName(EndReason r) {
   return "running";
 }
 
-/// where one number lies in a message of a type: a path of struct fields ("linear.x")
-struct NumberAt {
-  uint32_t offset{0};
-  msg::Kind kind{msg::Kind::kFloat64};
-
-  template <class T>
-  static double as(const char* p) {
-    T v;
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<double>(v);
-  }
-  template <class T>
-  static void store(char* p, double d) {
-    T v = static_cast<T>(d);
-    std::memcpy(p, &v, sizeof v);
-  }
-  [[nodiscard]] double get(const char* chunk) const {
-    const char* p = chunk + offset;
-    switch (kind) {
-      case msg::Kind::kBool:
-        return *p ? 1.0 : 0.0;
-      case msg::Kind::kInt8:
-        return as<int8_t>(p);
-      case msg::Kind::kUInt8:
-        return as<uint8_t>(p);
-      case msg::Kind::kInt16:
-        return as<int16_t>(p);
-      case msg::Kind::kUInt16:
-        return as<uint16_t>(p);
-      case msg::Kind::kInt32:
-        return as<int32_t>(p);
-      case msg::Kind::kUInt32:
-        return as<uint32_t>(p);
-      case msg::Kind::kInt64:
-        return as<int64_t>(p);
-      case msg::Kind::kUInt64:
-        return as<uint64_t>(p);
-      case msg::Kind::kFloat32:
-        return as<float>(p);
-      default:
-        return as<double>(p);
-    }
-  }
-  /// a writer's field is a floating-point one (numberAt checks)
-  void put(char* chunk, double v) const {
-    if (kind == msg::Kind::kFloat32)
-      store<float>(chunk + offset, v);
-    else
-      store<double>(chunk + offset, v);
-  }
-};
+using msg::NumberAt;
 
 NumberAt numberAt(const msg::TypeInfo& type, const std::string& field, const std::string& who) {
-  NumberAt at;
-  const msg::TypeInfo* t = &type;
-  size_t start = 0;
-  for (;;) {
-    size_t dot = field.find('.', start);
-    std::string name = field.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const msg::Field* f = nullptr;
-    for (const msg::Field& c : t->fields)
-      if (name == c.name) f = &c;
-    if (!f) raise(who + ": " + std::string(t->name) + " has no field '" + name + "' (in " + field + ")");
-    if (f->var_array || f->fixed_count) raise(who + ": " + field + " is an array, not one number");
-    at.offset += f->offset;
-    if (dot == std::string::npos) {
-      if (f->kind > msg::Kind::kFloat64) raise(who + ": " + field + " is not a number");
-      if (who == "field_writer" && f->kind != msg::Kind::kFloat32 && f->kind != msg::Kind::kFloat64)
-        raise(who + ": " + field + " is not a floating-point field");
-      at.kind = f->kind;
-      return at;
-    }
-    if (f->kind != msg::Kind::kStruct) raise(who + ": " + name + " in " + field + " has no fields");
-    t = f->nested();
-    start = dot + 1;
-  }
+  std::string why;
+  auto at = msg::numberAt(type, field, &why, who == "field_writer");
+  if (!at) raise(who + ": " + why);
+  return *at;
 }
 
 /// the newest value of one numeric field on many channels of one type, as a numpy array, in

@@ -1,5 +1,6 @@
 // Text views of any catsim message, driven by its TypeInfo alone:
-// rostopic-echo YAML, bagpy-style flattened columns, and numbers for plots.
+// rostopic-echo YAML, flattened columns (every number its own, `ranges_0`, `pose.covariance_35`:
+// the flat CSV style; bagpy's own layout is bagpyRow in catsim/msg/bagpy.hpp), and numbers for plots.
 #pragma once
 
 #include <catsim/msg/core.hpp>
@@ -227,7 +228,7 @@ inline std::string toYaml(const TypeInfo& t, const void* msg) {
   return out;
 }
 
-/// bagpy-style flattened (column, value) pairs: `linear.x`, `ranges_0`, `header.stamp.secs`
+/// flattened (column, value) pairs, every number its own: `linear.x`, `ranges_0`, `header.stamp.secs`
 inline std::vector<std::pair<std::string, std::string>> flatten(const TypeInfo& t, const void* msg) {
   std::vector<std::pair<std::string, std::string>> out;
   detail::flattenStruct(t, static_cast<const char*>(msg), "", out);

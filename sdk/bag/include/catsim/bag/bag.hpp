@@ -20,7 +20,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace catsim::bag {
@@ -214,9 +216,68 @@ struct CsvExport {
   std::vector<std::string> files;  // written, one per topic
   uint64_t skipped{0};             // messages a damaged index left out
 };
-/// one CSV per topic of the bag (or of `topics`) in `dir`, as bagpy writes them: Time (the
-/// record time in s), then every flattened field (linear.x, ...); each file appears whole
-/// or not at all. Throws catsim::Error naming the bag or file
-CsvExport exportCsv(const std::string& bag, const std::string& dir, const std::vector<std::string>& topics = {});
+
+/// how a CSV lays out a message
+enum class CsvStyle {
+  /// bagpy 0.5's `message_by_topic` exactly: the columns of a topic's first message, a
+  /// top-level numeric array split into name_0..N, every other array one column of its Python
+  /// text (`pose.covariance` -> "(0.0, ...)"), Time = secs + nsecs * 1e-9, CRLF line ends
+  kBagpy,
+  /// every number its own column (`pose.covariance_0`, `poses_3.pose.position.x`), the union
+  /// of every message's columns, LF line ends
+  kFlat,
+};
+
+/// "bagpy" or "flat"; nullopt for anything else
+std::optional<CsvStyle> csvStyleFromName(std::string_view name);
+
+/// CSV tables built message by message, one per topic (what exportCsv and a recorder's
+/// csv: share): add() each message in the bag's order, then write() the files.
+class CsvTables {
+ public:
+  explicit CsvTables(CsvStyle style);
+  ~CsvTables();
+  CsvTables(const CsvTables&) = delete;
+  CsvTables& operator=(const CsvTables&) = delete;
+  /// a topic's table; returns the handle add() takes
+  size_t topic(const std::string& name, const msg::TypeInfo& type);
+  /// one message of a topic in chunk layout, recorded at `time_ns`
+  void add(size_t topic, int64_t time_ns, const void* msg);
+  /// one CSV per topic with messages in `dir` (created), each written beside its name and
+  /// renamed when whole; returns their paths. Throws catsim::Error naming the folder or file
+  [[nodiscard]] std::vector<std::string> write(const std::string& dir) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// CSV tables built on a thread of their own from ROS 1 bytes (a recorder's, as it writes
+/// them into its bag): the run goes on while the rows are made, and the files are ready
+/// when it ends.
+class CsvBuilder {
+ public:
+  explicit CsvBuilder(CsvStyle style);
+  ~CsvBuilder();  ///< stops the thread; writes nothing
+  CsvBuilder(const CsvBuilder&) = delete;
+  CsvBuilder& operator=(const CsvBuilder&) = delete;
+  /// a topic's table, before the first add(); returns the handle add() takes
+  size_t topic(const std::string& name, const msg::TypeInfo& type);
+  /// one message (ROS 1 bytes) recorded at `time_ns`: queued, decoded on the builder's thread
+  void add(size_t topic, int64_t time_ns, std::string_view wire);
+  /// waits for every queued message, then writes the files (CsvTables::write). Throws
+  /// catsim::Error for a malformed message (naming `source` and the topic) or a file it
+  /// cannot write
+  std::vector<std::string> finish(const std::string& dir, const std::string& source);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// one CSV per topic of the bag (or of `topics`) in `dir`, laid out as `style` says; each
+/// file appears whole or not at all. Throws catsim::Error naming the bag or file
+CsvExport exportCsv(const std::string& bag, const std::string& dir, const std::vector<std::string>& topics = {},
+                    CsvStyle style = CsvStyle::kBagpy);
 
 }  // namespace catsim::bag

@@ -6,6 +6,7 @@
 #include <catsim/msg/core.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -41,6 +42,9 @@ struct RecorderOptions {
   uint64_t split_bytes{0};  ///< start a new bag past this size (0: never); run.bag -> run_0.bag, run_1.bag
   int64_t split_ns{0};      ///< start a new bag after this much time (0: never)
   std::string callerid;     ///< the connections' callerid
+  /// called for every message as it goes into the bag, in the bag's order (a recorder's CSVs
+  /// are made from these bytes as the run goes): the topic's handle, its record time, its bytes
+  std::function<void(size_t topic, int64_t time_ns, std::string_view wire)> on_write;
 };
 
 /// Writes messages into a bag (or a series of split bags): each batch of
