@@ -321,12 +321,10 @@ void Loader::load(const std::string& file, const std::map<std::string, std::stri
       if (!e.node.IsMap()) e.fail("expected a map of " + pluginForKey(k) + " parameters");
       // if: / unless: switch the entry, as they do a plugins: entry (they are no parameters)
       if (!enabled(e)) continue;
-      if (e.has("if") || e.has("unless")) {
-        YAML::Node c = YAML::Clone(e.node);
-        c.remove("if");
-        c.remove("unless");
-        e = Node{c, e.file, e.path};
-      }
+      // taken out in place: a copy would lose every value's line and column, and with them what
+      // the command line set (out:=runs/x is relative to the working directory, not the file)
+      e.node.remove("if");
+      e.node.remove("unless");
       keyed(k, e, file, n.node.IsSequence() ? k + std::to_string(i) : k, depth);
     }
   }

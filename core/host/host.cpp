@@ -327,7 +327,7 @@ void Host::shutdown() {
   if (shut_down_) return;
   shut_down_ = true;
   // every instance's shutdown runs, even after another failed. Those whose manifests say
-  // parallel_shutdown (a recorder's CSVs, a plotter's figure) each run on a thread of their own
+  // parallel_shutdown (files to finish: a recording's CSVs, a figure) each run on a thread of their own
   // beside the others; their log lines and failures are told after, in the scenario's order
   struct Done {
     Instance* in;

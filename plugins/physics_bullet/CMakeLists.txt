@@ -7,5 +7,7 @@ set_target_properties(catsim_physics_core PROPERTIES POSITION_INDEPENDENT_CODE O
 catsim_add_plugin(NAME physics_bullet SOURCES src/physics_bullet.cpp LINK catsim_physics_core)
 # worlds: $CATSIM_DATA_PATH, the installed share/catsim/data/worlds (relative to the installed plugin), the source tree
 file(RELATIVE_PATH worlds_rel /p/${CATSIM_PLUGIN_INSTALL_DIR}/physics_bullet /p/${CMAKE_INSTALL_DATADIR}/catsim/data/worlds)
+file(RELATIVE_PATH prefix_rel /p/${CATSIM_PLUGIN_INSTALL_DIR}/physics_bullet /p)  # the install prefix: /world/description names a world under it
 target_compile_definitions(catsim_physics_bullet PRIVATE CATSIM_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-                                                         CATSIM_WORLDS_FROM_PLUGIN="${worlds_rel}")
+                                                         CATSIM_WORLDS_FROM_PLUGIN="${worlds_rel}"
+                                                         CATSIM_PREFIX_FROM_PLUGIN="${prefix_rel}")

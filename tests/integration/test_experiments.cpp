@@ -146,6 +146,37 @@ TEST_CASE("paper experiment: a bad speed profile is one line before the run, and
   CHECK(noSharedMemoryLeft());
 }
 
+TEST_CASE("paper and ring road: out:=DIR is the working directory's, and outputs:= chooses what is written",
+          "[integration][experiments]") {
+  // their record: and plot: entries are switched by if: (outputs); a relative out:= given on the
+  // command line stays relative to where the command runs, as it does without a switch
+  plugins();
+  auto d = tempDir("outputs");
+  auto in = [&](const std::vector<std::string>& argv) {
+    Result r = run(argv, std::chrono::seconds(120), d);
+    INFO(r.err);
+    CHECK(r.code == 0);
+    return r;
+  };
+  in({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=runs/all", "--duration", "3", "--no-broker"});
+  CHECK(fs::exists(d / "runs" / "all" / "paper.bag"));
+  CHECK(fs::exists(d / "runs" / "all" / "paper.png"));
+  CHECK(fs::exists(d / "runs" / "all" / "csv" / "ego-vel.csv"));
+  in({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=runs/bag", "outputs:=bag", "--duration", "3",
+      "--no-broker"});
+  CHECK(fs::exists(d / "runs" / "bag" / "paper.bag"));
+  CHECK_FALSE(fs::exists(d / "runs" / "bag" / "paper.png"));
+  CHECK_FALSE(fs::exists(d / "runs" / "bag" / "csv"));
+  in({bin("catsim-host"), config("default.yaml"), "out:=runs/none", "outputs:=none", "--duration", "3", "--no-broker"});
+  CHECK_FALSE(fs::exists(d / "runs" / "none"));
+  in({bin("catsim-host"), config("ring_road.yaml"), "out:=runs/ring", "warmup:=0", "--duration", "2", "--no-broker"});
+  CHECK(fs::exists(d / "runs" / "ring" / "ring_road.bag"));
+  CHECK(fs::exists(d / "runs" / "ring" / "summary.json"));
+  // nothing went beside the scenario files
+  for (auto& e : fs::directory_iterator(std::string(CATSIM_SOURCE_DIR) + "/configs"))
+    CHECK(e.path().extension() == ".yaml");
+}
+
 TEST_CASE("velinjector: /execute from a second process starts the profile", "[integration][experiments]") {
   plugins();
   auto d = tempDir("execute");

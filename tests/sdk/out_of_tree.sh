@@ -71,4 +71,9 @@ grep -q "^$site/catsim/__init__.py" <<<"$py" || { echo "FAIL: catsim was not imp
 (cd "$work" && CATSIM_PLUGIN_PATH= PYTHONPATH= "$prefix/bin/catsim-host" "$prefix/share/catsim/configs/paper_velocity_control.yaml" \
   controller:=python out:=hostrun --duration 5 --quiet) || { echo "FAIL: the installed host ran no Python controller"; exit 1; }
 test -s "$work/hostrun/paper.bag" || { echo "FAIL: the installed host's Python run wrote no bag"; exit 1; }
-echo "out-of-tree: 8 passed, 0 failed"
+# the installed host's /world/description names its world file relative to the install, not by this machine's folders
+"$prefix/bin/catsim-bag" export "$work/hostrun/paper.bag" --csv "$work/description" /world/description >/dev/null
+grep -q ",empty,share/catsim/data/worlds/empty.yaml," "$work/description/world-description.csv" ||
+  { echo "FAIL: /world/description does not name share/catsim/data/worlds/empty.yaml:"; head -c 300 "$work/description/world-description.csv"; exit 1; }
+! grep -q "$prefix" "$work/description/world-description.csv" || { echo "FAIL: /world/description names the prefix"; exit 1; }
+echo "out-of-tree: 9 passed, 0 failed"

@@ -377,7 +377,7 @@ TEST_CASE("catsim-bag: a record time that disagrees with the index is left out w
 }
 
 TEST_CASE(
-    "record: csv: a run's CSVs are bagpy's byte for byte, made as it runs; csv_style flat is every number a column",
+    "record: csv: a run's CSVs are bagpy's byte for byte, made as it runs, csv_style flat is every number a column",
     "[tools][bag]") {
   env();
   auto d = tempDir("csv_styles");

@@ -29,25 +29,44 @@ namespace catsim::physics {
 
 namespace fs = std::filesystem;
 
-/// a world name -> its file: $CATSIM_DATA_PATH/worlds, the install's share/catsim/data/worlds, the source tree
-inline std::string findWorld(const std::string& world) {
-  if (world.find('/') != std::string::npos || world.ends_with(".yaml")) return world;
-  std::vector<fs::path> dirs;
+/// a world file found: where it is, and how /world/description names it
+struct WorldFile {
+  std::string path;   ///< to read
+  std::string shown;  ///< catsim's own worlds relative to the install prefix (share/catsim/data/worlds/ring.yaml)
+                      ///< or the source tree (data/worlds/ring.yaml): no machine's folders in a bag
+};
+
+/// a world name -> its file: $CATSIM_DATA_PATH/worlds, the install's share/catsim/data/worlds, the source
+/// tree; a path (a '/' or .yaml in it) is itself
+inline WorldFile findWorld(const std::string& world) {
+  if (world.find('/') != std::string::npos || world.ends_with(".yaml")) return {world, world};
+  struct Dir {
+    fs::path dir, root;  // root: what `shown` is relative to (empty: shown whole)
+  };
+  std::vector<Dir> dirs;
   if (const char* env = std::getenv("CATSIM_DATA_PATH")) {
     std::stringstream ss(env);
     std::string part;
     while (std::getline(ss, part, ':'))
-      if (!part.empty()) dirs.emplace_back(fs::path(part) / "worlds");
+      if (!part.empty()) dirs.push_back({fs::path(part) / "worlds", {}});
   }
   Dl_info info{};
-  if (::dladdr(reinterpret_cast<void*>(&findWorld), &info) && info.dli_fname)  // lib/catsim/plugins/physics_bullet/
-    dirs.push_back(fs::path(info.dli_fname).parent_path() / CATSIM_WORLDS_FROM_PLUGIN);
-  dirs.emplace_back(fs::path(CATSIM_SOURCE_DATA_DIR) / "worlds");
+  if (::dladdr(reinterpret_cast<void*>(&findWorld), &info) && info.dli_fname) {  // lib/catsim/plugins/physics_bullet/
+    fs::path here = fs::path(info.dli_fname).parent_path();
+    dirs.push_back({here / CATSIM_WORLDS_FROM_PLUGIN, here / CATSIM_PREFIX_FROM_PLUGIN});
+  }
+  dirs.push_back({fs::path(CATSIM_SOURCE_DATA_DIR) / "worlds", fs::path(CATSIM_SOURCE_DATA_DIR).parent_path()});
   std::vector<std::string> searched;
   for (auto& d : dirs) {
-    fs::path f = d / (world + ".yaml");
-    if (fs::exists(f)) return fs::weakly_canonical(f).string();
-    searched.push_back(d.lexically_normal().string());
+    fs::path f = d.dir / (world + ".yaml");
+    if (!fs::exists(f)) {
+      searched.push_back(d.dir.lexically_normal().string());
+      continue;
+    }
+    std::string path = fs::weakly_canonical(f).string();
+    if (d.root.empty()) return {path, path};
+    fs::path rel = fs::path(path).lexically_relative(fs::weakly_canonical(d.root));
+    return {path, rel.empty() || *rel.begin() == ".." ? path : rel.string()};
   }
   throw Error("unknown world '" + world + "' (searched " + catsim::join(searched) + ")");
 }
@@ -95,7 +114,9 @@ class VehiclePhysics {
       if (step > max_step_ + 1e-12 || step < 1e-6)
         throw Error("step: " + num(step) + " s; this model takes steps from 1e-06 to " + num(max_step_) + " s");
     }
-    world_ = loadWorld(findWorld(p.get<std::string>("world")));
+    WorldFile wf = findWorld(p.get<std::string>("world"));
+    world_ = loadWorld(wf.path);
+    world_.file = wf.shown;
     double circ = p.get<double>("circumference");
     if (circ > 0) {
       if (circ < kMinRing)

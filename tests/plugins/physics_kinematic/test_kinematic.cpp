@@ -157,7 +157,10 @@ TEST_CASE("physics_kinematic: a re-run is the same run, and it publishes Bullet'
   auto st = state.takeLatest();
   REQUIRE(st);
   CHECK(st->name.size() == 1);
-  CHECK(description.takeLatest()->vehicles.size() == 1);
+  auto desc = description.takeLatest();
+  REQUIRE(desc);
+  CHECK(desc->vehicles.size() == 1);
+  CHECK(desc->file.view() == "data/worlds/empty.yaml");  // catsim's own world: no machine's folders in a bag
   CHECK_FALSE(hits.takeLatest());
 }
 
