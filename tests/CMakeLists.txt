@@ -122,6 +122,11 @@ if(CATSIM_VIEW_PAGE_BUILT)
   catsim_viewer_test("the README's commands: the paper and the ring road at real time, screenshots" docs.mjs)
   set_tests_properties("tools: catsim-view: the README's commands: the paper and the ring road at real time, screenshots"
                        PROPERTIES RESOURCE_LOCK "iceoryx;viewer-load")
+  # every command block of every README, as written (plain hosts, the viewer on its default port)
+  add_test(NAME "docs: every command of every README's sh blocks runs as written, or names the test that runs it"
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties("docs: every command of every README's sh blocks runs as written, or names the test that runs it"
+                       PROPERTIES RESOURCE_LOCK "iceoryx;viewer-load" TIMEOUT 1800)
 endif()
 
 # the Python package, by Debian's pytest and interpreter (plugin python, catsim.Host, catsim.gym,
