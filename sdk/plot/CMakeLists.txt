@@ -2,4 +2,5 @@
 # plotter plugin. Installed next to catsim::sdk.
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
-catsim_sdk_library(NAME plot SOURCES src/plot.cpp PRIVATE_LINK PkgConfig::CAIRO PkgConfig::FONTCONFIG)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)  # PNGs written at a faster zlib level than cairo's
+catsim_sdk_library(NAME plot SOURCES src/plot.cpp PRIVATE_LINK PkgConfig::CAIRO PkgConfig::FONTCONFIG PkgConfig::PNG)

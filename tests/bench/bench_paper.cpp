@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <string>
 
 using namespace catsim;
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
   std::printf("\nthe README's command, catsim-host configs/default.yaml --no-broker, whole command (best of %d):\n",
               quick ? 1 : 3);
   std::map<std::string, double> whole;
+  double loop_s = 1e9;  // the run itself in the outputs:=all command: its --stats wall time
   for (const char* o : {"all", "bag", "none"}) {
     double best = 1e9;
     for (int k = 0; k < (quick ? 1 : 3); ++k) {
@@ -137,6 +139,7 @@ int main(int argc, char** argv) {
                                     std::string(CATSIM_SOURCE_DIR) + "/configs/default.yaml",
                                     "--no-broker",
                                     "--quiet",
+                                    "--stats",
                                     "out:=" + (out / "cmd").string(),
                                     std::string("outputs:=") + o};
       if (quick) argv.insert(argv.end(), {"--duration", "30"});
@@ -148,13 +151,17 @@ int main(int argc, char** argv) {
         return 1;
       }
       best = std::min(best, s);
+      std::smatch m;
+      std::string text = r.out + r.err;
+      if (std::string(o) == "all" && std::regex_search(text, m, std::regex(R"(in ([0-9.]+) s wall)")))
+        loop_s = std::min(loop_s, std::stod(m[1]));
     }
     whole[o] = best;
   }
   std::printf("  outputs:=all (bag, 9 CSVs, figure) %.3f s; outputs:=bag %.3f s; outputs:=none %.3f s\n", whole["all"],
               whole["bag"], whole["none"]);
-  std::printf("  all / bag %.2f (target <= 1.5); all / none %.2f\n", whole["all"] / whole["bag"],
-              whole["all"] / whole["none"]);
+  std::printf("  all / bag %.2f (target <= 1.5); all / none %.2f; all / its own run loop (%.3f s, --stats) %.2f\n",
+              whole["all"] / whole["bag"], whole["all"] / whole["none"], loop_s, whole["all"] / loop_s);
   fs::remove_all(out);
   return 0;
 }

@@ -7,15 +7,19 @@
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fontconfig/fontconfig.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csetjmp>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <limits>
 #include <mutex>
+#include <vector>
 
 namespace catsim::plot {
 
@@ -301,6 +305,61 @@ void renderSpaceTime(cairo_t* cr, const SpaceTime& st, const Options& o) {
   verticalText(cr, bx + bw + 44, top + ph / 2, "speed [m/s]");
 }
 
+/// an RGB24 image surface as a PNG through libpng at zlib level 3 with the Sub filter: a figure
+/// of flat colours and lines compresses about as well as cairo's default (level 6, every filter
+/// tried per row), in a fraction of the time. False when libpng or the sink fails
+bool writePng(cairo_surface_t* surf, AtomicFile& out) {
+  cairo_surface_flush(surf);
+  const int w = cairo_image_surface_get_width(surf), h = cairo_image_surface_get_height(surf);
+  const int stride = cairo_image_surface_get_stride(surf);
+  const unsigned char* data = cairo_image_surface_get_data(surf);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  std::vector<unsigned char> row(static_cast<size_t>(w) * 3);
+  struct Sink {
+    AtomicFile* out;
+    bool ok{true};
+  } sink{&out};
+  if (setjmp(png_jmpbuf(png))) {  // libpng's errors come back here
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(
+      png, &sink,
+      [](png_structp p, png_bytep bytes, png_size_t n) {
+        auto* k = static_cast<Sink*>(png_get_io_ptr(p));
+        try {
+          k->out->write(bytes, n);
+        } catch (const Error&) {
+          k->ok = false;
+        }
+      },
+      nullptr);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 3);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_write_info(png, info);
+  for (int y = 0; y < h; ++y) {
+    // RGB24: one native-endian 32-bit word a pixel, 0x00RRGGBB
+    const auto* px = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * static_cast<size_t>(stride));
+    for (int x = 0; x < w; ++x) {
+      uint32_t v = px[x];
+      row[static_cast<size_t>(x) * 3] = static_cast<unsigned char>(v >> 16);
+      row[static_cast<size_t>(x) * 3 + 1] = static_cast<unsigned char>(v >> 8);
+      row[static_cast<size_t>(x) * 3 + 2] = static_cast<unsigned char>(v);
+    }
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return sink.ok;
+}
+
 cairo_status_t toFile(void* closure, const unsigned char* data, unsigned int length) {
   try {
     static_cast<AtomicFile*>(closure)->write(data, length);
@@ -346,7 +405,7 @@ void write(const Options& o, const std::string& path, const std::function<void(c
   }
   cairo_destroy(cr);
   cairo_status_t st = CAIRO_STATUS_SUCCESS;
-  if (ext == ".png") st = cairo_surface_write_to_png_stream(surf, toFile, &out);
+  if (ext == ".png" && !writePng(surf, out)) st = CAIRO_STATUS_WRITE_ERROR;
   cairo_surface_finish(surf);
   if (st == CAIRO_STATUS_SUCCESS) st = cairo_surface_status(surf);
   cairo_surface_destroy(surf);
