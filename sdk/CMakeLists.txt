@@ -1,5 +1,5 @@
 # the SDK: header-only plugin API (catsim::sdk) and the libraries beside it
-# that plugins, tools and third parties share (catsim::bag, catsim::plot)
+# that plugins, tools and third parties share (catsim::bag, catsim::plot, catsim::ros2, ...)
 add_library(catsim_sdk INTERFACE)
 add_library(catsim::sdk ALIAS catsim_sdk)
 target_include_directories(catsim_sdk INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -34,4 +34,5 @@ add_subdirectory(bag)
 add_subdirectory(plot)
 add_subdirectory(world)
 add_subdirectory(scene)
+add_subdirectory(ros2)
 add_subdirectory(python)

@@ -1,0 +1,182 @@
+#include <catsim/ros2/types.hpp>
+
+#include <catsim/error.hpp>
+
+#include <openssl/evp.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace catsim::ros2 {
+
+namespace {
+
+// ROS 2's changes to ROS 1 types, as data: fields it dropped and fields it renamed
+struct Rename {
+  const char* type;  // ROS 1 name
+  const char* field;
+  const char* to;  // nullptr: dropped
+};
+constexpr Rename kChanges[] = {
+    {"std_msgs/Header", "seq", nullptr},  {"sensor_msgs/CameraInfo", "D", "d"}, {"sensor_msgs/CameraInfo", "K", "k"},
+    {"sensor_msgs/CameraInfo", "R", "r"}, {"sensor_msgs/CameraInfo", "P", "p"},
+};
+
+const Rename* change(const std::string& type, const std::string& field) {
+  for (const Rename& r : kChanges)
+    if (type == r.type && field == r.field) return &r;
+  return nullptr;
+}
+
+uint8_t scalarId(msg::Kind k) {
+  switch (k) {
+    case msg::Kind::kBool:
+      return kBoolean;
+    case msg::Kind::kInt8:
+      return kInt8;
+    case msg::Kind::kUInt8:
+      return kUInt8;
+    case msg::Kind::kInt16:
+      return kInt16;
+    case msg::Kind::kUInt16:
+      return kUInt16;
+    case msg::Kind::kInt32:
+      return kInt32;
+    case msg::Kind::kUInt32:
+      return kUInt32;
+    case msg::Kind::kInt64:
+      return kInt64;
+    case msg::Kind::kUInt64:
+      return kUInt64;
+    case msg::Kind::kFloat32:
+      return kFloat;
+    case msg::Kind::kFloat64:
+      return kDouble;
+    case msg::Kind::kString:
+    case msg::Kind::kVarString:
+      return kString;
+    default:
+      return kNested;  // struct, time, duration
+  }
+}
+
+TypeDescription builtinTime(const char* name) {
+  TypeDescription t;
+  t.name = name;
+  t.fields.push_back({"sec", kInt32, 0, "", nullptr});
+  t.fields.push_back({"nanosec", kUInt32, 0, "", nullptr});
+  return t;
+}
+
+TypeDescription build(const msg::TypeInfo& t, std::map<std::string, TypeDescription>& refs) {
+  TypeDescription out;
+  out.name = ros2Name(t.name);
+  for (const msg::Field& f : t.fields) {
+    const Rename* ch = change(t.name, f.name);
+    if (ch && !ch->to) continue;
+    Field d;
+    d.name = ch ? ch->to : f.name;
+    d.from = &f;
+    d.type_id = scalarId(f.kind);
+    if (f.kind == msg::Kind::kStruct) {
+      d.nested = ros2Name(f.nested()->name);
+      if (!refs.count(d.nested)) {
+        refs[d.nested] = {};  // claimed first: a type met again on the way is not built twice
+        refs[d.nested] = build(*f.nested(), refs);
+      }
+    } else if (f.kind == msg::Kind::kTime || f.kind == msg::Kind::kDuration) {
+      d.nested = f.kind == msg::Kind::kTime ? "builtin_interfaces/msg/Time" : "builtin_interfaces/msg/Duration";
+      if (!refs.count(d.nested)) refs[d.nested] = builtinTime(d.nested.c_str());
+    }
+    if (f.fixed_count) {
+      d.type_id = static_cast<uint8_t>(d.type_id + kArrayOffset);
+      d.capacity = f.fixed_count;
+    } else if (f.var_array) {
+      d.type_id = static_cast<uint8_t>(d.type_id + kUnboundedSequenceOffset);
+    }
+    out.fields.push_back(std::move(d));
+  }
+  return out;
+}
+
+void jsonString(std::string& out, const std::string& s) {
+  out += '"';
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  out += '"';
+}
+
+void jsonType(std::string& out, const TypeDescription& t) {
+  out += "{\"type_name\": ";
+  jsonString(out, t.name);
+  out += ", \"fields\": [";
+  for (size_t i = 0; i < t.fields.size(); ++i) {
+    const Field& f = t.fields[i];
+    if (i) out += ", ";
+    out += "{\"name\": ";
+    jsonString(out, f.name);
+    out += ", \"type\": {\"type_id\": " + std::to_string(f.type_id) + ", \"capacity\": " + std::to_string(f.capacity) +
+           ", \"string_capacity\": 0, \"nested_type_name\": ";
+    jsonString(out, f.nested);
+    out += "}}";
+  }
+  out += "]}";
+}
+
+}  // namespace
+
+std::string ros2Name(const std::string& ros1_name) {
+  auto slash = ros1_name.find('/');
+  if (slash == std::string::npos) throw Error("'" + ros1_name + "' is not a ROS type name (package/Type)");
+  return ros1_name.substr(0, slash) + "/msg/" + ros1_name.substr(slash + 1);
+}
+
+std::string hashInput(const TypeDescription& type, const std::vector<TypeDescription>& referenced) {
+  std::string out = "{\"type_description\": ";
+  jsonType(out, type);
+  out += ", \"referenced_type_descriptions\": [";
+  for (size_t i = 0; i < referenced.size(); ++i) {
+    if (i) out += ", ";
+    jsonType(out, referenced[i]);
+  }
+  return out + "]}";
+}
+
+std::string typeHash(const TypeDescription& type, const std::vector<TypeDescription>& referenced) {
+  std::string text = hashInput(type, referenced);
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int n = 0;
+  if (EVP_Digest(text.data(), text.size(), md, &n, EVP_sha256(), nullptr) != 1 || n != 32)
+    throw Error("SHA-256 failed for the type hash of " + type.name);
+  static const char* kHex = "0123456789abcdef";
+  std::string out = "RIHS01_";
+  for (unsigned int i = 0; i < n; ++i) {
+    out += kHex[md[i] >> 4];
+    out += kHex[md[i] & 15];
+  }
+  return out;
+}
+
+const Description& describe(const msg::TypeInfo& type) {
+  static std::mutex m;
+  static std::map<const msg::TypeInfo*, std::unique_ptr<Description>> cache;
+  std::lock_guard lock(m);
+  auto& slot = cache[&type];
+  if (slot) return *slot;
+  auto d = std::make_unique<Description>();
+  std::map<std::string, TypeDescription> refs;
+  d->type = build(type, refs);
+  d->name = d->type.name;
+  refs.erase(d->name);
+  for (auto& [name, t] : refs) d->referenced.push_back(std::move(t));  // the map's order: by name
+  auto slash = d->name.find('/');
+  d->dds_name = d->name.substr(0, slash) + "::msg::dds_::" + d->name.substr(d->name.rfind('/') + 1) + "_";
+  d->hash = typeHash(d->type, d->referenced);
+  slot = std::move(d);
+  return *slot;
+}
+
+}  // namespace catsim::ros2
