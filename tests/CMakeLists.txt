@@ -14,8 +14,11 @@ set(test_defs
 
 # unit tests: no broker, run in parallel
 add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_strings.cpp
-                                 core/test_scenario_fuzz.cpp sdk/test_codec.cpp sdk/test_world.cpp sdk/test_ros2_types.cpp)
-target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal catsim::world catsim::ros2)
+                                 core/test_scenario_fuzz.cpp sdk/test_codec.cpp sdk/test_world.cpp sdk/test_ros2_types.cpp
+                                 sdk/test_ros2_cdr.cpp)
+find_library(FASTCDR_LIBRARY fastcdr REQUIRED)  # eProsima Fast-CDR: the other CDR implementation the tests hold ours to
+target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal catsim::world catsim::ros2
+                                                ${FASTCDR_LIBRARY})
 target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})
 add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe catsim_physics_bullet catsim_bag_recorder)
 catch_discover_tests(catsim_unit_tests TEST_PREFIX "unit: ")

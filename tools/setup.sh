@@ -13,7 +13,8 @@ packages=(build-essential cmake ninja-build pkg-config
   libembree-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0 nlohmann-json3-dev
   libroscpp-dev libtopic-tools-dev libgeometry-msgs-dev libstd-msgs-dev ros-core python3-geometry-msgs python3-std-msgs
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs python3-tf2-msgs python3-visualization-msgs
-  pybind11-dev python3-dev python3-numpy)
+  pybind11-dev python3-dev python3-numpy
+  libfastcdr-dev)  # Fast-CDR: the tests hold catsim::ros2's ROS 2 bytes to it
 
 # only the test suite needs these: a one-node Slurm cluster for the sweep's job-array test,
 # Debian's Chromium for the viewer's browser tests, pytest for the Python package's

@@ -81,3 +81,13 @@ std::string hashInput(const TypeDescription& type, const std::vector<TypeDescrip
 std::string typeHash(const TypeDescription& type, const std::vector<TypeDescription>& referenced);
 
 }  // namespace catsim::ros2
+
+namespace catsim::ros2 {
+
+/// a catsim message (chunk layout) as ROS 2 puts it on the wire: the CDR_LE encapsulation
+/// header (00 01 00 00), then XCDR1 little endian in ROS 2's layout (primitives aligned to
+/// their size from the end of the header, strings as length with the NUL, then the bytes and
+/// the NUL, sequences as a count then the elements)
+std::string toCdr(const msg::TypeInfo& type, const void* chunk);
+
+}  // namespace catsim::ros2
