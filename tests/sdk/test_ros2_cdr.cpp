@@ -3,6 +3,7 @@
 // same bytes.
 #include "../support/msg_pattern.hpp"
 
+#include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/msg/nav_msgs.hpp>
 #include <catsim/msg/sensor_msgs.hpp>
 #include <catsim/msg/types.hpp>
@@ -151,4 +152,52 @@ TEST_CASE("ros2 cdr: every catsim type, pattern-filled, is what Fast-CDR writes 
       INFO(t->name << " with arrays " << pt.array_len << " long");
       CHECK(ros2::toCdr(*t, buf.data()) == want);
     }
+}
+
+TEST_CASE("ros2 cdr: ROS 2 bytes decode back into catsim's layout for every type, and bad bytes are one reason",
+          "[sdk][ros2]") {
+  for (const msg::TypeInfo* t : msg::allTypes())
+    for (test::Pattern pt : {test::Pattern{2, false}, test::Pattern{0, false}, test::Pattern{1, true}}) {
+      size_t size = 0;
+      auto buf = test::patternMessage(*t, &size, pt);
+      std::string wire = ros2::toCdr(*t, buf.data());
+      INFO(t->name << " with arrays " << pt.array_len << " long");
+      std::string err;
+      auto need = ros2::cdrDecodedSize(*t, wire.data(), wire.size(), &err);
+      INFO(err);
+      REQUIRE(need);
+      std::vector<uint64_t> out(*need / 8 + 2);
+      REQUIRE(ros2::fromCdr(*t, wire.data(), wire.size(), out.data(), out.size() * 8, &err));
+      CHECK(ros2::toCdr(*t, out.data()) == wire);
+      // every cut short is refused with a reason, never read past
+      for (size_t cut : {size_t{0}, size_t{3}, size_t{5}, wire.size() / 2, wire.size() - 5})
+        if (cut < wire.size() && wire.size() - cut >= 4) {
+          std::string why;
+          CHECK_FALSE(ros2::cdrDecodedSize(*t, wire.data(), cut, &why));
+          CHECK_FALSE(why.empty());
+        }
+    }
+  // a Twist that Fast-CDR wrote
+  std::string twist = fastCdr([](fc::Cdr& c) { c << 1.5 << 0.0 << 0.0 << 0.0 << 0.0 << -0.25; });
+  msg::geometry_msgs::Twist tw;
+  REQUIRE(ros2::fromCdr(msg::Traits<msg::geometry_msgs::Twist>::info(), twist.data(), twist.size(), &tw, sizeof tw));
+  CHECK(tw.linear.x == 1.5);
+  CHECK(tw.angular.z == -0.25);
+  std::string err;
+  std::string be = twist;
+  be[1] = 0;
+  CHECK_FALSE(ros2::cdrDecodedSize(msg::Traits<msg::geometry_msgs::Twist>::info(), be.data(), be.size(), &err));
+  CHECK_THAT(err, Catch::Contains("big-endian"));
+  err.clear();
+  std::string longer = twist + std::string(8, '\1');
+  CHECK_FALSE(ros2::cdrDecodedSize(msg::Traits<msg::geometry_msgs::Twist>::info(), longer.data(), longer.size(), &err));
+  CHECK_THAT(err, Catch::Contains("left over"));
+  // a frame id without its NUL
+  std::string s = fastCdr([](fc::Cdr& c) { c << int32_t{1} << uint32_t{2} << uint32_t{3}; });
+  s += "abc";
+  err.clear();
+  CHECK_FALSE(ros2::cdrDecodedSize(msg::findType("std_msgs/Header") ? *msg::findType("std_msgs/Header")
+                                                                    : msg::Traits<msg::geometry_msgs::Twist>::info(),
+                                   s.data(), s.size(), &err));
+  CHECK_THAT(err, Catch::Contains("NUL"));
 }

@@ -87,7 +87,8 @@ inline void patternValue(const msg::Field& f, char* dst, msg::Arena& a, uint32_t
       put(msg::Duration{-static_cast<int32_t>(v), static_cast<int32_t>(v)});
       return;
     case Kind::kString: {
-      std::string s = pt.awkward_strings ? awkward(pt.strings++).substr(0, f.string_capacity) : "s" + std::to_string(v);
+      std::string s =
+          pt.awkward_strings ? awkward(pt.strings++).substr(0, f.string_capacity - 1) : "s" + std::to_string(v);
       if (dst) std::memcpy(dst, s.data(), s.size());
       return;
     }

@@ -1,7 +1,10 @@
 #include <catsim/ros2/types.hpp>
 
 #include <catsim/error.hpp>
+#include <catsim/msg/arena.hpp>
 #include <catsim/msg/walk.hpp>
+
+#include <algorithm>
 
 #include <cstring>
 #include <string_view>
@@ -110,7 +113,177 @@ void writeStruct(const Description& d, const TypeDescription& td, const char* ba
   }
 }
 
+/// reads ROS 2 bytes; every read is bounds-checked, alignment counted from the payload's start
+struct Reader {
+  const uint8_t* p;
+  size_t n;
+  size_t pos{4};
+  std::string* err;
+  bool fail(const std::string& what) {
+    if (err && err->empty()) *err = what;
+    return false;
+  }
+  bool take(size_t k, size_t align, const std::string& field, const uint8_t** at) {
+    while ((pos - 4) % align) ++pos;
+    if (pos > n || n - pos < k) return fail("the message ends inside field '" + field + "'");
+    *at = p + pos;
+    pos += k;
+    return true;
+  }
+  template <class T>
+  bool get(T& v, const std::string& field) {
+    const uint8_t* at = nullptr;
+    if (!take(sizeof(T), sizeof(T), field, &at)) return false;
+    std::memcpy(&v, at, sizeof(T));
+    return true;
+  }
+};
+
+size_t primitiveSize(msg::Kind k) {
+  switch (k) {
+    case msg::Kind::kBool:
+    case msg::Kind::kInt8:
+    case msg::Kind::kUInt8:
+      return 1;
+    case msg::Kind::kInt16:
+    case msg::Kind::kUInt16:
+      return 2;
+    case msg::Kind::kInt32:
+    case msg::Kind::kUInt32:
+    case msg::Kind::kFloat32:
+      return 4;
+    default:
+      return 8;
+  }
+}
+
+size_t alignOf(const msg::Field& f) {
+  if (f.kind == msg::Kind::kStruct) return f.nested()->align;
+  if (f.kind == msg::Kind::kString) return 1;
+  if (f.kind == msg::Kind::kTime || f.kind == msg::Kind::kDuration || f.kind == msg::Kind::kVarString) return 4;
+  return f.elem_size;
+}
+
+bool readStruct(const Description& d, const TypeDescription& td, Reader& r, char* dst, msg::Arena& a);
+
+bool readValue(const Description& d, const Field& f, Reader& r, char* dst, msg::Arena& a) {
+  const msg::Field& src = *f.from;
+  switch (src.kind) {
+    case msg::Kind::kStruct:
+      return readStruct(d, lookup(d, f.nested), r, dst, a);
+    case msg::Kind::kTime:
+    case msg::Kind::kDuration: {
+      int32_t sec = 0;
+      uint32_t nsec = 0;
+      if (!r.get(sec, f.name + ".sec") || !r.get(nsec, f.name + ".nanosec")) return false;
+      if (dst) {
+        if (src.kind == msg::Kind::kTime) {
+          msg::Time t{static_cast<uint32_t>(sec), nsec};
+          std::memcpy(dst, &t, sizeof t);
+        } else {
+          msg::Duration t{sec, static_cast<int32_t>(nsec)};
+          std::memcpy(dst, &t, sizeof t);
+        }
+      }
+      return true;
+    }
+    case msg::Kind::kString:
+    case msg::Kind::kVarString: {
+      uint32_t len = 0;
+      const uint8_t* at = nullptr;
+      if (!r.get(len, f.name) || !r.take(len, 1, f.name, &at)) return false;
+      if (len == 0 || at[len - 1] != 0) return r.fail("field '" + f.name + "': a string without its closing NUL");
+      uint32_t k = len - 1;
+      if (src.kind == msg::Kind::kString) {
+        if (k > src.string_capacity - 1)
+          return r.fail("field '" + f.name + "': a string of " + std::to_string(k) + " bytes, past its capacity of " +
+                        std::to_string(src.string_capacity - 1));
+        if (dst) std::memcpy(dst, at, k);
+      } else {
+        void* room = k ? a.alloc(k, 1, 1) : nullptr;
+        if (dst && k) {
+          if (!room) return r.fail("chunk too small");
+          std::memcpy(room, at, k);
+          reinterpret_cast<msg::VarString*>(dst)->bind(room, k);
+        }
+      }
+      return true;
+    }
+    default: {
+      size_t k = primitiveSize(src.kind);
+      const uint8_t* at = nullptr;
+      if (!r.take(k, k, f.name, &at)) return false;
+      if (dst) {
+        if (src.kind == msg::Kind::kBool)
+          *reinterpret_cast<bool*>(dst) = *at != 0;
+        else
+          std::memcpy(dst, at, k);
+      }
+      return true;
+    }
+  }
+}
+
+bool readStruct(const Description& d, const TypeDescription& td, Reader& r, char* dst, msg::Arena& a) {
+  for (const Field& f : td.fields) {
+    const msg::Field& src = *f.from;
+    char* p = dst ? dst + src.offset : nullptr;
+    if (src.var_array) {
+      uint32_t count = 0;
+      if (!r.get(count, f.name)) return false;
+      if (count > r.n - r.pos && src.kind != msg::Kind::kStruct)
+        return r.fail("field '" + f.name + "': a count of " + std::to_string(count) + ", past the message's end");
+      if (count > r.n) return r.fail("field '" + f.name + "': a count past the message's end");
+      char* elems =
+          count ? static_cast<char*>(a.alloc(count, src.elem_size, std::max<size_t>(alignOf(src), 1))) : nullptr;
+      if (dst && count) {
+        if (!elems) return r.fail("chunk too small");
+        std::memset(elems, 0, size_t{count} * src.elem_size);
+        reinterpret_cast<msg::Array<char>*>(p)->bind(elems, count);
+      }
+      for (uint32_t i = 0; i < count; ++i)
+        if (!readValue(d, f, r, elems ? elems + size_t{i} * src.elem_size : nullptr, a)) return false;
+    } else {
+      uint32_t n = src.fixed_count ? src.fixed_count : 1;
+      for (uint32_t i = 0; i < n; ++i)
+        if (!readValue(d, f, r, p ? p + size_t{i} * src.elem_size : nullptr, a)) return false;
+    }
+  }
+  return true;
+}
+
+bool readAll(const msg::TypeInfo& type, const void* bytes, size_t n, char* dst, msg::Arena& a, std::string* err) {
+  const auto* b = static_cast<const uint8_t*>(bytes);
+  Reader r{b, n, 4, err};
+  if (n < 4) return r.fail("fewer than the 4 bytes of the encapsulation header");
+  if (b[0] != 0 || b[1] != 1)
+    return r.fail(b[0] == 0 && b[1] == 0 ? "big-endian CDR (CDR_BE), which this bridge does not read"
+                                         : "not plain CDR (its encapsulation is neither CDR_LE nor CDR_BE)");
+  const Description& d = describe(type);
+  if (!readStruct(d, d.type, r, dst, a)) return false;
+  // DDS may pad the payload to four bytes
+  if (r.pos < n && (n - r.pos >= 4 || std::any_of(b + r.pos, b + n, [](uint8_t c) { return c != 0; })))
+    return r.fail(std::to_string(n - r.pos) + " bytes left over after the message");
+  return true;
+}
+
 }  // namespace
+
+std::optional<size_t> cdrDecodedSize(const msg::TypeInfo& type, const void* bytes, size_t n, std::string* err) {
+  msg::Arena counter(nullptr, 0, type.size);
+  if (!readAll(type, bytes, n, nullptr, counter, err)) return std::nullopt;
+  return counter.used();
+}
+
+bool fromCdr(const msg::TypeInfo& type, const void* bytes, size_t n, void* out, size_t capacity, std::string* err) {
+  if (capacity < type.size) {
+    if (err) *err = "chunk too small";
+    return false;
+  }
+  std::memset(out, 0, capacity);
+  msg::Arena arena(out, capacity, type.size);
+  return readAll(type, bytes, n, static_cast<char*>(out), arena, err);
+}
 
 std::string toCdr(const msg::TypeInfo& type, const void* chunk) {
   const Description& d = describe(type);

@@ -17,6 +17,7 @@
 #include <catsim/msg/core.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,5 +90,16 @@ namespace catsim::ros2 {
 /// their size from the end of the header, strings as length with the NUL, then the bytes and
 /// the NUL, sequences as a count then the elements)
 std::string toCdr(const msg::TypeInfo& type, const void* chunk);
+
+/// the chunk size ROS 2 bytes (encapsulation header first) need once decoded as `type`, or
+/// nullopt with the reason in `err` (not CDR_LE, a field the bytes end inside, a string with no
+/// NUL or longer than its field holds, a count past the end, bytes left over)
+std::optional<size_t> cdrDecodedSize(const msg::TypeInfo& type, const void* bytes, size_t n,
+                                     std::string* err = nullptr);
+
+/// decodes ROS 2 bytes into `out` (chunk layout, `capacity` from cdrDecodedSize); fields ROS 2
+/// lacks (Header's seq) are 0. False with `err` on malformed input
+bool fromCdr(const msg::TypeInfo& type, const void* bytes, size_t n, void* out, size_t capacity,
+             std::string* err = nullptr);
 
 }  // namespace catsim::ros2
