@@ -92,14 +92,15 @@ class BagRecorder {
     catsim::sdk::RawSubscriber sub;
     size_t topic;
   };
+  static constexpr size_t kNoCsv = static_cast<size_t>(-1);
+  // before the recorder, so they outlive it: its on_write hands them what it writes
+  std::unique_ptr<catsim::bag::CsvBuilder> csv_builder_;
+  std::vector<size_t> csv_of_;  // by the recorder's topic handle: the CSV table's handle, or kNoCsv
   std::unique_ptr<catsim::bag::Recorder> rec_;
   bool ticked_{false};
   std::vector<Sub> subs_;
   std::string csv_;
   catsim::bag::CsvStyle csv_style_{catsim::bag::CsvStyle::kBagpy};
-  static constexpr size_t kNoCsv = static_cast<size_t>(-1);
-  std::unique_ptr<catsim::bag::CsvBuilder> csv_builder_;
-  std::vector<size_t> csv_of_;  // by the recorder's topic handle: the CSV table's handle, or kNoCsv
   catsim::sdk::Context* ctx_{nullptr};
 };
 

@@ -100,10 +100,12 @@ std::string unitOfLabel(const std::string& l) {
 }
 
 /// a series as a path, pen up across non-finite values. A pixel column of many points (a
-/// 300 s run at 100 Hz on 1000 pixels has 30 a column) is drawn through its first, lowest,
-/// highest and last point, in time order: the same ink for a tenth of the points
+/// 300 s run at 100 Hz on 1000 pixels has 30 a column) of a PNG is drawn through its first,
+/// lowest, highest and last point, in time order: the same ink for a tenth of the points
 void polyline(cairo_t* cr, const Frame& f, const Series& s) {
   const size_t n = std::min(s.t.size(), s.y.size());
+  // a vector figure (SVG, PDF) keeps every point: it may be zoomed
+  const bool raster = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
   bool pen = false;
   size_t first = 0, lo = 0, hi = 0, last = 0;
   bool open = false;
@@ -129,7 +131,7 @@ void polyline(cairo_t* cr, const Frame& f, const Series& s) {
       pen = false;
       continue;
     }
-    double c = std::floor(f.X(s.t[i]));
+    double c = raster ? std::floor(f.X(s.t[i])) : static_cast<double>(i);
     if (open && c == column) {
       if (s.y[i] < s.y[lo]) lo = i;
       if (s.y[i] > s.y[hi]) hi = i;
