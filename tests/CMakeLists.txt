@@ -159,3 +159,28 @@ add_test(NAME "layout: plugins, examples and tools include only what the archite
 # no program hands text to a shell; every test name reaches ctest whole
 add_test(NAME "layout: no source hands text to a shell, and no test name is cut by ctest"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_sources.py ${PROJECT_SOURCE_DIR})
+
+# ROS 2 on the wire: catsim::ros2 (Cyclone DDS) against Fast-DDS with fastddsgen's types for ROS 2's
+# IDL, in a network namespace with only loopback
+find_program(FASTDDSGEN fastddsgen)
+find_package(fastrtps QUIET)
+set(cross_vendor "sdk: ROS 2 on the wire, catsim on Cyclone DDS and a Fast-DDS program exchange Odometry both ways")
+if(FASTDDSGEN AND fastrtps_FOUND)
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/fastdds_gen)
+  add_custom_command(OUTPUT ${gen}/odometry.cxx ${gen}/odometryPubSubTypes.cxx
+                     COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
+                     COMMAND ${FASTDDSGEN} -replace -d ${gen} ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/odometry.idl
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/odometry.idl)
+  add_executable(fastdds_odometry sdk/ros2/fastdds_odometry.cpp ${gen}/odometry.cxx ${gen}/odometryPubSubTypes.cxx)
+  target_include_directories(fastdds_odometry PRIVATE ${gen})
+  target_link_libraries(fastdds_odometry PRIVATE fastrtps fastcdr)
+  target_compile_options(fastdds_odometry PRIVATE -w)  # generated code
+  add_executable(catsim_ros2_odometry sdk/ros2/catsim_ros2_odometry.cpp)
+  target_link_libraries(catsim_ros2_odometry PRIVATE catsim::ros2)
+  add_test(NAME "${cross_vendor}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/cross_vendor.sh
+           $<TARGET_FILE:catsim_ros2_odometry> $<TARGET_FILE:fastdds_odometry>)
+  set_tests_properties("${cross_vendor}" PROPERTIES TIMEOUT 120)
+else()
+  add_test(NAME "${cross_vendor}" COMMAND /usr/bin/python3 -c
+           "import sys; sys.exit('fastddsgen or libfastrtps-dev is missing (apt-get install fastddsgen libfastrtps-dev)')")
+endif()

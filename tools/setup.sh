@@ -14,11 +14,12 @@ packages=(build-essential cmake ninja-build pkg-config
   libroscpp-dev libtopic-tools-dev libgeometry-msgs-dev libstd-msgs-dev ros-core python3-geometry-msgs python3-std-msgs
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs python3-tf2-msgs python3-visualization-msgs
   pybind11-dev python3-dev python3-numpy
-  libfastcdr-dev)  # Fast-CDR: the tests hold catsim::ros2's ROS 2 bytes to it
+  cyclonedds-dev libfastcdr-dev)  # ROS 2 on the wire (catsim::ros2); Fast-CDR: the tests hold its bytes to it
 
 # only the test suite needs these: a one-node Slurm cluster for the sweep's job-array test,
-# Debian's Chromium for the viewer's browser tests, pytest for the Python package's
-[ "${1:-run}" = test ] && packages+=(slurm-wlm munge chromium python3-pytest)
+# Debian's Chromium for the viewer's browser tests, pytest for the Python package's,
+# Fast-DDS and fastddsgen for the other ROS 2 vendor
+[ "${1:-run}" = test ] && packages+=(slurm-wlm munge chromium python3-pytest libfastrtps-dev fastddsgen)
 # Node.js and npm build the viewer's page (a machine may have them from elsewhere)
 command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 

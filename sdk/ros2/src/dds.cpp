@@ -1,0 +1,311 @@
+// catsim::ros2::Participant on Cyclone DDS: a sertype of its own per catsim type whose samples
+// are catsim chunks and whose serialised form is catsim::ros2's CDR (the way rmw_cyclonedds
+// gives Cyclone ROS 2's types), so no type code is generated.
+#include <catsim/ros2/dds.hpp>
+#include <catsim/ros2/types.hpp>
+
+#include <catsim/error.hpp>
+
+#include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
+#include <dds/ddsi/ddsi_sertype.h>
+#include <dds/ddsi/q_radmin.h>
+
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <mutex>
+
+namespace catsim::ros2 {
+
+namespace {
+
+struct Sertype {
+  ddsi_sertype base;  // first: Cyclone's pointer is this struct's
+  const msg::TypeInfo* info;
+};
+
+struct Serdata {
+  ddsi_serdata base;  // first
+  std::string bytes;  // ROS 2 CDR: the encapsulation header, then the payload
+};
+
+/// what dds_write takes: a chunk
+struct WriteSample {
+  const void* chunk;
+};
+
+const msg::TypeInfo& infoOf(const ddsi_sertype* t) {
+  return *reinterpret_cast<const Sertype*>(t)->info;
+}
+
+// --- the sertype ----------------------------------------------------------------------------
+
+void stFree(ddsi_sertype* t) {
+  ddsi_sertype_fini(t);
+  delete reinterpret_cast<Sertype*>(t);
+}
+void stZeroSamples(const ddsi_sertype*, void*, size_t) {}
+void stReallocSamples(void** ptrs, const ddsi_sertype*, void*, size_t, size_t count) {
+  for (size_t i = 0; i < count; ++i) ptrs[i] = nullptr;  // samples are the caller's (dds_takecdr only)
+}
+void stFreeSamples(const ddsi_sertype*, void**, size_t, dds_free_op_t) {}
+bool stEqual(const ddsi_sertype* a, const ddsi_sertype* b) {
+  return &infoOf(a) == &infoOf(b);
+}
+uint32_t stHash(const ddsi_sertype* t) {
+  return static_cast<uint32_t>(std::hash<std::string>{}(infoOf(t).name));
+}
+
+const ddsi_sertype_ops kSertypeOps = {
+    ddsi_sertype_v0, nullptr, stFree, stZeroSamples, stReallocSamples, stFreeSamples, stEqual, stHash,
+    nullptr,  // type_id
+    nullptr,  // type_map
+    nullptr,  // type_info
+    nullptr,  // derive_sertype
+    nullptr,  // get_serialized_size
+    nullptr,  // serialize_into
+};
+
+// --- the serdata ----------------------------------------------------------------------------
+
+Serdata* makeSerdata(const ddsi_sertype* type, ddsi_serdata_kind kind) {
+  auto* d = new Serdata();
+  ddsi_serdata_init(&d->base, type, kind);
+  return d;
+}
+
+bool sdEqkey(const ddsi_serdata*, const ddsi_serdata*) {
+  return true;
+}  // keyless
+uint32_t sdSize(const ddsi_serdata* d) {
+  return static_cast<uint32_t>(reinterpret_cast<const Serdata*>(d)->bytes.size());
+}
+
+ddsi_serdata* sdFromSer(const ddsi_sertype* type, ddsi_serdata_kind kind, const nn_rdata* frag, size_t size) {
+  Serdata* d = makeSerdata(type, kind);
+  d->bytes.resize(size);
+  uint32_t off = 0;
+  for (; frag; frag = frag->nextfrag) {
+    if (frag->maxp1 <= off) continue;  // a fragment that adds nothing
+    const unsigned char* payload = NN_RMSG_PAYLOADOFF(frag->rmsg, NN_RDATA_PAYLOAD_OFF(frag));
+    uint32_t n = frag->maxp1 - off;
+    if (off + n > size) n = static_cast<uint32_t>(size - off);
+    std::memcpy(d->bytes.data() + off, payload + off - frag->min, n);
+    off += n;
+  }
+  return &d->base;
+}
+
+ddsi_serdata* sdFromSerIov(const ddsi_sertype* type, ddsi_serdata_kind kind, ddsrt_msg_iovlen_t niov,
+                           const ddsrt_iovec_t* iov, size_t size) {
+  Serdata* d = makeSerdata(type, kind);
+  d->bytes.reserve(size);
+  for (ddsrt_msg_iovlen_t i = 0; i < niov; ++i)
+    d->bytes.append(static_cast<const char*>(iov[i].iov_base), iov[i].iov_len);
+  return &d->base;
+}
+
+ddsi_serdata* sdFromKeyhash(const ddsi_sertype* type, const ddsi_keyhash*) {
+  Serdata* d = makeSerdata(type, SDK_KEY);
+  d->bytes.assign("\x00\x01\x00\x00", 4);
+  return &d->base;
+}
+
+ddsi_serdata* sdFromSample(const ddsi_sertype* type, ddsi_serdata_kind kind, const void* sample) {
+  Serdata* d = makeSerdata(type, kind);
+  if (kind == SDK_DATA)
+    d->bytes = toCdr(infoOf(type), static_cast<const WriteSample*>(sample)->chunk);
+  else
+    d->bytes.assign("\x00\x01\x00\x00", 4);
+  return &d->base;
+}
+
+void sdToSer(const ddsi_serdata* d, size_t off, size_t sz, void* buf) {
+  std::memcpy(buf, reinterpret_cast<const Serdata*>(d)->bytes.data() + off, sz);
+}
+
+ddsi_serdata* sdToSerRef(const ddsi_serdata* d, size_t off, size_t sz, ddsrt_iovec_t* ref) {
+  ref->iov_base = const_cast<char*>(reinterpret_cast<const Serdata*>(d)->bytes.data()) + off;
+  ref->iov_len = static_cast<ddsrt_iov_len_t>(sz);
+  return ddsi_serdata_ref(d);
+}
+
+void sdToSerUnref(ddsi_serdata* d, const ddsrt_iovec_t*) {
+  ddsi_serdata_unref(d);
+}
+
+bool sdToSample(const ddsi_serdata* d, void* sample, void**, void*) {
+  *static_cast<std::string*>(sample) = reinterpret_cast<const Serdata*>(d)->bytes;
+  return true;
+}
+
+ddsi_serdata* sdToUntyped(const ddsi_serdata* d) {
+  Serdata* u = makeSerdata(d->type, SDK_KEY);
+  u->bytes.assign("\x00\x01\x00\x00", 4);
+  u->base.type = nullptr;
+  return &u->base;
+}
+
+bool sdUntypedToSample(const ddsi_sertype*, const ddsi_serdata*, void*, void**, void*) {
+  return true;
+}
+
+void sdFree(ddsi_serdata* d) {
+  delete reinterpret_cast<Serdata*>(d);
+}
+
+size_t sdPrint(const ddsi_sertype* type, const ddsi_serdata* d, char* buf, size_t size) {
+  return static_cast<size_t>(
+      std::snprintf(buf, size, "%s, %zu bytes", infoOf(type).name, reinterpret_cast<const Serdata*>(d)->bytes.size()));
+}
+
+void sdKeyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) {
+  std::memset(buf, 0, sizeof *buf);
+}
+
+const ddsi_serdata_ops kSerdataOps = {
+    sdEqkey,      sdSize,     sdFromSer,   sdFromSerIov,      sdFromKeyhash, sdFromSample, sdToSer,   sdToSerRef,
+    sdToSerUnref, sdToSample, sdToUntyped, sdUntypedToSample, sdFree,        sdPrint,      sdKeyhash,
+#ifdef DDS_HAS_SHM
+    nullptr,  // get_sample_size
+    nullptr,  // from_iox_buffer
+#endif
+};
+
+std::string configXml(const ParticipantOptions& o) {
+  std::string x = "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface address=\"" + o.interface +
+                  "\"/></Interfaces>";
+  if (!o.peers.empty()) x += "<AllowMulticast>false</AllowMulticast>";
+  x += "</General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>64</"
+       "MaxAutoParticipantIndex>";
+  if (!o.peers.empty()) {
+    x += "<Peers>";
+    for (auto& p : o.peers) x += "<Peer Address=\"" + p + "\"/>";
+    x += "</Peers>";
+  }
+  return x + "</Discovery></Domain></CycloneDDS>";
+}
+
+[[noreturn]] void fail(const std::string& what, dds_return_t rc) {
+  throw Error("ros2: " + what + ": " + dds_strretcode(rc));
+}
+
+dds_qos_t* qosOf(const Qos& q, const Description& d) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
+  dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(q.depth));
+  dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  std::string user = "typehash=" + d.hash + ";";  // as rmw puts it (REP-2011)
+  dds_qset_userdata(qos, user.data(), user.size());
+  return qos;
+}
+
+}  // namespace
+
+struct Participant::Impl {
+  dds_entity_t participant{0};
+  std::map<std::pair<std::string, const msg::TypeInfo*>, dds_entity_t> topics;
+
+  dds_entity_t topic(const std::string& name, const msg::TypeInfo& type) {
+    auto key = std::make_pair(name, &type);
+    if (auto it = topics.find(key); it != topics.end()) return it->second;
+    const Description& d = describe(type);
+    auto* st = new Sertype();
+    st->info = &type;
+    ddsi_sertype_init(&st->base, d.dds_name.c_str(), &kSertypeOps, &kSerdataOps, true);
+    ddsi_sertype* base = &st->base;
+    std::string wire = "rt" + name;
+    dds_entity_t t = dds_create_topic_sertype(participant, wire.c_str(), &base, nullptr, nullptr, nullptr);
+    if (t < 0) {
+      ddsi_sertype_unref(base);
+      fail("topic " + wire, t);
+    }
+    topics[key] = t;
+    return t;
+  }
+};
+
+Participant::Participant(const ParticipantOptions& o) : impl_(std::make_unique<Impl>()) {
+  if (o.domain > 232) throw Error("ros2: domain " + std::to_string(o.domain) + " is out of range (0 to 232)");
+  static std::mutex m;
+  static std::map<uint32_t, dds_entity_t> domains;  // one configuration a domain per process
+  {
+    std::lock_guard lock(m);
+    if (!domains.count(o.domain)) {
+      dds_entity_t dom = dds_create_domain(o.domain, configXml(o).c_str());
+      if (dom < 0 && dom != DDS_RETCODE_PRECONDITION_NOT_MET) fail("domain " + std::to_string(o.domain), dom);
+      domains[o.domain] = dom;
+    }
+  }
+  impl_->participant = dds_create_participant(o.domain, nullptr, nullptr);
+  if (impl_->participant < 0) fail("participant", impl_->participant);
+}
+
+Participant::~Participant() {
+  if (impl_->participant > 0) dds_delete(impl_->participant);
+}
+
+Participant::Writer Participant::writer(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
+  dds_qos_t* q = qosOf(qos, describe(type));
+  Writer w;
+  w.entity_ = dds_create_writer(impl_->participant, impl_->topic(topic, type), q, nullptr);
+  dds_delete_qos(q);
+  if (w.entity_ < 0) fail("writer of " + topic, w.entity_);
+  w.type_ = &type;
+  return w;
+}
+
+Participant::Reader Participant::reader(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
+  dds_qos_t* q = qosOf(qos, describe(type));
+  Reader r;
+  r.entity_ = dds_create_reader(impl_->participant, impl_->topic(topic, type), q, nullptr);
+  dds_delete_qos(q);
+  if (r.entity_ < 0) fail("reader of " + topic, r.entity_);
+  r.type_ = &type;
+  return r;
+}
+
+void Participant::Writer::write(const void* chunk) {
+  WriteSample s{chunk};
+  dds_return_t rc = dds_write(entity_, &s);
+  if (rc < 0) fail(std::string("write of ") + type_->name, rc);
+}
+
+uint32_t Participant::Writer::matched() const {
+  dds_publication_matched_status_t st{};
+  dds_get_publication_matched_status(entity_, &st);
+  return st.current_count;
+}
+
+uint32_t Participant::Reader::matched() const {
+  dds_subscription_matched_status_t st{};
+  dds_get_subscription_matched_status(entity_, &st);
+  return st.current_count;
+}
+
+const void* Participant::Reader::take(std::vector<uint64_t>& buf) {
+  for (;;) {
+    ddsi_serdata* sd = nullptr;
+    dds_sample_info_t info{};
+    dds_return_t n = dds_takecdr(entity_, &sd, 1, &info, DDS_ANY_STATE);
+    if (n <= 0) return nullptr;
+    const std::string& bytes = reinterpret_cast<Serdata*>(sd)->bytes;
+    bool ok = false;
+    if (info.valid_data) {
+      auto need = cdrDecodedSize(*type_, bytes.data(), bytes.size());
+      if (need) {
+        buf.assign(*need / 8 + 2, 0);
+        ok = fromCdr(*type_, bytes.data(), bytes.size(), buf.data(), buf.size() * 8);
+      }
+      if (!ok) ++malformed_;
+    }
+    ddsi_serdata_unref(sd);
+    if (ok) return buf.data();
+  }
+}
+
+}  // namespace catsim::ros2

@@ -1,0 +1,81 @@
+// The other vendor: a Fast-DDS program with fastddsgen's types for ROS 2's nav_msgs/msg/Odometry
+// (odometry.idl), discovery by unicast on loopback, reliable. It reads N odometries on
+// rt/ego/odom and prints them, or writes N.
+//   fastdds_odometry read|write N
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <chrono>
+#include <cstdio>
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <thread>
+#include "odometryPubSubTypes.h"
+using namespace eprosima::fastdds::dds;
+int main(int argc, char** argv) {
+  std::string mode = argv[1];
+  int n = std::atoi(argv[2]);
+  DomainParticipantQos pq;
+  pq.name("fnode");
+  eprosima::fastrtps::rtps::Locator_t peer;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+  pq.wire_protocol().builtin.initialPeersList.push_back(peer);
+  pq.transport().use_builtin_transports = false;
+  auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+  udp->interfaceWhiteList.push_back("127.0.0.1");
+  pq.transport().user_transports.push_back(udp);
+  auto* p = DomainParticipantFactory::get_instance()->create_participant(0, pq);
+  TypeSupport ts(new nav_msgs::msg::dds_::Odometry_PubSubType());
+  ts.register_type(p);
+  Topic* topic = p->create_topic("rt/ego/odom", ts.get_type_name(), TOPIC_QOS_DEFAULT);
+  if (mode == "read") {
+    Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+    DataReaderQos rq = DATAREADER_QOS_DEFAULT;
+    rq.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    DataReader* r = s->create_datareader(topic, rq);
+    int got = 0;
+    for (int k = 0; k < 500 && got < n; ++k) {
+      nav_msgs::msg::dds_::Odometry_ o;
+      SampleInfo info;
+      while (r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        std::printf("x=%g sec=%d nsec=%u frame=%s child=%s cov35=%g\n", o.pose().pose().position().x(),
+                    o.header().stamp().sec(), o.header().stamp().nanosec(), o.header().frame_id().c_str(),
+                    o.child_frame_id().c_str(), o.pose().covariance()[35]);
+        ++got;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::printf("got %d\n", got);
+    return got == n ? 0 : 1;
+  }
+  Publisher* pub = p->create_publisher(PUBLISHER_QOS_DEFAULT);
+  DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+  wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
+  DataWriter* w = pub->create_datawriter(topic, wq);
+  PublicationMatchedStatus st;
+  for (int i = 0; i < 200; ++i) {
+    w->get_publication_matched_status(st);
+    if (st.current_count > 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::printf("matched %d\n", st.current_count);
+  for (int i = 0; i < n; ++i) {
+    nav_msgs::msg::dds_::Odometry_ o;
+    o.header().stamp().sec(i);
+    o.header().stamp().nanosec(700);
+    o.header().frame_id("ego/odom");
+    o.child_frame_id("ego/base_link");
+    o.pose().pose().position().x(i * 2.5);
+    o.pose().covariance()[35] = 0.5;
+    w->write(&o);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  return 0;
+}
