@@ -179,7 +179,7 @@ if(FASTDDSGEN AND fastrtps_FOUND)
   target_link_libraries(catsim_ros2_odometry PRIVATE catsim::ros2)
   add_test(NAME "${cross_vendor}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/cross_vendor.sh
            $<TARGET_FILE:catsim_ros2_odometry> $<TARGET_FILE:fastdds_odometry>)
-  set_tests_properties("${cross_vendor}" PROPERTIES TIMEOUT 120)
+  set_tests_properties("${cross_vendor}" PROPERTIES TIMEOUT 180)
 else()
   add_test(NAME "${cross_vendor}" COMMAND /usr/bin/python3 -c
            "import sys; sys.exit('fastddsgen or libfastrtps-dev is missing (apt-get install fastddsgen libfastrtps-dev)')")

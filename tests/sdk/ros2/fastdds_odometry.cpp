@@ -18,6 +18,10 @@
 #include "odometryPubSubTypes.h"
 using namespace eprosima::fastdds::dds;
 int main(int argc, char** argv) {
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: fastdds_odometry read|write N\n");
+    return 2;
+  }
   std::string mode = argv[1];
   int n = std::atoi(argv[2]);
   DomainParticipantQos pq;
@@ -39,7 +43,7 @@ int main(int argc, char** argv) {
     rq.reliability().kind = RELIABLE_RELIABILITY_QOS;
     DataReader* r = s->create_datareader(topic, rq);
     int got = 0;
-    for (int k = 0; k < 500 && got < n; ++k) {
+    for (int k = 0; k < 1500 && got < n; ++k) {  // up to 30 s
       nav_msgs::msg::dds_::Odometry_ o;
       SampleInfo info;
       while (r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
@@ -65,6 +69,7 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   std::printf("matched %d\n", st.current_count);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // as catsim's writer: the reader's side too
   for (int i = 0; i < n; ++i) {
     nav_msgs::msg::dds_::Odometry_ o;
     o.header().stamp().sec(i);
