@@ -171,15 +171,19 @@ if(FASTDDSGEN AND fastrtps_FOUND)
                      COMMAND ${CMAKE_COMMAND} -E make_directory ${gen}
                      COMMAND ${FASTDDSGEN} -replace -d ${gen} ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/odometry.idl
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/odometry.idl)
-  add_executable(fastdds_odometry sdk/ros2/fastdds_odometry.cpp ${gen}/odometry.cxx ${gen}/odometryPubSubTypes.cxx)
-  target_include_directories(fastdds_odometry PRIVATE ${gen})
-  target_link_libraries(fastdds_odometry PRIVATE fastrtps fastcdr)
-  target_compile_options(fastdds_odometry PRIVATE -w)  # generated code
+  add_executable(fastdds_node sdk/ros2/fastdds_node.cpp ${gen}/odometry.cxx ${gen}/odometryPubSubTypes.cxx)
+  target_include_directories(fastdds_node PRIVATE ${gen})
+  target_link_libraries(fastdds_node PRIVATE fastrtps fastcdr)
+  target_compile_options(fastdds_node PRIVATE -w)  # generated code
   add_executable(catsim_ros2_odometry sdk/ros2/catsim_ros2_odometry.cpp)
   target_link_libraries(catsim_ros2_odometry PRIVATE catsim::ros2)
   add_test(NAME "${cross_vendor}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/cross_vendor.sh
-           $<TARGET_FILE:catsim_ros2_odometry> $<TARGET_FILE:fastdds_odometry>)
+           $<TARGET_FILE:catsim_ros2_odometry> $<TARGET_FILE:fastdds_node>)
   set_tests_properties("${cross_vendor}" PROPERTIES TIMEOUT 180)
+  set(bridge2 "plugins: ros2_bridge, a Fast-DDS node reads the ego's odometry and drives it through /ego/cmd_vel")
+  add_test(NAME "${bridge2}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros2_bridge/ros2_bridge.sh
+           ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:fastdds_node>)
+  set_tests_properties("${bridge2}" PROPERTIES TIMEOUT 180 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
 else()
   add_test(NAME "${cross_vendor}" COMMAND /usr/bin/python3 -c
            "import sys; sys.exit('fastddsgen or libfastrtps-dev is missing (apt-get install fastddsgen libfastrtps-dev)')")

@@ -174,9 +174,29 @@ const ddsi_serdata_ops kSerdataOps = {
 #endif
 };
 
+/// a dotted IPv4 address (what goes into Cyclone's configuration is checked first)
+bool ipv4(const std::string& a) {
+  int parts = 0;
+  size_t i = 0;
+  while (i <= a.size()) {
+    size_t j = a.find('.', i);
+    if (j == std::string::npos) j = a.size();
+    if (j == i || j - i > 3) return false;
+    int v = 0;
+    for (size_t k = i; k < j; ++k) {
+      if (a[k] < '0' || a[k] > '9') return false;
+      v = v * 10 + (a[k] - '0');
+    }
+    if (v > 255) return false;
+    ++parts;
+    i = j + 1;
+  }
+  return parts == 4;
+}
+
 std::string configXml(const ParticipantOptions& o) {
-  std::string x = "<CycloneDDS><Domain Id=\"any\"><General><Interfaces><NetworkInterface address=\"" + o.interface +
-                  "\"/></Interfaces>";
+  std::string x = "<CycloneDDS><Domain Id=\"any\"><General>";
+  if (!o.interface.empty()) x += "<Interfaces><NetworkInterface address=\"" + o.interface + "\"/></Interfaces>";
   if (!o.peers.empty()) x += "<AllowMulticast>false</AllowMulticast>";
   x += "</General><Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>64</"
        "MaxAutoParticipantIndex>";
@@ -231,6 +251,10 @@ struct Participant::Impl {
 
 Participant::Participant(const ParticipantOptions& o) : impl_(std::make_unique<Impl>()) {
   if (o.domain > 232) throw Error("ros2: domain " + std::to_string(o.domain) + " is out of range (0 to 232)");
+  for (auto& a : o.peers)
+    if (!ipv4(a)) throw Error("ros2: peer '" + a + "' is not an IPv4 address (four numbers 0 to 255: 127.0.0.1)");
+  if (!o.interface.empty() && !ipv4(o.interface))
+    throw Error("ros2: interface '" + o.interface + "' is not an IPv4 address");
   static std::mutex m;
   static std::map<uint32_t, dds_entity_t> domains;  // one configuration a domain per process
   {
@@ -287,7 +311,7 @@ uint32_t Participant::Reader::matched() const {
   return st.current_count;
 }
 
-const void* Participant::Reader::take(std::vector<uint64_t>& buf) {
+const void* Participant::Reader::take(std::vector<uint64_t>& buf, size_t* size) {
   for (;;) {
     ddsi_serdata* sd = nullptr;
     dds_sample_info_t info{};
@@ -300,6 +324,7 @@ const void* Participant::Reader::take(std::vector<uint64_t>& buf) {
       if (need) {
         buf.assign(*need / 8 + 2, 0);
         ok = fromCdr(*type_, bytes.data(), bytes.size(), buf.data(), buf.size() * 8);
+        if (size) *size = *need;
       }
       if (!ok) ++malformed_;
     }

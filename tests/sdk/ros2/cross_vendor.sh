@@ -3,7 +3,7 @@
 # exchange nav_msgs/msg/Odometry on rt/ego/odom both ways, in a network namespace of their own
 # with only loopback (no multicast: discovery by unicast peers), and each decodes the other's
 # values exactly.
-#   cross_vendor.sh CATSIM_ODOMETRY FASTDDS_ODOMETRY
+#   cross_vendor.sh CATSIM_ODOMETRY FASTDDS_NODE
 set -euo pipefail
 catsim=$1 fastdds=$2
 if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then

@@ -22,9 +22,9 @@ namespace catsim::ros2 {
 
 /// what a participant needs to find its peers
 struct ParticipantOptions {
-  uint32_t domain{0};                     ///< ROS_DOMAIN_ID: 0 to 232
-  std::vector<std::string> peers;         ///< unicast addresses (none: multicast discovery)
-  std::string interface { "127.0.0.1" };  ///< the address of the network interface to use
+  uint32_t domain{0};              ///< ROS_DOMAIN_ID: 0 to 232
+  std::vector<std::string> peers;  ///< unicast IPv4 addresses (none: multicast discovery)
+  std::string interface;           ///< the IPv4 address of the network interface ("": Cyclone's choice)
 };
 
 /// a topic's QoS, as ROS 2 names its profiles
@@ -36,6 +36,8 @@ struct Qos {
 
 class Participant {
  public:
+  /// throws catsim::Error ("ros2: ...", one line) for a domain out of 0..232, a peer or
+  /// interface that is not an IPv4 address, or Cyclone refusing
   explicit Participant(const ParticipantOptions& options);
   ~Participant();
   Participant(const Participant&) = delete;
@@ -56,9 +58,9 @@ class Participant {
 
   class Reader {
    public:
-    /// the next message, decoded into `buf` (chunk layout), or nullptr when none is waiting;
-    /// a malformed one is skipped and counted
-    const void* take(std::vector<uint64_t>& buf);
+    /// the next message, decoded into `buf` (chunk layout; `size` gets its bytes), or nullptr
+    /// when none is waiting; a malformed one is skipped and counted
+    const void* take(std::vector<uint64_t>& buf, size_t* size = nullptr);
     [[nodiscard]] uint32_t matched() const;
     [[nodiscard]] uint64_t malformed() const { return malformed_; }
 

@@ -1,7 +1,8 @@
 // The other vendor: a Fast-DDS program with fastddsgen's types for ROS 2's nav_msgs/msg/Odometry
-// (odometry.idl), discovery by unicast on loopback, reliable. It reads N odometries on
-// rt/ego/odom and prints them, or writes N.
-//   fastdds_odometry read|write N
+// and geometry_msgs/msg/Twist (odometry.idl), discovery by unicast on loopback, reliable. It
+// reads N odometries on rt/ego/odom and prints them, writes N, or commands N Twists of
+// linear.x 3 m/s on rt/ego/cmd_vel at 20 Hz (a ROS 2 node driving catsim's ego).
+//   fastdds_node read|write|drive N
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <chrono>
@@ -19,7 +20,7 @@
 using namespace eprosima::fastdds::dds;
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: fastdds_odometry read|write N\n");
+    std::fprintf(stderr, "usage: fastdds_node read|write|drive N\n");
     return 2;
   }
   std::string mode = argv[1];
@@ -34,6 +35,21 @@ int main(int argc, char** argv) {
   udp->interfaceWhiteList.push_back("127.0.0.1");
   pq.transport().user_transports.push_back(udp);
   auto* p = DomainParticipantFactory::get_instance()->create_participant(0, pq);
+  if (mode == "drive") {
+    TypeSupport tt(new geometry_msgs::msg::dds_::Twist_PubSubType());
+    tt.register_type(p);
+    Topic* cmd = p->create_topic("rt/ego/cmd_vel", tt.get_type_name(), TOPIC_QOS_DEFAULT);
+    DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+    wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    DataWriter* w = p->create_publisher(PUBLISHER_QOS_DEFAULT)->create_datawriter(cmd, wq);
+    for (int i = 0; i < n; ++i) {
+      geometry_msgs::msg::dds_::Twist_ t;
+      t.linear().x(3.0);
+      w->write(&t);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return 0;
+  }
   TypeSupport ts(new nav_msgs::msg::dds_::Odometry_PubSubType());
   ts.register_type(p);
   Topic* topic = p->create_topic("rt/ego/odom", ts.get_type_name(), TOPIC_QOS_DEFAULT);

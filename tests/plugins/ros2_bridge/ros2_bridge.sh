@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# ros2_bridge with a ROS 2 node of the other vendor (a Fast-DDS program on fastddsgen's types for
+# ROS 2's IDL), in a network namespace of its own with only loopback: the node reads the ego's
+# odometry the bridge sends (rt/ego/odom, ROS 2's layout) and drives the ego at 3 m/s through
+# /ego/cmd_vel; the run's bag has the node's commands and the car reaches the speed. Bad input:
+# a peer that is not an address, a domain out of range, an unknown topic: one line each.
+#   ros2_bridge.sh BIN_DIR FASTDDS_NODE
+set -euo pipefail
+bin=$1 fastdds=$2
+if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then
+  exec unshare --net env CATSIM_IN_NETNS=1 bash "$0" "$@"
+fi
+ip link set lo up
+w=$(mktemp -d)
+trap 'rm -rf "$w"' EXIT
+fail() { echo "FAIL: $*"; for f in "$w"/*.txt; do echo "--- $f"; tail -20 "$f"; done; exit 1; }
+
+scenario() {  # $1: the bridge's params beside from_ros2
+  cat >"$w/s.yaml" <<YAML
+step: 0.01
+vehicles:
+  - {robot: ego}
+plugins:
+  - {plugin: physics_kinematic, params: {world: empty}}
+  - {plugin: ros2_bridge, params: {from_ros2: /ego/cmd_vel, $1}}
+record: {file: run.bag, topics: /ego/cmd_vel /ego/vel}
+YAML
+}
+
+scenario "peers: 127.0.0.1"
+"$fastdds" read 5 >"$w/node_read.txt" 2>&1 &
+reader=$!
+"$fastdds" drive 120 >"$w/node_drive.txt" 2>&1 &
+driver=$!
+"$bin/catsim-host" "$w/s.yaml" --rtf 1 --duration 8 --no-broker >"$w/host.txt" 2>&1 || fail "the host"
+wait "$reader" || fail "the ROS 2 node read no 5 odometries"
+wait "$driver" || fail "the ROS 2 node's commands"
+grep -q "frame=ego/odom child=ego/base_link" "$w/node_read.txt" || fail "the node decoded other frames"
+grep -q "ros2_bridge: ROS 2 domain 0, peers 127.0.0.1: .* topics to ROS 2, 1 from ROS 2" "$w/host.txt" ||
+  fail "the bridge did not say what it bridges"
+"$bin/catsim-bag" export "$w/run.bag" --csv "$w/csv" >/dev/null || fail "export"
+grep -q ",3.0,0.0,0.0,0.0,0.0,0.0" "$w/csv/ego-cmd_vel.csv" || fail "the bag has no command of 3 m/s from the node"
+# the car reaches the node's speed (and brakes once the node stops, after its drive's cmd_timeout)
+top=$(/usr/bin/python3 -c "import csv, sys; print(max(float(r['linear.x']) for r in csv.DictReader(open(sys.argv[1]))))" \
+  "$w/csv/ego-vel.csv")
+/usr/bin/python3 -c "import sys; sys.exit(0 if float(sys.argv[1]) > 2.9 else 1)" "$top" || fail "the ego reached $top m/s, not 3"
+
+# bad input: one line each, before anything runs
+for bad in "peers: 'x;<y'|peers: 'x' is not an IPv4 address" "domain_id: 300|domain_id" \
+           "to_ros2: /nope|to_ros2: /nope is not a channel of this scenario"; do
+  extra=${bad%%|*} want=${bad#*|}
+  scenario "$extra"
+  if "$bin/catsim-host" "$w/s.yaml" --duration 0.1 --no-broker >"$w/bad.txt" 2>&1; then fail "accepted $extra"; fi
+  grep -qF "$want" "$w/bad.txt" || fail "no line naming $want"
+  [ "$(wc -l <"$w/bad.txt")" -eq 1 ] || fail "more than one line for $extra"
+done
+echo "ros2_bridge: 2 passed, 0 failed"
