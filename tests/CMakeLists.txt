@@ -180,7 +180,7 @@ if(FASTDDSGEN AND fastrtps_FOUND)
   add_test(NAME "${cross_vendor}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sdk/ros2/cross_vendor.sh
            $<TARGET_FILE:catsim_ros2_odometry> $<TARGET_FILE:fastdds_node>)
   set_tests_properties("${cross_vendor}" PROPERTIES TIMEOUT 180)
-  set(bridge2 "plugins: ros2_bridge, a Fast-DDS node reads the ego's odometry and drives it through /ego/cmd_vel")
+  set(bridge2 "plugins: ros2_bridge, Fast-DDS nodes read the ego's odometry, laser, /tf and /clock and drive it through /ego/cmd_vel")
   add_test(NAME "${bridge2}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros2_bridge/ros2_bridge.sh
            ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:fastdds_node>)
   set_tests_properties("${bridge2}" PROPERTIES TIMEOUT 180 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")

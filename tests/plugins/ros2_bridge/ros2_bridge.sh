@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# ros2_bridge with a ROS 2 node of the other vendor (a Fast-DDS program on fastddsgen's types for
-# ROS 2's IDL), in a network namespace of its own with only loopback: the node reads the ego's
+# ros2_bridge with ROS 2 nodes of the other vendor (a Fast-DDS program on fastddsgen's types for
+# ROS 2's IDL), in a network namespace of its own with only loopback: a node reads the ego's
 # odometry the bridge sends (rt/ego/odom, ROS 2's layout) and drives the ego at 3 m/s through
-# /ego/cmd_vel; the run's bag has the node's commands and the car reaches the speed. Bad input:
+# /ego/cmd_vel (the run's bag has the node's commands and the car reaches the speed); another
+# listens as ROS 2 nodes do, best effort for the laser's scans and /clock, reliable for /tf, and
+# decodes 180 ranges, the odom -> base_link transform and the sim time. Bad input:
 # a peer that is not an address, a domain out of range, an unknown topic: one line each.
 #   ros2_bridge.sh BIN_DIR FASTDDS_NODE
 set -euo pipefail
@@ -19,7 +21,7 @@ scenario() {  # $1: the bridge's params beside from_ros2
   cat >"$w/s.yaml" <<YAML
 step: 0.01
 vehicles:
-  - {robot: ego}
+  - {robot: ego, laser_sensor: true}
 plugins:
   - {plugin: physics_kinematic, params: {world: empty}}
   - {plugin: ros2_bridge, params: {from_ros2: /ego/cmd_vel, $1}}
@@ -32,9 +34,15 @@ scenario "peers: 127.0.0.1"
 reader=$!
 "$fastdds" drive 120 >"$w/node_drive.txt" 2>&1 &
 driver=$!
+"$fastdds" listen 20 >"$w/node_listen.txt" 2>&1 &
+listener=$!
 "$bin/catsim-host" "$w/s.yaml" --rtf 1 --duration 8 --no-broker >"$w/host.txt" 2>&1 || fail "the host"
 wait "$reader" || fail "the ROS 2 node read no 5 odometries"
 wait "$driver" || fail "the ROS 2 node's commands"
+wait "$listener" || fail "the listening node did not get 20 scans, /tf and /clock messages"
+grep -q "^scans [0-9]*: 180 ranges, frame ego/" "$w/node_listen.txt" || fail "the scans were not the front laser's"
+grep -q "^tf [0-9]*: ego/odom -> ego/base_link$" "$w/node_listen.txt" || fail "/tf was not the ego's odometry frame"
+grep -q "^clock [0-9]*: [0-9]* s [0-9]* ns$" "$w/node_listen.txt" || fail "/clock"
 grep -q "frame=ego/odom child=ego/base_link" "$w/node_read.txt" || fail "the node decoded other frames"
 grep -q "ros2_bridge: ROS 2 domain 0, peers 127.0.0.1: .* topics to ROS 2, 1 from ROS 2" "$w/host.txt" ||
   fail "the bridge did not say what it bridges"
@@ -54,4 +62,5 @@ for bad in "peers: 'x;<y'|peers: 'x' is not an IPv4 address" "domain_id: 300|dom
   grep -qF "$want" "$w/bad.txt" || fail "no line naming $want"
   [ "$(wc -l <"$w/bad.txt")" -eq 1 ] || fail "more than one line for $extra"
 done
-echo "ros2_bridge: 2 passed, 0 failed"
+cat "$w/node_listen.txt"
+echo "ros2_bridge: 3 passed, 0 failed"

@@ -1,8 +1,10 @@
 // The other vendor: a Fast-DDS program with fastddsgen's types for ROS 2's nav_msgs/msg/Odometry
 // and geometry_msgs/msg/Twist (odometry.idl), discovery by unicast on loopback, reliable. It
-// reads N odometries on rt/ego/odom and prints them, writes N, or commands N Twists of
-// linear.x 3 m/s on rt/ego/cmd_vel at 20 Hz (a ROS 2 node driving catsim's ego).
-//   fastdds_node read|write|drive N
+// reads N odometries on rt/ego/odom and prints them, writes N, commands N Twists of
+// linear.x 3 m/s on rt/ego/cmd_vel at 20 Hz (a ROS 2 node driving catsim's ego), or listens
+// as ROS 2 nodes do (the sensor-data and clock QoS: best effort) until it has N laser scans,
+// N /tf messages and N /clock messages, printing the last of each.
+//   fastdds_node read|write|drive|listen N
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <chrono>
@@ -20,7 +22,7 @@
 using namespace eprosima::fastdds::dds;
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: fastdds_node read|write|drive N\n");
+    std::fprintf(stderr, "usage: fastdds_node read|write|drive|listen N\n");
     return 2;
   }
   std::string mode = argv[1];
@@ -49,6 +51,39 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return 0;
+  }
+  if (mode == "listen") {
+    TypeSupport ls(new sensor_msgs::msg::dds_::LaserScan_PubSubType()),
+        tf(new tf2_msgs::msg::dds_::TFMessage_PubSubType()), ck(new rosgraph_msgs::msg::dds_::Clock_PubSubType());
+    ls.register_type(p);
+    tf.register_type(p);
+    ck.register_type(p);
+    Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+    DataReaderQos best = DATAREADER_QOS_DEFAULT, reliable = DATAREADER_QOS_DEFAULT;
+    best.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
+    reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    DataReader* rs =
+        s->create_datareader(p->create_topic("rt/ego/front_laser_points", ls.get_type_name(), TOPIC_QOS_DEFAULT), best);
+    DataReader* rt = s->create_datareader(p->create_topic("rt/tf", tf.get_type_name(), TOPIC_QOS_DEFAULT), reliable);
+    DataReader* rc = s->create_datareader(p->create_topic("rt/clock", ck.get_type_name(), TOPIC_QOS_DEFAULT), best);
+    int scans = 0, tfs = 0, clocks = 0;
+    sensor_msgs::msg::dds_::LaserScan_ scan;
+    tf2_msgs::msg::dds_::TFMessage_ tfm;
+    rosgraph_msgs::msg::dds_::Clock_ clock;
+    for (int k = 0; k < 1500 && (scans < n || tfs < n || clocks < n); ++k) {
+      SampleInfo info;
+      while (rs->take_next_sample(&scan, &info) == ReturnCode_t::RETCODE_OK) scans += info.valid_data;
+      while (rt->take_next_sample(&tfm, &info) == ReturnCode_t::RETCODE_OK) tfs += info.valid_data;
+      while (rc->take_next_sample(&clock, &info) == ReturnCode_t::RETCODE_OK) clocks += info.valid_data;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    std::printf("scans %d: %zu ranges, frame %s, range_max %g\n", scans, scan.ranges().size(),
+                scan.header().frame_id().c_str(), scan.range_max());
+    if (!tfm.transforms().empty())
+      std::printf("tf %d: %s -> %s\n", tfs, tfm.transforms()[0].header().frame_id().c_str(),
+                  tfm.transforms()[0].child_frame_id().c_str());
+    std::printf("clock %d: %d s %u ns\n", clocks, clock.clock().sec(), clock.clock().nanosec());
+    return scans >= n && tfs >= n && clocks >= n ? 0 : 1;
   }
   TypeSupport ts(new nav_msgs::msg::dds_::Odometry_PubSubType());
   ts.register_type(p);
