@@ -1,6 +1,7 @@
 // ros1_bridge: catsim channels <-> a ROS 1 master, in ROS 1 serialisation (roscpp's
 // ShapeShifter carries any type by its name, MD5 and definition, which every catsim type has).
 #include <algorithm>
+#include <catsim/bridge.hpp>
 #include <catsim/msg/rosgraph_msgs.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/msg/wire.hpp>
@@ -36,13 +37,6 @@ using Clock = std::chrono::steady_clock;
 constexpr int64_t kRosTimeOffsetNs = 1;
 
 namespace {
-
-std::vector<std::string> words(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
 
 // every call to the master or a node has a wall-time limit: a master that accepts the
 // connection and never answers cannot hang the host (roscpp's own calls wait for ever)
@@ -216,29 +210,12 @@ class Ros1Bridge {
     stop_on_master_lost_ = p.get<std::string>("on_master_lost") == "stop";
     auto queue = static_cast<uint32_t>(p.get<int>("queue_size"));
 
-    // the channels: what the scenario has (subscribes_all lists every channel with its type)
+    // the channels out and in, with their types (subscribes_all lists every channel of the run)
+    const catsim::BridgeTopics topics = catsim::bridgeTopics(ctx, "to_ros", "from_ros");
     std::map<std::string, const msg::TypeInfo*> channels;
-    for (auto& s : ctx.subscriptions()) channels[s.topic] = msg::findType(s.type);
-    std::string to = p.get<std::string>("to_ros");
-    std::vector<std::string> out_topics;
-    const std::vector<std::string> from = words(p.get<std::string>("from_ros"));
-    if (to == "all") {
-      // every channel but the host's own and those ROS brings in (published back, a node
-      // would hear its own commands twice)
-      for (auto& [t, ti] : channels)
-        if (t.rfind("/catsim/", 0) != 0 && std::find(from.begin(), from.end(), t) == from.end())
-          out_topics.push_back(t);
-    } else {
-      out_topics = words(to);
-    }
-    for (auto& t : out_topics)
-      if (!channels.count(t) || !channels[t])
-        throw Error("to_ros: " + catsim::printable(catsim::clip(t, 100)) + " is not a channel of this scenario");
-    std::vector<std::string> in_topics = words(p.get<std::string>("from_ros"));
-    for (auto& t : in_topics)
-      if (!channels.count(t) || !channels[t])
-        throw Error("from_ros: " + catsim::printable(catsim::clip(t, 100)) +
-                    " is not a channel of this scenario (its type comes from the channel)");
+    std::vector<std::string> out_topics, in_topics;
+    for (auto& [t, ti] : topics.out) out_topics.push_back(t), channels[t] = ti;
+    for (auto& [t, ti] : topics.in) in_topics.push_back(t), channels[t] = ti;
     // the catsim side of every from_ros channel before roscpp starts (a channel that a plugin
     // of the run publishes, or the host's own, is refused here)
     std::vector<catsim::sdk::RawPublisher> in_pubs;

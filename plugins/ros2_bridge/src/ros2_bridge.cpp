@@ -1,5 +1,6 @@
 // ros2_bridge: catsim channels <-> ROS 2 nodes over DDS, through catsim::ros2 (Cyclone DDS):
 // every type by its SDK type info, in ROS 2's names, layout and CDR.
+#include <catsim/bridge.hpp>
 #include <catsim/msg/types.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/ros2/dds.hpp>
@@ -17,15 +18,6 @@ namespace msg = catsim::msg;
 using catsim::Error;
 
 namespace {
-
-std::vector<std::string> words(const std::string& s, char also = ' ') {
-  std::string t = s;
-  std::replace(t.begin(), t.end(), also, ' ');
-  std::vector<std::string> out;
-  std::istringstream in(t);
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
 
 /// ROS 2's default QoS for a topic, as its nodes ask for it: /clock as rclcpp's ClockQoS
 /// (best effort, keep last 1), sensor streams as SensorDataQoS (best effort, keep last 5),
@@ -63,33 +55,17 @@ class Ros2Bridge {
     bool peers_from_env = false;
     if (peers.empty())
       if (const char* env = std::getenv("ROS_STATIC_PEERS")) peers = env, peers_from_env = true;
-    po.peers = words(peers, ';');
+    po.peers = catsim::splitWords(peers, ';');
     po.interface = p.get<std::string>("interface");
     if (po.interface.empty() && !po.peers.empty() &&
         std::all_of(po.peers.begin(), po.peers.end(), [](const std::string& a) { return a.rfind("127.", 0) == 0; }))
       po.interface = "127.0.0.1";  // every peer on this machine: loopback, which has no multicast
 
-    std::map<std::string, const msg::TypeInfo*> channels;
-    for (auto& s : ctx.subscriptions()) channels[s.topic] = msg::findType(s.type);
-    const std::vector<std::string> from = words(p.get<std::string>("from_ros2"));
-    std::vector<std::string> to;
-    if (p.get<std::string>("to_ros2") == "all") {
-      for (auto& [t, ti] : channels)
-        if (t.rfind("/catsim/", 0) != 0 && std::find(from.begin(), from.end(), t) == from.end()) to.push_back(t);
-    } else {
-      to = words(p.get<std::string>("to_ros2"));
-    }
-    for (auto& t : to)
-      if (!channels.count(t) || !channels[t])
-        throw Error("to_ros2: " + catsim::printable(catsim::clip(t, 100)) + " is not a channel of this scenario");
-    for (auto& t : from)
-      if (!channels.count(t) || !channels[t])
-        throw Error("from_ros2: " + catsim::printable(catsim::clip(t, 100)) +
-                    " is not a channel of this scenario (its type comes from the channel)");
+    const catsim::BridgeTopics topics = catsim::bridgeTopics(ctx, "to_ros2", "from_ros2");
     std::vector<catsim::sdk::RawPublisher> in_pubs;
-    for (auto& t : from) {
+    for (auto& [t, type] : topics.in) {
       try {
-        in_pubs.push_back(ctx.advertiseRaw(t, *channels[t]));
+        in_pubs.push_back(ctx.advertiseRaw(t, *type));
       } catch (const Error& e) {
         throw Error("from_ros2: " + std::string(e.what()));
       }
@@ -104,18 +80,18 @@ class Ros2Bridge {
       if (what.rfind("ros2: interface ", 0) == 0) throw Error("interface: " + what.substr(16));
       throw;
     }
-    for (auto& t : to) {
+    for (auto& [t, type] : topics.out) {
       auto o = std::make_unique<Out>();
-      o->sub = ctx.subscribeRaw(t, *channels[t]);
-      o->writer = participant_->writer(t, *channels[t], qosFor(t, *channels[t]));
+      o->sub = ctx.subscribeRaw(t, *type);
+      o->writer = participant_->writer(t, *type, qosFor(t, *type));
       outs_.push_back(std::move(o));
     }
-    for (size_t k = 0; k < from.size(); ++k) {
+    for (size_t k = 0; k < topics.in.size(); ++k) {
       auto in = std::make_unique<In>();
-      in->topic = from[k];
-      in->type = channels[from[k]];
+      in->topic = topics.in[k].first;
+      in->type = topics.in[k].second;
       in->pub = std::move(in_pubs[k]);
-      in->reader = participant_->reader(from[k], *in->type, qosFor(from[k], *in->type));
+      in->reader = participant_->reader(in->topic, *in->type, qosFor(in->topic, *in->type));
       ins_.push_back(std::move(in));
     }
     ctx.logInfo("ROS 2 domain " + std::to_string(po.domain) +

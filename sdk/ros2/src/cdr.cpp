@@ -3,6 +3,7 @@
 #include <catsim/error.hpp>
 #include <catsim/msg/arena.hpp>
 #include <catsim/msg/walk.hpp>
+#include <catsim/msg/wire.hpp>
 
 #include <algorithm>
 
@@ -139,31 +140,6 @@ struct Reader {
   }
 };
 
-size_t primitiveSize(msg::Kind k) {
-  switch (k) {
-    case msg::Kind::kBool:
-    case msg::Kind::kInt8:
-    case msg::Kind::kUInt8:
-      return 1;
-    case msg::Kind::kInt16:
-    case msg::Kind::kUInt16:
-      return 2;
-    case msg::Kind::kInt32:
-    case msg::Kind::kUInt32:
-    case msg::Kind::kFloat32:
-      return 4;
-    default:
-      return 8;
-  }
-}
-
-size_t alignOf(const msg::Field& f) {
-  if (f.kind == msg::Kind::kStruct) return f.nested()->align;
-  if (f.kind == msg::Kind::kString) return 1;
-  if (f.kind == msg::Kind::kTime || f.kind == msg::Kind::kDuration || f.kind == msg::Kind::kVarString) return 4;
-  return f.elem_size;
-}
-
 bool readStruct(const Description& d, const TypeDescription& td, Reader& r, char* dst, msg::Arena& a);
 
 bool readValue(const Description& d, const Field& f, Reader& r, char* dst, msg::Arena& a) {
@@ -210,7 +186,7 @@ bool readValue(const Description& d, const Field& f, Reader& r, char* dst, msg::
       return true;
     }
     default: {
-      size_t k = primitiveSize(src.kind);
+      size_t k = msg::detail::wireSizeOfPrimitive(src.kind);  // CDR's sizes are ROS 1's
       const uint8_t* at = nullptr;
       if (!r.take(k, k, f.name, &at)) return false;
       if (dst) {
@@ -235,7 +211,8 @@ bool readStruct(const Description& d, const TypeDescription& td, Reader& r, char
         return r.fail("field '" + f.name + "': a count of " + std::to_string(count) + ", past the message's end");
       if (count > r.n) return r.fail("field '" + f.name + "': a count past the message's end");
       char* elems =
-          count ? static_cast<char*>(a.alloc(count, src.elem_size, std::max<size_t>(alignOf(src), 1))) : nullptr;
+          count ? static_cast<char*>(a.alloc(count, src.elem_size, std::max<size_t>(msg::detail::alignOfKind(src), 1)))
+                : nullptr;
       if (dst && count) {
         if (!elems) return r.fail("chunk too small");
         std::memset(elems, 0, size_t{count} * src.elem_size);

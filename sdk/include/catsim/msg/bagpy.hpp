@@ -222,6 +222,14 @@ inline std::string pyNumber(const Field& f, const char* p) {
   return detail::scalarText(f, p, false);
 }
 
+/// Python's text of a sequence: `open`, each element's text joined by ", ", `close`
+template <class Text>
+std::string pySequence(const FieldElems& e, const char* open, const char* close, Text&& text) {
+  std::string out = open;
+  for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + text(e.at(i));
+  return out + close;
+}
+
 inline int64_t nsOf(const Field& f, const char* p) {
   auto [s, ns] = detail::timeParts(f, p);
   return s * 1000000000LL + ns;
@@ -294,11 +302,9 @@ inline std::string strify(const FieldElems& e, const std::string& indent) {
       out += "\n" + indent + "- " + yamlStringItem(detail::scalarText(f, e.at(i), false));
     return out;
   }
-  if (f.kind != Kind::kStruct && f.kind != Kind::kTime && f.kind != Kind::kDuration) {
-    out = "[";  // str(list(val)): uint8[] too (genpy turns its bytes into a list of ints)
-    for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + pyNumber(f, e.at(i));
-    return out + "]";
-  }
+  // str(list(val)): uint8[] too (genpy turns its bytes into a list of ints)
+  if (f.kind != Kind::kStruct && f.kind != Kind::kTime && f.kind != Kind::kDuration)
+    return pySequence(e, "[", "]", [&](const char* p) { return pyNumber(f, p); });
   for (uint32_t i = 0; i < e.count; ++i) out += "\n" + indent + "- " + strifyOne(f, e.at(i), indent + "  ");
   return out;
 }
@@ -307,34 +313,25 @@ inline std::string strify(const FieldElems& e, const std::string& indent) {
 /// uint8[], a list of bools, strings, times or messages
 inline std::string pyArrayText(const FieldElems& e) {
   const Field& f = *e.field;
-  std::string out;
+  auto number = [&](const char* p) { return pyNumber(f, p); };
   switch (f.kind) {
     case Kind::kUInt8:
       return pyBytesRepr(reinterpret_cast<const unsigned char*>(e.data), e.count);
     case Kind::kBool:
-      out = "[";
-      for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + pyNumber(f, e.at(i));
-      return out + "]";
+      return pySequence(e, "[", "]", number);
     case Kind::kString:
     case Kind::kVarString:
-      out = "[";
-      for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + pyStrRepr(detail::scalarText(f, e.at(i), false));
-      return out + "]";
+      return pySequence(e, "[", "]", [&](const char* p) { return pyStrRepr(detail::scalarText(f, p, false)); });
     case Kind::kTime:
     case Kind::kDuration:
-      out = "[";
-      for (uint32_t i = 0; i < e.count; ++i)
-        out += (i ? ", " : "") + std::string(f.kind == Kind::kTime ? "genpy.Time[" : "genpy.Duration[") +
-               std::to_string(nsOf(f, e.at(i))) + "]";
-      return out + "]";
+      return pySequence(e, "[", "]", [&](const char* p) {
+        return std::string(f.kind == Kind::kTime ? "genpy.Time[" : "genpy.Duration[") + std::to_string(nsOf(f, p)) +
+               "]";
+      });
     case Kind::kStruct:
-      out = "[";
-      for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + strifyStruct(*f.nested(), e.at(i), "");
-      return out + "]";
+      return pySequence(e, "[", "]", [&](const char* p) { return strifyStruct(*f.nested(), p, ""); });
     default:
-      out = "(";
-      for (uint32_t i = 0; i < e.count; ++i) out += (i ? ", " : "") + pyNumber(f, e.at(i));
-      return out + (e.count == 1 ? ",)" : ")");
+      return pySequence(e, "(", e.count == 1 ? ",)" : ")", number);
   }
 }
 
