@@ -89,3 +89,17 @@ TEST_CASE("ros2 types: ROS 2's layout where it differs from ROS 1, every referen
         if (!f.nested.empty()) CHECK(known(f.nested));
   }
 }
+
+TEST_CASE("ros2 types: ros_discovery_info's ParticipantEntitiesInfo, Gid and NodeEntitiesInfo hash as rmw_dds_common's",
+          "[sdk][ros2]") {
+  const auto& pei = ros2::participantEntitiesInfo();
+  // the hashes rosidl generates for rmw_dds_common (Iron and later: a Gid of 16 bytes)
+  CHECK(pei.hash == "RIHS01_91a0593bacdcc50ea9bdcf849a938b128412cc1ea821245c663bcd26f83c295e");
+  REQUIRE(pei.referenced.size() == 2);
+  CHECK(ros2::typeHash(pei.referenced[0], {}) ==
+        "RIHS01_ab6f21cfbb0a6dbb837161e1110c2051a2850ed9f9c53944d7115d9bcebedf71");
+  CHECK(ros2::typeHash(pei.referenced[1], {pei.referenced[0]}) ==
+        "RIHS01_8ffef65ee2d088c63b1e8fcd31e800ba9fc8dbe0ee15ca60d1676de5218087a7");
+  CHECK(pei.dds_name == "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_");
+  CHECK(ros2::participantEntitiesInfo(true).referenced[0].fields[0].capacity == 24);  // Humble's
+}

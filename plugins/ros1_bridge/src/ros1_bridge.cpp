@@ -83,14 +83,6 @@ bool splitUri(const std::string& uri, std::string& host, uint32_t& port) {
   return true;
 }
 
-/// a ROS graph resource name as roscpp takes it for a node: a letter, then letters, digits, _
-bool rosName(const std::string& n) {
-  if (n.empty() || n.size() > 200 || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
-  for (char c : n)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  return true;
-}
-
 // the master, asked with a time limit (the payload of a [code, status, payload] answer)
 struct Master {
   std::string uri, host;
@@ -173,10 +165,9 @@ std::string publishedType(const Master& m, const std::string& node, const std::s
 // sized for it at start, so a larger bound costs start-up time for every run)
 constexpr size_t kMaxFromRos = 65536;
 
+using catsim::rosName;
 std::string seconds(double s) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", s);
-  return b;
+  return catsim::secondsText(s);
 }
 
 class Ros1Bridge {

@@ -4,18 +4,28 @@
 #include <catsim/msg/types.hpp>
 #include <catsim/plugin.hpp>
 #include <catsim/ros2/dds.hpp>
+#include <catsim/ros2/types.hpp>
 #include <catsim/strings.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 namespace msg = catsim::msg;
 using catsim::Error;
+using Clock = std::chrono::steady_clock;
+
+// ROS time is the sim time plus 1 ns, as ros1_bridge sends it: a node's clock starts at the
+// offset as the run attaches (time 0 is "no time yet" to rclpy and rospy alike)
+constexpr int64_t kRosTimeOffsetNs = 1;
 
 namespace {
 
@@ -51,6 +61,17 @@ class Ros2Bridge {
       domain = *d;
     }
     po.domain = static_cast<uint32_t>(domain);
+    po.node_name = p.get<std::string>("node_name");
+    if (!catsim::rosName(po.node_name))
+      throw Error("node_name: '" + catsim::printable(catsim::clip(po.node_name, 100)) +
+                  "' is not a ROS node name (a letter, then letters, digits and _)");
+    po.legacy_gid = p.get<std::string>("ros_distro") == "humble";
+    lockstep_ = p.get<bool>("lockstep");
+    period_ns_ = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
+    next_period_ns_ = period_ns_;
+    timeout_ = p.get<double>("lockstep_timeout");
+    attach_ = p.get<double>("attach_timeout");
+    stop_on_timeout_ = p.get<std::string>("on_timeout") == "stop";
     std::string peers = p.get<std::string>("peers");
     bool peers_from_env = false;
     if (peers.empty())
@@ -82,9 +103,15 @@ class Ros2Bridge {
     }
     for (auto& [t, type] : topics.out) {
       auto o = std::make_unique<Out>();
+      o->topic = t;
+      o->type = type;
+      o->qos = qosFor(t, *type);
       o->sub = ctx.subscribeRaw(t, *type);
-      o->writer = participant_->writer(t, *type, qosFor(t, *type));
-      outs_.push_back(std::move(o));
+      o->writer = participant_->writer(t, *type, o->qos);
+      if (t == "/clock")
+        clock_ = std::move(o);
+      else
+        outs_.push_back(std::move(o));
     }
     for (size_t k = 0; k < topics.in.size(); ++k) {
       auto in = std::make_unique<In>();
@@ -94,13 +121,78 @@ class Ros2Bridge {
       in->reader = participant_->reader(in->topic, *in->type, qosFor(in->topic, *in->type));
       ins_.push_back(std::move(in));
     }
-    ctx.logInfo("ROS 2 domain " + std::to_string(po.domain) +
-                (po.peers.empty() ? "" : ", peers " + catsim::join(po.peers)) + ": " + std::to_string(outs_.size()) +
-                " topics to ROS 2, " + std::to_string(ins_.size()) + " from ROS 2");
+    participant_->announce();  // the node /catsim and its endpoints, for ROS 2's graph
+    where_ = "domain " + std::to_string(po.domain) + (po.peers.empty() ? "" : ", peers " + catsim::join(po.peers));
+    ctx.logInfo("ROS 2 " + where_ + ": " + std::to_string(outs_.size() + (clock_ ? 1 : 0)) + " topics to ROS 2, " +
+                std::to_string(ins_.size()) + " from ROS 2" + (lockstep_ ? ", in lock step" : ""));
+    started_ = checked_ = Clock::now();
   }
 
-  void preStep(const catsim::sdk::StepInfo&) {
-    // ROS 2 -> catsim: what has arrived; catsim -> ROS 2: every message since the last tick
+  void preStep(const catsim::sdk::StepInfo& info) {
+    watchGraph();
+    // in lock step the run starts once every node that publishes a from_ros2 topic is there
+    // and its readers of the bridged topics are matched, so none misses a message of the run
+    if (lockstep_ && !attached_) waitForNodes();
+    pump();  // ROS 2 -> catsim: what has arrived
+    bool period = lockstep_ && info.sim_time_ns >= next_period_ns_;
+    // catsim -> ROS 2: every message since the last tick, and /clock last, so a node's timer on
+    // /clock fires with this period's inputs already received
+    for (auto& o : outs_)
+      while (auto m = o->sub.take()) o->writer.write(m.data());
+    if (period) {
+      next_period_ns_ = (info.sim_time_ns / period_ns_ + 1) * period_ns_;
+      for (auto& in : ins_) in->used = in->arrived;
+      waitForDelivery();
+    }
+    if (clock_) {
+      bool tick = period;
+      while (auto m = clock_->sub.take()) tick = true;
+      if (tick) writeClock(info.sim_time_ns + kRosTimeOffsetNs);
+    }
+    if (period) waitForInputs(info);
+  }
+
+  void shutdown() {
+    // the last tick's messages (published after this tick's pre_step) go out too, and the
+    // reliable ones reach their readers before the participant leaves
+    if (participant_) {
+      for (auto& o : outs_)
+        while (auto m = o->sub.take()) o->writer.write(m.data());
+      for (auto& o : outs_)
+        if (o->qos.reliable) o->writer.waitForAcks(0.2);
+    }
+    clock_.reset();
+    outs_.clear();
+    ins_.clear();
+    participant_.reset();
+  }
+
+ private:
+  struct Out {
+    std::string topic;
+    const msg::TypeInfo* type{nullptr};
+    catsim::ros2::Qos qos;
+    catsim::sdk::RawSubscriber sub;
+    catsim::ros2::Participant::Writer writer;
+  };
+  struct In {
+    std::string topic;
+    const msg::TypeInfo* type{nullptr};
+    catsim::sdk::RawPublisher pub;
+    catsim::ros2::Participant::Reader reader;
+    uint64_t warned{0};
+    bool oversize{false};
+    uint64_t arrived{0}, used{0};
+    bool skipping{false};  // missed a period (on_timeout: continue) until it answers again
+  };
+
+  void writeClock(int64_t ns) {
+    msg::rosgraph_msgs::Clock c{msg::Time::fromNs(ns)};
+    clock_->writer.write(&c);
+  }
+
+  // ROS 2 -> catsim: every message that has arrived
+  void pump() {
     for (auto& in : ins_) {
       size_t size = 0;
       while (const void* m = in->reader.take(buf_, &size)) {
@@ -114,6 +206,8 @@ class Ros2Bridge {
         auto loan = in->pub.loan(size);
         std::memcpy(loan.data(), m, size);
         in->pub.publish(std::move(loan), size);
+        ++in->arrived;
+        in->skipping = false;  // it answers again
       }
       if (in->reader.malformed() > in->warned) {
         in->warned = in->reader.malformed();
@@ -121,35 +215,127 @@ class Ros2Bridge {
                       " in ROS 2's layout (dropped)");
       }
     }
-    for (auto& o : outs_)
-      while (auto m = o->sub.take()) o->writer.write(m.data());
   }
 
-  void shutdown() {
-    outs_.clear();
-    ins_.clear();
-    participant_.reset();
+  // once a second of wall time: a node that publishes another type on a from_ros2 topic (DDS
+  // never matches it: its messages cannot come in) is named once; with no participant at all
+  // after attach_timeout (free-running), one line says so and the run goes on
+  void watchGraph() {
+    if (Clock::now() - checked_ < std::chrono::seconds(1)) return;
+    checked_ = Clock::now();
+    checkTypes(participant_->discovered());
+    if (!lockstep_ && !alone_warned_ && Clock::now() - started_ > seconds(attach_) &&
+        participant_->participants() == 0) {
+      alone_warned_ = true;
+      ctx_->logWarn("no ROS 2 participant found in " + where_ + " within " + catsim::secondsText(attach_) +
+                    " s of wall time (attach_timeout); the run goes on, and a node that starts later joins it");
+    }
   }
 
- private:
-  struct Out {
-    catsim::sdk::RawSubscriber sub;
-    catsim::ros2::Participant::Writer writer;
-  };
-  struct In {
-    std::string topic;
-    const msg::TypeInfo* type{nullptr};
-    catsim::sdk::RawPublisher pub;
-    catsim::ros2::Participant::Reader reader;
-    uint64_t warned{0};
-    bool oversize{false};
-  };
+  void checkTypes(const std::vector<catsim::ros2::Endpoint>& graph) {
+    for (auto& in : ins_) {
+      const std::string& want = catsim::ros2::describe(*in->type).dds_name;
+      for (auto& e : graph)
+        if (e.writer && e.topic == "rt" + in->topic && e.type != want && wrong_.insert(e.guid).second)
+          ctx_->logWarn(in->topic + ": a ROS 2 node publishes " + e.type + " on it; catsim's channel carries " +
+                        want + " (its messages are not taken)");
+    }
+  }
+
+  static Clock::duration seconds(double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  }
+
+  void waitForNodes() {
+    auto deadline = Clock::now() + seconds(attach_);
+    std::string missing;
+    for (;;) {
+      pump();
+      auto graph = participant_->discovered();
+      checkTypes(graph);
+      missing.clear();
+      auto note = [&](const std::string& what) { missing += (missing.empty() ? "" : "; ") + what; };
+      // the controllers: the participants that publish a from_ros2 topic in its type
+      std::set<catsim::ros2::Guid> controllers;
+      for (auto& in : ins_) {
+        const std::string& want = catsim::ros2::describe(*in->type).dds_name;
+        bool any = false;
+        for (auto& e : graph)
+          if (e.writer && e.topic == "rt" + in->topic && e.type == want) controllers.insert(e.participant), any = true;
+        if (!any || in->reader.matched() == 0) note("no ROS 2 node publishes " + in->topic);
+      }
+      // each of their readers of a bridged topic matched by the bridge's writer
+      auto check = [&](Out& o) {
+        std::vector<catsim::ros2::Guid> matched = o.writer.matchedReaders();
+        for (auto& e : graph)
+          if (!e.writer && controllers.count(e.participant) && e.topic == "rt" + o.topic &&
+              std::find(matched.begin(), matched.end(), e.guid) == matched.end())
+            note("a ROS 2 node's reader of " + o.topic + " is not matched yet");
+      };
+      for (auto& o : outs_) check(*o);
+      if (clock_) check(*clock_);
+      if (missing.empty()) break;
+      if (Clock::now() > deadline)
+        throw Error("lockstep: " + missing + " (waited " + catsim::secondsText(attach_) +
+                    " s of wall time; attach_timeout)");
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    // every node's clock starts at the offset, then the matches just made settle on the nodes'
+    // side too (a node's reader that has not matched the bridge's writer yet drops its messages)
+    if (clock_) writeClock(kRosTimeOffsetNs);
+    for (auto settle = Clock::now() + std::chrono::milliseconds(100); Clock::now() < settle;) {
+      pump();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    attached_ = true;
+  }
+
+  // every reliable reader has acknowledged what was sent so far, before the period's /clock
+  void waitForDelivery() {
+    auto deadline = Clock::now() + seconds(timeout_);
+    for (auto& o : outs_) {
+      if (!o->qos.reliable) continue;
+      double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (left <= 0 || !o->writer.waitForAcks(left)) break;  // a node that stopped: waitForInputs says so
+    }
+  }
+
+  void waitForInputs(const catsim::sdk::StepInfo& info) {
+    auto deadline = Clock::now() + seconds(timeout_);
+    for (;;) {
+      pump();
+      bool all = true;
+      for (auto& in : ins_) all &= in->arrived > in->used || in->skipping;
+      if (all) return;
+      if (Clock::now() > deadline) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+    std::string missing;
+    for (auto& in : ins_)
+      if (in->arrived <= in->used && !in->skipping) missing += (missing.empty() ? "" : ", ") + in->topic;
+    char what[512];
+    std::snprintf(what, sizeof what,
+                  "lockstep: no message on %s from ROS 2 within %s s of wall time (period at %.3f s of sim time; did "
+                  "the node stop?)",
+                  missing.c_str(), catsim::secondsText(timeout_).c_str(), info.simTime());
+    if (stop_on_timeout_) throw Error(what);
+    ctx_->logWarn(std::string(what) + "; going on without it");
+    for (auto& in : ins_)
+      if (in->arrived <= in->used) in->skipping = true;
+  }
   static constexpr size_t kMaxFromRos2 = 65536;  // publishes_any's max_size
   catsim::sdk::Context* ctx_{nullptr};
   std::unique_ptr<catsim::ros2::Participant> participant_;
   std::vector<std::unique_ptr<Out>> outs_;
+  std::unique_ptr<Out> clock_;
   std::vector<std::unique_ptr<In>> ins_;
   std::vector<uint64_t> buf_;
+  std::set<catsim::ros2::Guid> wrong_;  // publishers of another type, named once
+  std::string where_;
+  bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, alone_warned_{false};
+  int64_t period_ns_{50000000}, next_period_ns_{50000000};
+  double timeout_{5}, attach_{30};
+  Clock::time_point started_, checked_;
 };
 
 }  // namespace

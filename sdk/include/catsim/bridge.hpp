@@ -12,6 +12,8 @@
 #include <catsim/strings.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
@@ -28,6 +30,21 @@ inline std::vector<std::string> splitWords(const std::string& s, char also = ' '
   std::istringstream in(t);
   for (std::string w; in >> w;) out.push_back(w);
   return out;
+}
+
+/// a ROS graph resource name as a node takes it: a letter, then letters, digits and _
+inline bool rosName(const std::string& n) {
+  if (n.empty() || n.size() > 200 || !std::isalpha(static_cast<unsigned char>(n[0]))) return false;
+  for (char c : n)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  return true;
+}
+
+/// seconds as a line says them ("5", "0.25")
+inline std::string secondsText(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", s);
+  return b;
 }
 
 struct BridgeTopics {

@@ -23,7 +23,8 @@ namespace {
 
 struct Sertype {
   ddsi_sertype base;  // first: Cyclone's pointer is this struct's
-  const msg::TypeInfo* info;
+  const msg::TypeInfo* info;  // null: a type whose samples are CDR already (ros_discovery_info's)
+  std::string name;
 };
 
 struct Serdata {
@@ -52,10 +53,12 @@ void stReallocSamples(void** ptrs, const ddsi_sertype*, void*, size_t, size_t co
 }
 void stFreeSamples(const ddsi_sertype*, void**, size_t, dds_free_op_t) {}
 bool stEqual(const ddsi_sertype* a, const ddsi_sertype* b) {
-  return &infoOf(a) == &infoOf(b);
+  auto* x = reinterpret_cast<const Sertype*>(a);
+  auto* y = reinterpret_cast<const Sertype*>(b);
+  return x->info == y->info && x->name == y->name;
 }
 uint32_t stHash(const ddsi_sertype* t) {
-  return static_cast<uint32_t>(std::hash<std::string>{}(infoOf(t).name));
+  return static_cast<uint32_t>(std::hash<std::string>{}(reinterpret_cast<const Sertype*>(t)->name));
 }
 
 const ddsi_sertype_ops kSertypeOps = {
@@ -115,8 +118,11 @@ ddsi_serdata* sdFromKeyhash(const ddsi_sertype* type, const ddsi_keyhash*) {
 
 ddsi_serdata* sdFromSample(const ddsi_sertype* type, ddsi_serdata_kind kind, const void* sample) {
   Serdata* d = makeSerdata(type, kind);
-  if (kind == SDK_DATA)
-    d->bytes = toCdr(infoOf(type), static_cast<const WriteSample*>(sample)->chunk);
+  const void* chunk = static_cast<const WriteSample*>(sample)->chunk;
+  if (kind == SDK_DATA && !reinterpret_cast<const Sertype*>(type)->info)
+    d->bytes = *static_cast<const std::string*>(chunk);  // CDR already
+  else if (kind == SDK_DATA)
+    d->bytes = toCdr(infoOf(type), chunk);
   else
     d->bytes.assign("\x00\x01\x00\x00", 4);
   return &d->base;
@@ -158,7 +164,8 @@ void sdFree(ddsi_serdata* d) {
 
 size_t sdPrint(const ddsi_sertype* type, const ddsi_serdata* d, char* buf, size_t size) {
   return static_cast<size_t>(
-      std::snprintf(buf, size, "%s, %zu bytes", infoOf(type).name, reinterpret_cast<const Serdata*>(d)->bytes.size()));
+      std::snprintf(buf, size, "%s, %zu bytes", reinterpret_cast<const Sertype*>(type)->name.c_str(),
+                    reinterpret_cast<const Serdata*>(d)->bytes.size()));
 }
 
 void sdKeyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) {
@@ -212,40 +219,97 @@ std::string configXml(const ParticipantOptions& o) {
   throw Error("ros2: " + what + ": " + dds_strretcode(rc));
 }
 
-dds_qos_t* qosOf(const Qos& q, const Description& d) {
+dds_qos_t* qosOf(const Qos& q, const std::string& hash) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
   dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, static_cast<int32_t>(q.depth));
   dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);
-  std::string user = "typehash=" + d.hash + ";";  // as rmw puts it (REP-2011)
+  std::string user = "typehash=" + hash + ";";  // as rmw puts it (REP-2011)
   dds_qset_userdata(qos, user.data(), user.size());
   return qos;
+}
+
+Guid guidOf(dds_entity_t e) {
+  dds_guid_t g{};
+  dds_get_guid(e, &g);
+  Guid out;
+  std::memcpy(out.data(), g.v, out.size());
+  return out;
+}
+
+// CDR's little-endian pieces, aligned from the end of the encapsulation header
+void put32(std::string& b, uint32_t v) {
+  while ((b.size() - 4) % 4) b += '\0';
+  char c[4];
+  std::memcpy(c, &v, 4);
+  b.append(c, 4);
+}
+void putGid(std::string& b, const Guid& g, bool legacy) {
+  b.append(reinterpret_cast<const char*>(g.data()), g.size());
+  if (legacy) b.append(8, '\0');
+}
+void putString(std::string& b, const std::string& s) {
+  put32(b, static_cast<uint32_t>(s.size() + 1));
+  b += s;
+  b += '\0';
 }
 
 }  // namespace
 
 struct Participant::Impl {
+  ParticipantOptions options;
   dds_entity_t participant{0};
+  dds_entity_t discovery_writer{0};  // ros_discovery_info
+  dds_entity_t publications{0}, subscriptions{0}, participants{0};  // discovery's built-in topics
+  std::vector<dds_entity_t> writers, readers;
   std::map<std::pair<std::string, const msg::TypeInfo*>, dds_entity_t> topics;
 
   dds_entity_t topic(const std::string& name, const msg::TypeInfo& type) {
     auto key = std::make_pair(name, &type);
     if (auto it = topics.find(key); it != topics.end()) return it->second;
     const Description& d = describe(type);
+    return topics[key] = makeTopic("rt" + name, d.dds_name, &type);
+  }
+
+  dds_entity_t makeTopic(const std::string& wire, const std::string& dds_name, const msg::TypeInfo* type) {
     auto* st = new Sertype();
-    st->info = &type;
-    ddsi_sertype_init(&st->base, d.dds_name.c_str(), &kSertypeOps, &kSerdataOps, true);
+    st->info = type;
+    st->name = dds_name;
+    ddsi_sertype_init(&st->base, dds_name.c_str(), &kSertypeOps, &kSerdataOps, true);
     ddsi_sertype* base = &st->base;
-    std::string wire = "rt" + name;
     dds_entity_t t = dds_create_topic_sertype(participant, wire.c_str(), &base, nullptr, nullptr, nullptr);
     if (t < 0) {
       ddsi_sertype_unref(base);
       fail("topic " + wire, t);
     }
-    topics[key] = t;
     return t;
+  }
+
+  /// the alive samples of a built-in discovery topic
+  template <class T, class F>
+  void readBuiltin(dds_entity_t& reader, dds_entity_t topic, F&& each) {
+    if (!reader) {
+      reader = dds_create_reader(participant, topic, nullptr, nullptr);
+      if (reader < 0) fail("discovery's built-in reader", reader);
+    }
+    constexpr size_t kMax = 64;
+    for (;;) {
+      void* samples[kMax] = {};
+      dds_sample_info_t infos[kMax];
+      // take what ended, read what lives (a read sample stays for the next call)
+      dds_return_t gone = dds_take_mask(reader, samples, infos, kMax, kMax, DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE | DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE);
+      if (gone > 0) dds_return_loan(reader, samples, gone);
+      if (gone == static_cast<dds_return_t>(kMax)) continue;
+      break;
+    }
+    void* samples[256] = {};
+    dds_sample_info_t infos[256];
+    dds_return_t n = dds_read_mask(reader, samples, infos, 256, 256, DDS_ALIVE_INSTANCE_STATE);
+    for (dds_return_t i = 0; i < n; ++i)
+      if (infos[i].valid_data) each(*static_cast<const T*>(samples[i]));
+    if (n > 0) dds_return_loan(reader, samples, n);
   }
 };
 
@@ -265,8 +329,75 @@ Participant::Participant(const ParticipantOptions& o) : impl_(std::make_unique<I
       domains[o.domain] = dom;
     }
   }
-  impl_->participant = dds_create_participant(o.domain, nullptr, nullptr);
+  impl_->options = o;
+  // as rmw puts it in a participant's USER_DATA (the security enclave of its nodes)
+  dds_qos_t* pq = dds_create_qos();
+  const char enclave[] = "enclave=/;";
+  dds_qset_userdata(pq, enclave, sizeof enclave - 1);
+  impl_->participant = dds_create_participant(o.domain, pq, nullptr);
+  dds_delete_qos(pq);
   if (impl_->participant < 0) fail("participant", impl_->participant);
+}
+
+Guid Participant::guid() const {
+  return guidOf(impl_->participant);
+}
+
+void Participant::announce() {
+  const Description& d = participantEntitiesInfo(impl_->options.legacy_gid);
+  if (!impl_->discovery_writer) {
+    // rmw_dds_common's QoS for it: reliable, transient-local, keep last 1
+    dds_qos_t* q = qosOf(Qos{true, true, 1}, d.hash);
+    dds_entity_t t = impl_->makeTopic("ros_discovery_info", d.dds_name, nullptr);
+    impl_->discovery_writer = dds_create_writer(impl_->participant, t, q, nullptr);
+    dds_delete_qos(q);
+    if (impl_->discovery_writer < 0) fail("writer of ros_discovery_info", impl_->discovery_writer);
+  }
+  bool legacy = impl_->options.legacy_gid;
+  std::string b("\x00\x01\x00\x00", 4);
+  putGid(b, guid(), legacy);
+  put32(b, 1);  // one node
+  putString(b, impl_->options.node_namespace);
+  putString(b, impl_->options.node_name);
+  put32(b, static_cast<uint32_t>(impl_->readers.size()));
+  for (dds_entity_t r : impl_->readers) putGid(b, guidOf(r), legacy);
+  put32(b, static_cast<uint32_t>(impl_->writers.size()));
+  for (dds_entity_t w : impl_->writers) putGid(b, guidOf(w), legacy);
+  WriteSample s{&b};
+  dds_return_t rc = dds_write(impl_->discovery_writer, &s);
+  if (rc < 0) fail("write of ros_discovery_info", rc);
+}
+
+std::vector<Endpoint> Participant::discovered() {
+  std::vector<Endpoint> out;
+  Guid self = guid();
+  auto add = [&](const dds_builtintopic_endpoint_t& e, bool writer) {
+    Endpoint ep;
+    std::memcpy(ep.guid.data(), e.key.v, 16);
+    std::memcpy(ep.participant.data(), e.participant_key.v, 16);
+    if (ep.participant == self) return;
+    ep.topic = e.topic_name ? e.topic_name : "";
+    ep.type = e.type_name ? e.type_name : "";
+    ep.writer = writer;
+    out.push_back(std::move(ep));
+  };
+  impl_->readBuiltin<dds_builtintopic_endpoint_t>(impl_->publications, DDS_BUILTIN_TOPIC_DCPSPUBLICATION,
+                                                  [&](const dds_builtintopic_endpoint_t& e) { add(e, true); });
+  impl_->readBuiltin<dds_builtintopic_endpoint_t>(impl_->subscriptions, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION,
+                                                  [&](const dds_builtintopic_endpoint_t& e) { add(e, false); });
+  return out;
+}
+
+size_t Participant::participants() {
+  size_t n = 0;
+  Guid self = guid();
+  impl_->readBuiltin<dds_builtintopic_participant_t>(
+      impl_->participants, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, [&](const dds_builtintopic_participant_t& p) {
+        Guid g;
+        std::memcpy(g.data(), p.key.v, 16);
+        if (g != self) ++n;
+      });
+  return n;
 }
 
 Participant::~Participant() {
@@ -274,21 +405,23 @@ Participant::~Participant() {
 }
 
 Participant::Writer Participant::writer(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
-  dds_qos_t* q = qosOf(qos, describe(type));
+  dds_qos_t* q = qosOf(qos, describe(type).hash);
   Writer w;
   w.entity_ = dds_create_writer(impl_->participant, impl_->topic(topic, type), q, nullptr);
   dds_delete_qos(q);
   if (w.entity_ < 0) fail("writer of " + topic, w.entity_);
+  impl_->writers.push_back(w.entity_);
   w.type_ = &type;
   return w;
 }
 
 Participant::Reader Participant::reader(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
-  dds_qos_t* q = qosOf(qos, describe(type));
+  dds_qos_t* q = qosOf(qos, describe(type).hash);
   Reader r;
   r.entity_ = dds_create_reader(impl_->participant, impl_->topic(topic, type), q, nullptr);
   dds_delete_qos(q);
   if (r.entity_ < 0) fail("reader of " + topic, r.entity_);
+  impl_->readers.push_back(r.entity_);
   r.type_ = &type;
   return r;
 }
@@ -303,6 +436,33 @@ uint32_t Participant::Writer::matched() const {
   dds_publication_matched_status_t st{};
   dds_get_publication_matched_status(entity_, &st);
   return st.current_count;
+}
+
+std::vector<Guid> Participant::Writer::matchedReaders() const {
+  dds_instance_handle_t handles[256];
+  dds_return_t n = dds_get_matched_subscriptions(entity_, handles, 256);
+  std::vector<Guid> out;
+  for (dds_return_t i = 0; i < n && i < 256; ++i) {
+    dds_builtintopic_endpoint_t* e = dds_get_matched_subscription_data(entity_, handles[i]);
+    if (!e) continue;
+    Guid g;
+    std::memcpy(g.data(), e->key.v, 16);
+    out.push_back(g);
+    dds_builtintopic_free_endpoint(e);
+  }
+  return out;
+}
+
+bool Participant::Writer::waitForAcks(double seconds) {
+  return dds_wait_for_acks(entity_, static_cast<dds_duration_t>(seconds * 1e9)) == DDS_RETCODE_OK;
+}
+
+Guid Participant::Writer::guid() const {
+  return guidOf(entity_);
+}
+
+Guid Participant::Reader::guid() const {
+  return guidOf(entity_);
 }
 
 uint32_t Participant::Reader::matched() const {

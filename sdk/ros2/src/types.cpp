@@ -119,7 +119,7 @@ void jsonType(std::string& out, const TypeDescription& t) {
     out += "{\"name\": ";
     jsonString(out, f.name);
     out += ", \"type\": {\"type_id\": " + std::to_string(f.type_id) + ", \"capacity\": " + std::to_string(f.capacity) +
-           ", \"string_capacity\": 0, \"nested_type_name\": ";
+           ", \"string_capacity\": " + std::to_string(f.string_capacity) + ", \"nested_type_name\": ";
     jsonString(out, f.nested);
     out += "}}";
   }
@@ -174,6 +174,31 @@ const Description& describe(const msg::TypeInfo& type) {
   for (auto& [name, t] : refs) d->referenced.push_back(std::move(t));  // the map's order: by name
   auto slash = d->name.find('/');
   d->dds_name = d->name.substr(0, slash) + "::msg::dds_::" + d->name.substr(d->name.rfind('/') + 1) + "_";
+  d->hash = typeHash(d->type, d->referenced);
+  slot = std::move(d);
+  return *slot;
+}
+
+const Description& participantEntitiesInfo(bool legacy_gid) {
+  static std::mutex m;
+  static std::unique_ptr<Description> cache[2];
+  std::lock_guard lock(m);
+  auto& slot = cache[legacy_gid ? 1 : 0];
+  if (slot) return *slot;
+  auto d = std::make_unique<Description>();
+  TypeDescription gid{"rmw_dds_common/msg/Gid", {{"data", static_cast<uint8_t>(kUInt8 + kArrayOffset),
+                                                   legacy_gid ? 24u : 16u, "", nullptr}}};
+  TypeDescription node{"rmw_dds_common/msg/NodeEntitiesInfo", {}};
+  node.fields.push_back({"node_namespace", kBoundedString, 0, "", nullptr, 256});
+  node.fields.push_back({"node_name", kBoundedString, 0, "", nullptr, 256});
+  node.fields.push_back({"reader_gid_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0, gid.name});
+  node.fields.push_back({"writer_gid_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0, gid.name});
+  d->type.name = d->name = "rmw_dds_common/msg/ParticipantEntitiesInfo";
+  d->type.fields.push_back({"gid", kNested, 0, gid.name});
+  d->type.fields.push_back({"node_entities_info_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0,
+                            node.name});
+  d->referenced = {gid, node};  // sorted by name
+  d->dds_name = "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_";
   d->hash = typeHash(d->type, d->referenced);
   slot = std::move(d);
   return *slot;

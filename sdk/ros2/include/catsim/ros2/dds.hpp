@@ -13,6 +13,7 @@
 
 #include <catsim/msg/core.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -25,6 +26,22 @@ struct ParticipantOptions {
   uint32_t domain{0};              ///< ROS_DOMAIN_ID: 0 to 232
   std::vector<std::string> peers;  ///< unicast IPv4 addresses (none: multicast discovery)
   std::string interface;           ///< the IPv4 address of the network interface ("": Cyclone's choice)
+  /// the ROS 2 node the participant's endpoints belong to, announced on ros_discovery_info by
+  /// announce() (so `ros2 node list` shows it)
+  std::string node_name{"catsim"};
+  std::string node_namespace{"/"};
+  bool legacy_gid{false};  ///< ros_discovery_info's Gid as Humble has it (24 bytes; Iron and later: 16)
+};
+
+/// a DDS entity's GUID (what ROS 2 calls its gid)
+using Guid = std::array<uint8_t, 16>;
+
+/// an endpoint of another participant, as discovery announced it
+struct Endpoint {
+  Guid guid{}, participant{};
+  std::string topic;  ///< the DDS topic name ("rt/ego/cmd_vel")
+  std::string type;   ///< the DDS type name ("geometry_msgs::msg::dds_::Twist_")
+  bool writer{false};
 };
 
 /// a topic's QoS, as ROS 2 names its profiles
@@ -49,6 +66,12 @@ class Participant {
     void write(const void* chunk);
     /// ROS 2 readers matched so far
     [[nodiscard]] uint32_t matched() const;
+    /// the GUIDs of the readers matched so far
+    [[nodiscard]] std::vector<Guid> matchedReaders() const;
+    /// waits up to `seconds` (wall time) until every matched reliable reader has acknowledged
+    /// every message written so far; false on the timeout
+    bool waitForAcks(double seconds);
+    [[nodiscard]] Guid guid() const;
 
    private:
     friend class Participant;
@@ -63,6 +86,7 @@ class Participant {
     const void* take(std::vector<uint64_t>& buf, size_t* size = nullptr);
     [[nodiscard]] uint32_t matched() const;
     [[nodiscard]] uint64_t malformed() const { return malformed_; }
+    [[nodiscard]] Guid guid() const;
 
    private:
     friend class Participant;
@@ -74,6 +98,17 @@ class Participant {
   /// a writer of `topic` (a catsim channel name, "/ego/vel": on the wire "rt/ego/vel")
   Writer writer(const std::string& topic, const msg::TypeInfo& type, const Qos& qos);
   Reader reader(const std::string& topic, const msg::TypeInfo& type, const Qos& qos);
+
+  /// the participant's GUID
+  [[nodiscard]] Guid guid() const;
+  /// publishes ros_discovery_info (rmw_dds_common's ParticipantEntitiesInfo: the node and every
+  /// reader and writer made so far), reliable and transient-local as rmw does, so ROS 2's graph
+  /// (`ros2 node list`, `ros2 topic info -v`) shows the node and its endpoints
+  void announce();
+  /// the endpoints of other participants discovery has announced and that are still there
+  [[nodiscard]] std::vector<Endpoint> discovered();
+  /// other participants discovered and still there
+  [[nodiscard]] size_t participants();
 
  private:
   struct Impl;

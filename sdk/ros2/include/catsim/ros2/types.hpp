@@ -38,6 +38,7 @@ enum TypeId : uint8_t {
   kDouble = 11,
   kBoolean = 15,
   kString = 17,
+  kBoundedString = 21,
   kArrayOffset = 48,              ///< T[N]: type id + 48, capacity N
   kUnboundedSequenceOffset = 144  ///< T[]: type id + 144
 };
@@ -51,6 +52,7 @@ struct Field {
   /// where it comes from in catsim's chunk layout: the ROS 1 field (null for a Time's or
   /// Duration's sec and nanosec, which are the two words of catsim's time)
   const msg::Field* from{nullptr};
+  uint64_t string_capacity{0};  ///< N of string<=N
 };
 
 /// one type as ROS 2 declares it
@@ -74,6 +76,13 @@ std::string ros2Name(const std::string& ros1_name);
 
 /// the ROS 2 description of a catsim type (computed once a type, then kept)
 const Description& describe(const msg::TypeInfo& type);
+
+/// rmw_dds_common/msg/ParticipantEntitiesInfo, what a ROS 2 participant publishes on
+/// `ros_discovery_info` so `ros2 node list` knows its nodes: a Gid (Iron and later: uint8[16],
+/// the entity's DDS GUID; `legacy_gid`: Humble's char[24], the GUID then 8 zero bytes), then
+/// NodeEntitiesInfo[] (string<=256 node_namespace, string<=256 node_name, Gid[] readers, Gid[]
+/// writers). Its `hash` is Iron's and Jazzy's (REP-2011 covers only the 16-byte Gid)
+const Description& participantEntitiesInfo(bool legacy_gid = false);
 
 /// the canonical JSON rosidl hashes (REP-2011: default values left out, Python's separators)
 std::string hashInput(const TypeDescription& type, const std::vector<TypeDescription>& referenced);
