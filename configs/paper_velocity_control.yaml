@@ -14,10 +14,11 @@ args:
   vehicle_model: {default: bullet, choices: [bullet, kinematic], doc: "bullet: the rigid-body car (suspension, tyres, slip); kinematic: the same drive on a point mass with bicycle steering, for traffic-scale runs and learning (steps up to 0.1 s; no slip, suspension or pitch)"}
   step: {default: 0.01, range: [1.0e-6, 1], doc: "physics step, s (the CAT Vehicle's empty world: 10 ms)"}
   gap: {default: 30.0, range: [-1.0e6, 1.0e6], doc: "the leader's start, m ahead of the ego"}
-  controller: {default: velocity_control, choices: [velocity_control, python, external, ros], doc: "velocity_control (the plugin); python: the same law in Python (python_module, class python_class: the same bag, byte for byte); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml)"}
+  controller: {default: velocity_control, choices: [velocity_control, python, external, ros, ros2], doc: "velocity_control (the plugin); python: the same law in Python (python_module, class python_class: the same bag, byte for byte); external: a program of its own in lock step (sdk/examples/external_velocity: external_velocity ego 2.5); ros: a ROS 1 node through ros1_bridge (configs/paper_velocity_control_ros.yaml); ros2: a ROS 2 node through ros2_bridge (configs/paper_velocity_control_ros2.yaml)"}
   python_module: {default: $(dirname)/../sdk/examples/python/tutorial_law.py, doc: "controller python: the controller's module (a .py file or a module name)"}
   python_class: {default: TutorialLaw, doc: "controller python: its class (step(self, ctx); see the module's docstring)"}
-  lockstep: {default: false, choices: [true, false], doc: "controller ros: the host waits each 50 ms period for the node's /ego/cmd_vel"}
+  lockstep: {default: false, choices: [true, false], doc: "controller ros or ros2: the host waits each 50 ms period for the node's /ego/cmd_vel"}
+  peers: {default: "", doc: "controller ros2: unicast peers (IPv4 addresses; \"\": $ROS_STATIC_PEERS, else multicast discovery)"}
   obstaclestopper: {default: true, choices: [true, false], doc: "the CAT Vehicle's safety layer on the ego: the tutorial's law alone drives into a leader that stops (with h < 30 m and the leader at rest it commands r)"}
 step: $(arg step)
 duration: 3600          # an upper bound: the run ends when the profile does
@@ -44,6 +45,9 @@ plugins:
   - plugin: ros1_bridge
     params: {lockstep: $(arg lockstep)}
     if: $(eval controller == "ros")
+  - plugin: ros2_bridge
+    params: {lockstep: $(arg lockstep), peers: "$(arg peers)"}
+    if: $(eval controller == "ros2")
 record:
   if: $(eval outputs != "none")
   file: $(arg out)/paper.bag

@@ -184,6 +184,10 @@ if(FASTDDSGEN AND fastrtps_FOUND)
   add_test(NAME "${bridge2}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros2_bridge/ros2_bridge.sh
            ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:fastdds_node>)
   set_tests_properties("${bridge2}" PROPERTIES TIMEOUT 180 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+  set(paper2 "plugins: ros2_bridge, the paper with a Fast-DDS node as controller: lock step is the plugin's bag, free-running follows, ros_discovery_info, faults")
+  add_test(NAME "${paper2}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/ros2_bridge/paper_ros2.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:fastdds_node>)
+  set_tests_properties("${paper2}" PROPERTIES TIMEOUT 300 ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
 else()
   add_test(NAME "${cross_vendor}" COMMAND /usr/bin/python3 -c
            "import sys; sys.exit('fastddsgen or libfastrtps-dev is missing (apt-get install fastddsgen libfastrtps-dev)')")

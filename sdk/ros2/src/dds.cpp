@@ -212,7 +212,10 @@ std::string configXml(const ParticipantOptions& o) {
     for (auto& p : o.peers) x += "<Peer Address=\"" + p + "\"/>";
     x += "</Peers>";
   }
-  return x + "</Discovery></Domain></CycloneDDS>";
+  // a reliable writer's heartbeats soon after a write (Cyclone: 5 ms at the soonest, then 100 ms):
+  // lock step waits for the acknowledgements they ask for
+  x += "</Discovery><Internal><HeartbeatInterval min=\"100 us\" minsched=\"100 us\">1 ms</HeartbeatInterval></Internal>";
+  return x + "</Domain></CycloneDDS>";
 }
 
 [[noreturn]] void fail(const std::string& what, dds_return_t rc) {

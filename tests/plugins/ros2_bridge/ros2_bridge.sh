@@ -4,8 +4,9 @@
 # odometry the bridge sends (rt/ego/odom, ROS 2's layout) and drives the ego at 3 m/s through
 # /ego/cmd_vel (the run's bag has the node's commands and the car reaches the speed); another
 # listens as ROS 2 nodes do, best effort for the laser's scans and /clock, reliable for /tf, and
-# decodes 180 ranges, the odom -> base_link transform and the sim time. Bad input:
-# a peer that is not an address, a domain out of range, an unknown topic: one line each.
+# decodes 180 ranges, the odom -> base_link transform and the sim time. No peer at all: one line
+# (free-running: the run goes on). Bad input: a peer that is not an address, a domain out of
+# range, an unknown topic, a bad node name or distro: one line each.
 #   ros2_bridge.sh BIN_DIR FASTDDS_NODE
 set -euo pipefail
 bin=$1 fastdds=$2
@@ -55,12 +56,26 @@ top=$(/usr/bin/python3 -c "import csv, sys; print(max(float(r['linear.x']) for r
 
 # bad input: one line each, before anything runs
 for bad in "peers: 'x;<y'|peers: 'x' is not an IPv4 address" "domain_id: 300|domain_id" \
-           "to_ros2: /nope|to_ros2: /nope is not a channel of this scenario"; do
+           "to_ros2: /nope|to_ros2: /nope is not a channel of this scenario" \
+           "on_timeout: never|on_timeout" \
+           "node_name: 'my node'|node_name: 'my node' is not a ROS node name" \
+           "ros_distro: foxy|ros_distro"; do
   extra=${bad%%|*} want=${bad#*|}
   scenario "$extra"
   if "$bin/catsim-host" "$w/s.yaml" --duration 0.1 --no-broker >"$w/bad.txt" 2>&1; then fail "accepted $extra"; fi
   grep -qF "$want" "$w/bad.txt" || fail "no line naming $want"
   [ "$(wc -l <"$w/bad.txt")" -eq 1 ] || fail "more than one line for $extra"
 done
+# no peer at all: free-running, one line and the run goes on; in lock step, one line and no run
+scenario "peers: 127.0.0.1, attach_timeout: 0.5"
+"$bin/catsim-host" "$w/s.yaml" --rtf 1 --duration 2 --no-broker --quiet >"$w/alone.txt" 2>&1 || fail "alone: the run stopped"
+[ "$(wc -l <"$w/alone.txt")" -eq 1 ] || fail "alone: not one line"
+grep -q "ros2_bridge: no ROS 2 participant found in domain 0, peers 127.0.0.1 within 0.5 s of wall time (attach_timeout); the run goes on" \
+  "$w/alone.txt" || fail "alone: the line"
+scenario "peers: 127.0.0.1, attach_timeout: 0.5, lockstep: true"
+if "$bin/catsim-host" "$w/s.yaml" --duration 2 --no-broker --quiet >"$w/alone.txt" 2>&1; then fail "lock step ran alone"; fi
+[ "$(wc -l <"$w/alone.txt")" -eq 1 ] || fail "alone in lock step: not one line"
+grep -q "lockstep: no ROS 2 node publishes /ego/cmd_vel (waited 0.5 s of wall time; attach_timeout)" "$w/alone.txt" ||
+  fail "alone in lock step: the line"
 cat "$w/node_listen.txt"
-echo "ros2_bridge: 3 passed, 0 failed"
+echo "ros2_bridge: 5 passed, 0 failed"

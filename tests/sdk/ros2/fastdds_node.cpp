@@ -4,7 +4,14 @@
 // linear.x 3 m/s on rt/ego/cmd_vel at 20 Hz (a ROS 2 node driving catsim's ego), or listens
 // as ROS 2 nodes do (the sensor-data and clock QoS: best effort) until it has N laser scans,
 // N /tf messages and N /clock messages, printing the last of each.
-//   fastdds_node read|write|drive|listen N
+// control R: the CAT Vehicle tutorial's law (r = R) as a ROS 2 node runs it with
+// use_sim_time:=true: /ego/vel, /ego/rel_vel, /ego/lead_dist in (reliable), /clock (best
+// effort) drives a 20 Hz timer on sim time, /ego/cmd_vel out; it runs until /clock stops for 3 s
+// of wall time after it started (or for ever with R's sign negative: killed by the test).
+// graph N: reads ros_discovery_info until a participant announces a node, prints the node and
+// whether every gid it lists is the GUID of an endpoint Fast-DDS matched (N: seconds to wait).
+// wrong N: publishes std_msgs/String on rt/ego/cmd_vel for N seconds (another type).
+//   fastdds_node read|write|drive|listen|control|graph|wrong N
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <chrono>
@@ -12,21 +19,49 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <set>
 #include <thread>
 #include "odometryPubSubTypes.h"
 using namespace eprosima::fastdds::dds;
+
+namespace {
+// the endpoints this participant matched, as GUIDs (for ros_discovery_info's gids)
+std::set<std::array<uint8_t, 16>> matched;
+std::array<uint8_t, 16> guidOf(const eprosima::fastrtps::rtps::GUID_t& g) {
+  std::array<uint8_t, 16> a{};
+  std::memcpy(a.data(), g.guidPrefix.value, 12);
+  std::memcpy(a.data() + 12, g.entityId.value, 4);
+  return a;
+}
+struct MatchReader : DataReaderListener {
+  void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus& s) override {
+    if (s.current_count_change > 0) matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle)));
+  }
+};
+struct MatchWriter : DataWriterListener {
+  void on_publication_matched(DataWriter*, const PublicationMatchedStatus& s) override {
+    if (s.current_count_change > 0) matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle)));
+  }
+};
+}  // namespace
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: fastdds_node read|write|drive|listen N\n");
+    std::fprintf(stderr, "usage: fastdds_node read|write|drive|listen|control|graph|wrong N\n");
     return 2;
   }
   std::string mode = argv[1];
-  int n = std::atoi(argv[2]);
+  int n = std::abs(std::atoi(argv[2]));
   DomainParticipantQos pq;
   pq.name("fnode");
   eprosima::fastrtps::rtps::Locator_t peer;
@@ -37,6 +72,120 @@ int main(int argc, char** argv) {
   udp->interfaceWhiteList.push_back("127.0.0.1");
   pq.transport().user_transports.push_back(udp);
   auto* p = DomainParticipantFactory::get_instance()->create_participant(0, pq);
+  if (mode == "control" || mode == "graph") {
+    TypeSupport tw(new geometry_msgs::msg::dds_::Twist_PubSubType()), fl(new std_msgs::msg::dds_::Float64_PubSubType()),
+        ck(new rosgraph_msgs::msg::dds_::Clock_PubSubType()),
+        pe(new rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_PubSubType());
+    tw.register_type(p);
+    fl.register_type(p);
+    ck.register_type(p);
+    pe.register_type(p);
+    Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+    DataReaderQos rel = DATAREADER_QOS_DEFAULT, best = DATAREADER_QOS_DEFAULT;
+    rel.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    rel.history().kind = KEEP_LAST_HISTORY_QOS;
+    rel.history().depth = 10;
+    best.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
+    best.history().depth = 1;
+    static MatchReader mr;
+    static MatchWriter mw;
+    auto reader = [&](const char* topic, TypeSupport& t, const DataReaderQos& q) {
+      return s->create_datareader(p->create_topic(topic, t.get_type_name(), TOPIC_QOS_DEFAULT), q, &mr);
+    };
+    DataReader* vel = reader("rt/ego/vel", tw, rel);
+    DataReader* rv = reader("rt/ego/rel_vel", tw, rel);
+    DataReader* dist = reader("rt/ego/lead_dist", fl, rel);
+    DataReader* clock = reader("rt/clock", ck, best);
+    DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+    wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
+    wq.history().kind = KEEP_LAST_HISTORY_QOS;
+    wq.history().depth = 10;
+    DataWriter* cmd = p->create_publisher(PUBLISHER_QOS_DEFAULT)
+                          ->create_datawriter(p->create_topic("rt/ego/cmd_vel", tw.get_type_name(), TOPIC_QOS_DEFAULT),
+                                              wq, &mw);
+    if (mode == "graph") {
+      DataReaderQos dq = DATAREADER_QOS_DEFAULT;  // as rmw_dds_common reads it
+      dq.reliability().kind = RELIABLE_RELIABILITY_QOS;
+      dq.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+      dq.history().kind = KEEP_LAST_HISTORY_QOS;
+      dq.history().depth = 1;
+      DataReader* info = reader("ros_discovery_info", pe, dq);
+      for (int k = 0; k < n * 50; ++k) {
+        rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_ m;
+        SampleInfo si;
+        while (info->take_next_sample(&m, &si) == ReturnCode_t::RETCODE_OK) {
+          if (!si.valid_data || m.node_entities_info_seq().empty()) continue;
+          std::this_thread::sleep_for(std::chrono::milliseconds(500));  // every match reported
+          for (auto& node : m.node_entities_info_seq()) {
+            int known = 0, total = 0;
+            for (auto* seq : {&node.reader_gid_seq(), &node.writer_gid_seq()})
+              for (auto& g : *seq) {
+                ++total;
+                known += matched.count(g.data());
+              }
+            std::printf("node %s%s: %zu readers, %zu writers, %d of %d gids matched here\n",
+                        node.node_namespace().c_str(), node.node_name().c_str(), node.reader_gid_seq().size(),
+                        node.writer_gid_seq().size(), known, total);
+          }
+          return 0;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      std::printf("no ros_discovery_info\n");
+      return 1;
+    }
+    // the tutorial's law, as the ROS 1 stand-in (tests/plugins/ros1_bridge/velocity_node.cpp)
+    double r = std::fabs(std::atof(argv[2])), gain = 0.5, h0 = 30.0, v = 0, rel_v = 0, h = 0;
+    bool have_h = false, forever = std::atof(argv[2]) < 0;
+    int64_t period = 50000000, next = period, now = -1;
+    auto last = std::chrono::steady_clock::now();
+    int sent = 0;
+    for (;;) {
+      SampleInfo si;
+      // the clock first, then the inputs: the bridge sends a period's inputs (acknowledged)
+      // before its /clock, so whatever time was read, its period's inputs are there now
+      rosgraph_msgs::msg::dds_::Clock_ c;
+      while (clock->take_next_sample(&c, &si) == ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) now = int64_t{c.clock().sec()} * 1000000000 + c.clock().nanosec(), last = std::chrono::steady_clock::now();
+      geometry_msgs::msg::dds_::Twist_ t;
+      while (vel->take_next_sample(&t, &si) == ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) v = t.linear().x();
+      while (rv->take_next_sample(&t, &si) == ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) rel_v = t.linear().z();
+      std_msgs::msg::dds_::Float64_ f;
+      while (dist->take_next_sample(&f, &si) == ReturnCode_t::RETCODE_OK)
+        if (si.valid_data) h = f.data(), have_h = true;
+      if (now >= next) {  // the timer: once when sim time passes a period (a jump fires it once)
+        next = (now / period + 1) * period;
+        geometry_msgs::msg::dds_::Twist_ out;
+        if (have_h) {
+          double v_lead = v + rel_v;
+          double x = h > h0 ? r + gain * v_lead : h < h0 ? r - gain * v_lead : r;
+          out.linear().x(std::min(std::max(x, -40.0), 40.0));
+        }
+        cmd->write(&out);
+        ++sent;
+      }
+      if (!forever && sent > 0 && std::chrono::steady_clock::now() - last > std::chrono::seconds(3)) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+    }
+    std::printf("commands %d\n", sent);
+    return 0;
+  }
+  if (mode == "wrong") {
+    TypeSupport st(new std_msgs::msg::dds_::String_PubSubType());
+    st.register_type(p);
+    DataWriter* w = p->create_publisher(PUBLISHER_QOS_DEFAULT)
+                        ->create_datawriter(p->create_topic("rt/ego/cmd_vel", st.get_type_name(), TOPIC_QOS_DEFAULT),
+                                            DATAWRITER_QOS_DEFAULT);
+    for (int i = 0; i < n * 20; ++i) {
+      std_msgs::msg::dds_::String_ m;
+      m.data("not a Twist");
+      w->write(&m);
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return 0;
+  }
   if (mode == "drive") {
     TypeSupport tt(new geometry_msgs::msg::dds_::Twist_PubSubType());
     tt.register_type(p);
