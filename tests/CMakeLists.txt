@@ -192,3 +192,12 @@ else()
   add_test(NAME "${cross_vendor}" COMMAND /usr/bin/python3 -c
            "import sys; sys.exit('fastddsgen or libfastrtps-dev is missing (apt-get install fastddsgen libfastrtps-dev)')")
 endif()
+
+# ROS 2's lock-step period against ROS 1's and the plugin's (a script: it runs nodes of both)
+if(TARGET fastdds_node)
+  configure_file(bench/bench_ros2.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_ros2 @ONLY
+                 FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  add_test(NAME "bench: ROS 2 lock-step period runs" COMMAND ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/bench_ros2 --quick)
+  set_tests_properties("bench: ROS 2 lock-step period runs" PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_BUILD_DIR}")
+endif()

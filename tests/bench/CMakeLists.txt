@@ -83,3 +83,4 @@ set_tests_properties("bench: python runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEO
 add_test(NAME "bench: traffic scale against SUMO runs" COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_traffic.py --quick)
 set_tests_properties("bench: traffic scale against SUMO runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600 ENVIRONMENT
   "CATSIM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+

@@ -40,6 +40,9 @@ ELSEWHERE = [
     (r'^roscore|rosrun your_package|paper_velocity_control_ros\.yaml',
      'ROS 1 and a node of your own: tests/plugins/ros1_bridge/ros_bridge.sh runs roscore, this scenario and a roscpp '
      'and a rospy node'),
+    (r'paper_velocity_control_ros2\.yaml|^ros2 ',
+     'ROS 2 and a node of your own: tests/plugins/ros2_bridge/paper_ros2.sh runs this scenario with a Fast-DDS node '
+     '(ROS 2\'s default vendor) in lock step and free-running'),
     (r'^build/bin/bench_|tests/bench/bench_',
      'every benchmark runs in the suite (its `bench: ... runs` test, tests/bench/CMakeLists.txt)'),
     (r'^cmake |^ctest --test-dir|/opt/catsim|<catsim prefix>|^build/(bag_summary|embed_cruise|external_velocity) ',
