@@ -35,10 +35,43 @@ void header(fc::Cdr& c, const msg::std_msgs::Header& h) {  // ROS 2: no seq
   c << static_cast<int32_t>(h.stamp.sec) << h.stamp.nsec << std::string(h.frame_id.view());
 }
 
+/// a field only ROS 2 has, empty, by Fast-CDR
+void empty(fc::Cdr& c, const ros2::Description& d, const ros2::Field& f) {
+  if (f.type_id >= ros2::kUnboundedSequenceOffset) {
+    c << uint32_t{0};
+    return;
+  }
+  switch (f.type_id) {
+    case ros2::kNested:
+      for (auto& r : d.referenced)
+        if (r.name == f.nested)
+          for (auto& g : r.fields) empty(c, d, g);
+      return;
+    case ros2::kString:
+      c << std::string();
+      return;
+    case ros2::kInt32:
+      c << int32_t{0};
+      return;
+    case ros2::kUInt32:
+      c << uint32_t{0};
+      return;
+    case ros2::kFloat:
+      c << 0.0f;
+      return;
+    default:
+      FAIL("no empty value for type id " << int(f.type_id));
+  }
+}
+
 /// Fast-CDR driven by catsim::ros2's description: every type's encoding (alignment, strings,
 /// sequences, nested types, times) by the other library
 void generic(fc::Cdr& c, const ros2::Description& d, const ros2::TypeDescription& td, const char* base) {
   for (const ros2::Field& f : td.fields) {
+    if (!f.from) {
+      empty(c, d, f);
+      continue;
+    }
     msg::FieldElems e = msg::elementsOf(*f.from, base);
     if (f.from->var_array) c << e.count;
     for (uint32_t i = 0; i < e.count; ++i) {
@@ -140,6 +173,61 @@ TEST_CASE("ros2 cdr: Odometry and LaserScan are Fast-CDR's bytes in ROS 2's layo
     for (float v : s->intensities) c << v;
   });
   CHECK(ros2::toCdr(msg::Traits<msg::sensor_msgs::LaserScan>::info(), buf.data()) == scan);
+}
+
+TEST_CASE("ros2 cdr: a Marker is ROS 2's, with an empty texture and mesh file, and reads back", "[sdk][ros2]") {
+  size_t size = 0;
+  auto buf = test::patternMessage(msg::Traits<msg::visualization_msgs::Marker>::info(), &size, {2, false});
+  auto* m = reinterpret_cast<const msg::visualization_msgs::Marker*>(buf.data());
+  // visualization_msgs/msg/Marker as Humble and later declare it, field by field
+  std::string want = fastCdr([&](fc::Cdr& c) {
+    header(c, m->header);
+    c << std::string(m->ns.view()) << m->id << m->type << m->action;
+    c << m->pose.position.x << m->pose.position.y << m->pose.position.z << m->pose.orientation.x
+      << m->pose.orientation.y << m->pose.orientation.z << m->pose.orientation.w;
+    c << m->scale.x << m->scale.y << m->scale.z << m->color.r << m->color.g << m->color.b << m->color.a;
+    c << m->lifetime.sec << static_cast<uint32_t>(m->lifetime.nsec) << m->frame_locked;
+    c << m->points.size();
+    for (auto& p : m->points) c << p.x << p.y << p.z;
+    c << m->colors.size();
+    for (auto& k : m->colors) c << k.r << k.g << k.b << k.a;
+    c << std::string();                                                               // texture_resource
+    c << int32_t{0} << uint32_t{0} << std::string() << std::string() << uint32_t{0};  // texture
+    c << uint32_t{0};                                                                 // uv_coordinates
+    c << std::string(m->text.view()) << std::string(m->mesh_resource.view());
+    c << std::string() << uint32_t{0};  // mesh_file
+    c << m->mesh_use_embedded_materials;
+  });
+  std::string wire = ros2::toCdr(msg::Traits<msg::visualization_msgs::Marker>::info(), buf.data());
+  CHECK(wire == want);
+  // a ROS 2 node's Marker with a texture and a mesh: catsim keeps the rest
+  std::string from_ros2 = fastCdr([&](fc::Cdr& c) {
+    header(c, m->header);
+    c << std::string("ns") << int32_t{4} << int32_t{1} << int32_t{0};
+    for (int i = 0; i < 10; ++i) c << 0.5 * i;
+    for (int i = 0; i < 4; ++i) c << 0.25f;
+    c << int32_t{0} << uint32_t{0} << false << uint32_t{0} << uint32_t{0};
+    c << std::string("package://tex.png");
+    c << int32_t{1} << uint32_t{2} << std::string("cam") << std::string("png") << uint32_t{3} << uint8_t{1}
+      << uint8_t{2} << uint8_t{3};
+    c << uint32_t{2} << 0.1f << 0.2f << 0.3f << 0.4f;
+    c << std::string("hello") << std::string("mesh.dae");
+    c << std::string("mesh.dae") << uint32_t{2} << uint8_t{7} << uint8_t{8};
+    c << true;
+  });
+  const auto& info = msg::Traits<msg::visualization_msgs::Marker>::info();
+  std::string err;
+  auto need = ros2::cdrDecodedSize(info, from_ros2.data(), from_ros2.size(), &err);
+  INFO(err);
+  REQUIRE(need);
+  std::vector<uint64_t> out(*need / 8 + 2);
+  REQUIRE(ros2::fromCdr(info, from_ros2.data(), from_ros2.size(), out.data(), out.size() * 8, &err));
+  auto* got = reinterpret_cast<const msg::visualization_msgs::Marker*>(out.data());
+  CHECK(got->id == 4);
+  CHECK(got->text.view() == "hello");
+  CHECK(got->mesh_resource.view() == "mesh.dae");
+  CHECK(got->mesh_use_embedded_materials);
+  CHECK(got->scale.z == 4.5);
 }
 
 TEST_CASE("ros2 cdr: every catsim type, pattern-filled, is what Fast-CDR writes for it", "[sdk][ros2]") {

@@ -103,3 +103,18 @@ TEST_CASE("ros2 types: ros_discovery_info's ParticipantEntitiesInfo, Gid and Nod
   CHECK(pei.dds_name == "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_");
   CHECK(ros2::participantEntitiesInfo(true).referenced[0].fields[0].capacity == 24);  // Humble's
 }
+
+TEST_CASE("ros2 types: visualization_msgs/msg/Marker has ROS 2's texture and mesh file, and ROS 2's hash",
+          "[sdk][ros2]") {
+  const auto& marker = of("visualization_msgs/Marker");
+  std::vector<std::string> names;
+  for (auto& f : marker.type.fields) names.push_back(f.name);
+  CHECK(names == std::vector<std::string>{"header", "ns", "id", "type", "action", "pose", "scale", "color", "lifetime",
+                                          "frame_locked", "points", "colors", "texture_resource", "texture",
+                                          "uv_coordinates", "text", "mesh_resource", "mesh_file",
+                                          "mesh_use_embedded_materials"});
+  // the hash rosidl generates for visualization_msgs/msg/Marker (Iron, Jazzy)
+  CHECK(marker.hash == "RIHS01_45b13ccf791f225962bf74e746f9644518855d783a6f42ba0cc14fde2b4f3ce0");
+  CHECK(referencedHash(of("visualization_msgs/MarkerArray"), "visualization_msgs/msg/UVCoordinate") ==
+        "RIHS01_f27f7ed21fe360c6066944f856b801a0c0d1e94e815b6886444b42d90b196a26");
+}

@@ -237,8 +237,8 @@ class Ros2Bridge {
       const std::string& want = catsim::ros2::describe(*in->type).dds_name;
       for (auto& e : graph)
         if (e.writer && e.topic == "rt" + in->topic && e.type != want && wrong_.insert(e.guid).second)
-          ctx_->logWarn(in->topic + ": a ROS 2 node publishes " + e.type + " on it; catsim's channel carries " +
-                        want + " (its messages are not taken)");
+          ctx_->logWarn(in->topic + ": a ROS 2 node publishes " + e.type + " on it; catsim's channel carries " + want +
+                        " (its messages are not taken)");
     }
   }
 

@@ -106,8 +106,49 @@ void writeValue(const Description& d, const Field& f, const char* p, Writer& w) 
   }
 }
 
+// a field only ROS 2 has, by its rosidl type: zero, "", no elements
+void writeEmpty(const Description& d, uint8_t id, const std::string& nested, Writer& w) {
+  switch (id) {
+    case kNested:
+      for (const Field& g : lookup(d, nested).fields) {
+        if (g.type_id >= kUnboundedSequenceOffset) {
+          w.put<uint32_t>(0);
+          continue;
+        }
+        uint64_t n = g.type_id >= kArrayOffset ? g.capacity : 1;
+        for (uint64_t i = 0; i < n; ++i)
+          writeEmpty(d, static_cast<uint8_t>(g.type_id >= kArrayOffset ? g.type_id - kArrayOffset : g.type_id),
+                     g.nested, w);
+      }
+      return;
+    case kString:
+    case kBoundedString:
+      return w.str("");
+    case kBoolean:
+    case kInt8:
+    case kUInt8:
+      return w.put<uint8_t>(0);
+    case kInt16:
+    case kUInt16:
+      return w.put<uint16_t>(0);
+    case kInt32:
+    case kUInt32:
+    case kFloat:
+      return w.put<uint32_t>(0);
+    default:
+      return w.put<uint64_t>(0);
+  }
+}
+
 void writeStruct(const Description& d, const TypeDescription& td, const char* base, Writer& w) {
   for (const Field& f : td.fields) {
+    if (!f.from) {  // only ROS 2 has it
+      if (f.type_id >= kUnboundedSequenceOffset)
+        w.put<uint32_t>(0);
+      else
+        writeEmpty(d, f.type_id, f.nested, w);
+      continue;
+    }
     msg::FieldElems e = msg::elementsOf(*f.from, base);
     if (f.from->var_array) w.put<uint32_t>(e.count);
     for (uint32_t i = 0; i < e.count; ++i) writeValue(d, f, e.at(i), w);
@@ -200,8 +241,60 @@ bool readValue(const Description& d, const Field& f, Reader& r, char* dst, msg::
   }
 }
 
+// a field only ROS 2 has: read through (checked) and dropped
+bool skip(const Description& d, const Field& f, Reader& r) {
+  uint8_t id = f.type_id;
+  uint64_t count = 1;
+  if (id >= kUnboundedSequenceOffset) {
+    uint32_t c = 0;
+    if (!r.get(c, f.name)) return false;
+    if (c > r.n - r.pos) return r.fail("field '" + f.name + "': a count past the message's end");
+    count = c;
+    id = static_cast<uint8_t>(id - kUnboundedSequenceOffset);
+  } else if (id >= kArrayOffset) {
+    count = f.capacity;
+    id = static_cast<uint8_t>(id - kArrayOffset);
+  }
+  for (uint64_t i = 0; i < count; ++i) {
+    const uint8_t* at = nullptr;
+    switch (id) {
+      case kNested:
+        for (const Field& g : lookup(d, f.nested).fields)
+          if (!skip(d, g, r)) return false;
+        break;
+      case kString:
+      case kBoundedString: {
+        uint32_t len = 0;
+        if (!r.get(len, f.name) || !r.take(len, 1, f.name, &at)) return false;
+        break;
+      }
+      case kBoolean:
+      case kInt8:
+      case kUInt8:
+        if (!r.take(1, 1, f.name, &at)) return false;
+        break;
+      case kInt16:
+      case kUInt16:
+        if (!r.take(2, 2, f.name, &at)) return false;
+        break;
+      case kInt32:
+      case kUInt32:
+      case kFloat:
+        if (!r.take(4, 4, f.name, &at)) return false;
+        break;
+      default:
+        if (!r.take(8, 8, f.name, &at)) return false;
+    }
+  }
+  return true;
+}
+
 bool readStruct(const Description& d, const TypeDescription& td, Reader& r, char* dst, msg::Arena& a) {
   for (const Field& f : td.fields) {
+    if (!f.from) {  // only ROS 2 has it
+      if (!skip(d, f, r)) return false;
+      continue;
+    }
     const msg::Field& src = *f.from;
     char* p = dst ? dst + src.offset : nullptr;
     if (src.var_array) {

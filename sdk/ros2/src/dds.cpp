@@ -22,7 +22,7 @@ namespace catsim::ros2 {
 namespace {
 
 struct Sertype {
-  ddsi_sertype base;  // first: Cyclone's pointer is this struct's
+  ddsi_sertype base;          // first: Cyclone's pointer is this struct's
   const msg::TypeInfo* info;  // null: a type whose samples are CDR already (ros_discovery_info's)
   std::string name;
 };
@@ -163,9 +163,9 @@ void sdFree(ddsi_serdata* d) {
 }
 
 size_t sdPrint(const ddsi_sertype* type, const ddsi_serdata* d, char* buf, size_t size) {
-  return static_cast<size_t>(
-      std::snprintf(buf, size, "%s, %zu bytes", reinterpret_cast<const Sertype*>(type)->name.c_str(),
-                    reinterpret_cast<const Serdata*>(d)->bytes.size()));
+  return static_cast<size_t>(std::snprintf(buf, size, "%s, %zu bytes",
+                                           reinterpret_cast<const Sertype*>(type)->name.c_str(),
+                                           reinterpret_cast<const Serdata*>(d)->bytes.size()));
 }
 
 void sdKeyhash(const ddsi_serdata*, ddsi_keyhash* buf, bool) {
@@ -214,7 +214,8 @@ std::string configXml(const ParticipantOptions& o) {
   }
   // a reliable writer's heartbeats soon after a write (Cyclone: 5 ms at the soonest, then 100 ms):
   // lock step waits for the acknowledgements they ask for
-  x += "</Discovery><Internal><HeartbeatInterval min=\"100 us\" minsched=\"100 us\">1 ms</HeartbeatInterval></Internal>";
+  x +=
+      "</Discovery><Internal><HeartbeatInterval min=\"100 us\" minsched=\"100 us\">1 ms</HeartbeatInterval></Internal>";
   return x + "</Domain></CycloneDDS>";
 }
 
@@ -264,7 +265,7 @@ void putString(std::string& b, const std::string& s) {
 struct Participant::Impl {
   ParticipantOptions options;
   dds_entity_t participant{0};
-  dds_entity_t discovery_writer{0};  // ros_discovery_info
+  dds_entity_t discovery_writer{0};                                 // ros_discovery_info
   dds_entity_t publications{0}, subscriptions{0}, participants{0};  // discovery's built-in topics
   std::vector<dds_entity_t> writers, readers;
   std::map<std::pair<std::string, const msg::TypeInfo*>, dds_entity_t> topics;
@@ -302,7 +303,9 @@ struct Participant::Impl {
       void* samples[kMax] = {};
       dds_sample_info_t infos[kMax];
       // take what ended, read what lives (a read sample stays for the next call)
-      dds_return_t gone = dds_take_mask(reader, samples, infos, kMax, kMax, DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE | DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE);
+      dds_return_t gone =
+          dds_take_mask(reader, samples, infos, kMax, kMax,
+                        DDS_NOT_ALIVE_DISPOSED_INSTANCE_STATE | DDS_NOT_ALIVE_NO_WRITERS_INSTANCE_STATE);
       if (gone > 0) dds_return_loan(reader, samples, gone);
       if (gone == static_cast<dds_return_t>(kMax)) continue;
       break;
@@ -394,12 +397,12 @@ std::vector<Endpoint> Participant::discovered() {
 size_t Participant::participants() {
   size_t n = 0;
   Guid self = guid();
-  impl_->readBuiltin<dds_builtintopic_participant_t>(
-      impl_->participants, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, [&](const dds_builtintopic_participant_t& p) {
-        Guid g;
-        std::memcpy(g.data(), p.key.v, 16);
-        if (g != self) ++n;
-      });
+  impl_->readBuiltin<dds_builtintopic_participant_t>(impl_->participants, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT,
+                                                     [&](const dds_builtintopic_participant_t& p) {
+                                                       Guid g;
+                                                       std::memcpy(g.data(), p.key.v, 16);
+                                                       if (g != self) ++n;
+                                                     });
   return n;
 }
 

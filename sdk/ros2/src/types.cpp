@@ -23,6 +23,42 @@ constexpr Rename kChanges[] = {
     {"sensor_msgs/CameraInfo", "R", "r"}, {"sensor_msgs/CameraInfo", "P", "p"},
 };
 
+// fields ROS 2 added to a ROS 1 type: after ROS 1's field `after`, of types ROS 1 lacks (catsim
+// sends them empty and skips what a ROS 2 node puts in them). visualization_msgs/Marker got a
+// texture and a mesh file in Humble
+struct Added {
+  const char* type;   // ROS 1 name
+  const char* after;  // the ROS 1 field they follow
+  std::vector<Field> fields;
+};
+const std::vector<Added>& added() {
+  static const std::vector<Added> a = {
+      {"visualization_msgs/Marker",
+       "colors",
+       {{"texture_resource", kString, 0, "", nullptr},
+        {"texture", kNested, 0, "sensor_msgs/msg/CompressedImage", nullptr},
+        {"uv_coordinates", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0,
+         "visualization_msgs/msg/UVCoordinate", nullptr}}},
+      {"visualization_msgs/Marker",
+       "mesh_resource",
+       {{"mesh_file", kNested, 0, "visualization_msgs/msg/MeshFile", nullptr}}},
+  };
+  return a;
+}
+// the ROS 2 types those fields hold, which no catsim type is
+std::vector<TypeDescription> ros2OnlyTypes() {
+  return {
+      {"sensor_msgs/msg/CompressedImage",
+       {{"header", kNested, 0, "std_msgs/msg/Header", nullptr},
+        {"format", kString, 0, "", nullptr},
+        {"data", static_cast<uint8_t>(kUInt8 + kUnboundedSequenceOffset), 0, "", nullptr}}},
+      {"visualization_msgs/msg/UVCoordinate", {{"u", kFloat, 0, "", nullptr}, {"v", kFloat, 0, "", nullptr}}},
+      {"visualization_msgs/msg/MeshFile",
+       {{"filename", kString, 0, "", nullptr},
+        {"data", static_cast<uint8_t>(kUInt8 + kUnboundedSequenceOffset), 0, "", nullptr}}},
+  };
+}
+
 const Rename* change(const std::string& type, const std::string& field) {
   for (const Rename& r : kChanges)
     if (type == r.type && field == r.field) return &r;
@@ -96,6 +132,14 @@ TypeDescription build(const msg::TypeInfo& t, std::map<std::string, TypeDescript
       d.type_id = static_cast<uint8_t>(d.type_id + kUnboundedSequenceOffset);
     }
     out.fields.push_back(std::move(d));
+    for (const Added& a : added())
+      if (std::string(t.name) == a.type && std::string(f.name) == a.after)
+        for (const Field& extra : a.fields) {
+          out.fields.push_back(extra);
+          if (!extra.nested.empty() && !refs.count(extra.nested))
+            for (auto& only : ros2OnlyTypes())
+              if (only.name == extra.nested) refs[only.name] = only;
+        }
   }
   return out;
 }
@@ -186,8 +230,8 @@ const Description& participantEntitiesInfo(bool legacy_gid) {
   auto& slot = cache[legacy_gid ? 1 : 0];
   if (slot) return *slot;
   auto d = std::make_unique<Description>();
-  TypeDescription gid{"rmw_dds_common/msg/Gid", {{"data", static_cast<uint8_t>(kUInt8 + kArrayOffset),
-                                                   legacy_gid ? 24u : 16u, "", nullptr}}};
+  TypeDescription gid{"rmw_dds_common/msg/Gid",
+                      {{"data", static_cast<uint8_t>(kUInt8 + kArrayOffset), legacy_gid ? 24u : 16u, "", nullptr}}};
   TypeDescription node{"rmw_dds_common/msg/NodeEntitiesInfo", {}};
   node.fields.push_back({"node_namespace", kBoundedString, 0, "", nullptr, 256});
   node.fields.push_back({"node_name", kBoundedString, 0, "", nullptr, 256});
@@ -195,8 +239,8 @@ const Description& participantEntitiesInfo(bool legacy_gid) {
   node.fields.push_back({"writer_gid_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0, gid.name});
   d->type.name = d->name = "rmw_dds_common/msg/ParticipantEntitiesInfo";
   d->type.fields.push_back({"gid", kNested, 0, gid.name});
-  d->type.fields.push_back({"node_entities_info_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0,
-                            node.name});
+  d->type.fields.push_back(
+      {"node_entities_info_seq", static_cast<uint8_t>(kNested + kUnboundedSequenceOffset), 0, node.name});
   d->referenced = {gid, node};  // sorted by name
   d->dds_name = "rmw_dds_common::msg::dds_::ParticipantEntitiesInfo_";
   d->hash = typeHash(d->type, d->referenced);

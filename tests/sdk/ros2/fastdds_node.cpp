@@ -14,22 +14,22 @@
 //   fastdds_node read|write|drive|listen|control|graph|wrong N
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstring>
 #include <set>
 #include <thread>
 #include "odometryPubSubTypes.h"
@@ -46,12 +46,14 @@ std::array<uint8_t, 16> guidOf(const eprosima::fastrtps::rtps::GUID_t& g) {
 }
 struct MatchReader : DataReaderListener {
   void on_subscription_matched(DataReader*, const SubscriptionMatchedStatus& s) override {
-    if (s.current_count_change > 0) matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle)));
+    if (s.current_count_change > 0)
+      matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle)));
   }
 };
 struct MatchWriter : DataWriterListener {
   void on_publication_matched(DataWriter*, const PublicationMatchedStatus& s) override {
-    if (s.current_count_change > 0) matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle)));
+    if (s.current_count_change > 0)
+      matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle)));
   }
 };
 }  // namespace
@@ -100,9 +102,9 @@ int main(int argc, char** argv) {
     wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
     wq.history().kind = KEEP_LAST_HISTORY_QOS;
     wq.history().depth = 10;
-    DataWriter* cmd = p->create_publisher(PUBLISHER_QOS_DEFAULT)
-                          ->create_datawriter(p->create_topic("rt/ego/cmd_vel", tw.get_type_name(), TOPIC_QOS_DEFAULT),
-                                              wq, &mw);
+    DataWriter* cmd =
+        p->create_publisher(PUBLISHER_QOS_DEFAULT)
+            ->create_datawriter(p->create_topic("rt/ego/cmd_vel", tw.get_type_name(), TOPIC_QOS_DEFAULT), wq, &mw);
     if (mode == "graph") {
       DataReaderQos dq = DATAREADER_QOS_DEFAULT;  // as rmw_dds_common reads it
       dq.reliability().kind = RELIABLE_RELIABILITY_QOS;
@@ -146,7 +148,8 @@ int main(int argc, char** argv) {
       // before its /clock, so whatever time was read, its period's inputs are there now
       rosgraph_msgs::msg::dds_::Clock_ c;
       while (clock->take_next_sample(&c, &si) == ReturnCode_t::RETCODE_OK)
-        if (si.valid_data) now = int64_t{c.clock().sec()} * 1000000000 + c.clock().nanosec(), last = std::chrono::steady_clock::now();
+        if (si.valid_data)
+          now = int64_t{c.clock().sec()} * 1000000000 + c.clock().nanosec(), last = std::chrono::steady_clock::now();
       geometry_msgs::msg::dds_::Twist_ t;
       while (vel->take_next_sample(&t, &si) == ReturnCode_t::RETCODE_OK)
         if (si.valid_data) v = t.linear().x();

@@ -6,7 +6,9 @@
 //  - std_msgs/Header has no `seq` (stamp, frame_id);
 //  - `time` and `duration` are builtin_interfaces/msg/Time and Duration (int32 sec, uint32 nanosec);
 //  - sensor_msgs/CameraInfo names its matrices d, k, r, p (ROS 1: D, K, R, P);
-//  - every string is unbounded (catsim's String<N> caps only what it stores).
+//  - every string is unbounded (catsim's String<N> caps only what it stores);
+//  - visualization_msgs/msg/Marker has texture_resource, texture, uv_coordinates (after colors)
+//    and mesh_file (after mesh_resource): sent empty, skipped when read.
 //
 //   const catsim::ros2::Description& d = catsim::ros2::describe(info);
 //   d.name;          // "geometry_msgs/msg/Twist"
@@ -50,7 +52,8 @@ struct Field {
   uint64_t capacity{0};  ///< N of T[N]
   std::string nested;    ///< the element type's ROS 2 name ("geometry_msgs/msg/Vector3") for nested ones
   /// where it comes from in catsim's chunk layout: the ROS 1 field (null for a Time's or
-  /// Duration's sec and nanosec, which are the two words of catsim's time)
+  /// Duration's sec and nanosec, which are the two words of catsim's time, and for a field
+  /// only ROS 2 has, which goes out empty)
   const msg::Field* from{nullptr};
   uint64_t string_capacity{0};  ///< N of string<=N
 };
