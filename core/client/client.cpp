@@ -296,6 +296,11 @@ void onIceoryxError(const iox::Error e, std::function<void()>, const iox::ErrorL
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     }
   }
+  // a request the broker refused as it shuts down (the host ending while the tool asked for a
+  // channel): once the broker is gone, that was the host's end, not a failure
+  if (level != iox::ErrorLevel::MODERATE && std::strstr(iox::ErrorHandler::toString(e), "RUNTIME_ROUDI_")) {
+    for (int i = 0; i < 150 && core::brokerRunning(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   if (!core::brokerRunning()) {
     std::fprintf(stderr, "%s: the host has stopped\n", g_tool.c_str());
     std::fflush(stdout);
