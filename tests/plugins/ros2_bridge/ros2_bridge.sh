@@ -4,7 +4,8 @@
 # odometry the bridge sends (rt/ego/odom, ROS 2's layout) and drives the ego at 3 m/s through
 # /ego/cmd_vel (the run's bag has the node's commands and the car reaches the speed); another
 # listens as ROS 2 nodes do, best effort for the laser's scans and /clock, reliable for /tf, and
-# decodes 180 ranges, the odom -> base_link transform and the sim time. No peer at all: one line
+# decodes 180 ranges, the odom -> base_link transform and the sim time; a third decodes a message
+# of every one of a run's 22 bridged topics (every type). No peer at all: one line
 # (free-running: the run goes on). Bad input: a peer that is not an address, a domain out of
 # range, an unknown topic, a bad node name or distro: one line each.
 #   ros2_bridge.sh BIN_DIR FASTDDS_NODE
@@ -66,6 +67,39 @@ for bad in "peers: 'x;<y'|peers: 'x' is not an IPv4 address" "domain_id: 300|dom
   grep -qF "$want" "$w/bad.txt" || fail "no line naming $want"
   [ "$(wc -l <"$w/bad.txt")" -eq 1 ] || fail "more than one line for $extra"
 done
+# every bridged topic, decoded by the other vendor with ROS 2's layout (types written from ROS 2's
+# definitions: tests/sdk/ros2/odometry.idl): the ego drives into the parked leader, so even the
+# collisions carry a message
+cat >"$w/every.yaml" <<YAML
+step: 0.01
+vehicles:
+  - {robot: leader, X: 12, Y: 0}
+  - {robot: ego, X: 0, Y: 0, laser_sensor: true}
+plugins:
+  - {plugin: physics_bullet, params: {world: empty}}
+  - {plugin: stepvel, robot: ego, params: {constVel: 5}}
+  - {plugin: stepvel, robot: leader, params: {constVel: 0}}
+  - {plugin: ros2_bridge, params: {from_ros2: "", peers: 127.0.0.1}}
+YAML
+"$fastdds" every 9 >"$w/every.txt" 2>&1 &
+every=$!
+sleep 0.5
+"$bin/catsim-host" "$w/every.yaml" --rtf 1 --duration 6 --no-broker >"$w/every_host.txt" 2>&1 || fail "every: the host"
+wait "$every" || fail "every: a bridged topic the Fast-DDS node decoded no message of"
+grep -q "ros2_bridge: ROS 2 domain 0, peers 127.0.0.1: 22 topics to ROS 2, 0 from ROS 2" "$w/every_host.txt" ||
+  fail "every: not 22 topics"
+[ "$(grep -c ": [1-9][0-9]* messages; " "$w/every.txt")" = 22 ] || fail "every: not 22 topics decoded"
+for want in "^/ego/front_laser_points: .*frame ego/front_laser_link, 180 ranges, range_max 180$" \
+    "^/ego/odom: .*frame ego/odom child ego/base_link x [0-9.]* covariance" \
+    "^/ego/collisions: .*'t=[0-9.]* ego hit leader impulse=" "^/ego/path: .*frame ego/odom, [1-9][0-9]* poses$" \
+    "^/tf: .*ego/odom->ego/base_link" "^/tf_static: .*ego/base_link->ego/front_laser_link" "^/clock: .* 5 s 1 ns$\|^/clock: .* 6 s 1 ns$" \
+    "^/world/state: .*leader at x [0-9.]* ego at x" "^/world/markers: .*the first ns 'world' type 1 frame world" \
+    "^/world/description: .*world 'empty', 1 models, vehicles leader ego, wheelbase 2.600" \
+    "^/ego/lead_dist: [0-9]* messages; [0-9.]*$" "^/leader/steering: .*torque.z"; do
+  grep -q "$want" "$w/every.txt" || fail "every: no line like $want"
+done
+echo "ros2_bridge: every bridged topic (22, 11 ROS 2 types and catsim's world) decoded by Fast-DDS"
+
 # no peer at all: free-running, one line and the run goes on; in lock step, one line and no run
 scenario "peers: 127.0.0.1, attach_timeout: 0.5"
 "$bin/catsim-host" "$w/s.yaml" --rtf 1 --duration 2 --no-broker --quiet >"$w/alone.txt" 2>&1 || fail "alone: the run stopped"
@@ -78,4 +112,4 @@ if "$bin/catsim-host" "$w/s.yaml" --duration 2 --no-broker --quiet >"$w/alone.tx
 grep -q "lockstep: no ROS 2 node publishes /ego/cmd_vel (waited 0.5 s of wall time; attach_timeout)" "$w/alone.txt" ||
   fail "alone in lock step: the line"
 cat "$w/node_listen.txt"
-echo "ros2_bridge: 5 passed, 0 failed"
+echo "ros2_bridge: 6 passed, 0 failed"

@@ -11,13 +11,21 @@
 // graph N: reads ros_discovery_info until a participant announces a node, prints the node and
 // whether every gid it lists is the GUID of an endpoint Fast-DDS matched (N: seconds to wait).
 // wrong N: publishes std_msgs/String on rt/ego/cmd_vel for N seconds (another type).
-//   fastdds_node read|write|drive|listen|control|graph|wrong N
+// every N: subscribes to every topic of the bridge test's scenario with ROS 2's QoS for it and
+// prints, for each, how many messages it decoded and what the last one says (N: seconds).
+//   fastdds_node read|write|drive|listen|control|graph|wrong|every N
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
+#include <functional>
+#include <map>
+#include <memory>
+#include <typeinfo>
+#include <vector>
 #include <cstdio>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -56,10 +64,56 @@ struct MatchWriter : DataWriterListener {
       matched.insert(guidOf(eprosima::fastrtps::rtps::iHandle2GUID(s.last_subscription_handle)));
   }
 };
+// one reader of `every`: its topic's messages, decoded by Fast-DDS, counted and described
+struct Watch {
+  std::string topic;
+  DataReader* reader{nullptr};
+  int count{0};
+  std::function<bool(DataReader*, SampleInfo&)> take;
+  std::string last;
+};
+template <class PubSub, class T>
+void watch(std::vector<Watch>& out, DomainParticipant* p, Subscriber* s, const std::string& topic, int qos,
+           std::function<std::string(const T&)> describe) {
+  static std::map<std::string, TypeSupport> types;
+  TypeSupport& ts = types[typeid(T).name()];
+  if (!ts) {
+    ts = TypeSupport(new PubSub());
+    ts.register_type(p);
+  }
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;  // 0: rclcpp's default; 1: sensor data; 2: latched
+  q.reliability().kind = qos == 1 ? BEST_EFFORT_RELIABILITY_QOS : RELIABLE_RELIABILITY_QOS;
+  if (qos == 2) q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
+  q.history().kind = KEEP_LAST_HISTORY_QOS;
+  q.history().depth = qos == 1 ? 5 : 10;
+  Watch w;
+  w.topic = topic;
+  w.reader = s->create_datareader(p->create_topic("rt" + topic, ts.get_type_name(), TOPIC_QOS_DEFAULT), q);
+  auto sample = std::make_shared<T>();
+  auto* self = &out;
+  size_t index = out.size();
+  w.take = [sample, describe, self, index](DataReader* r, SampleInfo& si) {
+    if (r->take_next_sample(sample.get(), &si) != ReturnCode_t::RETCODE_OK) return false;
+    if (si.valid_data) {
+      ++(*self)[index].count;
+      (*self)[index].last = describe(*sample);
+    }
+    return true;
+  };
+  out.push_back(std::move(w));
+}
+std::string fmt(const char* f, ...) {
+  char b[512];
+  va_list a;
+  va_start(a, f);
+  std::vsnprintf(b, sizeof b, f, a);
+  va_end(a);
+  return b;
+}
 }  // namespace
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: fastdds_node read|write|drive|listen|control|graph|wrong N\n");
+    std::fprintf(stderr, "usage: fastdds_node read|write|drive|listen|control|graph|wrong|every N\n");
     return 2;
   }
   std::string mode = argv[1];
@@ -174,6 +228,89 @@ int main(int argc, char** argv) {
     }
     std::printf("commands %d\n", sent);
     return 0;
+  }
+  if (mode == "every") {
+    using namespace geometry_msgs::msg::dds_;
+    Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+    std::vector<Watch> ws;
+    ws.reserve(32);
+    auto twist = [](const Twist_& t) { return fmt("linear.x %.3f angular.z %.3f", t.linear().x(), t.angular().z()); };
+    auto odom = [](const nav_msgs::msg::dds_::Odometry_& o) {
+      return fmt("frame %s child %s x %.3f covariance[0] %g [35] %g", o.header().frame_id().c_str(),
+                 o.child_frame_id().c_str(), o.pose().pose().position().x(), o.pose().covariance()[0],
+                 o.pose().covariance()[35]);
+    };
+    auto path = [](const nav_msgs::msg::dds_::Path_& m) {
+      return fmt("frame %s, %zu poses", m.header().frame_id().c_str(), m.poses().size());
+    };
+    auto wrench = [](const Wrench_& m) { return fmt("torque.z %.4f", m.torque().z()); };
+    auto text = [](const std_msgs::msg::dds_::String_& m) { return "'" + m.data() + "'"; };
+    auto number = [](const std_msgs::msg::dds_::Float64_& m) { return fmt("%.3f", m.data()); };
+    auto tf = [](const tf2_msgs::msg::dds_::TFMessage_& m) {
+      std::string o;
+      for (auto& t : m.transforms()) o += t.header().frame_id() + "->" + t.child_frame_id() + " ";
+      return o;
+    };
+    for (const char* car : {"/ego", "/leader"}) {
+      std::string c = car;
+      watch<Twist_PubSubType, Twist_>(ws, p, s, c + "/vel", 0, twist);
+      watch<Twist_PubSubType, Twist_>(ws, p, s, c + "/cmd_vel", 0, twist);
+      watch<nav_msgs::msg::dds_::Odometry_PubSubType, nav_msgs::msg::dds_::Odometry_>(ws, p, s, c + "/odom", 0, odom);
+      watch<nav_msgs::msg::dds_::Path_PubSubType, nav_msgs::msg::dds_::Path_>(ws, p, s, c + "/path", 0, path);
+      watch<Wrench_PubSubType, Wrench_>(ws, p, s, c + "/steering", 0, wrench);
+      watch<std_msgs::msg::dds_::String_PubSubType, std_msgs::msg::dds_::String_>(ws, p, s, c + "/collisions", 0, text);
+    }
+    watch<sensor_msgs::msg::dds_::LaserScan_PubSubType, sensor_msgs::msg::dds_::LaserScan_>(
+        ws, p, s, "/ego/front_laser_points", 1, [](const sensor_msgs::msg::dds_::LaserScan_& m) {
+          return fmt("frame %s, %zu ranges, range_max %g", m.header().frame_id().c_str(), m.ranges().size(),
+                     m.range_max());
+        });
+    watch<std_msgs::msg::dds_::Float64_PubSubType, std_msgs::msg::dds_::Float64_>(ws, p, s, "/ego/lead_dist", 0, number);
+    watch<std_msgs::msg::dds_::Float64_PubSubType, std_msgs::msg::dds_::Float64_>(ws, p, s, "/ego/lead_angle", 0,
+                                                                                  number);
+    watch<Twist_PubSubType, Twist_>(ws, p, s, "/ego/rel_vel", 0, twist);
+    watch<tf2_msgs::msg::dds_::TFMessage_PubSubType, tf2_msgs::msg::dds_::TFMessage_>(ws, p, s, "/tf", 0, tf);
+    watch<tf2_msgs::msg::dds_::TFMessage_PubSubType, tf2_msgs::msg::dds_::TFMessage_>(ws, p, s, "/tf_static", 2, tf);
+    watch<rosgraph_msgs::msg::dds_::Clock_PubSubType, rosgraph_msgs::msg::dds_::Clock_>(
+        ws, p, s, "/clock", 1,
+        [](const rosgraph_msgs::msg::dds_::Clock_& m) { return fmt("%d s %u ns", m.clock().sec(), m.clock().nanosec()); });
+    watch<gazebo_msgs::msg::dds_::ModelStates_PubSubType, gazebo_msgs::msg::dds_::ModelStates_>(
+        ws, p, s, "/world/state", 0, [](const gazebo_msgs::msg::dds_::ModelStates_& m) {
+          std::string o;
+          for (size_t i = 0; i < m.name().size() && i < m.pose().size(); ++i)
+            o += fmt("%s at x %.2f ", m.name()[i].c_str(), m.pose()[i].position().x());
+          return o;
+        });
+    watch<visualization_msgs::msg::dds_::MarkerArray_PubSubType, visualization_msgs::msg::dds_::MarkerArray_>(
+        ws, p, s, "/world/markers", 2, [](const visualization_msgs::msg::dds_::MarkerArray_& m) {
+          if (m.markers().empty()) return std::string("no markers");
+          auto& k = m.markers()[0];
+          return fmt("%zu markers, the first ns '%s' type %d frame %s scale.x %g, mesh_use_embedded_materials %d",
+                     m.markers().size(), k.ns().c_str(), k.type(), k.header().frame_id().c_str(), k.scale().x(),
+                     int(m.markers().back().mesh_use_embedded_materials()));
+        });
+    watch<catsim_msgs::msg::dds_::WorldDescription_PubSubType, catsim_msgs::msg::dds_::WorldDescription_>(
+        ws, p, s, "/world/description", 2, [](const catsim_msgs::msg::dds_::WorldDescription_& m) {
+          std::string o = fmt("world '%s', %zu models, vehicles", m.world().c_str(), m.models().size());
+          for (auto& v : m.vehicles()) o += " " + v.robot();
+          if (!m.models().empty()) o += fmt(", wheelbase %.3f, %zu mounts", m.models()[0].wheelbase(), m.models()[0].mounts().size());
+          return o;
+        });
+    auto end = std::chrono::steady_clock::now() + std::chrono::seconds(n);
+    while (std::chrono::steady_clock::now() < end) {
+      for (auto& w : ws) {
+        SampleInfo si;
+        while (w.take(w.reader, si)) {
+        }
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    int missing = 0;
+    for (auto& w : ws) {
+      std::printf("%s: %d messages; %s\n", w.topic.c_str(), w.count, w.last.c_str());
+      missing += w.count == 0;
+    }
+    return missing ? 1 : 0;
   }
   if (mode == "wrong") {
     TypeSupport st(new std_msgs::msg::dds_::String_PubSubType());
