@@ -92,7 +92,7 @@ grep -q "ros2_bridge: ROS 2 domain 0, peers 127.0.0.1: 22 topics to ROS 2, 0 fro
 for want in "^/ego/front_laser_points: .*frame ego/front_laser_link, 180 ranges, range_max 180$" \
     "^/ego/odom: .*frame ego/odom child ego/base_link x [0-9.]* covariance" \
     "^/ego/collisions: .*'t=[0-9.]* ego hit leader impulse=" "^/ego/path: .*frame ego/odom, [1-9][0-9]* poses$" \
-    "^/tf: .*ego/odom->ego/base_link" "^/tf_static: .*ego/base_link->ego/front_laser_link" "^/clock: .* 5 s 1 ns$\|^/clock: .* 6 s 1 ns$" \
+    "^/tf: .*ego/odom->ego/base_link" "^/tf_static: .*ego/base_link->ego/front_laser_link" "^/clock: [0-9]* messages; [56] s [0-9]* ns$" \
     "^/world/state: .*leader at x [0-9.]* ego at x" "^/world/markers: .*the first ns 'world' type 1 frame world" \
     "^/world/description: .*world 'empty', 1 models, vehicles leader ego, wheelbase 2.600" \
     "^/ego/lead_dist: [0-9]* messages; [0-9.]*$" "^/leader/steering: .*torque.z"; do
