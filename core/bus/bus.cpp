@@ -24,17 +24,21 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <thread>
 
 namespace catsim::core {
 
@@ -137,7 +141,8 @@ void prepareEmergencyCleanup(bool embedded, const std::string& runtime_name) {
   std::vector<std::string> files{"/tmp/" + runtime_name, "/tmp/" + runtime_name + ".lock"};
   if (embedded) {
     auto group = iox::posix::PosixGroup::getGroupOfCurrentProcess().getName();
-    for (const char* f : {"/dev/shm/iceoryx_mgmt", "/tmp/roudi", "/tmp/roudi.lock"}) files.emplace_back(f);
+    for (const char* f : {"/dev/shm/iceoryx_mgmt", "/tmp/roudi", "/tmp/roudi.lock", doorbellPath()})
+      files.emplace_back(f);
     files.push_back(std::string("/dev/shm/") + group.c_str());
   }
   int n = 0;
@@ -275,13 +280,88 @@ const char* brokerLockFile() {
   return "/tmp/iox-unique-roudi.lock";
 }
 
-bool brokerRunning() {
-  int fd = ::open(brokerLockFile(), O_RDONLY | O_CLOEXEC);
+namespace {
+bool lockHeld(const char* path) {
+  int fd = ::open(path, O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
   bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   if (!held) ::flock(fd, LOCK_UN);
   ::close(fd);
   return held;
+}
+std::atomic<int> g_host_lock{-1};  // this process's hold of the host lock
+}  // namespace
+
+bool brokerRunning() {
+  return lockHeld(brokerLockFile());
+}
+
+const char* hostLockFile() {
+  return "/tmp/catsim-host.lock";
+}
+const char* doorbellPath() {
+  return "/tmp/catsim-host.doorbell";
+}
+
+void acquireHostLock() {
+  if (g_host_lock.load() >= 0) return;
+  int fd = ::open(hostLockFile(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd < 0) throw Error(std::string(hostLockFile()) + ": " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    throw Error(std::string("another catsim-host is already running: ") + hostLockFile() +
+                " is locked; stop it, run this one --isolated, or attach to a broker with --roudi external");
+  }
+  g_host_lock = fd;
+}
+
+void releaseHostLock() {
+  int fd = g_host_lock.exchange(-1);
+  if (fd < 0) return;
+  ::unlink(doorbellPath());
+  ::close(fd);
+}
+
+bool hostRunning() {
+  return g_host_lock.load() < 0 && lockHeld(hostLockFile());
+}
+
+int openDoorbell() {
+  ::unlink(doorbellPath());
+  int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+  if (fd < 0) throw Error(std::string("doorbell: ") + std::strerror(errno));
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, doorbellPath(), sizeof a.sun_path - 1);
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(fd, 64) != 0) {
+    int e = errno;
+    ::close(fd);
+    throw Error(std::string(doorbellPath()) + ": " + std::strerror(e));
+  }
+  return fd;
+}
+
+bool ringDoorbell(double timeout_s) {
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                         std::chrono::duration<double>(timeout_s));
+  bool rung = false;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (brokerRunning()) return true;
+    if (!rung) {
+      int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+      sockaddr_un a{};
+      a.sun_family = AF_UNIX;
+      std::strncpy(a.sun_path, doorbellPath(), sizeof a.sun_path - 1);
+      if (fd >= 0 && ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+        char c = 1;
+        rung = ::send(fd, &c, 1, MSG_NOSIGNAL) == 1 || errno == EPIPE || errno == ECONNRESET;  // heard as it connected
+      }
+      if (fd >= 0) ::close(fd);
+      if (!rung && !hostRunning()) return false;  // no host there
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(rung ? 2 : 20));
+  }
+  return brokerRunning();
 }
 
 PromptRouDi::PromptRouDi(iox::roudi::RouDiMemoryInterface& memory, iox::roudi::PortManager& ports,
@@ -361,6 +441,9 @@ void Bus::checkNoBroker() {
   if (brokerRunning())
     throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + brokerLockFile() +
                 " is locked; stop it, or attach to it with --roudi external");
+  if (hostRunning())
+    throw Error(std::string("another catsim-host (or iox-roudi) is already running: ") + hostLockFile() +
+                " is locked; stop it, or run this one --isolated");
 }
 
 void Bus::startBroker(const PoolPlan& plan, const std::string& runtime_name) {
@@ -394,6 +477,8 @@ std::unique_ptr<Bus> Bus::attach(const std::string& runtime_name) {
   checkRuntimeName(runtime_name);
   quietIceoryx();
   removeStaleRuntimeFiles();
+  // a host that has not started its broker yet starts it now
+  if (!brokerRunning() && hostRunning()) ringDoorbell();
   if (!brokerRunning())
     throw Error(std::string("no catsim-host is running (nothing holds ") + brokerLockFile() +
                 "); start one, e.g. build/bin/catsim-host configs/default.yaml");

@@ -35,6 +35,23 @@ bool brokerRunning();
 /// the lock file the broker holds
 const char* brokerLockFile();
 
+/// A host with an embedded broker holds hostLockFile() for its life (one host an IPC world).
+/// Unless told to start it at once, it starts the broker only when a tool first rings its
+/// doorbell (a Unix socket at doorbellPath()): a run nobody watches never pays for the broker.
+const char* hostLockFile();
+const char* doorbellPath();
+/// takes the host lock (throws Error naming the file when another host holds it)
+void acquireHostLock();
+/// releases it (and unlinks the doorbell)
+void releaseHostLock();
+/// the listening doorbell socket, non-blocking (throws Error)
+int openDoorbell();
+/// true while another process holds the host lock (a host runs, its broker maybe not yet)
+bool hostRunning();
+/// asks the host to start its broker, and waits (up to `timeout_s`) until it runs; false when
+/// no host answers
+bool ringDoorbell(double timeout_s = 20.0);
+
 /// A bus is of a tool (attach: every channel is an iceoryx port) or of the host (host: every
 /// channel is a local one, zero-copy inside the process and no broker port; the broker starts
 /// beside it, and a channel goes to the broker only when another process asks: offer/listen).

@@ -44,6 +44,7 @@ core::HostOptions kernelOptions(const HostOptions& o, const core::Scenario& sc) 
   k.isolated = o.isolated;
   k.progress = o.progress && has_duration;
   k.external_broker = o.external_broker;
+  k.eager_broker = o.eager_broker;
   k.no_broker = !o.broker;
   return k;
 }

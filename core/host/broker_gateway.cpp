@@ -8,10 +8,21 @@
 
 #include <cstdio>
 
+#include <cerrno>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 namespace catsim::core {
 
 BrokerGateway::BrokerGateway(Bus& bus, PoolPlan plan, GatewayOptions options)
     : bus_(bus), plan_(std::move(plan)), opt_(std::move(options)) {
+  if (opt_.lazy && !opt_.external_broker) {
+    doorbell_ = openDoorbell();
+    if (::pipe2(wake_, O_CLOEXEC) != 0) throw Error("doorbell: no pipe");
+  }
   thread_ = std::thread([this] { thread(); });
 }
 
@@ -21,7 +32,17 @@ BrokerGateway::~BrokerGateway() {
     stop_ = true;
   }
   cv_.notify_all();
+  if (wake_[1] >= 0) {
+    char c = 1;
+    (void)!::write(wake_[1], &c, 1);
+  }
   if (thread_.joinable()) thread_.join();
+  if (doorbell_ >= 0) {
+    ::close(doorbell_);
+    ::unlink(doorbellPath());
+  }
+  for (int fd : wake_)
+    if (fd >= 0) ::close(fd);
   watch_.reset();
   asks_.reset();
   requests_.reset();
@@ -55,6 +76,20 @@ void BrokerGateway::thread() {
   // the broker starts while instances configure (and, but for external topics, while the
   // first ticks run); then what other processes take part in goes to it
   try {
+    if (doorbell_ >= 0) {
+      // lazy: nobody watches until a tool rings (the broker's start, ~0.25 s of a core, and its
+      // end are not paid by a run nobody attaches to)
+      for (;;) {
+        pollfd fds[2] = {{doorbell_, POLLIN, 0}, {wake_[0], POLLIN, 0}};
+        if (::poll(fds, 2, -1) < 0 && errno != EINTR) break;
+        if (fds[1].revents) return;
+        if (fds[0].revents) {
+          int c = ::accept4(doorbell_, nullptr, nullptr, SOCK_CLOEXEC);
+          if (c >= 0) ::close(c);
+          break;
+        }
+      }
+    }
     if (opt_.external_broker)
       bus_.attachBroker(opt_.runtime_name);
     else

@@ -27,6 +27,8 @@ struct GatewayOptions {
   std::string runtime_name;     ///< this host's iceoryx runtime
   bool external_broker{false};  ///< attach to a running iox-roudi instead of embedding one
   bool watch_tools{true};       ///< name tools that die or stop answering
+  /// the embedded broker starts when a tool first rings the doorbell (else at once)
+  bool lazy{false};
 };
 
 /// what the host puts on the broker once configured
@@ -72,6 +74,7 @@ class BrokerGateway {
   std::unique_ptr<Bus::Pub> asks_;      // this host's requests to other hosts
   std::unique_ptr<ToolWatch> watch_;    // other processes that die or stop answering
   std::thread thread_;
+  int doorbell_{-1}, wake_[2]{-1, -1};  // lazy: the doorbell, and a pipe that stops its wait
 };
 
 }  // namespace catsim::core

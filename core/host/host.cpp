@@ -119,7 +119,10 @@ void Host::setup() {
   prepareEmergencyCleanup(broker && !opt_.external_broker, opt_.runtime_name);
   // channels between instances are local: the broker starts on a thread of its own while
   // instances configure, and only what other processes take part in goes to it
-  if (broker && !opt_.external_broker) Bus::checkNoBroker();
+  if (broker && !opt_.external_broker) {
+    Bus::checkNoBroker();
+    acquireHostLock();  // one host an IPC world, its broker started or not
+  }
   bus_ = Bus::host();
   bus_->setOfferRoom(plan_.offer_room, plan_.offer_publishers, plan_.listen_subscribers);
   clock_pub_ = bus_->advertise(kClockTopic, kClockType, 1, sizeof(msg::rosgraph_msgs::Clock));
@@ -129,7 +132,8 @@ void Host::setup() {
                                             opt_.quiet);
   if (broker)
     gateway_ = std::make_unique<BrokerGateway>(
-        *bus_, plan_, GatewayOptions{opt_.runtime_name, opt_.external_broker, opt_.watch_tools});
+        *bus_, plan_,
+        GatewayOptions{opt_.runtime_name, opt_.external_broker, opt_.watch_tools, !opt_.eager_broker && !external});
   bool created = createInstances(std::move(loaded));
   startup_.configure = since(t);
   if (!created) return;
@@ -371,6 +375,7 @@ void Host::shutdown() {
       in->self = nullptr;
     }
   gateway_.reset();  // its thread and broker ports first
+  releaseHostLock();
   control_.reset();
   pubs_.clear();
   shared_subs_.clear();

@@ -40,6 +40,7 @@ struct HostOptions {
   bool progress{false};         // show a progress line (the caller decides: a terminal, a duration)
   bool external_broker{false};  // attach to a running iox-roudi instead of embedding one
   bool no_broker{false};        // no broker at all (no tool can attach; sweeps), unless external topics need it
+  bool eager_broker{false};     // the embedded broker starts with the run, not when a tool first asks
   bool watch_tools{true};       // name tools that die or stop answering
   std::string runtime_name;     // iceoryx runtime name; default catsim_host_<pid>
   std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};

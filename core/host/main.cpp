@@ -4,8 +4,8 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -31,8 +31,9 @@ const char* kUsage =
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
     "  --paused           start paused (resume with catsim-topic pub or the viewer's button)\n"
     "  --quiet            no progress line, no plugin info messages\n"
-    "  --roudi embedded|external\n"
-    "                     run the iceoryx broker inside the host (default) or attach to iox-roudi\n"
+    "  --roudi embedded|eager|external\n"
+    "                     run the iceoryx broker inside the host, started when a tool first\n"
+    "                     attaches (default) or with the run (eager), or attach to iox-roudi\n"
     "  --isolated         a private IPC world (mount and user namespaces): any number of hosts\n"
     "                     run side by side; tools join with --host PID (the host prints it)\n"
     "  --no-broker        start no iceoryx broker: no tool can attach (a sweep's runs; topics\n"
@@ -136,8 +137,10 @@ int main(int argc, char** argv) {
         opt.quiet = true;
       } else if (a == "--roudi") {
         std::string v = value("embedded or external");
-        if (v != "embedded" && v != "external") throw Error("--roudi takes embedded or external, got '" + v + "'");
+        if (v != "embedded" && v != "eager" && v != "external")
+          throw Error("--roudi takes embedded, eager or external, got '" + v + "'");
         opt.external_broker = v == "external";
+        opt.eager_broker = v == "eager";
       } else if (a.rfind("--", 0) == 0) {
         // an option a plugin's manifest offers (--record FILE): an entry of its scenario key
         bool known = false;

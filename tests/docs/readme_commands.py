@@ -128,7 +128,7 @@ class Session:
         argv = shlex.split(self.tool_host_line())
         self.host = self.spawn(argv, self.env)
         deadline = time.time() + 20
-        while time.time() < deadline and not os.path.exists('/dev/shm/iceoryx_mgmt'):
+        while time.time() < deadline and not (os.path.exists('/dev/shm/iceoryx_mgmt') or os.path.exists('/tmp/catsim-host.doorbell')):
             time.sleep(0.1)
         time.sleep(1.0)
 

@@ -106,14 +106,14 @@ TEST_CASE("bad input: a second host while one runs", "[integration][bad]") {
   auto d = tempDir("second");
   writeFile(d / "s.yaml", "plugins:\n  - {plugin: counter, robot: a}\n");
   Child first({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--duration", "1"});
   INFO(r.err);
   CHECK(r.code == 1);
   REQUIRE(r.errLines().size() == 1);
   CHECK_THAT(r.err, Catch::Contains("another catsim-host (or iox-roudi) is already running"));
-  CHECK(fs::exists("/dev/shm/iceoryx_mgmt"));  // the first host's memory was not touched
+  CHECK(hostStarted());  // the first host's files were not touched
   first.signal(SIGINT);
   CHECK(first.wait(std::chrono::seconds(20)).code == 0);
   CHECK(noSharedMemoryLeft());
@@ -506,7 +506,8 @@ TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up 
   std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
   for (auto& [arg, says] : std::vector<std::pair<std::string, std::string>>{
            {"av_controller:=folower_stopper",
-            "args.av_controller: 'folower_stopper' is not one of: none, follower_stopper, pi_saturation, python, external (from "
+            "args.av_controller: 'folower_stopper' is not one of: none, follower_stopper, pi_saturation, python, "
+            "external (from "
             "av_controller:=folower_stopper on the command line)"},
            {"n_vehicles:=1", "args.n_vehicles: value 1 is out of range [2.0, 2000.0]"},
            {"n_vehicles:=0", "value 0 is out of range"},
@@ -521,8 +522,10 @@ TEST_CASE("bad input: args with a fixed set of values or a range, and a warm-up 
   // --describe shows them
   Result desc = quickly({bin("catsim-host"), "--describe", ring});
   CHECK(desc.code == 0);
-  CHECK_THAT(desc.out, Catch::Contains("av_controller default none  one of {none, follower_stopper, pi_saturation, python, external}") &&
-                           Catch::Contains("n_vehicles default 22  range [2.0, 2000.0]"));
+  CHECK_THAT(
+      desc.out,
+      Catch::Contains("av_controller default none  one of {none, follower_stopper, pi_saturation, python, external}") &&
+          Catch::Contains("n_vehicles default 22  range [2.0, 2000.0]"));
   // an include that sets an arg outside its choices names the include
   auto d = tempDir("choices");
   writeFile(d / "inner.yaml", "args:\n  mode: {default: a, choices: [a, b]}\n");

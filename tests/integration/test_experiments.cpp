@@ -193,7 +193,7 @@ TEST_CASE("velinjector: /execute from a second process starts the profile", "[in
                 "record: {file: " +
                 (d / "run.bag").string() + ", topics: /leader/cmd_vel}\n");
   Child host({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   // the leader waits at 0 m/s: seen from a second process too
   Result waiting = run({bin("catsim-topic"), "echo", "/leader/cmd_vel", "-n", "3"}, std::chrono::seconds(30));
   REQUIRE(waiting.code == 0);
@@ -386,7 +386,7 @@ TEST_CASE("external controller: the tutorial's law in a process of its own, in l
   Child host({bin("catsim-host"), config("paper_velocity_control.yaml"), "out:=" + (d / "external").string(),
               "controller:=external", "--quiet"},
              tempDir("external_host"));
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   Child controller({bin("external_velocity"), "ego", "2.5"}, tempDir("external_controller"));
   Result h = host.wait(std::chrono::seconds(240));
@@ -414,7 +414,7 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
   };
   SECTION("killed, on_timeout: stop") {
     Child host({bin("catsim-host"), scenario("stop"), "--rtf", "1"}, tempDir("xh"));
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
     // time to start and attach (under a loaded suite more than 1 s); the run waits for it, so
     // it stops before its 3 s whatever this takes
@@ -437,7 +437,7 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
   }
   SECTION("suspended, on_timeout: continue") {
     Child host({bin("catsim-host"), scenario("continue"), "--rtf", "1"}, tempDir("xh"));
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
     std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     controller.signal(SIGSTOP);
@@ -456,7 +456,7 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     long_run.replace(long_run.find("duration: 3"), 11, "duration: 8");
     writeFile(f, long_run);
     Child host({bin("catsim-host"), f.string(), "--rtf", "1"}, tempDir("xh"));
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
     std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     controller.signal(SIGSTOP);
@@ -476,7 +476,7 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
   }
   SECTION("stopped for a moment: it carries on with the host") {
     Child host({bin("catsim-host"), scenario("stop"), "--rtf", "1"}, tempDir("xh"));
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     Child controller({bin("external_velocity"), "ego"}, tempDir("xc"));
     std::this_thread::sleep_for(std::chrono::milliseconds(1000));
     controller.signal(SIGSTOP);

@@ -45,7 +45,7 @@ TEST_CASE("faults: killed, suspended and slow subscribers never stop the host, w
   plugins();
   auto d = tempDir("faults_subs");
   Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--duration", "7", "--quiet"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   // more stuck subscribers of one channel than the pools keep room for, one killed, one slow
   std::vector<std::unique_ptr<Child>> tools;
@@ -74,7 +74,7 @@ TEST_CASE("faults: every tool leaves with one line of its own when the host ends
   for (int round = 0; round < 2; ++round) {
     auto d = tempDir("faults_tools");
     Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet"}, d);
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(600));
     struct Tool {
       std::string prog;
@@ -173,7 +173,7 @@ TEST_CASE("faults: a SIGKILLed recording keeps all but its last second", "[integ
   auto d = tempDir("faults_reckill");
   fs::path bag = d / "run.bag";
   Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet", "--record", bag.string()}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   auto started = std::chrono::steady_clock::now();
   // 768 KiB chunks held about 3 s of this run: killed at 2.5 s of sim time, nothing was left
   std::this_thread::sleep_for(std::chrono::milliseconds(2900));
@@ -238,7 +238,7 @@ TEST_CASE("faults: runtime files a killed tool leaves are removed by the next to
   plugins();
   auto d = tempDir("faults_stale");
   Child host({bin("catsim-host"), neighborhood(), "--rtf", "1", "--quiet"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   Child victim({bin("catsim-topic"), "echo", "/clock"}, tempDir("faults_victim"));
   std::string socket = "/tmp/catsim_topic_" + std::to_string(victim.pid());
@@ -260,14 +260,15 @@ TEST_CASE("faults: a signal is honoured within 1 s whatever the host is doing as
   plugins();
   std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
   // 2000 cars: some seconds of loading, checking, creating and configuring before the first
-  // tick, then the run (what is measured is how soon it stops: its outputs are few and small)
+  // tick, then the run (what is measured is how soon it stops: its outputs are few and small),
+  // its broker starting beside (eager: as though a tool had attached at once)
   for (int ms : {300, 1000, 2500, 4000}) {
     auto d = tempDir("faults_big");
     writeFile(d / "big.yaml", "include: [{file: " + ring +
                                   ", args: {n_vehicles: 2000, circumference: 24000, warmup: 10, record_topics: /clock, "
                                   "out: " +
                                   (d / "out").string() + "}}]\nmetrics: {figure: \"\"}\n");
-    Child host({bin("catsim-host"), (d / "big.yaml").string(), "--quiet"}, d);
+    Child host({bin("catsim-host"), (d / "big.yaml").string(), "--quiet", "--roudi", "eager"}, d);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));
     auto t0 = std::chrono::steady_clock::now();
     host.signal(SIGTERM);

@@ -188,7 +188,7 @@ TEST_CASE("SIGINT and SIGTERM: every shutdown runs, outputs are flushed, exit 0"
     auto d = tempDir("signal");
     writeFile(d / "s.yaml", chain(d / "log.txt"));
     Child c({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
-    REQUIRE(eventually([&] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([&] { return hostStarted(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // start-up is slower under the sanitizers
     c.signal(sig);
     Result r = c.wait(std::chrono::seconds(20));
@@ -217,7 +217,7 @@ TEST_CASE("catsim-host --roudi external attaches to a running iox-roudi", "[inte
   Env e;
   auto d = tempDir("external");
   Child roudi({"/usr/bin/iox-roudi"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }, std::chrono::seconds(20)));
+  REQUIRE(eventually([] { return hostStarted(); }, std::chrono::seconds(20)));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   writeFile(d / "s.yaml", chain(d / "log.txt"));
   Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--roudi", "external", "--duration", "1"});

@@ -79,7 +79,7 @@ TEST_CASE("sensors: a laser in a second process publishes the ranges of the one 
   plugins();
   auto d = tempDir("sensor_process");
   Child roudi({"/usr/bin/iox-roudi"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }, std::chrono::seconds(20)));
+  REQUIRE(eventually([] { return hostStarted(); }, std::chrono::seconds(20)));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   // the world (parked cars) and ego's laser in one host; the same laser in another
   writeFile(d / "world.yaml",
@@ -216,7 +216,7 @@ TEST_CASE("sensors: the neighbourhood with every sensor, each at its declared ra
   Child host({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "laser_sensor:=true",
               "camera_left:=true", "velodyne_points:=true", "--duration", "10", "--rtf", "1", "--quiet"},
              d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   struct Want {
     const char* topic;

@@ -14,7 +14,7 @@ EXAMPLES = SOURCE / "sdk" / "examples" / "python"
 
 def no_shared_memory_left():
     """no broker state in /dev/shm or /tmp (as the C++ tests check)"""
-    if os.path.exists("/dev/shm/iceoryx_mgmt"):
+    if os.path.exists("/dev/shm/iceoryx_mgmt") or os.path.exists("/tmp/catsim-host.doorbell"):
         return False
     return not any(p.name.startswith("roudi") for p in pathlib.Path("/tmp").iterdir())
 

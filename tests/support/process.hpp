@@ -136,9 +136,16 @@ inline Result run(const std::vector<std::string>& argv, std::chrono::millisecond
 }
 
 /// true when no broker state is left in /dev/shm or /tmp
+/// a host with an embedded broker is up: its doorbell (the broker starts when a tool first
+/// rings it) or its broker's memory (--roudi eager, or a tool has attached)
+inline bool hostStarted() {
+  namespace fs = std::filesystem;
+  return fs::exists("/tmp/catsim-host.doorbell") || fs::exists("/dev/shm/iceoryx_mgmt");
+}
+
 inline bool noSharedMemoryLeft() {
   namespace fs = std::filesystem;
-  if (fs::exists("/dev/shm/iceoryx_mgmt")) return false;
+  if (fs::exists("/dev/shm/iceoryx_mgmt") || fs::exists("/tmp/catsim-host.doorbell")) return false;
   for (auto& e : fs::directory_iterator("/tmp"))
     if (e.path().filename().string().rfind("roudi", 0) == 0) return false;
   return true;

@@ -128,7 +128,7 @@ TEST_CASE("catsim-bag: SIGINT leaves a valid bag, and SIGKILL leaves one that re
   writeFile(d / "int.yaml", scenario(bag.string(), ", chunk_size: 8"));
   {
     Child h({bin("catsim-host"), (d / "int.yaml").string(), "--rtf", "1"}, d);
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(1200));
     h.signal(SIGINT);
     REQUIRE(h.wait(std::chrono::seconds(20)).code == 0);
@@ -141,7 +141,7 @@ TEST_CASE("catsim-bag: SIGINT leaves a valid bag, and SIGKILL leaves one that re
   writeFile(d / "kill.yaml", scenario(killed.string(), ", chunk_size: 8"));
   {
     Child h({bin("catsim-host"), (d / "kill.yaml").string(), "--rtf", "1"}, d);
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     h.signal(SIGKILL);
     h.wait(std::chrono::seconds(20));
@@ -193,7 +193,7 @@ TEST_CASE("catsim-bag: a bag written by python3-rosbag is read by info, export a
   writeFile(d / "s.yaml", "plugins:\n  - {plugin: probe, robot: p, remap: {~/in: /p/inbox}, params: {file: \"" +
                               (d / "log.txt").string() + "\"}}\n");
   Child h({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   Result play = run({bin("catsim-bag"), "play", bag.string(), "--rate", "4", "/p/inbox"});
   INFO(play.err);
@@ -209,7 +209,7 @@ TEST_CASE("catsim-bag record attaches to a running host from another process", "
   auto d = tempDir("bag_ext");
   writeFile(d / "s.yaml", "plugins:\n  - {plugin: counter, robot: c, params: {rate: 50}}\n");
   Child h({bin("catsim-host"), (d / "s.yaml").string(), "--rtf", "1"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   fs::create_directories(d / "rec");
   Child rec({bin("catsim-bag"), "record", "/c/count", "-O", (d / "ext.bag").string()}, d / "rec");

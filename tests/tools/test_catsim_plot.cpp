@@ -121,7 +121,7 @@ TEST_CASE("catsim-plot --live draws from a running host", "[tools][plot]") {
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("plot_live");
   Child h({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--rtf", "2"}, d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   Result r = run({bin("catsim-plot"), "--live", "1.5", "/catvehicle/vel:linear.x", "-o", (d / "live.png").string(),
                   "-W", "700", "-H", "450"});

@@ -18,7 +18,7 @@ struct RunningHost {
     writeFile(dir / "s.yaml", scenario);
     child = std::make_unique<Child>(
         std::vector<std::string>{bin("catsim-host"), (dir / "s.yaml").string(), "--rtf", "1"}, dir);
-    REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+    REQUIRE(eventually([] { return hostStarted(); }));
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
   }
   Result stop() {
@@ -166,7 +166,7 @@ TEST_CASE("the README's catsim-topic block: pub drives the neighbourhood's car t
   Child host({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "driver:=none",
               "--rtf", "1", "--duration", "120", "--quiet"},
              d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   for (const char* cmd : {"list", "types"}) CHECK(topic({cmd}).code == 0);
   CHECK(topic({"echo", "/clock", "-n", "3"}).code == 0);
   CHECK(topic({"echo", "/catvehicle/vel", "-n", "1"}).code == 0);

@@ -65,7 +65,7 @@ TEST_CASE("physics_bullet: catsim-topic echo shows the car's speed while it driv
   Child h({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/neighborhood.yaml", "--rtf", "2",
            "--duration", "30"},
           d);
-  REQUIRE(eventually([] { return fs::exists("/dev/shm/iceoryx_mgmt"); }));
+  REQUIRE(eventually([] { return hostStarted(); }));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   Result echo = run({bin("catsim-topic"), "echo", "/catvehicle/vel", "-n", "3"});
   CHECK(echo.code == 0);

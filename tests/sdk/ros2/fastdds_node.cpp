@@ -21,11 +21,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
-#include <functional>
-#include <map>
-#include <memory>
-#include <typeinfo>
-#include <vector>
 #include <cstdio>
 #include <cstring>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
@@ -38,12 +33,28 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <functional>
+#include <map>
+#include <memory>
 #include <set>
 #include <thread>
+#include <typeinfo>
+#include <vector>
 #include "odometryPubSubTypes.h"
 using namespace eprosima::fastdds::dds;
 
 namespace {
+// no data sharing: Fast-DDS would put segments in /dev/shm, left behind when a test kills the node
+DataReaderQos readerQos() {
+  DataReaderQos q = DATAREADER_QOS_DEFAULT;
+  q.data_sharing().off();
+  return q;
+}
+DataWriterQos writerQos() {
+  DataWriterQos q = DATAWRITER_QOS_DEFAULT;
+  q.data_sharing().off();
+  return q;
+}
 // the endpoints this participant matched, as GUIDs (for ros_discovery_info's gids)
 std::set<std::array<uint8_t, 16>> matched;
 std::array<uint8_t, 16> guidOf(const eprosima::fastrtps::rtps::GUID_t& g) {
@@ -81,7 +92,7 @@ void watch(std::vector<Watch>& out, DomainParticipant* p, Subscriber* s, const s
     ts = TypeSupport(new PubSub());
     ts.register_type(p);
   }
-  DataReaderQos q = DATAREADER_QOS_DEFAULT;  // 0: rclcpp's default; 1: sensor data; 2: latched
+  DataReaderQos q = readerQos();  // 0: rclcpp's default; 1: sensor data; 2: latched
   q.reliability().kind = qos == 1 ? BEST_EFFORT_RELIABILITY_QOS : RELIABLE_RELIABILITY_QOS;
   if (qos == 2) q.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
   q.history().kind = KEEP_LAST_HISTORY_QOS;
@@ -137,7 +148,7 @@ int main(int argc, char** argv) {
     ck.register_type(p);
     pe.register_type(p);
     Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-    DataReaderQos rel = DATAREADER_QOS_DEFAULT, best = DATAREADER_QOS_DEFAULT;
+    DataReaderQos rel = readerQos(), best = readerQos();
     rel.reliability().kind = RELIABLE_RELIABILITY_QOS;
     rel.history().kind = KEEP_LAST_HISTORY_QOS;
     rel.history().depth = 10;
@@ -152,7 +163,7 @@ int main(int argc, char** argv) {
     DataReader* rv = reader("rt/ego/rel_vel", tw, rel);
     DataReader* dist = reader("rt/ego/lead_dist", fl, rel);
     DataReader* clock = reader("rt/clock", ck, best);
-    DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+    DataWriterQos wq = writerQos();
     wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
     wq.history().kind = KEEP_LAST_HISTORY_QOS;
     wq.history().depth = 10;
@@ -160,7 +171,7 @@ int main(int argc, char** argv) {
         p->create_publisher(PUBLISHER_QOS_DEFAULT)
             ->create_datawriter(p->create_topic("rt/ego/cmd_vel", tw.get_type_name(), TOPIC_QOS_DEFAULT), wq, &mw);
     if (mode == "graph") {
-      DataReaderQos dq = DATAREADER_QOS_DEFAULT;  // as rmw_dds_common reads it
+      DataReaderQos dq = readerQos();  // as rmw_dds_common reads it
       dq.reliability().kind = RELIABLE_RELIABILITY_QOS;
       dq.durability().kind = TRANSIENT_LOCAL_DURABILITY_QOS;
       dq.history().kind = KEEP_LAST_HISTORY_QOS;
@@ -265,15 +276,17 @@ int main(int argc, char** argv) {
           return fmt("frame %s, %zu ranges, range_max %g", m.header().frame_id().c_str(), m.ranges().size(),
                      m.range_max());
         });
-    watch<std_msgs::msg::dds_::Float64_PubSubType, std_msgs::msg::dds_::Float64_>(ws, p, s, "/ego/lead_dist", 0, number);
+    watch<std_msgs::msg::dds_::Float64_PubSubType, std_msgs::msg::dds_::Float64_>(ws, p, s, "/ego/lead_dist", 0,
+                                                                                  number);
     watch<std_msgs::msg::dds_::Float64_PubSubType, std_msgs::msg::dds_::Float64_>(ws, p, s, "/ego/lead_angle", 0,
                                                                                   number);
     watch<Twist_PubSubType, Twist_>(ws, p, s, "/ego/rel_vel", 0, twist);
     watch<tf2_msgs::msg::dds_::TFMessage_PubSubType, tf2_msgs::msg::dds_::TFMessage_>(ws, p, s, "/tf", 0, tf);
     watch<tf2_msgs::msg::dds_::TFMessage_PubSubType, tf2_msgs::msg::dds_::TFMessage_>(ws, p, s, "/tf_static", 2, tf);
     watch<rosgraph_msgs::msg::dds_::Clock_PubSubType, rosgraph_msgs::msg::dds_::Clock_>(
-        ws, p, s, "/clock", 1,
-        [](const rosgraph_msgs::msg::dds_::Clock_& m) { return fmt("%d s %u ns", m.clock().sec(), m.clock().nanosec()); });
+        ws, p, s, "/clock", 1, [](const rosgraph_msgs::msg::dds_::Clock_& m) {
+          return fmt("%d s %u ns", m.clock().sec(), m.clock().nanosec());
+        });
     watch<gazebo_msgs::msg::dds_::ModelStates_PubSubType, gazebo_msgs::msg::dds_::ModelStates_>(
         ws, p, s, "/world/state", 0, [](const gazebo_msgs::msg::dds_::ModelStates_& m) {
           std::string o;
@@ -293,7 +306,8 @@ int main(int argc, char** argv) {
         ws, p, s, "/world/description", 2, [](const catsim_msgs::msg::dds_::WorldDescription_& m) {
           std::string o = fmt("world '%s', %zu models, vehicles", m.world().c_str(), m.models().size());
           for (auto& v : m.vehicles()) o += " " + v.robot();
-          if (!m.models().empty()) o += fmt(", wheelbase %.3f, %zu mounts", m.models()[0].wheelbase(), m.models()[0].mounts().size());
+          if (!m.models().empty())
+            o += fmt(", wheelbase %.3f, %zu mounts", m.models()[0].wheelbase(), m.models()[0].mounts().size());
           return o;
         });
     auto end = std::chrono::steady_clock::now() + std::chrono::seconds(n);
@@ -315,9 +329,9 @@ int main(int argc, char** argv) {
   if (mode == "wrong") {
     TypeSupport st(new std_msgs::msg::dds_::String_PubSubType());
     st.register_type(p);
-    DataWriter* w = p->create_publisher(PUBLISHER_QOS_DEFAULT)
-                        ->create_datawriter(p->create_topic("rt/ego/cmd_vel", st.get_type_name(), TOPIC_QOS_DEFAULT),
-                                            DATAWRITER_QOS_DEFAULT);
+    DataWriter* w =
+        p->create_publisher(PUBLISHER_QOS_DEFAULT)
+            ->create_datawriter(p->create_topic("rt/ego/cmd_vel", st.get_type_name(), TOPIC_QOS_DEFAULT), writerQos());
     for (int i = 0; i < n * 20; ++i) {
       std_msgs::msg::dds_::String_ m;
       m.data("not a Twist");
@@ -330,7 +344,7 @@ int main(int argc, char** argv) {
     TypeSupport tt(new geometry_msgs::msg::dds_::Twist_PubSubType());
     tt.register_type(p);
     Topic* cmd = p->create_topic("rt/ego/cmd_vel", tt.get_type_name(), TOPIC_QOS_DEFAULT);
-    DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+    DataWriterQos wq = writerQos();
     wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
     DataWriter* w = p->create_publisher(PUBLISHER_QOS_DEFAULT)->create_datawriter(cmd, wq);
     for (int i = 0; i < n; ++i) {
@@ -348,7 +362,7 @@ int main(int argc, char** argv) {
     tf.register_type(p);
     ck.register_type(p);
     Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-    DataReaderQos best = DATAREADER_QOS_DEFAULT, reliable = DATAREADER_QOS_DEFAULT;
+    DataReaderQos best = readerQos(), reliable = readerQos();
     best.reliability().kind = BEST_EFFORT_RELIABILITY_QOS;
     reliable.reliability().kind = RELIABLE_RELIABILITY_QOS;
     DataReader* rs =
@@ -379,7 +393,7 @@ int main(int argc, char** argv) {
   Topic* topic = p->create_topic("rt/ego/odom", ts.get_type_name(), TOPIC_QOS_DEFAULT);
   if (mode == "read") {
     Subscriber* s = p->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
-    DataReaderQos rq = DATAREADER_QOS_DEFAULT;
+    DataReaderQos rq = readerQos();
     rq.reliability().kind = RELIABLE_RELIABILITY_QOS;
     DataReader* r = s->create_datareader(topic, rq);
     int got = 0;
@@ -399,7 +413,7 @@ int main(int argc, char** argv) {
     return got == n ? 0 : 1;
   }
   Publisher* pub = p->create_publisher(PUBLISHER_QOS_DEFAULT);
-  DataWriterQos wq = DATAWRITER_QOS_DEFAULT;
+  DataWriterQos wq = writerQos();
   wq.reliability().kind = RELIABLE_RELIABILITY_QOS;
   DataWriter* w = pub->create_datawriter(topic, wq);
   PublicationMatchedStatus st;

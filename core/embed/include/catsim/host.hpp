@@ -46,6 +46,9 @@ struct HostOptions {
   bool isolated{false};         ///< a private IPC world (the process must have one thread)
   bool broker{true};            ///< false: no broker, no tool can attach (a sweep's run)
   bool external_broker{false};  ///< attach to a running iox-roudi instead of embedding one
+  /// the embedded broker starts with the run (else when a tool first attaches: a run nobody
+  /// watches never pays for it)
+  bool eager_broker{false};
   bool quiet{false};            ///< no info lines of the host or its plugins
   bool stats{false};            ///< time every plugin call (for statsReport)
   bool progress{false};         ///< a progress line on stderr (a run with a duration)
