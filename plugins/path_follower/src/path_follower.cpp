@@ -41,7 +41,9 @@ class PathFollower {
     if (auto o = odom_.takeLatest()) {
       const auto& q = o->pose.pose.orientation;
       x_ = o->pose.pose.position.x, y_ = o->pose.pose.position.y;
-      yaw_ = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+      // the heading's cosine and sine, from the quaternion (no angle needed: the law is vectors)
+      double a = 2 * (q.w * q.z + q.x * q.y), b = 1 - 2 * (q.y * q.y + q.z * q.z), n = std::sqrt(a * a + b * b);
+      cos_yaw_ = n > 0 ? b / n : 1.0, sin_yaw_ = n > 0 ? a / n : 0.0;
       v_ = o->twist.twist.linear.x;
       if (std::isnan(line_y_)) line_y_ = y_;  // the line the car starts on
       have_pose_ = true;
@@ -56,28 +58,31 @@ class PathFollower {
  private:
   double steer() const {
     // the rear axle, where pure pursuit's geometry holds
-    double rx = x_ - std::cos(yaw_) * wheelbase_ / 2, ry = y_ - std::sin(yaw_) * wheelbase_ / 2;
+    double rx = x_ - cos_yaw_ * wheelbase_ / 2, ry = y_ - sin_yaw_ * wheelbase_ / 2;
     double ld = std::max(ld_min_, ld_time_ * std::abs(v_));
     double tx, ty;
     bool ring = path_ == "ring" || (path_ == "auto" && ring_r_ > 0);
     if (ring) {
-      // the point of the circle an arc of ld ahead of the car's own angle
-      double th = std::atan2(ry, rx) + (ccw_ ? 1 : -1) * ld / ring_r_;
-      tx = ring_r_ * std::cos(th), ty = ring_r_ * std::sin(th);
+      // the point of the circle an arc of ld ahead of the car's own angle: the car's direction
+      // from the centre turned by ld / r
+      double r = std::sqrt(rx * rx + ry * ry);
+      double d = (ccw_ ? 1 : -1) * ld / ring_r_, sd = std::sin(d), cd = std::cos(d);
+      double ux = r > 0 ? rx / r : 1.0, uy = r > 0 ? ry / r : 0.0;
+      tx = ring_r_ * (ux * cd - uy * sd), ty = ring_r_ * (uy * cd + ux * sd);
     } else {
       tx = rx + ld, ty = line_y_;
     }
     double dx = tx - rx, dy = ty - ry;
-    double lx = std::cos(yaw_) * dx + std::sin(yaw_) * dy, ly = -std::sin(yaw_) * dx + std::cos(yaw_) * dy;
-    double dist = std::hypot(lx, ly);
-    if (dist < 1e-6) return 0;
-    double alpha = std::atan2(ly, lx);
-    return std::clamp(std::atan(2 * wheelbase_ * std::sin(alpha) / dist), -kMaxSteer, kMaxSteer);
+    double lx = cos_yaw_ * dx + sin_yaw_ * dy, ly = -sin_yaw_ * dx + cos_yaw_ * dy;
+    double dist2 = lx * lx + ly * ly;
+    if (dist2 < 1e-12) return 0;
+    // the curvature 2 sin(alpha) / dist, with sin(alpha) = ly / dist
+    return std::clamp(std::atan(2 * wheelbase_ * ly / dist2), -kMaxSteer, kMaxSteer);
   }
 
   std::string path_, robot_;
   double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
-  double x_{0}, y_{0}, yaw_{0}, v_{0};
+  double x_{0}, y_{0}, cos_yaw_{1}, sin_yaw_{0}, v_{0};
   bool ccw_{true}, have_pose_{false}, have_cmd_{false};
   msg::geometry_msgs::Twist last_{};
   catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;

@@ -17,9 +17,10 @@ namespace catsim::physics {
 
 namespace {
 
-constexpr double kGravity = 9.8;   // as the Bullet world's
-constexpr double kSubStep = 0.01;  // s: the longest integration step
-constexpr double kCell = 8.0;      // m: the grid cell of the overlap test (a car and a half)
+constexpr double kGravity = 9.8;      // as the Bullet world's
+constexpr double kSubStep = 0.01;     // s: the longest integration step
+constexpr double kCell = 8.0;         // m: the grid cell of the overlap test (a car and a half)
+constexpr size_t kPairwiseCars = 48;  // up to this many cars the overlap test takes every pair
 
 struct Car {
   std::string name;
@@ -178,6 +179,7 @@ class KinematicSim final : public Sim {
   void step(double dt) override {
     const int n = std::max(1, static_cast<int>(std::ceil(dt / kSubStep - 1e-9)));
     const double h = dt / n;
+    const double qn = std::pow(1 - h / drive_.tau, n);  // the speed error left after the n sub-steps
     for (auto& c : cars_) {
       if (drive_.steer_rate > 0) {
         for (int k = 0; k < n; ++k) advance(c, h);  // the steering moves within the tick
@@ -187,7 +189,8 @@ class KinematicSim final : public Sim {
       // the sub-steps' mean speed (the trigonometry once a car a tick)
       c.steer = c.set_steer;
       double distance = 0;
-      for (int k = 0; k < n; ++k) distance += drive(c, h) * h;
+      if (!driveClosed(c, h, n, qn, distance))
+        for (int k = 0; k < n; ++k) distance += drive(c, h) * h;
       bicycle(c, distance / dt, dt);
     }
     contacts();
@@ -221,6 +224,30 @@ class KinematicSim final : public Sim {
     bicycle(c, (before + c.v) / 2, h);
   }
 
+  /// the n sub-steps of drive() at once where no limit can act in them (the speed loop alone:
+  /// the error to the set-point shrinks by 1 - h / tau a sub-step): the speed after them, and in
+  /// `distance` how far they go; false (nothing changed) where a limit or the brakes' hold might
+  bool driveClosed(Car& c, double h, int n, double qn, double& distance) const {
+    const double target = c.set_speed * drive_.speed_gain;
+    const double q = 1 - h / drive_.tau;
+    if (std::abs(target) < 0.01 || !(q > 0 && q < 1)) return false;
+    const double a0 = (target - c.v) / drive_.tau;  // the largest of the sub-steps' accelerations
+    if (a0 > drive_.max_accel || a0 < -drive_.max_decel) return false;
+    const double vn = target + (c.v - target) * qn;
+    // the traction within the power in every sub-step: checked with the largest acceleration
+    // and the largest speed together
+    const double vmax = std::max(std::abs(c.v), std::abs(vn));
+    const double limit = drive_.max_power / std::max(vmax, 1.0);
+    if (car_.mass * std::abs(a0) + car_.rolling_resistance * car_.mass * kGravity +
+            0.5 * 1.2 * car_.drag_area * vmax * vmax >
+        limit)
+      return false;
+    // sum over the sub-steps of the mean of each one's speeds, times h
+    distance = h * (n * target + (c.v - target) * (1 + q) * (1 - qn) / (2 * (1 - q)));
+    c.v = vn;
+    return true;
+  }
+
   /// the drive over h seconds, as the Bullet car's speed loop; the speed's mean over them
   double drive(Car& c, double h) const {
     const double before = c.v;
@@ -230,16 +257,18 @@ class KinematicSim final : public Sim {
       return before / 2;
     }
     double a = std::clamp((target - c.v) / drive_.tau, -drive_.max_decel, drive_.max_accel);
-    // rolling resistance turns with the speed's sign (tanh(v / 0.1): 1 from 2 m/s on, to 1e-17)
-    const double sign = std::abs(c.v) > 2.0 ? (c.v > 0 ? 1.0 : -1.0) : std::tanh(c.v / 0.1);
-    const double resist =
-        car_.rolling_resistance * car_.mass * kGravity * sign + 0.5 * 1.2 * car_.drag_area * c.v * std::abs(c.v);
-    double force = car_.mass * a + resist;  // the speed loop knows the car's resistance
-    if (force * c.v >= 0 || std::abs(c.v) < 0.1) {
-      const double limit = drive_.max_power / std::max(std::abs(c.v), 1.0);  // traction within the power
-      force = std::clamp(force, -limit, limit);
+    // the speed loop knows the car's resistance, so it matters only where the traction it asks
+    // for could pass the power's limit (most sub-steps it cannot: the resistance is bounded)
+    const double limit = drive_.max_power / std::max(std::abs(c.v), 1.0);  // traction within the power
+    const double drag = 0.5 * 1.2 * car_.drag_area * c.v * std::abs(c.v);
+    if (std::abs(car_.mass * a) + car_.rolling_resistance * car_.mass * kGravity + std::abs(drag) > limit) {
+      // rolling resistance turns with the speed's sign (tanh(v / 0.1): 1 from 2 m/s on, to 1e-17)
+      const double sign = std::abs(c.v) > 2.0 ? (c.v > 0 ? 1.0 : -1.0) : std::tanh(c.v / 0.1);
+      const double resist = car_.rolling_resistance * car_.mass * kGravity * sign + drag;
+      double force = car_.mass * a + resist;
+      if (force * c.v >= 0 || std::abs(c.v) < 0.1) force = std::clamp(force, -limit, limit);
+      a = (force - resist) / car_.mass;
     }
-    a = (force - resist) / car_.mass;
     c.v += a * h;
     if ((before - target) * (c.v - target) < 0) c.v = target;  // reaches its set-point, never passes it
     return (before + c.v) / 2;
@@ -284,22 +313,31 @@ class KinematicSim final : public Sim {
     auto& fp = footprints_;
     fp.clear();
     for (auto& c : cars_) fp.push_back(footprint(c));
-    for (auto& [k, cell] : grid_) cell.clear();
-    auto cell = [](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
-    auto key = [](int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
-    for (size_t i = 0; i < fp.size(); ++i) grid_[key(cell(fp[i].cx), cell(fp[i].cy))].push_back(static_cast<int>(i));
     auto& now = now_;  // car, car (a < b) or car, -1 - obstacle
     now.clear();
+    // a few cars: every pair (the circles' test rejects most at once); more: the grid
+    const bool grid = fp.size() > kPairwiseCars;
+    auto cell = [](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
+    auto key = [](int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
+    if (grid) {
+      for (auto& [k, cell] : grid_) cell.clear();
+      for (size_t i = 0; i < fp.size(); ++i) grid_[key(cell(fp[i].cx), cell(fp[i].cy))].push_back(static_cast<int>(i));
+    }
     for (size_t i = 0; i < fp.size(); ++i) {
-      const int64_t ci = cell(fp[i].cx), cj = cell(fp[i].cy);
-      for (int64_t di = -1; di <= 1; ++di)
-        for (int64_t dj = -1; dj <= 1; ++dj) {
-          auto it = grid_.find(key(ci + di, cj + dj));
-          if (it == grid_.end()) continue;
-          for (int j : it->second)
-            if (j > static_cast<int>(i) && overlaps(fp[i], fp[static_cast<size_t>(j)]))
-              now.emplace_back(static_cast<int>(i), j);
-        }
+      if (!grid) {
+        for (size_t j = i + 1; j < fp.size(); ++j)
+          if (overlaps(fp[i], fp[j])) now.emplace_back(static_cast<int>(i), static_cast<int>(j));
+      } else {
+        const int64_t ci = cell(fp[i].cx), cj = cell(fp[i].cy);
+        for (int64_t di = -1; di <= 1; ++di)
+          for (int64_t dj = -1; dj <= 1; ++dj) {
+            auto it = grid_.find(key(ci + di, cj + dj));
+            if (it == grid_.end()) continue;
+            for (int j : it->second)
+              if (j > static_cast<int>(i) && overlaps(fp[i], fp[static_cast<size_t>(j)]))
+                now.emplace_back(static_cast<int>(i), j);
+          }
+      }
       for (size_t k = 0; k < obstacles_.size(); ++k)
         if (overlaps(fp[i], obstacles_[k])) now.emplace_back(static_cast<int>(i), -1 - static_cast<int>(k));
     }
