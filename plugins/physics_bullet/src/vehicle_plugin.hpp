@@ -78,6 +78,28 @@ inline std::string num(double v) {
   return o.str();
 }
 
+constexpr size_t kPathPoses = 400;
+
+/// the newest kPathPoses poses of a car's path, oldest first, in a ring (no allocation a pose)
+struct PathTrail {
+  std::vector<msg::geometry_msgs::PoseStamped> ring;
+  size_t head = 0;  // the oldest, once the ring is full
+  [[nodiscard]] bool empty() const { return ring.empty(); }
+  [[nodiscard]] size_t size() const { return ring.size(); }
+  [[nodiscard]] const msg::geometry_msgs::PoseStamped& operator[](size_t i) const {
+    return ring[(head + i) % ring.size()];
+  }
+  [[nodiscard]] const msg::geometry_msgs::PoseStamped& back() const { return (*this)[ring.size() - 1]; }
+  void push(const msg::geometry_msgs::PoseStamped& p) {
+    if (ring.size() < kPathPoses) {
+      ring.push_back(p);
+      return;
+    }
+    ring[head] = p;
+    head = (head + 1) % kPathPoses;
+  }
+};
+
 struct Vehicle {
   std::string robot;
   std::string odom_frame, base_frame;  // <robot>/odom, <robot>/base_link (made once, not per tick)
@@ -93,11 +115,9 @@ struct Vehicle {
   catsim::sdk::Publisher<msg::geometry_msgs::Wrench> steering;
   catsim::sdk::Publisher<msg::nav_msgs::Path> path;
   catsim::sdk::Publisher<msg::std_msgs::String> collisions;
-  std::deque<msg::geometry_msgs::PoseStamped> trail;
+  PathTrail trail;
   uint32_t seq = 0;
 };
-
-constexpr size_t kPathPoses = 400;
 
 /// the two physics plugins' one glue: the scenario's vehicles on a Sim of either model, driven
 /// from their cmd_vel, publishing what the CAT Vehicle does (the same topics, types and frames)
@@ -268,7 +288,8 @@ class VehiclePhysics {
     bool moved = v.trail.empty();
     if (!moved) {
       auto& last = v.trail.back().pose.position;
-      moved = std::hypot(s.position[0] - last.x, s.position[1] - last.y) >= 1.0;
+      const double dx = s.position[0] - last.x, dy = s.position[1] - last.y;
+      moved = dx * dx + dy * dy >= 1.0;
     }
     if (moved) {
       msg::geometry_msgs::PoseStamped ps;
@@ -276,8 +297,7 @@ class VehiclePhysics {
       ps.header.frame_id.assign(v.odom_frame);
       ps.pose.position = {s.position[0], s.position[1], s.position[2]};
       ps.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
-      v.trail.push_back(ps);
-      if (v.trail.size() > kPathPoses) v.trail.pop_front();
+      v.trail.push(ps);
       // the trail (up to 400 poses, ~40 kB) is copied out only for someone who reads it: a
       // subscriber that comes later still gets the whole trail
       if (!v.path.hasSubscribers()) return;
