@@ -92,6 +92,7 @@ struct PathTrail {
   [[nodiscard]] const msg::geometry_msgs::PoseStamped& back() const { return (*this)[ring.size() - 1]; }
   void push(const msg::geometry_msgs::PoseStamped& p) {
     if (ring.size() < kPathPoses) {
+      if (ring.empty()) ring.reserve(kPathPoses);  // touched (resident) only as poses come
       ring.push_back(p);
       return;
     }
