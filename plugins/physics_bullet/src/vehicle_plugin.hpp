@@ -277,9 +277,11 @@ class VehiclePhysics {
     o->twist.twist = vel;
     v.odom.publish(std::move(o));
 
-    msg::geometry_msgs::Wrench w;
-    w.torque.z = s.steer;
-    v.steering.publish(w);
+    if (v.steering.hasSubscribers()) {  // made only for someone who reads it, as /tf and /world/state
+      msg::geometry_msgs::Wrench w;
+      w.torque.z = s.steer;
+      v.steering.publish(w);
+    }
   }
 
   // the path: a pose whenever the car has moved a metre (checked every tick, so at any
