@@ -10,25 +10,14 @@
 set -euo pipefail
 src="@PROJECT_SOURCE_DIR@" bin="@CMAKE_RUNTIME_OUTPUT_DIRECTORY@"
 fastdds="$bin/fastdds_node" rosnode="$bin/catsim_test_velocity_node"
-if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then
-  exec unshare --net env CATSIM_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
+source "@PROJECT_SOURCE_DIR@/tests/support/netns.sh"
 seconds=30
 [ "${1:-}" = --quick ] && seconds=5
 w=$(mktemp -d)
 pids=()
 trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$w"' EXIT
 export CATSIM_PLUGIN_PATH=${CATSIM_PLUGIN_PATH:-@CATSIM_PLUGIN_BUILD_DIR@}
-/usr/bin/python3 - "$w/profile.csv" "$seconds" <<'PY'
-import sys, math
-T = float(sys.argv[2])
-with open(sys.argv[1], "w") as f:
-    f.write("Time,speed\n")
-    for i in range(int(T * 10) + 1):
-        t = i * 0.1
-        f.write(f"{t:.1f},{max(0.0, 4.0 * math.sin(math.pi * t / (T / 2))):.3f}\n")
-PY
+/usr/bin/python3 "$src/tests/support/stop_and_go.py" "$w/profile.csv" "$seconds"
 periods=$((seconds * 20))
 # the host's own figure: "sim time S s in W s wall"
 wall() { sed -n 's/^sim time [0-9.]* s in \([0-9.]*\) s wall.*/\1/p' "$1"; }

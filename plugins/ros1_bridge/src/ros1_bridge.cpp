@@ -192,12 +192,7 @@ class Ros1Bridge {
     if (!rosName(node))
       throw Error("node_name: '" + catsim::printable(catsim::clip(node, 100)) +
                   "' is not a ROS node name (a letter, then letters, digits and _)");
-    lockstep_ = p.get<bool>("lockstep");
-    period_ns_ = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
-    next_period_ns_ = period_ns_;
-    timeout_ = p.get<double>("lockstep_timeout");
-    attach_ = p.get<double>("attach_timeout");
-    stop_on_timeout_ = p.get<std::string>("on_timeout") == "stop";
+    lock_ = catsim::Lockstep::fromParams(p);
     stop_on_master_lost_ = p.get<std::string>("on_master_lost") == "stop";
     auto queue = static_cast<uint32_t>(p.get<int>("queue_size"));
 
@@ -292,7 +287,7 @@ class Ros1Bridge {
       ins_.push_back(std::move(in));
     }
     ctx.logInfo("ROS master " + uri_ + ": " + std::to_string(outs_.size() + (clock_ ? 1 : 0)) + " topics to ROS, " +
-                std::to_string(ins_.size()) + " from ROS" + (lockstep_ ? ", in lock step" : ""));
+                std::to_string(ins_.size()) + " from ROS" + (lock_.on ? ", in lock step" : ""));
     master_checked_ = Clock::now();
   }
 
@@ -300,16 +295,15 @@ class Ros1Bridge {
     watchMaster();
     // in lock step the run starts once every ROS node on a bridged topic is connected, so
     // none misses a message of the run
-    if (lockstep_ && !attached_) waitForNodes();
+    if (lock_.on && !attached_) waitForNodes();
     // ROS -> catsim: what has arrived (late answers, or every message when not in lock step)
     queue_.callAvailable(ros::WallDuration(0));
-    bool period = lockstep_ && info.sim_time_ns >= next_period_ns_;
+    bool period = lock_.due(info.sim_time_ns);
     // catsim -> ROS: every message since the last tick, as ROS 1 bytes, and /clock last, so
     // a node's timer on /clock fires with this tick's inputs already received
     for (auto& o : outs_)
       while (auto m = o->sub.take()) forward(*o, m.data());
     if (period) {
-      next_period_ns_ = (info.sim_time_ns / period_ns_ + 1) * period_ns_;
       for (auto& in : ins_) in->used = in->arrived;
     }
     if (period) waitForDelivery();
@@ -426,7 +420,8 @@ class Ros1Bridge {
 
   // every controller has received what was sent so far, before the period's /clock goes out
   void waitForDelivery() {
-    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_));
+    auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(lock_.timeout_s));
     for (auto& peer : peers_) {
       while (!peer.gone) {
         std::map<std::string, int64_t> received;
@@ -444,7 +439,7 @@ class Ros1Bridge {
 
   void waitForNodes() {
     auto start = Clock::now();
-    auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(attach_));
+    auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(lock_.attach_s));
     std::set<std::string> dead;
     std::string missing;
     for (auto asked = start - std::chrono::seconds(1);;) {
@@ -474,7 +469,8 @@ class Ros1Bridge {
       if (clock_) check(*clock_);
       if (missing.empty()) break;
       if (Clock::now() > deadline)
-        throw Error("lockstep: " + missing + " (waited " + seconds(attach_) + " s of wall time; attach_timeout)");
+        throw Error("lockstep: " + missing + " (waited " + seconds(lock_.attach_s) +
+                    " s of wall time; attach_timeout)");
     }
     // every node's clock starts (at the offset: rospy counts time 0 as no time yet), then the
     // links just made finish their handshakes (a node's first command must not be lost)
@@ -509,7 +505,8 @@ class Ros1Bridge {
   }
 
   void waitForInputs(const catsim::sdk::StepInfo& info) {
-    auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_));
+    auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(lock_.timeout_s));
     for (;;) {
       bool all = true;
       for (auto& in : ins_) all &= in->arrived > in->used || in->skipping;
@@ -525,8 +522,8 @@ class Ros1Bridge {
         std::snprintf(what, sizeof what,
                       "lockstep: no message on %s from ROS within %s s of wall time (period at %.3f s of sim time; did "
                       "the node stop?)",
-                      missing.c_str(), seconds(timeout_).c_str(), info.simTime());
-        if (stop_on_timeout_) throw Error(what);
+                      missing.c_str(), seconds(lock_.timeout_s).c_str(), info.simTime());
+        if (lock_.stop_on_timeout) throw Error(what);
         ctx_->logWarn(std::string(what) + "; going on without it");
         for (auto& in : ins_)
           if (in->arrived <= in->used) in->skipping = true;
@@ -613,9 +610,8 @@ class Ros1Bridge {
   bool ros_started_{false};
   bool set_sim_time_{false}, had_sim_time_{false};  // the run set /use_sim_time; it was set before
   XmlRpc::XmlRpcValue sim_time_before_;
-  bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, stop_on_master_lost_{false}, master_lost_{false};
-  int64_t period_ns_{50000000}, next_period_ns_{50000000};
-  double timeout_{5}, attach_{30};
+  bool attached_{false}, stop_on_master_lost_{false}, master_lost_{false};
+  catsim::Lockstep lock_;
   Clock::time_point master_checked_;
   ros::CallbackQueue queue_;
   std::unique_ptr<ros::NodeHandle> nh_;

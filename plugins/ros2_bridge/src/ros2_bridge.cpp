@@ -66,12 +66,7 @@ class Ros2Bridge {
       throw Error("node_name: '" + catsim::printable(catsim::clip(po.node_name, 100)) +
                   "' is not a ROS node name (a letter, then letters, digits and _)");
     po.legacy_gid = p.get<std::string>("ros_distro") == "humble";
-    lockstep_ = p.get<bool>("lockstep");
-    period_ns_ = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
-    next_period_ns_ = period_ns_;
-    timeout_ = p.get<double>("lockstep_timeout");
-    attach_ = p.get<double>("attach_timeout");
-    stop_on_timeout_ = p.get<std::string>("on_timeout") == "stop";
+    lock_ = catsim::Lockstep::fromParams(p);
     std::string peers = p.get<std::string>("peers");
     bool peers_from_env = false;
     if (peers.empty())
@@ -117,6 +112,7 @@ class Ros2Bridge {
       auto in = std::make_unique<In>();
       in->topic = topics.in[k].first;
       in->type = topics.in[k].second;
+      in->dds_name = catsim::ros2::describe(*in->type).dds_name;
       in->pub = std::move(in_pubs[k]);
       in->reader = participant_->reader(in->topic, *in->type, qosFor(in->topic, *in->type));
       ins_.push_back(std::move(in));
@@ -124,7 +120,7 @@ class Ros2Bridge {
     participant_->announce();  // the node /catsim and its endpoints, for ROS 2's graph
     where_ = "domain " + std::to_string(po.domain) + (po.peers.empty() ? "" : ", peers " + catsim::join(po.peers));
     ctx.logInfo("ROS 2 " + where_ + ": " + std::to_string(outs_.size() + (clock_ ? 1 : 0)) + " topics to ROS 2, " +
-                std::to_string(ins_.size()) + " from ROS 2" + (lockstep_ ? ", in lock step" : ""));
+                std::to_string(ins_.size()) + " from ROS 2" + (lock_.on ? ", in lock step" : ""));
     started_ = checked_ = Clock::now();
   }
 
@@ -132,15 +128,14 @@ class Ros2Bridge {
     watchGraph();
     // in lock step the run starts once every node that publishes a from_ros2 topic is there
     // and its readers of the bridged topics are matched, so none misses a message of the run
-    if (lockstep_ && !attached_) waitForNodes();
+    if (lock_.on && !attached_) waitForNodes();
     pump();  // ROS 2 -> catsim: what has arrived
-    bool period = lockstep_ && info.sim_time_ns >= next_period_ns_;
+    bool period = lock_.due(info.sim_time_ns);
     // catsim -> ROS 2: every message since the last tick, and /clock last, so a node's timer on
     // /clock fires with this period's inputs already received
     for (auto& o : outs_)
       while (auto m = o->sub.take()) o->writer.write(m.data());
     if (period) {
-      next_period_ns_ = (info.sim_time_ns / period_ns_ + 1) * period_ns_;
       for (auto& in : ins_) in->used = in->arrived;
       waitForDelivery();
     }
@@ -178,6 +173,7 @@ class Ros2Bridge {
   struct In {
     std::string topic;
     const msg::TypeInfo* type{nullptr};
+    std::string dds_name;  // its type's DDS name
     catsim::sdk::RawPublisher pub;
     catsim::ros2::Participant::Reader reader;
     uint64_t warned{0};
@@ -224,17 +220,17 @@ class Ros2Bridge {
     if (Clock::now() - checked_ < std::chrono::seconds(1)) return;
     checked_ = Clock::now();
     checkTypes(participant_->discovered());
-    if (!lockstep_ && !alone_warned_ && Clock::now() - started_ > seconds(attach_) &&
+    if (!lock_.on && !alone_warned_ && Clock::now() - started_ > seconds(lock_.attach_s) &&
         participant_->participants() == 0) {
       alone_warned_ = true;
-      ctx_->logWarn("no ROS 2 participant found in " + where_ + " within " + catsim::secondsText(attach_) +
+      ctx_->logWarn("no ROS 2 participant found in " + where_ + " within " + catsim::secondsText(lock_.attach_s) +
                     " s of wall time (attach_timeout); the run goes on, and a node that starts later joins it");
     }
   }
 
   void checkTypes(const std::vector<catsim::ros2::Endpoint>& graph) {
     for (auto& in : ins_) {
-      const std::string& want = catsim::ros2::describe(*in->type).dds_name;
+      const std::string& want = in->dds_name;
       for (auto& e : graph)
         if (e.writer && e.topic == "rt" + in->topic && e.type != want && wrong_.insert(e.guid).second)
           ctx_->logWarn(in->topic + ": a ROS 2 node publishes " + e.type + " on it; catsim's channel carries " + want +
@@ -247,7 +243,7 @@ class Ros2Bridge {
   }
 
   void waitForNodes() {
-    auto deadline = Clock::now() + seconds(attach_);
+    auto deadline = Clock::now() + seconds(lock_.attach_s);
     std::string missing;
     for (;;) {
       pump();
@@ -258,7 +254,7 @@ class Ros2Bridge {
       // the controllers: the participants that publish a from_ros2 topic in its type
       std::set<catsim::ros2::Guid> controllers;
       for (auto& in : ins_) {
-        const std::string& want = catsim::ros2::describe(*in->type).dds_name;
+        const std::string& want = in->dds_name;
         bool any = false;
         for (auto& e : graph)
           if (e.writer && e.topic == "rt" + in->topic && e.type == want) controllers.insert(e.participant), any = true;
@@ -276,7 +272,7 @@ class Ros2Bridge {
       if (clock_) check(*clock_);
       if (missing.empty()) break;
       if (Clock::now() > deadline)
-        throw Error("lockstep: " + missing + " (waited " + catsim::secondsText(attach_) +
+        throw Error("lockstep: " + missing + " (waited " + catsim::secondsText(lock_.attach_s) +
                     " s of wall time; attach_timeout)");
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
@@ -292,7 +288,7 @@ class Ros2Bridge {
 
   // every reliable reader has acknowledged what was sent so far, before the period's /clock
   void waitForDelivery() {
-    auto deadline = Clock::now() + seconds(timeout_);
+    auto deadline = Clock::now() + seconds(lock_.timeout_s);
     for (auto& o : outs_) {
       if (!o->qos.reliable) continue;
       double left = std::chrono::duration<double>(deadline - Clock::now()).count();
@@ -301,7 +297,7 @@ class Ros2Bridge {
   }
 
   void waitForInputs(const catsim::sdk::StepInfo& info) {
-    auto deadline = Clock::now() + seconds(timeout_);
+    auto deadline = Clock::now() + seconds(lock_.timeout_s);
     for (;;) {
       pump();
       bool all = true;
@@ -317,8 +313,8 @@ class Ros2Bridge {
     std::snprintf(what, sizeof what,
                   "lockstep: no message on %s from ROS 2 within %s s of wall time (period at %.3f s of sim time; did "
                   "the node stop?)",
-                  missing.c_str(), catsim::secondsText(timeout_).c_str(), info.simTime());
-    if (stop_on_timeout_) throw Error(what);
+                  missing.c_str(), catsim::secondsText(lock_.timeout_s).c_str(), info.simTime());
+    if (lock_.stop_on_timeout) throw Error(what);
     ctx_->logWarn(std::string(what) + "; going on without it");
     for (auto& in : ins_)
       if (in->arrived <= in->used) in->skipping = true;
@@ -332,9 +328,8 @@ class Ros2Bridge {
   std::vector<uint64_t> buf_;
   std::set<catsim::ros2::Guid> wrong_;  // publishers of another type, named once
   std::string where_;
-  bool lockstep_{false}, attached_{false}, stop_on_timeout_{true}, alone_warned_{false};
-  int64_t period_ns_{50000000}, next_period_ns_{50000000};
-  double timeout_{5}, attach_{30};
+  bool attached_{false}, alone_warned_{false};
+  catsim::Lockstep lock_;
   Clock::time_point started_, checked_;
 };
 

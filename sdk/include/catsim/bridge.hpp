@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -46,6 +48,31 @@ inline std::string secondsText(double s) {
   std::snprintf(b, sizeof b, "%g", s);
   return b;
 }
+
+/// a bridge's lock step, from its parameters lockstep, lockstep_rate, lockstep_timeout,
+/// attach_timeout and on_timeout (the ROS 1 and ROS 2 bridges declare them alike)
+struct Lockstep {
+  bool on{false};
+  int64_t period_ns{50000000}, next_ns{50000000};  ///< the controller's period; when the next begins
+  double timeout_s{5}, attach_s{30};               ///< wall time to wait in a period; before the first
+  bool stop_on_timeout{true};
+
+  static Lockstep fromParams(const sdk::Params& p) {
+    Lockstep l;
+    l.on = p.get<bool>("lockstep");
+    l.period_ns = l.next_ns = static_cast<int64_t>(std::llround(1e9 / p.get<double>("lockstep_rate")));
+    l.timeout_s = p.get<double>("lockstep_timeout");
+    l.attach_s = p.get<double>("attach_timeout");
+    l.stop_on_timeout = p.get<std::string>("on_timeout") == "stop";
+    return l;
+  }
+  /// true when the tick at `sim_time_ns` begins a period (in lock step), which then moves on
+  bool due(int64_t sim_time_ns) {
+    if (!on || sim_time_ns < next_ns) return false;
+    next_ns = (sim_time_ns / period_ns + 1) * period_ns;
+    return true;
+  }
+};
 
 struct BridgeTopics {
   std::vector<std::pair<std::string, const msg::TypeInfo*>> out, in;  ///< topic and the channel's type

@@ -277,6 +277,19 @@ struct Participant::Impl {
     return topics[key] = makeTopic("rt" + name, d.dds_name, &type);
   }
 
+  /// a writer or reader (`create`: dds_create_writer or dds_create_reader) of `topic`, kept in
+  /// `kept` for ros_discovery_info
+  dds_entity_t endpoint(dds_entity_t (*create)(dds_entity_t, dds_entity_t, const dds_qos_t*, const dds_listener_t*),
+                        const char* what, const std::string& name, const msg::TypeInfo& type, const Qos& qos,
+                        std::vector<dds_entity_t>& kept) {
+    dds_qos_t* q = qosOf(qos, describe(type).hash);
+    dds_entity_t e = create(participant, topic(name, type), q, nullptr);
+    dds_delete_qos(q);
+    if (e < 0) fail(what + name, e);
+    kept.push_back(e);
+    return e;
+  }
+
   dds_entity_t makeTopic(const std::string& wire, const std::string& dds_name, const msg::TypeInfo* type) {
     auto* st = new Sertype();
     st->info = type;
@@ -411,23 +424,15 @@ Participant::~Participant() {
 }
 
 Participant::Writer Participant::writer(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
-  dds_qos_t* q = qosOf(qos, describe(type).hash);
   Writer w;
-  w.entity_ = dds_create_writer(impl_->participant, impl_->topic(topic, type), q, nullptr);
-  dds_delete_qos(q);
-  if (w.entity_ < 0) fail("writer of " + topic, w.entity_);
-  impl_->writers.push_back(w.entity_);
+  w.entity_ = impl_->endpoint(dds_create_writer, "writer of ", topic, type, qos, impl_->writers);
   w.type_ = &type;
   return w;
 }
 
 Participant::Reader Participant::reader(const std::string& topic, const msg::TypeInfo& type, const Qos& qos) {
-  dds_qos_t* q = qosOf(qos, describe(type).hash);
   Reader r;
-  r.entity_ = dds_create_reader(impl_->participant, impl_->topic(topic, type), q, nullptr);
-  dds_delete_qos(q);
-  if (r.entity_ < 0) fail("reader of " + topic, r.entity_);
-  impl_->readers.push_back(r.entity_);
+  r.entity_ = impl_->endpoint(dds_create_reader, "reader of ", topic, type, qos, impl_->readers);
   r.type_ = &type;
   return r;
 }

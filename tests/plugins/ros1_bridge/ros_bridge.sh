@@ -62,15 +62,7 @@ PY
 }
 
 # a short stop-and-go profile: 40 s
-/usr/bin/python3 - "$w/profile.csv" <<'PY'
-import sys, math
-with open(sys.argv[1], "w") as f:
-    f.write("Time,speed\n")
-    for i in range(401):
-        t = i * 0.1
-        v = max(0.0, 4.0 * math.sin(math.pi * t / 20.0)) if t < 40 else 0.0
-        f.write(f"{t:.1f},{v:.3f}\n")
-PY
+/usr/bin/python3 "$src/tests/support/stop_and_go.py" "$w/profile.csv" 40
 
 # 3a. no master: one line, before the run
 set +e

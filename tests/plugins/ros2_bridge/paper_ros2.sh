@@ -12,10 +12,7 @@
 #   paper_ros2.sh SOURCE_DIR BIN_DIR FASTDDS_NODE
 set -euo pipefail
 src=$1 bin=$2 fastdds=$3
-if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then
-  exec unshare --net env CATSIM_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
+source "$(dirname "$0")/../../support/netns.sh"
 w=$(mktemp -d)
 pids=()
 trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$w"' EXIT
@@ -26,15 +23,7 @@ ros2_host() {
 }
 
 # a short stop-and-go profile: 40 s
-/usr/bin/python3 - "$w/profile.csv" <<'PY'
-import sys, math
-with open(sys.argv[1], "w") as f:
-    f.write("Time,speed\n")
-    for i in range(401):
-        t = i * 0.1
-        v = max(0.0, 4.0 * math.sin(math.pi * t / 20.0)) if t < 40 else 0.0
-        f.write(f"{t:.1f},{v:.3f}\n")
-PY
+/usr/bin/python3 "$src/tests/support/stop_and_go.py" "$w/profile.csv" 40
 "$bin/catsim-host" "$src/configs/paper_velocity_control.yaml" profile:="$w/profile.csv" out:="$w/plugin" --quiet \
   --no-broker >/dev/null || fail "the plugin's run"
 

@@ -11,10 +11,7 @@
 #   ros2_bridge.sh BIN_DIR FASTDDS_NODE
 set -euo pipefail
 bin=$1 fastdds=$2
-if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then
-  exec unshare --net env CATSIM_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
+source "$(dirname "$0")/../../support/netns.sh"
 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
 fail() { echo "FAIL: $*"; for f in "$w"/*.txt; do echo "--- $f"; tail -20 "$f"; done; exit 1; }

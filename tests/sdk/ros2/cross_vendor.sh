@@ -6,10 +6,7 @@
 #   cross_vendor.sh CATSIM_ODOMETRY FASTDDS_NODE
 set -euo pipefail
 catsim=$1 fastdds=$2
-if [ "${CATSIM_IN_NETNS:-}" != 1 ]; then
-  exec unshare --net env CATSIM_IN_NETNS=1 bash "$0" "$@"
-fi
-ip link set lo up
+source "$(dirname "$0")/../../support/netns.sh"
 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
 fail() { echo "FAIL: $*"; for f in "$w"/*.txt; do echo "--- $f"; cat "$f"; done; exit 1; }
