@@ -178,6 +178,7 @@ void Loader::keyed(const std::string& key, const Node& entry, const std::string&
       if (sc.instances[i].name == name) {
         at = i;
         old = std::move(sc.instances[i]);
+        named_at.erase(name);
         sc.instances.erase(sc.instances.begin() + static_cast<std::ptrdiff_t>(i));
         break;
       }
@@ -233,10 +234,8 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
                                       : (inst.robot.empty() ? m.name : inst.robot + "." + m.name);
   if (auto ok = checkInstanceName(inst.name); !ok)
     (e.has("name") ? e["name"] : e).fail("instance name '" + inst.name + "' " + ok.why());
-  for (auto& other : sc.instances)
-    if (other.name == inst.name)
-      e.fail("two plugin instances are named '" + inst.name + "' (the other at " + other.origin +
-             "); give one a name:");
+  if (auto other = named_at.find(inst.name); other != named_at.end())
+    e.fail("two plugin instances are named '" + inst.name + "' (the other at " + other->second + "); give one a name:");
 
   // parameters: every given one declared and valid, every required one given
   Node given = e["params"];
@@ -325,6 +324,7 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
   if (sc.instances.size() >= kMaxInstances)
     e.fail("more than " + std::to_string(kMaxInstances) + " plugin instances; a scenario may have at most " +
            std::to_string(kMaxInstances));
+  named_at.emplace(inst.name, inst.origin);
   sc.instances.push_back(std::move(inst));
   InstanceSpec& placed = sc.instances.back();
   resolveAll(placed.manifest.publishes, placed.publishes);

@@ -518,8 +518,21 @@ std::map<std::string, fs::path> listPlugins() {
 }
 
 Manifest findPlugin(const std::string& name, const std::string& asked_where) {
+  // a plugin per vehicle asks for the same manifest a thousand times: it is searched for and
+  // read once (the search, by the plugin path it was made with)
+  static std::mutex cache_m;
+  static std::map<std::string, Manifest> cache;
+  static std::map<std::pair<std::string, std::string>, std::string> found;  // (path, name) -> file
+  const char* env = std::getenv("CATSIM_PLUGIN_PATH");
+  const std::pair<std::string, std::string> asked{env ? env : "", name};
   fs::path file;
-  if (!name.empty() && name[0] == '/') {
+  {
+    std::lock_guard<std::mutex> lock(cache_m);
+    if (auto it = found.find(asked); it != found.end()) file = it->second;
+  }
+  if (!file.empty()) {
+    // found before
+  } else if (!name.empty() && name[0] == '/') {
     file = fs::is_directory(name) ? fs::path(name) / "manifest.yaml" : fs::path(name);
     if (!fs::exists(file)) throw Error(asked_where + "no plugin manifest at " + file.string());
   } else {
@@ -537,9 +550,6 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
                   "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
     }
   }
-  // a plugin per vehicle asks for the same manifest a thousand times: it is read once
-  static std::mutex cache_m;
-  static std::map<std::string, Manifest> cache;
   Manifest m;
   {
     std::lock_guard<std::mutex> lock(cache_m);
@@ -553,6 +563,8 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
   }
   if (name[0] != '/' && m.name != name)
     throw Error(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
+  std::lock_guard<std::mutex> lock(cache_m);
+  found.emplace(asked, file.string());
   return m;
 }
 

@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 namespace catsim::core::detail {
@@ -95,6 +96,9 @@ struct Loader {
   // A scenario that includes another and sets the same key changes the included entry: its
   // parameters over the included ones, the instance where the included one was
   std::map<std::string, int> keyed_depth;  // instance name -> the include depth that made it
+  // instance name -> where it was made (its origin), for the two-instances-one-name check
+  // without a pass over every instance per instance (thousands of per-vehicle ones)
+  std::unordered_map<std::string, std::string> named_at;
 
   void keyed(const std::string& key, const Node& entry, const std::string& file, const std::string& name, int depth);
 

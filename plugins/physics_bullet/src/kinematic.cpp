@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <unordered_map>
 
 namespace catsim::physics {
 
@@ -43,8 +42,7 @@ struct Car {
 };
 
 /// a footprint on the ground: a rectangle (centre, yaw, half sizes) or a circle, over a height
-struct Footprint {
-  std::string name;
+struct Shape {
   double cx = 0, cy = 0, hx = 0, hy = 0;
   double co = 1, si = 0;  // the cosine and sine of its yaw
   bool circle = false;
@@ -63,8 +61,13 @@ struct Footprint {
   }
 };
 
+/// a world object's footprint, with its name (a car's is a bare Shape: made every step)
+struct Footprint : Shape {
+  std::string name;
+};
+
 /// do two rectangles overlap (separating axes: the four edge normals)?
-bool rectsOverlap(const Footprint& a, const Footprint& b) {
+bool rectsOverlap(const Shape& a, const Shape& b) {
   const double dx = b.cx - a.cx, dy = b.cy - a.cy;
   if (dx * dx + dy * dy > (a.r + b.r) * (a.r + b.r)) return false;  // their circles apart
   const double ax[2][2] = {{a.co, a.si}, {-a.si, a.co}}, bx[2][2] = {{b.co, b.si}, {-b.si, b.co}};
@@ -76,14 +79,14 @@ bool rectsOverlap(const Footprint& a, const Footprint& b) {
   return !(separated(ax[0]) || separated(ax[1]) || separated(bx[0]) || separated(bx[1]));
 }
 
-bool circleOverlaps(const Footprint& box, const Footprint& c) {
+bool circleOverlaps(const Shape& box, const Shape& c) {
   const double dx = c.cx - box.cx, dy = c.cy - box.cy;
   const double lx = dx * box.co + dy * box.si, ly = -dx * box.si + dy * box.co;
   const double px = std::clamp(lx, -box.hx, box.hx), py = std::clamp(ly, -box.hy, box.hy);
   return (lx - px) * (lx - px) + (ly - py) * (ly - py) < c.r * c.r;
 }
 
-bool overlaps(const Footprint& car, const Footprint& other) {
+bool overlaps(const Shape& car, const Shape& other) {
   if (other.z_max < car.z_min || other.z_min > car.z_max) return false;
   return other.circle ? circleOverlaps(car, other) : rectsOverlap(car, other);
 }
@@ -162,7 +165,7 @@ class KinematicSim final : public Sim {
   }
 
   std::string overlap(int car) const override {
-    Footprint me = footprint(cars_[static_cast<size_t>(car)]);
+    Shape me = footprint(cars_[static_cast<size_t>(car)]);
     for (size_t i = 0; i < cars_.size(); ++i)
       if (static_cast<int>(i) != car && overlaps(me, footprint(cars_[i]))) return cars_[i].name;
     for (auto& o : obstacles_)
@@ -296,8 +299,8 @@ class KinematicSim final : public Sim {
     c.wheels = (lr[0] + lr[1]) / 2;
   }
 
-  [[nodiscard]] Footprint footprint(const Car& c) const {
-    Footprint f;
+  [[nodiscard]] Shape footprint(const Car& c) const {
+    Shape f;
     f.cx = c.x;
     f.cy = c.y;
     f.rect(c.cos_yaw, c.sin_yaw, car_.length / 2, car_.width / 2, half_diagonal_);
@@ -307,7 +310,8 @@ class KinematicSim final : public Sim {
   }
 
   /// overlaps that began this step: cars in a grid of 8 m cells, each against the cars of its
-  /// and the neighbouring cells, and against the world's objects
+  /// and the neighbouring cells, and against the world's objects. The grid is a flat table of
+  /// buckets (a cell's hash), each a list threaded through the cars: no allocation a step
   void contacts() {
     fresh_.clear();
     auto& fp = footprints_;
@@ -315,32 +319,45 @@ class KinematicSim final : public Sim {
     for (auto& c : cars_) fp.push_back(footprint(c));
     auto& now = now_;  // car, car (a < b) or car, -1 - obstacle
     now.clear();
+    const size_t n = fp.size();
     // a few cars: every pair (the circles' test rejects most at once); more: the grid
-    const bool grid = fp.size() > kPairwiseCars;
-    auto cell = [](double v) { return static_cast<int64_t>(std::floor(v / kCell)); };
-    auto key = [](int64_t i, int64_t j) { return (i << 32) ^ (j & 0xffffffff); };
-    if (grid) {
-      for (auto& [k, cell] : grid_) cell.clear();
-      for (size_t i = 0; i < fp.size(); ++i) grid_[key(cell(fp[i].cx), cell(fp[i].cy))].push_back(static_cast<int>(i));
-    }
-    for (size_t i = 0; i < fp.size(); ++i) {
-      if (!grid) {
-        for (size_t j = i + 1; j < fp.size(); ++j)
+    if (n <= kPairwiseCars) {
+      for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j)
           if (overlaps(fp[i], fp[j])) now.emplace_back(static_cast<int>(i), static_cast<int>(j));
-      } else {
-        const int64_t ci = cell(fp[i].cx), cj = cell(fp[i].cy);
+    } else {
+      size_t buckets = 64;
+      while (buckets < 2 * n) buckets *= 2;
+      heads_.assign(buckets, -1);
+      next_.resize(n);
+      cells_.resize(n);
+      auto bucket = [&](int64_t ci, int64_t cj) {
+        auto h = static_cast<uint64_t>(ci) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(cj) * 0xC2B2AE3D27D4EB4Full;
+        return static_cast<size_t>((h ^ (h >> 29)) & (buckets - 1));
+      };
+      for (size_t i = 0; i < n; ++i) {
+        cells_[i] = {static_cast<int64_t>(std::floor(fp[i].cx / kCell)),
+                     static_cast<int64_t>(std::floor(fp[i].cy / kCell))};
+        int& head = heads_[bucket(cells_[i].first, cells_[i].second)];
+        next_[i] = head;
+        head = static_cast<int>(i);
+      }
+      for (size_t i = 0; i < n; ++i) {
+        const auto [ci, cj] = cells_[i];
         for (int64_t di = -1; di <= 1; ++di)
           for (int64_t dj = -1; dj <= 1; ++dj) {
-            auto it = grid_.find(key(ci + di, cj + dj));
-            if (it == grid_.end()) continue;
-            for (int j : it->second)
-              if (j > static_cast<int>(i) && overlaps(fp[i], fp[static_cast<size_t>(j)]))
+            // a bucket may hold other cells too: only the cars of this cell count (once)
+            const std::pair<int64_t, int64_t> cell{ci + di, cj + dj};
+            for (int j = heads_[bucket(cell.first, cell.second)]; j >= 0; j = next_[static_cast<size_t>(j)])
+              if (j > static_cast<int>(i) && cells_[static_cast<size_t>(j)] == cell &&
+                  overlaps(fp[i], fp[static_cast<size_t>(j)]))
                 now.emplace_back(static_cast<int>(i), j);
           }
       }
+    }
+    for (size_t i = 0; i < n; ++i)
       for (size_t k = 0; k < obstacles_.size(); ++k)
         if (overlaps(fp[i], obstacles_[k])) now.emplace_back(static_cast<int>(i), -1 - static_cast<int>(k));
-    }
     std::sort(now.begin(), now.end());
     for (auto& [a, b] : now) {
       if (std::binary_search(touching_.begin(), touching_.end(), std::pair<int, int>{a, b})) continue;
@@ -363,9 +380,10 @@ class KinematicSim final : public Sim {
   double half_diagonal_;  // of a car's footprint
   std::vector<Car> cars_;
   std::vector<Footprint> obstacles_;
-  std::unordered_map<int64_t, std::vector<int>> grid_;
+  std::vector<int> heads_, next_;                    // the grid: a bucket's first car, the next car of its bucket
+  std::vector<std::pair<int64_t, int64_t>> cells_;   // each car's cell
   std::vector<std::pair<int, int>> touching_, now_;  // sorted
-  std::vector<Footprint> footprints_;
+  std::vector<Shape> footprints_;
   std::vector<Contact> fresh_;
 };
 

@@ -184,6 +184,27 @@ TEST_CASE("physics_kinematic: cars that overlap report the contact once, and a s
                     Catch::Contains("vehicle 'ego' spawned at (0, 0) overlaps 'b'"));
 }
 
+TEST_CASE("physics_kinematic: above 48 cars the overlap grid finds the one contact among them, once",
+          "[plugins][physics]") {
+  // 60 cars standing 20 m apart on a line across negative and positive cells, and two that
+  // meet head-on at the far end: the grid (not every pair) finds them, and nobody else
+  std::vector<Fields> cars;
+  for (int i = 0; i < 60; ++i)
+    cars.push_back(Fields{{"robot", "c" + std::to_string(i)}, {"X", std::to_string(20 * i - 600)}});
+  cars.push_back(Fields{{"robot", "ego"}, {"X", "-1000"}, {"Y", "-3.9"}, {"speed", "10"}, {"cmd_speed", "10"}});
+  cars.push_back(
+      Fields{{"robot", "b"}, {"X", "-970"}, {"Y", "-4.1"}, {"yaw", "3.14159"}, {"speed", "10"}, {"cmd_speed", "10"}});
+  PluginFixture fx("physics_kinematic", world(cars, {}, 0.1));
+  auto hits = fx.output<msg::std_msgs::String>("/ego/collisions");
+  auto standing = fx.output<msg::std_msgs::String>("/c30/collisions");
+  fx.run(3.0);
+  std::vector<std::string> lines;
+  while (auto m = hits.take()) lines.emplace_back(m->data.view());
+  REQUIRE(lines.size() == 1);
+  CHECK_THAT(lines[0], Catch::Contains("ego hit b impulse=18850"));
+  CHECK_FALSE(standing.takeLatest());
+}
+
 TEST_CASE("physics_kinematic: a step above 0.1 s, a terrain mesh and parameters out of range are one line each",
           "[plugins][physics][bad]") {
   Fields ego{{"robot", "ego"}};
