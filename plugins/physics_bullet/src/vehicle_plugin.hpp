@@ -80,17 +80,22 @@ inline std::string num(double v) {
 
 constexpr size_t kPathPoses = 400;
 
+/// a pose of a car's path as the trail keeps it (64 bytes; the message's PoseStamped, with its
+/// frame name, is three times that and is made only when the path is published)
+struct TrailPose {
+  int64_t stamp_ns;
+  double x, y, z, qx, qy, qz, qw;
+};
+
 /// the newest kPathPoses poses of a car's path, oldest first, in a ring (no allocation a pose)
 struct PathTrail {
-  std::vector<msg::geometry_msgs::PoseStamped> ring;
+  std::vector<TrailPose> ring;
   size_t head = 0;  // the oldest, once the ring is full
   [[nodiscard]] bool empty() const { return ring.empty(); }
   [[nodiscard]] size_t size() const { return ring.size(); }
-  [[nodiscard]] const msg::geometry_msgs::PoseStamped& operator[](size_t i) const {
-    return ring[(head + i) % ring.size()];
-  }
-  [[nodiscard]] const msg::geometry_msgs::PoseStamped& back() const { return (*this)[ring.size() - 1]; }
-  void push(const msg::geometry_msgs::PoseStamped& p) {
+  [[nodiscard]] const TrailPose& operator[](size_t i) const { return ring[(head + i) % ring.size()]; }
+  [[nodiscard]] const TrailPose& back() const { return (*this)[ring.size() - 1]; }
+  void push(const TrailPose& p) {
     if (ring.size() < kPathPoses) {
       if (ring.empty()) ring.reserve(kPathPoses);  // touched (resident) only as poses come
       ring.push_back(p);
@@ -290,17 +295,13 @@ class VehiclePhysics {
     const auto& s = states_[static_cast<size_t>(v.car)];
     bool moved = v.trail.empty();
     if (!moved) {
-      auto& last = v.trail.back().pose.position;
+      auto& last = v.trail.back();
       const double dx = s.position[0] - last.x, dy = s.position[1] - last.y;
       moved = dx * dx + dy * dy >= 1.0;
     }
     if (moved) {
-      msg::geometry_msgs::PoseStamped ps;
-      ps.header.stamp = msg::Time::fromNs(now);
-      ps.header.frame_id.assign(v.odom_frame);
-      ps.pose.position = {s.position[0], s.position[1], s.position[2]};
-      ps.pose.orientation = {s.orientation[0], s.orientation[1], s.orientation[2], s.orientation[3]};
-      v.trail.push(ps);
+      v.trail.push({now, s.position[0], s.position[1], s.position[2], s.orientation[0], s.orientation[1],
+                    s.orientation[2], s.orientation[3]});
       // the trail (up to 400 poses, ~40 kB) is copied out only for someone who reads it: a
       // subscriber that comes later still gets the whole trail
       if (!v.path.hasSubscribers()) return;
@@ -308,7 +309,13 @@ class VehiclePhysics {
       p->header.stamp = msg::Time::fromNs(now);
       p->header.frame_id.assign(v.odom_frame);
       auto* poses = p.alloc(p->poses, static_cast<uint32_t>(v.trail.size()));
-      for (size_t i = 0; i < v.trail.size(); ++i) poses[i] = v.trail[i];
+      for (size_t i = 0; i < v.trail.size(); ++i) {
+        const TrailPose& t = v.trail[i];
+        poses[i].header.stamp = msg::Time::fromNs(t.stamp_ns);
+        poses[i].header.frame_id.assign(v.odom_frame);
+        poses[i].pose.position = {t.x, t.y, t.z};
+        poses[i].pose.orientation = {t.qx, t.qy, t.qz, t.qw};
+      }
       v.path.publish(std::move(p));
     }
   }
