@@ -32,7 +32,7 @@ add_executable(catsim_integration_tests integration/test_host.cpp integration/te
 target_link_libraries(catsim_integration_tests PRIVATE catsim_test_main catsim::bag)
 target_include_directories(catsim_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
 target_compile_definitions(catsim_integration_tests PRIVATE ${test_defs})
-add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow catsim_listener
+add_dependencies(catsim_integration_tests catsim-host catsim-topic catsim-bag catsim-plot catsim_stepvel catsim_slow catsim_listener catsim_spread
                  catsim_physics_bullet catsim_bag_recorder catsim_bag_player catsim_laser catsim_distance_estimator
                  catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation catsim_path_follower catsim_gap_truth
@@ -52,7 +52,7 @@ add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/phys
                                    plugins/physics_bullet/test_physics_host.cpp plugins/laser/test_laser.cpp
                                    plugins/camera/test_camera.cpp plugins/lidar3d/test_lidar3d.cpp
                                    plugins/velinjector/test_velinjector.cpp plugins/controllers/test_laws.cpp
-                                   plugins/physics_kinematic/test_kinematic.cpp)
+                                   plugins/physics_kinematic/test_kinematic.cpp sdk/test_channels.cpp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})

@@ -128,6 +128,9 @@ class Bus::Pub {
   /// a chunk of `size` payload bytes, or the reason there is none (the pool is exhausted)
   Result<void*> loan(uint32_t size);
   void publish(void* payload, uint32_t used, int64_t sim_time_ns);
+  /// loans a chunk of `capacity` bytes, copies `size` bytes of `data` into it and publishes them
+  /// (a local channel: under one lock); the reason when there is no chunk
+  Result<void> publishCopy(const void* data, uint32_t size, uint32_t capacity, int64_t sim_time_ns);
   void discard(void* payload);
   [[nodiscard]] bool hasSubscribers() const;
   /// host: the channel has gone to the broker (another process asked for it)
@@ -148,6 +151,9 @@ class Bus::Sub {
   ~Sub();
   /// true and the oldest chunk when one waits
   bool take(const void** payload, ChunkMeta* meta, bool* drained = nullptr);
+  /// take and release at once: the oldest message (`latest`: the newest, the older ones
+  /// dropped) copied into `out`, its first `size` bytes (zeros past its end)
+  bool takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, bool* drained = nullptr);
   void release(const void* payload);
   /// true once the broker took the subscription: with many publishers a channel allowed (as
   /// Debian builds iceoryx), that is before any publisher is connected, so a process knows

@@ -383,6 +383,23 @@ void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
   impl_->pub->publish(payload);
 }
 
+Result<void> Bus::Pub::publishCopy(const void* data, uint32_t size, uint32_t capacity, int64_t sim_time_ns) {
+  if (LocalChannel* ch = local_) {
+    ChunkMeta meta{sim_time_ns, seq_++, size, ChunkMeta::kMagic};
+    std::lock_guard<ChannelLock> lock(ch->m);
+    LocalChunk* c = loanLocked(*ch, std::max(capacity, size));
+    std::memcpy(c->payload(), data, size);
+    c->meta = meta;
+    deliver(*ch, c, true);
+    return {};
+  }
+  auto p = loan(std::max(capacity, size));
+  if (!p) return refuse(p.why());
+  std::memcpy(*p, data, size);
+  publish(*p, size, sim_time_ns);
+  return {};
+}
+
 void Bus::Pub::discard(void* payload) {
   if (impl_->ch) {
     std::lock_guard<ChannelLock> lock(impl_->ch->m);
@@ -436,6 +453,50 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta, bool* drained) {
     // a chunk from a non-catsim publisher: no sim time known
     *meta = ChunkMeta{-1, 0, h->userPayloadSize(), 0};
   }
+  return true;
+}
+
+namespace {
+void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
+  const uint32_t n = std::min(size, used);
+  std::memcpy(out, payload, n);
+  if (n < size) std::memset(static_cast<char*>(out) + n, 0, size - n);
+}
+}  // namespace
+
+bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, bool* drained) {
+  if (LocalQueue* q = local_) {
+    auto& ch = *q->ch;
+    std::lock_guard<ChannelLock> lock(ch.m);
+    // the newest: what other processes sent too
+    if (ch.in && (latest || q->q.empty())) pull(ch);
+    if (q->q.empty()) return false;
+    if (latest)
+      while (q->q.size() > 1) {
+        unref(ch, q->q.front());
+        q->q.pop_front();
+      }
+    LocalChunk* c = q->q.front();
+    q->q.pop_front();
+    *meta = c->meta;
+    copyOut(out, size, c->payload(), c->meta.used);
+    unref(ch, c);
+    if (drained) *drained = q->q.empty() && !ch.in;
+    return true;
+  }
+  const void* p = nullptr;
+  if (!take(&p, meta, drained)) return false;
+  if (latest) {
+    const void* newer = nullptr;
+    ChunkMeta m;
+    while (take(&newer, &m, drained)) {
+      release(p);
+      p = newer;
+      *meta = m;
+    }
+  }
+  copyOut(out, size, p, meta->used);
+  release(p);
   return true;
 }
 

@@ -19,50 +19,6 @@ namespace fs = std::filesystem;
 
 namespace catsim::core::detail {
 
-namespace {
-
-void collectMarks(const YAML::Node& n, std::vector<YAML::Mark>& out) {
-  if (!n.IsDefined()) return;
-  out.push_back(n.Mark());
-  if (n.IsSequence()) {
-    for (const auto& c : n) collectMarks(c, out);
-  } else if (n.IsMap()) {
-    for (const auto& kv : n) {
-      collectMarks(kv.first, out);
-      collectMarks(kv.second, out);
-    }
-  }
-}
-
-/// The text of a block-sequence item alone, set at its own lines and columns (blank lines and
-/// spaces before it), so that parsing it gives a fresh copy with the original's marks for a
-/// fraction of the whole document's cost; empty when the item cannot be cut out cleanly (an
-/// item of a flow sequence shares its lines)
-std::string itemText(const std::string& source, const std::vector<YAML::Mark>& doc_marks, const YAML::Node& item) {
-  std::vector<YAML::Mark> own;
-  collectMarks(item, own);
-  int first = item.Mark().pos, last = first, last_line = item.Mark().line;
-  for (auto& m : own) {
-    if (m.pos < 0) return "";
-    last = std::max(last, m.pos);
-    last_line = std::max(last_line, m.line);
-  }
-  // it ends where the line of the next node of the document begins (or the document ends)
-  size_t end = source.size();
-  for (auto& m : doc_marks)
-    if (m.pos > last && static_cast<size_t>(m.pos) < end) {
-      if (m.line <= last_line) return "";  // another node on its last line: a flow sequence
-      end = source.rfind('\n', static_cast<size_t>(m.pos));
-      end = end == std::string::npos ? 0 : end + 1;
-    }
-  if (first < 0 || static_cast<size_t>(first) >= end) return "";
-  return std::string(static_cast<size_t>(item.Mark().line), '\n') +
-         std::string(static_cast<size_t>(item.Mark().column), ' ') +
-         source.substr(static_cast<size_t>(first), end - static_cast<size_t>(first));
-}
-
-}  // namespace
-
 void Loader::substituteList(const std::string& key, const Node& ctx, const std::map<std::string, std::string>& args,
                             const std::string& dir, const std::map<std::string, std::string>& notes) {
   YAML::Node list = ctx.node[key];
@@ -98,32 +54,13 @@ void Loader::substituteList(const std::string& key, const Node& ctx, const std::
     if (copies > most)
       at.fail("repeat: " + std::to_string(copies) + " copies in all; a scenario may have at most " +
               std::to_string(most) + " " + key);
-    if (ctx.source && copies * ctx.source->size() > (size_t{1} << 28))
-      at.fail("repeat: " + std::to_string(copies) + " copies of entries of a " + std::to_string(ctx.source->size()) +
-              "-byte file are too many (a repeat of a flow list parses its file once per copy)");
-    // each copy is a fresh parse, so it keeps the original's lines and columns: of the entry
-    // alone where it can be cut out of the text, else of the whole document
-    std::string alone;
-    if (ctx.source) {
-      YAML::Node fresh = YAML::Load(*ctx.source);
-      std::vector<YAML::Mark> marks;
-      collectMarks(fresh, marks);
-      alone = itemText(*ctx.source, marks, fresh[key][i]);
-      if (!alone.empty()) {
-        YAML::Node trial;
-        try {
-          trial = YAML::Load(alone);
-        } catch (const YAML::Exception&) {
-          alone.clear();
-        }
-        if (!trial.IsMap() || !trial["repeat"] || trial.size() != e.size()) alone.clear();
-      }
-    }
+    // each copy keeps the original's lines and columns: a clone of the entry as parsed afresh
+    // from the document's text (the list in hand may have been substituted already), marks and all
+    YAML::Node original;
+    if (ctx.source) original = YAML::Load(*ctx.source)[key][i];
     for (int64_t k = 0; k < *n; ++k) {
       poll();
-      YAML::Node copy = !alone.empty() ? YAML::Load(alone)
-                        : ctx.source   ? YAML::Load(*ctx.source)[key][i]
-                                       : YAML::Clone(e);
+      YAML::Node copy = ctx.source ? cloneWithMarks(original) : YAML::Clone(e);
       copy.remove("repeat");
       substitute(copy, ctx, args, dir, notes, k);
       out.push_back(copy);

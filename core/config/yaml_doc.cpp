@@ -9,6 +9,42 @@
 #include <map>
 
 namespace catsim::core {
+struct MarkSetter;
+}
+
+// yaml-cpp keeps a node's mark but offers no way to set one: its as_if template is a friend
+// of YAML::Node, and this specialisation of it (for a tag type of catsim's own) sets the mark
+template <>
+struct YAML::as_if<catsim::core::MarkSetter, void> {
+  static void set(const YAML::Node& n, const YAML::Mark& m) {
+    if (n.m_pNode) n.m_pNode->set_mark(m);
+  }
+};
+
+namespace catsim::core {
+
+namespace {
+void copyMarks(const YAML::Node& from, const YAML::Node& to) {
+  YAML::as_if<MarkSetter, void>::set(to, from.Mark());
+  if (from.IsSequence() || from.IsMap()) {
+    auto a = from.begin(), b = to.begin();
+    for (; a != from.end() && b != to.end(); ++a, ++b) {
+      if (from.IsMap()) {
+        copyMarks(a->first, b->first);
+        copyMarks(a->second, b->second);
+      } else {
+        copyMarks(*a, *b);
+      }
+    }
+  }
+}
+}  // namespace
+
+YAML::Node cloneWithMarks(const YAML::Node& n) {
+  YAML::Node out = YAML::Clone(n);
+  copyMarks(n, out);
+  return out;
+}
 
 std::string where(const std::string& file, int line, int col, const std::string& field, const std::string& msg) {
   std::string s = file;

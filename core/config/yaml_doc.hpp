@@ -43,6 +43,10 @@ struct Node {
   [[nodiscard]] int column() const { return node.Mark().column + 1; }
 };
 
+/// a deep copy of `n` whose every node keeps the original's line and column (YAML::Clone's
+/// have none): what a repeat: copy is made of, a tenth of a parse
+YAML::Node cloneWithMarks(const YAML::Node& n);
+
 /// the most values a document may expand to (an alias counts each time it is used)
 inline constexpr size_t kMaxYamlNodes = 1000000;  // catsim::yaml::kMaxNodes
 

@@ -365,6 +365,25 @@ struct HostApi {
     return 0;
   }
 
+  static int publishCopy(void* pub, const void* data, size_t size, char* err, size_t n) {
+    auto* p = static_cast<PubHandle*>(pub);
+    if (size > p->max_size) {
+      copyErr(err, n,
+              "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
+                  std::to_string(p->max_size) + " its manifest declares");
+      return 1;
+    }
+    // a chunk of the channel's own max_size, as loan() gives
+    auto r = p->pub->publishCopy(data, static_cast<uint32_t>(size), p->max_size, p->host->sched_.simTimeNs());
+    if (!r) {
+      copyErr(err, n, p->topic + ": " + r.why());
+      return 1;
+    }
+    ++p->count;
+    ++*p->topic_published;
+    return 0;
+  }
+
   static void discard(void* pub, void* payload) { static_cast<PubHandle*>(pub)->pub->discard(payload); }
 
   static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
@@ -380,6 +399,25 @@ struct HostApi {
     uint64_t published = *s->topic_published;
     bool drained = false;
     if (!s->sub->take(payload, &m, &drained)) {
+      s->seen = published;
+      s->arrived = false;
+      return 0;
+    }
+    if (drained && !s->external) s->seen = published;
+    *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
+    return 1;
+  }
+
+  static int takeCopy(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info) {
+    auto* s = static_cast<SubHandle*>(sub);
+    // as take(): nothing published inside the host since the queue was last empty
+    if (!s->external && !s->arrived.load(std::memory_order_relaxed) && *s->topic_published == s->seen &&
+        (s->host->sched_.iteration() & 15) != 0)
+      return 0;
+    ChunkMeta m;
+    uint64_t published = *s->topic_published;
+    bool drained = false;
+    if (!s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, &m, &drained)) {
       s->seen = published;
       s->arrived = false;
       return 0;
@@ -409,6 +447,10 @@ struct HostApi {
     s->wait_cv.wait_for(lock, std::chrono::nanoseconds(std::max<int64_t>(timeout_ns, 0)),
                         [&] { return s->arrived.load() || stop(); });
     return s->arrived.load() ? 1 : 0;
+  }
+
+  static void parallelFor(void* ctx, size_t n, size_t grain, void (*fn)(void*, size_t, size_t), void* arg) {
+    I(ctx)->host->sched_.parallelFor(n, grain, fn, arg);
   }
 
   static void requestStop(void* ctx, const char* reason) {
@@ -502,7 +544,10 @@ const catsim_host_api_t* hostApiTable() {
                                    &HostApi::stepNs,
                                    &HostApi::endNs,
                                    &HostApi::wait,
-                                   &HostApi::stopping};
+                                   &HostApi::stopping,
+                                   &HostApi::parallelFor,
+                                   &HostApi::publishCopy,
+                                   &HostApi::takeCopy};
   return &t;
 }
 

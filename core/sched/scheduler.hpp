@@ -110,6 +110,11 @@ class Scheduler {
   [[nodiscard]] int64_t parallelWallNs() const { return parallel_wall_ns_; }
   /// the waves of a phase, as task names (for tests and --stats)
   [[nodiscard]] std::vector<std::vector<std::string>> waves(int phase);
+  /// runs fn(arg, begin, end) over [0, n) in one block per thread (each of at least `grain`
+  /// indices), block b on thread b, and returns when all have returned; at once, whole, in the
+  /// caller when the tick keeps to one thread (--threads 1, the probe's verdict or its serial
+  /// window, a call from inside a spread wave, too few indices)
+  void parallelFor(size_t n, size_t grain, void (*fn)(void*, size_t, size_t), void* arg);
   /// runs ticks until a limit, a stop, a failure or the observer says so
   StopReason run(const RunLimits& limits, TickObserver& observer);
 

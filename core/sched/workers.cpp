@@ -7,19 +7,19 @@
 namespace catsim::core {
 
 namespace {
-constexpr uint64_t kField = (uint64_t{1} << 20) - 1;
+constexpr uint64_t kIndex = (uint64_t{1} << 40) - 1;
 constexpr uint64_t waveOf(uint64_t w) {
   return w >> 40;
 }
-constexpr uint64_t sizeOf(uint64_t w) {
-  return (w >> 20) & kField;
-}
-constexpr uint64_t nextOf(uint64_t w) {
-  return w & kField;
-}
+thread_local bool in_wave = false;
 }  // namespace
 
-WorkerPool::WorkerPool(int threads) : busy_(static_cast<size_t>(std::max(threads, 1))) {
+bool WorkerPool::inWave() {
+  return in_wave;
+}
+
+WorkerPool::WorkerPool(int threads)
+    : blocks_(new Block[static_cast<size_t>(std::max(threads, 1))]), busy_(static_cast<size_t>(std::max(threads, 1))) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
@@ -34,19 +34,26 @@ WorkerPool::~WorkerPool() {
 
 void WorkerPool::drain(int thread, uint64_t wave) {
   auto t0 = std::chrono::steady_clock::now();
-  bool any = false;
-  uint64_t w = work_.load(std::memory_order_acquire);
-  while (waveOf(w) == wave && nextOf(w) < sizeOf(w)) {
-    // claim call nextOf(w) of this wave; a claim means the wave is still running, so fn_ is its
-    if (!work_.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
-    (*fn_.load(std::memory_order_relaxed))(static_cast<size_t>(nextOf(w)), thread);
-    done_.fetch_add(1, std::memory_order_release);
-    any = true;
-    w = work_.load(std::memory_order_acquire);
+  const int threads = static_cast<int>(workers_.size()) + 1;
+  size_t ran = 0;
+  in_wave = true;
+  // its own block first, then what is left of the others'
+  for (int k = 0; k < threads; ++k) {
+    Block& b = blocks_[static_cast<size_t>((thread + k) % threads)];
+    uint64_t w = b.next.load(std::memory_order_acquire);
+    // a claim of this wave's block: the wave still runs (the caller waits for its calls), so fn_ is its
+    while (waveOf(w) == wave && (w & kIndex) < b.end.load(std::memory_order_relaxed)) {
+      if (!b.next.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
+      (*fn_.load(std::memory_order_relaxed))(static_cast<size_t>(w & kIndex), thread);
+      ++ran;
+      w = b.next.load(std::memory_order_acquire);
+    }
   }
-  if (any)
-    busy_[static_cast<size_t>(thread)] +=
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  in_wave = false;
+  if (ran == 0) return;
+  done_.fetch_add(ran, std::memory_order_release);
+  busy_[static_cast<size_t>(thread)] +=
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void WorkerPool::work(int thread) {
@@ -71,6 +78,14 @@ void WorkerPool::work(int thread) {
 }
 
 void WorkerPool::run(size_t n, const std::function<void(size_t, int)>& fn) {
+  if (in_wave || busy_running_.exchange(true, std::memory_order_acquire)) {
+    for (size_t i = 0; i < n; ++i) fn(i, 0);
+    return;
+  }
+  struct Free {
+    std::atomic<bool>& b;
+    ~Free() { b.store(false, std::memory_order_release); }
+  } free{busy_running_};
   auto start = std::chrono::steady_clock::now();
   if (last_end_.time_since_epoch().count() != 0) {
     double gap = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(start - last_end_).count());
@@ -87,8 +102,13 @@ void WorkerPool::run(size_t n, const std::function<void(size_t, int)>& fn) {
   fn_.store(&fn, std::memory_order_relaxed);
   done_.store(0, std::memory_order_relaxed);
   wave_ = (wave_ + 1) & ((uint64_t{1} << 24) - 1);
-  if (wave_ == 0) wave_ = 1;                     // 0 is the workers' "seen nothing yet"
-  work_.store(wave_ << 40 | uint64_t{n} << 20);  // seq_cst: pairs with the sleepers count
+  if (wave_ == 0) wave_ = 1;  // 0 is the workers' "seen nothing yet"
+  const size_t threads = workers_.size() + 1;
+  for (size_t t = 0; t < threads; ++t) {
+    blocks_[t].end.store((t + 1) * n / threads, std::memory_order_relaxed);
+    blocks_[t].next.store(wave_ << 40 | (t * n / threads), std::memory_order_release);
+  }
+  work_.store(wave_ << 40);  // seq_cst: pairs with the sleepers count
   if (sleepers_.load() > 0) {
     { std::lock_guard<std::mutex> l(m_); }
     wake_.notify_all();

@@ -2,6 +2,7 @@
 // no iceoryx abort, and no shared memory left behind.
 #include "../support/process.hpp"
 
+#include <catsim/abi.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -60,7 +61,9 @@ TEST_CASE("bad input: library without the entry symbol", "[integration][bad]") {
 }
 
 TEST_CASE("bad input: api_version mismatch names both versions", "[integration][bad]") {
-  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks 1.2");
+  refused(hostWith("plugins:\n  - plugin: bad_api\n"), "built for catsim plugin API 99.0 but this host speaks " +
+                                                           std::to_string(CATSIM_API_VERSION_MAJOR) + "." +
+                                                           std::to_string(CATSIM_API_VERSION_MINOR));
 }
 
 TEST_CASE("bad input: manifest phase the class does not implement", "[integration][bad]") {

@@ -496,3 +496,24 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     CHECK(noSharedMemoryLeft());
   }
 }
+
+TEST_CASE("ring road: 200 kinematic cars give a byte-identical bag on one thread and spread over two",
+          "[integration][experiments]") {
+  // the physics and gap_truth spread their per-car loops (Context::parallelFor) and the
+  // controllers' waves split into per-thread blocks: none of it may change a byte
+  plugins();
+  auto d = tempDir("ring_threads");
+  std::vector<std::string> bags;
+  for (std::string threads : {"1", "2"}) {
+    fs::path out = d / ("t" + threads);
+    Result r = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1",
+                    "n_vehicles:=200", "circumference:=2363.6", "duration:=20", "warmup:=5",
+                    "av_controller:=follower_stopper", "out:=" + out.string(), "--threads", threads, "--quiet"},
+                   std::chrono::seconds(120));
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    bags.push_back(readFile(out / "ring_road.bag"));
+  }
+  REQUIRE(bags[0].size() > 100000);
+  CHECK(bags[0] == bags[1]);
+}

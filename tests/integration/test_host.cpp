@@ -274,3 +274,37 @@ TEST_CASE("catsim-host --record FILE works on every shipped scenario, beside the
     CHECK_THAT(info.out, Catch::Contains("/clock") || Catch::Contains("/world/state"));
   }
 }
+
+TEST_CASE(
+    "a plugin's parallelFor runs every index once a tick on the host's threads, nested loops serially, and a throw "
+    "stops the run in one line",
+    "[integration][host][sched]") {
+  auto d = tempDir("spread");
+  auto scenario = [&](const std::string& params) {
+    return "step: 0.01\nplugins:\n  - {plugin: spread, params: {file: \"" + (d / "out.txt").string() + "\"" + params +
+           "}}\n";
+  };
+  writeFile(d / "s.yaml", scenario(""));
+  // two threads: the blocks spread (every index once a tick, on both threads over the run)
+  Result two = host(d / "s.yaml", {"--duration", "0.5", "--threads", "2", "--quiet"});
+  INFO(two.err);
+  REQUIRE(two.code == 0);
+  CHECK(readFile(d / "out.txt") == "ticks=50 wrong=0 inner_wrong=0 threads=2 nested_elsewhere=0\n");
+  // one thread: the whole range at once, in the host's thread
+  Result one = host(d / "s.yaml", {"--duration", "0.5", "--threads", "1", "--quiet"});
+  REQUIRE(one.code == 0);
+  CHECK(readFile(d / "out.txt") == "ticks=50 wrong=0 inner_wrong=0 threads=1 nested_elsewhere=0\n");
+  // a loop inside a spread loop runs at once in the thread that called it
+  writeFile(d / "s.yaml", scenario(", nested: true, n: 512"));
+  Result nested = host(d / "s.yaml", {"--duration", "0.5", "--threads", "2", "--quiet"});
+  REQUIRE(nested.code == 0);
+  CHECK_THAT(readFile(d / "out.txt"),
+             Catch::StartsWith("ticks=50 wrong=0 inner_wrong=0 ") && Catch::EndsWith("nested_elsewhere=0\n"));
+  // a throw from one index: the run stops with that line, exit non-zero, nothing left behind
+  writeFile(d / "s.yaml", scenario(", throw_at: 3000"));
+  Result bad = host(d / "s.yaml", {"--duration", "0.5", "--threads", "2", "--quiet"});
+  CHECK(bad.code != 0);
+  CHECK_THAT(bad.err, Catch::Contains("spread: index 3000 failed at t=30000000"));
+  CHECK(lines(bad.err).size() == 1);
+  CHECK(noSharedMemoryLeft());
+}

@@ -1,7 +1,7 @@
 # plugins that exist only to prove the kernel (never installed); tests of the real plugins
 # are in ../plugins/<name>/
 set(CATSIM_TEST_PLUGIN_DIR ${PROJECT_BINARY_DIR}/tests/kernel_plugins CACHE INTERNAL "")
-foreach(p counter probe noop bad_api no_symbol state_dump slow listener)
+foreach(p counter probe noop bad_api no_symbol state_dump slow listener spread)
   catsim_add_plugin(NAME ${p} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${p}/${p}.cpp
                     MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/${p}/manifest.yaml
                     OUTPUT_DIR ${CATSIM_TEST_PLUGIN_DIR} NO_INSTALL)

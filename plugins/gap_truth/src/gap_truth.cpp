@@ -18,6 +18,7 @@ namespace {
 class GapTruth {
  public:
   void configure(catsim::sdk::Context& ctx) {
+    ctx_ = &ctx;
     const auto& p = ctx.params();
     lane_ = p.get<double>("lane_half_width");
     empty_ = p.get<double>("empty_value");
@@ -38,22 +39,25 @@ class GapTruth {
     if (!st || !described_) return;
     catsim::scene::roadCars(layout_, *st, cars_);
     catsim::scene::leaders(layout_, cars_, lane_, leads_, order_);
-    // the publishers in /world/state's order, looked up by name when that order changes
+    // the publishers in /world/state's order, looked up by name when that order changes; each
+    // car's two messages on the host's threads (a car's block on the thread its IDM runs on)
     if (by_index_.size() != cars_.size()) by_index_.assign(cars_.size(), {});
-    for (size_t i = 0; i < cars_.size(); ++i) {
-      auto& slot = by_index_[i];
-      if (slot.robot != cars_[i].robot) {
-        auto it = outs_.find(cars_[i].robot);
-        slot = {cars_[i].robot, it == outs_.end() ? nullptr : &it->second};
+    ctx_->parallelFor(cars_.size(), [&](size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        auto& slot = by_index_[i];
+        if (slot.robot != cars_[i].robot) {
+          auto it = outs_.find(cars_[i].robot);
+          slot = {cars_[i].robot, it == outs_.end() ? nullptr : &it->second};
+        }
+        if (!slot.out) continue;
+        const auto& lead = leads_[i];
+        double gap = lead.index >= 0 ? lead.gap : empty_, rel = lead.index >= 0 ? lead.rel : 0.0;
+        slot.out->dist.publish(msg::std_msgs::Float64{gap});
+        msg::geometry_msgs::Twist tw;
+        tw.linear.z = rel;
+        slot.out->rel.publish(tw);
       }
-      if (!slot.out) continue;
-      const auto& lead = leads_[i];
-      double gap = lead.index >= 0 ? lead.gap : empty_, rel = lead.index >= 0 ? lead.rel : 0.0;
-      slot.out->dist.publish(msg::std_msgs::Float64{gap});
-      msg::geometry_msgs::Twist tw;
-      tw.linear.z = rel;
-      slot.out->rel.publish(tw);
-    }
+    });
   }
 
  private:
@@ -62,6 +66,7 @@ class GapTruth {
     catsim::sdk::Publisher<msg::geometry_msgs::Twist> rel;
   };
 
+  catsim::sdk::Context* ctx_{nullptr};  // the instance's (it lives as long as the instance)
   double lane_{2.5}, empty_{250};
   bool described_{false};
   catsim::scene::WorldLayout layout_;

@@ -123,6 +123,7 @@ struct Vehicle {
   catsim::sdk::Publisher<msg::std_msgs::String> collisions;
   PathTrail trail;
   uint32_t seq = 0;
+  bool published = false;  // its vel and odom went out this tick
 };
 
 /// the two physics plugins' one glue: the scenario's vehicles on a Sim of either model, driven
@@ -134,6 +135,7 @@ class VehiclePhysics {
   VehiclePhysics(MakeSim make, double max_step) : make_(make), max_step_(max_step) {}
 
   void configure(catsim::sdk::Context& ctx) {
+    ctx_ = &ctx;
     const auto& p = ctx.params();
     if (max_step_ > 0) {
       const double step = static_cast<double>(ctx.stepNs()) * 1e-9;
@@ -218,18 +220,24 @@ class VehiclePhysics {
 
   void step(const catsim::sdk::StepInfo& info) {
     const int64_t now = info.sim_time_ns;
-    for (auto& v : vehicles_) {
-      if (v.topics) {
-        if (auto m = v.cmd.takeLatest()) {
-          v.speed = m->linear.x;
-          v.steer = m->angular.z;
-          v.last_cmd_ns = m.info().hasSimTime() ? m.info().sim_time_ns : now;
+    // each car's own channels and state on the host's threads (a car's block stays on one
+    // thread tick after tick, as its controllers' instances do); the model's step and the
+    // contacts between cars on this one
+    ctx_->parallelFor(vehicles_.size(), [&](size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        Vehicle& v = vehicles_[i];
+        if (v.topics) {
+          if (auto m = v.cmd.takeLatest()) {
+            v.speed = m->linear.x;
+            v.steer = m->angular.z;
+            v.last_cmd_ns = m.info().hasSimTime() ? m.info().sim_time_ns : now;
+          }
+          // a stale command brakes the car to a stop (the CAT Vehicle kept its last wheel speed)
+          if (timeout_ns_ > 0 && v.last_cmd_ns >= 0 && now - v.last_cmd_ns > timeout_ns_) v.speed = 0;
         }
-        // a stale command brakes the car to a stop (the CAT Vehicle kept its last wheel speed)
-        if (timeout_ns_ > 0 && v.last_cmd_ns >= 0 && now - v.last_cmd_ns > timeout_ns_) v.speed = 0;
+        sim_->command(v.car, v.speed, v.steer);
       }
-      sim_->command(v.car, v.speed, v.steer);
-    }
+    });
     sim_->step(static_cast<double>(info.dt_ns) * 1e-9);
     // every car's state once a tick: the path, the vehicle topics and /world/state read it
     states_.resize(vehicles_.size());
@@ -244,15 +252,21 @@ class VehiclePhysics {
         v.collisions.publish(std::move(l));
       }
     }
-    for (auto& v : vehicles_)
-      if (v.topics) extendPath(v, now);
+    ctx_->parallelFor(vehicles_.size(), [&](size_t b, size_t e) {
+      for (size_t i = b; i < e; ++i) {
+        Vehicle& v = vehicles_[i];
+        v.published = false;
+        if (!v.topics) continue;
+        extendPath(v, now);
+        if (now < v.due) continue;
+        while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
+        publishVehicle(v, now);
+        v.published = true;
+      }
+    });
     tf_now_.clear();
-    for (auto& v : vehicles_) {
-      if (!v.topics || now < v.due) continue;
-      while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
-      publishVehicle(v, now);
-      tf_now_.push_back(&v);
-    }
+    for (auto& v : vehicles_)
+      if (v.published) tf_now_.push_back(&v);
     // the odometry's transforms, one message for the cars that published this tick (built only
     // for someone who reads it)
     if (!tf_now_.empty() && tf_.hasSubscribers()) publishTransforms(now);
@@ -504,6 +518,7 @@ class VehiclePhysics {
 
   MakeSim make_;
   double max_step_;
+  catsim::sdk::Context* ctx_{nullptr};  // the instance's (it lives as long as the instance)
   WorldDesc world_;
   std::unique_ptr<Sim> sim_;
   std::vector<Vehicle> vehicles_;

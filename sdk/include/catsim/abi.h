@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 #define CATSIM_API_VERSION_MAJOR 1
-#define CATSIM_API_VERSION_MINOR 2
+#define CATSIM_API_VERSION_MINOR 3
 #define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
 #define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
 
@@ -99,6 +99,18 @@ typedef struct catsim_host_api_t {
   /* since 1.2: 1 once the run is being stopped (a signal, a stop request): a long configure
      may return early, its work unfinished (the host then shuts the instance down, no error) */
   int (*stopping)(void* ctx);
+  /* since 1.3: runs fn(arg, begin, end) over [0, n) in blocks of at least `grain` indices on
+     the host's threads, the same block on the same thread call after call, and returns when
+     every block has returned; fn(arg, 0, n) at once when the host keeps to one thread. fn
+     must not throw and must touch only what its indices own */
+  void (*parallel_for)(void* ctx, size_t n, size_t grain, void (*fn)(void* arg, size_t begin, size_t end), void* arg);
+  /* since 1.3: publishes a copy of `size` bytes at `data` (loan, copy and publish in one call);
+     0, or non-zero with the reason in err (too big for the channel, the pool exhausted) */
+  int (*publish_copy)(void* pub, const void* data, size_t size, char* err, size_t errlen);
+  /* since 1.3: copies the oldest waiting message (latest != 0: the newest, dropping the older
+     ones) into out, its first `size` bytes (zeros past its end), and gives its chunk back at
+     once: take and release in one call, for small messages; 1 when one was waiting, else 0 */
+  int (*take_copy)(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info);
 } catsim_host_api_t;
 
 enum {

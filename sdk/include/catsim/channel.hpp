@@ -48,6 +48,8 @@ class Taken {
   Taken() = default;
   Taken(const catsim_host_api_t* h, void* s, const void* p, const catsim_msg_info_t& i)
       : p_(p), host_(h), sub_(s), info_(MessageInfo::from(i)) {}
+  /// a copy already given back (take_copy): nothing to release
+  Taken(const void* copy, const catsim_msg_info_t& i) : p_(copy), info_(MessageInfo::from(i)) {}
   Taken(Taken&& o) noexcept : p_(std::exchange(o.p_, nullptr)), host_(o.host_), sub_(o.sub_), info_(o.info_) {}
   Taken& operator=(Taken&& o) noexcept {
     if (this != &o) {
@@ -67,7 +69,8 @@ class Taken {
   [[nodiscard]] const MessageInfo& info() const { return info_; }
   /// gives the chunk back now
   void reset() {
-    if (p_) host_->release(sub_, std::exchange(p_, nullptr));
+    if (p_ && host_) host_->release(sub_, p_);
+    p_ = nullptr;
   }
 
  protected:
@@ -205,9 +208,15 @@ class Publisher {
   }
   /// publishes a loan; its chunk now belongs to the subscribers
   void publish(Loan<T>&& l) { l.publish(); }
-  /// copies a fixed-size message into a chunk and publishes it
+  /// copies a fixed-size message into a chunk and publishes it (one call into the host)
   void publish(const T& value) {
     static_assert(std::is_trivially_copyable_v<T>);
+    if (CATSIM_ABI_HAS(host_, catsim_host_api_t, publish_copy)) {
+      char err[CATSIM_ERROR_LENGTH];  // not zeroed: on every message's path
+      err[0] = '\0';
+      if (host_->publish_copy(h_, &value, sizeof(T), err, sizeof err) != 0) throw Error(err);
+      return;
+    }
     auto l = loan();
     *l = value;
     publish(std::move(l));
@@ -218,15 +227,42 @@ class Publisher {
   void* h_{nullptr};
 };
 
-/// A received message: read-only, returned to the channel when dropped.
-/// An empty Received (nothing was waiting) converts to false.
+template <msg::Message T>
+class Subscriber;
+
+/// messages of at most this many bytes and no variable arrays are taken as a copy (take and
+/// release in one call into the host); larger ones are read in place, in their chunk
+inline constexpr size_t kCopiedMessageBytes = 256;
+
+/// A received message: read-only, returned to the channel when dropped (a small one is a copy,
+/// returned at once). An empty Received (nothing was waiting) converts to false.
 template <msg::Message T>
 class Received : public detail::Taken {
  public:
   Received() = default;
   explicit Received(detail::Taken&& t) : Taken(std::move(t)) {}
+  Received(Received&& o) noexcept : Taken(std::move(o)) { adopt(o); }
+  Received& operator=(Received&& o) noexcept {
+    if (this != &o) {
+      Taken::operator=(std::move(o));
+      adopt(o);
+    }
+    return *this;
+  }
   const T* operator->() const { return static_cast<const T*>(p_); }
   const T& operator*() const { return *static_cast<const T*>(p_); }
+
+ private:
+  friend class Subscriber<T>;
+  static constexpr bool kCopies = sizeof(T) <= kCopiedMessageBytes;
+  // a copy moves with the Received that holds it
+  void adopt(const Received& o) {
+    if (kCopies && p_ == static_cast<const void*>(o.copy_)) {
+      std::memcpy(copy_, o.copy_, sizeof(T));
+      p_ = copy_;
+    }
+  }
+  alignas(T) unsigned char copy_[kCopies ? sizeof(T) : 1];
 };
 
 /// Receives messages of type T from one channel, oldest first.
@@ -234,13 +270,21 @@ template <msg::Message T>
 class Subscriber {
  public:
   Subscriber() = default;
-  Subscriber(const catsim_host_api_t* host, void* handle) : host_(host), h_(handle) {}
+  Subscriber(const catsim_host_api_t* host, void* handle)
+      : host_(host),
+        h_(handle),
+        copies_(Received<T>::kCopies && host && !msg::Traits<T>::info().isVariable() &&
+                CATSIM_ABI_HAS(host, catsim_host_api_t, take_copy)) {}
   [[nodiscard]] bool valid() const { return h_ != nullptr; }
 
   /// the oldest waiting message; an empty Received when none is waiting
-  Received<T> take() { return Received<T>(detail::take(host_, h_)); }
+  Received<T> take() {
+    if (copies_) return copied(0);
+    return Received<T>(detail::take(host_, h_));
+  }
   /// drains the queue and returns the newest message (empty when none waited)
   Received<T> takeLatest() {
+    if (copies_) return copied(1);
     Received<T> last;
     while (auto r = take()) last = std::move(r);
     return last;
@@ -251,8 +295,16 @@ class Subscriber {
   Received<T> waitFor(std::chrono::nanoseconds timeout) { return Received<T>(detail::waitFor(host_, h_, timeout)); }
 
  private:
+  Received<T> copied(int latest) {
+    Received<T> r;
+    catsim_msg_info_t info{};
+    if (host_->take_copy(h_, r.copy_, sizeof(T), latest, &info) == 1)
+      static_cast<detail::Taken&>(r) = detail::Taken(r.copy_, info);
+    return r;
+  }
   const catsim_host_api_t* host_{nullptr};
   void* h_{nullptr};
+  bool copies_{false};  // a small type of fixed size, and a host that copies (plugin API 1.3)
 };
 
 /// A chunk loaned from a RawPublisher: fill `size` bytes in chunk layout, then publish.

@@ -28,8 +28,12 @@
 #include <catsim/vehicle.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace catsim::sdk {
@@ -121,6 +125,43 @@ class Context {
   /// before plugin API 1.2
   [[nodiscard]] bool stopping() const {
     return CATSIM_ABI_HAS(host_, catsim_host_api_t, stopping) && host_->stopping(ctx_) != 0;
+  }
+  /// runs fn(begin, end) over [0, n) split into one block per thread of the host (each of at
+  /// least `grain` indices) and returns when every block has returned: a plugin's per-vehicle
+  /// loop on the host's cores. Block b runs on the host's thread b call after call, so what a
+  /// block touches (its cars' channels) stays in that core's cache, as the instances of a wave
+  /// spread over the threads do. fn must touch only what its indices own (publishing on their
+  /// own channels is fine); any --threads gives the same results. The whole range at once in
+  /// the calling thread when the host keeps the tick on one thread (--threads 1, or the
+  /// scheduler found that faster), from inside a spread wave, or before plugin API 1.3. The
+  /// first block's exception that one throws (by index) is rethrown here once all returned.
+  /// The Context lives as long as the instance: keep a pointer from configure to call it in a
+  /// hook.
+  template <class F>
+  void parallelFor(size_t n, F&& fn, size_t grain = 64) const {
+    if (!CATSIM_ABI_HAS(host_, catsim_host_api_t, parallel_for)) {
+      fn(size_t{0}, n);
+      return;
+    }
+    struct Job {
+      std::remove_reference_t<F>* fn;
+      std::mutex m;
+      size_t at = SIZE_MAX;
+      std::exception_ptr error;
+    } job{&fn, {}, SIZE_MAX, nullptr};
+    host_->parallel_for(
+        ctx_, n, grain,
+        [](void* a, size_t b, size_t e) {
+          auto* j = static_cast<Job*>(a);
+          try {
+            (*j->fn)(b, e);
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(j->m);
+            if (b < j->at) j->at = b, j->error = std::current_exception();
+          }
+        },
+        &job);
+    if (job.error) std::rethrow_exception(job.error);
   }
   /// asks the host to end the run cleanly after this tick
   void requestStop(const std::string& reason) const { host_->request_stop(ctx_, reason.c_str()); }
