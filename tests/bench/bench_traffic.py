@@ -11,6 +11,7 @@ import argparse
 import math
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -94,6 +95,23 @@ def main():
                 line += (f"; SUMO at 0.1 s {sumo:6.2f} s: catsim at {sumo / fast:4.2f}x SUMO's speed, "
                          f"{sumo / alone:4.2f}x with --no-broker (target >= 2x)")
             print(line, flush=True)
+            if n >= 1000:
+                # the run itself (the target's "real time"), start-up and exit left out, as --stats
+                # times it: spread over the cores as the host chooses, and on one thread
+                loops = []
+                for threads in ([] if a.quick else [[], ["--threads", "1"]]):
+                    best = 0.0
+                    for _ in range(repeats):
+                        r = subprocess.run([host, str(RING), "vehicle_model:=kinematic", "step:=0.1", *ring, "--quiet",
+                                            "--stats", *threads], capture_output=True, text=True)
+                        m = re.search(r"real-time factor ([0-9.]+)x", r.stdout)
+                        if r.returncode != 0 or not m:
+                            sys.exit(f"bench_traffic: catsim-host --stats failed: {(r.stderr or r.stdout)[-400:]}")
+                        best = max(best, float(m.group(1)))
+                    loops.append(best)
+                if loops:
+                    print(f"{n:5d} cars, {duration:4d} s, every vehicle topic on: the run loop at {loops[0]:5.0f}x real time "
+                          f"({loops[1]:5.0f}x on one thread; target >= 200x)", flush=True)
     return 0
 
 
