@@ -34,7 +34,8 @@ void publishGraph(Bus::Pub& pub, const std::vector<std::unique_ptr<Instance>>& i
         e.max_size = std::max(e.max_size, t.max_size);
         (is_pub ? e.publishers : e.subscribers).push_back(in->spec.name);
       }
-  for (auto& [name, t] : topics) g.topics.push_back(t);
+  g.topics.reserve(topics.size());
+  for (auto& [name, t] : topics) g.topics.push_back(std::move(t));
   std::string text = writeGraph(g, max_bytes - sizeof(msg::std_msgs::String));
   size_t size = sizeof(msg::std_msgs::String) + text.size();
   auto loaned = pub.loan(static_cast<uint32_t>(size));

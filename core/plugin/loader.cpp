@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <map>
+#include <mutex>
 
 namespace catsim::core {
 
@@ -18,8 +19,16 @@ static std::string version(uint32_t v) {
 }
 
 LoadedPlugin loadPlugin(const Manifest& m) {
-  const std::string where = m.file.string() + ": library: ";
   const std::string path = m.library_path.string();
+  // a plugin per vehicle asks for the same library and phase a thousand times: checked once
+  static std::mutex checked_m;
+  static auto* checked = new std::map<std::pair<std::string, int>, LoadedPlugin>();
+  const std::pair<std::string, int> key{path, static_cast<int>(m.phase)};
+  {
+    std::lock_guard<std::mutex> lock(checked_m);
+    if (auto it = checked->find(key); it != checked->end()) return it->second;
+  }
+  const std::string where = m.file.string() + ": library: ";
   if (!std::filesystem::exists(m.library_path))
     throw Error(where + "plugin " + m.name + ": library " + path + " does not exist (was the plugin built?)");
   // dlopen of a FIFO or a device waits for a writer forever: a library is a regular file
@@ -70,7 +79,10 @@ LoadedPlugin loadPlugin(const Manifest& m) {
   if (!missing.empty())
     throw Error(where + "plugin " + m.name + " (class " + (api->class_name ? api->class_name : "?") + ") lacks " +
                 join(missing) + ", which its manifest's phase " + phaseName(m.phase) + " needs");
-  return LoadedPlugin{lib, api};
+  LoadedPlugin loaded{lib, api};
+  std::lock_guard<std::mutex> lock(checked_m);
+  checked->emplace(key, loaded);
+  return loaded;
 }
 
 }  // namespace catsim::core
