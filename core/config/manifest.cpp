@@ -517,6 +517,23 @@ std::map<std::string, fs::path> listPlugins() {
   return out;
 }
 
+/// the manifest file a plugin name (or absolute path) names; throws Error listing the search path
+static fs::path searchManifest(const std::string& name, const std::string& asked_where) {
+  if (!name.empty() && name[0] == '/') {
+    fs::path file = fs::is_directory(name) ? fs::path(name) / "manifest.yaml" : fs::path(name);
+    if (!fs::exists(file)) throw Error(asked_where + "no plugin manifest at " + file.string());
+    return file;
+  }
+  std::string searched;
+  for (auto& dir : pluginSearchPath()) {
+    fs::path mf = dir / name / "manifest.yaml";
+    if (fs::exists(mf)) return mf;
+    searched += (searched.empty() ? "" : ":") + dir.string();
+  }
+  throw Error(asked_where + "unknown plugin '" + name + "' (searched " + searched +
+              "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
+}
+
 Manifest findPlugin(const std::string& name, const std::string& asked_where) {
   // a plugin per vehicle asks for the same manifest a thousand times: it is searched for and
   // read once (the search, by the plugin path it was made with)
@@ -530,26 +547,7 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
     std::lock_guard<std::mutex> lock(cache_m);
     if (auto it = found.find(asked); it != found.end()) file = it->second;
   }
-  if (!file.empty()) {
-    // found before
-  } else if (!name.empty() && name[0] == '/') {
-    file = fs::is_directory(name) ? fs::path(name) / "manifest.yaml" : fs::path(name);
-    if (!fs::exists(file)) throw Error(asked_where + "no plugin manifest at " + file.string());
-  } else {
-    std::string searched;
-    for (auto& dir : pluginSearchPath()) {
-      fs::path mf = dir / name / "manifest.yaml";
-      if (fs::exists(mf)) {
-        file = mf;
-        break;
-      }
-      searched += (searched.empty() ? "" : ":") + dir.string();
-    }
-    if (file.empty()) {
-      throw Error(asked_where + "unknown plugin '" + name + "' (searched " + searched +
-                  "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
-    }
-  }
+  if (file.empty()) file = searchManifest(name, asked_where);
   Manifest m;
   {
     std::lock_guard<std::mutex> lock(cache_m);

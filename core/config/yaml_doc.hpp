@@ -21,8 +21,8 @@ struct Node {
   YAML::Node node;
   std::string file;
   std::string path;  // e.g. "plugins[2].params.constVel"
-  /// the document's text, on a document's root: a repeat: entry is parsed again from it for
-  /// each copy, so every copy keeps the lines and columns of the original
+  /// the document's text, on a document's root: a repeat: entry is parsed again from it once
+  /// and cloned with its marks for each copy, so every copy keeps the original's lines and columns
   std::shared_ptr<const std::string> source{};
 
   [[nodiscard]] bool has(const std::string& key) const { return node.IsDefined() && node.IsMap() && node[key]; }

@@ -339,14 +339,24 @@ struct HostApi {
     return true;
   }
 
+  // a message larger than the channel's max_size (its chunk): the reason, for loan and publish_copy
+  static bool fits(const PubHandle* p, size_t size, char* err, size_t n) {
+    if (size <= p->max_size) return true;
+    copyErr(err, n,
+            "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
+                std::to_string(p->max_size) + " its manifest declares");
+    return false;
+  }
+
+  // what every publish counts
+  static void published(PubHandle* p) {
+    ++p->count;
+    ++*p->topic_published;
+  }
+
   static void* loan(void* pub, size_t size, char* err, size_t n) {
     auto* p = static_cast<PubHandle*>(pub);
-    if (size > p->max_size) {
-      copyErr(err, n,
-              "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
-                  std::to_string(p->max_size) + " its manifest declares");
-      return nullptr;
-    }
+    if (!fits(p, size, err, n)) return nullptr;
     // always a chunk of the channel's own max_size: a local channel reuses its chunks, and
     // an offered one copies into the broker's pool of that class
     auto chunk = p->pub->loan(p->max_size);
@@ -360,36 +370,30 @@ struct HostApi {
   static int publish(void* pub, void* payload, size_t used) {
     auto* p = static_cast<PubHandle*>(pub);
     p->pub->publish(payload, static_cast<uint32_t>(used), p->host->sched_.simTimeNs());
-    ++p->count;
-    ++*p->topic_published;
+    published(p);
     return 0;
   }
 
   static int publishCopy(void* pub, const void* data, size_t size, char* err, size_t n) {
     auto* p = static_cast<PubHandle*>(pub);
-    if (size > p->max_size) {
-      copyErr(err, n,
-              "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
-                  std::to_string(p->max_size) + " its manifest declares");
-      return 1;
-    }
+    if (!fits(p, size, err, n)) return 1;
     // a chunk of the channel's own max_size, as loan() gives
     auto r = p->pub->publishCopy(data, static_cast<uint32_t>(size), p->max_size, p->host->sched_.simTimeNs());
     if (!r) {
       copyErr(err, n, p->topic + ": " + r.why());
       return 1;
     }
-    ++p->count;
-    ++*p->topic_published;
+    published(p);
     return 0;
   }
 
   static void discard(void* pub, void* payload) { static_cast<PubHandle*>(pub)->pub->discard(payload); }
 
-  static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
-    auto* s = static_cast<SubHandle*>(sub);
-    // nothing published inside the host since the queue was last empty: skip asking the
-    // broker, except every 16th tick (messages from other processes arrive that way)
+  // take and take_copy: `busTake(meta, drained)` asks the channel, unless nothing was published
+  // inside the host since the queue was last empty (then the broker is asked every 16th tick
+  // only: messages from other processes arrive that way)
+  template <class F>
+  static int takeWith(SubHandle* s, catsim_msg_info_t* info, F&& busTake) {
     if (!s->external && !s->arrived.load(std::memory_order_relaxed) && *s->topic_published == s->seen &&
         (s->host->sched_.iteration() & 15) != 0)
       return 0;
@@ -398,7 +402,7 @@ struct HostApi {
     // the take drains has had all of it (takeLatest's loop then ends without asking again)
     uint64_t published = *s->topic_published;
     bool drained = false;
-    if (!s->sub->take(payload, &m, &drained)) {
+    if (!busTake(&m, &drained)) {
       s->seen = published;
       s->arrived = false;
       return 0;
@@ -408,23 +412,16 @@ struct HostApi {
     return 1;
   }
 
+  static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
+    auto* s = static_cast<SubHandle*>(sub);
+    return takeWith(s, info, [&](ChunkMeta* m, bool* drained) { return s->sub->take(payload, m, drained); });
+  }
+
   static int takeCopy(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info) {
     auto* s = static_cast<SubHandle*>(sub);
-    // as take(): nothing published inside the host since the queue was last empty
-    if (!s->external && !s->arrived.load(std::memory_order_relaxed) && *s->topic_published == s->seen &&
-        (s->host->sched_.iteration() & 15) != 0)
-      return 0;
-    ChunkMeta m;
-    uint64_t published = *s->topic_published;
-    bool drained = false;
-    if (!s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, &m, &drained)) {
-      s->seen = published;
-      s->arrived = false;
-      return 0;
-    }
-    if (drained && !s->external) s->seen = published;
-    *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
-    return 1;
+    return takeWith(s, info, [&](ChunkMeta* m, bool* drained) {
+      return s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, m, drained);
+    });
   }
 
   static void release(void* sub, const void* payload) { static_cast<SubHandle*>(sub)->sub->release(payload); }

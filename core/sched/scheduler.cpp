@@ -91,10 +91,11 @@ void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
 void Scheduler::parallelFor(size_t n, size_t grain, void (*fn)(void*, size_t, size_t), void* arg) {
   const size_t threads = pool_ ? static_cast<size_t>(pool_->threads()) : 1;
   const size_t blocks = std::min(threads, n / std::max<size_t>(grain, 1));
-  if (blocks < 2 || serial_only_ || WorkerPool::inWave()) {
+  if (blocks < 2 || serial_only_) {
     fn(arg, 0, n);
     return;
   }
+  // from inside a spread wave (or another thread) the pool runs the blocks at once, here
   pool_->run(blocks, [&](size_t b, int) { fn(arg, b * n / blocks, (b + 1) * n / blocks); });
 }
 

@@ -11,12 +11,8 @@ constexpr uint64_t kIndex = (uint64_t{1} << 40) - 1;
 constexpr uint64_t waveOf(uint64_t w) {
   return w >> 40;
 }
-thread_local bool in_wave = false;
+thread_local bool in_wave = false;  // this thread runs a wave's call (a nested run() is serial)
 }  // namespace
-
-bool WorkerPool::inWave() {
-  return in_wave;
-}
 
 WorkerPool::WorkerPool(int threads)
     : blocks_(new Block[static_cast<size_t>(std::max(threads, 1))]), busy_(static_cast<size_t>(std::max(threads, 1))) {
@@ -78,14 +74,14 @@ void WorkerPool::work(int thread) {
 }
 
 void WorkerPool::run(size_t n, const std::function<void(size_t, int)>& fn) {
-  if (in_wave || busy_running_.exchange(true, std::memory_order_acquire)) {
+  if (in_wave || handing_out_.exchange(true, std::memory_order_acquire)) {
     for (size_t i = 0; i < n; ++i) fn(i, 0);
     return;
   }
   struct Free {
     std::atomic<bool>& b;
     ~Free() { b.store(false, std::memory_order_release); }
-  } free{busy_running_};
+  } free{handing_out_};
   auto start = std::chrono::steady_clock::now();
   if (last_end_.time_since_epoch().count() != 0) {
     double gap = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(start - last_end_).count());

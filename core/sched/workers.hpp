@@ -32,8 +32,6 @@ class WorkerPool {
   /// returns when every call has returned. n is below 2^20. A call while the pool is busy (from
   /// inside one of its calls, or from another thread) runs every fn(i, 0) at once in the caller.
   void run(size_t n, const std::function<void(size_t, int)>& fn);
-  /// true on a thread while it runs a wave's call (the caller's too): a nested wave runs serially
-  static bool inWave();
   [[nodiscard]] int threads() const { return static_cast<int>(workers_.size()) + 1; }
   /// wall time each thread spent in calls, ns (thread 0: the caller)
   [[nodiscard]] std::vector<int64_t> busyNs() const;
@@ -61,7 +59,7 @@ class WorkerPool {
   std::chrono::steady_clock::time_point last_end_{};
   double gap_ns_{0};  // running average of the time between waves
   std::atomic<bool> quit_{false};
-  std::atomic<bool> busy_running_{false};  // a wave is handed out
+  std::atomic<bool> handing_out_{false};  // a wave is handed out (a second run() runs serially)
   std::vector<std::atomic<int64_t>> busy_;
 };
 

@@ -316,7 +316,7 @@ class VehiclePhysics {
     if (moved) {
       v.trail.push({now, s.position[0], s.position[1], s.position[2], s.orientation[0], s.orientation[1],
                     s.orientation[2], s.orientation[3]});
-      // the trail (up to 400 poses, ~40 kB) is copied out only for someone who reads it: a
+      // the path message (up to 400 poses, ~70 kB) is made only for someone who reads it: a
       // subscriber that comes later still gets the whole trail
       if (!v.path.hasSubscribers()) return;
       auto p = v.path.loan(v.trail.size() * sizeof(msg::geometry_msgs::PoseStamped) + 8);
