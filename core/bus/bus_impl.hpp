@@ -63,20 +63,21 @@ class ChannelLock {
 };
 
 /// a bounded FIFO of chunks on one array (a queue's capacity or a channel's history): no
-/// allocation once it has grown to its bound
+/// allocation once it has grown to its bound; its size a power of two (a mask, not a division,
+/// on every message)
 class ChunkRing {
  public:
   [[nodiscard]] bool empty() const { return n_ == 0; }
   [[nodiscard]] size_t size() const { return n_; }
   LocalChunk* front() const { return buf_[head_]; }
-  LocalChunk* operator[](size_t i) const { return buf_[(head_ + i) % buf_.size()]; }
+  LocalChunk* operator[](size_t i) const { return buf_[(head_ + i) & mask_]; }
   void pop_front() {
-    head_ = (head_ + 1) % buf_.size();
+    head_ = (head_ + 1) & mask_;
     --n_;
   }
   void push_back(LocalChunk* c) {
     if (n_ == buf_.size()) grow();
-    buf_[(head_ + n_) % buf_.size()] = c;
+    buf_[(head_ + n_) & mask_] = c;
     ++n_;
   }
   void clear() { head_ = n_ = 0; }
@@ -86,10 +87,11 @@ class ChunkRing {
     std::vector<LocalChunk*> b(std::max<size_t>(2, buf_.size() * 2));
     for (size_t i = 0; i < n_; ++i) b[i] = (*this)[i];
     buf_ = std::move(b);
+    mask_ = buf_.size() - 1;
     head_ = 0;
   }
   std::vector<LocalChunk*> buf_;
-  size_t head_{0}, n_{0};
+  size_t head_{0}, n_{0}, mask_{0};
 };
 
 /// a channel inside the host: every publisher and subscriber of (topic, type) in the process

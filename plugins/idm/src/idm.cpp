@@ -20,12 +20,20 @@ class Idm {
     if (!io_.update(info)) return;
     double v = std::max(io_.speed(), 0.0), s = std::max(io_.gap(), 0.1), dv = io_.relativeSpeed();
     double s_star = s0_ + std::max(0.0, v * T_ - v * dv / (2 * std::sqrt(a_ * b_)));
-    double acc = a_ * (1 - std::pow(v / v0_, delta_) - (s_star / s) * (s_star / s));
+    double acc = a_ * (1 - freeRoad(v / v0_) - (s_star / s) * (s_star / s));
     if (noise_ > 0) acc += noise_ * gauss_(rng_);
     io_.commandAccel(acc);
   }
 
  private:
+  // (v / v0)^delta: the textbook delta of 4 as two squares (pow costs more than the rest of the law)
+  [[nodiscard]] double freeRoad(double r) const {
+    if (delta_ == 4) {
+      const double r2 = r * r;
+      return r2 * r2;
+    }
+    return std::pow(r, delta_);
+  }
   double v0_{30}, T_{1}, a_{1}, b_{1.5}, delta_{4}, s0_{2}, noise_{0};
   std::mt19937_64 rng_;
   std::normal_distribution<double> gauss_;

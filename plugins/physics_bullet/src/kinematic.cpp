@@ -23,19 +23,36 @@ constexpr size_t kPairwiseCars = 48;  // up to this many cars the overlap test t
 
 struct Car {
   std::string name;
-  double x = 0, y = 0, yaw = 0;  // base_link on the ground, world frame
-  double v = 0;                  // forward speed of base_link, m/s
+  double x = 0, y = 0;  // base_link on the ground, world frame
+  double v = 0;         // forward speed of base_link, m/s
   double steer = 0, set_speed = 0, set_steer = 0;
-  double yaw_rate = 0, beta = 0;  // of the last sub-step
-  // the trigonometry of the steering, for `trig_steer` (it changes only when the steering does)
+  double yaw_rate = 0;  // of the last sub-step
+  // the trigonometry of the steering, for `trig_steer` (it changes only when the steering does):
+  // the slip angle beta's cosine and sine, the front wheels' mean angle
   double trig_steer = 0, tan_steer = 0, cos_beta = 1, sin_beta = 0, wheels = 0;
-  // the cosine and sine of yaw and of half of it, kept with yaw (the state and the overlap test read them)
+  // the heading as the cosine and sine of yaw and of half of it (the quaternion's; cos_half >= 0,
+  // yaw in [-pi, pi]): turned by a small angle's rotation each step, no angle kept
   double cos_yaw = 1, sin_yaw = 0, cos_half = 1, sin_half = 0;
-  /// sets yaw and the sines and cosines that go with it
+  /// sets the heading to yaw
   void setYaw(double y) {
-    yaw = y;
+    y = std::remainder(y, 2 * M_PI);
     sin_half = std::sin(y / 2);
     cos_half = std::cos(y / 2);
+    fromHalf();
+  }
+  /// turns the heading by 2 phi, given phi's cosine and sine
+  void turn(double cos_phi, double sin_phi) {
+    const double c = cos_half * cos_phi - sin_half * sin_phi, s = sin_half * cos_phi + cos_half * sin_phi;
+    // back to unit length (rounding would otherwise add up over a long run), and to the
+    // quaternion of yaw in [-pi, pi] (cos_half >= 0), as the angle's remainder gave
+    const double k = (c < 0 ? -1.0 : 1.0) / std::sqrt(c * c + s * s);
+    cos_half = c * k;
+    sin_half = s * k;
+    fromHalf();
+  }
+
+ private:
+  void fromHalf() {
     cos_yaw = cos_half * cos_half - sin_half * sin_half;
     sin_yaw = 2 * sin_half * cos_half;
   }
@@ -158,7 +175,7 @@ class KinematicSim final : public Sim {
     c.name = name;
     c.x = pose.x;
     c.y = pose.y;
-    c.setYaw(std::remainder(pose.yaw, 2 * M_PI));
+    c.setYaw(pose.yaw);
     c.v = speed;
     cars_.push_back(c);
     return static_cast<int>(cars_.size() - 1);
@@ -277,26 +294,43 @@ class KinematicSim final : public Sim {
     return (before + c.v) / 2;
   }
 
-  /// the kinematic bicycle about base_link, midway between the axles, at speed v for h seconds
+  /// the kinematic bicycle about base_link, midway between the axles, at speed v for h seconds:
+  /// it moves along the heading at the step's middle (yaw + beta + yaw_rate h / 2) and turns by
+  /// yaw_rate h, both from one rotation of half that angle (one sine and cosine a step)
   void bicycle(Car& c, double v, double h) const {
     steering(c);
     c.yaw_rate = v * c.cos_beta * c.tan_steer / car_.wheelbase;
-    const double heading = c.yaw + c.beta + 0.5 * c.yaw_rate * h;
-    c.x += v * std::cos(heading) * h;
-    c.y += v * std::sin(heading) * h;
-    if (c.yaw_rate != 0) c.setYaw(std::remainder(c.yaw + c.yaw_rate * h, 2 * M_PI));
+    const double phi = 0.5 * c.yaw_rate * h;
+    const double cp = std::cos(phi), sp = std::sin(phi);
+    // the middle heading without beta, then with it
+    const double cm = c.cos_yaw * cp - c.sin_yaw * sp, sm = c.sin_yaw * cp + c.cos_yaw * sp;
+    c.x += v * (cm * c.cos_beta - sm * c.sin_beta) * h;
+    c.y += v * (sm * c.cos_beta + cm * c.sin_beta) * h;
+    if (phi != 0) c.turn(cp, sp);
   }
 
-  /// the steering's slip angle and the front wheels' mean (Ackermann) angle, when it changed
+  /// the steering's slip angle (tan beta = tan(steer) / 2) and the front wheels' mean (Ackermann)
+  /// angle, when it changed: from the steering's tangent, with no other angle
   void steering(Car& c) const {
     if (c.steer == c.trig_steer) return;
     c.trig_steer = c.steer;
     c.tan_steer = std::tan(c.steer);
-    c.beta = std::atan(0.5 * c.tan_steer);
-    c.cos_beta = std::cos(c.beta);
-    c.sin_beta = std::sin(c.beta);
-    auto lr = ackermann(c.steer, car_.wheelbase, car_.front_track);
-    c.wheels = (lr[0] + lr[1]) / 2;
+    const double tb = 0.5 * c.tan_steer;
+    c.cos_beta = 1 / std::sqrt(1 + tb * tb);
+    c.sin_beta = tb * c.cos_beta;
+    c.wheels = ackermannMean(c.tan_steer);
+  }
+
+  /// the mean of the Ackermann wheels' angles (ackermann() of sim.hpp) from the tangent of the
+  /// centre angle: atan(a) + atan(b) = atan2(a + b, 1 - a b) for a, b > 0
+  [[nodiscard]] double ackermannMean(double tan_centre) const {
+    const double t = std::abs(tan_centre);
+    if (t < 1e-9) return 0;
+    const double r = car_.wheelbase / t, a = car_.wheelbase / (r - car_.front_track / 2),
+                 b = car_.wheelbase / (r + car_.front_track / 2);
+    // (beyond any real lock, r < track / 2 makes a < 0: the two angles as ackermann() has them)
+    const double sum = a > 0 ? std::atan2(a + b, 1 - a * b) : std::atan(a) + std::atan(b);
+    return (tan_centre > 0 ? 0.5 : -0.5) * sum;
   }
 
   [[nodiscard]] Shape footprint(const Car& c) const {
@@ -365,8 +399,8 @@ class KinematicSim final : public Sim {
       if (b >= 0) {
         // the impulse that would stop the two relative to each other
         const Car& cb = cars_[static_cast<size_t>(b)];
-        double dvx = ca.v * std::cos(ca.yaw) - cb.v * std::cos(cb.yaw);
-        double dvy = ca.v * std::sin(ca.yaw) - cb.v * std::sin(cb.yaw);
+        double dvx = ca.v * ca.cos_yaw - cb.v * cb.cos_yaw;
+        double dvy = ca.v * ca.sin_yaw - cb.v * cb.sin_yaw;
         double impulse = car_.mass / 2 * std::hypot(dvx, dvy);
         fresh_.push_back({a, cb.name, impulse});
         fresh_.push_back({b, ca.name, impulse});

@@ -131,9 +131,10 @@ void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st
       c.rear = -layout.vehicles[k].body_min[0];
     }
     if (layout.hasRing()) {
-      double th = std::atan2(c.y, c.x), C = layout.circumference();
+      double th = std::atan2(c.y, c.x), C = layout.circumference(), r = std::sqrt(c.x * c.x + c.y * c.y);
       c.s = std::fmod(th * layout.ring_radius + C, C);
-      c.v = -std::sin(th) * t.x + std::cos(th) * t.y;
+      // along the circle through the car: (-sin th, cos th) is (-y, x) / r
+      c.v = r > 0 ? (-c.y * t.x + c.x * t.y) / r : t.y;
     } else {
       c.v = std::cos(c.yaw) * t.x + std::sin(c.yaw) * t.y;
     }
