@@ -5,6 +5,7 @@
 #include "../result.hpp"
 #include "budget.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -133,6 +134,10 @@ class Bus::Pub {
   Result<void> publishCopy(const void* data, uint32_t size, uint32_t capacity, int64_t sim_time_ns);
   void discard(void* payload);
   [[nodiscard]] bool hasSubscribers() const;
+  /// appends the addresses a publish reads or writes that stay put between messages (this
+  /// port, its channel, the channel's queues and free chunks), for a prefetch before the
+  /// publisher's plugin runs; only for a look, never to be read (they may be stale)
+  void hotLines(std::vector<const void*>& out) const;
   /// host: the channel has gone to the broker (another process asked for it)
   [[nodiscard]] bool offered() const;
   [[nodiscard]] uint64_t published() const { return seq_; }
@@ -155,6 +160,12 @@ class Bus::Sub {
   /// dropped) copied into `out`, its first `size` bytes (zeros past its end)
   bool takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, bool* drained = nullptr);
   void release(const void* payload);
+  /// how many messages of the host wait in this subscriber's queue, to be read without a
+  /// lock (0: a take finds nothing, unless it pulls from other processes); nullptr for a
+  /// subscriber of the broker's (a tool's)
+  [[nodiscard]] const std::atomic<uint32_t>* waiting() const;
+  /// as Pub::hotLines, for a take: this port, its queue and the queue's ring, its channel
+  void hotLines(std::vector<const void*>& out) const;
   /// true once the broker took the subscription: with many publishers a channel allowed (as
   /// Debian builds iceoryx), that is before any publisher is connected, so a process knows
   /// it is connected by its first message (or by the publisher's hasSubscribers())

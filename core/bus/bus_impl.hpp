@@ -81,6 +81,10 @@ class ChunkRing {
     ++n_;
   }
   void clear() { head_ = n_ = 0; }
+  /// where its slots are (for a prefetch)
+  [[nodiscard]] const void* slots() const { return buf_.data(); }
+  /// the chunk the next pop_front() gives, or nullptr
+  [[nodiscard]] const LocalChunk* next() const { return n_ ? buf_[head_] : nullptr; }
 
  private:
   void grow() {
@@ -118,10 +122,15 @@ struct LocalChannel {
 };
 
 struct LocalQueue {
+  /// q's size, kept with it under ch.m and read without the lock: whether a take can find
+  /// anything (most takes of a tick find nothing new on most channels)
+  std::atomic<uint32_t> waiting{0};
   std::shared_ptr<LocalChannel> ch;
   ChunkRing q;
   uint32_t capacity{1};
   std::function<void()> notify;  // called (under ch.m) after a message was queued
+  /// waiting = q's size (under ch.m)
+  void counted() { waiting.store(static_cast<uint32_t>(q.size()), std::memory_order_release); }
 };
 
 /// the embedded broker, which connects ports the moment a process asks for one: iceoryx's

@@ -83,6 +83,7 @@ void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
       q->q.pop_front();
     }
     q->q.push_back(c);
+    q->counted();
     if (q->notify) q->notify();
   }
   if (ch.history) {
@@ -189,6 +190,7 @@ Bus::Sub::Impl::~Impl() {
   std::lock_guard<ChannelLock> lock(ch.m);
   for (size_t i = 0; i < local->q.size(); ++i) unref(ch, local->q[i]);
   local->q.clear();
+  local->counted();
   ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
 }
 
@@ -271,6 +273,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
     ++ch.kept[i]->refs;
     q->q.push_back(ch.kept[i]);
   }
+  q->counted();
   ch.queues.push_back(q.get());
   s->local_ = q.get();
   s->impl_->local = std::move(q);
@@ -435,6 +438,7 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta, bool* drained) {
     if (q->q.empty()) return false;
     LocalChunk* c = q->q.front();
     q->q.pop_front();
+    q->counted();
     *payload = c->payload();
     *meta = c->meta;
     if (drained) *drained = q->q.empty() && !ch.in;
@@ -478,6 +482,7 @@ bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, 
       }
     LocalChunk* c = q->q.front();
     q->q.pop_front();
+    q->counted();
     *meta = c->meta;
     copyOut(out, size, c->payload(), c->meta.used);
     unref(ch, c);
@@ -508,6 +513,37 @@ void Bus::Sub::release(const void* payload) {
   }
   checkStillAttached();
   impl_->sub->release(payload);
+}
+
+void Bus::Pub::hotLines(std::vector<const void*>& out) const {
+  out.push_back(this);
+  LocalChannel* ch = local_;
+  if (!ch) return;
+  std::lock_guard<ChannelLock> lock(ch->m);
+  out.push_back(ch);
+  if (!ch->queues.empty()) out.push_back(ch->queues.data());
+  for (auto* q : ch->queues) {
+    out.push_back(q);
+    if (q->q.slots()) out.push_back(q->q.slots());
+  }
+  if (!ch->spare.empty()) {
+    out.push_back(ch->spare.data());
+    out.push_back(ch->spare.back());  // the chunk the next loan takes
+  }
+}
+
+void Bus::Sub::hotLines(std::vector<const void*>& out) const {
+  out.push_back(this);
+  LocalQueue* q = local_;
+  if (!q) return;
+  std::lock_guard<ChannelLock> lock(q->ch->m);
+  out.push_back(q);
+  out.push_back(q->ch.get());
+  if (q->q.slots()) out.push_back(q->q.slots());
+}
+
+const std::atomic<uint32_t>* Bus::Sub::waiting() const {
+  return local_ ? &local_->waiting : nullptr;
 }
 
 bool Bus::Sub::connected() const {

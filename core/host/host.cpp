@@ -209,6 +209,7 @@ void Host::schedule() {
     if (!in->spec.manifest.runs_on.empty())
       for (auto& r : in->spec.subscribes)
         if (r.declared == in->spec.manifest.runs_on) t.trigger = &published_[r.name];
+    t.hot = &in->hot;
     sched_.add(std::move(t));
   }
   int threads = opt_.threads ? *opt_.threads : sc_.threads;
@@ -272,9 +273,28 @@ bool Host::pace(std::chrono::steady_clock::time_point until) {
   return control_->pace(until, sched_.simTimeNs());
 }
 
+void Host::refreshHot() {
+  for (auto& in : instances_) {
+    in->hot.clear();
+    // a plugin of a few ports (a car's controller): a large one's loop is its own
+    if (in->pubs.size() + in->subs.size() > 16) continue;
+    in->hot.push_back(in->self);
+    for (auto& [name, p] : in->pubs) {
+      in->hot.push_back(p);
+      p->pub->hotLines(in->hot);
+    }
+    for (auto& [name, s] : in->subs) {
+      in->hot.push_back(s);
+      s->sub->hotLines(in->hot);
+    }
+  }
+}
+
 bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
+  // the ports' rings and free chunks settle in the first ticks; later, now and then
+  if (iteration == 2 || iteration == 16 || (iteration & 4095) == 0) refreshHot();
   control_->afterTick(sim_ns);
   if ((iteration & 1023) == 0 && gateway_ && !broker_warned_) {
     // the broker failed after the run began (a host needs it only for tools): said once

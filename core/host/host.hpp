@@ -108,6 +108,8 @@ class Host : private TickObserver {
   // TickObserver
   void beforePhases(int64_t sim_ns) override;
   bool afterTick(int64_t sim_ns, uint64_t iteration) override;
+  /// each instance's lines for the scheduler's prefetch (Task::hot), from its ports as they are now
+  void refreshHot();
   bool repace(std::optional<double>& rtf) override;
   bool pace(std::chrono::steady_clock::time_point until) override;
   [[nodiscard]] bool stopped() const { return stop_signal.load() != 0 || stop_.load() != 0; }

@@ -268,7 +268,7 @@ struct HostApi {
       h->sub = in->host->bus_->subscribe(t->name, t->spec->type, t->spec->queue, history);
       h->topic = t->name;
       h->type = t->spec->type;
-      h->topic_published = &in->host->published_[t->name];
+      h->waiting = h->sub->waiting();
       h->external = external;
       // a subscription made while the run goes on: what other processes publish reaches it
       if (external && in->host->gateway_ && in->host->gateway_->up())
@@ -389,39 +389,32 @@ struct HostApi {
 
   static void discard(void* pub, void* payload) { static_cast<PubHandle*>(pub)->pub->discard(payload); }
 
-  // take and take_copy: `busTake(meta, drained)` asks the channel, unless nothing was published
-  // inside the host since the queue was last empty (then the broker is asked every 16th tick
-  // only: messages from other processes arrive that way)
+  // take and take_copy: `busTake(meta)` asks the channel, unless nothing of the host waits in
+  // the queue (then the broker is asked every 16th tick only: messages from other processes
+  // arrive that way)
   template <class F>
   static int takeWith(SubHandle* s, catsim_msg_info_t* info, F&& busTake) {
-    if (!s->external && !s->arrived.load(std::memory_order_relaxed) && *s->topic_published == s->seen &&
-        (s->host->sched_.iteration() & 15) != 0)
+    if (s->waiting && s->waiting->load(std::memory_order_acquire) == 0 && !s->external &&
+        !s->arrived.load(std::memory_order_relaxed) && (s->host->sched_.iteration() & 15) != 0)
       return 0;
     ChunkMeta m;
-    // read before the take: whatever it counts is queued before the take looks, so a queue
-    // the take drains has had all of it (takeLatest's loop then ends without asking again)
-    uint64_t published = *s->topic_published;
-    bool drained = false;
-    if (!busTake(&m, &drained)) {
-      s->seen = published;
+    if (!busTake(&m)) {
       s->arrived = false;
       return 0;
     }
-    if (drained && !s->external) s->seen = published;
     *info = catsim_msg_info_t{m.sim_time_ns, m.seq, m.used};
     return 1;
   }
 
   static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
     auto* s = static_cast<SubHandle*>(sub);
-    return takeWith(s, info, [&](ChunkMeta* m, bool* drained) { return s->sub->take(payload, m, drained); });
+    return takeWith(s, info, [&](ChunkMeta* m) { return s->sub->take(payload, m); });
   }
 
   static int takeCopy(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info) {
     auto* s = static_cast<SubHandle*>(sub);
-    return takeWith(s, info, [&](ChunkMeta* m, bool* drained) {
-      return s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, m, drained);
-    });
+    return takeWith(s, info,
+                    [&](ChunkMeta* m) { return s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, m); });
   }
 
   static void release(void* sub, const void* payload) { static_cast<SubHandle*>(sub)->sub->release(payload); }

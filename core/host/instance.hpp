@@ -35,17 +35,17 @@ struct PubHandle {
 
 /// a subscriber as a plugin holds it
 struct SubHandle {
+  // what every take reads first, on one cache line
   Host* host;
+  const std::atomic<uint32_t>* waiting{nullptr};  // the local queue's count (nullptr: ask the bus every take)
+  std::atomic<bool> arrived{false};               // wait()'s hook heard an arrival: the next take asks the channel
+  bool external{false};  // another process publishes it in lock step: ask the broker every tick
   std::unique_ptr<Bus::Sub> sub;
   std::string topic;
-  const uint64_t* topic_published{nullptr};
-  uint64_t seen{0};      // topic_published when the queue was last found empty
-  bool external{false};  // another process publishes it in lock step: ask the broker every tick
   std::string type;
-  // wait(): woken by an arrival; `arrived` also makes the next take ask the channel
+  // wait(): woken by an arrival
   std::mutex wait_m;
   std::condition_variable wait_cv;
-  std::atomic<bool> arrived{false};
   bool hooked{false};
 };
 
@@ -58,6 +58,7 @@ struct Instance {
   std::string* log_to{nullptr};  // a shutdown on a thread of its own: its lines kept here, printed after in order
   uint64_t seed{0};
   uint32_t any_subscriptions{0};           // channels it subscribed to with subscribes_any
+  std::vector<const void*> hot;            // its scheduler task's lines to prefetch (refreshHot)
   std::map<std::string, PubHandle*> pubs;  // by resolved topic
   std::map<std::string, SubHandle*> subs;
   std::deque<std::string> resolved_cache;  // strings returned through the C ABI (stable addresses)

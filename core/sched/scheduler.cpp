@@ -66,6 +66,14 @@ std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
   return out;
 }
 
+namespace {
+// the lines a task will touch, asked for while the one before it runs
+inline void prefetch(const Task& t) {
+  if (!t.hot) return;
+  for (const void* p : *t.hot) __builtin_prefetch(p, 1, 3);
+}
+}  // namespace
+
 void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
   catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
   s.last_run_ns = sim_ns_;
@@ -115,6 +123,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
       for (size_t i = b; i < e; ++i) {
         Slot& s = slots[i];
         if (!due(s)) continue;
+        if (i + 1 < e) prefetch(slots[i + 1].task);
         runSlot(s, timed, err, sizeof err);
         if (s.rc != 0) return failed(s, err);
       }
@@ -130,18 +139,22 @@ bool Scheduler::runPhase(int phase, bool timed) {
       }
       continue;
     }
+    const size_t n_due = due_.size();
     // waking another thread costs some 10 us: worth it for a wave of real work only
     constexpr double kParallelNs = 40000;
     auto t0 = std::chrono::steady_clock::now();
     bool parallel = !serial_only_ && wave.ns_per_task * static_cast<double>(due_.size()) >= kParallelNs;
     if (parallel) {
       pool_->run(due_.size(), [&](size_t i, int) {
+        if (i + 1 < n_due) prefetch(due_[i + 1]->task);
         char own[CATSIM_ERROR_LENGTH];
         runSlot(*due_[i], timed, own, sizeof own);
         if (due_[i]->rc != 0) due_[i]->err = own;
       });
     } else {
-      for (Slot* s : due_) {
+      for (size_t i = 0; i < n_due; ++i) {
+        Slot* s = due_[i];
+        if (i + 1 < n_due) prefetch(due_[i + 1]->task);
         runSlot(*s, timed, err, sizeof err);
         if (s->rc != 0) return failed(*s, err);
       }

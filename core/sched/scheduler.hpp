@@ -53,6 +53,10 @@ struct Task {
   /// run it (nullptr: none). It runs when the count changed since its last run, and every
   /// 16th tick (messages from other processes, which the host cannot count, arrive that way)
   const uint64_t* trigger{nullptr};
+  /// lines its hook will touch (its object, its channels' ports, queues and chunks), prefetched
+  /// while the task before it runs: a thousand cars' channels do not stay in the cache from
+  /// one tick to the next. Owned by the host, refreshed between ticks (nullptr: none)
+  const std::vector<const void*>* hot{nullptr};
 };
 
 /// figures for --stats, per task
