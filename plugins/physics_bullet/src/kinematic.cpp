@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kGravity = 9.8;      // as the Bullet world's
 constexpr double kSubStep = 0.01;     // s: the longest integration step
-constexpr double kCell = 8.0;         // m: the grid cell of the overlap test (a car and a half)
 constexpr size_t kPairwiseCars = 48;  // up to this many cars the overlap test takes every pair
 
 struct Car {
@@ -343,9 +342,10 @@ class KinematicSim final : public Sim {
     return f;
   }
 
-  /// overlaps that began this step: cars in a grid of 8 m cells, each against the cars of its
-  /// and the neighbouring cells, and against the world's objects. The grid is a flat table of
-  /// buckets (a cell's hash), each a list threaded through the cars: no allocation a step
+  /// overlaps that began this step: every pair of cars whose circles meet along the axis the
+  /// cars spread most on (sweep and prune: the cars in the order of their circles' lower edge,
+  /// the last step's order sorted again, which is linear as cars move little in a step), and
+  /// every car against the world's objects. No allocation a step
   void contacts() {
     fresh_.clear();
     auto& fp = footprints_;
@@ -354,39 +354,48 @@ class KinematicSim final : public Sim {
     auto& now = now_;  // car, car (a < b) or car, -1 - obstacle
     now.clear();
     const size_t n = fp.size();
-    // a few cars: every pair (the circles' test rejects most at once); more: the grid
+    // a few cars: every pair (the circles' test rejects most at once); more: the sweep
     if (n <= kPairwiseCars) {
       for (size_t i = 0; i < n; ++i)
         for (size_t j = i + 1; j < n; ++j)
           if (overlaps(fp[i], fp[j])) now.emplace_back(static_cast<int>(i), static_cast<int>(j));
     } else {
-      size_t buckets = 64;
-      while (buckets < 2 * n) buckets *= 2;
-      heads_.assign(buckets, -1);
-      next_.resize(n);
-      cells_.resize(n);
-      auto bucket = [&](int64_t ci, int64_t cj) {
-        auto h = static_cast<uint64_t>(ci) * 0x9E3779B97F4A7C15ull ^ static_cast<uint64_t>(cj) * 0xC2B2AE3D27D4EB4Full;
-        return static_cast<size_t>((h ^ (h >> 29)) & (buckets - 1));
-      };
-      for (size_t i = 0; i < n; ++i) {
-        cells_[i] = {static_cast<int64_t>(std::floor(fp[i].cx / kCell)),
-                     static_cast<int64_t>(std::floor(fp[i].cy / kCell))};
-        int& head = heads_[bucket(cells_[i].first, cells_[i].second)];
-        next_[i] = head;
-        head = static_cast<int>(i);
+      double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+      for (auto& f : fp) {
+        lo[0] = std::min(lo[0], f.cx), hi[0] = std::max(hi[0], f.cx);
+        lo[1] = std::min(lo[1], f.cy), hi[1] = std::max(hi[1], f.cy);
       }
-      for (size_t i = 0; i < n; ++i) {
-        const auto [ci, cj] = cells_[i];
-        for (int64_t di = -1; di <= 1; ++di)
-          for (int64_t dj = -1; dj <= 1; ++dj) {
-            // a bucket may hold other cells too: only the cars of this cell count (once)
-            const std::pair<int64_t, int64_t> cell{ci + di, cj + dj};
-            for (int j = heads_[bucket(cell.first, cell.second)]; j >= 0; j = next_[static_cast<size_t>(j)])
-              if (j > static_cast<int>(i) && cells_[static_cast<size_t>(j)] == cell &&
-                  overlaps(fp[i], fp[static_cast<size_t>(j)]))
-                now.emplace_back(static_cast<int>(i), j);
-          }
+      // the axis changes only when the other spreads clearly more (a ring spreads on both alike)
+      const double ext[2] = {hi[0] - lo[0], hi[1] - lo[1]};
+      const int axis = ext[1 - sweep_axis_] > 1.5 * ext[sweep_axis_] ? 1 - sweep_axis_ : sweep_axis_;
+      edge_.resize(n);
+      for (size_t i = 0; i < n; ++i) edge_[i] = (axis == 0 ? fp[i].cx : fp[i].cy) - fp[i].r;
+      auto before = [&](int a, int b) { return edge_[static_cast<size_t>(a)] < edge_[static_cast<size_t>(b)]; };
+      if (sweep_order_.size() != n || axis != sweep_axis_) {
+        sweep_order_.resize(n);
+        for (size_t i = 0; i < n; ++i) sweep_order_[i] = static_cast<int>(i);
+        std::sort(sweep_order_.begin(), sweep_order_.end(), before);
+        sweep_axis_ = axis;
+      } else {
+        for (size_t k = 1; k < n; ++k) {  // insertion sort: linear on an order that is nearly right
+          const int i = sweep_order_[k];
+          size_t m = k;
+          for (; m > 0 && before(i, sweep_order_[m - 1]); --m) sweep_order_[m] = sweep_order_[m - 1];
+          sweep_order_[m] = i;
+        }
+      }
+      for (size_t k = 0; k < n; ++k) {
+        const auto i = static_cast<size_t>(sweep_order_[k]);
+        const Shape& a = fp[i];
+        const double top = edge_[i] + 2 * a.r;  // the circle's upper edge on the axis
+        for (size_t m = k + 1; m < n; ++m) {
+          const auto j = static_cast<size_t>(sweep_order_[m]);
+          if (edge_[j] > top) break;  // this and every later circle start past this one's end
+          const Shape& b = fp[j];
+          const double d = axis == 0 ? a.cy - b.cy : a.cx - b.cx;  // the other axis
+          if (std::abs(d) > a.r + b.r || !overlaps(a, b)) continue;
+          now.emplace_back(static_cast<int>(std::min(i, j)), static_cast<int>(std::max(i, j)));
+        }
       }
     }
     for (size_t i = 0; i < n; ++i)
@@ -414,8 +423,9 @@ class KinematicSim final : public Sim {
   double half_diagonal_;  // of a car's footprint
   std::vector<Car> cars_;
   std::vector<Footprint> obstacles_;
-  std::vector<int> heads_, next_;                    // the grid: a bucket's first car, the next car of its bucket
-  std::vector<std::pair<int64_t, int64_t>> cells_;   // each car's cell
+  int sweep_axis_ = 0;                               // 0: x, 1: y
+  std::vector<int> sweep_order_;                     // the cars by their circles' lower edge on the axis, as last step
+  std::vector<double> edge_;                         // each car's lower edge this step
   std::vector<std::pair<int, int>> touching_, now_;  // sorted
   std::vector<Shape> footprints_;
   std::vector<Contact> fresh_;

@@ -184,25 +184,40 @@ TEST_CASE("physics_kinematic: cars that overlap report the contact once, and a s
                     Catch::Contains("vehicle 'ego' spawned at (0, 0) overlaps 'b'"));
 }
 
-TEST_CASE("physics_kinematic: above 48 cars the overlap grid finds the one contact among them, once",
+TEST_CASE("physics_kinematic: above 48 cars the sweep finds the one contact among them, once, along x and along y",
           "[plugins][physics]") {
-  // 60 cars standing 20 m apart on a line across negative and positive cells, and two that
-  // meet head-on at the far end: the grid (not every pair) finds them, and nobody else
-  std::vector<Fields> cars;
-  for (int i = 0; i < 60; ++i)
-    cars.push_back(Fields{{"robot", "c" + std::to_string(i)}, {"X", std::to_string(20 * i - 600)}});
-  cars.push_back(Fields{{"robot", "ego"}, {"X", "-1000"}, {"Y", "-3.9"}, {"speed", "10"}, {"cmd_speed", "10"}});
-  cars.push_back(
-      Fields{{"robot", "b"}, {"X", "-970"}, {"Y", "-4.1"}, {"yaw", "3.14159"}, {"speed", "10"}, {"cmd_speed", "10"}});
-  PluginFixture fx("physics_kinematic", world(cars, {}, 0.1));
-  auto hits = fx.output<msg::std_msgs::String>("/ego/collisions");
-  auto standing = fx.output<msg::std_msgs::String>("/c30/collisions");
-  fx.run(3.0);
-  std::vector<std::string> lines;
-  while (auto m = hits.take()) lines.emplace_back(m->data.view());
-  REQUIRE(lines.size() == 1);
-  CHECK_THAT(lines[0], Catch::Contains("ego hit b impulse=18850"));
-  CHECK_FALSE(standing.takeLatest());
+  // 60 cars standing 20 m apart on a line, and two that meet head-on at its far end: the
+  // sweep (not every pair) finds them, and nobody else; on a line along x and along y (the
+  // sweep runs along the longer spread: along the other, every car's circle meets every other's)
+  for (bool along_y : {false, true}) {
+    DYNAMIC_SECTION((along_y ? "along y" : "along x")) {
+      auto at = [&](double along, double across, Fields f) {
+        f[along_y ? "Y" : "X"] = std::to_string(along);
+        f[along_y ? "X" : "Y"] = std::to_string(along_y ? -across : across);
+        return f;
+      };
+      const double heading = along_y ? 1.5707963 : 0.0;
+      std::vector<Fields> cars;
+      for (int i = 0; i < 60; ++i)
+        cars.push_back(
+            at(20 * i - 600, 0, Fields{{"robot", "c" + std::to_string(i)}, {"yaw", std::to_string(heading)}}));
+      cars.push_back(
+          at(-1000, -3.9,
+             Fields{{"robot", "ego"}, {"yaw", std::to_string(heading)}, {"speed", "10"}, {"cmd_speed", "10"}}));
+      cars.push_back(
+          at(-970, -4.1,
+             Fields{{"robot", "b"}, {"yaw", std::to_string(heading + 3.14159)}, {"speed", "10"}, {"cmd_speed", "10"}}));
+      PluginFixture fx("physics_kinematic", world(cars, {}, 0.1));
+      auto hits = fx.output<msg::std_msgs::String>("/ego/collisions");
+      auto standing = fx.output<msg::std_msgs::String>("/c30/collisions");
+      fx.run(3.0);
+      std::vector<std::string> lines;
+      while (auto m = hits.take()) lines.emplace_back(m->data.view());
+      REQUIRE(lines.size() == 1);
+      CHECK_THAT(lines[0], Catch::Contains("ego hit b impulse=18850"));
+      CHECK_FALSE(standing.takeLatest());
+    }
+  }
 }
 
 TEST_CASE("physics_kinematic: a step above 0.1 s, a terrain mesh and parameters out of range are one line each",
