@@ -84,7 +84,7 @@ void Loader::insertPerVehicle() {
   // what is inserted below never counts)
   std::set<std::pair<std::string, std::string>> named;
   for (auto& in : sc.instances)
-    if (!in.inserted) named.emplace(in.manifest.name, in.robot);
+    if (!in.inserted) named.emplace(in.manifest->name, in.robot);
   for (auto& v : sc.vehicles) {
     poll();
     for (auto& plugin : wanted) {
@@ -147,6 +147,7 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
   inst.order = order++;
   inst.manifest = findPlugin(pname, where(file, e["plugin"].line(), e["plugin"].column(), e["plugin"].path, ""));
   const Manifest& m = inst.manifest;
+  inst.priority = m.priority;
   if (m.per_vehicle_instances && !e.has("robot") && !as) {
     // the settings for every vehicle's instance, made once the vehicles are known
     if (templates.count(m.name)) e.fail("plugin " + m.name + " is listed twice without a robot");
@@ -164,7 +165,7 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
   }
   // a scenario may reorder an instance within its phase (lower runs first)
   if (e.has("priority")) {
-    inst.manifest.priority = parsePriority(e["priority"]);
+    inst.priority = parsePriority(e["priority"]);
   }
   inst.name = as && !as->name.empty() ? as->name
               : e.has("name") && !as  ? e["name"].str()
@@ -264,8 +265,8 @@ void Loader::instance(const Node& e, const std::string& file, const Node* at, co
   named_at.emplace(inst.name, inst.origin);
   sc.instances.push_back(std::move(inst));
   InstanceSpec& placed = sc.instances.back();
-  resolveAll(placed.manifest.publishes, placed.publishes);
-  resolveAll(placed.manifest.subscribes, placed.subscribes);
+  resolveAll(placed.manifest->publishes, placed.publishes);
+  resolveAll(placed.manifest->subscribes, placed.subscribes);
 }
 
 void finishVehicles(Scenario& sc, const Loader& l) {
@@ -275,11 +276,11 @@ void finishVehicles(Scenario& sc, const Loader& l) {
   };
   std::map<std::string, Declared> fields;
   for (auto& in : sc.instances)
-    for (auto& vp : in.manifest.vehicle_params) {
-      auto [it, fresh] = fields.emplace(vp.name, Declared{&vp, in.manifest.name});
+    for (auto& vp : in.manifest->vehicle_params) {
+      auto [it, fresh] = fields.emplace(vp.name, Declared{&vp, in.manifest->name});
       if (!fresh && it->second.spec->type != vp.type)
         throw Error(in.origin + ": plugins: vehicle field '" + vp.name + "' is " + paramTypeName(vp.type) + " for " +
-                    in.manifest.name + " but " + paramTypeName(it->second.spec->type) + " for " + it->second.plugin);
+                    in.manifest->name + " but " + paramTypeName(it->second.spec->type) + " for " + it->second.plugin);
     }
   if (!sc.vehicles.empty() && fields.empty())
     sc.vehicles[0].node.fail("no plugin in this scenario takes vehicles (add a physics plugin)");
@@ -331,8 +332,8 @@ void expandVehicleTopics(Scenario& sc) {
         }
       }
     };
-    expand(in.manifest.publishes, in.publishes);
-    expand(in.manifest.subscribes, in.subscribes);
+    expand(in.manifest->publishes, in.publishes);
+    expand(in.manifest->subscribes, in.subscribes);
     // topics whose size grows with the fleet (/world/state)
     for (auto* list : {&in.publishes, &in.subscribes})
       for (auto& t : *list) {

@@ -534,11 +534,11 @@ static fs::path searchManifest(const std::string& name, const std::string& asked
               "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
 }
 
-Manifest findPlugin(const std::string& name, const std::string& asked_where) {
+ManifestRef findPlugin(const std::string& name, const std::string& asked_where) {
   // a plugin per vehicle asks for the same manifest a thousand times: it is searched for and
-  // read once (the search, by the plugin path it was made with)
+  // read once (the search, by the plugin path it was made with), and its instances share it
   static std::mutex cache_m;
-  static std::map<std::string, Manifest> cache;
+  static std::map<std::string, std::shared_ptr<const Manifest>> cache;
   static std::map<std::pair<std::string, std::string>, std::string> found;  // (path, name) -> file
   const char* env = std::getenv("CATSIM_PLUGIN_PATH");
   const std::pair<std::string, std::string> asked{env ? env : "", name};
@@ -548,22 +548,22 @@ Manifest findPlugin(const std::string& name, const std::string& asked_where) {
     if (auto it = found.find(asked); it != found.end()) file = it->second;
   }
   if (file.empty()) file = searchManifest(name, asked_where);
-  Manifest m;
+  std::shared_ptr<const Manifest> m;
   {
     std::lock_guard<std::mutex> lock(cache_m);
     auto it = cache.find(file.string());
     if (it != cache.end()) m = it->second;
   }
-  if (m.file.empty()) {
-    m = loadManifest(file);
+  if (!m) {
+    m = std::make_shared<const Manifest>(loadManifest(file));
     std::lock_guard<std::mutex> lock(cache_m);
     cache.emplace(file.string(), m);
   }
-  if (name[0] != '/' && m.name != name)
-    throw Error(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
+  if (name[0] != '/' && m->name != name)
+    throw Error(file.string() + ": name: manifest says '" + m->name + "' but lives in folder '" + name + "'");
   std::lock_guard<std::mutex> lock(cache_m);
   found.emplace(asked, file.string());
-  return m;
+  return ManifestRef(std::move(m));
 }
 
 }  // namespace catsim::core

@@ -115,15 +115,25 @@ struct Manifest {
   // the plugin as strings (a Python controller's own parameters)
   bool free_params{false};
   std::vector<TopicSpec> publishes, subscribes;
-  // subscribes_all: the specs made for every channel; owned by pointer so their addresses
-  // survive moves (a deque's move is not noexcept, so a vector would copy manifests); made
-  // per instance after loading, so the copies of a manifest (findPlugin's cache) share none
-  std::vector<std::shared_ptr<TopicSpec>> all_specs;
   std::filesystem::path file;  // manifest.yaml
   std::filesystem::path library_path;
 
   [[nodiscard]] const ParamSpec* param(const std::string& n) const;
   [[nodiscard]] const ParamSpec* vehicleParam(const std::string& n) const;
+};
+
+/// a plugin's manifest as its instances hold it: one read-only copy for all of them (a
+/// plugin per vehicle has a thousand instances)
+class ManifestRef {
+ public:
+  ManifestRef() : m_(std::make_shared<const Manifest>()) {}
+  explicit ManifestRef(std::shared_ptr<const Manifest> m) : m_(std::move(m)) {}
+  const Manifest* operator->() const { return m_.get(); }
+  const Manifest& operator*() const { return *m_; }
+  operator const Manifest&() const { return *m_; }  // NOLINT: a reference to the one copy
+
+ private:
+  std::shared_ptr<const Manifest> m_;
 };
 
 /// reads and checks a manifest file
@@ -136,7 +146,7 @@ std::string describeManifest(const Manifest& m);
 /// where plugins are searched: CATSIM_PLUGIN_PATH, then next to the running host
 std::vector<std::filesystem::path> pluginSearchPath();
 /// finds a plugin's manifest by name or absolute path; throws Error listing the search path
-Manifest findPlugin(const std::string& name_or_path, const std::string& asked_where);
+ManifestRef findPlugin(const std::string& name_or_path, const std::string& asked_where);
 /// every plugin on the search path (name -> manifest file), first match wins
 std::map<std::string, std::filesystem::path> listPlugins();
 

@@ -35,7 +35,8 @@ struct ResolvedTopic {
 
 struct InstanceSpec {
   std::string name;
-  Manifest manifest;
+  ManifestRef manifest;           // shared with the plugin's other instances
+  int priority{kPriorityNormal};  // the manifest's, or the scenario entry's (lower runs first in its phase)
   std::string robot;
   std::map<std::string, ParamValue> params;  // every declared parameter
   std::vector<ResolvedTopic> publishes, subscribes;
@@ -49,6 +50,9 @@ struct InstanceSpec {
   /// the same for every instance off the chains (one map for the scenario)
   std::shared_ptr<const std::map<std::string, std::string>> shared_redirects;
   size_t order{0};  // position in the scenario
+  // subscribes_all: the specs made for every channel; owned by pointer so their addresses
+  // survive moves (a deque's move is not noexcept, so a vector would copy the instance)
+  std::vector<std::shared_ptr<TopicSpec>> all_specs;
 };
 
 // specs hold pointers into their manifests: moving must never copy

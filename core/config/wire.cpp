@@ -51,12 +51,12 @@ void interpose(Scenario& sc) {
     for (auto& t : in.subscribes) subs_by[t.name].emplace_back(&in, &t);
   auto shared = std::make_shared<std::map<std::string, std::string>>();
   for (auto& in : sc.instances) {
-    if (!in.manifest.interposes) continue;
+    if (!in.manifest->interposes) continue;
     const ResolvedTopic *from = nullptr, *to = nullptr;
     for (auto& t : in.subscribes)
-      if (t.declared == in.manifest.interposes->topic) from = &t;
+      if (t.declared == in.manifest->interposes->topic) from = &t;
     for (auto& t : in.publishes)
-      if (t.declared == in.manifest.interposes->with) to = &t;
+      if (t.declared == in.manifest->interposes->with) to = &t;
     if (!from || !to) continue;  // switched off
     if (from->name == to->name)
       throw Error(in.origin + ": plugins: " + in.name + " interposes on " + from->name + " with the same channel");
@@ -96,7 +96,7 @@ void interpose(Scenario& sc) {
   for (auto& [channel, hops] : chains) {
     std::stable_sort(hops.begin(), hops.end(), [](const Hop& a, const Hop& b) {
       auto key = [](const InstanceSpec* i) {
-        return std::make_tuple(static_cast<int>(i->manifest.phase), i->manifest.priority, i->order);
+        return std::make_tuple(static_cast<int>(i->manifest->phase), i->priority, i->order);
       };
       return key(a.in) < key(b.in);
     });
@@ -141,14 +141,14 @@ void subscribeAll(Scenario& sc) {
     return t;
   }();
   for (auto& in : sc.instances) {
-    if (!in.manifest.subscribes_all) continue;
+    if (!in.manifest->subscribes_all) continue;
     // every channel: what the host's instances publish, and what they subscribe to that
     // another process or a run-time publisher (a bridge, a player) may publish
     std::map<std::string, const ResolvedTopic*> topics;
     for (auto& other : sc.instances)
       for (auto& t : other.publishes) topics.emplace(t.name, &t);
     for (auto& other : sc.instances)
-      if (!other.manifest.subscribes_all)
+      if (!other.manifest->subscribes_all)
         for (auto& t : other.subscribes) topics.emplace(t.name, &t);
     std::set<std::string> have;
     for (auto& t : in.subscribes) have.insert(t.name);
@@ -157,14 +157,14 @@ void subscribeAll(Scenario& sc) {
       if (have.count(name)) return;
       TopicSpec copy = spec;
       copy.name = name;
-      copy.queue = in.manifest.subscribes_all;
+      copy.queue = in.manifest->subscribes_all;
       copy.per_vehicle = false;
       copy.switch_param.clear();
       // its own queue: a sensor's subscription that the host shares among its instances (the
       // scene's) would hand the recorder's messages to whichever took first
       copy.shared = false;
-      in.manifest.all_specs.push_back(std::make_shared<TopicSpec>(copy));
-      in.subscribes.push_back({name, name, in.manifest.all_specs.back().get(), max_size});
+      in.all_specs.push_back(std::make_shared<TopicSpec>(copy));
+      in.subscribes.push_back({name, name, in.all_specs.back().get(), max_size});
       have.insert(name);
     };
     add(kClockTopic, kClock, kClock.max_size);
@@ -176,7 +176,7 @@ void subscribeAll(Scenario& sc) {
 void checkPhysics(const Scenario& sc) {
   const InstanceSpec* first = nullptr;
   for (auto& in : sc.instances) {
-    if (in.manifest.kind != "physics") continue;
+    if (in.manifest->kind != "physics") continue;
     if (first)
       throw Error(in.origin + ": plugins: " + in.name + " is a second physics plugin (the first is " + first->name +
                   " at " + first->origin + "); a scenario has one");
@@ -220,7 +220,7 @@ void checkRobots(const Scenario& sc) {
   std::set<std::string> robots, per_vehicle;  // per_vehicle: "vel" of ~/vel
   for (auto& v : sc.vehicles) robots.insert(v.robot);
   for (auto& in : sc.instances)
-    for (auto* list : {&in.manifest.publishes, &in.manifest.subscribes})
+    for (auto* list : {&in.manifest->publishes, &in.manifest->subscribes})
       for (auto& t : *list)
         if (t.per_vehicle && t.name.rfind("~/", 0) == 0) per_vehicle.insert(t.name.substr(2));
   for (auto& in : sc.instances) {
@@ -254,7 +254,7 @@ void checkFiles(const Scenario& sc) {
       if (p.type == ParamType::kPath && !p.s.empty() && fs::is_regular_file(p.s))
         inputs.emplace(key(p.s), Use{"vehicle " + v.robot + "'s " + k + " (" + v.origin + ")", p.s});
   for (auto& in : sc.instances)
-    for (auto& spec : in.manifest.params) {
+    for (auto& spec : in.manifest->params) {
       const ParamValue& p = in.params.at(spec.name);
       if (spec.type != ParamType::kPath || p.s.empty()) continue;
       std::string what = in.name + "'s " + spec.name + " (" + in.origin + ")";

@@ -53,7 +53,7 @@ BudgetDemand budgetDemand(const Scenario& sc) {
   BudgetDemand d;
   d.origin = sc.file;
   for (auto& in : sc.instances) {
-    for (uint32_t k = 0; k < in.manifest.any_topics; ++k) d.any_channels.push_back(in.manifest.any_max_size);
+    for (uint32_t k = 0; k < in.manifest->any_topics; ++k) d.any_channels.push_back(in.manifest->any_max_size);
     for (bool pub : {true, false})
       for (auto& t : pub ? in.publishes : in.subscribes)
         d.uses.push_back({t.name, t.spec->type, t.max_size, t.spec->history, pub, t.spec->external, in.name.size()});
@@ -174,7 +174,7 @@ bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
   std::vector<Instance*> order;
   for (bool all : {false, true})
     for (auto& in : instances_)
-      if ((in->spec.manifest.subscribes_all != 0) == all) order.push_back(in.get());
+      if ((in->spec.manifest->subscribes_all != 0) == all) order.push_back(in.get());
   for (Instance* in : order) {
     if (stopped()) return false;
     err[0] = '\0';
@@ -190,25 +190,25 @@ bool Host::createInstances(std::vector<LoadedPlugin> loaded) {
 
 void Host::schedule() {
   for (auto& in : instances_) {
-    int ph = static_cast<int>(in->spec.manifest.phase);
+    int ph = static_cast<int>(in->spec.manifest->phase);
     const auto* api = in->plugin.api;
     Task t;
     t.name = in->spec.name;
-    t.label = "plugin " + in->spec.name + " (" + in->spec.manifest.name + ", " + in->spec.origin + ")";
+    t.label = "plugin " + in->spec.name + " (" + in->spec.manifest->name + ", " + in->spec.origin + ")";
     t.fn = ph == 0 ? api->pre_step : ph == 1 ? api->step : api->post_step;
     t.self = in->self;
     t.phase = ph;
-    t.priority = in->spec.manifest.priority;
+    t.priority = in->spec.priority;
     t.order = in->spec.order;
     t.rate = in->spec.rate;
     for (auto& r : in->spec.subscribes) t.reads.push_back(r.name);
     for (auto& w : in->spec.publishes) t.writes.push_back(w.name);
     // a recorder reads every channel; a player may write any: neither shares a wave
-    t.reads_all = in->spec.manifest.subscribes_all > 0 || in->spec.manifest.any_topics > 0 ||
-                  in->spec.manifest.sub_any_topics > 0;
-    if (!in->spec.manifest.runs_on.empty())
+    t.reads_all = in->spec.manifest->subscribes_all > 0 || in->spec.manifest->any_topics > 0 ||
+                  in->spec.manifest->sub_any_topics > 0;
+    if (!in->spec.manifest->runs_on.empty())
       for (auto& r : in->spec.subscribes)
-        if (r.declared == in->spec.manifest.runs_on) t.trigger = &published_[r.name];
+        if (r.declared == in->spec.manifest->runs_on) t.trigger = &published_[r.name];
     t.hot = &in->hot;
     sched_.add(std::move(t));
   }
@@ -369,7 +369,7 @@ void Host::shutdown() {
   };
   std::vector<std::thread> threads;
   for (Done& d : done)
-    if (d.in->spec.manifest.parallel_shutdown) {
+    if (d.in->spec.manifest->parallel_shutdown) {
       d.in->log_to = &d.log;
       threads.emplace_back(shut, std::ref(d));
     }

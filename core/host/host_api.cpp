@@ -117,7 +117,7 @@ struct HostApi {
     if (at != SIZE_MAX) t = &list[at];
     if (!t) {
       copyErr(err, n,
-              std::string(verb) + "(" + asked + "): the manifest of " + in->spec.manifest.name +
+              std::string(verb) + "(" + asked + "): the manifest of " + in->spec.manifest->name +
                   " declares no such topic under " + (publishes ? "publishes" : "subscribes"));
       return nullptr;
     }
@@ -148,7 +148,7 @@ struct HostApi {
     std::string asked = topic ? topic : "", name = resolveFor(in, asked);
     type = type ? type : "";
     md5 = md5 ? md5 : "";
-    if (in->spec.manifest.any_topics && !declared(in, true, asked, name, type, md5, nullptr, 0))
+    if (in->spec.manifest->any_topics && !declared(in, true, asked, name, type, md5, nullptr, 0))
       return advertiseAny(in, name, type, err, n);
     const ResolvedTopic* t = declared(in, true, asked, name, type, md5, err, n);
     if (!t) return nullptr;
@@ -188,7 +188,7 @@ struct HostApi {
           // a channel has its source in the scenario: a bridge or a player does not write it
           // too; controllers may share one, as declared ones do (a warm-up's human hands a car
           // over to the controller after it)
-          bool handover = in->spec.manifest.kind == "controller" && other->spec.manifest.kind == "controller";
+          bool handover = in->spec.manifest->kind == "controller" && other->spec.manifest->kind == "controller";
           if (pub && other.get() != in && !handover) {
             copyErr(err, n,
                     "advertise(" + name + "): " + other->spec.name + " (" + other->spec.origin +
@@ -196,15 +196,15 @@ struct HostApi {
             return nullptr;
           }
         }
-    if (in->pubs.size() >= in->spec.manifest.any_topics + in->spec.publishes.size()) {
+    if (in->pubs.size() >= in->spec.manifest->any_topics + in->spec.publishes.size()) {
       copyErr(err, n,
-              "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest.any_topics) +
+              "advertise(" + name + "): more than the " + std::to_string(in->spec.manifest->any_topics) +
                   " channels the manifest's publishes_any allows");
       return nullptr;
     }
     // a type of fixed size needs no more than its size (a chunk is loaned at the channel's size)
     const msg::TypeInfo* info = msg::findType(type);
-    uint32_t max_size = info->isVariable() ? in->spec.manifest.any_max_size : info->size;
+    uint32_t max_size = info->isVariable() ? in->spec.manifest->any_max_size : info->size;
     try {
       PubHandle* h = addPub(in, name, type, 0, max_size);
       // the instance declares it now: the graph, the embedding face's topics() and a second
@@ -220,7 +220,7 @@ struct HostApi {
       // an instance that takes every channel (a recorder of topics: all) and has not
       // configured yet takes this one too, as it would a declared one
       for (auto& other : in->host->instances_) {
-        const uint32_t queue = other->spec.manifest.subscribes_all;
+        const uint32_t queue = other->spec.manifest->subscribes_all;
         if (!queue || other->configured || other.get() == in) continue;
         bool has = false;
         for (auto& t : other->spec.subscribes) has |= t.name == name;
@@ -244,7 +244,7 @@ struct HostApi {
     std::string asked = topic ? topic : "", name = resolveFor(in, asked, true);
     type = type ? type : "";
     md5 = md5 ? md5 : "";
-    if (in->spec.manifest.sub_any_topics && !declared(in, false, asked, name, type, md5, nullptr, 0))
+    if (in->spec.manifest->sub_any_topics && !declared(in, false, asked, name, type, md5, nullptr, 0))
       if (!subscribeAny(in, asked, name, type, err, n)) return nullptr;
     const ResolvedTopic* t = declared(in, false, asked, name, type, md5, err, n);
     if (!t) return nullptr;
@@ -321,15 +321,15 @@ struct HostApi {
       copyErr(err, n, "subscribe(" + asked + "): no plugin of this run publishes " + name);
       return false;
     }
-    if (in->any_subscriptions >= in->spec.manifest.sub_any_topics) {
+    if (in->any_subscriptions >= in->spec.manifest->sub_any_topics) {
       copyErr(err, n,
-              "subscribe(" + asked + "): more than the " + std::to_string(in->spec.manifest.sub_any_topics) +
+              "subscribe(" + asked + "): more than the " + std::to_string(in->spec.manifest->sub_any_topics) +
                   " channels the manifest's subscribes_any allows");
       return false;
     }
     ++in->any_subscriptions;
     spec.name = asked;
-    spec.queue = in->spec.manifest.sub_any_queue;
+    spec.queue = in->spec.manifest->sub_any_queue;
     spec.per_vehicle = false;
     spec.switch_param.clear();
     spec.shared = false;

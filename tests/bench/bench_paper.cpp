@@ -42,8 +42,8 @@ Timed hosted(const std::string& config, std::map<std::string, std::string> args,
   core::Scenario sc = core::loadScenario(std::string(CATSIM_SOURCE_DIR) + "/configs/" + config, so);
   if (!record)
     std::erase_if(sc.instances, [](const core::InstanceSpec& in) {
-      return in.manifest.name == "bag_recorder" || in.manifest.name == "plotter" ||
-             in.manifest.name == "traffic_metrics";
+      return in.manifest->name == "bag_recorder" || in.manifest->name == "plotter" ||
+             in.manifest->name == "traffic_metrics";
     });
   double step = static_cast<double>(sc.step_ns) * 1e-9;
   core::HostOptions opt;

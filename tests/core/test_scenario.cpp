@@ -194,7 +194,7 @@ TEST_CASE("repeat: N copies of a vehicle or plugin entry, $(index) in each, erro
   CHECK(s.vehicles[3].params.at("X").d == -30);
   std::vector<std::string> counters;
   for (auto& in : s.instances)
-    if (in.manifest.name == "counter") counters.push_back(in.robot + "=" + std::to_string(in.params.at("start").i));
+    if (in.manifest->name == "counter") counters.push_back(in.robot + "=" + std::to_string(in.params.at("start").i));
   CHECK(counters == std::vector<std::string>{"c0=0", "c1=100"});
   CHECK(load(text, {{"n", "1"}}).vehicles.size() == 1);  // repeat: 0 makes none
   // a field of a copy that is wrong names the line it has in the file
