@@ -2,6 +2,7 @@
 // the text older bags carry, and the one CAT Vehicle.
 #include <catsim/error.hpp>
 #include <catsim/msg/wire.hpp>
+#include <catsim/scene/scene.hpp>
 #include <catsim/world/world.hpp>
 
 #include <catch2/catch.hpp>
@@ -68,6 +69,36 @@ TEST_CASE("world: a description reads back as written, through the message and i
   CHECK(d.vehicle("c") == 2);
   CHECK(d.vehicle("z") == -1);
   CHECK(d.modelOf(1).name == "small");
+}
+
+TEST_CASE("scene: one car's layout of a description is the whole layout's entry for it, and refuses a bad model",
+          "[sdk][world]") {
+  cw::Description d = sample();
+  cw::Image img = cw::encode(d, 0);
+  const auto whole = catsim::scene::readLayout(img.message());
+  for (std::string robot : {"a", "b", "c"}) {
+    const auto one = catsim::scene::readLayout(img.message(), robot);
+    CHECK(one.ring_radius == whole.ring_radius);
+    CHECK(one.ring_width == whole.ring_width);
+    REQUIRE(one.vehicles.size() == 1);
+    const auto& w = whole.vehicles[static_cast<size_t>(whole.vehicle(robot))];
+    CHECK(one.vehicles[0].robot == robot);
+    CHECK(one.vehicles[0].model == w.model);
+    CHECK(one.vehicles[0].wheelbase == w.wheelbase);
+    CHECK(one.vehicles[0].body_min == w.body_min);
+    CHECK(one.vehicles[0].body_max == w.body_max);
+    CHECK(one.vehicles[0].wheel_radius == w.wheel_radius);
+    CHECK(one.vehicle(robot) == 0);
+  }
+  CHECK(catsim::scene::readLayout(img.message(), "z").vehicles.empty());
+  d.roads.clear();
+  CHECK_FALSE(catsim::scene::readLayout(cw::encode(d, 0).message(), "a").hasRing());
+  // a vehicle naming a model the message lacks: the same line the whole read gives
+  cw::Image bad = cw::encode(sample(), 0);
+  const_cast<catsim::msg::catsim_msgs::WorldDescription&>(bad.message()).vehicles[1].model = 7;
+  CHECK_THROWS_WITH(catsim::scene::readLayout(bad.message(), "b"),
+                    "/world/description: vehicle 'b' names model 7 of 2");
+  CHECK_THROWS_WITH(catsim::scene::readLayout(bad.message()), "/world/description: vehicle 'b' names model 7 of 2");
 }
 
 TEST_CASE("world: the CAT Vehicle is one model, with the frames its sensors are mounted on", "[sdk][world]") {

@@ -105,6 +105,35 @@ WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m) {
   return layoutOf(world::read(m));
 }
 
+WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m, std::string_view robot) {
+  WorldLayout w;
+  for (const auto& r : m.roads)  // the first ring, as world::Description::ring() takes it
+    if (r.kind == msg::catsim_msgs::Road::kRing && r.radius > 0) {
+      w.ring_radius = r.radius;
+      w.ring_width = r.width;
+      break;
+    }
+  for (const auto& v : m.vehicles) {
+    if (v.robot.view() != robot) continue;
+    if (v.model >= m.models.size())
+      throw Error("/world/description: vehicle '" + std::string(robot) + "' names model " + std::to_string(v.model) +
+                  " of " + std::to_string(m.models.size()));
+    const auto& md = m.models[v.model];
+    VehicleShape s;
+    s.robot = std::string(robot);
+    s.body_min = {static_cast<float>(md.body_min.x), static_cast<float>(md.body_min.y),
+                  static_cast<float>(md.body_min.z)};
+    s.body_max = {static_cast<float>(md.body_max.x), static_cast<float>(md.body_max.y),
+                  static_cast<float>(md.body_max.z)};
+    s.wheel_radius = static_cast<float>(md.wheel_radius);
+    s.wheelbase = static_cast<float>(md.wheelbase);
+    s.model = v.model;
+    w.vehicles.push_back(std::move(s));
+    break;
+  }
+  return w;
+}
+
 std::vector<RoadCar> roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st) {
   std::vector<RoadCar> cars;
   roadCars(layout, st, cars);

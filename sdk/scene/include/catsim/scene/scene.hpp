@@ -85,6 +85,9 @@ struct WorldLayout {
 WorldLayout layoutOf(const world::Description& d);
 /// the layout of a /world/description message; throws catsim::Error when it is inconsistent
 WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m);
+/// the same with one vehicle only, `robot`'s (none when the world has no such robot): what a
+/// controller of one car reads, without decoding a thousand cars' entries for each of them
+WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m, std::string_view robot);
 
 /// one car of /world/state, seen along the road
 struct RoadCar {
