@@ -62,6 +62,21 @@ target_link_libraries(catsim_core_internal INTERFACE catsim_core yaml-cpp)
 
 add_executable(catsim-host host/main.cpp)
 target_link_libraries(catsim-host PRIVATE catsim_host)
+# mimalloc as the host's allocator (measured in the same runs: a one-tick 1000-car command
+# 0.41 -> 0.32 s, its run loop 8-10 % faster than glibc's; jemalloc and tcmalloc in between):
+# linked first, kept though no symbol is named, it serves every library and plugin of the
+# process. Not under the sanitizers (they bring their own), never in a library (a process
+# that loads one, Python, has allocated with its own allocator already)
+find_package(mimalloc CONFIG)
+if(mimalloc_FOUND AND NOT CATSIM_SANITIZE)
+  target_link_libraries(catsim-host PRIVATE "-Wl,--push-state,--no-as-needed" mimalloc "-Wl,--pop-state")
+  set(CATSIM_HOST_MIMALLOC 1 CACHE INTERNAL "catsim-host is linked with mimalloc")
+else()
+  set(CATSIM_HOST_MIMALLOC 0 CACHE INTERNAL "catsim-host is linked with mimalloc")
+endif()
+if(NOT mimalloc_FOUND AND NOT CATSIM_SANITIZE)
+  message(WARNING "mimalloc not found (apt-get install libmimalloc-dev): catsim-host uses the C library's allocator")
+endif()
 install(TARGETS catsim-host RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # the plugin authors' test fixture (catsim/testing/plugin_fixture.hpp)

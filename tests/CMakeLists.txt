@@ -10,7 +10,8 @@ set(test_defs
   CATSIM_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   CATSIM_TEST_PLUGIN_DIR="${CATSIM_TEST_PLUGIN_DIR}"
   CATSIM_PLUGIN_DIR="${CATSIM_PLUGIN_BUILD_DIR}"
-  CATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  CATSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CATSIM_HOST_MIMALLOC=${CATSIM_HOST_MIMALLOC})
 
 # unit tests: no broker, run in parallel
 add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp sdk/test_strings.cpp

@@ -10,7 +10,7 @@ packages=(build-essential cmake ninja-build pkg-config
   iceoryx libiceoryx-posh-dev libiceoryx-hoofs-dev libiceoryx-introspection-dev libacl1-dev
   libbullet-dev libeigen3-dev libboost-dev libboost-filesystem-dev catch2 libyaml-cpp-dev
   libbz2-dev liblz4-dev libssl-dev libcairo2-dev libpng-dev libfontconfig-dev fonts-dejavu-core libmuparserx-dev
-  libembree-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0 nlohmann-json3-dev
+  libmimalloc-dev libembree-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0 nlohmann-json3-dev
   libroscpp-dev libtopic-tools-dev libgeometry-msgs-dev libstd-msgs-dev ros-core python3-geometry-msgs python3-std-msgs
   python3-yaml python3-rosbag python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-rosgraph-msgs python3-tf2-msgs python3-visualization-msgs
   pybind11-dev python3-dev python3-numpy

@@ -60,6 +60,21 @@ TEST_CASE("catsim-host runs a scenario to its duration and releases shared memor
   CHECK(seen.size() == 61);
 }
 
+TEST_CASE("catsim-host allocates with mimalloc, for every library and plugin it loads", "[integration][host]") {
+  // mimalloc says so at its start when asked; a host on the C library's allocator says nothing
+  auto d = tempDir("alloc");
+  writeFile(d / "s.yaml", chain(d / "log.txt"));
+  ::setenv("MIMALLOC_VERBOSE", "1", 1);
+  Result r = host(d / "s.yaml", {"--duration", "0.1", "--quiet"});
+  ::unsetenv("MIMALLOC_VERBOSE");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  if (CATSIM_HOST_MIMALLOC)
+    CHECK_THAT(r.err, Catch::Contains("mimalloc: process init"));
+  else
+    CHECK_THAT(r.err, !Catch::Contains("mimalloc"));  // a sanitizer build: its own allocator
+}
+
 TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same tick", "[integration][sched]") {
   auto d = tempDir("lockstep");
   writeFile(d / "s.yaml", chain(d / "log.txt"));
