@@ -27,8 +27,8 @@ struct Car {
   double steer = 0, set_speed = 0, set_steer = 0;
   double yaw_rate = 0;  // of the last sub-step
   // the trigonometry of the steering, for `trig_steer` (it changes only when the steering does):
-  // the slip angle beta's cosine and sine, the front wheels' mean angle
-  double trig_steer = 0, tan_steer = 0, cos_beta = 1, sin_beta = 0, wheels = 0;
+  // its tangent, the slip angle beta's cosine and sine
+  double trig_steer = 0, tan_steer = 0, cos_beta = 1, sin_beta = 0;
   // the heading as the cosine and sine of yaw and of half of it (the quaternion's; cos_half >= 0,
   // yaw in [-pi, pi]): turned by a small angle's rotation each step, no angle kept
   double cos_yaw = 1, sin_yaw = 0, cos_half = 1, sin_half = 0;
@@ -226,8 +226,12 @@ class KinematicSim final : public Sim {
     s.angular = {0, 0, c.yaw_rate};
     s.body_linear = {c.v * c.cos_beta, c.v * c.sin_beta, 0};
     s.body_angular = {0, 0, c.yaw_rate};
-    s.steer = c.wheels;
     return s;
+  }
+
+  [[nodiscard]] double steerAngle(int car) const override {
+    const Car& c = cars_[static_cast<size_t>(car)];
+    return ackermannMean(c.steer == c.trig_steer ? c.tan_steer : std::tan(c.steer));
   }
 
   [[nodiscard]] size_t cars() const override { return cars_.size(); }
@@ -317,7 +321,6 @@ class KinematicSim final : public Sim {
     const double tb = 0.5 * c.tan_steer;
     c.cos_beta = 1 / std::sqrt(1 + tb * tb);
     c.sin_beta = tb * c.cos_beta;
-    c.wheels = ackermannMean(c.tan_steer);
   }
 
   /// the mean of the Ackermann wheels' angles (ackermann() of sim.hpp) from the tangent of the

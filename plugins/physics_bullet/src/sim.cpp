@@ -293,6 +293,7 @@ class BulletSim final : public Sim {
   void command(int car, double speed, double steer) override;
   void step(double dt) override;
   [[nodiscard]] CarState state(int car) const override;
+  [[nodiscard]] double steerAngle(int car) const override;
   [[nodiscard]] size_t cars() const override { return impl_->cars.size(); }
   [[nodiscard]] const std::string& carName(int car) const override {
     return impl_->cars[static_cast<size_t>(car)]->name;
@@ -515,8 +516,12 @@ CarState BulletSim::state(int car) const {
   st.angular = {w.x(), w.y(), w.z()};
   st.body_linear = {bv.x(), bv.y(), bv.z()};
   st.body_angular = {bw.x(), bw.y(), bw.z()};
-  st.steer = (c.vehicle->getSteeringValue(0) + c.vehicle->getSteeringValue(1)) / 2;
   return st;
+}
+
+double BulletSim::steerAngle(int car) const {
+  const Car& c = *impl_->cars[static_cast<size_t>(car)];
+  return (c.vehicle->getSteeringValue(0) + c.vehicle->getSteeringValue(1)) / 2;
 }
 
 }  // namespace

@@ -82,7 +82,6 @@ struct CarState {
   std::array<double, 3> angular{};      // world-frame angular velocity
   std::array<double, 3> body_linear{};  // the same, in the body frame
   std::array<double, 3> body_angular{};
-  double steer = 0;  // mean front-wheel angle, rad
 };
 
 struct Contact {
@@ -108,6 +107,8 @@ class Sim {
   /// one physics step of dt seconds
   virtual void step(double dt) = 0;
   [[nodiscard]] virtual CarState state(int car) const = 0;
+  /// the front wheels' mean angle (rad), as ~/steering publishes it (asked only when someone reads it)
+  [[nodiscard]] virtual double steerAngle(int car) const = 0;
   [[nodiscard]] virtual size_t cars() const = 0;
   [[nodiscard]] virtual const std::string& carName(int car) const = 0;
   /// contacts that began during the last step (a pair reports once until it separates)

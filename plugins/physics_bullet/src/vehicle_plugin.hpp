@@ -298,7 +298,7 @@ class VehiclePhysics {
 
     if (v.steering.hasSubscribers()) {  // made only for someone who reads it, as /tf and /world/state
       msg::geometry_msgs::Wrench w;
-      w.torque.z = s.steer;
+      w.torque.z = sim_->steerAngle(v.car);
       v.steering.publish(w);
     }
   }

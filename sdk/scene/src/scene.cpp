@@ -149,7 +149,11 @@ void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st
     const auto& p = st.pose[i].position;
     const auto& q = st.pose[i].orientation;
     c.x = p.x, c.y = p.y;
-    c.yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+    // the body's x axis on the ground, from the quaternion (no angle needed)
+    const double hx = 1 - 2 * (q.y * q.y + q.z * q.z), hy = 2 * (q.w * q.z + q.x * q.y),
+                 hn = std::sqrt(hx * hx + hy * hy);
+    c.cos_yaw = hn > 0 ? hx / hn : 1.0;
+    c.sin_yaw = hn > 0 ? hy / hn : 0.0;
     const auto& t = st.twist[i].linear;
     c.vx = t.x, c.vy = t.y;
     size_t k = i < layout.vehicles.size() && layout.vehicles[i].robot == c.robot
@@ -165,7 +169,7 @@ void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st
       // along the circle through the car: (-sin th, cos th) is (-y, x) / r
       c.v = r > 0 ? (-c.y * t.x + c.x * t.y) / r : t.y;
     } else {
-      c.v = std::cos(c.yaw) * t.x + std::sin(c.yaw) * t.y;
+      c.v = c.cos_yaw * t.x + c.sin_yaw * t.y;
     }
   }
 }
@@ -203,7 +207,7 @@ void leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double
   }
   for (size_t i = 0; i < cars.size(); ++i) {
     const RoadCar& me = cars[i];
-    const double co = std::cos(me.yaw), si = std::sin(me.yaw);
+    const double co = me.cos_yaw, si = me.sin_yaw;
     double best = 1e300;
     for (size_t j = 0; j < cars.size(); ++j) {
       if (j == i) continue;

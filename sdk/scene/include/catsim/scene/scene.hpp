@@ -92,7 +92,10 @@ WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m, std::string_
 /// one car of /world/state, seen along the road
 struct RoadCar {
   std::string robot;
-  double x{0}, y{0}, yaw{0};
+  double x{0}, y{0};
+  double cos_yaw{1}, sin_yaw{0};  ///< its heading on the ground, as the cosine and sine of its yaw
+  /// its yaw (rad, from +x, counter-clockwise)
+  [[nodiscard]] double yaw() const { return std::atan2(sin_yaw, cos_yaw); }
   double s{0};          ///< ring: arc position of base_link, counter-clockwise from +x (m)
   double v{0};          ///< speed along the road (ring: counter-clockwise; else along its heading)
   double vx{0}, vy{0};  ///< world-frame velocity
