@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <optional>
 #include <utility>
 
@@ -70,4 +71,29 @@ TEST_CASE("SDK channels: a small message is taken as a copy, a large one in plac
   CHECK(again.info().seq == 7);
   CHECK(v_last->linear.x == kept);
   CHECK(v_last.info().seq == 4);
+}
+
+TEST_CASE("SDK channels: a loan is the default message to its last byte, in a chunk used before", "[sdk][channels]") {
+  // a chunk that held a message of all 0xab bytes, read in place by the path follower and
+  // given back, comes back as a default Odometry: zero but for the quaternions' w of 1, its
+  // padding zero too (a raw copy of it goes to other processes)
+  FixtureOptions o;
+  o.robot = "ego";
+  PluginFixture fx("path_follower", o);
+  auto pub = fx.input<msg::nav_msgs::Odometry>("/ego/odom");
+  const void* first = nullptr;
+  {
+    auto l = pub.loan();
+    std::memset(static_cast<void*>(&*l), 0xab, sizeof(msg::nav_msgs::Odometry));
+    first = &*l;
+    pub.publish(std::move(l));
+  }
+  fx.step(1);  // the follower takes it and gives it back
+  auto again = pub.loan();
+  CHECK(static_cast<const void*>(&*again) == first);  // the same chunk, reused
+  static const msg::nav_msgs::Odometry kDefault{};    // a static object's padding is zero
+  CHECK(std::memcmp(&*again, &kDefault, sizeof kDefault) == 0);
+  CHECK(again->pose.pose.orientation.w == 1);
+  CHECK(again->pose.covariance[35] == 0);
+  CHECK(again->header.frame_id.view().empty());
 }

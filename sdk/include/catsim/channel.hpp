@@ -203,8 +203,17 @@ class Publisher {
   /// a zero-initialised chunk with `extra` bytes of room for variable arrays
   Loan<T> loan(size_t extra = 0) {
     void* p = detail::loanChunk(host_, h_, sizeof(T) + extra);
-    std::memset(p, 0, sizeof(T) + extra);
-    return Loan<T>(host_, h_, new (p) T{}, sizeof(T) + extra);
+    if constexpr (std::is_trivially_copyable_v<T>) {
+      // a copy of the default message, its padding zero (a static object's): one pass over
+      // the chunk, where zeroing it and then constructing T on it wrote an Odometry three times
+      static const T kDefault{};
+      std::memcpy(p, &kDefault, sizeof(T));
+      if (extra) std::memset(static_cast<char*>(p) + sizeof(T), 0, extra);
+      return Loan<T>(host_, h_, std::launder(static_cast<T*>(p)), sizeof(T) + extra);
+    } else {
+      std::memset(p, 0, sizeof(T) + extra);
+      return Loan<T>(host_, h_, new (p) T{}, sizeof(T) + extra);
+    }
   }
   /// publishes a loan; its chunk now belongs to the subscribers
   void publish(Loan<T>&& l) { l.publish(); }
