@@ -199,23 +199,26 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     ++iteration_;
     ++ticks;
     obs.beforePhases(sim_ns_);
-    // the probe's windows (see serial_only_): ticks 32-47 of each 256 on one thread, 48-63 spread
-    const uint64_t pos = iteration_ % 256;
-    const bool probing = pool_ && pos >= 32 && pos < 64;
+    // the probe's window (see serial_only_): its first 16 ticks on one thread, the next 16 spread
+    const uint64_t pos = iteration_ - probe_at_;  // wraps to a large number before the window
+    const bool probing = pool_ && pos < 32;
     bool decided_serial = serial_only_;
-    if (probing) serial_only_ = pos < 48;
+    if (probing) serial_only_ = pos < 16;
     const auto tick_start = probing ? Clock::now() : Clock::time_point{};
     if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
       break;
     }
     if (probing) {
-      probe_ns_[pos < 48 ? 1 : 0] +=
+      probe_ns_[pos < 16 ? 1 : 0] +=
           std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
       serial_only_ = decided_serial;
-      if (pos == 63) {
-        serial_only_ = probe_ns_[1] < probe_ns_[0];
+      if (pos == 31) {
+        const bool serial_won = probe_ns_[1] < probe_ns_[0];
+        probe_gap_ = serial_won && serial_only_ ? std::min<uint64_t>(2 * probe_gap_, 16384) : 256;
+        serial_only_ = serial_won;
         probe_ns_[0] = probe_ns_[1] = 0;
+        probe_at_ = iteration_ + 1 + probe_gap_ - 32;
       }
     }
     if (!obs.afterTick(sim_ns_, iteration_)) {

@@ -166,10 +166,14 @@ class Scheduler {
   std::vector<Wave> waves_[3];
   // with threads: whether waves that could run on every thread do. Plugins that mostly pass
   // messages run slower spread over cores (their caches trade the channels back and forth,
-  // and the plugins after them pay too), so every 256 ticks 16 run on one thread and 16 as
-  // usual, and the faster way by whole ticks is kept (either way gives the same outputs)
+  // and the plugins after them pay too), so now and then 16 ticks run on one thread and 16
+  // spread, and the faster way by whole ticks is kept (either way gives the same outputs).
+  // The probe comes 256 ticks after the last; each time one thread wins again, twice as late
+  // (up to 16384 ticks): its spread ticks cost a run that stays on one thread
   bool serial_only_{false};
   int64_t probe_ns_[2]{0, 0};  // [0]: waves spread, [1]: one thread; over this cycle's window
+  uint64_t probe_at_{32};      // the tick the next probe's window starts at
+  uint64_t probe_gap_{256};    // ticks from one probe to the next
   std::vector<Slot*> due_;
   uint64_t parallel_waves_{0};
   int64_t parallel_wall_ns_{0};
