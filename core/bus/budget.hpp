@@ -44,17 +44,17 @@ struct BudgetOptions {
 struct ChannelUse {
   std::string topic, type;
   uint32_t max_size{0};
-  uint32_t history{0};    ///< a publisher's
-  bool publishes{false};  ///< else it subscribes
-  bool external{false};   ///< another process takes part in lock step: at the broker from the start
+  uint32_t history{0};            ///< a publisher's
+  bool publishes{false};          ///< else it subscribes
+  bool external{false};           ///< another process takes part in lock step: at the broker from the start
   size_t instance_name_bytes{0};  ///< the using instance's name, for the graph's size
 };
 
 /// what a run asks of the broker: every channel use, and the channels known only at run time
 struct BudgetDemand {
-  std::string origin;                 ///< named in errors (the scenario's file)
+  std::string origin;  ///< named in errors (the scenario's file)
   std::vector<ChannelUse> uses;
-  std::vector<uint32_t> any_channels; ///< max_size of each channel a player or bridge may open
+  std::vector<uint32_t> any_channels;  ///< max_size of each channel a player or bridge may open
 };
 
 /// the pools a run needs; throws catsim::Error naming `origin` when it needs more ports, pools

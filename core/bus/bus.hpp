@@ -66,6 +66,10 @@ class Bus {
 
   /// the host's bus: local channels at once, no broker yet (startBroker / attachBroker)
   static std::unique_ptr<Bus> host();
+  /// counts every change of who subscribes to the host's channels (a queue made or gone, a
+  /// channel offered to the broker): a publisher's hasSubscribers() holds while it stands
+  /// still, for a channel not offered (the broker's subscribers come and go unseen)
+  [[nodiscard]] const std::atomic<uint64_t>& readersChanged() const;
   /// throws Error when a broker already runs (checked before a host starts its own)
   static void checkNoBroker();
   /// starts a broker inside this process for a host bus; may run on another thread while

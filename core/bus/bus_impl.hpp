@@ -107,6 +107,7 @@ struct LocalChannel {
   uint32_t publishers{0};  // publishers in the host (none: it comes from other processes, if any)
   ChunkRing kept;          // the newest `history` messages, for late subscribers
   std::vector<LocalQueue*> queues;
+  std::atomic<uint64_t>* readers_changed{nullptr};   // the bus's, bumped when queues or out change
   std::vector<LocalChunk*> spare;                    // chunks to loan again
   std::unique_ptr<iox::popo::UntypedPublisher> out;  // offered: subscribers in other processes
   std::unique_ptr<iox::popo::UntypedSubscriber> in;  // listened: publishers in other processes
@@ -167,7 +168,8 @@ struct Bus::Impl {
   // the host's channels, by "topic type"
   std::mutex m;
   std::map<std::string, std::shared_ptr<LocalChannel>> channels;
-  std::map<uint32_t, uint32_t> room;  // offers the pools keep room for, per chunk class
+  std::atomic<uint64_t> readers_changed{0};  // Bus::readersChanged()
+  std::map<uint32_t, uint32_t> room;         // offers the pools keep room for, per chunk class
   std::map<uint32_t, uint32_t> offered_per_class;
   uint32_t pub_room{0}, sub_room{0}, offered{0}, listened{0};
   /// the channel (topic, type), made on first use

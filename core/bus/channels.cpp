@@ -192,6 +192,7 @@ Bus::Sub::Impl::~Impl() {
   local->q.clear();
   local->counted();
   ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
+  if (ch.readers_changed) ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
 }
 
 Bus::Impl::~Impl() {
@@ -212,8 +213,13 @@ std::shared_ptr<LocalChannel> Bus::Impl::channel(const std::string& topic, const
     ch = std::make_shared<LocalChannel>();
     ch->topic = topic;
     ch->type = type;
+    ch->readers_changed = &readers_changed;
   }
   return ch;
+}
+
+const std::atomic<uint64_t>& Bus::readersChanged() const {
+  return impl_->readers_changed;
 }
 
 Result<std::shared_ptr<LocalChannel>> Bus::Impl::find(const std::string& topic, const std::string& type) {
@@ -275,6 +281,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   }
   q->counted();
   ch.queues.push_back(q.get());
+  if (ch.readers_changed) ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
   s->local_ = q.get();
   s->impl_->local = std::move(q);
   return s;
@@ -329,6 +336,7 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
   // there while nobody listened would be stale when a tool next asks (echo -n 1 printed
   // odometry seconds old), so a tool gets the next message, as rostopic does
   ch->out = brokerPublisher(topic, type, ch->history);
+  if (ch->readers_changed) ch->readers_changed->fetch_add(1, std::memory_order_acq_rel);
   // what a late joiner would have had: the newest messages the channel keeps
   for (size_t i = 0; i < ch->kept.size(); ++i) toBroker(*ch, *ch->kept[i]);
   return {};

@@ -133,8 +133,13 @@ struct HostApi {
   // a publisher port for an instance, counted for the take() fast path; throws catsim::Error
   static PubHandle* addPub(Instance* in, const std::string& name, const std::string& type, uint32_t history,
                            uint32_t max_size) {
-    auto h = std::make_unique<PubHandle>(PubHandle{in->host, in->host->bus_->advertise(name, type, history, max_size),
-                                                   name, max_size, 0, nullptr, type});
+    auto h = std::make_unique<PubHandle>();
+    h->host = in->host;
+    h->pub = in->host->bus_->advertise(name, type, history, max_size);
+    h->readers_changed = &in->host->bus_->readersChanged();
+    h->topic = name;
+    h->max_size = max_size;
+    h->type = type;
     h->topic_published = &in->host->published_[name];
     PubHandle* raw = h.get();
     in->pubs[name] = raw;
@@ -468,7 +473,17 @@ struct HostApi {
     return paramFrom(v->params, name, type, out);
   }
 
-  static int hasSubscribers(void* pub) { return static_cast<PubHandle*>(pub)->pub->hasSubscribers() ? 1 : 0; }
+  // a publisher asks every tick of a channel nobody may read (a car's steering, its path):
+  // the answer holds until the bus's subscribers change, for a channel not offered
+  static int hasSubscribers(void* pub) {
+    auto* p = static_cast<PubHandle*>(pub);
+    const uint64_t now = p->readers_changed->load(std::memory_order_acquire);  // before asking
+    if (const uint64_t held = p->subscribed.load(std::memory_order_relaxed); held >> 1 == now)
+      return static_cast<int>(held & 1);
+    const bool yes = p->pub->hasSubscribers();
+    if (!p->pub->offered()) p->subscribed.store(now << 1 | (yes ? 1 : 0), std::memory_order_relaxed);
+    return yes ? 1 : 0;
+  }
 
   static int subscriptionCount(void* ctx) { return static_cast<int>(I(ctx)->spec.subscribes.size()); }
   static const ResolvedTopic* subscription(void* ctx, int i) {

@@ -24,10 +24,14 @@ class Host;
 
 /// a publisher as a plugin holds it
 struct PubHandle {
-  Host* host;
+  Host* host{nullptr};
   std::unique_ptr<Bus::Pub> pub;
+  /// hasSubscribers() as last asked: (readersChanged() then) << 1 | the answer; the bus's
+  /// count (UINT64_MAX: ask the channel)
+  std::atomic<uint64_t> subscribed{UINT64_MAX};
+  const std::atomic<uint64_t>* readers_changed{nullptr};
   std::string topic;
-  uint32_t max_size;
+  uint32_t max_size{0};
   uint64_t count{0};
   uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
   std::string type;

@@ -234,3 +234,28 @@ TEST_CASE("scale: a 1000-car host of either vehicle model, every vehicle topic o
     }
   }
 }
+
+TEST_CASE("scale: a message made only for a reader (a car's ~/steering) reaches a tool that attaches late",
+          "[integration][scale]") {
+  // the physics asks every tick whether anyone reads ~/steering; the answer is held until the
+  // channels' readers change, and a tool's echo is such a change
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  auto d = tempDir("late_reader");
+  writeFile(d / "s.yaml",
+            "step: 0.1\nvehicles:\n  - {robot: ego, cmd_speed: 3, cmd_steer: 0.2}\n"
+            "plugins:\n  - {plugin: physics_kinematic, params: {world: empty}}\n");
+  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "60"},
+             tempDir("late_reader_host"));
+  REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ticks pass with nobody reading
+  Result echo = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "echo", "/ego/steering", "-n", "1"},
+                    std::chrono::seconds(20));
+  INFO(echo.out << echo.err);
+  CHECK(echo.code == 0);
+  CHECK_THAT(echo.out, Catch::Contains("torque:") && Catch::Contains("z: 0.2"));
+  host.signal(SIGINT);
+  Result r = host.wait(std::chrono::seconds(20));
+  INFO(r.err);
+  CHECK(r.code == 0);
+  CHECK(noSharedMemoryLeft());
+}
