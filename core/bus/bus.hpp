@@ -159,10 +159,10 @@ class Bus::Sub {
  public:
   ~Sub();
   /// true and the oldest chunk when one waits
-  bool take(const void** payload, ChunkMeta* meta, bool* drained = nullptr);
+  bool take(const void** payload, ChunkMeta* meta);
   /// take and release at once: the oldest message (`latest`: the newest, the older ones
   /// dropped) copied into `out`, its first `size` bytes (zeros past its end)
-  bool takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, bool* drained = nullptr);
+  bool takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta);
   void release(const void* payload);
   /// how many messages of the host wait in this subscriber's queue, to be read without a
   /// lock (0: a take finds nothing, unless it pulls from other processes); nullptr for a

@@ -74,6 +74,11 @@ void toBroker(LocalChannel& ch, const LocalChunk& c) {
   ch.out->publish(p);
 }
 
+// under ch.m: a queue came or went, or the channel went to the broker (Bus::readersChanged)
+void countReaders(LocalChannel& ch) {
+  ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
+}
+
 // a message into every queue and the history (under ch.m); `broker`: copy it out when offered
 void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
   c->refs = static_cast<uint32_t>(ch.queues.size()) + (ch.history ? 1 : 0);
@@ -192,7 +197,7 @@ Bus::Sub::Impl::~Impl() {
   local->q.clear();
   local->counted();
   ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
-  if (ch.readers_changed) ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
+  countReaders(ch);
 }
 
 Bus::Impl::~Impl() {
@@ -281,7 +286,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   }
   q->counted();
   ch.queues.push_back(q.get());
-  if (ch.readers_changed) ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
+  countReaders(ch);
   s->local_ = q.get();
   s->impl_->local = std::move(q);
   return s;
@@ -336,7 +341,7 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
   // there while nobody listened would be stale when a tool next asks (echo -n 1 printed
   // odometry seconds old), so a tool gets the next message, as rostopic does
   ch->out = brokerPublisher(topic, type, ch->history);
-  if (ch->readers_changed) ch->readers_changed->fetch_add(1, std::memory_order_acq_rel);
+  countReaders(*ch);
   // what a late joiner would have had: the newest messages the channel keeps
   for (size_t i = 0; i < ch->kept.size(); ++i) toBroker(*ch, *ch->kept[i]);
   return {};
@@ -438,7 +443,7 @@ bool Bus::Pub::offered() const {
 
 Bus::Sub::~Sub() = default;
 
-bool Bus::Sub::take(const void** payload, ChunkMeta* meta, bool* drained) {
+bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
   if (LocalQueue* q = local_) {
     auto& ch = *q->ch;
     std::lock_guard<ChannelLock> lock(ch.m);
@@ -449,13 +454,11 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta, bool* drained) {
     q->counted();
     *payload = c->payload();
     *meta = c->meta;
-    if (drained) *drained = q->q.empty() && !ch.in;
     return true;  // its reference passes to the taker until release
   }
   checkStillAttached();
   auto r = impl_->sub->take();
   if (r.has_error()) return false;
-  if (drained) *drained = false;
   *payload = r.value();
   const auto* h = iox::mepoo::ChunkHeader::fromUserPayload(*payload);
   const auto* m = static_cast<const ChunkMeta*>(h->userHeader());
@@ -476,7 +479,7 @@ void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
 }
 }  // namespace
 
-bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, bool* drained) {
+bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta) {
   if (LocalQueue* q = local_) {
     auto& ch = *q->ch;
     std::lock_guard<ChannelLock> lock(ch.m);
@@ -494,15 +497,14 @@ bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta, 
     *meta = c->meta;
     copyOut(out, size, c->payload(), c->meta.used);
     unref(ch, c);
-    if (drained) *drained = q->q.empty() && !ch.in;
     return true;
   }
   const void* p = nullptr;
-  if (!take(&p, meta, drained)) return false;
+  if (!take(&p, meta)) return false;
   if (latest) {
     const void* newer = nullptr;
     ChunkMeta m;
-    while (take(&newer, &m, drained)) {
+    while (take(&newer, &m)) {
       release(p);
       p = newer;
       *meta = m;

@@ -130,7 +130,7 @@ struct HostApi {
     return t;
   }
 
-  // a publisher port for an instance, counted for the take() fast path; throws catsim::Error
+  // a publisher port for an instance, its publishes counted per topic (runs_on triggers); throws catsim::Error
   static PubHandle* addPub(Instance* in, const std::string& name, const std::string& type, uint32_t history,
                            uint32_t max_size) {
     auto h = std::make_unique<PubHandle>();

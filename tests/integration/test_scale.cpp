@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <memory>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -31,6 +32,18 @@ size_t countOf(const std::string& text, const std::string& what) {
 bool joinable(pid_t host) {
   Result r = run({bin("catsim-topic"), "--host", std::to_string(host), "list"}, std::chrono::seconds(10));
   return r.code == 0 && r.out.find("/clock") != std::string::npos;
+}
+
+/// a scenario (its text, written to d/s.yaml) in an isolated host at real time for `duration`
+/// s, once tools can join it
+std::unique_ptr<Child> joinedHost(const fs::path& d, const std::string& scenario, const std::string& duration) {
+  writeFile(d / "s.yaml", scenario);
+  auto host =
+      std::make_unique<Child>(std::vector<std::string>{bin("catsim-host"), "--isolated", (d / "s.yaml").string(),
+                                                       "--rtf", "1", "--duration", duration},
+                              tempDir(d.filename().string() + "_host"));
+  REQUIRE(eventually([&] { return joinable(host->pid()); }, std::chrono::seconds(60)));
+  return host;
 }
 
 /// a scenario of n counters (robots r0 ... r<n-1>), each publishing /r<i>/count
@@ -94,13 +107,11 @@ TEST_CASE("scale: 1000 cars with physics alone: tools read 40 cars, and one driv
   // it listens only when a tool asks, so the broker's subscriber ports stay for the tools
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   auto d = tempDir("deaf");
-  writeFile(d / "s.yaml",
-            "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
-            "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n");
-  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "60"},
-             tempDir("deaf_host"));
-  const std::string pid = std::to_string(host.pid());
-  REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+  auto host = joinedHost(d,
+                         "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
+                         "plugins:\n  - {plugin: physics_bullet, params: {world: empty}}\n",
+                         "60");
+  const std::string pid = std::to_string(host->pid());
   std::vector<std::string> topics;
   for (int i = 0; i < 40; ++i) topics.push_back("/car" + std::to_string(25 * i) + "/vel");
   std::vector<std::string> rec = {bin("catsim-bag"), "--host", pid, "record", "-O", (d / "forty.bag").string()};
@@ -125,8 +136,8 @@ TEST_CASE("scale: 1000 cars with physics alone: tools read 40 cars, and one driv
   Result rr = recorder.wait(std::chrono::seconds(20));
   INFO(rr.err);
   CHECK(rr.code == 0);
-  host.signal(SIGINT);
-  Result r = host.wait(std::chrono::seconds(20));
+  host->signal(SIGINT);
+  Result r = host->wait(std::chrono::seconds(20));
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK(r.err.find("refused") == std::string::npos);
@@ -208,26 +219,23 @@ TEST_CASE("scale: a 1000-car host of either vehicle model, every vehicle topic o
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
   for (std::string model : {"kinematic", "bullet"}) {
     DYNAMIC_SECTION(model) {
-      auto d = tempDir("answer_" + model);
-      writeFile(d / "s.yaml",
-                "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
-                "plugins:\n  - {plugin: physics_" +
-                    model + ", params: {world: empty}}\n");
-      Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "120"},
-                 tempDir("answer_host_" + model));
-      REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+      auto host = joinedHost(tempDir("answer_" + model),
+                             "step: 0.01\nvehicles:\n  - {repeat: 1000, robot: car$(index), X: $(eval 12 * index)}\n"
+                             "plugins:\n  - {plugin: physics_" +
+                                 model + ", params: {world: empty}}\n",
+                             "120");
       // the host is running at real time with 1000 cars' vel, odom and steering: the newest
       // /clock comes back (the bound only tells an answer from none on a loaded machine)
       auto t0 = std::chrono::steady_clock::now();
-      Result echo = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "echo", "/clock", "-n", "1"},
+      Result echo = run({bin("catsim-topic"), "--host", std::to_string(host->pid()), "echo", "/clock", "-n", "1"},
                         std::chrono::seconds(20));
       double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       INFO(echo.out << echo.err << " in " << took << " s");
       CHECK(echo.code == 0);
       CHECK_THAT(echo.out, Catch::Contains("clock:\n  secs: "));
       CHECK(took < 10);
-      host.signal(SIGINT);
-      Result r = host.wait(std::chrono::seconds(20));
+      host->signal(SIGINT);
+      Result r = host->wait(std::chrono::seconds(20));
       INFO(r.err);
       CHECK(r.code == 0);
       CHECK(noSharedMemoryLeft());
@@ -240,21 +248,18 @@ TEST_CASE("scale: a message made only for a reader (a car's ~/steering) reaches 
   // the physics asks every tick whether anyone reads ~/steering; the answer is held until the
   // channels' readers change, and a tool's echo is such a change
   ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
-  auto d = tempDir("late_reader");
-  writeFile(d / "s.yaml",
-            "step: 0.1\nvehicles:\n  - {robot: ego, cmd_speed: 3, cmd_steer: 0.2}\n"
-            "plugins:\n  - {plugin: physics_kinematic, params: {world: empty}}\n");
-  Child host({bin("catsim-host"), "--isolated", (d / "s.yaml").string(), "--rtf", "1", "--duration", "60"},
-             tempDir("late_reader_host"));
-  REQUIRE(eventually([&] { return joinable(host.pid()); }, std::chrono::seconds(60)));
+  auto host = joinedHost(tempDir("late_reader"),
+                         "step: 0.1\nvehicles:\n  - {robot: ego, cmd_speed: 3, cmd_steer: 0.2}\n"
+                         "plugins:\n  - {plugin: physics_kinematic, params: {world: empty}}\n",
+                         "60");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // ticks pass with nobody reading
-  Result echo = run({bin("catsim-topic"), "--host", std::to_string(host.pid()), "echo", "/ego/steering", "-n", "1"},
+  Result echo = run({bin("catsim-topic"), "--host", std::to_string(host->pid()), "echo", "/ego/steering", "-n", "1"},
                     std::chrono::seconds(20));
   INFO(echo.out << echo.err);
   CHECK(echo.code == 0);
   CHECK_THAT(echo.out, Catch::Contains("torque:") && Catch::Contains("z: 0.2"));
-  host.signal(SIGINT);
-  Result r = host.wait(std::chrono::seconds(20));
+  host->signal(SIGINT);
+  Result r = host->wait(std::chrono::seconds(20));
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK(noSharedMemoryLeft());

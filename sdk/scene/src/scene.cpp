@@ -77,15 +77,16 @@ int WorldLayout::vehicle(std::string_view robot) const {
 }
 
 namespace {
-VehicleShape shapeOf(const world::Description& d, size_t i) {
-  const world::Model& m = d.modelOf(i);
+// a car's shape from its model (a world::Model, or a message's VehicleModel: the same fields)
+template <class Model>
+VehicleShape shapeOf(std::string_view robot, const Model& m, uint32_t model) {
   VehicleShape s;
-  s.robot = d.vehicles[i].robot;
+  s.robot = std::string(robot);
   s.body_min = {static_cast<float>(m.body_min.x), static_cast<float>(m.body_min.y), static_cast<float>(m.body_min.z)};
   s.body_max = {static_cast<float>(m.body_max.x), static_cast<float>(m.body_max.y), static_cast<float>(m.body_max.z)};
   s.wheel_radius = static_cast<float>(m.wheel_radius);
   s.wheelbase = static_cast<float>(m.wheelbase);
-  s.model = d.vehicles[i].model;
+  s.model = model;
   return s;
 }
 }  // namespace
@@ -97,7 +98,8 @@ WorldLayout layoutOf(const world::Description& d) {
     w.ring_width = r->width;
   }
   w.vehicles.reserve(d.vehicles.size());
-  for (size_t i = 0; i < d.vehicles.size(); ++i) w.vehicles.push_back(shapeOf(d, i));
+  for (size_t i = 0; i < d.vehicles.size(); ++i)
+    w.vehicles.push_back(shapeOf(d.vehicles[i].robot, d.modelOf(i), d.vehicles[i].model));
   return w;
 }
 
@@ -118,17 +120,7 @@ WorldLayout readLayout(const msg::catsim_msgs::WorldDescription& m, std::string_
     if (v.model >= m.models.size())
       throw Error("/world/description: vehicle '" + std::string(robot) + "' names model " + std::to_string(v.model) +
                   " of " + std::to_string(m.models.size()));
-    const auto& md = m.models[v.model];
-    VehicleShape s;
-    s.robot = std::string(robot);
-    s.body_min = {static_cast<float>(md.body_min.x), static_cast<float>(md.body_min.y),
-                  static_cast<float>(md.body_min.z)};
-    s.body_max = {static_cast<float>(md.body_max.x), static_cast<float>(md.body_max.y),
-                  static_cast<float>(md.body_max.z)};
-    s.wheel_radius = static_cast<float>(md.wheel_radius);
-    s.wheelbase = static_cast<float>(md.wheelbase);
-    s.model = v.model;
-    w.vehicles.push_back(std::move(s));
+    w.vehicles.push_back(shapeOf(robot, m.models[v.model], v.model));
     break;
   }
   return w;
@@ -427,7 +419,7 @@ void Scene::describe(const world::Description& d) {
                                                     {0.95f, 0.75f, 0.10f}, {0.15f, 0.60f, 0.20f},
                                                     {0.55f, 0.20f, 0.65f}, {0.95f, 0.45f, 0.10f}};
   for (size_t i = 0; i < d.vehicles.size(); ++i) {
-    VehicleShape s = shapeOf(d, i);
+    VehicleShape s = shapeOf(d.vehicles[i].robot, d.modelOf(i), d.vehicles[i].model);
     s.color = kCarColors[m.shapes.size() % 6];
     m.shapes.push_back(s);
   }
