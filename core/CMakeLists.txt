@@ -3,6 +3,7 @@
 add_library(catsim_core SHARED
   config/yaml_doc.cpp
   config/manifest.cpp
+  config/plugin_index.cpp
   config/scenario.cpp
   config/resolve.cpp
   config/expand.cpp

@@ -237,15 +237,58 @@ static std::vector<ParamSpec> parseParamSpecs(const Node& ps) {
   return out;
 }
 
+void parseIndexFields(const Node& root, Manifest& m) {
+  m.name = root["name"].str();
+  m.vehicle_params = parseParamSpecs(root["vehicle_params"]);
+  if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
+  if (!root.has("per_vehicle")) return;
+  Node pv = root["per_vehicle"];
+  pv.expectMap({"switch", "switches"});
+  m.per_vehicle_instances = true;
+  auto field = [&](const Node& at, const std::string& f) {
+    const ParamSpec* sw = m.vehicleParam(f);
+    if (!sw || sw->type != ParamType::kBool) at.fail("names '" + f + "', which is not a bool field of vehicle_params");
+  };
+  if (pv.has("switch")) {
+    field(pv["switch"], pv["switch"].str());
+    m.switches.push_back({pv["switch"].str(), false, {}, {}});
+  }
+  if (pv.has("switches")) {
+    Node ss = pv["switches"];
+    if (!ss.node.IsMap()) ss.fail("expected a map of vehicle field to {params: {...}, remap: {...}}");
+    for (auto it = ss.node.begin(); it != ss.node.end(); ++it) {
+      std::string f = it->first.as<std::string>();
+      Node s{it->second, ss.file, ss.join(f)};
+      field(s, f);
+      Manifest::VehicleSwitch sw{f, true, {}, {}};
+      if (!s.node.IsNull()) {
+        s.expectMap({"params", "remap"});
+        for (const char* what : {"params", "remap"}) {
+          if (!s.has(what)) continue;
+          Node kv = s[what];
+          if (!kv.node.IsMap()) kv.fail("expected a map");
+          for (auto i = kv.node.begin(); i != kv.node.end(); ++i)
+            (std::string(what) == "params" ? sw.params : sw.remap)[i->first.as<std::string>()] =
+                Node{i->second, kv.file, kv.join(i->first.as<std::string>())}.scalarText();
+        }
+      }
+      m.switches.push_back(std::move(sw));
+    }
+  }
+}
+
 Manifest loadManifest(const fs::path& file) {
-  Node root = loadYamlFile(file.string(), "manifest");
+  return loadManifest(loadYamlFile(file.string(), "manifest"), file);
+}
+
+Manifest loadManifest(const Node& root, const fs::path& file) {
   root.expectMap({"name",         "kind",       "library",          "phase",          "priority",    "rate_param",
                   "doc",          "params",     "vehicle_params",   "publishes",      "subscribes",  "subscribes_all",
                   "scenario_key", "option",     "publishes_any",    "subscribes_any", "free_params", "per_vehicle",
                   "runs_on",      "interposes", "parallel_shutdown"});
   Manifest m;
   m.file = file;
-  m.name = root["name"].str();
+  parseIndexFields(root, m);
   m.kind = root["kind"].str();
   static const std::set<std::string> kKinds{"physics", "sensor", "injector", "controller", "recorder", "bridge"};
   if (!kKinds.count(m.kind))
@@ -263,7 +306,6 @@ Manifest loadManifest(const fs::path& file) {
   if (root.has("priority")) m.priority = parsePriority(root["priority"]);
   if (root.has("doc")) m.doc = root["doc"].str();
   m.params = parseParamSpecs(root["params"]);
-  m.vehicle_params = parseParamSpecs(root["vehicle_params"]);
   if (root.has("rate_param")) {
     m.rate_param = root["rate_param"].str();
     const ParamSpec* rp = m.param(m.rate_param);
@@ -277,7 +319,6 @@ Manifest loadManifest(const fs::path& file) {
     m.subscribes_all = static_cast<uint32_t>(q);
   }
   if (root.has("parallel_shutdown")) m.parallel_shutdown = root["parallel_shutdown"].boolean();
-  if (root.has("scenario_key")) m.scenario_key = root["scenario_key"].str();
   if (root.has("option")) {
     Node o = root["option"];
     o.expectMap({"flag", "param", "doc"});
@@ -288,42 +329,6 @@ Manifest loadManifest(const fs::path& file) {
       o["flag"].fail("expected --name (lowercase letters and -), got '" + opt.flag + "'");
     if (!m.param(opt.param)) o["param"].fail("names no parameter of the plugin");
     m.option = opt;
-  }
-  if (root.has("per_vehicle")) {
-    Node pv = root["per_vehicle"];
-    pv.expectMap({"switch", "switches"});
-    m.per_vehicle_instances = true;
-    auto field = [&](const Node& at, const std::string& f) {
-      const ParamSpec* sw = m.vehicleParam(f);
-      if (!sw || sw->type != ParamType::kBool)
-        at.fail("names '" + f + "', which is not a bool field of vehicle_params");
-    };
-    if (pv.has("switch")) {
-      field(pv["switch"], pv["switch"].str());
-      m.switches.push_back({pv["switch"].str(), false, {}, {}});
-    }
-    if (pv.has("switches")) {
-      Node ss = pv["switches"];
-      if (!ss.node.IsMap()) ss.fail("expected a map of vehicle field to {params: {...}, remap: {...}}");
-      for (auto it = ss.node.begin(); it != ss.node.end(); ++it) {
-        std::string f = it->first.as<std::string>();
-        Node s{it->second, ss.file, ss.join(f)};
-        field(s, f);
-        Manifest::VehicleSwitch sw{f, true, {}, {}};
-        if (!s.node.IsNull()) {
-          s.expectMap({"params", "remap"});
-          for (const char* what : {"params", "remap"}) {
-            if (!s.has(what)) continue;
-            Node kv = s[what];
-            if (!kv.node.IsMap()) kv.fail("expected a map");
-            for (auto i = kv.node.begin(); i != kv.node.end(); ++i)
-              (std::string(what) == "params" ? sw.params : sw.remap)[i->first.as<std::string>()] =
-                  Node{i->second, kv.file, kv.join(i->first.as<std::string>())}.scalarText();
-          }
-        }
-        m.switches.push_back(std::move(sw));
-      }
-    }
   }
   if (root.has("publishes_any")) {
     Node a = root["publishes_any"];
@@ -534,36 +539,62 @@ static fs::path searchManifest(const std::string& name, const std::string& asked
               "; found: " + joinKeys(listPlugins(), ", ", "none") + ")");
 }
 
+namespace {
+
+// a plugin per vehicle asks for the same manifest a thousand times, and a scenario's index reads
+// every manifest once: each file is read once, and its instances share it
+struct ManifestCache {
+  std::mutex m;
+  std::map<std::string, std::shared_ptr<const Manifest>> by_file;
+  std::map<std::pair<std::string, std::string>, std::string> found;  // (plugin path, name) -> file
+};
+
+ManifestCache& manifestCache() {
+  static ManifestCache c;
+  return c;
+}
+
+std::shared_ptr<const Manifest> cachedManifest(const fs::path& file) {
+  auto& c = manifestCache();
+  {
+    std::lock_guard<std::mutex> lock(c.m);
+    if (auto it = c.by_file.find(file.string()); it != c.by_file.end()) return it->second;
+  }
+  auto m = std::make_shared<const Manifest>(loadManifest(file));
+  std::lock_guard<std::mutex> lock(c.m);
+  return c.by_file.emplace(file.string(), std::move(m)).first->second;  // the first of two readers wins
+}
+
+void checkFolder(const Manifest& m, const fs::path& file, const std::string& name) {
+  if (m.name != name)
+    throw Error(file.string() + ": name: manifest says '" + m.name + "' but lives in folder '" + name + "'");
+}
+
+}  // namespace
+
 ManifestRef findPlugin(const std::string& name, const std::string& asked_where) {
-  // a plugin per vehicle asks for the same manifest a thousand times: it is searched for and
-  // read once (the search, by the plugin path it was made with), and its instances share it
-  static std::mutex cache_m;
-  static std::map<std::string, std::shared_ptr<const Manifest>> cache;
-  static std::map<std::pair<std::string, std::string>, std::string> found;  // (path, name) -> file
+  auto& c = manifestCache();
   const char* env = std::getenv("CATSIM_PLUGIN_PATH");
   const std::pair<std::string, std::string> asked{env ? env : "", name};
   fs::path file;
   {
-    std::lock_guard<std::mutex> lock(cache_m);
-    if (auto it = found.find(asked); it != found.end()) file = it->second;
+    std::lock_guard<std::mutex> lock(c.m);
+    if (auto it = c.found.find(asked); it != c.found.end()) file = it->second;
   }
   if (file.empty()) file = searchManifest(name, asked_where);
-  std::shared_ptr<const Manifest> m;
-  {
-    std::lock_guard<std::mutex> lock(cache_m);
-    auto it = cache.find(file.string());
-    if (it != cache.end()) m = it->second;
-  }
-  if (!m) {
-    m = std::make_shared<const Manifest>(loadManifest(file));
-    std::lock_guard<std::mutex> lock(cache_m);
-    cache.emplace(file.string(), m);
-  }
-  if (name[0] != '/' && m->name != name)
-    throw Error(file.string() + ": name: manifest says '" + m->name + "' but lives in folder '" + name + "'");
-  std::lock_guard<std::mutex> lock(cache_m);
-  found.emplace(asked, file.string());
+  std::shared_ptr<const Manifest> m = cachedManifest(file);
+  if (name[0] != '/') checkFolder(*m, file, name);
+  std::lock_guard<std::mutex> lock(c.m);
+  c.found.emplace(asked, file.string());
   return ManifestRef(std::move(m));
+}
+
+ManifestRef keepManifest(const fs::path& file, Manifest m) {
+  auto& c = manifestCache();
+  auto p = std::make_shared<const Manifest>(std::move(m));
+  std::lock_guard<std::mutex> lock(c.m);
+  c.by_file[file.string()] = p;  // read since: the newest text wins
+  return ManifestRef(std::move(p));
 }
 
 }  // namespace catsim::core

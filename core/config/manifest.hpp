@@ -28,6 +28,7 @@ struct ParamValue {
   int64_t i{0};
   double d{0};
   std::string s;  // always the text form, for every type
+  bool operator==(const ParamValue&) const = default;
 };
 
 struct ParamSpec {
@@ -41,6 +42,7 @@ struct ParamSpec {
   /// parameter without it is one the plugin reads
   std::optional<OutputKind> output;
   std::vector<std::string> extensions;  // a path's allowed endings (".png"), any case; empty: any
+  bool operator==(const ParamSpec&) const = default;
 };
 
 enum class Phase { kPreStep = 0, kStep = 1, kPostStep = 2 };
@@ -102,6 +104,7 @@ struct Manifest {
     bool named_by_field{false};                 // the instance is <robot>.<field> (else <robot>.<plugin>)
     std::map<std::string, std::string> params;  // parameters the switch sets (text, as a scenario writes them)
     std::map<std::string, std::string> remap;   // declared topic -> channel
+    bool operator==(const VehicleSwitch&) const = default;
   };
   std::vector<VehicleSwitch> switches;
   // publishes_any: may advertise topics known only at run time (a bag player), up to
@@ -138,6 +141,11 @@ class ManifestRef {
 
 /// reads and checks a manifest file
 Manifest loadManifest(const std::filesystem::path& file);
+/// checks a manifest already read (`root`, from `file`)
+Manifest loadManifest(const Node& root, const std::filesystem::path& file);
+/// the fields of a manifest a scenario's index of every plugin needs (name, scenario_key,
+/// vehicle_params, per_vehicle), read into `m` and checked as loadManifest does
+void parseIndexFields(const Node& root, Manifest& m);
 /// reads a scalar as a parameter of `spec`, checking type, range and choices
 ParamValue parseParamValue(const ParamSpec& spec, const Node& n);
 /// the manifest as a user reads it (for --describe)
@@ -149,5 +157,8 @@ std::vector<std::filesystem::path> pluginSearchPath();
 ManifestRef findPlugin(const std::string& name_or_path, const std::string& asked_where);
 /// every plugin on the search path (name -> manifest file), first match wins
 std::map<std::string, std::filesystem::path> listPlugins();
+
+/// `m` (just read from `file`) kept as findPlugin's copy of that file, in place of any older one
+ManifestRef keepManifest(const std::filesystem::path& file, Manifest m);
 
 }  // namespace catsim::core

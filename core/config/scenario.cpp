@@ -1,4 +1,5 @@
 #include "scenario.hpp"
+#include "plugin_index.hpp"
 
 #include "scenario_loader.hpp"
 #include "wire.hpp"
@@ -99,16 +100,13 @@ namespace detail {
 const Loader::PluginIndex& Loader::pluginIndex() {
   static const PluginIndex index = [] {
     PluginIndex ix;
-    for (auto& [name, mf] : listPlugins()) {
-      try {
-        Manifest man = loadManifest(mf);
-        if (!man.scenario_key.empty()) ix.by_key.emplace(man.scenario_key, name);
-        if (man.per_vehicle_instances && !man.switches.empty()) {
-          ix.per_vehicle.emplace(name, man.switches);
-          for (auto& vp : man.vehicle_params) ix.switch_fields.emplace(vp.name, std::make_pair(vp, name));
-        }
-      } catch (const Error&) {
-        // a broken manifest is reported when a scenario uses that plugin
+    // a broken manifest is reported when a scenario uses that plugin
+    for (auto& p : summarizePlugins()) {
+      const Manifest& man = p.fields;
+      if (!man.scenario_key.empty()) ix.by_key.emplace(man.scenario_key, p.name);
+      if (man.per_vehicle_instances && !man.switches.empty()) {
+        ix.per_vehicle.emplace(p.name, man.switches);
+        for (auto& vp : man.vehicle_params) ix.switch_fields.emplace(vp.name, std::make_pair(vp, p.name));
       }
     }
     return ix;
