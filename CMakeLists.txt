@@ -50,11 +50,11 @@ if(CATSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-foreach(lib catsim_core catsim_bag catsim_plot catsim_world catsim_scene catsim_testing)
+foreach(lib catsim_core catsim_bag catsim_plot catsim_world catsim_road catsim_scene catsim_testing)
   set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
 endforeach()
 
-# the SDK package: find_package(catsim) -> catsim::sdk, catsim::bag, catsim::plot, catsim::world, catsim::scene,
+# the SDK package: find_package(catsim) -> catsim::sdk, catsim::bag, catsim::plot, catsim::world, catsim::road, catsim::scene,
 # catsim::testing, catsim_add_plugin()
 include(CMakePackageConfigHelpers)
 install(EXPORT catsimTargets NAMESPACE catsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/catsim)

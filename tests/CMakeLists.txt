@@ -18,7 +18,7 @@ add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/te
                                  core/test_scenario_fuzz.cpp sdk/test_codec.cpp sdk/test_world.cpp sdk/test_ros2_types.cpp
                                  sdk/test_ros2_cdr.cpp)
 find_library(FASTCDR_LIBRARY fastcdr REQUIRED)  # eProsima Fast-CDR: the other CDR implementation the tests hold ours to
-target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal catsim::world catsim::scene catsim::ros2
+target_link_libraries(catsim_unit_tests PRIVATE catsim_test_main catsim_core_internal catsim::world catsim::road catsim::scene catsim::ros2
                                                 ${FASTCDR_LIBRARY})
 target_compile_definitions(catsim_unit_tests PRIVATE ${test_defs})
 add_dependencies(catsim_unit_tests catsim_stepvel catsim_counter catsim_probe catsim_physics_bullet catsim_bag_recorder)

@@ -14,7 +14,7 @@ set_tests_properties("bench: channel round trip runs" "bench: start to first tic
                      PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 add_executable(bench_vehicles bench_vehicles.cpp)
-target_link_libraries(bench_vehicles PRIVATE catsim_core_internal catsim_physics_core)
+target_link_libraries(bench_vehicles PRIVATE catsim_core_internal catsim_physics_bullet_sim)
 target_compile_definitions(bench_vehicles PRIVATE ${test_defs})
 add_dependencies(bench_vehicles catsim_physics_bullet)
 add_test(NAME "bench: vehicles on the ring runs" COMMAND bench_vehicles --quick)
@@ -35,7 +35,7 @@ add_test(NAME "bench: sensors runs" COMMAND bench_sensors --quick)
 set_tests_properties("bench: sensors runs" PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 600)
 
 add_executable(bench_paper bench_paper.cpp)
-target_link_libraries(bench_paper PRIVATE catsim_core_internal catsim_physics_core)
+target_link_libraries(bench_paper PRIVATE catsim_core_internal catsim_physics_bullet_sim)
 target_compile_definitions(bench_paper PRIVATE ${test_defs})
 add_dependencies(bench_paper catsim_physics_bullet catsim_velinjector catsim_velocity_control catsim_obstaclestopper
                  catsim_laser catsim_distance_estimator catsim_bag_recorder catsim_plotter catsim_idm catsim_gap_truth

@@ -344,6 +344,27 @@ TEST_CASE(
   CHECK(k["collisions"] == 0);
 }
 
+TEST_CASE("ring road: the kinematic ring without sensors loads neither Bullet nor a ray caster",
+          "[integration][experiments]") {
+  // the loader names every library it maps (LD_DEBUG=libs): the kinematic car's plugin and the
+  // road's plugins (gap_truth, path_follower, traffic_metrics) need neither
+  plugins();
+  ::setenv("LD_DEBUG", "libs", 1);
+  Result r = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1",
+                  "outputs:=false", "duration:=1", "--quiet"});
+  ::unsetenv("LD_DEBUG");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.err, Catch::Contains("libcatsim_physics_kinematic.so") && Catch::Contains("libcatsim_gap_truth.so"));
+  CHECK_THAT(r.err, !Catch::Contains("libBullet") && !Catch::Contains("libembree") && !Catch::Contains("libtbb"));
+  // the Bullet ring does load Bullet (the check above can see a library)
+  ::setenv("LD_DEBUG", "libs", 1);
+  Result b = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=bullet", "outputs:=false",
+                  "duration:=0.1", "--quiet"});
+  ::unsetenv("LD_DEBUG");
+  REQUIRE(b.code == 0);
+  CHECK_THAT(b.err, Catch::Contains("libBulletDynamics"));
+}
+
 TEST_CASE("paper experiment: with the kinematic car the ego closes to the same headway, without contact",
           "[integration][experiments]") {
   plugins();

@@ -19,7 +19,7 @@ root = pathlib.Path(sys.argv[1])
 problems = []
 include = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]', re.M)
 sdk_headers = {p.relative_to(root / "sdk" / "include").as_posix() for p in (root / "sdk" / "include").rglob("*.h*")}
-# the libraries beside the SDK: every sdk/<lib>/include (bag, plot, world, scene, ros2, python, ...)
+# the libraries beside the SDK: every sdk/<lib>/include (bag, plot, world, road, scene, ros2, python, ...)
 for inc in sorted((root / "sdk").glob("*/include")):
     sdk_headers |= {p.relative_to(inc).as_posix() for p in inc.rglob("*.h*")}
 client_headers = {p.relative_to(root / "core" / "client" / "include").as_posix()

@@ -2,7 +2,7 @@
 // the text older bags carry, and the one CAT Vehicle.
 #include <catsim/error.hpp>
 #include <catsim/msg/wire.hpp>
-#include <catsim/scene/scene.hpp>
+#include <catsim/road/road.hpp>
 #include <catsim/world/world.hpp>
 
 #include <catch2/catch.hpp>
@@ -75,9 +75,9 @@ TEST_CASE("scene: one car's layout of a description is the whole layout's entry 
           "[sdk][world]") {
   cw::Description d = sample();
   cw::Image img = cw::encode(d, 0);
-  const auto whole = catsim::scene::readLayout(img.message());
+  const auto whole = catsim::road::readLayout(img.message());
   for (std::string robot : {"a", "b", "c"}) {
-    const auto one = catsim::scene::readLayout(img.message(), robot);
+    const auto one = catsim::road::readLayout(img.message(), robot);
     CHECK(one.ring_radius == whole.ring_radius);
     CHECK(one.ring_width == whole.ring_width);
     REQUIRE(one.vehicles.size() == 1);
@@ -90,15 +90,14 @@ TEST_CASE("scene: one car's layout of a description is the whole layout's entry 
     CHECK(one.vehicles[0].wheel_radius == w.wheel_radius);
     CHECK(one.vehicle(robot) == 0);
   }
-  CHECK(catsim::scene::readLayout(img.message(), "z").vehicles.empty());
+  CHECK(catsim::road::readLayout(img.message(), "z").vehicles.empty());
   d.roads.clear();
-  CHECK_FALSE(catsim::scene::readLayout(cw::encode(d, 0).message(), "a").hasRing());
+  CHECK_FALSE(catsim::road::readLayout(cw::encode(d, 0).message(), "a").hasRing());
   // a vehicle naming a model the message lacks: the same line the whole read gives
   cw::Image bad = cw::encode(sample(), 0);
   const_cast<catsim::msg::catsim_msgs::WorldDescription&>(bad.message()).vehicles[1].model = 7;
-  CHECK_THROWS_WITH(catsim::scene::readLayout(bad.message(), "b"),
-                    "/world/description: vehicle 'b' names model 7 of 2");
-  CHECK_THROWS_WITH(catsim::scene::readLayout(bad.message()), "/world/description: vehicle 'b' names model 7 of 2");
+  CHECK_THROWS_WITH(catsim::road::readLayout(bad.message(), "b"), "/world/description: vehicle 'b' names model 7 of 2");
+  CHECK_THROWS_WITH(catsim::road::readLayout(bad.message()), "/world/description: vehicle 'b' names model 7 of 2");
 }
 
 TEST_CASE("world: the CAT Vehicle is one model, with the frames its sensors are mounted on", "[sdk][world]") {

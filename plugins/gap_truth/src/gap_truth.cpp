@@ -3,7 +3,7 @@
 #include <catsim/msg/geometry_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
-#include <catsim/scene/scene.hpp>
+#include <catsim/road/road.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -34,11 +34,11 @@ class GapTruth {
   }
 
   void postStep(const catsim::sdk::StepInfo&) {
-    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(*d), described_ = true;
+    if (auto d = desc_.takeLatest()) layout_ = catsim::road::readLayout(*d), described_ = true;
     auto st = state_.takeLatest();
     if (!st || !described_) return;
-    catsim::scene::roadCars(layout_, *st, cars_);
-    catsim::scene::leaders(layout_, cars_, lane_, leads_, order_);
+    catsim::road::roadCars(layout_, *st, cars_);
+    catsim::road::leaders(layout_, cars_, lane_, leads_, order_);
     // the publishers in /world/state's order, looked up by name when that order changes; each
     // car's two messages on the host's threads (a car's block on the thread its IDM runs on)
     if (by_index_.size() != cars_.size()) by_index_.assign(cars_.size(), {});
@@ -69,15 +69,15 @@ class GapTruth {
   catsim::sdk::Context* ctx_{nullptr};  // the instance's (it lives as long as the instance)
   double lane_{2.5}, empty_{250};
   bool described_{false};
-  catsim::scene::WorldLayout layout_;
+  catsim::road::WorldLayout layout_;
   std::map<std::string, Out> outs_;
   struct Slot {
     std::string robot;
     Out* out{nullptr};
   };
   std::vector<Slot> by_index_;
-  std::vector<catsim::scene::RoadCar> cars_;
-  std::vector<catsim::scene::Lead> leads_;
+  std::vector<catsim::road::RoadCar> cars_;
+  std::vector<catsim::road::Lead> leads_;
   std::vector<size_t> order_;
   catsim::sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
   catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;

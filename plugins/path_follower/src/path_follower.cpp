@@ -4,7 +4,7 @@
 #include <catsim/msg/nav_msgs.hpp>
 #include <catsim/msg/std_msgs.hpp>
 #include <catsim/plugin.hpp>
-#include <catsim/scene/scene.hpp>
+#include <catsim/road/road.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +33,7 @@ class PathFollower {
 
   void preStep(const catsim::sdk::StepInfo&) {
     if (auto d = desc_.takeLatest()) {
-      auto w = catsim::scene::readLayout(*d, robot_);  // the ring and this car only
+      auto w = catsim::road::readLayout(*d, robot_);  // the ring and this car only
       ring_r_ = w.ring_radius;
       if (int i = w.vehicle(robot_); i >= 0) wheelbase_ = w.vehicles[static_cast<size_t>(i)].wheelbase;
       if (path_ == "ring" && !w.hasRing()) throw catsim::Error("path: ring, but the world has no ring road");

@@ -5,7 +5,7 @@
 #include <catsim/msg/text.hpp>
 #include <catsim/plot/plot.hpp>
 #include <catsim/plugin.hpp>
-#include <catsim/scene/scene.hpp>
+#include <catsim/road/road.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -54,13 +54,13 @@ class TrafficMetrics {
         ++collisions_all_;
         if (info.simTime() >= warmup_) ++collisions_;
       }
-    if (auto d = desc_.takeLatest()) layout_ = catsim::scene::readLayout(*d), described_ = true;
+    if (auto d = desc_.takeLatest()) layout_ = catsim::road::readLayout(*d), described_ = true;
     auto st = state_.takeLatest();
     if (!st || !described_) return;
     double t = info.simTime();
     t_end_ = t;
-    catsim::scene::roadCars(layout_, *st, cars_);
-    catsim::scene::leaders(layout_, cars_, 2.5, leads_, order_);
+    catsim::road::roadCars(layout_, *st, cars_);
+    catsim::road::leaders(layout_, cars_, 2.5, leads_, order_);
     const auto& cars = cars_;
     const auto& leads = leads_;
     if (prev_v_.size() != cars.size()) prev_v_.assign(cars.size(), NAN), braking_.assign(cars.size(), false);
@@ -173,12 +173,12 @@ class TrafficMetrics {
   int hard_events_{0}, collisions_{0}, collisions_all_{0};
   bool described_{false}, ticked_{false};
   std::vector<double> speeds_, prev_v_, jam_t_, jam_s_;
-  std::vector<catsim::scene::RoadCar> cars_;  // this tick's (storage kept)
-  std::vector<catsim::scene::Lead> leads_;
+  std::vector<catsim::road::RoadCar> cars_;  // this tick's (storage kept)
+  std::vector<catsim::road::Lead> leads_;
   std::vector<size_t> order_;
   std::vector<bool> braking_;
   catsim::plot::SpaceTime st_;
-  catsim::scene::WorldLayout layout_;
+  catsim::road::WorldLayout layout_;
   Clock::time_point started_;
   catsim::sdk::Context* ctx_{nullptr};
   catsim::sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
