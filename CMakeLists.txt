@@ -22,6 +22,13 @@ set(CATSIM_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/catsim/plugins)
 # installed programs find libcatsim_core in <libdir>; libraries find each other in <libdir>;
 # plugins find catsim::bag and catsim::plot three folders up (see CatsimPlugin.cmake)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# an installed program's RUNPATH: <bindir>/../<libdir>, and build/bin/../lib in the build tree
+set(CATSIM_EXE_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+if(NOT CMAKE_INSTALL_LIBDIR STREQUAL "lib")
+  list(APPEND CATSIM_EXE_RPATH "$ORIGIN/../lib")
+endif()
+# in-tree plugins (catsim_add_plugin) are built with their install RUNPATH too (see below)
+set(CATSIM_IN_TREE_BUILD ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CATSIM_SANITIZE)
@@ -50,8 +57,19 @@ if(CATSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-foreach(lib catsim_core catsim_bag catsim_plot catsim_world catsim_road catsim_scene catsim_testing)
-  set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN")
+# What is installed is built with its install RUNPATH, made of $ORIGIN paths that hold in the
+# build tree too: CMake's own build RUNPATH ends in empty entries (room for its install-time
+# rewrite), and the loader reads an empty entry as the working directory, so a build-tree
+# program would load a libc.so.6 or libyaml-cpp.so.0.7 lying where it is run.
+foreach(lib catsim_core catsim_bag catsim_plot catsim_world catsim_road catsim_scene catsim_ros2 catsim_testing)
+  if(TARGET ${lib})
+    set_target_properties(${lib} PROPERTIES INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+  endif()
+endforeach()
+foreach(exe catsim-host catsim-topic catsim-sweep catsim-bag catsim-plot catsim-view)
+  if(TARGET ${exe})
+    set_target_properties(${exe} PROPERTIES INSTALL_RPATH "${CATSIM_EXE_RPATH}" BUILD_WITH_INSTALL_RPATH ON)
+  endif()
 endforeach()
 
 # the SDK package: find_package(catsim) -> catsim::sdk, catsim::bag, catsim::plot, catsim::world, catsim::road, catsim::scene,

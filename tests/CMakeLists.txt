@@ -158,6 +158,11 @@ add_subdirectory(bench)
 add_test(NAME "layout: plugins, examples and tools include only what the architecture allows"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_layout.py ${PROJECT_SOURCE_DIR})
 # no program hands text to a shell; every test name reaches ctest whole
+add_test(NAME "layout: build-tree programs and plugins never load a library from the folder they run in"
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_runpath.py ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties("layout: build-tree programs and plugins never load a library from the folder they run in"
+                     PROPERTIES TIMEOUT 300)
 add_test(NAME "layout: no source hands text to a shell, and no test name is cut by ctest"
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_sources.py ${PROJECT_SOURCE_DIR})
 

@@ -27,7 +27,10 @@ target_include_directories(catsim_python_ext SYSTEM PRIVATE ${pybind11_INCLUDE_D
 set_target_properties(catsim_python_ext PROPERTIES
   OUTPUT_NAME _catsim
   LIBRARY_OUTPUT_DIRECTORY ${CATSIM_PYTHON_BUILD_DIR}/catsim
-  INSTALL_RPATH "$ORIGIN/../../..")
+  # <libdir>/python3/dist-packages/catsim -> <libdir>; build/python/catsim -> build/lib (built
+  # with it: CMake's build RUNPATH ends in empty entries, the working directory to the loader)
+  INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN/../../lib"
+  BUILD_WITH_INSTALL_RPATH ON)
 
 set(py_files __init__.py msg.py gym.py _plugin.py)
 foreach(f ${py_files})
