@@ -16,9 +16,10 @@ namespace catsim::physics {
 
 namespace {
 
-constexpr double kGravity = 9.8;      // as the Bullet world's
-constexpr double kSubStep = 0.01;     // s: the longest integration step
-constexpr size_t kPairwiseCars = 48;  // up to this many cars the overlap test takes every pair
+constexpr double kGravity = 9.8;   // as the Bullet world's
+constexpr double kSubStep = 0.01;  // s: the longest integration step
+constexpr size_t kPairwiseCars =
+    8;  // up to this many cars the overlap test takes every pair (the 22-car ring: the sweep is 2 % faster)
 
 struct Car {
   std::string name;

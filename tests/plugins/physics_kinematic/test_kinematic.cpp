@@ -184,7 +184,7 @@ TEST_CASE("physics_kinematic: cars that overlap report the contact once, and a s
                     Catch::Contains("vehicle 'ego' spawned at (0, 0) overlaps 'b'"));
 }
 
-TEST_CASE("physics_kinematic: above 48 cars the sweep finds the one contact among them, once, along x and along y",
+TEST_CASE("physics_kinematic: above 8 cars the sweep finds the one contact among them, once, along x and along y",
           "[plugins][physics]") {
   // 60 cars standing 20 m apart on a line, and two that meet head-on at its far end: the
   // sweep (not every pair) finds them, and nobody else; on a line along x and along y (the
