@@ -346,11 +346,15 @@ struct HostApi {
 
   // a message larger than the channel's max_size (its chunk): the reason, for loan and publish_copy
   static bool fits(const PubHandle* p, size_t size, char* err, size_t n) {
-    if (size <= p->max_size) return true;
+    if (size <= p->max_size) [[likely]]
+      return true;
+    tooBig(p, size, err, n);
+    return false;
+  }
+  [[gnu::cold, gnu::noinline]] static void tooBig(const PubHandle* p, size_t size, char* err, size_t n) {
     copyErr(err, n,
             "a message of " + std::to_string(size) + " bytes on " + p->topic + " exceeds the max_size of " +
                 std::to_string(p->max_size) + " its manifest declares");
-    return false;
   }
 
   // what every publish counts
