@@ -4,10 +4,17 @@
 
 #include <unistd.h>
 
+#if CATSIM_HOST_MIMALLOC
+#include <mimalloc.h>
+#include <sys/mman.h>
+#endif
+
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
+#include <string_view>
 
 using namespace catsim;
 
@@ -78,9 +85,40 @@ bool override(const std::string& a, std::map<std::string, std::string>& args) {
 
 }  // namespace
 
+#if CATSIM_HOST_MIMALLOC
+/// the allocator's memory from before main (its first segment, which serves most of a set-up)
+/// in 2 MiB pages too: every private anonymous mapping of 2 MiB or more is advised so
+void hugePagesForEarlyMemory() {
+  std::FILE* f = std::fopen("/proc/self/maps", "re");
+  if (!f) return;
+  char line[512];
+  while (std::fgets(line, sizeof line, f)) {
+    unsigned long lo = 0, hi = 0, off = 0;
+    char perms[5] = {}, dev[12] = {};
+    unsigned long inode = 1;
+    int path_at = 0;
+    if (std::sscanf(line, "%lx-%lx %4s %lx %11s %lu %n", &lo, &hi, perms, &off, dev, &inode, &path_at) < 6) continue;
+    const bool named = path_at > 0 && line[path_at] != '\0' && line[path_at] != '\n';
+    if (inode != 0 || named || std::string_view(perms) != "rw-p" || hi - lo < (2ul << 20)) continue;
+    ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  }
+  std::fclose(f);
+}
+#endif
+
 int main(int argc, char** argv) {
   // first of all: a signal from now on stops the host cleanly, however early it comes
   stopOnSignals();
+#if CATSIM_HOST_MIMALLOC
+  // mimalloc's memory in 2 MiB pages (where the kernel grants them: transparent huge pages,
+  // madvise): a 220-car ring's set-up took 4080 page faults, 532 so; its whole command 0.36 ->
+  // 0.33 s, a 1000-car one's 0.59 -> 0.46 s, for 5-13 MB more resident. MIMALLOC_LARGE_OS_PAGES
+  // in the environment has the last word
+  if (!std::getenv("MIMALLOC_LARGE_OS_PAGES")) {
+    mi_option_set_enabled(mi_option_large_os_pages, true);
+    hugePagesForEarlyMemory();
+  }
+#endif
   HostOptions opt;
   std::string scenario_file;
   bool paused = false;

@@ -4,7 +4,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <regex>
 
@@ -73,6 +75,45 @@ TEST_CASE("catsim-host allocates with mimalloc, for every library and plugin it 
     CHECK_THAT(r.err, Catch::Contains("mimalloc: process init"));
   else
     CHECK_THAT(r.err, !Catch::Contains("mimalloc"));  // a sanitizer build: its own allocator
+}
+
+namespace {
+// the host's memory in transparent huge pages (kB), read from /proc while it runs
+long hugePagesOf(const std::vector<std::string>& env_before) {
+  for (auto& e : env_before) ::putenv(const_cast<char*>(e.c_str()));
+  auto d = tempDir("huge");
+  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  Child c({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml", "vehicle_model:=kinematic",
+           "step:=0.1", "n_vehicles:=220", "circumference:=2600", "outputs:=false", "--rtf", "1", "--duration", "30",
+           "--quiet", "--no-broker"},
+          d);
+  for (auto& e : env_before) ::unsetenv(e.substr(0, e.find('=')).c_str());
+  long kb = -1;
+  eventually(
+      [&] {
+        std::ifstream f("/proc/" + std::to_string(c.pid()) + "/smaps_rollup");
+        std::string line;
+        while (std::getline(f, line))
+          if (line.rfind("AnonHugePages:", 0) == 0) kb = std::stol(line.substr(14));
+        return kb > 0;
+      },
+      std::chrono::seconds(3));
+  c.signal(SIGINT);
+  c.wait();
+  return kb;
+}
+}  // namespace
+
+TEST_CASE("catsim-host's memory is in huge pages where the kernel grants them, unless the environment says no",
+          "[integration][host]") {
+  std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode((std::istreambuf_iterator<char>(thp)), std::istreambuf_iterator<char>());
+  if (!CATSIM_HOST_MIMALLOC || mode.find("[never]") != std::string::npos || mode.empty()) {
+    WARN("no transparent huge pages here (or no mimalloc): nothing to see");
+    return;
+  }
+  CHECK(hugePagesOf({}) >= 2048);  // at least one 2 MiB page
+  if (mode.find("[madvise]") != std::string::npos) CHECK(hugePagesOf({"MIMALLOC_LARGE_OS_PAGES=0"}) == 0);
 }
 
 TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same tick", "[integration][sched]") {
