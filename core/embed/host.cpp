@@ -39,6 +39,7 @@ core::HostOptions kernelOptions(const HostOptions& o, const core::Scenario& sc) 
     k.rtf = *o.rtf;
   k.seed = o.seed;
   k.threads = o.threads;
+  k.always_parallel = o.always_parallel;
   k.stats = o.stats;
   k.quiet = o.quiet;
   k.isolated = o.isolated;

@@ -34,6 +34,7 @@ struct HostOptions {
   std::optional<double> rtf;       // real-time factor to pace at; nullopt: as fast as possible
   std::optional<uint64_t> seed;    // overrides the scenario's
   std::optional<int> threads;      // overrides the scenario's threads: (0: the machine's cores)
+  bool always_parallel{false};     // no probe: every wave that can run spread does
   bool stats{false};
   bool quiet{false};
   bool isolated{false};         // a private IPC world (core/host/isolate.hpp), entered once libraries are loaded

@@ -35,6 +35,8 @@ const char* kUsage =
     "  --seed N           seed for every plugin's random numbers (default: the scenario's, else 0)\n"
     "  --threads N        threads for plugins that can run at once (default: the scenario's, else\n"
     "                     the machine's cores); any N gives the same outputs\n"
+    "  --parallel always  spread every wave worth it over the threads (default auto: now and then\n"
+    "                     the host times ticks on one thread against spread and keeps the faster)\n"
     "  --stats            print real-time factor, per-plugin step times and messages per topic\n"
     "  --paused           start paused (resume with catsim-topic pub or the viewer's button)\n"
     "  --quiet            no progress line, no plugin info messages\n"
@@ -163,6 +165,10 @@ int main(int argc, char** argv) {
         auto t = parseInt(value("a number of threads"));
         if (!t || *t < 0 || *t > 256) throw Error("--threads needs 0 (the machine's cores) to 256");
         opt.threads = static_cast<int>(*t);
+      } else if (a == "--parallel") {
+        std::string v = value("auto or always");
+        if (v != "auto" && v != "always") throw Error("--parallel needs auto or always, got '" + clip(v, 40) + "'");
+        opt.always_parallel = v == "always";
       } else if (a == "--paused") {
         paused = true;
       } else if (a == "--isolated") {

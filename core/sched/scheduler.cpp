@@ -199,25 +199,32 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     ++iteration_;
     ++ticks;
     obs.beforePhases(sim_ns_);
-    // the probe's window (see serial_only_): its first 16 ticks on one thread, the next 16 spread
+    // the probe's window (see serial_only_): 32 ticks, 8 on one thread, 8 spread, and again, so
+    // that a machine whose load drifts over the window weighs on both alike
     const uint64_t pos = iteration_ - probe_at_;  // wraps to a large number before the window
     const bool probing = pool_ && pos < 32;
     bool decided_serial = serial_only_;
-    if (probing) serial_only_ = pos < 16;
+    if (probing) serial_only_ = (pos / 8) % 2 == 0;
     const auto tick_start = probing ? Clock::now() : Clock::time_point{};
     if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
       break;
     }
     if (probing) {
-      probe_ns_[pos < 16 ? 1 : 0] +=
-          std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
+      // a block's first tick pays for the change of way (the caches follow the plugins): not counted
+      if (pos % 8 != 0)
+        probe_ns_[(pos / 8) % 2 == 0 ? 1 : 0][(pos / 16) * 7 + pos % 8 - 1] =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
       serial_only_ = decided_serial;
       if (pos == 31) {
-        const bool serial_won = probe_ns_[1] < probe_ns_[0];
+        // the median tick of each way: a tick another process preempted does not decide
+        auto median = [](int64_t* v) {
+          std::nth_element(v, v + 7, v + 14);
+          return v[7];
+        };
+        const bool serial_won = median(probe_ns_[1]) < median(probe_ns_[0]);
         probe_gap_ = serial_won && serial_only_ ? std::min<uint64_t>(2 * probe_gap_, 16384) : 256;
         serial_only_ = serial_won;
-        probe_ns_[0] = probe_ns_[1] = 0;
         probe_at_ = iteration_ + 1 + probe_gap_ - 32;
       }
     }

@@ -106,6 +106,8 @@ class Scheduler {
   void add(Task t);
   /// runs waves on `threads` threads (1: all in the calling thread)
   void setThreads(int threads);
+  /// no probe: every wave that is worth spreading is spread (the probe may choose one thread)
+  void setAlwaysParallel() { probe_at_ = UINT64_MAX / 2; }
   [[nodiscard]] int threads() const { return pool_ ? pool_->threads() : 1; }
   /// busy wall time of each thread in waves that ran in parallel, ns
   [[nodiscard]] std::vector<int64_t> threadBusyNs() const;
@@ -166,12 +168,12 @@ class Scheduler {
   std::vector<Wave> waves_[3];
   // with threads: whether waves that could run on every thread do. Plugins that mostly pass
   // messages run slower spread over cores (their caches trade the channels back and forth,
-  // and the plugins after them pay too), so now and then 16 ticks run on one thread and 16
-  // spread, and the faster way by whole ticks is kept (either way gives the same outputs).
+  // and the plugins after them pay too), so now and then 32 ticks run 8 on one thread, 8 spread
+  // and again, and the way of the faster median tick is kept (either way gives the same outputs).
   // The probe comes 256 ticks after the last; each time one thread wins again, twice as late
   // (up to 16384 ticks): its spread ticks cost a run that stays on one thread
   bool serial_only_{false};
-  int64_t probe_ns_[2]{0, 0};  // [0]: waves spread, [1]: one thread; over this cycle's window
+  int64_t probe_ns_[2][14]{};  // [0]: waves spread, [1]: one thread: the ticks of this cycle's window
   uint64_t probe_at_{32};      // the tick the next probe's window starts at
   uint64_t probe_gap_{256};    // ticks from one probe to the next
   std::vector<Slot*> due_;

@@ -149,6 +149,9 @@ TEST_CASE("bad input: command-line errors", "[integration][bad]") {
   Result r = run({bin("catsim-host"), "--rtf", "fast"});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("--rtf needs 'max' or a factor from 0.001 to 1e6"));
+  Result par = run({bin("catsim-host"), "--parallel", "sometimes"});
+  CHECK(par.code == 2);
+  CHECK_THAT(par.err, Catch::Contains("--parallel needs auto or always, got 'sometimes'"));
   Result missing = run({bin("catsim-host"), "/nonexistent/scenario.yaml"});
   CHECK(missing.code == 1);
   CHECK_THAT(missing.err, Catch::Contains("/nonexistent/scenario.yaml: cannot open scenario (No such file"));

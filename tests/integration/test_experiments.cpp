@@ -527,10 +527,12 @@ TEST_CASE("ring road: 200 kinematic cars give a byte-identical bag on one thread
   std::vector<std::string> bags;
   for (std::string threads : {"1", "2"}) {
     fs::path out = d / ("t" + threads);
-    Result r = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1",
-                    "n_vehicles:=200", "circumference:=2363.6", "duration:=20", "warmup:=5",
-                    "av_controller:=follower_stopper", "out:=" + out.string(), "--threads", threads, "--quiet"},
-                   std::chrono::seconds(120));
+    // two threads with no probe: spread, however loaded the machine
+    Result r =
+        run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1", "n_vehicles:=200",
+             "circumference:=2363.6", "duration:=20", "warmup:=5", "av_controller:=follower_stopper",
+             "out:=" + out.string(), "--threads", threads, "--parallel", threads == "2" ? "always" : "auto", "--quiet"},
+            std::chrono::seconds(120));
     INFO(r.err);
     REQUIRE(r.code == 0);
     bags.push_back(readFile(out / "ring_road.bag"));

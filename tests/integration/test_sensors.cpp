@@ -55,7 +55,12 @@ TEST_CASE("sensors: --threads 1 and --threads 2 give byte-identical bags", "[int
   std::string stats;
   for (const char* t : {"1", "2"}) {
     ::setenv("BAG", (d / (std::string("t") + t + ".bag")).string().c_str(), 1);
-    Result r = run({bin("catsim-host"), (d / "s.yaml").string(), "--threads", t, "--stats", "--seed", "7"});
+    // spread with no probe: a loaded machine may find one thread faster, and this compares
+    // a run on one thread with a run spread over two
+    std::vector<std::string> argv{
+        bin("catsim-host"), (d / "s.yaml").string(), "--threads", t, "--stats", "--seed", "7"};
+    if (std::string(t) == "2") argv.insert(argv.end(), {"--parallel", "always"});
+    Result r = run(argv);
     INFO(r.err);
     REQUIRE(r.code == 0);
     if (std::string(t) == "2") stats = r.out;

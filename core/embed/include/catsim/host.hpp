@@ -37,9 +37,12 @@ struct HostOptions {
   /// extra entries of scenario keys that plugins serve, as parameter maps: `--record F` is
   /// {"record", {{"file", F}}} (a recorder beside the scenario's own)
   std::map<std::string, std::map<std::string, std::string>> keys;
-  std::optional<uint64_t> seed;     ///< the scenario's seed, else 0
-  std::optional<int> threads;       ///< threads for parallel waves (0: the machine's cores)
-  std::optional<double> duration;   ///< s of sim time, over the scenario's
+  std::optional<uint64_t> seed;  ///< the scenario's seed, else 0
+  std::optional<int> threads;    ///< threads for parallel waves (0: the machine's cores)
+  /// every wave worth spreading is spread (else, now and then, ticks on one thread and spread
+  /// are timed in turn and the faster way is kept: `--parallel always` against `auto`)
+  bool always_parallel{false};
+  std::optional<double> duration;  ///< s of sim time, over the scenario's
   /// pace: nullopt: as fast as possible with a duration, at real time without one (as
   /// catsim-host does); 0: as fast as possible; X: X times real time (0.001 to 1e6)
   std::optional<double> rtf;
@@ -49,9 +52,9 @@ struct HostOptions {
   /// the embedded broker starts with the run (else when a tool first attaches: a run nobody
   /// watches never pays for it)
   bool eager_broker{false};
-  bool quiet{false};            ///< no info lines of the host or its plugins
-  bool stats{false};            ///< time every plugin call (for statsReport)
-  bool progress{false};         ///< a progress line on stderr (a run with a duration)
+  bool quiet{false};     ///< no info lines of the host or its plugins
+  bool stats{false};     ///< time every plugin call (for statsReport)
+  bool progress{false};  ///< a progress line on stderr (a run with a duration)
 };
 
 /// why a run ended
