@@ -5,8 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include <boost/random/normal_distribution.hpp>
-
 namespace {
 
 class Idm {
@@ -38,9 +36,7 @@ class Idm {
   }
   double v0_{30}, T_{1}, a_{1}, b_{1.5}, delta_{4}, s0_{2}, noise_{0};
   std::mt19937_64 rng_;
-  // Boost's normal is a ziggurat (one draw of the engine, mostly): 9 ns a sample against
-  // libstdc++'s polar method's 21, on every car at every tick
-  boost::random::normal_distribution<double> gauss_;
+  std::normal_distribution<double> gauss_;
   catsim::sdk::Follower io_;
 };
 

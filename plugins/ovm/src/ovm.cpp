@@ -5,8 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include <boost/random/normal_distribution.hpp>
-
 namespace {
 
 class Ovm {
@@ -33,9 +31,7 @@ class Ovm {
  private:
   double alpha_{1}, beta_{1}, h_st_{2}, h_go_{15}, v_max_{30}, noise_{0};
   std::mt19937_64 rng_;
-  // Boost's normal is a ziggurat (one draw of the engine, mostly): 9 ns a sample against
-  // libstdc++'s polar method's 21, on every car at every tick
-  boost::random::normal_distribution<double> gauss_;
+  std::normal_distribution<double> gauss_;
   catsim::sdk::Follower io_;
 };
 
