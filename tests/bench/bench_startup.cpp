@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -36,15 +37,29 @@ int main(int argc, char** argv) {
   std::string ring = std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml";
   std::vector<double> first_tick, whole, sized, deflt, ring_first;
   int ring_runs = std::max(1, runs / 3);
+  // the runs' outputs (bags, figures) and stdout go to a folder of this process's, removed at its end
+  char tmpl[] = "/tmp/bench_startup_XXXXXX";
+  if (!::mkdtemp(tmpl)) {
+    std::perror("bench_startup: mkdtemp");
+    return 1;
+  }
+  const std::string dir = tmpl;
+  struct Remove {
+    std::string d;
+    ~Remove() {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  } remove_dir{dir};
   for (int i = 0; i < runs + ring_runs; ++i) {
     // the real host, as a user starts it: process start to the end of tick 1, and to exit;
     // then a ring of 1000 cars
     bool big = i >= runs;
-    std::string out = "/tmp/bench_startup_" + std::to_string(::getpid()) + ".txt";
-    std::string outdir = "out:=/tmp/bench_startup_" + std::to_string(::getpid());
+    std::string out = dir + "/stdout.txt";
+    std::string outdir = "out:=" + dir + "/out";
     std::vector<std::string> args{host, scenario, outdir, "--duration", "0.01", "--stats", "--quiet"};
     if (big)
-      args = {host, ring, "n_vehicles:=1000", "circumference:=11818", "warmup:=0", outdir, "--duration",
+      args = {host,   ring,      "n_vehicles:=1000", "circumference:=11818", "warmup:=0", outdir, "--duration",
               "0.01", "--stats", "--quiet"};
     std::vector<char*> a;
     for (auto& s : args) a.push_back(s.data());
