@@ -5,6 +5,7 @@
 
 #include <muparserx/mpParser.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -50,6 +51,32 @@ bool identifier(const std::string& s) {
   return true;
 }
 
+/// the args an expression can name: each identifier its text holds, in name order (a superset:
+/// one inside a string literal counts too, and each name after a digit, as in 2pi)
+std::vector<std::map<std::string, std::string>::const_iterator> namedArgs(
+    const std::string& expr, const std::map<std::string, std::string>& args) {
+  std::vector<std::map<std::string, std::string>::const_iterator> out;
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (size_t i = 0; i < expr.size();) {
+    if (!word(expr[i])) {
+      ++i;
+      continue;
+    }
+    size_t e = i;
+    while (e < expr.size() && word(expr[e])) ++e;
+    for (size_t j = i; j < e; ++j) {
+      const bool starts = !std::isdigit(static_cast<unsigned char>(expr[j])) &&
+                          (j == i || std::isdigit(static_cast<unsigned char>(expr[j - 1])));
+      if (!starts) continue;
+      if (auto it = args.find(expr.substr(j, e - j)); it != args.end()) out.push_back(it);
+    }
+    i = e;
+  }
+  std::sort(out.begin(), out.end(), [](auto a, auto b) { return a->first < b->first; });
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 std::string shortest(double v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
@@ -66,17 +93,19 @@ std::string evalExpression(const std::string& expr, const std::map<std::string, 
     throw Error("the expression has " + std::to_string(expr.size()) + " characters; an expression may have at most " +
                 std::to_string(kMaxExpressionLength));
   auto started = std::chrono::steady_clock::now();
-  // the parser of an expression and its args, made once: a scenario of 1000 vehicles
+  // the parser of an expression and the args it names, made once: a scenario of 1000 vehicles
   // evaluates the same $(eval 12 * index) a thousand times, and a parser's making (its
-  // operators, functions and constants) took 0.2 ms of each; `index` is its one variable
+  // operators, functions and constants) took 0.2 ms of each; `index` is its one variable.
+  // Only the args the text names are in its key and its constants (a scenario has dozens)
+  const auto named = namedArgs(expr, args);
   std::string key = expr;
   key += '\0';
   key += index ? '1' : '0';
-  for (auto& [k, v] : args) {
+  for (auto it : named) {
     key += '\0';
-    key += k;
+    key += it->first;
     key += '=';
-    key += v;
+    key += it->second;
   }
   struct Compiled {
     std::unique_ptr<mup::ParserX> parser;
@@ -109,7 +138,8 @@ std::string evalExpression(const std::string& expr, const std::map<std::string, 
         c.index = std::make_unique<mup::Value>(static_cast<double>(*index));
         p.DefineVar("index", mup::Variable(c.index.get()));
       }
-      for (auto& [k, v] : args) {
+      for (auto it : named) {
+        const std::string &k = it->first, &v = it->second;
         if (v == "true" || v == "false")
           define(k, mup::Value(v == "true"));
         else if (auto d = parseDouble(v))

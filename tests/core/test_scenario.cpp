@@ -163,6 +163,12 @@ TEST_CASE("$(eval): arithmetic, comparisons, strings and args, as roslaunch's ev
   Scenario o = load(text, {{"model", "ovm"}, {"n", "5"}});
   CHECK(o.instances[0].params.at("start").i == 4);
   CHECK(o.instances[0].params.at("label").s == "false 3 21 10");
+  // an expression's parser is kept by its text and the values of the args it names: another
+  // value of one it names is another result, another value of one it does not name is not
+  Scenario c = load(text, {{"circ", "100"}});
+  CHECK(c.instances[0].rate.num == 3000000);
+  CHECK(c.instances[0].params.at("start").i == 21);
+  CHECK(load(text, {{"circ", "300"}}).instances[0].rate.num == 7000000);
   // a bad expression names its line and column and muparserx's reason
   CHECK_THAT(errorOf("plugins:\n  - {plugin: counter, robot: a, params: {start: $(eval nope + 1)}}\n"),
              Catch::Contains("s.yaml:2:49") && Catch::Contains("$(eval nope + 1)") &&
