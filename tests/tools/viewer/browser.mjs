@@ -59,12 +59,23 @@ for (let i = 0; row[head.indexOf(`name_${i}`)] !== undefined && head.indexOf(`na
 }
 assert.ok(s.vehicles.leader.x - s.vehicles.ego.x > 10, "the leader drives ahead of the ego");
 
-// the screenshot: each car's colour where the page says it draws the car
+// the screenshot: each car's colour where the page says it draws the car, once the view is at
+// rest (the orbit camera's damping goes on for frames after the pause; software GL on a loaded
+// machine draws few a second): the page's positions the same before and after the shot
 await sleep(300);
-const shot = await page.screenshot();
+const positions = () => page.evaluate(() => window.catsimView.screenPositions());
+let shot, where;
+for (let tries = 0; ; tries++) {
+  const before = await positions();
+  shot = await page.screenshot();
+  where = await positions();
+  const still = ["leader", "ego"].every((k) => Math.hypot(before[k][0] - where[k][0], before[k][1] - where[k][1]) < 0.5);
+  if (still) break;
+  assert.ok(tries < 50, `the view never came to rest: ${JSON.stringify(before)} -> ${JSON.stringify(where)}`);
+  await sleep(200);
+}
 writeFileSync(join(out, "viewer-two-cars.png"), shot);
 const png = PNG.sync.read(shot);
-const where = await page.evaluate(() => window.catsimView.screenPositions());
 const near = (x0, y0, test) => {
   for (let dy = -6; dy <= 6; dy++)
     for (let dx = -6; dx <= 6; dx++) {
