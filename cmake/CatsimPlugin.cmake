@@ -41,8 +41,8 @@ function(catsim_add_plugin)
   if(CATSIM_IN_TREE_BUILD)
     # catsim's own plugins: build/plugins/<name>/ -> build/lib as well, and built with it (CMake's
     # build RUNPATH ends in empty entries, which the loader reads as the working directory)
-    set_target_properties(${target} PROPERTIES INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN/../../lib"
-                                               BUILD_WITH_INSTALL_RPATH ON)
+    set_property(TARGET ${target} APPEND PROPERTY INSTALL_RPATH "$ORIGIN/../../lib")
+    set_target_properties(${target} PROPERTIES BUILD_WITH_INSTALL_RPATH ON)
   endif()
   configure_file(${P_MANIFEST} ${P_OUTPUT_DIR}/${P_NAME}/manifest.yaml COPYONLY)
   if(NOT P_NO_INSTALL)

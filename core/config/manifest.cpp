@@ -487,13 +487,18 @@ std::string describeManifest(const Manifest& m) {
   return o.str();
 }
 
+fs::path coreLibrary() {
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&coreLibrary), &info) && info.dli_fname)
+    return fs::absolute(fs::path(info.dli_fname));
+  return {};
+}
+
 /// the folder libcatsim_core.so was loaded from (build/lib, or <prefix>/<libdir> once installed):
 /// the host, the tools and the test fixture all link it, so they all search alike
 static fs::path coreDir() {
-  Dl_info info{};
-  if (::dladdr(reinterpret_cast<void*>(&coreDir), &info) && info.dli_fname)
-    return fs::absolute(fs::path(info.dli_fname)).parent_path();
-  return fs::path(".");
+  fs::path lib = coreLibrary();
+  return lib.empty() ? fs::path(".") : lib.parent_path();
 }
 
 std::vector<fs::path> pluginSearchPath() {

@@ -151,6 +151,8 @@ ParamValue parseParamValue(const ParamSpec& spec, const Node& n);
 /// the manifest as a user reads it (for --describe)
 std::string describeManifest(const Manifest& m);
 
+/// the file of the libcatsim_core.so this process runs (empty when it cannot be told)
+std::filesystem::path coreLibrary();
 /// where plugins are searched: CATSIM_PLUGIN_PATH, then next to the running host
 std::vector<std::filesystem::path> pluginSearchPath();
 /// finds a plugin's manifest by name or absolute path; throws Error listing the search path

@@ -2,16 +2,13 @@
 
 #include <catsim/files.hpp>
 
-#include <dlfcn.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -45,12 +42,11 @@ std::string identityText(const Identity& id) {
 /// the core library this process runs (its path, size and times): a cache written by another
 /// build of it is not read
 std::string coreIdentity() {
-  Dl_info info{};
-  if (!::dladdr(reinterpret_cast<void*>(&coreIdentity), &info) || !info.dli_fname) return "";
+  const fs::path lib = coreLibrary();
   struct stat st {};
-  if (::stat(info.dli_fname, &st) != 0) return "";
-  return std::string(info.dli_fname) + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) +
-         "." + std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ctim.tv_sec) + "." +
+  if (lib.empty() || ::stat(lib.c_str(), &st) != 0) return "";
+  return lib.string() + " " + std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec) + " " + std::to_string(st.st_ctim.tv_sec) + "." +
          std::to_string(st.st_ctim.tv_nsec);
 }
 
@@ -64,10 +60,12 @@ using Cache = std::map<std::string, Entry>;  // manifest file -> entry
 // "<magic>\n<core identity>\n" then per entry "<size> <hash> <path bytes> <slice bytes>\n<path><slice>"
 Cache readCache(const fs::path& file, const std::string& core) {
   Cache out;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return out;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.size() > kMaxCacheBytes) return out;
+  std::string text;
+  try {
+    text = readTextFile(file.string(), "plugin index", kMaxCacheBytes);
+  } catch (const Error&) {
+    return out;  // none yet, or not one to read: no cache
+  }
   std::string head = std::string(kMagic) + "\n" + core + "\n";
   if (core.empty() || text.compare(0, head.size(), head) != 0) return out;
   size_t at = head.size();
@@ -91,29 +89,23 @@ Cache readCache(const fs::path& file, const std::string& core) {
   return out;
 }
 
-// written whole to a file of its own, then renamed over the cache: a reader sees the old or the new
+// written whole or not at all (catsim's files: at most 0644), in a folder of the user's alone
 void writeCache(const fs::path& file, const std::string& core, const Cache& cache) {
   std::error_code ec;
-  fs::create_directories(file.parent_path(), ec);
-  if (ec) return;
+  std::vector<fs::path> missing;  // deepest first
+  for (fs::path d = file.parent_path(); !d.empty() && d != d.root_path() && !fs::exists(d, ec); d = d.parent_path())
+    missing.push_back(d);
+  for (auto d = missing.rbegin(); d != missing.rend(); ++d)
+    if (fs::create_directory(*d, ec)) fs::permissions(*d, fs::perms::owner_all, ec);
   std::string text = std::string(kMagic) + "\n" + core + "\n";
   for (auto& [path, e] : cache)
     text += identityText(e.id) + " " + std::to_string(path.size()) + " " + std::to_string(e.slice.size()) + "\n" +
             path + e.slice;
-  fs::path tmp = file;
-  tmp += "." + std::to_string(::getpid()) + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return;
-    out << text;
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      return;
-    }
+  try {
+    writeTextFileAtomically(file.string(), text);
+  } catch (const Error&) {
+    // no room, no right, or another process writing it at once: the next start writes it
   }
-  fs::rename(tmp, file, ec);
-  if (ec) fs::remove(tmp, ec);
 }
 
 /// the index fields' text of a manifest read whole, when it can be cut out: a block map at the
@@ -135,8 +127,8 @@ std::optional<std::string> sliceOf(const Node& root) {
     if (!wanted) continue;
     size_t end = i + 1 < keys.size() ? keys[i + 1].first : text.size();
     if (keys[i].first > text.size() || end > text.size()) return std::nullopt;
-    out += text.substr(keys[i].first, end - keys[i].first);
-    if (out.empty() || out.back() != '\n') out += '\n';
+    out += text.substr(keys[i].first, end - keys[i].first);  // keys' places rise: never empty
+    if (out.back() != '\n') out += '\n';
   }
   return out;
 }

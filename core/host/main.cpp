@@ -85,8 +85,6 @@ bool override(const std::string& a, std::map<std::string, std::string>& args) {
   return true;
 }
 
-}  // namespace
-
 #if CATSIM_HOST_MIMALLOC
 /// the allocator's memory from before main (its first segment, which serves most of a set-up)
 /// in 2 MiB pages too: every private anonymous mapping of 2 MiB or more is advised so
@@ -107,6 +105,8 @@ void hugePagesForEarlyMemory() {
   std::fclose(f);
 }
 #endif
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // first of all: a signal from now on stops the host cleanly, however early it comes

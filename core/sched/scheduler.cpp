@@ -203,8 +203,9 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     // that a machine whose load drifts over the window weighs on both alike
     const uint64_t pos = iteration_ - probe_at_;  // wraps to a large number before the window
     const bool probing = pool_ && pos < 32;
+    const bool serial_block = (pos / 8) % 2 == 0;
     bool decided_serial = serial_only_;
-    if (probing) serial_only_ = (pos / 8) % 2 == 0;
+    if (probing) serial_only_ = serial_block;
     const auto tick_start = probing ? Clock::now() : Clock::time_point{};
     if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
@@ -213,7 +214,7 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     if (probing) {
       // a block's first tick pays for the change of way (the caches follow the plugins): not counted
       if (pos % 8 != 0)
-        probe_ns_[(pos / 8) % 2 == 0 ? 1 : 0][(pos / 16) * 7 + pos % 8 - 1] =
+        probe_ns_[serial_block ? 1 : 0][(pos / 16) * 7 + pos % 8 - 1] =
             std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
       serial_only_ = decided_serial;
       if (pos == 31) {

@@ -9,26 +9,11 @@
 
 using namespace catsim::core;
 using catsim::test::readFile;
+using catsim::test::SetEnv;
 using catsim::test::tempDir;
 using catsim::test::writeFile;
 
 namespace {
-
-/// sets an environment variable for the scope, then puts the old value back
-struct Env {
-  Env(const char* name, const std::string& value) : name_(name) {
-    if (const char* v = std::getenv(name)) old_ = v;
-    ::setenv(name, value.c_str(), 1);
-  }
-  ~Env() {
-    if (old_)
-      ::setenv(name_, old_->c_str(), 1);
-    else
-      ::unsetenv(name_);
-  }
-  const char* name_;
-  std::optional<std::string> old_;
-};
 
 const PluginSummary* find(const std::vector<PluginSummary>& all, const std::string& name) {
   for (auto& p : all)
@@ -68,8 +53,8 @@ TEST_CASE("plugin index: the index fields come from the cache file until the man
             "name: gamma\nkind: controller\nlibrary: catsim_gamma\nphase: step\n"
             "params: &p\n  gamma_on: {type: bool, default: false}\n"
             "vehicle_params: *p\nper_vehicle: {switch: gamma_on}\n");
-  Env path("CATSIM_PLUGIN_PATH", (d / "plugins").string());
-  Env cache_home("XDG_CACHE_HOME", (d / "cache").string());
+  SetEnv path("CATSIM_PLUGIN_PATH", (d / "plugins").string());
+  SetEnv cache_home("XDG_CACHE_HOME", (d / "cache").string());
   const auto cache = d / "cache" / "catsim" / "plugin-index";
   REQUIRE(pluginIndexCacheFile() == cache);
 
@@ -130,7 +115,7 @@ TEST_CASE("plugin index: the index fields come from the cache file until the man
   }
   SECTION("no cache directory to be had: the manifests are read whole, nothing fails") {
     writeFile(d / "blocked", "a file where the cache's folder would be");
-    Env blocked("XDG_CACHE_HOME", (d / "blocked").string());
+    SetEnv blocked("XDG_CACHE_HOME", (d / "blocked").string());
     auto again = summarizePlugins();
     CHECK(find(again, "beta")->fields.scenario_key == "betakey");
     CHECK(find(again, "alpha"));

@@ -349,18 +349,18 @@ TEST_CASE("ring road: the kinematic ring without sensors loads neither Bullet no
   // the loader names every library it maps (LD_DEBUG=libs): the kinematic car's plugin and the
   // road's plugins (gap_truth, path_follower, traffic_metrics) need neither
   plugins();
-  ::setenv("LD_DEBUG", "libs", 1);
-  Result r = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1",
-                  "outputs:=false", "duration:=1", "--quiet"});
-  ::unsetenv("LD_DEBUG");
+  auto loading = [](const std::vector<std::string>& argv) {
+    SetEnv libs("LD_DEBUG", "libs");
+    return run(argv);
+  };
+  Result r = loading({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=kinematic", "step:=0.1",
+                      "outputs:=false", "duration:=1", "--quiet"});
   REQUIRE(r.code == 0);
   CHECK_THAT(r.err, Catch::Contains("libcatsim_physics_kinematic.so") && Catch::Contains("libcatsim_gap_truth.so"));
   CHECK_THAT(r.err, !Catch::Contains("libBullet") && !Catch::Contains("libembree") && !Catch::Contains("libtbb"));
   // the Bullet ring does load Bullet (the check above can see a library)
-  ::setenv("LD_DEBUG", "libs", 1);
-  Result b = run({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=bullet", "outputs:=false",
-                  "duration:=0.1", "--quiet"});
-  ::unsetenv("LD_DEBUG");
+  Result b = loading({bin("catsim-host"), config("ring_road.yaml"), "vehicle_model:=bullet", "outputs:=false",
+                      "duration:=0.1", "--quiet"});
   REQUIRE(b.code == 0);
   CHECK_THAT(b.err, Catch::Contains("libBulletDynamics"));
 }

@@ -66,9 +66,10 @@ TEST_CASE("catsim-host allocates with mimalloc, for every library and plugin it 
   // mimalloc says so at its start when asked; a host on the C library's allocator says nothing
   auto d = tempDir("alloc");
   writeFile(d / "s.yaml", chain(d / "log.txt"));
-  ::setenv("MIMALLOC_VERBOSE", "1", 1);
-  Result r = host(d / "s.yaml", {"--duration", "0.1", "--quiet"});
-  ::unsetenv("MIMALLOC_VERBOSE");
+  Result r = [&] {
+    SetEnv verbose("MIMALLOC_VERBOSE", "1");
+    return host(d / "s.yaml", {"--duration", "0.1", "--quiet"});
+  }();
   INFO(r.err);
   REQUIRE(r.code == 0);
   if (CATSIM_HOST_MIMALLOC)
@@ -79,15 +80,16 @@ TEST_CASE("catsim-host allocates with mimalloc, for every library and plugin it 
 
 namespace {
 // the host's memory in transparent huge pages (kB), read from /proc while it runs
-long hugePagesOf(const std::vector<std::string>& env_before) {
-  for (auto& e : env_before) ::putenv(const_cast<char*>(e.c_str()));
+// (`large_pages`: MIMALLOC_LARGE_OS_PAGES for it, none when empty)
+long hugePagesOf(const std::string& large_pages = "") {
   auto d = tempDir("huge");
-  ::setenv("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR, 1);
+  SetEnv path("CATSIM_PLUGIN_PATH", CATSIM_PLUGIN_DIR);
+  std::optional<SetEnv> pages;
+  if (!large_pages.empty()) pages.emplace("MIMALLOC_LARGE_OS_PAGES", large_pages);
   Child c({bin("catsim-host"), std::string(CATSIM_SOURCE_DIR) + "/configs/ring_road.yaml", "vehicle_model:=kinematic",
            "step:=0.1", "n_vehicles:=220", "circumference:=2600", "outputs:=false", "--rtf", "1", "--duration", "30",
            "--quiet", "--no-broker"},
           d);
-  for (auto& e : env_before) ::unsetenv(e.substr(0, e.find('=')).c_str());
   long kb = -1;
   eventually(
       [&] {
@@ -112,8 +114,8 @@ TEST_CASE("catsim-host's memory is in huge pages where the kernel grants them, u
     WARN("no transparent huge pages here (or no mimalloc): nothing to see");
     return;
   }
-  CHECK(hugePagesOf({}) >= 2048);  // at least one 2 MiB page
-  if (mode.find("[madvise]") != std::string::npos) CHECK(hugePagesOf({"MIMALLOC_LARGE_OS_PAGES=0"}) == 0);
+  CHECK(hugePagesOf() >= 2048);  // at least one 2 MiB page
+  if (mode.find("[madvise]") != std::string::npos) CHECK(hugePagesOf("0") == 0);
 }
 
 TEST_CASE("Scheduler::run delivers a pre_step message to post_step in the same tick", "[integration][sched]") {
