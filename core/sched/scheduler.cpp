@@ -1,6 +1,7 @@
 #include "scheduler.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 #include <thread>
@@ -74,7 +75,7 @@ inline void prefetch(const Task& t) {
 }
 }  // namespace
 
-void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
+void Scheduler::runSlot(Slot& s, bool timed, int64_t& clock, char* err, size_t errlen) {
   catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
   s.last_run_ns = sim_ns_;
   if (s.task.trigger) s.trigger_seen = *s.task.trigger;
@@ -85,11 +86,11 @@ void Scheduler::runSlot(Slot& s, bool timed, char* err, size_t errlen) {
   }
   err[0] = '\0';
   if (timed) {
-    auto t0 = std::chrono::steady_clock::now();
+    const int64_t t0 = clock;
     s.rc = s.task.fn(s.task.self, &info, err, errlen);
-    int64_t ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-    s.stats.total_ns += ns;
-    s.stats.max_ns = std::max(s.stats.max_ns, ns);
+    clock = call_clock_.now();
+    s.stats.total_ns += clock - t0;
+    s.stats.max_ns = std::max(s.stats.max_ns, clock - t0);
   } else {
     s.rc = s.task.fn(s.task.self, &info, err, errlen);
   }
@@ -117,14 +118,18 @@ bool Scheduler::runPhase(int phase, bool timed) {
     failure_ = s.task.label + " failed in " + kHook[phase] + " at t=" + t + " s: " + why;
     return false;
   };
+  // timed: the clock is read once a call in a sequence of calls (a call's time runs from the
+  // end of the one before)
+  int64_t clock = 0;
   for (auto& wave : waves_[phase]) {
     const size_t b = wave.begin, e = wave.end;
     if (!pool_ || e - b < 2) {
+      if (timed) clock = call_clock_.now();
       for (size_t i = b; i < e; ++i) {
         Slot& s = slots[i];
         if (!due(s)) continue;
         if (i + 1 < e) prefetch(slots[i + 1].task);
-        runSlot(s, timed, err, sizeof err);
+        runSlot(s, timed, clock, err, sizeof err);
         if (s.rc != 0) return failed(s, err);
       }
       continue;
@@ -133,8 +138,9 @@ bool Scheduler::runPhase(int phase, bool timed) {
     for (size_t i = b; i < e; ++i)
       if (due(slots[i])) due_.push_back(&slots[i]);
     if (due_.size() < 2) {
+      if (timed) clock = call_clock_.now();
       for (Slot* s : due_) {
-        runSlot(*s, timed, err, sizeof err);
+        runSlot(*s, timed, clock, err, sizeof err);
         if (s->rc != 0) return failed(*s, err);
       }
       continue;
@@ -148,14 +154,16 @@ bool Scheduler::runPhase(int phase, bool timed) {
       pool_->run(due_.size(), [&](size_t i, int) {
         if (i + 1 < n_due) prefetch(due_[i + 1]->task);
         char own[CATSIM_ERROR_LENGTH];
-        runSlot(*due_[i], timed, own, sizeof own);
+        int64_t own_clock = timed ? call_clock_.now() : 0;
+        runSlot(*due_[i], timed, own_clock, own, sizeof own);
         if (due_[i]->rc != 0) due_[i]->err = own;
       });
     } else {
+      if (timed) clock = call_clock_.now();
       for (size_t i = 0; i < n_due; ++i) {
         Slot* s = due_[i];
         if (i + 1 < n_due) prefetch(due_[i + 1]->task);
-        runSlot(*s, timed, err, sizeof err);
+        runSlot(*s, timed, clock, err, sizeof err);
         if (s->rc != 0) return failed(*s, err);
       }
     }
@@ -259,8 +267,10 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
 
 std::vector<std::pair<const Task*, TaskStats>> Scheduler::stats() const {
   std::vector<std::pair<const Task*, TaskStats>> out;
+  const double ns_per_tick = call_clock_.nsPerTick();
+  auto ns = [&](int64_t ticks) { return static_cast<int64_t>(std::llround(static_cast<double>(ticks) * ns_per_tick)); };
   for (auto& ph : phases_)
-    for (auto& s : ph) out.emplace_back(&s.task, s.stats);
+    for (auto& s : ph) out.emplace_back(&s.task, TaskStats{s.stats.calls, ns(s.stats.total_ns), ns(s.stats.max_ns)});
   std::sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.first->order < b.first->order; });
   return out;
 }

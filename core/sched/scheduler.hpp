@@ -15,6 +15,7 @@
 // take long enough (their measured time) to be worth waking another thread for.
 #pragma once
 
+#include "call_clock.hpp"
 #include "rate.hpp"
 #include "workers.hpp"
 
@@ -62,7 +63,7 @@ struct Task {
 /// figures for --stats, per task
 struct TaskStats {
   uint64_t calls{0};
-  int64_t total_ns{0}, max_ns{0};
+  int64_t total_ns{0}, max_ns{0};  // in the scheduler: CallClock ticks; stats() gives nanoseconds
 };
 
 /// what the host does around each tick
@@ -154,8 +155,10 @@ class Scheduler {
   [[nodiscard]] bool due(const Slot& s) const {
     return sim_ns_ >= s.due_ns && (!s.task.trigger || *s.task.trigger != s.trigger_seen || (iteration_ & 15) == 0);
   }
-  /// runs one slot's hook if it is due; false when it failed (with failure_)
-  void runSlot(Slot& s, bool timed, char* err, size_t errlen);
+  /// runs one slot's hook; timed: `clock` holds a reading taken just before, and the one after
+  /// the call when it returns (a sequence of calls reads the clock once a call)
+  void runSlot(Slot& s, bool timed, int64_t& clock, char* err, size_t errlen);
+  CallClock call_clock_;
 
   int64_t step_ns_;
   int64_t sim_ns_{0};

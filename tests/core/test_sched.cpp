@@ -1,10 +1,13 @@
 #include "bus/bus.hpp"
+#include "sched/call_clock.hpp"
 #include "sched/rate.hpp"
+#include "sched/scheduler.hpp"
 #include "sched/workers.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <vector>
 
 using namespace catsim::core;
@@ -85,4 +88,68 @@ TEST_CASE("WorkerPool runs every call of every wave exactly once, back-to-back w
     auto busy = pool.busyNs();
     CHECK(busy.size() == static_cast<size_t>(threads));
   }
+}
+
+namespace {
+struct QuietTicks : TickObserver {
+  void beforePhases(int64_t) override {}
+  bool afterTick(int64_t, uint64_t) override { return true; }
+};
+void spinFor(std::chrono::nanoseconds d) {
+  const auto until = std::chrono::steady_clock::now() + d;
+  while (std::chrono::steady_clock::now() < until) {
+  }
+}
+int spin2ms(void*, const catsim_step_info_t*, char*, size_t) {
+  spinFor(std::chrono::milliseconds(2));
+  return 0;
+}
+int returnAtOnce(void*, const catsim_step_info_t*, char*, size_t) {
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("The scheduler times every call (--stats) on the call clock, in nanoseconds of steady_clock",
+          "[core][sched]") {
+  // the call clock's ticks over a spin, in nanoseconds, are steady_clock's over the same spin
+  CallClock clock;
+  const auto s0 = std::chrono::steady_clock::now();
+  const int64_t c0 = clock.now();
+  spinFor(std::chrono::milliseconds(20));
+  const int64_t c1 = clock.now();
+  const double steady_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - s0).count();
+  const double call_ns = static_cast<double>(c1 - c0) * clock.nsPerTick();
+  CHECK(call_ns == Approx(steady_ns).epsilon(0.02));
+
+  // a call of 2 ms counts 2 ms (never less, never more than the run's wall time); the call after
+  // it, which returns at once, is not charged with it (its time runs from the end of the one before)
+  Scheduler sched(1000000);
+  Task spin;
+  spin.name = "spin";
+  spin.fn = spin2ms;
+  spin.phase = 1;
+  spin.order = 0;
+  Task quick = spin;
+  quick.name = "quick";
+  quick.fn = returnAtOnce;
+  quick.order = 1;
+  sched.add(spin);
+  sched.add(quick);
+  RunLimits lim;
+  lim.max_ticks = 10;
+  lim.timed = true;
+  QuietTicks ticks;
+  const auto w0 = std::chrono::steady_clock::now();
+  sched.run(lim, ticks);
+  const auto wall_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - w0).count();
+  auto st = sched.stats();
+  REQUIRE(st.size() == 2);
+  REQUIRE(st[0].first->name == "spin");
+  CHECK(st[0].second.calls == 10);
+  CHECK(st[1].second.calls == 10);
+  CHECK(st[0].second.total_ns >= 10 * 2000000 * 0.99);
+  CHECK(st[0].second.max_ns >= 2000000 * 0.99);
+  CHECK(st[0].second.total_ns + st[1].second.total_ns <= wall_ns * 1.01);
+  CHECK(st[1].second.total_ns < st[0].second.total_ns / 2);
 }

@@ -91,11 +91,17 @@ struct TrailPose {
 struct PathTrail {
   std::vector<TrailPose> ring;
   size_t head = 0;  // the oldest, once the ring is full
+  /// where the newest pose is, kept beside the ring: the check a car makes every tick reads it
+  /// with the car's other fields (the ring's newest pose, 25 kB from the next car's, misses the
+  /// cache at a thousand cars: 50 ns a car a tick)
+  double last_x = 0, last_y = 0;
   [[nodiscard]] bool empty() const { return ring.empty(); }
   [[nodiscard]] size_t size() const { return ring.size(); }
   [[nodiscard]] const TrailPose& operator[](size_t i) const { return ring[(head + i) % ring.size()]; }
   [[nodiscard]] const TrailPose& back() const { return (*this)[ring.size() - 1]; }
   void push(const TrailPose& p) {
+    last_x = p.x;
+    last_y = p.y;
     if (ring.size() < kPathPoses) {
       if (ring.empty()) ring.reserve(kPathPoses);  // touched (resident) only as poses come
       ring.push_back(p);
@@ -309,8 +315,7 @@ class VehiclePhysics {
     const auto& s = states_[static_cast<size_t>(v.car)];
     bool moved = v.trail.empty();
     if (!moved) {
-      auto& last = v.trail.back();
-      const double dx = s.position[0] - last.x, dy = s.position[1] - last.y;
+      const double dx = s.position[0] - v.trail.last_x, dy = s.position[1] - v.trail.last_y;
       moved = dx * dx + dy * dy >= 1.0;
     }
     if (moved) {
