@@ -145,6 +145,14 @@ class Bus::Pub {
   /// host: the channel has gone to the broker (another process asked for it)
   [[nodiscard]] bool offered() const;
   [[nodiscard]] uint64_t published() const { return seq_; }
+  /// the host's local channel behind this publisher (nullptr: a broker publisher, a tool's):
+  /// the static loan, publish and publishCopy reach it without this object, numbering the
+  /// messages from the caller's `seq` (a port uses these or the members, not both)
+  [[nodiscard]] LocalChannel* localChannel() const { return local_; }
+  static void* loan(LocalChannel* ch, uint32_t size);
+  static void publish(LocalChannel* ch, uint64_t& seq, void* payload, uint32_t used, int64_t sim_time_ns);
+  static void publishCopy(LocalChannel* ch, uint64_t& seq, const void* data, uint32_t size, uint32_t capacity,
+                          int64_t sim_time_ns);
 
   struct Impl;
 
@@ -164,6 +172,13 @@ class Bus::Sub {
   /// dropped) copied into `out`, its first `size` bytes (zeros past its end)
   bool takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta);
   void release(const void* payload);
+  /// the host's local queue behind this subscriber (nullptr: a broker subscriber, a tool's):
+  /// the static take, takeCopy and release reach it without this object (one line less a
+  /// message for a thousand cars' subscribers)
+  [[nodiscard]] LocalQueue* localQueue() const { return local_; }
+  static bool take(LocalQueue* q, const void** payload, ChunkMeta* meta);
+  static bool takeCopy(LocalQueue* q, void* out, uint32_t size, bool latest, ChunkMeta* meta);
+  static void release(LocalQueue* q, const void* payload);
   /// how many messages of the host wait in this subscriber's queue, to be read without a
   /// lock (0: a take finds nothing, unless it pulls from other processes); nullptr for a
   /// subscriber of the broker's (a tool's)

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstddef>
 #include <deque>
 #include <functional>
 #include <map>
@@ -34,8 +35,9 @@ std::unique_ptr<iox::popo::UntypedSubscriber> brokerSubscriber(const std::string
 /// a message of a local channel: the header, then the payload (64-byte aligned)
 struct alignas(64) LocalChunk {
   ChunkMeta meta;
-  uint32_t refs{0};      // queues and the history holding it, and takers not yet released
-  uint32_t capacity{0};  // payload bytes
+  uint32_t refs{0};                // queues and the history holding it, and takers not yet released
+  uint32_t capacity{0};            // payload bytes
+  LocalChunk* next_free{nullptr};  // in its channel's list of chunks to loan again
   [[nodiscard]] void* payload() { return reinterpret_cast<char*>(this) + sizeof(LocalChunk); }
   static LocalChunk* of(const void* payload) {
     return reinterpret_cast<LocalChunk*>(const_cast<char*>(static_cast<const char*>(payload)) - sizeof(LocalChunk));
@@ -62,11 +64,18 @@ class ChannelLock {
   std::atomic<bool> held_{false};
 };
 
-/// a bounded FIFO of chunks on one array (a queue's capacity or a channel's history): no
-/// allocation once it has grown to its bound; its size a power of two (a mask, not a division,
-/// on every message)
+/// a bounded FIFO of chunks (a queue's capacity or a channel's history): no allocation once it
+/// has grown to its bound, and none at all up to two chunks (their slots are inside it, on the
+/// line of the queue that holds it: a thousand cars' rings of one message each would be as
+/// many lines more to fetch a tick); its size a power of two (a mask, not a division)
 class ChunkRing {
  public:
+  ChunkRing() = default;
+  ChunkRing(const ChunkRing&) = delete;
+  ChunkRing& operator=(const ChunkRing&) = delete;
+  ~ChunkRing() {
+    if (buf_ != inline_) delete[] buf_;
+  }
   [[nodiscard]] bool empty() const { return n_ == 0; }
   [[nodiscard]] size_t size() const { return n_; }
   LocalChunk* front() const { return buf_[head_]; }
@@ -76,41 +85,76 @@ class ChunkRing {
     --n_;
   }
   void push_back(LocalChunk* c) {
-    if (n_ == buf_.size()) grow();
+    if (n_ == mask_ + 1) grow();
     buf_[(head_ + n_) & mask_] = c;
     ++n_;
   }
   void clear() { head_ = n_ = 0; }
-  /// where its slots are (for a prefetch)
-  [[nodiscard]] const void* slots() const { return buf_.data(); }
-  /// the chunk the next pop_front() gives, or nullptr
-  [[nodiscard]] const LocalChunk* next() const { return n_ ? buf_[head_] : nullptr; }
+  /// where its slots are, when not inside it (for a prefetch), else nullptr
+  [[nodiscard]] const void* slots() const { return buf_ == inline_ ? nullptr : buf_; }
 
  private:
   void grow() {
-    std::vector<LocalChunk*> b(std::max<size_t>(2, buf_.size() * 2));
-    for (size_t i = 0; i < n_; ++i) b[i] = (*this)[i];
-    buf_ = std::move(b);
-    mask_ = buf_.size() - 1;
+    const uint32_t cap = 2 * (mask_ + 1);
+    auto* b = new LocalChunk*[cap];
+    for (uint32_t i = 0; i < n_; ++i) b[i] = (*this)[i];
+    if (buf_ != inline_) delete[] buf_;
+    buf_ = b;
+    mask_ = cap - 1;
     head_ = 0;
   }
-  std::vector<LocalChunk*> buf_;
-  size_t head_{0}, n_{0}, mask_{0};
+  LocalChunk** buf_{inline_};
+  uint32_t head_{0}, n_{0}, mask_{1};
+  LocalChunk* inline_[2]{};
 };
 
-/// a channel inside the host: every publisher and subscriber of (topic, type) in the process
-struct LocalChannel {
-  std::string topic, type;
+/// a channel's queues: up to two inside it (a car's channel has one or two subscribers)
+class QueueList {
+ public:
+  QueueList() = default;
+  QueueList(const QueueList&) = delete;
+  QueueList& operator=(const QueueList&) = delete;
+  ~QueueList() {
+    if (data_ != inline_) delete[] data_;
+  }
+  [[nodiscard]] bool empty() const { return n_ == 0; }
+  [[nodiscard]] size_t size() const { return n_; }
+  LocalQueue** begin() const { return data_; }
+  LocalQueue** end() const { return data_ + n_; }
+  void push_back(LocalQueue* q) {
+    if (n_ == cap_) {
+      auto* d = new LocalQueue*[2 * cap_];
+      std::copy(data_, data_ + n_, d);
+      if (data_ != inline_) delete[] data_;
+      data_ = d;
+      cap_ *= 2;
+    }
+    data_[n_++] = q;
+  }
+  void erase(LocalQueue* q) { n_ = static_cast<uint32_t>(std::remove(begin(), end(), q) - begin()); }
+  /// where the list is, when not inside it (for a prefetch), else nullptr
+  [[nodiscard]] const void* outside() const { return data_ == inline_ ? nullptr : data_; }
+
+ private:
+  LocalQueue** data_{inline_};
+  uint32_t n_{0}, cap_{2};
+  LocalQueue* inline_[2]{};
+};
+
+/// a channel inside the host: every publisher and subscriber of (topic, type) in the process.
+/// What a message touches comes first, on one line: the lock, the free chunks, the queues.
+struct alignas(64) LocalChannel {
   ChannelLock m;
-  uint32_t history{0};     // the largest history of its publishers
-  uint32_t max_size{0};    // the largest max_size of its publishers
-  uint32_t publishers{0};  // publishers in the host (none: it comes from other processes, if any)
-  ChunkRing kept;          // the newest `history` messages, for late subscribers
-  std::vector<LocalQueue*> queues;
-  std::atomic<uint64_t>* readers_changed{nullptr};   // the bus's, bumped when queues or out change
-  std::vector<LocalChunk*> spare;                    // chunks to loan again
+  uint32_t history{0};                               // the largest history of its publishers
+  LocalChunk* free{nullptr};                         // chunks to loan again (a list through their headers)
   std::unique_ptr<iox::popo::UntypedPublisher> out;  // offered: subscribers in other processes
   std::unique_ptr<iox::popo::UntypedSubscriber> in;  // listened: publishers in other processes
+  QueueList queues;
+  // the rest, on the next lines
+  ChunkRing kept;                                   // the newest `history` messages, for late subscribers
+  std::atomic<uint64_t>* readers_changed{nullptr};  // the bus's, bumped when queues or out change
+  uint32_t max_size{0};                             // the largest max_size of its publishers
+  uint32_t publishers{0};  // publishers in the host (none: it comes from other processes, if any)
   uint32_t out_class{0};
   int64_t out_interval_ns{0};  // offered: the least wall time between copies (0: every message)
   int64_t out_last_ns{0};      // wall time of the last copy
@@ -119,20 +163,27 @@ struct LocalChannel {
   /// listener thread the moment another process publishes, not when a subscriber next takes
   iox::popo::Listener* listener{nullptr};
   bool in_heard{false};  // `in` is attached to the listener
+  std::string topic, type;
   ~LocalChannel();
 };
+static_assert(offsetof(LocalChannel, kept) == 64, "what a message touches of its channel fills one line");
 
-struct LocalQueue {
-  /// q's size, kept with it under ch.m and read without the lock: whether a take can find
+/// a subscriber's queue in a local channel: what a take touches on one line
+struct alignas(64) LocalQueue {
+  /// q's size, kept with it under ch's lock and read without it: whether a take can find
   /// anything (most takes of a tick find nothing new on most channels)
   std::atomic<uint32_t> waiting{0};
-  std::shared_ptr<LocalChannel> ch;
-  ChunkRing q;
   uint32_t capacity{1};
-  std::function<void()> notify;  // called (under ch.m) after a message was queued
-  /// waiting = q's size (under ch.m)
+  LocalChannel* chan{nullptr};  // ch's
+  ChunkRing q;
+  bool notifies{false};  // notify is set
+  // the rest, on the next line
+  std::shared_ptr<LocalChannel> ch;
+  std::function<void()> notify;  // called (under ch's lock) after a message was queued
+  /// waiting = q's size (under ch's lock)
   void counted() { waiting.store(static_cast<uint32_t>(q.size()), std::memory_order_release); }
 };
+static_assert(offsetof(LocalQueue, ch) <= 64, "what a take touches of its queue fills one line");
 
 /// the embedded broker, which connects ports the moment a process asks for one: iceoryx's
 /// RouDi connects them in its discovery loop, every 100 ms, so a tool waited up to that long

@@ -29,17 +29,24 @@ void freeChunk(LocalChunk* c) {
   ::operator delete (static_cast<void*>(c), std::align_val_t{alignof(LocalChunk)});
 }
 
-// under ch.m
-void unref(LocalChannel& ch, LocalChunk* c) {
-  if (--c->refs == 0) ch.spare.push_back(c);
+// under ch.m: a chunk nobody holds, to loan again
+void toFree(LocalChannel& ch, LocalChunk* c) {
+  c->next_free = ch.free;
+  ch.free = c;
 }
 
+// under ch.m
+void unref(LocalChannel& ch, LocalChunk* c) {
+  if (--c->refs == 0) toFree(ch, c);
+}
+
+// under ch.m: the newest free chunk that holds `size` bytes (the host loans every chunk of a
+// channel at its max_size, so it is the first), else a new one
 LocalChunk* loanLocked(LocalChannel& ch, uint32_t size) {
-  for (size_t i = ch.spare.size(); i-- > 0;)
-    if (ch.spare[i]->capacity >= size) {
-      LocalChunk* c = ch.spare[i];
-      ch.spare[i] = ch.spare.back();
-      ch.spare.pop_back();
+  for (LocalChunk** at = &ch.free; *at; at = &(*at)->next_free)
+    if ((*at)->capacity >= size) {
+      LocalChunk* c = *at;
+      *at = c->next_free;
       return c;
     }
   return newChunk(size);
@@ -89,7 +96,7 @@ void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
     }
     q->q.push_back(c);
     q->counted();
-    if (q->notify) q->notify();
+    if (q->notifies) q->notify();
   }
   if (ch.history) {
     ch.kept.push_back(c);
@@ -99,7 +106,7 @@ void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
     }
   }
   if (broker && ch.out) toBroker(ch, *c);
-  if (c->refs == 0) ch.spare.push_back(c);
+  if (c->refs == 0) toFree(ch, c);
 }
 
 // what other processes published on a listened channel, into its queues (under ch.m)
@@ -137,7 +144,7 @@ void onSubData(iox::popo::UntypedSubscriber* const, Bus::Sub::Impl* const s) {
 void hearIn(LocalChannel& ch, iox::popo::Listener& listener) {
   if (!ch.in || ch.in_heard) return;
   bool waiting = false;
-  for (auto* q : ch.queues) waiting |= static_cast<bool>(q->notify);
+  for (auto* q : ch.queues) waiting |= q->notifies;
   if (!waiting) return;
   auto r = listener.attachEvent(*ch.in, iox::popo::SubscriberEvent::DATA_RECEIVED,
                                 iox::popo::createNotificationCallback(onChannelData, ch));
@@ -152,6 +159,7 @@ bool Bus::Sub::onArrival(std::function<void()> fn) {
   if (auto* q = impl_->local.get()) {
     std::lock_guard<ChannelLock> lock(q->ch->m);
     q->notify = std::move(fn);
+    q->notifies = static_cast<bool>(q->notify);
     if (q->ch->in && bus_) hearIn(*q->ch, bus_->impl_->arrivals());
     return !q->ch->in || q->ch->in_heard;
   }
@@ -174,7 +182,8 @@ LocalChannel::~LocalChannel() {
     else
       (void)in.release();
   }
-  std::vector<LocalChunk*> all(spare.begin(), spare.end());
+  std::vector<LocalChunk*> all;
+  for (LocalChunk* c = free; c; c = c->next_free) all.push_back(c);
   for (size_t i = 0; i < kept.size(); ++i)
     if (--kept[i]->refs == 0) all.push_back(kept[i]);
   kept.clear();
@@ -196,7 +205,7 @@ Bus::Sub::Impl::~Impl() {
   for (size_t i = 0; i < local->q.size(); ++i) unref(ch, local->q[i]);
   local->q.clear();
   local->counted();
-  ch.queues.erase(std::remove(ch.queues.begin(), ch.queues.end(), local.get()), ch.queues.end());
+  ch.queues.erase(local.get());
   countReaders(ch);
 }
 
@@ -275,6 +284,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   s->impl_ = std::make_unique<Sub::Impl>();
   auto q = std::make_unique<LocalQueue>();
   q->ch = impl_->channel(topic, type);
+  q->chan = q->ch.get();
   q->capacity = std::clamp<uint32_t>(queue, 1, kMaxQueue);
   auto& ch = *q->ch;
   std::lock_guard<ChannelLock> lock(ch.m);
@@ -373,11 +383,30 @@ Bus::Pub::~Pub() {
   }
 }
 
+void* Bus::Pub::loan(LocalChannel* ch, uint32_t size) {
+  std::lock_guard<ChannelLock> lock(ch->m);
+  return loanLocked(*ch, size)->payload();
+}
+
+void Bus::Pub::publish(LocalChannel* ch, uint64_t& seq, void* payload, uint32_t used, int64_t sim_time_ns) {
+  LocalChunk* c = LocalChunk::of(payload);
+  c->meta = ChunkMeta{sim_time_ns, seq++, used, ChunkMeta::kMagic};
+  std::lock_guard<ChannelLock> lock(ch->m);
+  deliver(*ch, c, true);
+}
+
+void Bus::Pub::publishCopy(LocalChannel* ch, uint64_t& seq, const void* data, uint32_t size, uint32_t capacity,
+                           int64_t sim_time_ns) {
+  ChunkMeta meta{sim_time_ns, seq++, size, ChunkMeta::kMagic};
+  std::lock_guard<ChannelLock> lock(ch->m);
+  LocalChunk* c = loanLocked(*ch, std::max(capacity, size));
+  std::memcpy(c->payload(), data, size);
+  c->meta = meta;
+  deliver(*ch, c, true);
+}
+
 Result<void*> Bus::Pub::loan(uint32_t size) {
-  if (LocalChannel* ch = local_) {
-    std::lock_guard<ChannelLock> lock(ch->m);
-    return loanLocked(*ch, size)->payload();
-  }
+  if (LocalChannel* ch = local_) return loan(ch, size);
   checkStillAttached();
   auto r = impl_->pub->loan(size, 8, sizeof(ChunkMeta), alignof(ChunkMeta));
   if (r.has_error())
@@ -386,14 +415,11 @@ Result<void*> Bus::Pub::loan(uint32_t size) {
 }
 
 void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
-  ChunkMeta meta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
   if (LocalChannel* ch = local_) {
-    LocalChunk* c = LocalChunk::of(payload);
-    c->meta = meta;
-    std::lock_guard<ChannelLock> lock(ch->m);
-    deliver(*ch, c, true);
+    publish(ch, seq_, payload, used, sim_time_ns);
     return;
   }
+  ChunkMeta meta{sim_time_ns, seq_++, used, ChunkMeta::kMagic};
   checkStillAttached();
   *static_cast<ChunkMeta*>(iox::mepoo::ChunkHeader::fromUserPayload(payload)->userHeader()) = meta;
   impl_->pub->publish(payload);
@@ -401,12 +427,7 @@ void Bus::Pub::publish(void* payload, uint32_t used, int64_t sim_time_ns) {
 
 Result<void> Bus::Pub::publishCopy(const void* data, uint32_t size, uint32_t capacity, int64_t sim_time_ns) {
   if (LocalChannel* ch = local_) {
-    ChunkMeta meta{sim_time_ns, seq_++, size, ChunkMeta::kMagic};
-    std::lock_guard<ChannelLock> lock(ch->m);
-    LocalChunk* c = loanLocked(*ch, std::max(capacity, size));
-    std::memcpy(c->payload(), data, size);
-    c->meta = meta;
-    deliver(*ch, c, true);
+    publishCopy(ch, seq_, data, size, capacity, sim_time_ns);
     return {};
   }
   auto p = loan(std::max(capacity, size));
@@ -419,7 +440,7 @@ Result<void> Bus::Pub::publishCopy(const void* data, uint32_t size, uint32_t cap
 void Bus::Pub::discard(void* payload) {
   if (impl_->ch) {
     std::lock_guard<ChannelLock> lock(impl_->ch->m);
-    impl_->ch->spare.push_back(LocalChunk::of(payload));
+    toFree(*impl_->ch, LocalChunk::of(payload));
     return;
   }
   checkStillAttached();
@@ -443,19 +464,29 @@ bool Bus::Pub::offered() const {
 
 Bus::Sub::~Sub() = default;
 
+namespace {
+void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
+  const uint32_t n = std::min(size, used);
+  std::memcpy(out, payload, n);
+  if (n < size) std::memset(static_cast<char*>(out) + n, 0, size - n);
+}
+}  // namespace
+
+bool Bus::Sub::take(LocalQueue* q, const void** payload, ChunkMeta* meta) {
+  auto& ch = *q->chan;
+  std::lock_guard<ChannelLock> lock(ch.m);
+  if (q->q.empty() && ch.in) pull(ch);
+  if (q->q.empty()) return false;
+  LocalChunk* c = q->q.front();
+  q->q.pop_front();
+  q->counted();
+  *payload = c->payload();
+  *meta = c->meta;
+  return true;  // its reference passes to the taker until release
+}
+
 bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
-  if (LocalQueue* q = local_) {
-    auto& ch = *q->ch;
-    std::lock_guard<ChannelLock> lock(ch.m);
-    if (q->q.empty() && ch.in) pull(ch);
-    if (q->q.empty()) return false;
-    LocalChunk* c = q->q.front();
-    q->q.pop_front();
-    q->counted();
-    *payload = c->payload();
-    *meta = c->meta;
-    return true;  // its reference passes to the taker until release
-  }
+  if (LocalQueue* q = local_) return take(q, payload, meta);
   checkStillAttached();
   auto r = impl_->sub->take();
   if (r.has_error()) return false;
@@ -471,34 +502,28 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
   return true;
 }
 
-namespace {
-void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
-  const uint32_t n = std::min(size, used);
-  std::memcpy(out, payload, n);
-  if (n < size) std::memset(static_cast<char*>(out) + n, 0, size - n);
+bool Bus::Sub::takeCopy(LocalQueue* q, void* out, uint32_t size, bool latest, ChunkMeta* meta) {
+  auto& ch = *q->chan;
+  std::lock_guard<ChannelLock> lock(ch.m);
+  // the newest: what other processes sent too
+  if (ch.in && (latest || q->q.empty())) pull(ch);
+  if (q->q.empty()) return false;
+  if (latest)
+    while (q->q.size() > 1) {
+      unref(ch, q->q.front());
+      q->q.pop_front();
+    }
+  LocalChunk* c = q->q.front();
+  q->q.pop_front();
+  q->counted();
+  *meta = c->meta;
+  copyOut(out, size, c->payload(), c->meta.used);
+  unref(ch, c);
+  return true;
 }
-}  // namespace
 
 bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta) {
-  if (LocalQueue* q = local_) {
-    auto& ch = *q->ch;
-    std::lock_guard<ChannelLock> lock(ch.m);
-    // the newest: what other processes sent too
-    if (ch.in && (latest || q->q.empty())) pull(ch);
-    if (q->q.empty()) return false;
-    if (latest)
-      while (q->q.size() > 1) {
-        unref(ch, q->q.front());
-        q->q.pop_front();
-      }
-    LocalChunk* c = q->q.front();
-    q->q.pop_front();
-    q->counted();
-    *meta = c->meta;
-    copyOut(out, size, c->payload(), c->meta.used);
-    unref(ch, c);
-    return true;
-  }
+  if (LocalQueue* q = local_) return takeCopy(q, out, size, latest, meta);
   const void* p = nullptr;
   if (!take(&p, meta)) return false;
   if (latest) {
@@ -515,10 +540,14 @@ bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta) 
   return true;
 }
 
+void Bus::Sub::release(LocalQueue* q, const void* payload) {
+  std::lock_guard<ChannelLock> lock(q->chan->m);
+  unref(*q->chan, LocalChunk::of(payload));
+}
+
 void Bus::Sub::release(const void* payload) {
   if (LocalQueue* q = local_) {
-    std::lock_guard<ChannelLock> lock(q->ch->m);
-    unref(*q->ch, LocalChunk::of(payload));
+    release(q, payload);
     return;
   }
   checkStillAttached();
@@ -526,29 +555,31 @@ void Bus::Sub::release(const void* payload) {
 }
 
 void Bus::Pub::hotLines(std::vector<const void*>& out) const {
-  out.push_back(this);
   LocalChannel* ch = local_;
-  if (!ch) return;
+  if (!ch) {
+    out.push_back(this);
+    return;
+  }
   std::lock_guard<ChannelLock> lock(ch->m);
   out.push_back(ch);
-  if (!ch->queues.empty()) out.push_back(ch->queues.data());
+  if (ch->queues.outside()) out.push_back(ch->queues.outside());
   for (auto* q : ch->queues) {
     out.push_back(q);
     if (q->q.slots()) out.push_back(q->q.slots());
   }
-  if (!ch->spare.empty()) {
-    out.push_back(ch->spare.data());
-    out.push_back(ch->spare.back());  // the chunk the next loan takes
+  if (ch->free) {
+    out.push_back(ch->free);  // the chunk the next loan takes
+    out.push_back(ch->free->payload());
   }
 }
 
 void Bus::Sub::hotLines(std::vector<const void*>& out) const {
-  out.push_back(this);
   LocalQueue* q = local_;
+  if (!q) out.push_back(this);
   if (!q) return;
   std::lock_guard<ChannelLock> lock(q->ch->m);
   out.push_back(q);
-  out.push_back(q->ch.get());
+  out.push_back(q->chan);
   if (q->q.slots()) out.push_back(q->q.slots());
 }
 

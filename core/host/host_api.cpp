@@ -136,6 +136,7 @@ struct HostApi {
     auto h = std::make_unique<PubHandle>();
     h->host = in->host;
     h->pub = in->host->bus_->advertise(name, type, history, max_size);
+    h->local = h->pub->localChannel();
     h->readers_changed = &in->host->bus_->readersChanged();
     h->topic = name;
     h->max_size = max_size;
@@ -274,6 +275,7 @@ struct HostApi {
       h->topic = t->name;
       h->type = t->spec->type;
       h->waiting = h->sub->waiting();
+      h->local = h->sub->localQueue();
       h->external = external;
       // a subscription made while the run goes on: what other processes publish reaches it
       if (external && in->host->gateway_ && in->host->gateway_->up())
@@ -368,6 +370,7 @@ struct HostApi {
     if (!fits(p, size, err, n)) return nullptr;
     // always a chunk of the channel's own max_size: a local channel reuses its chunks, and
     // an offered one copies into the broker's pool of that class
+    if (p->local) return Bus::Pub::loan(p->local, p->max_size);
     auto chunk = p->pub->loan(p->max_size);
     if (!chunk) {
       copyErr(err, n, p->topic + ": " + chunk.why());
@@ -378,7 +381,10 @@ struct HostApi {
 
   static int publish(void* pub, void* payload, size_t used) {
     auto* p = static_cast<PubHandle*>(pub);
-    p->pub->publish(payload, static_cast<uint32_t>(used), p->host->sched_.simTimeNs());
+    if (p->local)
+      Bus::Pub::publish(p->local, p->seq, payload, static_cast<uint32_t>(used), p->host->sched_.simTimeNs());
+    else
+      p->pub->publish(payload, static_cast<uint32_t>(used), p->host->sched_.simTimeNs());
     published(p);
     return 0;
   }
@@ -387,6 +393,12 @@ struct HostApi {
     auto* p = static_cast<PubHandle*>(pub);
     if (!fits(p, size, err, n)) return 1;
     // a chunk of the channel's own max_size, as loan() gives
+    if (p->local) {
+      Bus::Pub::publishCopy(p->local, p->seq, data, static_cast<uint32_t>(size), p->max_size,
+                            p->host->sched_.simTimeNs());
+      published(p);
+      return 0;
+    }
     auto r = p->pub->publishCopy(data, static_cast<uint32_t>(size), p->max_size, p->host->sched_.simTimeNs());
     if (!r) {
       copyErr(err, n, p->topic + ": " + r.why());
@@ -417,16 +429,26 @@ struct HostApi {
 
   static int take(void* sub, const void** payload, catsim_msg_info_t* info) {
     auto* s = static_cast<SubHandle*>(sub);
-    return takeWith(s, info, [&](ChunkMeta* m) { return s->sub->take(payload, m); });
+    return takeWith(s, info, [&](ChunkMeta* m) {
+      return s->local ? Bus::Sub::take(s->local, payload, m) : s->sub->take(payload, m);
+    });
   }
 
   static int takeCopy(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info) {
     auto* s = static_cast<SubHandle*>(sub);
-    return takeWith(s, info,
-                    [&](ChunkMeta* m) { return s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, m); });
+    return takeWith(s, info, [&](ChunkMeta* m) {
+      return s->local ? Bus::Sub::takeCopy(s->local, out, static_cast<uint32_t>(size), latest != 0, m)
+                      : s->sub->takeCopy(out, static_cast<uint32_t>(size), latest != 0, m);
+    });
   }
 
-  static void release(void* sub, const void* payload) { static_cast<SubHandle*>(sub)->sub->release(payload); }
+  static void release(void* sub, const void* payload) {
+    auto* s = static_cast<SubHandle*>(sub);
+    if (s->local)
+      Bus::Sub::release(s->local, payload);
+    else
+      s->sub->release(payload);
+  }
 
   // until a message arrives (from the host or another process), without polling
   static int wait(void* sub, int64_t timeout_ns) {

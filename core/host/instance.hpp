@@ -24,16 +24,19 @@ class Host;
 
 /// a publisher as a plugin holds it
 struct PubHandle {
+  // what every publish reads first, on one line
   Host* host{nullptr};
-  std::unique_ptr<Bus::Pub> pub;
+  LocalChannel* local{nullptr};  // pub's local channel (nullptr: a broker publisher), reached directly
+  uint64_t seq{0};               // the next message's number on `local`
+  uint32_t max_size{0};
+  uint64_t count{0};
+  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
   /// hasSubscribers() as last asked: (readersChanged() then) << 1 | the answer; the bus's
   /// count (UINT64_MAX: ask the channel)
   std::atomic<uint64_t> subscribed{UINT64_MAX};
   const std::atomic<uint64_t>* readers_changed{nullptr};
+  std::unique_ptr<Bus::Pub> pub;
   std::string topic;
-  uint32_t max_size{0};
-  uint64_t count{0};
-  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
   std::string type;
 };
 
@@ -43,7 +46,8 @@ struct SubHandle {
   Host* host;
   const std::atomic<uint32_t>* waiting{nullptr};  // the local queue's count (nullptr: ask the bus every take)
   std::atomic<bool> arrived{false};               // wait()'s hook heard an arrival: the next take asks the channel
-  bool external{false};  // another process publishes it in lock step: ask the broker every tick
+  bool external{false};        // another process publishes it in lock step: ask the broker every tick
+  LocalQueue* local{nullptr};  // sub's local queue (nullptr: a broker subscriber)
   std::unique_ptr<Bus::Sub> sub;
   std::string topic;
   std::string type;
