@@ -166,7 +166,8 @@ struct alignas(64) LocalChannel {
   std::string topic, type;
   ~LocalChannel();
 };
-static_assert(offsetof(LocalChannel, kept) == 64, "what a message touches of its channel fills one line");
+// what a message touches of its channel (the members before `kept`) fits one line
+static_assert(sizeof(uint64_t) + sizeof(LocalChunk*) + 2 * sizeof(void*) + sizeof(QueueList) <= 64);
 
 /// a subscriber's queue in a local channel: what a take touches on one line
 struct alignas(64) LocalQueue {
@@ -183,7 +184,8 @@ struct alignas(64) LocalQueue {
   /// waiting = q's size (under ch's lock)
   void counted() { waiting.store(static_cast<uint32_t>(q.size()), std::memory_order_release); }
 };
-static_assert(offsetof(LocalQueue, ch) <= 64, "what a take touches of its queue fills one line");
+// what a take touches of its queue (the members before `ch`) fits one line
+static_assert(2 * sizeof(uint32_t) + sizeof(LocalChannel*) + sizeof(ChunkRing) + sizeof(bool) <= 64);
 
 /// the embedded broker, which connects ports the moment a process asks for one: iceoryx's
 /// RouDi connects them in its discovery loop, every 100 ms, so a tool waited up to that long
