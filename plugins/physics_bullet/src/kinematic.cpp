@@ -197,24 +197,39 @@ class KinematicSim final : public Sim {
   }
 
   void step(double dt) override {
-    const int n = std::max(1, static_cast<int>(std::ceil(dt / kSubStep - 1e-9)));
-    const double h = dt / n;
-    const double qn = std::pow(1 - h / drive_.tau, n);  // the speed error left after the n sub-steps
-    for (auto& c : cars_) {
-      if (drive_.steer_rate > 0) {
-        for (int k = 0; k < n; ++k) advance(c, h);  // the steering moves within the tick
-        continue;
-      }
-      // the steering is set at once: the drive in sub-steps, the bicycle once over the tick at
-      // the sub-steps' mean speed (the trigonometry once a car a tick)
-      c.steer = c.set_steer;
-      double distance = 0;
-      if (!driveClosed(c, h, n, qn, distance))
-        for (int k = 0; k < n; ++k) distance += drive(c, h) * h;
-      bicycle(c, distance / dt, dt);
-    }
-    contacts();
+    beginStep(dt);
+    for (size_t i = 0; i < cars_.size(); ++i) moveCar(static_cast<int>(i));
+    endStep();
   }
+
+  [[nodiscard]] bool movesCarsApart() const override { return true; }
+
+  void beginStep(double dt) override {
+    if (dt == sub_.dt) return;  // the host's tick, the same tick after tick
+    sub_.n = std::max(1, static_cast<int>(std::ceil(dt / kSubStep - 1e-9)));
+    sub_.h = dt / sub_.n;
+    sub_.qn = std::pow(1 - sub_.h / drive_.tau, sub_.n);
+    sub_.dt = dt;
+  }
+
+  void moveCar(int car) override {
+    Car& c = cars_[static_cast<size_t>(car)];
+    const SubSteps& s = sub_;
+    const double dt = s.dt;
+    if (drive_.steer_rate > 0) {
+      for (int k = 0; k < s.n; ++k) advance(c, s.h);  // the steering moves within the tick
+      return;
+    }
+    // the steering is set at once: the drive in sub-steps, the bicycle once over the tick at
+    // the sub-steps' mean speed (the trigonometry once a car a tick)
+    c.steer = c.set_steer;
+    double distance = 0;
+    if (!driveClosed(c, s.h, s.n, s.qn, distance))
+      for (int k = 0; k < s.n; ++k) distance += drive(c, s.h) * s.h;
+    bicycle(c, distance / dt, dt);
+  }
+
+  void endStep() override { contacts(); }
 
   [[nodiscard]] CarState state(int car) const override {
     const Car& c = cars_[static_cast<size_t>(car)];
@@ -240,6 +255,12 @@ class KinematicSim final : public Sim {
   [[nodiscard]] const std::vector<Contact>& newContacts() const override { return fresh_; }
 
  private:
+  /// the step's dt in n sub-steps of h, and the speed error the n leave, (1 - h / tau)^n
+  struct SubSteps {
+    double dt = -1, h = 0, qn = 0;
+    int n = 0;
+  };
+
   /// one sub-step of h seconds with the steering rate-limited: the drive, then the bicycle
   void advance(Car& c, double h) const {
     c.steer += std::clamp(c.set_steer - c.steer, -drive_.steer_rate * h, drive_.steer_rate * h);
@@ -424,6 +445,7 @@ class KinematicSim final : public Sim {
     touching_.swap(now);
   }
 
+  SubSteps sub_;          // beginStep's
   double half_diagonal_;  // of a car's footprint
   std::vector<Car> cars_;
   std::vector<Footprint> obstacles_;

@@ -106,6 +106,15 @@ class Sim {
   virtual void command(int car, double speed, double steer) = 0;
   /// one physics step of dt seconds
   virtual void step(double dt) = 0;
+  /// true for a model that moves each car on its own (nothing acts between cars but the
+  /// contacts it reports): a step of dt is then beginStep(dt) on one thread, moveCar() of every
+  /// car on any threads in any order, then endStep() on one, and the same as step(dt)
+  [[nodiscard]] virtual bool movesCarsApart() const { return false; }
+  virtual void beginStep(double dt) { (void)dt; }
+  /// moves one car over the step's dt (movesCarsApart() models)
+  virtual void moveCar(int car) { (void)car; }
+  /// the rest of a step once every car has moved (movesCarsApart() models: the contacts)
+  virtual void endStep() {}
   [[nodiscard]] virtual CarState state(int car) const = 0;
   /// the front wheels' mean angle (rad), as ~/steering publishes it (asked only when someone reads it)
   [[nodiscard]] virtual double steerAngle(int car) const = 0;

@@ -226,9 +226,14 @@ class VehiclePhysics {
 
   void step(const catsim::sdk::StepInfo& info) {
     const int64_t now = info.sim_time_ns;
+    const double dt = static_cast<double>(info.dt_ns) * 1e-9;
+    // a model that moves each car on its own moves it with its command (the car's lines at
+    // hand, on the car's thread); the contacts between cars, or the whole step of one that
+    // does not, on this one
+    const bool apart = sim_->movesCarsApart();
+    if (apart) sim_->beginStep(dt);
     // each car's own channels and state on the host's threads (a car's block stays on one
-    // thread tick after tick, as its controllers' instances do); the model's step and the
-    // contacts between cars on this one
+    // thread tick after tick, as its controllers' instances do)
     ctx_->parallelFor(vehicles_.size(), [&](size_t b, size_t e) {
       for (size_t i = b; i < e; ++i) {
         Vehicle& v = vehicles_[i];
@@ -242,12 +247,16 @@ class VehiclePhysics {
           if (timeout_ns_ > 0 && v.last_cmd_ns >= 0 && now - v.last_cmd_ns > timeout_ns_) v.speed = 0;
         }
         sim_->command(v.car, v.speed, v.steer);
+        if (apart) sim_->moveCar(v.car);
       }
     });
-    sim_->step(static_cast<double>(info.dt_ns) * 1e-9);
-    // every car's state once a tick: the path, the vehicle topics and /world/state read it
+    if (apart)
+      sim_->endStep();
+    else
+      sim_->step(dt);
+    // every car's state once a tick (the path, the vehicle topics and /world/state read it),
+    // taken in the loop over the cars that publish theirs
     states_.resize(vehicles_.size());
-    for (size_t i = 0; i < vehicles_.size(); ++i) states_[i] = sim_->state(vehicles_[i].car);
 
     for (auto& c : sim_->newContacts()) {
       Vehicle& v = vehicles_[static_cast<size_t>(c.car)];
@@ -261,6 +270,7 @@ class VehiclePhysics {
     ctx_->parallelFor(vehicles_.size(), [&](size_t b, size_t e) {
       for (size_t i = b; i < e; ++i) {
         Vehicle& v = vehicles_[i];
+        states_[i] = sim_->state(v.car);
         v.published = false;
         if (!v.topics) continue;
         extendPath(v, now);
