@@ -225,16 +225,27 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
         probe_ns_[serial_block ? 1 : 0][(pos / 16) * 7 + pos % 8 - 1] =
             std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - tick_start).count();
       serial_only_ = decided_serial;
-      if (pos == 31) {
-        // the median tick of each way: a tick another process preempted does not decide
-        auto median = [](int64_t* v) {
-          std::nth_element(v, v + 7, v + 14);
-          return v[7];
-        };
-        const bool serial_won = median(probe_ns_[1]) < median(probe_ns_[0]);
+      // the median tick of each way: a tick another process preempted does not decide
+      auto median = [](int64_t* v, size_t n) {
+        std::nth_element(v, v + n / 2, v + n);
+        return v[n / 2];
+      };
+      auto decide = [&](bool serial_won) {
         probe_gap_ = serial_won && serial_only_ ? std::min<uint64_t>(2 * probe_gap_, 16384) : 256;
         serial_only_ = serial_won;
-        probe_at_ = iteration_ + 1 + probe_gap_ - 32;
+        probe_at_ += probe_gap_;  // the next window, probe_gap_ ticks after this one began
+      };
+      if (pos == 15) {
+        // after one block of each way, a way a quarter faster decides at once: the other way's
+        // second block would cost its ticks again (spread ticks on a core another tenant
+        // shares took twice as long: two windows cost a 600-tick run a tenth)
+        int64_t first[2][7];
+        std::copy_n(probe_ns_[0], 7, first[0]);
+        std::copy_n(probe_ns_[1], 7, first[1]);
+        const int64_t spread = median(first[0], 7), serial = median(first[1], 7);
+        if (4 * spread > 5 * serial || 4 * serial > 5 * spread) decide(serial < spread);
+      } else if (pos == 31) {
+        decide(median(probe_ns_[1], 14) < median(probe_ns_[0], 14));
       }
     }
     if (!obs.afterTick(sim_ns_, iteration_)) {

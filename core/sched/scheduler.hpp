@@ -108,7 +108,10 @@ class Scheduler {
   /// runs waves on `threads` threads (1: all in the calling thread)
   void setThreads(int threads);
   /// no probe: every wave that is worth spreading is spread (the probe may choose one thread)
-  void setAlwaysParallel() { probe_at_ = UINT64_MAX / 2; }
+  void setAlwaysParallel() {
+    probe_at_ = UINT64_MAX / 2;
+    serial_only_ = false;
+  }
   [[nodiscard]] int threads() const { return pool_ ? pool_->threads() : 1; }
   /// busy wall time of each thread in waves that ran in parallel, ns
   [[nodiscard]] std::vector<int64_t> threadBusyNs() const;
@@ -172,10 +175,11 @@ class Scheduler {
   // with threads: whether waves that could run on every thread do. Plugins that mostly pass
   // messages run slower spread over cores (their caches trade the channels back and forth,
   // and the plugins after them pay too), so now and then 32 ticks run 8 on one thread, 8 spread
-  // and again, and the way of the faster median tick is kept (either way gives the same outputs).
+  // and again, and the way of the faster median tick is kept (either way gives the same outputs;
+  // a way a quarter faster over the first two blocks is kept at once, after 16 ticks).
   // The probe comes 256 ticks after the last; each time one thread wins again, twice as late
   // (up to 16384 ticks): its spread ticks cost a run that stays on one thread
-  bool serial_only_{false};
+  bool serial_only_{true};     // till the first probe: the first ticks (which make the channels' chunks) on one thread
   int64_t probe_ns_[2][14]{};  // [0]: waves spread, [1]: one thread: the ticks of this cycle's window
   uint64_t probe_at_{32};      // the tick the next probe's window starts at
   uint64_t probe_gap_{256};    // ticks from one probe to the next

@@ -77,7 +77,7 @@ void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st
   cars.resize(n);
   for (size_t i = 0; i < n; ++i) {
     RoadCar& c = cars[i];
-    c.robot.assign(st.name[i].view());
+    if (const std::string_view name = st.name[i].view(); c.robot != name) c.robot.assign(name);  // as last tick, mostly
     const auto& p = st.pose[i].position;
     const auto& q = st.pose[i].orientation;
     c.x = p.x, c.y = p.y;
