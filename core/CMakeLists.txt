@@ -63,6 +63,7 @@ target_link_libraries(catsim_core_internal INTERFACE catsim_core yaml-cpp)
 
 add_executable(catsim-host host/main.cpp)
 target_link_libraries(catsim-host PRIVATE catsim_host)
+target_compile_definitions(catsim-host PRIVATE CATSIM_VERSION="${PROJECT_VERSION}")
 # mimalloc as the host's allocator (measured in the same runs: a one-tick 1000-car command
 # 0.41 -> 0.32 s, its run loop 8-10 % faster than glibc's; jemalloc and tcmalloc in between):
 # linked first, kept though no symbol is named, it serves every library and plugin of the

@@ -1,4 +1,5 @@
 // catsim-host: runs a scenario. Argument parsing on the embedding face (catsim/host.hpp).
+#include <catsim/abi.h>
 #include <catsim/host.hpp>
 #include <catsim/strings.hpp>
 
@@ -22,7 +23,7 @@ namespace {
 
 const char* kUsage =
     "usage: catsim-host SCENARIO [name:=value ...] [options]\n"
-    "       catsim-host --describe PLUGIN | --describe SCENARIO.yaml | --plugins | --help\n"
+    "       catsim-host --describe PLUGIN | --describe SCENARIO.yaml | --plugins | --version | --help\n"
     "\n"
     "Runs a scenario: loads its plugins, connects them through shared-memory\n"
     "channels and steps them in lock step on simulation time.\n"
@@ -50,6 +51,7 @@ const char* kUsage =
     "  --describe PLUGIN  print a plugin's manifest: parameters, topics\n"
     "  --describe SCENARIO.yaml  print a scenario's args: defaults, choices, ranges\n"
     "  --plugins          list the plugins on the search path\n"
+    "  --version          print catsim's version and the plugin API it offers\n"
     "\n"
     "plugins are searched in $CATSIM_PLUGIN_PATH (':'-separated), then next to this program\n";
 
@@ -133,6 +135,10 @@ int main(int argc, char** argv) {
       };
       if (a == "--help" || a == "-h") {
         std::fputs(usage().c_str(), stdout);
+        return 0;
+      } else if (a == "--version") {
+        std::printf("catsim-host %s (plugin API %d.%d)\n", CATSIM_VERSION, CATSIM_API_VERSION_MAJOR,
+                    CATSIM_API_VERSION_MINOR);
         return 0;
       } else if (a == "--describe") {
         std::string name = value("a plugin name or a scenario file");

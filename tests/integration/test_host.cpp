@@ -1,6 +1,8 @@
 // catsim-host as a user runs it: real process, real broker, real plugins.
 #include "../support/process.hpp"
 
+#include <catsim/abi.h>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -257,6 +259,15 @@ TEST_CASE("SIGINT and SIGTERM: every shutdown runs, outputs are flushed, exit 0"
     CHECK(lines(log, "value=").size() >= 5);
     CHECK(noSharedMemoryLeft());
   }
+}
+
+TEST_CASE("catsim-host --version prints the package's version and the plugin API it offers", "[integration][host]") {
+  Result r = run({bin("catsim-host"), "--version"});
+  REQUIRE(r.code == 0);
+  CHECK(r.out == "catsim-host " CATSIM_VERSION " (plugin API " + std::to_string(CATSIM_API_VERSION_MAJOR) + "." +
+                     std::to_string(CATSIM_API_VERSION_MINOR) + ")\n");
+  CHECK(r.err.empty());
+  CHECK_THAT(run({bin("catsim-host"), "--help"}).out, Catch::Contains("--version"));
 }
 
 TEST_CASE("catsim-host --describe prints a manifest as a user reads it", "[integration][host]") {
