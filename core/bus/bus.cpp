@@ -159,14 +159,21 @@ void emergencyCleanup() noexcept {
   for (int i = 0; i < n; ++i) ::unlink(g_cleanup[i]);
 }
 
+std::string clientRuntimeName(const std::string& tool, int pid) {
+  std::string runtime = tool.rfind("catsim-", 0) == 0 || tool.rfind("catsim_", 0) == 0 ? tool : "catsimx_" + tool;
+  for (char& c : runtime)
+    if (c == '-') c = '_';
+  return runtime + "_" + std::to_string(pid);
+}
+
 void removeStaleRuntimeFiles() {
-  // a runtime named catsim_<tool>_<pid> owns /tmp/catsim_<tool>_<pid> and its .lock
+  // a runtime named catsim_<tool>_<pid> (catsimx_ for another program's) owns /tmp/<name> and its .lock
   DIR* d = ::opendir("/tmp");
   if (!d) return;
   std::vector<std::string> stale;
   while (dirent* e = ::readdir(d)) {
     std::string name = e->d_name;
-    if (name.rfind("catsim_", 0) != 0) continue;
+    if (name.rfind("catsim_", 0) != 0 && name.rfind("catsimx_", 0) != 0) continue;
     std::string base = name.ends_with(".lock") ? name.substr(0, name.size() - 5) : name;
     size_t us = base.rfind('_');
     if (us == std::string::npos || us + 1 >= base.size()) continue;

@@ -224,8 +224,13 @@ int exitingWith();
 void prepareEmergencyCleanup(bool embedded, const std::string& runtime_name);
 /// removes what prepareEmergencyCleanup listed; async-signal-safe (a second Ctrl-C)
 void emergencyCleanup() noexcept;
-/// removes the runtime sockets (/tmp/catsim_*_PID, .lock) of catsim processes that died
-/// without cleaning up (SIGKILL); called when a host or a tool starts
+/// the iceoryx runtime name of a process attaching as `tool`: catsim's own tools (catsim-topic)
+/// as catsim_topic_PID, any other program (an external controller) as catsimx_TOOL_PID, so that
+/// removeStaleRuntimeFiles knows the files of either once it died
+std::string clientRuntimeName(const std::string& tool, int pid);
+/// removes the runtime sockets (/tmp/catsim_*_PID, /tmp/catsimx_*_PID, .lock) of catsim
+/// processes and clients that died without cleaning up (SIGKILL); called when a host or a tool
+/// starts
 void removeStaleRuntimeFiles();
 
 /// sets iceoryx's own log level from CATSIM_IOX_LOG (default: fatal only; catsim reports in its own words)

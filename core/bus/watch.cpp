@@ -21,7 +21,9 @@ std::string describeRuntime(const std::string& name) {
   auto pid = parseInt(name.substr(us + 1));
   if (!pid) return name;
   std::string tool = name.substr(0, us);
-  if (tool.rfind("catsim_", 0) == 0)  // catsim's tools are named as their programs: catsim-topic
+  if (tool.rfind("catsimx_", 0) == 0)  // another program's (clientRuntimeName): its own name
+    tool = tool.substr(8);
+  else if (tool.rfind("catsim_", 0) == 0)  // catsim's tools are named as their programs: catsim-topic
     for (char& c : tool)
       if (c == '_') c = '-';
   return tool + " (pid " + std::to_string(*pid) + ")";

@@ -26,7 +26,8 @@ class ToolWatch {
   std::unique_ptr<Impl> impl_;
 };
 
-/// "catsim_topic_1234" -> "catsim-topic (pid 1234)"; a name of no catsim tool as it is
+/// "catsim_topic_1234" -> "catsim-topic (pid 1234)", "catsimx_my_controller_99" -> "my_controller
+/// (pid 99)"; a name of no catsim tool as it is
 std::string describeRuntime(const std::string& runtime_name);
 
 }  // namespace catsim::core

@@ -322,10 +322,7 @@ Session::Session(const std::string& tool) : impl_(std::make_unique<Impl>()) {
   // kept for the process's life (never destroyed: iceoryx may report an error while exiting)
   if (!g_error_handler)
     g_error_handler = new iox::cxx::GenericRAII(iox::ErrorHandler::setTemporaryErrorHandler(&onIceoryxError));
-  std::string runtime = tool;
-  for (char& c : runtime)
-    if (c == '-') c = '_';
-  impl_->runtime = runtime + "_" + std::to_string(::getpid());
+  impl_->runtime = core::clientRuntimeName(tool, ::getpid());
   impl_->bus = core::Bus::attach(impl_->runtime);
   // every host on the broker keeps its graph for late joiners: room for several
   impl_->graph = impl_->bus->subscribe(core::kGraphTopic, core::kGraphType, 8, 1);

@@ -455,6 +455,15 @@ TEST_CASE("external controller: one that dies or stops answering is named, and t
     catsim::bag::Reader r((d / "stop.bag").string());
     CHECK(stopped < 2.9);  // before the run's end
     CHECK(static_cast<double>(r.info().end_ns) * 1e-9 == Approx(stopped).margin(0.02));
+    // what SIGKILL left of the controller's runtime, removed by the next catsim process that
+    // starts (a tool, here with no host to attach to)
+    std::string socket = "/tmp/catsimx_external_velocity_" + std::to_string(controller.pid());
+    controller.wait();  // reaped: no longer a process
+    CHECK(fs::exists(socket));
+    Result tool = run({bin("catsim-topic"), "list"});
+    CHECK(tool.code != 0);
+    CHECK(!fs::exists(socket));
+    CHECK(!fs::exists(socket + ".lock"));
   }
   SECTION("suspended, on_timeout: continue") {
     Child host({bin("catsim-host"), scenario("continue"), "--rtf", "1"}, tempDir("xh"));

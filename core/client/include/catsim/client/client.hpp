@@ -141,7 +141,9 @@ class Publisher {
 /// A tool attached to the running host's channels.
 class Session {
  public:
-  /// attaches as "<tool>_<pid>"; throws catsim::Error (one line) when no host runs
+  /// attaches as "<tool>_<pid>" (a tool not named catsim-...: "catsimx_<tool>_<pid>", whose
+  /// files the next catsim process removes if this one is killed); throws catsim::Error (one
+  /// line) when no host runs
   explicit Session(const std::string& tool);
   ~Session();
   Session(const Session&) = delete;
