@@ -39,10 +39,20 @@ class CallClock {
   struct Mark {
     int64_t ns{0}, ticks{0};
   };
+  /// a reading of both clocks at one moment: the ticks between two of steady_clock's, taken
+  /// again when the thread was preempted between them (a loaded machine would skew the rate)
   void mark(Mark& m) const {
-    m.ticks = now();
-    m.ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-               .count();
+    auto steadyNs = [] {
+      return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+          .count();
+    };
+    for (int tries = 0;; ++tries) {
+      const int64_t before = steadyNs();
+      m.ticks = now();
+      const int64_t after = steadyNs();
+      m.ns = before + (after - before) / 2;
+      if (after - before < 20000 || tries == 100) return;
+    }
   }
   static bool invariantTsc() {
 #ifdef CATSIM_CALL_CLOCK_TSC

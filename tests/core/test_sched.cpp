@@ -112,14 +112,24 @@ int returnAtOnce(void*, const catsim_step_info_t*, char*, size_t) {
 TEST_CASE("The scheduler times every call (--stats) on the call clock, in nanoseconds of steady_clock",
           "[core][sched]") {
   // the call clock's ticks over a spin, in nanoseconds, are steady_clock's over the same spin
+  // (each end read between two of steady_clock's, again when preempted between them)
   CallClock clock;
-  const auto s0 = std::chrono::steady_clock::now();
-  const int64_t c0 = clock.now();
+  auto both = [&](double& steady_ns, int64_t& ticks) {
+    for (int tries = 0; tries < 100; ++tries) {
+      const auto a = std::chrono::steady_clock::now();
+      ticks = clock.now();
+      const auto b = std::chrono::steady_clock::now();
+      steady_ns = std::chrono::duration<double, std::nano>((a + (b - a) / 2).time_since_epoch()).count();
+      if (b - a < std::chrono::microseconds(20)) return;
+    }
+  };
+  double s0 = 0, s1 = 0;
+  int64_t c0 = 0, c1 = 0;
+  both(s0, c0);
   spinFor(std::chrono::milliseconds(20));
-  const int64_t c1 = clock.now();
-  const double steady_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - s0).count();
+  both(s1, c1);
   const double call_ns = static_cast<double>(c1 - c0) * clock.nsPerTick();
-  CHECK(call_ns == Approx(steady_ns).epsilon(0.02));
+  CHECK(call_ns == Approx(s1 - s0).epsilon(0.02));
 
   // a call of 2 ms counts 2 ms (never less, never more than the run's wall time); the call after
   // it, which returns at once, is not charged with it (its time runs from the end of the one before)
