@@ -37,8 +37,13 @@ void WorkerPool::drain(int thread, uint64_t wave) {
   for (int k = 0; k < threads; ++k) {
     Block& b = blocks_[static_cast<size_t>((thread + k) % threads)];
     uint64_t w = b.next.load(std::memory_order_acquire);
-    // a claim of this wave's block: the wave still runs (the caller waits for its calls), so fn_ is its
-    while (waveOf(w) == wave && (w & kIndex) < b.end.load(std::memory_order_relaxed)) {
+    // a claim of this wave's block: the wave still runs (the caller waits for its calls), so fn_ is its.
+    // The end read is this wave's too: a thread still in the last wave's drain that read the next
+    // wave's end (stored before its `next`) would claim past the last wave's block, an index the
+    // next wave then runs again (a call ran twice, once in some thousands of runs of the unit test)
+    for (;;) {
+      const uint64_t e = b.end.load(std::memory_order_acquire);
+      if (waveOf(w) != wave || waveOf(e) != wave || (w & kIndex) >= (e & kIndex)) break;
       if (!b.next.compare_exchange_weak(w, w + 1, std::memory_order_acq_rel, std::memory_order_acquire)) continue;
       (*fn_.load(std::memory_order_relaxed))(static_cast<size_t>(w & kIndex), thread);
       ++ran;
@@ -101,7 +106,7 @@ void WorkerPool::run(size_t n, const std::function<void(size_t, int)>& fn) {
   if (wave_ == 0) wave_ = 1;  // 0 is the workers' "seen nothing yet"
   const size_t threads = workers_.size() + 1;
   for (size_t t = 0; t < threads; ++t) {
-    blocks_[t].end.store((t + 1) * n / threads, std::memory_order_relaxed);
+    blocks_[t].end.store(wave_ << 40 | ((t + 1) * n / threads), std::memory_order_release);
     blocks_[t].next.store(wave_ << 40 | (t * n / threads), std::memory_order_release);
   }
   work_.store(wave_ << 40);  // seq_cst: pairs with the sleepers count

@@ -45,7 +45,7 @@ class WorkerPool {
   // the current wave (24 bits) << 40: workers wake when it changes
   std::atomic<uint64_t> work_{0};
   /// a thread's block of a wave's calls: wave (24 bits) << 40 | the next call to hand out,
-  /// and the end of the block; on a line of its own (claimed without touching the others')
+  /// and wave << 40 | the end of the block; on a line of its own (claimed without touching the others')
   struct alignas(64) Block {
     std::atomic<uint64_t> next{0};
     std::atomic<uint64_t> end{0};

@@ -354,8 +354,9 @@ TEST_CASE(
            "}}\n";
   };
   writeFile(d / "s.yaml", scenario(""));
-  // two threads: the blocks spread (every index once a tick, on both threads over the run)
-  Result two = host(d / "s.yaml", {"--duration", "0.5", "--threads", "2", "--quiet"});
+  // two threads, spread from the first tick (no probe: its first ticks are on one thread, and
+  // a loaded machine may keep one): every index once a tick, on both threads over the run
+  Result two = host(d / "s.yaml", {"--duration", "0.5", "--threads", "2", "--parallel", "always", "--quiet"});
   INFO(two.err);
   REQUIRE(two.code == 0);
   CHECK(readFile(d / "out.txt") == "ticks=50 wrong=0 inner_wrong=0 threads=2 nested_elsewhere=0\n");
