@@ -72,8 +72,12 @@ void WorkerPool::work(int thread) {
       wake_.wait(l, [&] { return waveOf(work_.load()) != seen; });
       sleepers_.fetch_sub(1);
     }
+    // the wave first, then quit_: the destructor sets quit_ before its last wave, so a wave
+    // read here that is the destructor's comes with quit_ set (read the other way round, a
+    // thread could take the destructor's wave for work, miss quit_, and sleep on it for ever:
+    // a pool's destructor hung once in some thousands of runs of the unit test)
+    seen = waveOf(work_.load());
     if (quit_) return;
-    seen = waveOf(work_.load(std::memory_order_acquire));
     drain(thread, seen);
   }
 }
