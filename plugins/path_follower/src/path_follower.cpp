@@ -20,6 +20,8 @@ class PathFollower {
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
     path_ = p.get<std::string>("path");
+    on_ring_ = path_ == "ring";
+    auto_ = path_ == "auto";
     line_y_ = p.get<bool>("line_from_start") ? NAN : p.get<double>("line_y");
     ccw_ = p.get<std::string>("direction") == "ccw";
     ld_min_ = p.get<double>("lookahead_min");
@@ -36,7 +38,7 @@ class PathFollower {
       auto w = catsim::road::readLayout(*d, robot_);  // the ring and this car only
       ring_r_ = w.ring_radius;
       if (int i = w.vehicle(robot_); i >= 0) wheelbase_ = w.vehicles[static_cast<size_t>(i)].wheelbase;
-      if (path_ == "ring" && !w.hasRing()) throw catsim::Error("path: ring, but the world has no ring road");
+      if (on_ring_ && !w.hasRing()) throw catsim::Error("path: ring, but the world has no ring road");
     }
     if (auto o = odom_.takeLatest()) {
       const auto& q = o->pose.pose.orientation;
@@ -48,7 +50,7 @@ class PathFollower {
       if (std::isnan(line_y_)) line_y_ = y_;  // the line the car starts on
       have_pose_ = true;
     }
-    while (auto c = cmd_.take()) last_ = *c, have_cmd_ = true;
+    if (auto c = cmd_.takeLatest()) last_ = *c, have_cmd_ = true;
     if (!have_cmd_) return;
     msg::geometry_msgs::Twist out = last_;
     out.angular.z = have_pose_ ? steer() : 0.0;
@@ -56,17 +58,21 @@ class PathFollower {
   }
 
  private:
-  double steer() const {
+  double steer() {
     // the rear axle, where pure pursuit's geometry holds
     double rx = x_ - cos_yaw_ * wheelbase_ / 2, ry = y_ - sin_yaw_ * wheelbase_ / 2;
     double ld = std::max(ld_min_, ld_time_ * std::abs(v_));
     double tx, ty;
-    bool ring = path_ == "ring" || (path_ == "auto" && ring_r_ > 0);
+    bool ring = on_ring_ || (auto_ && ring_r_ > 0);
     if (ring) {
       // the point of the circle an arc of ld ahead of the car's own angle: the car's direction
       // from the centre turned by ld / r
       double r = std::sqrt(rx * rx + ry * ry);
-      double d = (ccw_ ? 1 : -1) * ld / ring_r_, sd = std::sin(d), cd = std::cos(d);
+      // the turn's sine and cosine (the same tick after tick while the car is below the speed
+      // its least lookahead covers: the arc is then ld_min)
+      const double d = (ccw_ ? 1 : -1) * ld / ring_r_;
+      if (d != turn_) turn_ = d, sin_turn_ = std::sin(d), cos_turn_ = std::cos(d);
+      const double sd = sin_turn_, cd = cos_turn_;
       double ux = r > 0 ? rx / r : 1.0, uy = r > 0 ? ry / r : 0.0;
       tx = ring_r_ * (ux * cd - uy * sd), ty = ring_r_ * (uy * cd + ux * sd);
     } else {
@@ -81,6 +87,9 @@ class PathFollower {
   }
 
   std::string path_, robot_;
+  bool on_ring_{false}, auto_{false};  // path_ is ring, auto
+  // the ring's turn to the target point, ld / r, as last computed, with its sine and cosine
+  double turn_{0}, sin_turn_{0}, cos_turn_{1};
   double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
   double x_{0}, y_{0}, cos_yaw_{1}, sin_yaw_{0}, v_{0};
   bool ccw_{true}, have_pose_{false}, have_cmd_{false};
