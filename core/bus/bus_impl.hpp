@@ -64,81 +64,92 @@ class ChannelLock {
   std::atomic<bool> held_{false};
 };
 
+/// up to N pointers inside the object that holds it, more on the heap: the storage of ChunkRing
+/// and QueueList (a thousand cars' channels of one or two messages and queues each would
+/// otherwise be as many lines more to fetch a tick)
+template <class T, uint32_t N>
+class InlinePointers {
+ public:
+  InlinePointers() = default;
+  InlinePointers(const InlinePointers&) = delete;
+  InlinePointers& operator=(const InlinePointers&) = delete;
+  ~InlinePointers() { release(); }
+  [[nodiscard]] T** data() const { return data_; }
+  /// where the pointers are, when not inside it (for a prefetch), else nullptr
+  [[nodiscard]] const void* outside() const { return data_ == inline_ ? nullptr : data_; }
+  /// moves to `bigger` (from new[]; the caller has copied what it keeps into it)
+  void adopt(T** bigger) {
+    release();
+    data_ = bigger;
+  }
+  static constexpr uint32_t kInline = N;
+
+ private:
+  void release() {
+    if (data_ != inline_) delete[] data_;
+  }
+  T** data_{inline_};
+  T* inline_[N]{};
+};
+
 /// a bounded FIFO of chunks (a queue's capacity or a channel's history): no allocation once it
-/// has grown to its bound, and none at all up to two chunks (their slots are inside it, on the
-/// line of the queue that holds it: a thousand cars' rings of one message each would be as
-/// many lines more to fetch a tick); its size a power of two (a mask, not a division)
+/// has grown to its bound, and none at all up to two chunks; its size a power of two (a mask,
+/// not a division)
 class ChunkRing {
  public:
-  ChunkRing() = default;
-  ChunkRing(const ChunkRing&) = delete;
-  ChunkRing& operator=(const ChunkRing&) = delete;
-  ~ChunkRing() {
-    if (buf_ != inline_) delete[] buf_;
-  }
   [[nodiscard]] bool empty() const { return n_ == 0; }
   [[nodiscard]] size_t size() const { return n_; }
-  LocalChunk* front() const { return buf_[head_]; }
-  LocalChunk* operator[](size_t i) const { return buf_[(head_ + i) & mask_]; }
+  LocalChunk* front() const { return buf_.data()[head_]; }
+  LocalChunk* operator[](size_t i) const { return buf_.data()[(head_ + i) & mask_]; }
   void pop_front() {
     head_ = (head_ + 1) & mask_;
     --n_;
   }
   void push_back(LocalChunk* c) {
     if (n_ == mask_ + 1) grow();
-    buf_[(head_ + n_) & mask_] = c;
+    buf_.data()[(head_ + n_) & mask_] = c;
     ++n_;
   }
   void clear() { head_ = n_ = 0; }
   /// where its slots are, when not inside it (for a prefetch), else nullptr
-  [[nodiscard]] const void* slots() const { return buf_ == inline_ ? nullptr : buf_; }
+  [[nodiscard]] const void* slots() const { return buf_.outside(); }
 
  private:
   void grow() {
     const uint32_t cap = 2 * (mask_ + 1);
     auto* b = new LocalChunk*[cap];
     for (uint32_t i = 0; i < n_; ++i) b[i] = (*this)[i];
-    if (buf_ != inline_) delete[] buf_;
-    buf_ = b;
+    buf_.adopt(b);
     mask_ = cap - 1;
     head_ = 0;
   }
-  LocalChunk** buf_{inline_};
-  uint32_t head_{0}, n_{0}, mask_{1};
-  LocalChunk* inline_[2]{};
+  InlinePointers<LocalChunk, 2> buf_;
+  uint32_t head_{0}, n_{0}, mask_{decltype(buf_)::kInline - 1};
 };
 
 /// a channel's queues: up to two inside it (a car's channel has one or two subscribers)
 class QueueList {
  public:
-  QueueList() = default;
-  QueueList(const QueueList&) = delete;
-  QueueList& operator=(const QueueList&) = delete;
-  ~QueueList() {
-    if (data_ != inline_) delete[] data_;
-  }
   [[nodiscard]] bool empty() const { return n_ == 0; }
   [[nodiscard]] size_t size() const { return n_; }
-  LocalQueue** begin() const { return data_; }
-  LocalQueue** end() const { return data_ + n_; }
+  LocalQueue** begin() const { return data_.data(); }
+  LocalQueue** end() const { return data_.data() + n_; }
   void push_back(LocalQueue* q) {
     if (n_ == cap_) {
       auto* d = new LocalQueue*[2 * cap_];
-      std::copy(data_, data_ + n_, d);
-      if (data_ != inline_) delete[] data_;
-      data_ = d;
+      std::copy(begin(), end(), d);
+      data_.adopt(d);
       cap_ *= 2;
     }
-    data_[n_++] = q;
+    data_.data()[n_++] = q;
   }
   void erase(LocalQueue* q) { n_ = static_cast<uint32_t>(std::remove(begin(), end(), q) - begin()); }
   /// where the list is, when not inside it (for a prefetch), else nullptr
-  [[nodiscard]] const void* outside() const { return data_ == inline_ ? nullptr : data_; }
+  [[nodiscard]] const void* outside() const { return data_.outside(); }
 
  private:
-  LocalQueue** data_{inline_};
-  uint32_t n_{0}, cap_{2};
-  LocalQueue* inline_[2]{};
+  InlinePointers<LocalQueue, 2> data_;
+  uint32_t n_{0}, cap_{decltype(data_)::kInline};
 };
 
 /// a channel inside the host: every publisher and subscriber of (topic, type) in the process.
