@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 using namespace catsim::core;
@@ -34,6 +35,19 @@ TEST_CASE("dueTime keeps exact rates in integer arithmetic", "[core][sched]") {
   // a day at 1 kHz does not overflow
   Rate r1k{1000000000, 1000000};
   CHECK(dueTime(r1k, 86400LL * 1000) == 86400LL * 1000000000);
+}
+
+TEST_CASE("dueTime of a rate with a whole period in ns is the 128-bit division's, to the ns", "[core][sched]") {
+  for (double hz : {10.0, 20.0, 50.0, 1000.0, 1e6, 0.1, 30.0, 7.0, 333.333}) {
+    const Rate fast = Rate::fromHz(hz), wide{fast.num, fast.den};  // the same rate, no period kept
+    CAPTURE(hz, fast.period_ns);
+    CHECK((fast.period_ns > 0) == (std::fmod(1e9 / hz, 1.0) == 0));  // 30, 7, 333.333 Hz have none
+    for (int64_t k : {int64_t{0}, int64_t{1}, int64_t{2}, int64_t{3}, int64_t{999}, int64_t{123456789},
+                      int64_t{1} << 40, INT64_MAX / 1000000000 * 999})
+      CHECK(dueTime(fast, k) == dueTime(wide, k));
+  }
+  CHECK(Rate::fromHz(10).period_ns == 100000000);
+  CHECK(Rate::fromHz(0).everyTick());
 }
 
 TEST_CASE("Scheduler rates average exactly with no drift on 1 ms and 10 ms ticks", "[core][sched]") {
