@@ -17,6 +17,15 @@ int WorldLayout::vehicle(std::string_view robot) const {
 }
 
 namespace {
+// fmod(y, c) for c > 0, the same to the bit: y in [0, 2c) (where the ring's sums fall) needs no
+// division, since fmod is exact and so is y - c there (Sterbenz: c <= y < 2c); the library's
+// fmod costs more than the rest of a car's arc position
+double wrap(double y, double c) {
+  if (y >= 0 && y < c) return y;
+  if (y >= c && y < 2 * c) return y - c;
+  return std::fmod(y, c);
+}
+
 // a car's shape from its model (a world::Model, or a message's VehicleModel: the same fields)
 template <class Model>
 VehicleShape shapeOf(std::string_view robot, const Model& m, uint32_t model) {
@@ -97,7 +106,7 @@ void roadCars(const WorldLayout& layout, const msg::gazebo_msgs::ModelStates& st
     }
     if (layout.hasRing()) {
       double th = std::atan2(c.y, c.x), C = layout.circumference(), r = std::sqrt(c.x * c.x + c.y * c.y);
-      c.s = std::fmod(th * layout.ring_radius + C, C);
+      c.s = wrap(th * layout.ring_radius + C, C);
       // along the circle through the car: (-sin th, cos th) is (-y, x) / r
       c.v = r > 0 ? (-c.y * t.x + c.x * t.y) / r : t.y;
     } else {
@@ -132,7 +141,7 @@ void leaders(const WorldLayout& layout, const std::vector<RoadCar>& cars, double
     }
     for (size_t k = 0; k < order.size(); ++k) {
       size_t i = order[k], j = order[(k + 1) % order.size()];
-      double ds = std::fmod(cars[j].s - cars[i].s + C, C);
+      double ds = wrap(cars[j].s - cars[i].s + C, C);
       out[i] = {static_cast<int>(j), ds - cars[i].front - cars[j].rear, cars[j].v - cars[i].v};
     }
     return;
