@@ -115,7 +115,7 @@ class ChunkRing {
   [[nodiscard]] const void* slots() const { return buf_.outside(); }
 
  private:
-  void grow() {
+  [[gnu::noinline, gnu::cold]] void grow() {
     const uint32_t cap = 2 * (mask_ + 1);
     auto* b = new LocalChunk*[cap];
     for (uint32_t i = 0; i < n_; ++i) b[i] = (*this)[i];
@@ -135,12 +135,7 @@ class QueueList {
   LocalQueue** begin() const { return data_.data(); }
   LocalQueue** end() const { return data_.data() + n_; }
   void push_back(LocalQueue* q) {
-    if (n_ == cap_) {
-      auto* d = new LocalQueue*[2 * cap_];
-      std::copy(begin(), end(), d);
-      data_.adopt(d);
-      cap_ *= 2;
-    }
+    if (n_ == cap_) grow();
     data_.data()[n_++] = q;
   }
   void erase(LocalQueue* q) { n_ = static_cast<uint32_t>(std::remove(begin(), end(), q) - begin()); }
@@ -148,6 +143,12 @@ class QueueList {
   [[nodiscard]] const void* outside() const { return data_.outside(); }
 
  private:
+  [[gnu::noinline, gnu::cold]] void grow() {
+    auto* d = new LocalQueue*[2 * cap_];
+    std::copy(begin(), end(), d);
+    data_.adopt(d);
+    cap_ *= 2;
+  }
   InlinePointers<LocalQueue, 2> data_;
   uint32_t n_{0}, cap_{decltype(data_)::kInline};
 };

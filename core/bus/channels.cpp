@@ -17,7 +17,7 @@ namespace catsim::core {
 
 namespace {
 
-LocalChunk* newChunk(uint32_t capacity) {
+[[gnu::noinline, gnu::cold]] LocalChunk* newChunk(uint32_t capacity) {
   void* mem = ::operator new (sizeof(LocalChunk) + capacity, std::align_val_t{alignof(LocalChunk)});
   auto* c = new (mem) LocalChunk{};
   c->capacity = capacity;
@@ -86,8 +86,30 @@ void countReaders(LocalChannel& ch) {
   ch.readers_changed->fetch_add(1, std::memory_order_acq_rel);
 }
 
-// a message into every queue and the history (under ch.m); `broker`: copy it out when offered
-void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
+// copies n bytes in a few fixed moves up to 64 (a message of a car's channel: no call into the
+// library, so a take or publish needs no registers saved around one), else by memcpy
+[[gnu::always_inline]] inline void copyBytes(void* to, const void* from, uint32_t n) {
+  auto* d = static_cast<unsigned char*>(to);
+  const auto* s = static_cast<const unsigned char*>(from);
+  if (n > 64) {
+    std::memcpy(d, s, n);
+  } else if (n >= 16) {
+    for (uint32_t i = 0; i + 16 < n; i += 16) std::memcpy(d + i, s + i, 16);
+    std::memcpy(d + n - 16, s + n - 16, 16);  // the last piece, overlapping
+  } else if (n >= 8) {
+    std::memcpy(d, s, 8);
+    std::memcpy(d + n - 8, s + n - 8, 8);
+  } else if (n >= 4) {
+    std::memcpy(d, s, 4);
+    std::memcpy(d + n - 4, s + n - 4, 4);
+  } else {
+    for (uint32_t i = 0; i < n; ++i) d[i] = s[i];
+  }
+}
+
+// a message into every queue and the history (under ch.m); `broker`: copy it out when offered.
+// Inline: every publish passes here
+[[gnu::always_inline]] inline void deliver(LocalChannel& ch, LocalChunk* c, bool broker) {
   c->refs = static_cast<uint32_t>(ch.queues.size()) + (ch.history ? 1 : 0);
   for (auto* q : ch.queues) {
     if (q->q.size() >= q->capacity) {
@@ -400,7 +422,7 @@ void Bus::Pub::publishCopy(LocalChannel* ch, uint64_t& seq, const void* data, ui
   ChunkMeta meta{sim_time_ns, seq++, size, ChunkMeta::kMagic};
   std::lock_guard<ChannelLock> lock(ch->m);
   LocalChunk* c = loanLocked(*ch, std::max(capacity, size));
-  std::memcpy(c->payload(), data, size);
+  copyBytes(c->payload(), data, size);
   c->meta = meta;
   deliver(*ch, c, true);
 }
@@ -465,10 +487,13 @@ bool Bus::Pub::offered() const {
 Bus::Sub::~Sub() = default;
 
 namespace {
-void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
+[[gnu::noinline, gnu::cold]] void zeroRest(void* out, uint32_t from, uint32_t size) {
+  std::memset(static_cast<char*>(out) + from, 0, size - from);
+}
+[[gnu::always_inline]] inline void copyOut(void* out, uint32_t size, const void* payload, uint32_t used) {
   const uint32_t n = std::min(size, used);
-  std::memcpy(out, payload, n);
-  if (n < size) std::memset(static_cast<char*>(out) + n, 0, size - n);
+  copyBytes(out, payload, n);
+  if (n < size) zeroRest(out, n, size);  // a message shorter than the taker's type
 }
 }  // namespace
 

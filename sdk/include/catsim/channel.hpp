@@ -74,6 +74,11 @@ class Taken {
   }
 
  protected:
+  /// an empty Taken now holds a copy at `copy` (take_copy filled it): nothing to release
+  void holdCopy(const void* copy, const catsim_msg_info_t& i) {
+    p_ = copy;
+    info_ = MessageInfo::from(i);
+  }
   const void* p_{nullptr};
 
  private:
@@ -263,6 +268,7 @@ class Received : public detail::Taken {
 
  private:
   friend class Subscriber<T>;
+  void holdCopy(const catsim_msg_info_t& i) { Taken::holdCopy(copy_, i); }
   static constexpr bool kCopies = sizeof(T) <= kCopiedMessageBytes;
   // a copy moves with the Received that holds it
   void adopt(const Received& o) {
@@ -307,8 +313,7 @@ class Subscriber {
   Received<T> copied(int latest) {
     Received<T> r;
     catsim_msg_info_t info{};
-    if (host_->take_copy(h_, r.copy_, sizeof(T), latest, &info) == 1)
-      static_cast<detail::Taken&>(r) = detail::Taken(r.copy_, info);
+    if (host_->take_copy(h_, r.copy_, sizeof(T), latest, &info) == 1) r.holdCopy(info);
     return r;
   }
   const catsim_host_api_t* host_{nullptr};
