@@ -34,10 +34,12 @@ class Idm {
     }
     return std::pow(r, delta_);
   }
+  // what every call reads first, together (the generator's 2.5 kB of state last: a thousand
+  // drivers' calls would otherwise fetch the ports' line from past it)
   double v0_{30}, T_{1}, a_{1}, b_{1.5}, delta_{4}, s0_{2}, noise_{0};
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_;
   catsim::sdk::Follower io_;
+  std::normal_distribution<double> gauss_;
+  std::mt19937_64 rng_;
 };
 
 }  // namespace

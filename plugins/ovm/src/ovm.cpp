@@ -29,10 +29,11 @@ class Ovm {
   }
 
  private:
+  // what every call reads first, together; the generator's 2.5 kB of state last (as idm's)
   double alpha_{1}, beta_{1}, h_st_{2}, h_go_{15}, v_max_{30}, noise_{0};
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_;
   catsim::sdk::Follower io_;
+  std::normal_distribution<double> gauss_;
+  std::mt19937_64 rng_;
 };
 
 }  // namespace
