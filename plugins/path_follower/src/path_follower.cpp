@@ -86,18 +86,20 @@ class PathFollower {
     return std::clamp(std::atan(2 * wheelbase_ * ly / dist2), -kMaxSteer, kMaxSteer);
   }
 
-  std::string path_, robot_;
+  // what every call reads, first (a thousand followers' calls fetch these lines only)
+  catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
+  catsim::sdk::Subscriber<msg::nav_msgs::Odometry> odom_;
+  catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;
+  catsim::sdk::Publisher<msg::geometry_msgs::Twist> out_;
   bool on_ring_{false}, auto_{false};  // path_ is ring, auto
+  bool ccw_{true}, have_pose_{false}, have_cmd_{false};
+  double x_{0}, y_{0}, cos_yaw_{1}, sin_yaw_{0}, v_{0};
+  double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
   // the ring's turn to the target point, ld / r, as last computed, with its sine and cosine
   double turn_{0}, sin_turn_{0}, cos_turn_{1};
-  double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
-  double x_{0}, y_{0}, cos_yaw_{1}, sin_yaw_{0}, v_{0};
-  bool ccw_{true}, have_pose_{false}, have_cmd_{false};
   msg::geometry_msgs::Twist last_{};
-  catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;
-  catsim::sdk::Subscriber<msg::nav_msgs::Odometry> odom_;
-  catsim::sdk::Subscriber<msg::catsim_msgs::WorldDescription> desc_;
-  catsim::sdk::Publisher<msg::geometry_msgs::Twist> out_;
+  // read when the world's description comes, once
+  std::string path_, robot_;
 };
 
 }  // namespace
