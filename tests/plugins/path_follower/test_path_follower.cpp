@@ -56,7 +56,7 @@ TEST_CASE("path_follower: on a line it passes the speed on and steers back by pu
   auto m = out.takeLatest();
   REQUIRE(m);
   CHECK(m->linear.x == 3.0);
-  CHECK(m->angular.z == Approx(std::atan(2 * 2.6 * -1 / 17.0)).margin(1e-12));
+  CHECK(m->angular.z == Approx(std::atan(2 * 2.6 * -1 / 17.0)).epsilon(0).margin(1e-12));
 
   // mirrored: right of the line it steers left; faster, the lookahead grows (0.8 s * 10 m/s)
   publishPose(odom, 0, -1, 0, 10);
@@ -65,7 +65,7 @@ TEST_CASE("path_follower: on a line it passes the speed on and steers back by pu
   m = out.takeLatest();
   REQUIRE(m);
   CHECK(m->linear.x == 10.0);
-  CHECK(m->angular.z == Approx(std::atan(2 * 2.6 * 1 / (64.0 + 1))).margin(1e-12));
+  CHECK(m->angular.z == Approx(std::atan(2 * 2.6 * 1 / (64.0 + 1))).epsilon(0).margin(1e-12));
 
   // the newest of several commands counts
   cmd.publish(speed(1));
@@ -97,7 +97,8 @@ TEST_CASE(
   auto d = desc.takeLatest();
   REQUIRE(d);
   REQUIRE(d->vehicles.size() == 1);
-  const double wheelbase = d->models[d->vehicles[0].model].wheelbase;
+  // as the road's layout keeps a car's shape (in floats)
+  const double wheelbase = static_cast<float>(d->models[d->vehicles[0].model].wheelbase);
   REQUIRE(wheelbase > 2);
 
   // pure pursuit toward the point of the circle an arc of ld ahead of the rear axle's angle
@@ -125,7 +126,7 @@ TEST_CASE(
       fx.step(1);
       if (auto m = out.takeLatest(); m && seen) {
         CHECK(m->linear.x == v);
-        CHECK(m->angular.z == Approx(law(seen->x, seen->y, seen->yaw, seen->v)).margin(1e-9));
+        CHECK(m->angular.z == Approx(law(seen->x, seen->y, seen->yaw, seen->v)).epsilon(0).margin(1e-9));
         ++checked;
       }
       if (auto p = odom.takeLatest()) {
