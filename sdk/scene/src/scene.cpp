@@ -314,12 +314,16 @@ bool Scene::described() const {
 
 void Scene::update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns) {
   auto& m = *impl_;
+  // the same stamp again is this tick's state, placed already; an older one is a host that
+  // started again in this process (its sim time from 0: the scene is the process's) or a bag
+  // played again from its start, and is placed (dropped, the second host's sensors saw the
+  // first one's cars until its sim time passed the first one's end)
   {
     std::shared_lock lock(m.lock);
-    if (!m.top || sim_ns <= m.state_ns) return;
+    if (!m.top || sim_ns == m.state_ns) return;
   }
   std::unique_lock lock(m.lock);
-  if (!m.top || sim_ns <= m.state_ns) return;
+  if (!m.top || sim_ns == m.state_ns) return;
   size_t n = std::min<size_t>({state.name.size(), state.pose.size()});
   bool moved = false;
   for (size_t k = 0; k < n; ++k) {

@@ -95,6 +95,24 @@ TEST_CASE("laser and distance_estimator: a car 25 m ahead, lead_dist is the gap 
   CHECK(std::abs(rel.takeLatest()->linear.z) < 0.05);  // both parked
 }
 
+TEST_CASE("laser: a second host in the same process sees its own cars, not the first one's", "[plugins][laser]") {
+  // the ray-cast scene is the process's: a host started after another (an embedding program's
+  // next episode) has its sim time from 0 again, and its states must still place its cars
+  auto gapSeen = [](double ahead, double seconds) {
+    PluginFixture fx("distance_estimator",
+                     withPhysics("empty", {Fields{{"robot", "ego"}, {"laser_sensor", "true"}},
+                                           Fields{{"robot", "lead"}, {"X", std::to_string(kMountX + kRear + ahead)}}}));
+    auto dist = fx.output<msg::std_msgs::Float64>("/ego/lead_dist");
+    fx.run(seconds);
+    auto d = dist.takeLatest();
+    REQUIRE(d);
+    return d->data;
+  };
+  CHECK(std::abs(gapSeen(25.0, 2.0) - 25.0) < 0.06);
+  CHECK(std::abs(gapSeen(40.0, 0.5) - 40.0) < 0.06);  // not the first host's 25 m, 1.5 s before its end
+  CHECK(std::abs(gapSeen(12.0, 0.5) - 12.0) < 0.06);
+}
+
 TEST_CASE("distance_estimator: rel_vel follows a leader pulling away at 2 m/s", "[plugins][laser]") {
   double lead_x = kMountX + kRear + 25.0;
   PluginFixture fx(

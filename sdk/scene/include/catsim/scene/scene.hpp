@@ -86,8 +86,9 @@ class Scene {
   /// description again is a no-op
   void describe(const world::Description& d);
   [[nodiscard]] bool described() const;
-  /// places the vehicles from a /world/state message stamped `sim_ns`; an older or equal
-  /// stamp is a no-op, so every sensor of a tick may call it (thread-safe)
+  /// places the vehicles from a /world/state message stamped `sim_ns`; the same stamp again
+  /// is a no-op, so every sensor of a tick may call it (thread-safe). An older stamp is placed:
+  /// a host started again in this process (sim time from 0), or a bag played from its start
   void update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns);
   /// the stamp of the state the scene shows (-1: none yet)
   [[nodiscard]] int64_t stateTime() const;
