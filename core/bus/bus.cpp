@@ -160,7 +160,8 @@ void emergencyCleanup() noexcept {
 }
 
 std::string clientRuntimeName(const std::string& tool, int pid) {
-  std::string runtime = tool.rfind("catsim-", 0) == 0 || tool.rfind("catsim_", 0) == 0 ? tool : "catsimx_" + tool;
+  std::string runtime =
+      tool.rfind("catsim-", 0) == 0 || tool.rfind("catsim_", 0) == 0 ? tool : std::string(kClientRuntimePrefix) + tool;
   for (char& c : runtime)
     if (c == '-') c = '_';
   return runtime + "_" + std::to_string(pid);
@@ -173,7 +174,7 @@ void removeStaleRuntimeFiles() {
   std::vector<std::string> stale;
   while (dirent* e = ::readdir(d)) {
     std::string name = e->d_name;
-    if (name.rfind("catsim_", 0) != 0 && name.rfind("catsimx_", 0) != 0) continue;
+    if (name.rfind("catsim_", 0) != 0 && name.rfind(kClientRuntimePrefix, 0) != 0) continue;
     std::string base = name.ends_with(".lock") ? name.substr(0, name.size() - 5) : name;
     size_t us = base.rfind('_');
     if (us == std::string::npos || us + 1 >= base.size()) continue;

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace catsim::core {
@@ -228,6 +229,8 @@ void emergencyCleanup() noexcept;
 /// as catsim_topic_PID, any other program (an external controller) as catsimx_TOOL_PID, so that
 /// removeStaleRuntimeFiles knows the files of either once it died
 std::string clientRuntimeName(const std::string& tool, int pid);
+/// the prefix of a client's runtime name that is not one of catsim's tools
+inline constexpr std::string_view kClientRuntimePrefix = "catsimx_";
 /// removes the runtime sockets (/tmp/catsim_*_PID, /tmp/catsimx_*_PID, .lock) of catsim
 /// processes and clients that died without cleaning up (SIGKILL); called when a host or a tool
 /// starts

@@ -1,5 +1,7 @@
 #include "watch.hpp"
 
+#include "bus.hpp"
+
 #include <catsim/strings.hpp>
 
 #include <iceoryx_posh/popo/subscriber.hpp>
@@ -21,8 +23,8 @@ std::string describeRuntime(const std::string& name) {
   auto pid = parseInt(name.substr(us + 1));
   if (!pid) return name;
   std::string tool = name.substr(0, us);
-  if (tool.rfind("catsimx_", 0) == 0)  // another program's (clientRuntimeName): its own name
-    tool = tool.substr(8);
+  if (tool.rfind(kClientRuntimePrefix, 0) == 0)  // another program's (clientRuntimeName): its own name
+    tool = tool.substr(kClientRuntimePrefix.size());
   else if (tool.rfind("catsim_", 0) == 0)  // catsim's tools are named as their programs: catsim-topic
     for (char& c : tool)
       if (c == '_') c = '-';

@@ -35,7 +35,7 @@ class CallClock {
     return static_cast<double>(end.ns - start_.ns) / static_cast<double>(end.ticks - start_.ticks);
   }
 
- private:
+  /// both clocks at one moment: steady_clock's ns and the ticks
   struct Mark {
     int64_t ns{0}, ticks{0};
   };
@@ -54,6 +54,8 @@ class CallClock {
       if (after - before < 20000 || tries == 100) return;
     }
   }
+
+ private:
   static bool invariantTsc() {
 #ifdef CATSIM_CALL_CLOCK_TSC
     unsigned a = 0, b = 0, c = 0, d = 0;

@@ -128,22 +128,12 @@ TEST_CASE("The scheduler times every call (--stats) on the call clock, in nanose
   // the call clock's ticks over a spin, in nanoseconds, are steady_clock's over the same spin
   // (each end read between two of steady_clock's, again when preempted between them)
   CallClock clock;
-  auto both = [&](double& steady_ns, int64_t& ticks) {
-    for (int tries = 0; tries < 100; ++tries) {
-      const auto a = std::chrono::steady_clock::now();
-      ticks = clock.now();
-      const auto b = std::chrono::steady_clock::now();
-      steady_ns = std::chrono::duration<double, std::nano>((a + (b - a) / 2).time_since_epoch()).count();
-      if (b - a < std::chrono::microseconds(20)) return;
-    }
-  };
-  double s0 = 0, s1 = 0;
-  int64_t c0 = 0, c1 = 0;
-  both(s0, c0);
+  CallClock::Mark m0, m1;
+  clock.mark(m0);
   spinFor(std::chrono::milliseconds(20));
-  both(s1, c1);
-  const double call_ns = static_cast<double>(c1 - c0) * clock.nsPerTick();
-  CHECK(call_ns == Approx(s1 - s0).epsilon(0.02));
+  clock.mark(m1);
+  const double call_ns = static_cast<double>(m1.ticks - m0.ticks) * clock.nsPerTick();
+  CHECK(call_ns == Approx(static_cast<double>(m1.ns - m0.ns)).epsilon(0.02));
 
   // a call of 2 ms counts 2 ms (never less, never more than the run's wall time); the call after
   // it, which returns at once, is not charged with it (its time runs from the end of the one before)

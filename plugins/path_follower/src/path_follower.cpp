@@ -19,9 +19,9 @@ class PathFollower {
  public:
   void configure(catsim::sdk::Context& ctx) {
     const auto& p = ctx.params();
-    path_ = p.get<std::string>("path");
-    on_ring_ = path_ == "ring";
-    auto_ = path_ == "auto";
+    const auto path = p.get<std::string>("path");
+    on_ring_ = path == "ring";
+    auto_ = path == "auto";
     line_y_ = p.get<bool>("line_from_start") ? NAN : p.get<double>("line_y");
     ccw_ = p.get<std::string>("direction") == "ccw";
     ld_min_ = p.get<double>("lookahead_min");
@@ -91,15 +91,14 @@ class PathFollower {
   catsim::sdk::Subscriber<msg::nav_msgs::Odometry> odom_;
   catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd_;
   catsim::sdk::Publisher<msg::geometry_msgs::Twist> out_;
-  bool on_ring_{false}, auto_{false};  // path_ is ring, auto
+  bool on_ring_{false}, auto_{false};  // the path is ring, auto
   bool ccw_{true}, have_pose_{false}, have_cmd_{false};
   double x_{0}, y_{0}, cos_yaw_{1}, sin_yaw_{0}, v_{0};
   double line_y_{NAN}, ld_min_{4}, ld_time_{0.8}, ring_r_{0}, wheelbase_{2.6};
   // the ring's turn to the target point, ld / r, as last computed, with its sine and cosine
   double turn_{0}, sin_turn_{0}, cos_turn_{1};
   msg::geometry_msgs::Twist last_{};
-  // read when the world's description comes, once
-  std::string path_, robot_;
+  std::string robot_;  // read when the world's description comes, once
 };
 
 }  // namespace
