@@ -126,7 +126,10 @@ class Host : private TickObserver {
   std::vector<std::unique_ptr<PubHandle>> pubs_;
   std::vector<std::unique_ptr<SubHandle>> subs_;
   std::map<std::string, SubHandle*> shared_subs_;  // "topic type" -> the one shared subscription
-  std::map<std::string, uint64_t> published_;      // publishes per topic inside the host (stable nodes)
+  /// this host's number in the process (1, 2, ...; never reused): a plugin's host_id()
+  const uint64_t id_{next_id_.fetch_add(1, std::memory_order_relaxed)};
+  static inline std::atomic<uint64_t> next_id_{1};
+  std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
   /// per topic the instances publish: the largest history, and whether any is external (a
   /// subscription's late-joiner history); rebuilt when an instance advertises a channel of its own
   struct Publishers {

@@ -526,6 +526,7 @@ struct HostApi {
   }
   static int stopping(void* ctx) { return I(ctx)->host->stopped() ? 1 : 0; }
   static int64_t stepNs(void* ctx) { return I(ctx)->host->sc_.step_ns; }
+  static uint64_t hostId(void* ctx) { return I(ctx)->host->id_; }
   static int64_t endNs(void* ctx) {
     auto& d = I(ctx)->host->sc_.duration;
     return d ? std::llround(*d * 1e9) : 0;
@@ -578,7 +579,8 @@ const catsim_host_api_t* hostApiTable() {
                                    &HostApi::stopping,
                                    &HostApi::parallelFor,
                                    &HostApi::publishCopy,
-                                   &HostApi::takeCopy};
+                                   &HostApi::takeCopy,
+                                   &HostApi::hostId};
   return &t;
 }
 

@@ -105,3 +105,23 @@ def test_a_vector_env_resets_an_ended_ring_at_once_or_waits_without_autoreset():
     np.testing.assert_array_equal(after[0], last[0])
     assert (after[1] == 0).all() and after[3].all()
     venv.close()
+
+
+def test_a_vector_env_on_lasers_each_ring_sees_its_own_cars():
+    # every car's gap from its own laser: the rings of one process must not see each other's
+    # cars (the sensors' ray-cast scene is their host's)
+    # (rings of gentle curves: the estimator looks ahead in a narrow window, as the CAT Vehicle's)
+    rings = [dict(n_vehicles=22, circumference=260), dict(n_vehicles=18, circumference=220)]
+    laser = dict(sensing="laser", step=0.01, warmup=5.0, horizon=30)
+    made = iter(rings)
+    venv = VectorEnv(lambda: RingRoadEnv(**next(made), **laser), 2)
+    obs, _ = venv.reset(seed=3)
+    steps = [obs] + [venv.step(np.array([[0.25], [-0.25]]))[0] for _ in range(20)]
+    venv.close()
+    for i, a in enumerate([0.25, -0.25]):  # float32 exactly, as the vector passes them
+        with RingRoadEnv(**rings[i], **laser) as env:
+            alone = [env.reset(seed=3 + i)[0]] + [env.step([a])[0] for _ in range(20)]
+        for k in range(len(alone)):
+            np.testing.assert_array_equal(alone[k], steps[k][i], err_msg=f"ring {i}, step {k}")
+        gaps = [o[2] * rings[i]["circumference"] for o in alone]
+        assert max(gaps) < 30, gaps  # its laser saw its leader all along

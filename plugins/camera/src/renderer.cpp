@@ -176,7 +176,7 @@ struct Renderer::Impl {
   GLuint program{0};
   GLint u_model{-1}, u_view{-1}, u_proj{-1}, u_tint{-1}, u_sun{-1};
   Mesh world, car;
-  int built_for{-1};  // the scene build the meshes show
+  uint64_t built_for{0};  // the scene build the meshes show (Scene::generation)
   std::vector<std::unique_ptr<Target>> targets;
   std::mutex lock;
 
@@ -263,7 +263,7 @@ void Renderer::render(const scene::Scene& s, const View& v, Target* t, uint8_t* 
   auto& m = *impl_;
   std::lock_guard<std::mutex> l(m.lock);
   m.current();
-  if (m.built_for != s.builds()) {
+  if (m.built_for != s.generation()) {
     // the world changed (a new description): upload its meshes once
     std::vector<float> data;
     for (auto& o : s.objects()) appendTriangles(o.vertices, o.triangles, o.color, data);
@@ -296,7 +296,7 @@ void Renderer::render(const scene::Scene& s, const View& v, Target* t, uint8_t* 
     }
     if (m.car.vao) glDeleteVertexArrays(1, &m.car.vao), glDeleteBuffers(1, &m.car.vbo);
     m.car = upload(car);
-    m.built_for = s.builds();
+    m.built_for = s.generation();
   }
   glBindFramebuffer(GL_FRAMEBUFFER, t->fbo);
   const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};

@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 #define CATSIM_API_VERSION_MAJOR 1
-#define CATSIM_API_VERSION_MINOR 3
+#define CATSIM_API_VERSION_MINOR 4
 #define CATSIM_API_VERSION ((uint32_t)((CATSIM_API_VERSION_MAJOR << 16) | CATSIM_API_VERSION_MINOR))
 #define CATSIM_PLUGIN_ENTRY_SYMBOL "catsim_plugin_entry"
 
@@ -111,6 +111,10 @@ typedef struct catsim_host_api_t {
      ones) into out, its first `size` bytes (zeros past its end), and gives its chunk back at
      once: take and release in one call, for small messages; 1 when one was waiting, else 0 */
   int (*take_copy)(void* sub, void* out, size_t size, int latest, catsim_msg_info_t* info);
+  /* since 1.4: the number of the instance's host in this process (1, 2, ... as hosts are made,
+     never reused): what belongs to one run and not the process, such as the sensors' ray-cast
+     scene, is kept per host by it (an embedding program may run several hosts at once) */
+  uint64_t (*host_id)(void* ctx);
 } catsim_host_api_t;
 
 enum {

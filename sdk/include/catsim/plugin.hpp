@@ -99,6 +99,13 @@ class Context {
   [[nodiscard]] int64_t stepNs() const {
     return CATSIM_ABI_HAS(host_, catsim_host_api_t, step_ns) ? host_->step_ns(ctx_) : 0;
   }
+  /// the number of the instance's host in this process (1, 2, ... as hosts are made, never
+  /// reused); 0 from a host before plugin API 1.4. What belongs to one run rather than to the
+  /// process (a cache, a scene) is kept per host by it: an embedding program (a vector of
+  /// Gymnasium-style envs) may run several hosts at once, one after another, or both
+  [[nodiscard]] uint64_t hostId() const {
+    return CATSIM_ABI_HAS(host_, catsim_host_api_t, host_id) ? host_->host_id(ctx_) : 0;
+  }
   /// the sim time the run ends at, ns (its duration); nullopt when it runs until stopped (or
   /// the host predates plugin API 1.2)
   [[nodiscard]] std::optional<int64_t> endNs() const {

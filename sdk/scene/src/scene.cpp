@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <shared_mutex>
@@ -84,6 +85,7 @@ struct Scene::Impl {
   world::Description built;                       // the description it was built from
   int64_t state_ns{-1};
   int builds{0};
+  uint64_t generation{0};          // the process's number of the last build (0: none)
   mutable std::shared_mutex lock;  // casts share it; describe and update hold it alone
 
   Impl() {
@@ -158,10 +160,18 @@ struct Scene::Impl {
 Scene::Scene() : impl_(std::make_unique<Impl>()) {}
 Scene::~Scene() = default;
 
-Scene& Scene::shared() {
-  // never destroyed: sensors of plugin libraries that stay mapped may use it until exit
-  static Scene* s = new Scene();
-  return *s;
+std::shared_ptr<Scene> Scene::of(uint64_t host) {
+  // the hosts' scenes while a sensor of theirs holds them (never destroyed itself: sensors of
+  // plugin libraries that stay mapped may ask until exit)
+  static auto* m = new std::mutex;
+  static auto* scenes = new std::map<uint64_t, std::weak_ptr<Scene>>;
+  std::lock_guard<std::mutex> l(*m);
+  for (auto it = scenes->begin(); it != scenes->end();)  // the scenes of hosts gone
+    it = it->second.expired() ? scenes->erase(it) : std::next(it);
+  if (auto s = (*scenes)[host].lock()) return s;
+  auto s = std::make_shared<Scene>();
+  (*scenes)[host] = s;
+  return s;
 }
 
 void Scene::describe(const world::Description& d) {
@@ -171,6 +181,8 @@ void Scene::describe(const world::Description& d) {
   m.clear();
   m.built = d;
   ++m.builds;
+  static std::atomic<uint64_t> generations{0};
+  m.generation = ++generations;
   m.top = rtcNewScene(m.device);
   rtcSetSceneFlags(m.top, RTC_SCENE_FLAG_DYNAMIC | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   // medium: for a top scene of a few instances it builds in half the time low takes (measured)
@@ -376,6 +388,9 @@ const std::vector<VehicleShape>& Scene::vehicleShapes() const {
 int Scene::builds() const {
   return impl_->builds;
 }
+uint64_t Scene::generation() const {
+  return impl_->generation;
+}
 
 namespace {
 /// an intersect context that knows which instance to pass through
@@ -457,9 +472,14 @@ void Scene::castAll(const float* origins, bool same_origin, const float* dirs, s
     }
     return;
   }
-  // Embree wants denormals flushed in the casting thread
-  _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-  _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  // Embree wants denormals flushed in the casting thread, for the cast only: the thread's
+  // mode as it was afterwards (left set, it changed the physics and controllers that ran on
+  // the thread after a cast: a run's numbers hung on which thread had cast before)
+  struct FlushDenormals {
+    unsigned saved = _mm_getcsr();
+    FlushDenormals() { _mm_setcsr(saved | _MM_FLUSH_ZERO_ON | _MM_DENORMALS_ZERO_ON); }
+    ~FlushDenormals() { _mm_setcsr(saved); }
+  } flush;
   SkipContext ctx{};
   rtcInitIntersectContext(&ctx.base);
   ctx.skip_geom = skip >= 0 && static_cast<size_t>(skip) < m.instance_geom.size()
@@ -496,10 +516,11 @@ class SpinLock {
 
 Feed::Feed(sdk::Context& ctx)
     : description_(ctx.subscribe<msg::catsim_msgs::WorldDescription>("/world/description")),
-      state_(ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state")) {}
+      state_(ctx.subscribe<msg::gazebo_msgs::ModelStates>("/world/state")),
+      scene_(Scene::of(ctx.hostId())) {}
 
 bool Feed::sync() {
-  Scene& s = Scene::shared();
+  Scene& s = *scene_;
   // sensors of one host share their subscriptions (shared: true in their manifests): the
   // first to sync in a tick takes the news, and the others, maybe on other threads, wait for it
   // for it (an update takes some 20 us: they spin rather than sleep and pay a wake-up)

@@ -1,8 +1,8 @@
-// The world as sensors see it: one read-only scene per process, built from
+// The world as sensors see it: one read-only scene per host, built from
 // /world/description (the static world and every car's shape) and moved from
-// /world/state (every car's pose each tick), shared by every sensor in the
-// process. Rays are cast with Intel Embree; cars are instances whose transforms
-// change, so a tick costs a refit of the top level, not a rebuild.
+// /world/state (every car's pose each tick), shared by every sensor of the
+// host (hosts run at once in one process each see their own cars). Rays are cast with Intel Embree; cars are instances
+// whose transforms change, so a tick costs a refit of the top level, not a rebuild.
 //
 //   catsim::scene::Feed feed(ctx);                 // in configure: subscribes to both topics
 //   ...
@@ -79,8 +79,10 @@ class Scene {
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 
-  /// the process's one scene, shared by every sensor in it
-  static Scene& shared();
+  /// the scene of host `host` (sdk::Context::hostId()), shared by every sensor of that host
+  /// and made on the first ask; it lasts while one holds it. Each host has its own: hosts run
+  /// at once in one process (a vector of envs) see only their own cars
+  static std::shared_ptr<Scene> of(uint64_t host);
 
   /// builds the static world and the vehicles' shapes from a world description; the same
   /// description again is a no-op
@@ -112,8 +114,11 @@ class Scene {
   /// for renderers: the static objects (world frame) and the vehicles' shapes
   [[nodiscard]] const std::vector<Object>& objects() const;
   [[nodiscard]] const std::vector<VehicleShape>& vehicleShapes() const;
-  /// counts description builds (a test sees one per process, whatever the sensors)
+  /// counts description builds (a test sees one per host, whatever the sensors)
   [[nodiscard]] int builds() const;
+  /// the last build's number, unique in the process (0: none yet): what a renderer keys the
+  /// meshes it uploaded by, when it draws several hosts' scenes
+  [[nodiscard]] uint64_t generation() const;
 
  private:
   void castAll(const float* origins, bool same_origin, const float* dirs, size_t n, float tmin, float tmax, int skip,
@@ -122,20 +127,21 @@ class Scene {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Keeps the shared scene fed from a plugin's subscriptions to /world/description
+/// Keeps its host's scene fed from a plugin's subscriptions to /world/description
 /// and /world/state (its manifest declares both).
 class Feed {
  public:
   /// subscribes; call in configure
   explicit Feed(sdk::Context& ctx);
-  /// takes what arrived and moves the shared scene to the newest state; call before casting.
+  /// takes what arrived and moves the host's scene to the newest state; call before casting.
   /// False while the world is not known yet (no description, or no state)
   bool sync();
-  [[nodiscard]] Scene& scene() { return Scene::shared(); }
+  [[nodiscard]] Scene& scene() { return *scene_; }
 
  private:
   sdk::Subscriber<msg::catsim_msgs::WorldDescription> description_;
   sdk::Subscriber<msg::gazebo_msgs::ModelStates> state_;
+  std::shared_ptr<Scene> scene_;
   bool have_state_{false};
 };
 
