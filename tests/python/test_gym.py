@@ -116,11 +116,18 @@ def test_a_vector_env_on_lasers_each_ring_sees_its_own_cars():
     made = iter(rings)
     venv = VectorEnv(lambda: RingRoadEnv(**next(made), **laser), 2)
     obs, _ = venv.reset(seed=3)
-    steps = [obs] + [venv.step(np.array([[0.25], [-0.25]]))[0] for _ in range(20)]
+    out = [venv.step(np.array([[0.3], [-0.3]])) for _ in range(20)]
+    steps = [obs] + [o[0] for o in out]
+    speeds = [[o[4]["infos"][i]["speeds"] for o in out] for i in range(2)]
     venv.close()
-    for i, a in enumerate([0.25, -0.25]):  # float32 exactly, as the vector passes them
+    for i, a in enumerate([0.3, -0.3]):
         with RingRoadEnv(**rings[i], **laser) as env:
-            alone = [env.reset(seed=3 + i)[0]] + [env.step([a])[0] for _ in range(20)]
+            alone = [env.reset(seed=3 + i)[0]]
+            for k in range(20):
+                o, _, _, _, info = env.step([a])
+                alone.append(o)
+                # every car's speed, to the bit (0.3 is not a float32: the vector passes it as given)
+                np.testing.assert_array_equal(info["speeds"], speeds[i][k], err_msg=f"ring {i}, step {k + 1}")
         for k in range(len(alone)):
             np.testing.assert_array_equal(alone[k], steps[k][i], err_msg=f"ring {i}, step {k}")
         gaps = [o[2] * rings[i]["circumference"] for o in alone]

@@ -282,7 +282,8 @@ class VectorEnv:
     def step(self, actions):
         """one step of every env (actions: one row each); (obs, rewards, terminated, truncated,
         {"infos": [...]}), each stacked"""
-        actions = np.asarray(actions, dtype=np.float32).reshape(self.num_envs, -1)
+        # as given (a float32 row would round an action the env alone takes as float64)
+        actions = np.asarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
         live = [i for i in range(self.num_envs) if self._ended[i] is None]
         for i in live:
             self.envs[i]._act(actions[i])
