@@ -68,10 +68,19 @@ std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
 }
 
 namespace {
-// the lines a task will touch, asked for while the one before it runs
+// the lines a task will touch, asked for while the one before it runs. In asm: GCC 12 drops
+// a loop of __builtin_prefetch alone here as having no effect (the built library held no
+// prefetch instruction at all)
 inline void prefetch(const Task& t) {
   if (!t.hot) return;
-  for (const void* p : *t.hot) __builtin_prefetch(p, 1, 3);
+  for (const void* p : *t.hot) {
+#if defined(__x86_64__) || defined(__i386__)
+    asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
+#else
+    __builtin_prefetch(p, 1, 3);
+    asm volatile("" : : "r"(p) : "memory");
+#endif
+  }
 }
 }  // namespace
 
