@@ -56,14 +56,14 @@ add_executable(catsim_plugin_tests plugins/stepvel/test_stepvel.cpp plugins/phys
                                    plugins/velinjector/test_velinjector.cpp plugins/controllers/test_laws.cpp
                                    plugins/physics_kinematic/test_kinematic.cpp
                                    plugins/path_follower/test_path_follower.cpp plugins/gap_truth/test_gap_truth.cpp
-                                   sdk/test_channels.cpp)
+                                   plugins/traffic_metrics/test_traffic_metrics.cpp sdk/test_channels.cpp)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # figures and camera frames as PNG
 target_link_libraries(catsim_plugin_tests PRIVATE catsim_test_main catsim::testing PkgConfig::CAIRO)
 target_compile_definitions(catsim_plugin_tests PRIVATE ${test_defs})
 add_dependencies(catsim_plugin_tests catsim_stepvel catsim_physics_bullet catsim_physics_kinematic catsim_state_dump catsim_laser
                  catsim_distance_estimator catsim_lidar3d catsim_camera catsim_velinjector catsim_velocity_control
                  catsim_obstaclestopper catsim_idm catsim_ovm catsim_follower_stopper catsim_pi_saturation
-                 catsim_path_follower catsim_gap_truth catsim-host catsim-topic)
+                 catsim_path_follower catsim_gap_truth catsim_traffic_metrics catsim-host catsim-topic)
 catch_discover_tests(catsim_plugin_tests TEST_PREFIX "plugins: " PROPERTIES RESOURCE_LOCK iceoryx TIMEOUT 300)
 
 # the message types against Debian's ROS 1 message packages

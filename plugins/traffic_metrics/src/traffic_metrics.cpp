@@ -69,13 +69,18 @@ class TrafficMetrics {
     for (size_t i = 0; i < cars.size(); ++i) {
       const auto& c = cars[i];
       if (layout_.hasRing()) {
-        st_.t.push_back(t), st_.s.push_back(c.s), st_.v.push_back(c.v);
+        if (!figure_.empty()) st_.t.push_back(t), st_.s.push_back(c.s), st_.v.push_back(c.v);  // drawn at the end
         if (c.v < slowest) slowest = c.v, slowest_s = c.s;
       }
       double a = std::isnan(prev_v_[i]) ? 0.0 : (c.v - prev_v_[i]) / dt_;
       prev_v_[i] = c.v;
       if (!measured) continue;
-      speeds_.push_back(c.v);
+      // the speeds' mean and spread as they come (Welford's): a thousand cars over an hour are
+      // 36 million samples, not to be kept
+      ++samples_;
+      const double d = c.v - mean_;
+      mean_ += d / static_cast<double>(samples_);
+      m2_ += d * (c.v - mean_);
       bool hard = a < -hard_;
       if (hard && !braking_[i]) ++hard_events_;
       braking_[i] = hard;
@@ -100,11 +105,8 @@ class TrafficMetrics {
   void shutdown() {
     if (!ticked_) return;  // the run never started: nothing measured, nothing written
     double wall = std::chrono::duration<double>(Clock::now() - started_).count();
-    double n = static_cast<double>(speeds_.size()), mean = 0, var = 0;
-    for (double v : speeds_) mean += v;
-    mean = n > 0 ? mean / n : 0;
-    for (double v : speeds_) var += (v - mean) * (v - mean);
-    double sd = n > 1 ? std::sqrt(var / (n - 1)) : 0;
+    const double mean = samples_ > 0 ? mean_ : 0;
+    const double sd = samples_ > 1 ? std::sqrt(m2_ / static_cast<double>(samples_ - 1)) : 0;
     // the jam's speed: a line fitted through its place over time (m/s; < 0: backwards)
     double jam = 0;
     if (jam_t_.size() > 2) {
@@ -170,9 +172,11 @@ class TrafficMetrics {
   std::string file_, figure_, title_;
   double warmup_{0}, dt_{0.1}, hard_{2}, mass_{1885}, cda_{0.84}, crr_{0.015};
   double min_gap_{1e300}, work_j_{0}, distance_m_{0}, t_end_{0};
+  uint64_t samples_{0};     // speeds measured (every car at every sample after the warm-up)
+  double mean_{0}, m2_{0};  // their running mean, and sum of squared deviations
   int hard_events_{0}, collisions_{0}, collisions_all_{0};
   bool described_{false}, ticked_{false};
-  std::vector<double> speeds_, prev_v_, jam_t_, jam_s_;
+  std::vector<double> prev_v_, jam_t_, jam_s_;
   std::vector<catsim::road::RoadCar> cars_;  // this tick's (storage kept)
   std::vector<catsim::road::Lead> leads_;
   std::vector<size_t> order_;
