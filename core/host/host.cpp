@@ -295,7 +295,10 @@ bool Host::afterTick(int64_t sim_ns, uint64_t iteration) {
   if (iteration == 1)
     first_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - opt_.started).count();
   // the ports' rings and free chunks settle in the first ticks; later, now and then
-  if (iteration == 2 || iteration == 16 || (iteration & 4095) == 0) refreshHot();
+  if (iteration == 2 || iteration == 16 || (iteration & 4095) == 0) {
+    refreshHot();
+    sched_.hotChanged();
+  }
   control_->afterTick(sim_ns);
   if ((iteration & 1023) == 0 && gateway_ && !broker_warned_) {
     // the broker failed after the run began (a host needs it only for tools): said once

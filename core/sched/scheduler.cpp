@@ -14,6 +14,7 @@ void Scheduler::add(Task t) {
   s.task = std::move(t);
   phases_[ph].push_back(std::move(s));
   ordered_ = false;
+  hot_stale_ = true;
 }
 
 void Scheduler::setThreads(int threads) {
@@ -55,6 +56,7 @@ void Scheduler::order() {
     if (begin < ph.size()) waves_[p].push_back({begin, ph.size()});
   }
   ordered_ = true;
+  hot_stale_ = true;  // the slots moved
 }
 
 std::vector<std::vector<std::string>> Scheduler::waves(int phase) {
@@ -71,9 +73,10 @@ namespace {
 // the lines a task will touch, asked for while the one before it runs. In asm: GCC 12 drops
 // a loop of __builtin_prefetch alone here as having no effect (the built library held no
 // prefetch instruction at all)
-inline void prefetch(const Task& t) {
-  if (!t.hot) return;
-  for (const void* p : *t.hot) {
+template <class Slot>
+inline void prefetch(const Slot& s) {
+  for (uint32_t k = 0; k < s.hot_n; ++k) {
+    const void* p = s.hot_p[k];
 #if defined(__x86_64__) || defined(__i386__)
     asm volatile("prefetcht0 %0" : : "m"(*static_cast<const char*>(p)));
 #else
@@ -83,6 +86,22 @@ inline void prefetch(const Task& t) {
   }
 }
 }  // namespace
+
+void Scheduler::copyHot() {
+  for (int p = 0; p < 3; ++p) {
+    auto& flat = hot_[p];
+    flat.clear();
+    for (auto& s : phases_[p])
+      if (s.task.hot) flat.insert(flat.end(), s.task.hot->begin(), s.task.hot->end());
+    size_t at = 0;
+    for (auto& s : phases_[p]) {
+      s.hot_n = s.task.hot ? static_cast<uint32_t>(s.task.hot->size()) : 0;
+      s.hot_p = flat.data() + at;
+      at += s.hot_n;
+    }
+  }
+  hot_stale_ = false;
+}
 
 void Scheduler::runSlot(Slot& s, bool timed, int64_t& clock, char* err, size_t errlen) {
   catsim_step_info_t info{sim_ns_, sim_ns_ - s.last_run_ns, iteration_, 0};
@@ -137,7 +156,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
       for (size_t i = b; i < e; ++i) {
         Slot& s = slots[i];
         if (!due(s)) continue;
-        if (i + 1 < e) prefetch(slots[i + 1].task);
+        if (i + 1 < e) prefetch(slots[i + 1]);
         runSlot(s, timed, clock, err, sizeof err);
         if (s.rc != 0) return failed(s, err);
       }
@@ -161,7 +180,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
     bool parallel = !serial_only_ && wave.ns_per_task * static_cast<double>(due_.size()) >= kParallelNs;
     if (parallel) {
       pool_->run(due_.size(), [&](size_t i, int) {
-        if (i + 1 < n_due) prefetch(due_[i + 1]->task);
+        if (i + 1 < n_due) prefetch(*due_[i + 1]);
         char own[CATSIM_ERROR_LENGTH];
         int64_t own_clock = timed ? call_clock_.now() : 0;
         runSlot(*due_[i], timed, own_clock, own, sizeof own);
@@ -171,7 +190,7 @@ bool Scheduler::runPhase(int phase, bool timed) {
       if (timed) clock = call_clock_.now();
       for (size_t i = 0; i < n_due; ++i) {
         Slot* s = due_[i];
-        if (i + 1 < n_due) prefetch(due_[i + 1]->task);
+        if (i + 1 < n_due) prefetch(*due_[i + 1]);
         runSlot(*s, timed, clock, err, sizeof err);
         if (s->rc != 0) return failed(*s, err);
       }
@@ -224,6 +243,7 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     bool decided_serial = serial_only_;
     if (probing) serial_only_ = serial_block;
     const auto tick_start = probing ? Clock::now() : Clock::time_point{};
+    if (hot_stale_) copyHot();
     if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
       why = StopReason::kPluginError;
       break;

@@ -56,7 +56,8 @@ struct Task {
   const uint64_t* trigger{nullptr};
   /// lines its hook will touch (its object, its channels' ports, queues and chunks), prefetched
   /// while the task before it runs: a thousand cars' channels do not stay in the cache from
-  /// one tick to the next. Owned by the host, refreshed between ticks (nullptr: none)
+  /// one tick to the next. Owned by the host, refreshed between ticks, then hotChanged()
+  /// (nullptr: none)
   const std::vector<const void*>* hot{nullptr};
 };
 
@@ -127,6 +128,8 @@ class Scheduler {
   void parallelFor(size_t n, size_t grain, void (*fn)(void*, size_t, size_t), void* arg);
   /// runs ticks until a limit, a stop, a failure or the observer says so
   StopReason run(const RunLimits& limits, TickObserver& observer);
+  /// the tasks' hot lists (Task::hot) changed: read them again (between ticks)
+  void hotChanged() { hot_stale_ = true; }
 
   [[nodiscard]] int64_t simTimeNs() const { return sim_ns_; }
   [[nodiscard]] int64_t stepNs() const { return step_ns_; }
@@ -143,6 +146,10 @@ class Scheduler {
 
  private:
   struct Slot {
+    // the task's hot lines, as copied into hot_[phase] (in run order, so that reading the list
+    // of the next task is not a miss of its own)
+    const void* const* hot_p{nullptr};
+    uint32_t hot_n{0};
     Task task;
     int64_t due_ns{0};
     int64_t k{0};
@@ -167,6 +174,9 @@ class Scheduler {
   int64_t sim_ns_{0};
   uint64_t iteration_{0};
   std::vector<Slot> phases_[3];
+  std::vector<const void*> hot_[3];  // every slot's hot lines of a phase, one after another
+  bool hot_stale_{true};
+  void copyHot();
   struct Wave {
     size_t begin, end;      // slot range
     double ns_per_task{0};  // wall time a due task of it takes (a running average)
