@@ -65,7 +65,7 @@ TEST_CASE("control: /catsim/control pauses, resumes, single-steps and changes th
   REQUIRE(h.send("{command: 3, steps: 5}").code == 0);
   REQUIRE(eventually([&] { return h.simTime() > paused + 0.001; }, std::chrono::seconds(10)));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  CHECK(h.simTime() == Approx(paused + 0.05).margin(1e-6));
+  CHECK(h.simTime() == Approx(paused + 0.05).epsilon(0).margin(1e-6));
 
   // resume at 5x real time: sim time advances about five times faster than the wall clock
   REQUIRE(h.send("{command: 4, rtf: 5}").code == 0);

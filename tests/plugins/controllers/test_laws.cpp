@@ -113,7 +113,7 @@ TEST_CASE("velocity_control: the tutorial's law on each side of the headway and 
     };
     for (auto& row : rows) {
       INFO("v " << row.in.v << " rel_vel " << row.in.dv << " lead_dist " << row.in.s);
-      CHECK(law.feed(row.in) == Approx(row.expect).margin(1e-12));
+      CHECK(law.feed(row.in) == Approx(row.expect).epsilon(0).margin(1e-12));
     }
   }  // one host per process at a time
   Law clipped("velocity_control", {{"r", "2.5"}, {"min_cmd", "0"}, {"max_cmd", "4"}}, 20);
@@ -135,7 +135,7 @@ TEST_CASE("idm: the Intelligent Driver Model's acceleration as a speed command",
   for (auto& in : rows) {
     INFO("v " << in.v << " dv " << in.dv << " s " << in.s);
     double expect = std::max(0.0, in.v + idmAccel(in) * kTau);
-    CHECK(law.feed(in) == Approx(expect).margin(1e-9));
+    CHECK(law.feed(in) == Approx(expect).epsilon(0).margin(1e-9));
   }
 }
 
@@ -148,7 +148,7 @@ TEST_CASE("ovm: the Optimal Velocity Model on each side of h_st and h_go", "[plu
   for (auto& in : rows) {
     INFO("v " << in.v << " dv " << in.dv << " s " << in.s);
     double expect = std::max(0.0, in.v + ovmAccel(in) * kTau);
-    CHECK(law.feed(in) == Approx(expect).margin(1e-9));
+    CHECK(law.feed(in) == Approx(expect).epsilon(0).margin(1e-9));
   }
 }
 
@@ -164,7 +164,7 @@ TEST_CASE("follower_stopper: every band and its edges, with the safety distances
   };
   for (auto& in : rows) {
     INFO("v " << in.v << " dv " << in.dv << " s " << in.s);
-    CHECK(law.feed(in) == Approx(followerStopper(in, 6.0)).margin(1e-9));
+    CHECK(law.feed(in) == Approx(followerStopper(in, 6.0)).epsilon(0).margin(1e-9));
   }
 }
 
@@ -189,7 +189,7 @@ TEST_CASE("pi_saturation: the PI law with saturation at hand-picked gaps", "[plu
     double dxs = std::max(2 * in.dv, 4.0);
     double alpha = std::clamp((in.s - dxs) / 2.0, 0.0, 1.0), beta = 1 - alpha / 2;
     double expect = beta * (alpha * target + (1 - alpha) * vl) + (1 - beta) * in.v;
-    CHECK(law.feed(in) == Approx(std::max(expect, 0.0)).margin(1e-9));
+    CHECK(law.feed(in) == Approx(std::max(expect, 0.0)).epsilon(0).margin(1e-9));
   }
 }
 

@@ -102,7 +102,7 @@ TEST_CASE("velinjector: a sine and a chirp, sampled at updateRate", "[plugins][v
     REQUIRE(s.size() == 20);  // at 10 ms, then every 100 ms
     for (auto& x : s) {
       double t = static_cast<double>(x.t_ms) / 1000;
-      CHECK(x.v == Approx(5 + 2 * std::sin(2 * M_PI * 0.5 * t)).margin(1e-9));
+      CHECK(x.v == Approx(5 + 2 * std::sin(2 * M_PI * 0.5 * t)).epsilon(0).margin(1e-9));
     }
   }  // one host per process at a time
   PluginFixture chirp("velinjector", injector({{"profile", "chirp"},
@@ -119,7 +119,7 @@ TEST_CASE("velinjector: a sine and a chirp, sampled at updateRate", "[plugins][v
     double t = static_cast<double>(x.t_ms) / 1000;
     double expect = t < 4 ? 5 + std::sin(2 * M_PI * (0.1 * t + (1.1 - 0.1) * t * t / (2 * 4))) : 0.0;
     INFO("t " << t);
-    CHECK(x.v == Approx(expect).margin(1e-9));
+    CHECK(x.v == Approx(expect).epsilon(0).margin(1e-9));
   }
 }
 
