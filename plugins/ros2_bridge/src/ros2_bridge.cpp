@@ -185,6 +185,7 @@ class Ros2Bridge {
   void writeClock(int64_t ns) {
     msg::rosgraph_msgs::Clock c{msg::Time::fromNs(ns)};
     clock_->writer.write(&c);
+    clock_ns_ = ns;
   }
 
   // ROS 2 -> catsim: every message that has arrived
@@ -298,12 +299,23 @@ class Ros2Bridge {
 
   void waitForInputs(const catsim::sdk::StepInfo& info) {
     auto deadline = Clock::now() + seconds(lock_.timeout_s);
+    // the period's /clock again now and then while the node does not answer: /clock is best
+    // effort (ROS 2's clock QoS), so one sent before the node's side had matched the bridge's
+    // writer is lost, and the node's timer never fires for the period (on a loaded machine the
+    // node matched later than the attach's settling allows, and the run stopped at its first
+    // period). The same time again moves no ROS 2 timer
+    auto again = Clock::now() + std::chrono::milliseconds(200);
     for (;;) {
       pump();
       bool all = true;
       for (auto& in : ins_) all &= in->arrived > in->used || in->skipping;
       if (all) return;
-      if (Clock::now() > deadline) break;
+      const auto now = Clock::now();
+      if (now > deadline) break;
+      if (clock_ && clock_ns_ >= 0 && now > again) {
+        writeClock(clock_ns_);
+        again = now + std::chrono::milliseconds(200);
+      }
       std::this_thread::sleep_for(std::chrono::microseconds(20));
     }
     std::string missing;
@@ -321,6 +333,7 @@ class Ros2Bridge {
   }
   static constexpr size_t kMaxFromRos2 = 65536;  // publishes_any's max_size
   catsim::sdk::Context* ctx_{nullptr};
+  int64_t clock_ns_{-1};  // the last /clock written (ROS time, ns)
   std::unique_ptr<catsim::ros2::Participant> participant_;
   std::vector<std::unique_ptr<Out>> outs_;
   std::unique_ptr<Out> clock_;
