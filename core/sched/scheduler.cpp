@@ -91,14 +91,13 @@ void Scheduler::copyHot() {
   for (int p = 0; p < 3; ++p) {
     auto& flat = hot_[p];
     flat.clear();
-    for (auto& s : phases_[p])
-      if (s.task.hot) flat.insert(flat.end(), s.task.hot->begin(), s.task.hot->end());
-    size_t at = 0;
     for (auto& s : phases_[p]) {
       s.hot_n = s.task.hot ? static_cast<uint32_t>(s.task.hot->size()) : 0;
-      s.hot_p = flat.data() + at;
-      at += s.hot_n;
+      if (s.hot_n) flat.insert(flat.end(), s.task.hot->begin(), s.task.hot->end());
     }
+    // the pointers once the array holds every list (it may move as it grows)
+    const void* const* at = flat.data();
+    for (auto& s : phases_[p]) s.hot_p = at, at += s.hot_n;
   }
   hot_stale_ = false;
 }

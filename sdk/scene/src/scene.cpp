@@ -326,10 +326,8 @@ bool Scene::described() const {
 
 void Scene::update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns) {
   auto& m = *impl_;
-  // the same stamp again is this tick's state, placed already; an older one is a host that
-  // started again in this process (its sim time from 0: the scene is the process's) or a bag
-  // played again from its start, and is placed (dropped, the second host's sensors saw the
-  // first one's cars until its sim time passed the first one's end)
+  // the same stamp again is this tick's state, placed already; an older one (a bag played again
+  // from its start, a host of plugins before API 1.4 sharing scene 0 with another) is placed
   {
     std::shared_lock lock(m.lock);
     if (!m.top || sim_ns == m.state_ns) return;
@@ -473,8 +471,9 @@ void Scene::castAll(const float* origins, bool same_origin, const float* dirs, s
     return;
   }
   // Embree wants denormals flushed in the casting thread, for the cast only: the thread's
-  // mode as it was afterwards (left set, it changed the physics and controllers that ran on
-  // the thread after a cast: a run's numbers hung on which thread had cast before)
+  // mode as it was afterwards (left set, the physics and controllers that ran on the thread
+  // after a cast ran with denormals flushed, so a run's numbers could hang on which thread
+  // had cast before)
   struct FlushDenormals {
     unsigned saved = _mm_getcsr();
     FlushDenormals() { _mm_setcsr(saved | _MM_FLUSH_ZERO_ON | _MM_DENORMALS_ZERO_ON); }

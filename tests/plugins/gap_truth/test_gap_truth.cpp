@@ -1,6 +1,8 @@
 // gap_truth through the SDK's test fixture, with the kinematic car: the bumper-to-bumper gap to
 // the car ahead and the leader's speed less one's own, against the cars' poses in /world/state
 // worked out here by other means (angles, not arcs), across the ring's seam and on a straight road.
+#include "../../support/ring_cars.hpp"
+
 #include <catsim/msg/types.hpp>
 #include <catsim/testing/plugin_fixture.hpp>
 
@@ -13,7 +15,6 @@
 namespace msg = catsim::msg;
 using catsim::testing::FixtureOptions;
 using catsim::testing::PluginFixture;
-using Fields = std::map<std::string, std::string>;
 
 namespace {
 
@@ -21,26 +22,6 @@ struct Car {
   std::string robot;
   double deg, speed;  // where on the ring (degrees, counter-clockwise from +x) and how fast
 };
-
-Fields onRing(const Car& c, double r) {
-  const double th = c.deg * M_PI / 180;
-  return {{"robot", c.robot},
-          {"X", std::to_string(r * std::cos(th))},
-          {"Y", std::to_string(r * std::sin(th))},
-          {"yaw", std::to_string(std::remainder(th + M_PI / 2, 2 * M_PI))},
-          {"speed", std::to_string(c.speed)},
-          {"cmd_speed", std::to_string(c.speed)}};
-}
-
-// the car's front and rear overhang from base_link (m), from the world's description, as the
-// road's layout keeps a car's shape (in floats)
-struct Shape {
-  double front, rear;
-};
-Shape shapeOf(const msg::catsim_msgs::WorldDescription& d) {
-  const auto& m = d.models[d.vehicles[0].model];
-  return {static_cast<float>(m.body_max.x), -static_cast<double>(static_cast<float>(m.body_min.x))};
-}
 
 }  // namespace
 
@@ -56,7 +37,7 @@ TEST_CASE(
   o.step = 0.05;
   o.extra_plugins = {"physics_kinematic"};
   o.extra_params = {{"physics_kinematic", {{"world", "ring"}, {"circumference", "260"}}}};
-  for (auto& c : cars) o.vehicles.push_back(onRing(c, r));
+  for (auto& c : cars) o.vehicles.push_back(catsim::test::ringCar(c.robot, c.deg, c.speed, r));
   PluginFixture fx("gap_truth", o);
   auto desc = fx.output<msg::catsim_msgs::WorldDescription>("/world/description");
   auto state = fx.output<msg::gazebo_msgs::ModelStates>("/world/state");
@@ -70,7 +51,7 @@ TEST_CASE(
   fx.step(1);
   auto d = desc.takeLatest();
   REQUIRE(d);
-  const Shape shape = shapeOf(*d);
+  const auto shape = catsim::test::overhangsOf(*d);
   REQUIRE(shape.front > 1);
   REQUIRE(shape.rear > 0.5);
   for (int tick = 0; tick < 20; ++tick) {
@@ -129,7 +110,7 @@ TEST_CASE(
   fx.step(1);
   auto d = desc.takeLatest();
   REQUIRE(d);
-  const Shape shape = shapeOf(*d);
+  const auto shape = catsim::test::overhangsOf(*d);
   fx.step(5);
   auto st = state.takeLatest();
   REQUIRE(st);

@@ -3,6 +3,7 @@
 // samples it saw (speeds along the circle from each pose and twist, gaps by angles), over a
 // run with a hard stop, a second hard stop and a contact, and the warm-up left out.
 #include "../../support/process.hpp"
+#include "../../support/ring_cars.hpp"
 
 #include <catsim/msg/types.hpp>
 #include <catsim/testing/plugin_fixture.hpp>
@@ -18,32 +19,18 @@
 namespace msg = catsim::msg;
 using catsim::testing::FixtureOptions;
 using catsim::testing::PluginFixture;
-using Fields = std::map<std::string, std::string>;
 using namespace catsim::test;
 
 namespace {
 
 constexpr double kC = 260, kR = kC / (2 * M_PI), kStep = 0.1, kWarmup = 2.0, kHard = 2.0;
 constexpr double kMass = 1885, kCda = 0.84, kCrr = 0.015;
-// the kinematic bicycle about base_link (midway between the axles, 2.6 m apart) on the circle:
-// base_link moves at beta to the body's axis, and tan(steer) = 2 tan(beta)
-const double kBeta = std::asin(1.3 / kR), kSteer = std::atan(2 * std::tan(kBeta));
+const double kSteer = ringSteer(kR);
 
 struct Car {
   std::string robot;
   double deg, speed;
 };
-
-Fields onRing(const Car& c) {
-  const double th = c.deg * M_PI / 180;
-  return {{"robot", c.robot},
-          {"X", std::to_string(kR * std::cos(th))},
-          {"Y", std::to_string(kR * std::sin(th))},
-          {"yaw", std::to_string(std::remainder(th + M_PI / 2 - kBeta, 2 * M_PI))},
-          {"speed", std::to_string(c.speed)},
-          {"cmd_speed", std::to_string(c.speed)},
-          {"cmd_steer", std::to_string(kSteer)}};
-}
 
 // b's speed command: 8 m/s, a hard stop at 4 s, 8 again at 6 s, a stop for good at 9 s
 double bCommand(double t) {
@@ -68,14 +55,14 @@ TEST_CASE(
               {"hard_brake", std::to_string(kHard)}};
   o.extra_plugins = {"physics_kinematic"};
   o.extra_params = {{"physics_kinematic", {{"world", "ring"}, {"circumference", std::to_string(kC)}}}};
-  for (auto& c : cars) o.vehicles.push_back(onRing(c));
+  for (auto& c : cars) o.vehicles.push_back(ringCar(c.robot, c.deg, c.speed, kR));
 
   struct Sample {
     double t;
     std::vector<double> s, v, r;  // arc position (the ring's, from +x), speed along it, radius
   };
   std::vector<Sample> samples;
-  double front = 0, rear = 0;
+  Overhangs shape{0, 0};
   int contacts = 0, contacts_measured = 0;
   {
     PluginFixture fx("traffic_metrics", o);
@@ -91,10 +78,7 @@ TEST_CASE(
       b_cmd.publish(cmd);
       fx.step(1);
       const double t = static_cast<double>(fx.simTimeNs()) * 1e-9;
-      if (auto d = desc.takeLatest()) {
-        const auto& m = d->models[d->vehicles[0].model];
-        front = static_cast<float>(m.body_max.x), rear = -static_cast<double>(static_cast<float>(m.body_min.x));
-      }
+      if (auto d = desc.takeLatest()) shape = overhangsOf(*d);
       auto st = state.takeLatest();
       REQUIRE(st);
       REQUIRE(st->name.size() == cars.size());
@@ -111,7 +95,7 @@ TEST_CASE(
       for (auto& h : hits)
         while (auto m = h.take()) ++contacts, contacts_measured += t >= kWarmup;
     }
-    REQUIRE(front > 1);
+    REQUIRE(shape.front > 1);
   }  // the fixture's end: traffic_metrics' shutdown writes the summary
 
   // the cars stayed in their lane (the measures pair a car with the next one in it)
@@ -145,7 +129,7 @@ TEST_CASE(
       double ahead = 1e300;
       for (size_t j = 0; j < n; ++j)
         if (j != i) ahead = std::min(ahead, std::fmod(smp.s[j] - smp.s[i] + 2 * kC, kC));
-      min_gap = std::min(min_gap, ahead - front - rear);
+      min_gap = std::min(min_gap, ahead - shape.front - shape.rear);
       const double v = std::max(smp.v[i], 0.0);
       work += std::max(kMass * a * v + kMass * 9.81 * kCrr * v + 0.5 * 1.2 * kCda * v * v * v, 0.0) * dt;
       distance += v * dt;

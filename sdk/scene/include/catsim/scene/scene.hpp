@@ -1,8 +1,9 @@
 // The world as sensors see it: one read-only scene per host, built from
 // /world/description (the static world and every car's shape) and moved from
 // /world/state (every car's pose each tick), shared by every sensor of the
-// host (hosts run at once in one process each see their own cars). Rays are cast with Intel Embree; cars are instances
-// whose transforms change, so a tick costs a refit of the top level, not a rebuild.
+// host (hosts run at once in one process each see their own cars). Rays are
+// cast with Intel Embree; cars are instances whose transforms change, so a tick
+// costs a refit of the top level, not a rebuild.
 //
 //   catsim::scene::Feed feed(ctx);                 // in configure: subscribes to both topics
 //   ...
@@ -89,8 +90,8 @@ class Scene {
   void describe(const world::Description& d);
   [[nodiscard]] bool described() const;
   /// places the vehicles from a /world/state message stamped `sim_ns`; the same stamp again
-  /// is a no-op, so every sensor of a tick may call it (thread-safe). An older stamp is placed:
-  /// a host started again in this process (sim time from 0), or a bag played from its start
+  /// is a no-op, so every sensor of a tick may call it (thread-safe). An older stamp is placed
+  /// (a bag played again from its start)
   void update(const msg::gazebo_msgs::ModelStates& state, int64_t sim_ns);
   /// the stamp of the state the scene shows (-1: none yet)
   [[nodiscard]] int64_t stateTime() const;
