@@ -15,7 +15,7 @@ set(test_defs
   CATSIM_HOST_MIMALLOC=${CATSIM_HOST_MIMALLOC})
 
 # unit tests: no broker, run in parallel
-add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_scenario.cpp core/test_plugin_index.cpp sdk/test_strings.cpp
+add_executable(catsim_unit_tests core/test_names.cpp core/test_sched.cpp core/test_gate.cpp core/test_scenario.cpp core/test_plugin_index.cpp sdk/test_strings.cpp
                                  core/test_scenario_fuzz.cpp sdk/test_codec.cpp sdk/test_world.cpp sdk/test_ros2_types.cpp
                                  sdk/test_ros2_cdr.cpp)
 find_library(FASTCDR_LIBRARY fastcdr REQUIRED)  # eProsima Fast-CDR: the other CDR implementation the tests hold ours to

@@ -59,6 +59,7 @@ bool ringDoorbell(double timeout_s = 20.0);
 /// beside it, and a channel goes to the broker only when another process asks: offer/listen).
 struct LocalChannel;
 struct LocalQueue;
+class ChannelGate;
 
 class Bus {
  public:
@@ -71,6 +72,9 @@ class Bus {
   /// channel offered to the broker): a publisher's hasSubscribers() holds while it stands
   /// still, for a channel not offered (the broker's subscribers come and go unseen)
   [[nodiscard]] const std::atomic<uint64_t>& readersChanged() const;
+  /// the door to this host's channels (see ChannelGate): its scheduler holds it for a tick on
+  /// one thread
+  [[nodiscard]] ChannelGate& gate();
   /// throws Error when a broker already runs (checked before a host starts its own)
   static void checkNoBroker();
   /// starts a broker inside this process for a host bus; may run on another thread while

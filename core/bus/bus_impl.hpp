@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bus.hpp"
+#include "gate.hpp"
 
 #include <iceoryx_posh/internal/roudi/roudi.hpp>
 #include <iceoryx_posh/popo/listener.hpp>
@@ -49,16 +50,24 @@ struct LocalQueue;
 
 /// the lock of a local channel: held for a few dozen instructions by whoever publishes, takes
 /// or releases (plugins of parallel waves, the listener's thread); uncontended it costs an
-/// exchange, where a std::mutex costs two calls into the C library on every message
+/// exchange, where a std::mutex costs two calls into the C library on every message. A solo
+/// tick's thread takes none, and a thread that is not a tick thread passes the host's gate
+/// first (see ChannelGate); `gate` is read only then
 class ChannelLock {
  public:
-  void lock() noexcept {
+  void lock(const std::shared_ptr<ChannelGate>& gate) noexcept {
+    if (t_gate.solo) return;
+    if (!t_gate.ticker) gate->enterOther();
     while (held_.exchange(true, std::memory_order_acquire)) {
       for (int spins = 0; held_.load(std::memory_order_relaxed); ++spins)
         if (spins > 64) std::this_thread::yield();
     }
   }
-  void unlock() noexcept { held_.store(false, std::memory_order_release); }
+  void unlock(const std::shared_ptr<ChannelGate>& gate) noexcept {
+    if (t_gate.solo) return;
+    held_.store(false, std::memory_order_release);
+    if (!t_gate.ticker) gate->leaveOther();
+  }
 
  private:
   std::atomic<bool> held_{false};
@@ -165,6 +174,7 @@ struct alignas(64) LocalChannel {
   // the rest, on the next lines
   ChunkRing kept;                                   // the newest `history` messages, for late subscribers
   std::atomic<uint64_t>* readers_changed{nullptr};  // the bus's, bumped when queues or out change
+  std::shared_ptr<ChannelGate> gate;                // the bus's (the channel may outlive it)
   uint32_t max_size{0};                             // the largest max_size of its publishers
   uint32_t publishers{0};  // publishers in the host (none: it comes from other processes, if any)
   uint32_t out_class{0};
@@ -180,6 +190,18 @@ struct alignas(64) LocalChannel {
 };
 // what a message touches of its channel (the members before `kept`) fits one line
 static_assert(sizeof(uint64_t) + sizeof(LocalChunk*) + 2 * sizeof(void*) + sizeof(QueueList) <= 64);
+
+/// holds a channel's lock for its scope
+class ChannelGuard {
+ public:
+  explicit ChannelGuard(LocalChannel& ch) noexcept : ch_(ch) { ch_.m.lock(ch_.gate); }
+  ~ChannelGuard() { ch_.m.unlock(ch_.gate); }
+  ChannelGuard(const ChannelGuard&) = delete;
+  ChannelGuard& operator=(const ChannelGuard&) = delete;
+
+ private:
+  LocalChannel& ch_;
+};
 
 /// a subscriber's queue in a local channel: what a take touches on one line
 struct alignas(64) LocalQueue {
@@ -233,8 +255,9 @@ struct Bus::Impl {
   // the host's channels, by "topic type"
   std::mutex m;
   std::map<std::string, std::shared_ptr<LocalChannel>> channels;
-  std::atomic<uint64_t> readers_changed{0};  // Bus::readersChanged()
-  std::map<uint32_t, uint32_t> room;         // offers the pools keep room for, per chunk class
+  std::atomic<uint64_t> readers_changed{0};                             // Bus::readersChanged()
+  std::shared_ptr<ChannelGate> gate = std::make_shared<ChannelGate>();  // Bus::gate(): its channels'
+  std::map<uint32_t, uint32_t> room;  // offers the pools keep room for, per chunk class
   std::map<uint32_t, uint32_t> offered_per_class;
   uint32_t pub_room{0}, sub_room{0}, offered{0}, listened{0};
   /// the channel (topic, type), made on first use

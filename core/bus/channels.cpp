@@ -15,6 +15,8 @@
 
 namespace catsim::core {
 
+thread_local constinit GateThread t_gate{};
+
 namespace {
 
 [[gnu::noinline, gnu::cold]] LocalChunk* newChunk(uint32_t capacity) {
@@ -154,7 +156,7 @@ void pull(LocalChannel& ch) {
 
 // the listener's thread: another process published on a channel a queue waits on
 void onChannelData(iox::popo::UntypedSubscriber* const, LocalChannel* const ch) {
-  std::lock_guard<ChannelLock> lock(ch->m);
+  ChannelGuard lock(*ch);
   if (ch->in) pull(*ch);
 }
 
@@ -179,7 +181,7 @@ void hearIn(LocalChannel& ch, iox::popo::Listener& listener) {
 
 bool Bus::Sub::onArrival(std::function<void()> fn) {
   if (auto* q = impl_->local.get()) {
-    std::lock_guard<ChannelLock> lock(q->ch->m);
+    ChannelGuard lock(*q->ch);
     q->notify = std::move(fn);
     q->notifies = static_cast<bool>(q->notify);
     if (q->ch->in && bus_) hearIn(*q->ch, bus_->impl_->arrivals());
@@ -223,7 +225,7 @@ Bus::Sub::Impl::~Impl() {
   }
   if (!local) return;
   auto& ch = *local->ch;
-  std::lock_guard<ChannelLock> lock(ch.m);
+  ChannelGuard lock(ch);
   for (size_t i = 0; i < local->q.size(); ++i) unref(ch, local->q[i]);
   local->q.clear();
   local->counted();
@@ -250,12 +252,17 @@ std::shared_ptr<LocalChannel> Bus::Impl::channel(const std::string& topic, const
     ch->topic = topic;
     ch->type = type;
     ch->readers_changed = &readers_changed;
+    ch->gate = gate;
   }
   return ch;
 }
 
 const std::atomic<uint64_t>& Bus::readersChanged() const {
   return impl_->readers_changed;
+}
+
+ChannelGate& Bus::gate() {
+  return *impl_->gate;
 }
 
 Result<std::shared_ptr<LocalChannel>> Bus::Impl::find(const std::string& topic, const std::string& type) {
@@ -274,7 +281,7 @@ std::unique_ptr<Bus::Pub> Bus::advertise(const std::string& topic, const std::st
   p->impl_ = std::make_unique<Pub::Impl>();
   p->impl_->ch = impl_->channel(topic, type);
   p->local_ = p->impl_->ch.get();
-  std::lock_guard<ChannelLock> lock(p->impl_->ch->m);
+  ChannelGuard lock(*p->impl_->ch);
   p->impl_->ch->history = std::max(p->impl_->ch->history, std::min<uint32_t>(history, kMaxHistory));
   p->impl_->ch->max_size = std::max(p->impl_->ch->max_size, max_size);
   ++p->impl_->ch->publishers;
@@ -309,7 +316,7 @@ std::unique_ptr<Bus::Sub> Bus::subscribe(const std::string& topic, const std::st
   q->chan = q->ch.get();
   q->capacity = std::clamp<uint32_t>(queue, 1, kMaxQueue);
   auto& ch = *q->ch;
-  std::lock_guard<ChannelLock> lock(ch.m);
+  ChannelGuard lock(ch);
   // a late subscriber gets the newest of what the channel keeps, as iceoryx's history request
   size_t n_hist = std::min<size_t>({history_request, kMaxHistory, ch.kept.size(), q->capacity});
   for (size_t i = ch.kept.size() - n_hist; i < ch.kept.size(); ++i) {
@@ -340,19 +347,21 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
   auto found = impl_->find(topic, type);
   if (!found) return refuse(found.why());
   auto ch = *found;
-  std::lock_guard<ChannelLock> lock(ch->m);
   int64_t interval = max_hz ? 1000000000LL / max_hz : 0;
-  if (ch->out) {
-    // the most any asker wants: one that wants every message has them all from now on
-    ch->out_interval_ns = std::min(ch->out_interval_ns, interval);
-    return {};
+  uint32_t cls = 0, history = 0;
+  {
+    ChannelGuard lock(*ch);
+    if (ch->out) {
+      // the most any asker wants: one that wants every message has them all from now on
+      ch->out_interval_ns = std::min(ch->out_interval_ns, interval);
+      return {};
+    }
+    if (ch->publishers == 0) return refuse("no publisher of " + topic + " in this host");
+    // the chunk class of its messages (the host loans every chunk at the channel's max_size)
+    cls = chunkClass(ch->max_size);
+    history = ch->history;
   }
-  ch->out_interval_ns = interval;
-  if (ch->publishers == 0) {
-    return refuse("no publisher of " + topic + " in this host");
-  }
-  // the chunk class of its messages (the host loans every chunk at the channel's max_size)
-  uint32_t cls = chunkClass(ch->max_size);
+  uint32_t room_class = 0;
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
     if (impl_->offered >= impl_->pub_room) {
@@ -367,12 +376,25 @@ Result<void> Bus::offer(const std::string& topic, const std::string& type, uint3
     }
     ++impl_->offered;
     ++impl_->offered_per_class[room->first];
-    ch->out_class = room->first;
+    room_class = room->first;
   }
-  // a latched channel keeps its history for late joiners; any other keeps none: a copy kept
-  // there while nobody listened would be stale when a tool next asks (echo -n 1 printed
-  // odometry seconds old), so a tool gets the next message, as rostopic does
-  ch->out = brokerPublisher(topic, type, ch->history);
+  // the broker's port is made outside the channel's lock (and so outside the gate a solo tick
+  // waits at): it takes a while. A latched channel keeps its history for late joiners; any
+  // other keeps none: a copy kept there while nobody listened would be stale when a tool next
+  // asks (echo -n 1 printed odometry seconds old), so a tool gets the next message, as rostopic does
+  auto out = brokerPublisher(topic, type, history);
+  ChannelGuard lock(*ch);
+  if (ch->out) {
+    // offered meanwhile (by another asker): the room taken goes back
+    std::lock_guard<std::mutex> lock2(impl_->m);
+    --impl_->offered;
+    --impl_->offered_per_class[room_class];
+    ch->out_interval_ns = std::min(ch->out_interval_ns, interval);
+    return {};
+  }
+  ch->out_interval_ns = interval;
+  ch->out_class = room_class;
+  ch->out = std::move(out);
   countReaders(*ch);
   // what a late joiner would have had: the newest messages the channel keeps
   for (size_t i = 0; i < ch->kept.size(); ++i) toBroker(*ch, *ch->kept[i]);
@@ -383,8 +405,10 @@ Result<void> Bus::listen(const std::string& topic, const std::string& type) {
   auto found = impl_->find(topic, type);
   if (!found) return refuse(found.why());
   auto ch = *found;
-  std::lock_guard<ChannelLock> lock(ch->m);
-  if (ch->in) return {};
+  {
+    ChannelGuard lock(*ch);
+    if (ch->in) return {};
+  }
   {
     std::lock_guard<std::mutex> lock2(impl_->m);
     if (impl_->listened >= impl_->sub_room) {
@@ -393,34 +417,41 @@ Result<void> Bus::listen(const std::string& topic, const std::string& type) {
     }
     ++impl_->listened;
   }
-  ch->in = brokerSubscriber(topic, type, kMaxQueue, 1);
+  auto in = brokerSubscriber(topic, type, kMaxQueue, 1);  // outside the lock, as offer's port
+  ChannelGuard lock(*ch);
+  if (ch->in) {
+    std::lock_guard<std::mutex> lock2(impl_->m);
+    --impl_->listened;
+    return {};
+  }
+  ch->in = std::move(in);
   hearIn(*ch, impl_->arrivals());
   return {};
 }
 
 Bus::Pub::~Pub() {
   if (impl_ && impl_->ch) {
-    std::lock_guard<ChannelLock> lock(impl_->ch->m);
+    ChannelGuard lock(*impl_->ch);
     --impl_->ch->publishers;  // the channel keeps its history for later subscribers
   }
 }
 
 void* Bus::Pub::loan(LocalChannel* ch, uint32_t size) {
-  std::lock_guard<ChannelLock> lock(ch->m);
+  ChannelGuard lock(*ch);
   return loanLocked(*ch, size)->payload();
 }
 
 void Bus::Pub::publish(LocalChannel* ch, uint64_t& seq, void* payload, uint32_t used, int64_t sim_time_ns) {
   LocalChunk* c = LocalChunk::of(payload);
   c->meta = ChunkMeta{sim_time_ns, seq++, used, ChunkMeta::kMagic};
-  std::lock_guard<ChannelLock> lock(ch->m);
+  ChannelGuard lock(*ch);
   deliver(*ch, c, true);
 }
 
 void Bus::Pub::publishCopy(LocalChannel* ch, uint64_t& seq, const void* data, uint32_t size, uint32_t capacity,
                            int64_t sim_time_ns) {
   ChunkMeta meta{sim_time_ns, seq++, size, ChunkMeta::kMagic};
-  std::lock_guard<ChannelLock> lock(ch->m);
+  ChannelGuard lock(*ch);
   LocalChunk* c = loanLocked(*ch, std::max(capacity, size));
   copyBytes(c->payload(), data, size);
   c->meta = meta;
@@ -461,7 +492,7 @@ Result<void> Bus::Pub::publishCopy(const void* data, uint32_t size, uint32_t cap
 
 void Bus::Pub::discard(void* payload) {
   if (impl_->ch) {
-    std::lock_guard<ChannelLock> lock(impl_->ch->m);
+    ChannelGuard lock(*impl_->ch);
     toFree(*impl_->ch, LocalChunk::of(payload));
     return;
   }
@@ -471,7 +502,7 @@ void Bus::Pub::discard(void* payload) {
 
 bool Bus::Pub::hasSubscribers() const {
   if (LocalChannel* ch = local_) {
-    std::lock_guard<ChannelLock> lock(ch->m);
+    ChannelGuard lock(*ch);
     return !ch->queues.empty() || (ch->out && ch->out->hasSubscribers());
   }
   checkStillAttached();
@@ -480,7 +511,7 @@ bool Bus::Pub::hasSubscribers() const {
 
 bool Bus::Pub::offered() const {
   if (!impl_->ch) return true;
-  std::lock_guard<ChannelLock> lock(impl_->ch->m);
+  ChannelGuard lock(*impl_->ch);
   return impl_->ch->out != nullptr;
 }
 
@@ -499,7 +530,7 @@ namespace {
 
 bool Bus::Sub::take(LocalQueue* q, const void** payload, ChunkMeta* meta) {
   auto& ch = *q->chan;
-  std::lock_guard<ChannelLock> lock(ch.m);
+  ChannelGuard lock(ch);
   if (q->q.empty() && ch.in) pull(ch);
   if (q->q.empty()) return false;
   LocalChunk* c = q->q.front();
@@ -529,7 +560,7 @@ bool Bus::Sub::take(const void** payload, ChunkMeta* meta) {
 
 bool Bus::Sub::takeCopy(LocalQueue* q, void* out, uint32_t size, bool latest, ChunkMeta* meta) {
   auto& ch = *q->chan;
-  std::lock_guard<ChannelLock> lock(ch.m);
+  ChannelGuard lock(ch);
   // the newest: what other processes sent too
   if (ch.in && (latest || q->q.empty())) pull(ch);
   if (q->q.empty()) return false;
@@ -566,7 +597,7 @@ bool Bus::Sub::takeCopy(void* out, uint32_t size, bool latest, ChunkMeta* meta) 
 }
 
 void Bus::Sub::release(LocalQueue* q, const void* payload) {
-  std::lock_guard<ChannelLock> lock(q->chan->m);
+  ChannelGuard lock(*q->chan);
   unref(*q->chan, LocalChunk::of(payload));
 }
 
@@ -585,7 +616,7 @@ void Bus::Pub::hotLines(std::vector<const void*>& out) const {
     out.push_back(this);
     return;
   }
-  std::lock_guard<ChannelLock> lock(ch->m);
+  ChannelGuard lock(*ch);
   out.push_back(ch);
   if (ch->queues.outside()) out.push_back(ch->queues.outside());
   for (auto* q : ch->queues) {
@@ -602,7 +633,7 @@ void Bus::Sub::hotLines(std::vector<const void*>& out) const {
   LocalQueue* q = local_;
   if (!q) out.push_back(this);
   if (!q) return;
-  std::lock_guard<ChannelLock> lock(q->ch->m);
+  ChannelGuard lock(*q->ch);
   out.push_back(q);
   out.push_back(q->chan);
   if (q->q.slots()) out.push_back(q->q.slots());

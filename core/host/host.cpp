@@ -215,6 +215,7 @@ void Host::schedule() {
   int threads = opt_.threads ? *opt_.threads : sc_.threads;
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sched_.setThreads(threads);
+  if (bus_) sched_.setGate(&bus_->gate());
   if (opt_.always_parallel) sched_.setAlwaysParallel();
 }
 

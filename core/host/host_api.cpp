@@ -4,6 +4,7 @@
 #include "host.hpp"
 #include "isolate.hpp"
 
+#include "../bus/gate.hpp"
 #include "../bus/protocol.hpp"
 
 #include <catsim/msg/types.hpp>
@@ -453,6 +454,10 @@ struct HostApi {
   // until a message arrives (from the host or another process), without polling
   static int wait(void* sub, int64_t timeout_ns) {
     auto* s = static_cast<SubHandle*>(sub);
+    // what comes from another process reaches the queue through the listener's thread, which
+    // waits at the gate a solo tick holds: open while waiting (and before wait_m, which the
+    // listener's call takes)
+    SoloPause pause(&s->host->bus().gate());
     std::unique_lock<std::mutex> lock(s->wait_m);
     if (!s->hooked) {
       s->hooked = true;

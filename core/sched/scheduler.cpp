@@ -1,5 +1,7 @@
 #include "scheduler.hpp"
 
+#include "../bus/gate.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -216,6 +218,7 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
   std::optional<double> rtf = lim.rtf;
   uint64_t ticks = 0;
   StopReason why = StopReason::kDuration;
+  TickerScope ticker;  // this thread's channel locks need no gate
   for (;;) {
     if (sim_ns_ > lim.end_ns - step_ns_) {
       why = StopReason::kDuration;
@@ -243,7 +246,24 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     if (probing) serial_only_ = serial_block;
     const auto tick_start = probing ? Clock::now() : Clock::time_point{};
     if (hot_stale_) copyHot();
-    if (!runPhase(0, lim.timed) || !runPhase(1, lim.timed) || !runPhase(2, lim.timed)) {
+    bool phases_ok;
+    {
+      // a tick on this thread alone (no workers, or the probe's verdict or its serial block):
+      // no other thread touches a channel till its end, and no channel lock is taken
+      struct Solo {
+        ChannelGate* g;
+        explicit Solo(ChannelGate* gate) : g(gate) {
+          if (g) g->enterSolo();
+        }
+        ~Solo() {
+          if (g) g->leaveSolo();
+        }
+        Solo(const Solo&) = delete;
+        Solo& operator=(const Solo&) = delete;
+      } solo(!pool_ || serial_only_ ? gate_ : nullptr);
+      phases_ok = runPhase(0, lim.timed) && runPhase(1, lim.timed) && runPhase(2, lim.timed);
+    }
+    if (!phases_ok) {
       why = StopReason::kPluginError;
       break;
     }

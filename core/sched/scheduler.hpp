@@ -33,6 +33,8 @@
 
 namespace catsim::core {
 
+class ChannelGate;
+
 /// why a run ended
 enum class StopReason { kDuration, kTicks, kSignal, kRequested, kPluginError, kPredicate };
 
@@ -108,6 +110,9 @@ class Scheduler {
   void add(Task t);
   /// runs waves on `threads` threads (1: all in the calling thread)
   void setThreads(int threads);
+  /// the door to the host's channels: a tick that runs on this thread alone holds it (and takes
+  /// no channel lock). None: every tick takes the locks
+  void setGate(ChannelGate* gate) { gate_ = gate; }
   /// no probe: every wave that is worth spreading is spread (the probe may choose one thread)
   void setAlwaysParallel() {
     probe_at_ = UINT64_MAX / 2;
@@ -197,6 +202,7 @@ class Scheduler {
   uint64_t parallel_waves_{0};
   int64_t parallel_wall_ns_{0};
   std::unique_ptr<WorkerPool> pool_;
+  ChannelGate* gate_{nullptr};
   bool ordered_{false};
   std::string failure_;
   double wall_s_{0};

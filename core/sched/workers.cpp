@@ -1,5 +1,7 @@
 #include "workers.hpp"
 
+#include "../bus/gate.hpp"
+
 #include <immintrin.h>
 
 #include <algorithm>
@@ -16,7 +18,11 @@ thread_local bool in_wave = false;  // this thread runs a wave's call (a nested 
 
 WorkerPool::WorkerPool(int threads)
     : blocks_(new Block[static_cast<size_t>(std::max(threads, 1))]), busy_(static_cast<size_t>(std::max(threads, 1))) {
-  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+  for (int t = 1; t < threads; ++t)
+    workers_.emplace_back([this, t] {
+      TickerScope ticker;  // a spread wave's channel locks need no gate
+      work(t);
+    });
 }
 
 WorkerPool::~WorkerPool() {
