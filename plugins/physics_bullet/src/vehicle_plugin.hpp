@@ -103,7 +103,10 @@ struct PathTrail {
     last_x = p.x;
     last_y = p.y;
     if (ring.size() < kPathPoses) {
-      if (ring.empty()) ring.reserve(kPathPoses);  // touched (resident) only as poses come
+      // grown as poses come, up to the whole ring: reserved at once, a thousand cars' 25 kB
+      // rings were zeroed at their first pose, a huge page at a time (mimalloc's memory is
+      // transparent huge pages), which cost the first tick 7 to 50 ms
+      if (ring.size() == ring.capacity()) ring.reserve(std::min(kPathPoses, std::max<size_t>(16, 2 * ring.size())));
       ring.push_back(p);
       return;
     }
