@@ -294,15 +294,15 @@ class Subscriber {
 
   /// the oldest waiting message; an empty Received when none is waiting
   Received<T> take() {
-    if (copies_) return copied(0);
-    return Received<T>(detail::take(host_, h_));
+    if (copies_) [[likely]]
+      return copied(0);
+    return takeChunk();
   }
   /// drains the queue and returns the newest message (empty when none waited)
   Received<T> takeLatest() {
-    if (copies_) return copied(1);
-    Received<T> last;
-    while (auto r = take()) last = std::move(r);
-    return last;
+    if (copies_) [[likely]]
+      return copied(1);
+    return takeLatestChunk();
   }
   /// the oldest message, waiting up to `timeout` of wall time for one to arrive (from the host
   /// or another process) without polling; empty at the timeout or when the run is stopping.
@@ -310,11 +310,19 @@ class Subscriber {
   Received<T> waitFor(std::chrono::nanoseconds timeout) { return Received<T>(detail::waitFor(host_, h_, timeout)); }
 
  private:
-  Received<T> copied(int latest) {
+  // a small message's take is a copy made in one call (inline: the caller keeps the copy in its
+  // own frame and reads what it needs of it); a chunk's, out of line
+  [[gnu::always_inline]] Received<T> copied(int latest) {
     Received<T> r;
     catsim_msg_info_t info{};
     if (host_->take_copy(h_, r.copy_, sizeof(T), latest, &info) == 1) r.holdCopy(info);
     return r;
+  }
+  [[gnu::noinline]] Received<T> takeChunk() { return Received<T>(detail::take(host_, h_)); }
+  [[gnu::noinline]] Received<T> takeLatestChunk() {
+    Received<T> last;
+    while (auto r = takeChunk()) last = std::move(r);
+    return last;
   }
   const catsim_host_api_t* host_{nullptr};
   void* h_{nullptr};
