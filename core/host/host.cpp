@@ -208,10 +208,18 @@ void Host::schedule() {
                   in->spec.manifest->sub_any_topics > 0;
     if (!in->spec.manifest->runs_on.empty())
       for (auto& r : in->spec.subscribes)
-        if (r.declared == in->spec.manifest->runs_on) t.trigger = &published_[r.name];
+        if (r.declared == in->spec.manifest->runs_on) {
+          t.trigger = &published_[r.name];
+          watched_.insert(r.name);
+        }
     t.hot = &in->hot;
     sched_.add(std::move(t));
   }
+  // the publishers of topics no trigger watches count on their own line from now on (a
+  // publisher made later asks watched())
+  scheduled_ = true;
+  for (auto& p : pubs_)
+    if (!watched_.count(p->topic)) p->topic_published = &p->unwatched;
   int threads = opt_.threads ? *opt_.threads : sc_.threads;
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   sched_.setThreads(threads);

@@ -23,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -130,6 +131,10 @@ class Host : private TickObserver {
   const uint64_t id_{next_id_.fetch_add(1, std::memory_order_relaxed)};
   static inline std::atomic<uint64_t> next_id_{1};
   std::map<std::string, uint64_t> published_;  // publishes per topic inside the host (stable nodes)
+  std::set<std::string> watched_;              // topics a plugin runs on (its trigger reads published_)
+  bool scheduled_{false};                      // watched_ is complete
+  /// whether a publish on `topic` must count in published_ (before the schedule: maybe)
+  [[nodiscard]] bool watched(const std::string& topic) const { return !scheduled_ || watched_.count(topic) > 0; }
   /// per topic the instances publish: the largest history, and whether any is external (a
   /// subscription's late-joiner history); rebuilt when an instance advertises a channel of its own
   struct Publishers {

@@ -142,7 +142,7 @@ struct HostApi {
     h->topic = name;
     h->max_size = max_size;
     h->type = type;
-    h->topic_published = &in->host->published_[name];
+    h->topic_published = in->host->watched(name) ? &in->host->published_[name] : &h->unwatched;
     PubHandle* raw = h.get();
     in->pubs[name] = raw;
     in->host->pubs_.push_back(std::move(h));

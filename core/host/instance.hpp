@@ -30,7 +30,10 @@ struct PubHandle {
   uint64_t seq{0};               // the next message's number on `local`
   uint32_t max_size{0};
   uint64_t count{0};
-  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host
+  uint64_t* topic_published{nullptr};  // every publish on this topic inside the host (&unwatched:
+                                       // no plugin's runs_on watches the topic)
+  uint64_t unwatched{0};               // the count of a topic nobody watches: on this line, where the
+                                       // host's per-topic count costs a line more a publish
   /// hasSubscribers() as last asked: (readersChanged() then) << 1 | the answer; the bus's
   /// count (UINT64_MAX: ask the channel)
   std::atomic<uint64_t> subscribed{UINT64_MAX};
