@@ -79,6 +79,8 @@ inline std::string num(double v) {
 }
 
 constexpr size_t kPathPoses = 400;
+/// below this k, k * 1e9 is exact in a double (2^53 / 1e9): see Vehicle::period_ns
+constexpr int64_t kExactDueK = 9007199;
 
 /// a pose of a car's path as the trail keeps it (64 bytes; the message's PoseStamped, with its
 /// frame name, is three times that and is made only when the path is published)
@@ -122,6 +124,11 @@ struct Vehicle {
   bool topics = false;
   double rate = 20;
   int64_t k = 0, due = 0;
+  /// 1e9 / rate where rate is a whole number of Hz that divides a second in whole ns (20 Hz:
+  /// 5e7), else 0. Then the k-th due time llround(k * 1e9 / rate) is k * period_ns exactly
+  /// (an exact quotient, while k * 1e9 is exact: k < 2^53 / 1e9), and the next one after now
+  /// is found by one division, not a loop of roundings (two a car and tick at 20 Hz on 0.1 s ticks)
+  int64_t period_ns = 0;
   double speed = 0, steer = 0;
   int64_t last_cmd_ns = -1;  // -1: the standing command holds
   catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd;
@@ -193,6 +200,9 @@ class VehiclePhysics {
                 v.get<double>("roll"), v.get<double>("pitch"), v.get<double>("yaw")};
       veh.car = sim_->addCar(veh.robot, pose, v.get<double>("speed"));
       veh.rate = v.get<double>("updateRate");
+      if (veh.rate >= 1 && veh.rate <= 1e9 && veh.rate == std::floor(veh.rate) &&
+          1000000000 % static_cast<int64_t>(veh.rate) == 0)
+        veh.period_ns = 1000000000 / static_cast<int64_t>(veh.rate);
       veh.speed = v.get<double>("cmd_speed");
       veh.steer = v.get<double>("cmd_steer");
       sim_->command(veh.car, veh.speed, veh.steer);
@@ -278,7 +288,13 @@ class VehiclePhysics {
         if (!v.topics) continue;
         extendPath(v, now);
         if (now < v.due) continue;
-        while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
+        const int64_t next = v.period_ns > 0 ? std::max(v.k + 1, now / v.period_ns + 1) : kExactDueK;
+        if (next < kExactDueK) {
+          v.k = next;
+          v.due = next * v.period_ns;
+        } else {
+          while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
+        }
         publishVehicle(v, now);
         v.published = true;
       }
