@@ -66,6 +66,22 @@ class TickerScope {
   bool was_;
 };
 
+/// a tick on the calling thread alone while it lives (no gate: a tick that takes the locks)
+class SoloTick {
+ public:
+  explicit SoloTick(ChannelGate* gate) : gate_(gate) {
+    if (gate_) gate_->enterSolo();
+  }
+  ~SoloTick() {
+    if (gate_) gate_->leaveSolo();
+  }
+  SoloTick(const SoloTick&) = delete;
+  SoloTick& operator=(const SoloTick&) = delete;
+
+ private:
+  ChannelGate* gate_;
+};
+
 /// a solo tick's pause: the gate opens while the tick thread waits on another thread (a
 /// message from another process comes in through the listener, which takes channel locks)
 class SoloPause {

@@ -250,17 +250,7 @@ StopReason Scheduler::run(const RunLimits& lim, TickObserver& obs) {
     {
       // a tick on this thread alone (no workers, or the probe's verdict or its serial block):
       // no other thread touches a channel till its end, and no channel lock is taken
-      struct Solo {
-        ChannelGate* g;
-        explicit Solo(ChannelGate* gate) : g(gate) {
-          if (g) g->enterSolo();
-        }
-        ~Solo() {
-          if (g) g->leaveSolo();
-        }
-        Solo(const Solo&) = delete;
-        Solo& operator=(const Solo&) = delete;
-      } solo(!pool_ || serial_only_ ? gate_ : nullptr);
+      SoloTick solo(!pool_ || serial_only_ ? gate_ : nullptr);
       phases_ok = runPhase(0, lim.timed) && runPhase(1, lim.timed) && runPhase(2, lim.timed);
     }
     if (!phases_ok) {

@@ -79,8 +79,35 @@ inline std::string num(double v) {
 }
 
 constexpr size_t kPathPoses = 400;
-/// below this k, k * 1e9 is exact in a double (2^53 / 1e9): see Vehicle::period_ns
-constexpr int64_t kExactDueK = 9007199;
+
+/// the due times of a rate in Hz: the k-th is llround(k * 1e9 / rate), so they never drift
+struct DueTimes {
+  double rate = 0;
+  /// 1e9 / rate where rate is a whole number of Hz that divides a second in whole ns (20 Hz:
+  /// 5e7), else 0. Then the k-th due time is k * period_ns exactly (an exact quotient, while
+  /// k * 1e9 is exact: k < 2^53 / 1e9), and the next one after now is one division away, not a
+  /// loop of roundings (two a car and tick at 20 Hz on 0.1 s ticks)
+  int64_t period_ns = 0;
+  int64_t k = 0, due = 0;  // the last k and its due time
+  static constexpr int64_t kExactK = 9007199;
+
+  void setRate(double hz) {
+    rate = hz;
+    period_ns = hz >= 1 && hz <= 1e9 && hz == std::floor(hz) && 1000000000 % static_cast<int64_t>(hz) == 0
+                    ? 1000000000 / static_cast<int64_t>(hz)
+                    : 0;
+  }
+  /// the first due time after `now`
+  void pass(int64_t now) {
+    const int64_t next = period_ns > 0 ? std::max(k + 1, now / period_ns + 1) : kExactK;
+    if (next < kExactK) {
+      k = next;
+      due = next * period_ns;
+      return;
+    }
+    while (due <= now) due = static_cast<int64_t>(std::llround(static_cast<double>(++k) * 1e9 / rate));
+  }
+};
 
 /// a pose of a car's path as the trail keeps it (64 bytes; the message's PoseStamped, with its
 /// frame name, is three times that and is made only when the path is published)
@@ -122,13 +149,7 @@ struct Vehicle {
   std::string odom_frame, base_frame;  // <robot>/odom, <robot>/base_link (made once, not per tick)
   int car = -1;
   bool topics = false;
-  double rate = 20;
-  int64_t k = 0, due = 0;
-  /// 1e9 / rate where rate is a whole number of Hz that divides a second in whole ns (20 Hz:
-  /// 5e7), else 0. Then the k-th due time llround(k * 1e9 / rate) is k * period_ns exactly
-  /// (an exact quotient, while k * 1e9 is exact: k < 2^53 / 1e9), and the next one after now
-  /// is found by one division, not a loop of roundings (two a car and tick at 20 Hz on 0.1 s ticks)
-  int64_t period_ns = 0;
+  DueTimes publish;  // of vel, odom and steering, at updateRate
   double speed = 0, steer = 0;
   int64_t last_cmd_ns = -1;  // -1: the standing command holds
   catsim::sdk::Subscriber<msg::geometry_msgs::Twist> cmd;
@@ -187,7 +208,7 @@ class VehiclePhysics {
       drive.steer_rate = 0;
       timeout_ns_ = 0;
     }
-    state_rate_ = p.get<double>("state_rate");
+    state_due_.setRate(p.get<double>("state_rate"));
     sim_ = make_(world_, CarSpec{}, drive);
 
     for (const auto& v : ctx.vehicles()) {
@@ -199,10 +220,7 @@ class VehiclePhysics {
       Pose pose{v.get<double>("X"),    v.get<double>("Y"),     v.get<double>("Z"),
                 v.get<double>("roll"), v.get<double>("pitch"), v.get<double>("yaw")};
       veh.car = sim_->addCar(veh.robot, pose, v.get<double>("speed"));
-      veh.rate = v.get<double>("updateRate");
-      if (veh.rate >= 1 && veh.rate <= 1e9 && veh.rate == std::floor(veh.rate) &&
-          1000000000 % static_cast<int64_t>(veh.rate) == 0)
-        veh.period_ns = 1000000000 / static_cast<int64_t>(veh.rate);
+      veh.publish.setRate(v.get<double>("updateRate"));
       veh.speed = v.get<double>("cmd_speed");
       veh.steer = v.get<double>("cmd_steer");
       sim_->command(veh.car, veh.speed, veh.steer);
@@ -287,14 +305,8 @@ class VehiclePhysics {
         v.published = false;
         if (!v.topics) continue;
         extendPath(v, now);
-        if (now < v.due) continue;
-        const int64_t next = v.period_ns > 0 ? std::max(v.k + 1, now / v.period_ns + 1) : kExactDueK;
-        if (next < kExactDueK) {
-          v.k = next;
-          v.due = next * v.period_ns;
-        } else {
-          while (v.due <= now) v.due = static_cast<int64_t>(std::llround(static_cast<double>(++v.k) * 1e9 / v.rate));
-        }
+        if (now < v.publish.due) continue;
+        v.publish.pass(now);
         publishVehicle(v, now);
         v.published = true;
       }
@@ -305,10 +317,8 @@ class VehiclePhysics {
     // the odometry's transforms, one message for the cars that published this tick (built only
     // for someone who reads it)
     if (!tf_now_.empty() && tf_.hasSubscribers()) publishTransforms(now);
-    if (state_rate_ <= 0 || now >= state_due_) {
-      if (state_rate_ > 0)
-        while (state_due_ <= now)
-          state_due_ = static_cast<int64_t>(std::llround(static_cast<double>(++state_k_) * 1e9 / state_rate_));
+    if (state_due_.rate <= 0 || now >= state_due_.due) {
+      if (state_due_.rate > 0) state_due_.pass(now);
       if (state_.hasSubscribers()) publishState();  // built only for someone who reads it
     }
   }
@@ -558,8 +568,7 @@ class VehiclePhysics {
   std::vector<Vehicle> vehicles_;
   std::vector<CarState> states_;  // this tick's, by car
   int64_t timeout_ns_{0};
-  double state_rate_{0};
-  int64_t state_k_{0}, state_due_{0};
+  DueTimes state_due_;  // of /world/state (rate 0: every tick)
   catsim::sdk::Publisher<msg::gazebo_msgs::ModelStates> state_;
   catsim::sdk::Publisher<msg::catsim_msgs::WorldDescription> description_;
   catsim::sdk::Publisher<msg::tf2_msgs::TFMessage> tf_, tf_static_;
